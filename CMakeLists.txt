@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.22)
+project(autoland VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Vision-based landing-site detection for UAVs on collapsed buildings")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Parts of the build. The onboard preset turns everything off but the core and its tests.
+option(AUTOLAND_BUILD_TESTS "Build the Google Test suites" ON)
+option(AUTOLAND_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(AUTOLAND_BUILD_DATASETS "Build autoland::io (dataset reader/writer)" ON)
+option(AUTOLAND_BUILD_SCENES "Build autoland::scenes (procedural scenes; CGAL, assimp)" OFF)
+option(AUTOLAND_BUILD_EVAL "Build autoland::eval (ground truth, metrics, reports)" OFF)
+option(AUTOLAND_BUILD_TOOLS "Build the autoland program" ON)
+option(AUTOLAND_WITH_PCL "Use PCL as a reference in benchmarks and tests (never in core)" ON)
+option(AUTOLAND_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(AutolandHelpers)
+
+if(AUTOLAND_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+if(AUTOLAND_BUILD_TOOLS AND NOT AUTOLAND_BUILD_DATASETS)
+  message(FATAL_ERROR "AUTOLAND_BUILD_TOOLS needs AUTOLAND_BUILD_DATASETS")
+endif()
+
+# Core dependencies: what flies.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(nanoflann REQUIRED)
+
+if(AUTOLAND_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+endif()
+if(AUTOLAND_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+set(AUTOLAND_HAVE_PCL OFF)
+if(AUTOLAND_WITH_PCL AND (AUTOLAND_BUILD_TESTS OR AUTOLAND_BUILD_BENCHMARKS))
+  find_package(PCL 1.10 QUIET COMPONENTS common features)
+  if(PCL_FOUND)
+    set(AUTOLAND_HAVE_PCL ON)
+  else()
+    message(STATUS "PCL not found: the PCL reference benchmark and test are not built")
+  endif()
+endif()
+
+configure_file(cmake/config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/autoland/config.hpp @ONLY)
+
+add_subdirectory(libautoland)
+if(AUTOLAND_BUILD_DATASETS)
+  add_subdirectory(datasets)
+endif()
+if(AUTOLAND_BUILD_SCENES)
+  add_subdirectory(scenes)
+endif()
+if(AUTOLAND_BUILD_EVAL)
+  add_subdirectory(eval)
+endif()
+if(AUTOLAND_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+
+include(AutolandPackage)
+
+if(AUTOLAND_BUILD_TESTS)
+  # An outside project builds against the installed package (find_package(autoland COMPONENTS core)).
+  add_test(NAME package.consumer_builds_against_install
+           COMMAND ${CMAKE_COMMAND}
+                   -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/test/package_consumer
+                   -DWORK_DIR=${CMAKE_BINARY_DIR}/package_consumer_test
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/TestPackageConsumer.cmake)
+  set_tests_properties(package.consumer_builds_against_install PROPERTIES TIMEOUT 600 LABELS package)
+endif()

@@ -1,0 +1,44 @@
+# libautoland: the library that also flies.
+#   autoland::core  detector, costmaps, site list, selection (OpenCV core+imgproc, Eigen, nanoflann)
+#   autoland::sim   analytic worlds ray cast exactly, for tests and small reproducible sequences
+
+add_library(autoland_core
+  src/core/camera.cpp
+  src/core/costmaps.cpp
+  src/core/depth.cpp
+  src/core/detector.cpp
+  src/core/mittal_detector.cpp
+  src/core/pose.cpp
+  src/core/selection.cpp
+  src/core/site_list.cpp
+)
+add_library(autoland::core ALIAS autoland_core)
+set_target_properties(autoland_core PROPERTIES EXPORT_NAME core OUTPUT_NAME autoland_core)
+target_include_directories(autoland_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(autoland_core
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
+  PRIVATE nanoflann::nanoflann)
+target_compile_features(autoland_core PUBLIC cxx_std_17)
+
+add_library(autoland_sim src/sim/analytic_world.cpp)
+add_library(autoland::sim ALIAS autoland_sim)
+set_target_properties(autoland_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME autoland_sim)
+target_link_libraries(autoland_sim PUBLIC autoland_core)
+
+include(GNUInstallDirs)
+install(TARGETS autoland_core autoland_sim EXPORT autoland_core
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/autoland DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT autoland_core NAMESPACE autoland:: FILE autoland_coreTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autoland)
+
+if(AUTOLAND_BUILD_TESTS)
+  add_subdirectory(test)
+endif()
+if(AUTOLAND_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,53 @@
+// The paper's four costmaps (Mittal et al., "Vision-based autonomous landing in catastrophe-struck
+// environments", section "Landing Site Detection"), one function per stage so that each can be tested
+// against its formula and timed on its own. All images are 640 x 480-sized cv::Mat in the camera's
+// pixel grid; `valid` is CV_8UC1 (255 = valid pixel, see depth.hpp), `clean_m` is the depth with invalid
+// pixels set to 0. Invalid pixels get 0 in every output and never enter a minimum or maximum.
+// Functions are reentrant; outputs are (re)allocated with cv::Mat::create, so buffers are reused.
+#pragma once
+
+#include <autoland/core/camera.hpp>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+namespace autoland {
+
+// J_DE = -D^2 (eq. 1): the axial noise of a depth measurement grows with the square of the depth.
+void depthAccuracyRaw(const cv::Mat& clean_m, const cv::Mat& valid, cv::Mat& J_DE_raw);
+
+// Metric depth discontinuities by Canny on the depth itself (no 8-bit quantisation). The gradient is
+// the 3x3 Sobel response scaled so that a depth step of h metres between two pixels reads h; the
+// hysteresis thresholds are in metres. Pixels next to invalid pixels see a step to 0 and become edges.
+// edges: CV_8UC1, 255 at an edge.
+void depthEdges(const cv::Mat& clean_m, double canny_low_m, double canny_high_m, cv::Mat& edges);
+
+// J_FL before normalisation (eqs. 2-3): Euclidean distance in pixels from each valid pixel to the
+// nearest edge pixel or invalid pixel (holes are hazards as well), capped at the image diagonal.
+// border_is_edge also counts the pixels just outside the image as edges.
+void flatnessRaw(const cv::Mat& edges, const cv::Mat& valid, bool border_is_edge,
+                 cv::Mat& J_FL_px);
+
+// Unit surface normals in the world frame by the average-3D-gradient method on the point image rotated
+// into W: masked box means of the 3D points over window_px x window_px, then the cross product of the
+// vertical and horizontal central differences of those means, oriented toward the camera.
+// normals_W: CV_32FC3 (0 where invalid); normal_valid: CV_8UC1.
+void surfaceNormalsWorld(const cv::Mat& clean_m, const cv::Mat& valid, const PinholeCamera& camera,
+                         const Eigen::Matrix3d& R_W_C, int window_px, cv::Mat& normals_W,
+                         cv::Mat& normal_valid);
+
+// J_N = exp(-theta^2 / (2 theta_th^2)) (eqs. 4-5), theta = acos(n . z_W). 0 where the normal is invalid.
+void steepnessScore(const cv::Mat& normals_W, const cv::Mat& normal_valid, double theta_th_rad,
+                    cv::Mat& J_N);
+
+// J_EC before normalisation: the Euclidean distance from the camera centre to each point, which the
+// paper (after Park et al.) takes as proportional to the energy needed to fly there.
+void energyRaw(const cv::Mat& clean_m, const cv::Mat& valid, const PinholeCamera& camera,
+               cv::Mat& J_EC_raw);
+
+// Min-max normalisation over valid pixels only: (x - min) / (max - min), or its complement
+// (max - x) / (max - min) when lower_is_better. Invalid pixels get 0. When every valid pixel has the
+// same value, each gets 1 (no pixel is worse than another). Returns false when no pixel is valid.
+bool minMaxNormalize(const cv::Mat& raw, const cv::Mat& valid, bool lower_is_better, cv::Mat& out);
+
+}  // namespace autoland

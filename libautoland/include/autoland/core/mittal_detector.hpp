@@ -1,0 +1,122 @@
+// The paper's landing-site detector (Mittal et al.): four costmaps, a weighted decision map, a
+// threshold, the UAV-size filter and a bounded set of dense candidates per frame.
+//
+// Dense-candidate rule (bounds the output of a frame): a pixel is a candidate when it is valid, its
+// decision score J >= threshold, its slope theta <= max_slope_rad, and its flatness distance in pixels
+// is at least the UAV radius projected at its depth, fx * uav_radius_m / D. Among candidates:
+//   1. per nms_cell_px x nms_cell_px cell of the image only the best-scoring pixel is kept;
+//   2. the cell winners are taken best first and a winner is dropped when its world point lies within
+//      nms_radius_m (default: the UAV's diameter) of one already taken, so no two candidates of a frame
+//      share a footprint;
+//   3. at most max_candidates are returned, best first.
+// Not thread-safe: a detector reuses its buffers between frames; use one detector per thread.
+#pragma once
+
+#include <autoland/core/camera.hpp>
+#include <autoland/core/candidate.hpp>
+#include <autoland/core/depth.hpp>
+#include <autoland/core/site_list.hpp>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace autoland {
+
+struct MittalParams {
+  double c1 = 0.05;  // weight of depth accuracy J_DE
+  double c2 = 0.40;  // weight of flatness J_FL
+  double c3 = 0.40;  // weight of steepness J_N
+  double c4 = 0.15;  // weight of energy J_EC
+  double threshold = 0.72;  // a pixel with J below this is no candidate
+  double uav_radius_m = 0.26;  // UAV footprint radius for the size filter (paper: frame size 0.26 m)
+  double theta_th_rad = 0.2617993877991494;  // 15 deg: J_N's width, the steepest slope to perch on
+  double max_slope_rad = 0.2617993877991494;  // hard slope limit for candidates (our choice: theta_th)
+  DepthRange range;               // valid depth interval
+  double canny_low_m = 0.08;      // Canny hysteresis, lower threshold: depth step in metres
+  double canny_high_m = 0.16;     // Canny hysteresis, upper threshold: depth step in metres
+  bool border_is_edge = false;    // count the image border as an edge in J_FL (paper: no)
+  int normal_window_px = 5;       // averaging window of the average-3D-gradient normals
+  int nms_cell_px = 8;            // dense-candidate rule, step 1
+  double nms_radius_m = 0.52;     // dense-candidate rule, step 2 (2 x uav_radius_m)
+  int max_candidates = 256;       // dense-candidate rule, step 3
+  SiteListParams sites;           // global list and clustering
+
+  // The paper's presets. sim: (0.05, 0.4, 0.4, 0.15), threshold 0.72, clusters 0.5 m / 0.01 m.
+  static MittalParams sim();
+  // real: (0.15, 0.35, 0.4, 0.1), threshold 0.7, clusters 0.5 m / 0.05 m.
+  static MittalParams real();
+  // emergency (low battery): (0.1, 0.1, 0.1, 0.7), threshold 0.7, clusters as sim.
+  static MittalParams emergency();
+  // By name: "sim", "real" or "emergency"; throws std::invalid_argument on any other name.
+  static MittalParams preset(const std::string& name);
+
+  void setUavRadius(double radius_m);  // also moves nms_radius_m to the new diameter
+
+  // Every member by name, for sites.json and for overrides.
+  std::vector<std::pair<std::string, double>> list() const;
+  // Sets one member by the name list() uses; throws std::invalid_argument on an unknown name.
+  void set(const std::string& name, double value);
+
+  // Throws std::invalid_argument naming the member and value (weights outside [0, 1] or not summing to
+  // 1, a non-positive radius, ...).
+  void validate() const;
+};
+
+// Every map of one frame, in the camera's pixel grid. Normalised maps are in [0, 1] with 1 best.
+struct MittalMaps {
+  cv::Mat valid;       // CV_8UC1, 255 = valid depth
+  cv::Mat clean_m;     // CV_32FC1 depth, 0 where invalid
+  cv::Mat edges;       // CV_8UC1, Canny edges of the depth
+  cv::Mat flatness_px;  // CV_32FC1, J_FL before normalisation (pixels to the nearest edge)
+  cv::Mat normals_W;   // CV_32FC3 unit normals in W
+  cv::Mat normal_valid;  // CV_8UC1
+  cv::Mat J_DE;        // normalised depth accuracy
+  cv::Mat J_FL;        // normalised flatness
+  cv::Mat J_N;         // steepness score
+  cv::Mat J_EC;        // normalised energy score (1 = least energy)
+  cv::Mat J;           // decision map
+  cv::Mat raw;         // scratch for the unnormalised maps
+};
+
+struct MittalResult {
+  const MittalMaps* maps = nullptr;     // valid until the next detect() on the same detector
+  std::vector<Candidate> candidates;    // best first, bounded by the dense-candidate rule
+  int valid_pixels = 0;
+  int above_threshold = 0;              // pixels with J >= threshold
+  int passed_filters = 0;               // of those, pixels that also pass slope and size
+};
+
+class MittalDetector {
+ public:
+  explicit MittalDetector(const MittalParams& params = MittalParams::sim());
+
+  const MittalParams& params() const { return params_; }
+
+  // Runs every stage on one depth frame. depth_m must be CV_32FC1 of the camera's size (else
+  // std::invalid_argument); bad pixel values are invalid pixels, never an error.
+  MittalResult detect(const cv::Mat& depth_m, const PinholeCamera& camera,
+                      const Eigen::Isometry3d& T_W_C);
+
+  // The stages one by one, for benchmarks and tests; detect() calls them in this order.
+  void stageValid(const cv::Mat& depth_m);
+  void stageDepthAccuracy();
+  void stageFlatness();
+  void stageSteepness(const PinholeCamera& camera, const Eigen::Matrix3d& R_W_C);
+  void stageEnergy(const PinholeCamera& camera);
+  void stageFinal();
+  std::vector<Candidate> stageDense(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+                                    MittalResult* counts = nullptr) const;
+
+  const MittalMaps& maps() const { return maps_; }
+
+ private:
+  MittalParams params_;
+  MittalMaps maps_;
+  int valid_pixels_ = 0;
+};
+
+}  // namespace autoland

@@ -1,0 +1,69 @@
+// The global list of landing sites over a sequence (paper: "Clustering of Landing Sites"). A candidate
+// joins the list only if no site lies within dedup_radius_m (k-d tree, nanoflann). Sites are clustered
+// by single-linkage agglomerative hierarchical clustering cut at a Euclidean threshold and a z-difference
+// threshold: two sites link when |p - q| <= cluster_distance_m and |p.z - q.z| <= cluster_dz_m; a cluster
+// is a connected set of links, reported at its centroid with the mean score of its members. Links are
+// kept in a union-find as sites arrive, so an update costs O(k log n) for k new candidates and the
+// clustering is exactly the one a batch single-linkage run would give.
+// Memory is bounded: at most max_sites sites are kept; later candidates are counted as dropped.
+// Not thread-safe: one SiteList per sequence, used from one thread.
+#pragma once
+
+#include <autoland/core/candidate.hpp>
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace autoland {
+
+struct SiteListParams {
+  double dedup_radius_m = 0.1;      // a candidate closer than this to a site is a repeat (not added)
+  double cluster_distance_m = 0.5;  // single-linkage Euclidean threshold (paper, sim and real)
+  double cluster_dz_m = 0.01;       // single-linkage z-difference threshold (paper: sim 0.01, real 0.05)
+  std::size_t max_sites = 2'000'000;  // hard bound on memory (about 100 bytes a site)
+
+  // Throws std::invalid_argument naming the bad member.
+  void validate() const;
+};
+
+struct Site {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // world position (m)
+  double score = 0.0;                              // the candidate's score when it was added
+  int frame_index = 0;                             // index of the frame that added it
+  int u = 0;                                       // pixel in that frame
+  int v = 0;
+};
+
+struct Cluster {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // centroid of the members (m)
+  double score = 0.0;                              // mean score of the members
+  std::vector<std::size_t> members;                // indices into SiteList::sites()
+};
+
+class SiteList {
+ public:
+  explicit SiteList(const SiteListParams& params = SiteListParams());
+  ~SiteList();
+  SiteList(SiteList&&) noexcept;
+  SiteList& operator=(SiteList&&) noexcept;
+
+  // Adds the candidates of one frame; returns how many became new sites.
+  std::size_t add(const std::vector<Candidate>& candidates, int frame_index);
+
+  const std::vector<Site>& sites() const;
+  std::size_t size() const;
+  std::size_t droppedCount() const;  // candidates refused because max_sites was reached
+
+  // The clusters, best score first (ties: more members first, then lower first member index).
+  std::vector<Cluster> clusters() const;
+
+  void reset();
+  const SiteListParams& params() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace autoland

@@ -1,0 +1,231 @@
+#include <autoland/core/costmaps.hpp>
+
+#include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+namespace autoland {
+
+void depthAccuracyRaw(const cv::Mat& clean_m, const cv::Mat& valid, cv::Mat& J_DE_raw) {
+  J_DE_raw.create(clean_m.size(), CV_32FC1);
+  for (int v = 0; v < clean_m.rows; ++v) {
+    const float* d = clean_m.ptr<float>(v);
+    const unsigned char* m = valid.ptr<unsigned char>(v);
+    float* o = J_DE_raw.ptr<float>(v);
+    for (int u = 0; u < clean_m.cols; ++u) o[u] = m[u] ? -d[u] * d[u] : 0.0f;
+  }
+}
+
+void depthEdges(const cv::Mat& clean_m, double canny_low_m, double canny_high_m, cv::Mat& edges) {
+  // Sobel's 3x3 response to a step of h between two pixels is 4h; scale to millimetres of step.
+  constexpr double kMillimetresPerStep = 1000.0 / 4.0;
+  cv::Mat gx, gy, dx, dy;
+  cv::Sobel(clean_m, gx, CV_32F, 1, 0, 3, kMillimetresPerStep, 0.0, cv::BORDER_REPLICATE);
+  cv::Sobel(clean_m, gy, CV_32F, 0, 1, 3, kMillimetresPerStep, 0.0, cv::BORDER_REPLICATE);
+  gx.convertTo(dx, CV_16S);  // saturates at +-32.767 m, far above any threshold
+  gy.convertTo(dy, CV_16S);
+  cv::Canny(dx, dy, edges, canny_low_m * 1000.0, canny_high_m * 1000.0, true);
+}
+
+void flatnessRaw(const cv::Mat& edges, const cv::Mat& valid, bool border_is_edge,
+                 cv::Mat& J_FL_px) {
+  const float diagonal = std::hypot(static_cast<float>(edges.cols), static_cast<float>(edges.rows));
+  cv::Mat free_px(edges.size(), CV_8UC1);
+  int free_count = 0;
+  for (int v = 0; v < edges.rows; ++v) {
+    const unsigned char* e = edges.ptr<unsigned char>(v);
+    const unsigned char* m = valid.ptr<unsigned char>(v);
+    unsigned char* f = free_px.ptr<unsigned char>(v);
+    for (int u = 0; u < edges.cols; ++u) {
+      f[u] = (m[u] && !e[u]) ? 255 : 0;
+      free_count += f[u] != 0;
+    }
+  }
+  if (free_count == static_cast<int>(edges.total()) && !border_is_edge) {
+    // No edge and no hole anywhere: every pixel is as far from a hazard as the image can tell.
+    J_FL_px.create(edges.size(), CV_32FC1);
+    J_FL_px.setTo(diagonal);
+    return;
+  }
+  if (border_is_edge) {
+    cv::Mat padded, dist;
+    cv::copyMakeBorder(free_px, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::distanceTransform(padded, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    dist(cv::Rect(1, 1, edges.cols, edges.rows)).copyTo(J_FL_px);
+  } else {
+    cv::distanceTransform(free_px, J_FL_px, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  }
+  cv::min(J_FL_px, diagonal, J_FL_px);
+}
+
+void surfaceNormalsWorld(const cv::Mat& clean_m, const cv::Mat& valid, const PinholeCamera& camera,
+                         const Eigen::Matrix3d& R_W_C, int window_px, cv::Mat& normals_W,
+                         cv::Mat& normal_valid) {
+  const int rows = clean_m.rows, cols = clean_m.cols;
+  std::vector<float> xbar(cols), ybar(rows);
+  for (int u = 0; u < cols; ++u) xbar[u] = static_cast<float>((u - camera.cx) / camera.fx);
+  for (int v = 0; v < rows; ++v) ybar[v] = static_cast<float>((v - camera.cy) / camera.fy);
+  const Eigen::Matrix3f R = R_W_C.cast<float>();
+
+  // Rotated points with a validity weight in the fourth channel.
+  cv::Mat points(rows, cols, CV_32FC4);
+  for (int v = 0; v < rows; ++v) {
+    const float* d = clean_m.ptr<float>(v);
+    const unsigned char* m = valid.ptr<unsigned char>(v);
+    cv::Vec4f* p = points.ptr<cv::Vec4f>(v);
+    for (int u = 0; u < cols; ++u) {
+      if (!m[u]) {
+        p[u] = cv::Vec4f(0, 0, 0, 0);
+        continue;
+      }
+      const float z = d[u], x = xbar[u] * z, y = ybar[v] * z;
+      p[u] = cv::Vec4f(R(0, 0) * x + R(0, 1) * y + R(0, 2) * z, R(1, 0) * x + R(1, 1) * y + R(1, 2) * z,
+                       R(2, 0) * x + R(2, 1) * y + R(2, 2) * z, 1.0f);
+    }
+  }
+  cv::Mat sums;
+  cv::boxFilter(points, sums, -1, cv::Size(window_px, window_px), cv::Point(-1, -1), false,
+                cv::BORDER_CONSTANT);
+
+  normals_W.create(rows, cols, CV_32FC3);
+  normal_valid.create(rows, cols, CV_8UC1);
+  normals_W.setTo(cv::Scalar::all(0));
+  normal_valid.setTo(cv::Scalar(0));
+  auto mean = [](const cv::Vec4f& s, Eigen::Vector3f& out) {
+    if (s[3] < 0.5f) return false;
+    out = Eigen::Vector3f(s[0], s[1], s[2]) / s[3];
+    return true;
+  };
+  for (int v = 1; v + 1 < rows; ++v) {
+    const unsigned char* m = valid.ptr<unsigned char>(v);
+    const cv::Vec4f* s_up = sums.ptr<cv::Vec4f>(v - 1);
+    const cv::Vec4f* s_mid = sums.ptr<cv::Vec4f>(v);
+    const cv::Vec4f* s_dn = sums.ptr<cv::Vec4f>(v + 1);
+    cv::Vec3f* n_out = normals_W.ptr<cv::Vec3f>(v);
+    unsigned char* nv = normal_valid.ptr<unsigned char>(v);
+    for (int u = 1; u + 1 < cols; ++u) {
+      if (!m[u]) continue;
+      Eigen::Vector3f left, right, up, down;
+      if (!mean(s_mid[u - 1], left) || !mean(s_mid[u + 1], right) || !mean(s_up[u], up) ||
+          !mean(s_dn[u], down)) {
+        continue;
+      }
+      // Image x is to the right and image y down, so (down - up) x (right - left) faces the camera.
+      Eigen::Vector3f n = (down - up).cross(right - left);
+      const float len = n.norm();
+      if (!(len > 1e-12f)) continue;
+      n /= len;
+      n_out[u] = cv::Vec3f(n.x(), n.y(), n.z());
+      nv[u] = 255;
+    }
+  }
+}
+
+namespace {
+
+// J_N as a function of cos(theta) = n_z: exp(-acos(c)^2 / (2 theta_th^2)). Since acos(c)^2 is close
+// to 2 (1 - c) near c = 1, this is smooth in c and a linearly interpolated table is exact to ~1e-6.
+class SteepnessTable {
+ public:
+  static constexpr int kSize = 4096;
+  explicit SteepnessTable(double theta_th_rad) : theta_th_rad_(theta_th_rad) {
+    for (int i = 0; i <= kSize; ++i) {
+      const double c = -1.0 + 2.0 * i / kSize;
+      const double theta = std::acos(c);
+      table_[i] = static_cast<float>(std::exp(-theta * theta / (2.0 * theta_th_rad * theta_th_rad)));
+    }
+  }
+  double thetaTh() const { return theta_th_rad_; }
+  float operator()(float c) const {
+    float x = (c + 1.0f) * (0.5f * kSize);
+    x = x < 0.0f ? 0.0f : (x > kSize ? static_cast<float>(kSize) : x);
+    int i = static_cast<int>(x);
+    if (i >= kSize) i = kSize - 1;
+    const float f = x - static_cast<float>(i);
+    return table_[i] + f * (table_[i + 1] - table_[i]);
+  }
+
+ private:
+  double theta_th_rad_;
+  std::array<float, kSize + 1> table_{};
+};
+
+}  // namespace
+
+void steepnessScore(const cv::Mat& normals_W, const cv::Mat& normal_valid, double theta_th_rad,
+                    cv::Mat& J_N) {
+  thread_local std::unique_ptr<SteepnessTable> table;
+  if (!table || table->thetaTh() != theta_th_rad) table = std::make_unique<SteepnessTable>(theta_th_rad);
+  J_N.create(normals_W.size(), CV_32FC1);
+  for (int v = 0; v < normals_W.rows; ++v) {
+    const cv::Vec3f* n = normals_W.ptr<cv::Vec3f>(v);
+    const unsigned char* m = normal_valid.ptr<unsigned char>(v);
+    float* o = J_N.ptr<float>(v);
+    for (int u = 0; u < normals_W.cols; ++u) o[u] = m[u] ? (*table)(n[u][2]) : 0.0f;
+  }
+}
+
+void energyRaw(const cv::Mat& clean_m, const cv::Mat& valid, const PinholeCamera& camera,
+               cv::Mat& J_EC_raw) {
+  const int rows = clean_m.rows, cols = clean_m.cols;
+  std::vector<float> xx(cols);
+  for (int u = 0; u < cols; ++u) {
+    const double x = (u - camera.cx) / camera.fx;
+    xx[u] = static_cast<float>(1.0 + x * x);
+  }
+  J_EC_raw.create(clean_m.size(), CV_32FC1);
+  for (int v = 0; v < rows; ++v) {
+    const double yb = (v - camera.cy) / camera.fy;
+    const float yy = static_cast<float>(yb * yb);
+    const float* d = clean_m.ptr<float>(v);
+    const unsigned char* m = valid.ptr<unsigned char>(v);
+    float* o = J_EC_raw.ptr<float>(v);
+    for (int u = 0; u < cols; ++u) o[u] = m[u] ? d[u] * std::sqrt(xx[u] + yy) : 0.0f;
+  }
+}
+
+bool minMaxNormalize(const cv::Mat& raw, const cv::Mat& valid, bool lower_is_better, cv::Mat& out) {
+  float lo = 0.0f, hi = 0.0f;
+  bool any = false;
+  for (int v = 0; v < raw.rows; ++v) {
+    const float* r = raw.ptr<float>(v);
+    const unsigned char* m = valid.ptr<unsigned char>(v);
+    for (int u = 0; u < raw.cols; ++u) {
+      if (!m[u]) continue;
+      if (!any) {
+        lo = hi = r[u];
+        any = true;
+      }
+      lo = r[u] < lo ? r[u] : lo;
+      hi = r[u] > hi ? r[u] : hi;
+    }
+  }
+  out.create(raw.size(), CV_32FC1);
+  if (!any) {
+    out.setTo(cv::Scalar(0));
+    return false;
+  }
+  const float span = hi - lo;
+  // x -> a * x + b, with the constant case sending every valid pixel to 1.
+  float a = 0.0f, b = 1.0f;
+  if (span > 0.0f) {
+    a = (lower_is_better ? -1.0f : 1.0f) / span;
+    b = lower_is_better ? hi / span : -lo / span;
+  }
+  for (int v = 0; v < raw.rows; ++v) {
+    const float* r = raw.ptr<float>(v);
+    const unsigned char* m = valid.ptr<unsigned char>(v);
+    float* o = out.ptr<float>(v);
+    for (int u = 0; u < raw.cols; ++u) {
+      const float x = a * r[u] + b;
+      o[u] = m[u] ? (x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x)) : 0.0f;
+    }
+  }
+  return true;
+}
+
+}  // namespace autoland

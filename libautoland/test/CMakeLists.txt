@@ -1,0 +1,8 @@
+autoland_add_test(NAME core_test
+  SOURCES costmaps_test.cpp detector_test.cpp site_list_test.cpp camera_test.cpp
+  LIBS autoland::core autoland::sim)
+if(AUTOLAND_HAVE_PCL)
+  autoland_add_test(NAME normals_pcl_test SOURCES normals_pcl_test.cpp
+    LIBS autoland::core autoland::sim ${PCL_LIBRARIES})
+  target_include_directories(normals_pcl_test PRIVATE ${PCL_INCLUDE_DIRS})
+endif()

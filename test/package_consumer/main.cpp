@@ -1,0 +1,17 @@
+// A tiny outside program built against the installed autoland package: a nadir camera over a level
+// plane must give landing candidates.
+#include <autoland/config.hpp>
+#include <autoland/core/mittal_detector.hpp>
+
+#include <iostream>
+
+int main() {
+  const autoland::PinholeCamera camera = autoland::PinholeCamera::defaultCamera();
+  cv::Mat depth(camera.height, camera.width, CV_32FC1, cv::Scalar(12.0f));
+  const Eigen::Isometry3d T_W_C = autoland::cameraPoseFromMount({0.0, 0.0, 12.0}, 0.0, 0.0);
+  autoland::MittalDetector detector(autoland::MittalParams::sim());
+  const auto result = detector.detect(depth, camera, T_W_C);
+  std::cout << "autoland " << AUTOLAND_VERSION_STRING << " candidates=" << result.candidates.size()
+            << "\n";
+  return result.candidates.empty() ? 1 : 0;
+}
