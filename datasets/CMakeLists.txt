@@ -1,0 +1,35 @@
+# datasets/: the dataset format's reader and writer, pictures, and the detect job (autoland::io).
+# Later: the Embree renderer and the EGL backend.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenSSL REQUIRED)
+
+add_library(autoland_io
+  src/io/analytic_dataset.cpp
+  src/io/dataset.cpp
+  src/io/detect_job.cpp
+  src/io/files.cpp
+  src/io/pictures.cpp
+  src/io/sites_json.cpp
+)
+add_library(autoland::io ALIAS autoland_io)
+set_target_properties(autoland_io PROPERTIES EXPORT_NAME io OUTPUT_NAME autoland_io)
+target_include_directories(autoland_io PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(autoland_io
+  PUBLIC autoland::core autoland::sim opencv_imgcodecs
+  PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto)
+
+include(GNUInstallDirs)
+install(TARGETS autoland_io EXPORT autoland_io
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/autoland DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT autoland_io NAMESPACE autoland:: FILE autoland_ioTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autoland)
+
+if(AUTOLAND_BUILD_TESTS)
+  autoland_add_test(NAME io_test SOURCES test/dataset_test.cpp
+    LIBS autoland::io autoland::sim nlohmann_json::nlohmann_json)
+endif()

@@ -1,0 +1,11 @@
+# The autoland program: one subcommand per job, each a thin layer over the libraries.
+find_package(CLI11 REQUIRED)
+add_executable(autoland autoland.cpp)
+target_link_libraries(autoland PRIVATE autoland::io CLI11::CLI11)
+install(TARGETS autoland RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(AUTOLAND_BUILD_TESTS)
+  add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/cli_test.sh $<TARGET_FILE:autoland>
+           ${CMAKE_CURRENT_BINARY_DIR}/cli_test_work)
+  set_tests_properties(cli.bad_input PROPERTIES TIMEOUT 300 LABELS cli)
+endif()

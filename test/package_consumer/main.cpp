@@ -2,6 +2,7 @@
 // plane must give landing candidates.
 #include <autoland/config.hpp>
 #include <autoland/core/mittal_detector.hpp>
+#include <autoland/core/pose.hpp>
 
 #include <iostream>
 

@@ -1,0 +1,40 @@
+// sites.json of docs/conventions.md ("Landing sites on disk"): method, params, per-frame candidates,
+// the global site list and its clusters (best first), plus the landing choice for each situation.
+#pragma once
+
+#include <autoland/core/candidate.hpp>
+#include <autoland/core/detector.hpp>
+#include <autoland/core/site_list.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace autoland::io {
+
+inline constexpr int kSitesFormatVersion = 1;
+
+struct FrameCandidates {
+  std::string frame_id;
+  std::vector<Candidate> candidates;
+};
+
+struct SitesDocument {
+  std::string method;
+  std::string preset;
+  std::string scene_id;
+  ParamList params;
+  std::vector<FrameCandidates> frames;
+  std::vector<std::string> site_frame_ids;  // frame_id of each site's frame (by Site::frame_index)
+  const SiteList* sites = nullptr;
+  std::vector<Cluster> clusters;
+  std::optional<Cluster> low_battery;   // best cluster (meaningful with the emergency preset)
+  std::optional<Cluster> lost_link;     // safe cluster closest to the remote station
+  std::optional<Eigen::Vector3d> remote_station_W;
+  double lost_link_min_score = 0.0;
+  std::size_t dropped_candidates = 0;
+};
+
+std::string sitesToJson(const SitesDocument& doc);
+
+}  // namespace autoland::io

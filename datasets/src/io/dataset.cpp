@@ -1,0 +1,341 @@
+#include <autoland/core/classes.hpp>
+#include <autoland/io/dataset.hpp>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+namespace autoland::io {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using ojson = nlohmann::ordered_json;
+
+std::string makeFrameId(int position, double height_m, double tilt_deg, double pan_deg) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "p%05d_h%02d_t%02d_y%03d", position,
+                static_cast<int>(std::lround(height_m)), static_cast<int>(std::lround(tilt_deg)),
+                static_cast<int>(std::lround(pan_deg)));
+  return buf;
+}
+
+namespace {
+
+// Key access with one clear message naming the file and the key.
+const json& need(const json& obj, const char* key, const std::string& where) {
+  if (!obj.is_object() || !obj.contains(key)) throw IoError(where + ": missing key '" + key + "'");
+  return obj.at(key);
+}
+
+double needNumber(const json& obj, const char* key, const std::string& where) {
+  const json& v = need(obj, key, where);
+  if (!v.is_number()) throw IoError(where + ": key '" + key + "' must be a number");
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) throw IoError(where + ": key '" + key + "' is not finite");
+  return d;
+}
+
+std::string needString(const json& obj, const char* key, const std::string& where) {
+  const json& v = need(obj, key, where);
+  if (!v.is_string()) throw IoError(where + ": key '" + key + "' must be a string");
+  return v.get<std::string>();
+}
+
+json parseJson(const std::string& text, const std::string& where) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw IoError(where + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+}
+
+// A relative path that stays inside the scene directory.
+fs::path insideScene(const fs::path& scene_dir, const std::string& rel, const std::string& where) {
+  const fs::path p(rel);
+  if (rel.empty() || p.is_absolute()) throw IoError(where + ": file path '" + rel + "' must be relative");
+  for (const auto& part : p) {
+    if (part == "..") throw IoError(where + ": file path '" + rel + "' leaves the scene directory");
+  }
+  return scene_dir / p;
+}
+
+}  // namespace
+
+DatasetReader::DatasetReader(const fs::path& root) {
+  const fs::path manifest = root / "dataset.json";
+  const std::string where = manifest.string();
+  if (!fs::exists(root)) throw IoError("dataset " + root.string() + " does not exist");
+  if (!fs::exists(manifest)) throw IoError(where + ": no such file (is this an autoland dataset?)");
+  const json j = parseJson(readTextFile(manifest), where);
+  if (!j.is_object()) throw IoError(where + ": must hold a JSON object");
+  if (needString(j, "format", where) != "autoland-dataset") {
+    throw IoError(where + ": format is '" + j.at("format").get<std::string>() + "', expected 'autoland-dataset'");
+  }
+  const double version = needNumber(j, "version", where);
+  if (version != kDatasetFormatVersion) {
+    throw IoError(where + ": version " + j.at("version").dump() + " is not supported (this reader reads version " +
+                  std::to_string(kDatasetFormatVersion) + ")");
+  }
+  info_.root = root;
+  info_.version = static_cast<int>(version);
+  if (j.contains("generator") && j.at("generator").is_string()) info_.generator = j.at("generator").get<std::string>();
+  const json& in = need(j, "intrinsics", where);
+  const std::string wi = where + " intrinsics";
+  info_.camera.width = static_cast<int>(needNumber(in, "width", wi));
+  info_.camera.height = static_cast<int>(needNumber(in, "height", wi));
+  info_.camera.fx = needNumber(in, "fx", wi);
+  info_.camera.fy = needNumber(in, "fy", wi);
+  info_.camera.cx = needNumber(in, "cx", wi);
+  info_.camera.cy = needNumber(in, "cy", wi);
+  try {
+    info_.camera.validate();
+  } catch (const std::invalid_argument& e) {
+    throw IoError(where + ": bad intrinsics (" + e.what() + ")");
+  }
+  const json& scenes = need(j, "scenes", where);
+  if (!scenes.is_array() || scenes.empty()) throw IoError(where + ": 'scenes' must be a non-empty array");
+  for (const json& s : scenes) {
+    if (!s.is_string() || s.get<std::string>().empty()) throw IoError(where + ": every scene id must be a string");
+    info_.scenes.push_back(s.get<std::string>());
+  }
+}
+
+std::vector<FrameRecord> DatasetReader::frames(const std::string& scene_id) const {
+  const fs::path dir = sceneDir(scene_id);
+  const fs::path path = dir / "frames.jsonl";
+  if (!fs::exists(path)) throw IoError(path.string() + ": no such file (scene '" + scene_id + "')");
+  const std::string text = readTextFile(path);
+  std::vector<FrameRecord> out;
+  std::size_t start = 0;
+  int line_no = 0;
+  while (start < text.size()) {
+    ++line_no;
+    std::size_t end = text.find('\n', start);
+    const std::string where = path.string() + ":" + std::to_string(line_no);
+    if (end == std::string::npos) throw IoError(where + ": last line is not terminated (an interrupted write?)");
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const json j = parseJson(line, where);
+    FrameRecord f;
+    f.frame_id = needString(j, "frame_id", where);
+    if (j.contains("position") && j.at("position").is_number()) f.position = j.at("position").get<int>();
+    auto opt = [&](const char* key, double* dst) {
+      if (j.contains(key) && j.at(key).is_number()) *dst = j.at(key).get<double>();
+    };
+    opt("x_m", &f.x_m);
+    opt("y_m", &f.y_m);
+    opt("height_m", &f.height_m);
+    opt("tilt_deg", &f.tilt_deg);
+    opt("pan_deg", &f.pan_deg);
+    const json& T = need(j, "T_W_C", where);
+    if (!T.is_array() || T.size() != 16) throw IoError(where + ": T_W_C must be 16 numbers (row-major 4x4)");
+    Eigen::Matrix4d M;
+    for (int i = 0; i < 16; ++i) {
+      if (!T[i].is_number()) throw IoError(where + ": T_W_C must be 16 numbers (row-major 4x4)");
+      M(i / 4, i % 4) = T[i].get<double>();
+    }
+    if (!M.allFinite()) throw IoError(where + ": T_W_C has a non-finite entry");
+    const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+    if (!(R.transpose() * R).isIdentity(1e-4) || std::fabs(R.determinant() - 1.0) > 1e-4 ||
+        !M.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1))) {
+      throw IoError(where + ": T_W_C is not a rigid transform");
+    }
+    f.T_W_C.matrix() = M;
+    const json& files = need(j, "files", where);
+    if (!files.is_object()) throw IoError(where + ": 'files' must be an object");
+    for (auto it = files.begin(); it != files.end(); ++it) {
+      FileEntry e;
+      e.path = needString(it.value(), "path", where + " files." + it.key());
+      if (it.value().contains("bytes") && it.value().at("bytes").is_number_unsigned()) {
+        e.bytes = it.value().at("bytes").get<std::uint64_t>();
+      }
+      if (it.value().contains("sha256") && it.value().at("sha256").is_string()) {
+        e.sha256 = it.value().at("sha256").get<std::string>();
+      }
+      insideScene(dir, e.path, where);
+      f.files[it.key()] = e;
+    }
+    if (!f.files.count("depth") && !f.files.count("depth_png")) {
+      throw IoError(where + ": frame '" + f.frame_id + "' has no depth file");
+    }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+cv::Mat DatasetReader::loadDepth(const std::string& scene_id, const FrameRecord& frame) const {
+  const bool exr = frame.files.count("depth") > 0;
+  const FileEntry& e = exr ? frame.files.at("depth") : frame.files.at("depth_png");
+  const fs::path path = insideScene(sceneDir(scene_id), e.path, "frame " + frame.frame_id);
+  if (!fs::exists(path)) throw IoError(path.string() + ": depth file is missing");
+  cv::Mat raw = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  if (raw.empty()) throw IoError(path.string() + ": cannot decode the depth image (corrupt or not an image)");
+  cv::Mat depth;
+  if (raw.type() == CV_32FC1) {
+    depth = raw;
+  } else if (raw.type() == CV_16UC1) {
+    raw.convertTo(depth, CV_32FC1, 1.0 / 1000.0);  // millimetres; 0 stays 0 = no measurement
+  } else {
+    throw IoError(path.string() + ": depth must be one channel of float32 (EXR) or uint16 millimetres (PNG), got " +
+                  std::to_string(raw.channels()) + " channel(s) of type " + std::to_string(raw.depth()));
+  }
+  if (depth.cols != info_.camera.width || depth.rows != info_.camera.height) {
+    throw IoError(path.string() + ": depth is " + std::to_string(depth.cols) + "x" + std::to_string(depth.rows) +
+                  ", the intrinsics say " + std::to_string(info_.camera.width) + "x" +
+                  std::to_string(info_.camera.height));
+  }
+  return depth;
+}
+
+cv::Mat DatasetReader::loadRgb(const std::string& scene_id, const FrameRecord& frame) const {
+  const auto it = frame.files.find("rgb");
+  if (it == frame.files.end()) return {};
+  const fs::path path = insideScene(sceneDir(scene_id), it->second.path, "frame " + frame.frame_id);
+  cv::Mat bgr = cv::imread(path.string(), cv::IMREAD_COLOR);
+  if (bgr.empty()) throw IoError(path.string() + ": cannot decode the RGB image");
+  if (bgr.cols != info_.camera.width || bgr.rows != info_.camera.height) {
+    throw IoError(path.string() + ": RGB image has the wrong size");
+  }
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  return rgb;
+}
+
+DatasetWriter::DatasetWriter(const fs::path& root, const PinholeCamera& camera, const std::string& generator,
+                             const std::string& extra_json)
+    : root_(root), camera_(camera), generator_(generator), extra_json_(extra_json) {
+  camera_.validate();
+  ensureWritableDirectory(root_);
+  writeManifest();
+}
+
+void DatasetWriter::writeManifest() const {
+  ojson j;
+  j["format"] = "autoland-dataset";
+  j["version"] = kDatasetFormatVersion;
+  j["generator"] = generator_;
+  j["intrinsics"] = {{"width", camera_.width}, {"height", camera_.height}, {"fx", camera_.fx},
+                     {"fy", camera_.fy},       {"cx", camera_.cx},         {"cy", camera_.cy}};
+  ojson classes = ojson::array();
+  for (const ClassInfo& c : kClasses) {
+    classes.push_back({{"id", c.id}, {"name", c.name}, {"color", {c.color[0], c.color[1], c.color[2]}}});
+  }
+  j["classes"] = classes;
+  j["scenes"] = scenes_;
+  j["encoding"] = {
+      {"rgb", "8-bit sRGB PNG, 3 channels"},
+      {"depth", "float32 EXR, planar depth z_C in metres, 0 = no hit"},
+      {"depth_png", "uint16 PNG, millimetres, 0 = no hit or beyond 65.535 m"},
+      {"normals", "uint16 RGB PNG, (n + 1) / 2 * 65535 of the unit normal in the camera frame, 0 = no hit"},
+      {"semantic", "uint8 PNG, class ids"}};
+  j["frames"] = {{"world", "z up, x east, y north"},
+                 {"camera", "OpenCV optical: x right, y down, z forward"},
+                 {"pose", "T_W_C maps camera points to world points"}};
+  if (!extra_json_.empty()) {
+    const json extra = parseJson(extra_json_, "DatasetWriter extra metadata");
+    for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
+  }
+  writeFileAtomic(root_ / "dataset.json", j.dump(2) + "\n");
+}
+
+void DatasetWriter::beginScene(const std::string& scene_id, const std::string& scene_json) {
+  if (scene_id.empty() || scene_id.find('/') != std::string::npos || scene_id == "." || scene_id == "..") {
+    throw IoError("DatasetWriter::beginScene: bad scene id '" + scene_id + "'");
+  }
+  const fs::path dir = root_ / scene_id;
+  for (const char* sub : {"", "rgb", "depth", "normals", "semantic"}) ensureWritableDirectory(dir / sub);
+  writeFileAtomic(dir / "scene.json", scene_json.empty() ? std::string("{}\n") : scene_json);
+  writeFileAtomic(dir / "frames.jsonl", std::string());
+  writeFileAtomic(dir / "poses.txt", std::string());
+  scene_ = scene_id;
+  if (std::find(scenes_.begin(), scenes_.end(), scene_id) == scenes_.end()) scenes_.push_back(scene_id);
+  writeManifest();
+}
+
+FrameRecord DatasetWriter::writeFrame(const FrameRecord& meta, const FrameImages& images) {
+  if (scene_.empty()) throw IoError("DatasetWriter::writeFrame: no scene begun");
+  const fs::path dir = root_ / scene_;
+  FrameRecord rec = meta;
+  rec.files.clear();
+  auto put = [&](const std::string& modality, const std::string& rel, const std::vector<unsigned char>& bytes) {
+    writeFileAtomic(dir / rel, bytes.data(), bytes.size());
+    rec.files[modality] = FileEntry{rel, bytes.size(), sha256Hex(bytes.data(), bytes.size())};
+  };
+  auto encode = [&](const std::string& ext, const cv::Mat& img, const std::vector<int>& params) {
+    std::vector<unsigned char> buf;
+    if (!cv::imencode(ext, img, buf, params)) throw IoError("cannot encode " + ext + " for frame " + meta.frame_id);
+    return buf;
+  };
+  const std::string& id = meta.frame_id;
+  if (!images.rgb.empty()) {
+    cv::Mat bgr;
+    cv::cvtColor(images.rgb, bgr, cv::COLOR_RGB2BGR);
+    put("rgb", "rgb/" + id + ".png", encode(".png", bgr, {}));
+  }
+  if (!images.depth_m.empty()) {
+    put("depth", "depth/" + id + ".exr",
+        encode(".exr", images.depth_m, {cv::IMWRITE_EXR_TYPE, cv::IMWRITE_EXR_TYPE_FLOAT}));
+    cv::Mat mm(images.depth_m.size(), CV_16UC1);
+    for (int v = 0; v < mm.rows; ++v) {
+      for (int u = 0; u < mm.cols; ++u) {
+        const float z = images.depth_m.at<float>(v, u);
+        const double q = std::isfinite(z) && z > 0.0f ? std::round(z * 1000.0) : 0.0;
+        mm.at<unsigned short>(v, u) = q > 65535.0 ? 0 : static_cast<unsigned short>(q);
+      }
+    }
+    put("depth_png", "depth/" + id + ".png", encode(".png", mm, {}));
+  }
+  if (!images.normals_C.empty()) {
+    cv::Mat n16(images.normals_C.size(), CV_16UC3);
+    for (int v = 0; v < n16.rows; ++v) {
+      for (int u = 0; u < n16.cols; ++u) {
+        const cv::Vec3f n = images.normals_C.at<cv::Vec3f>(v, u);
+        const bool hit = images.depth_m.empty() || images.depth_m.at<float>(v, u) > 0.0f;
+        cv::Vec3w out(0, 0, 0);
+        if (hit) {
+          // Stored R, G, B = x, y, z; OpenCV writes BGR, so the channels go in reversed.
+          for (int k = 0; k < 3; ++k) {
+            out[2 - k] = cv::saturate_cast<unsigned short>(std::lround((n[k] + 1.0) * 0.5 * 65535.0));
+          }
+        }
+        n16.at<cv::Vec3w>(v, u) = out;
+      }
+    }
+    put("normals", "normals/" + id + ".png", encode(".png", n16, {}));
+  }
+  if (!images.semantic.empty()) put("semantic", "semantic/" + id + ".png", encode(".png", images.semantic, {}));
+
+  const Eigen::Matrix4d M = rec.T_W_C.matrix();
+  const Eigen::Quaterniond q(rec.T_W_C.linear());
+  ojson line;
+  line["frame_id"] = rec.frame_id;
+  line["position"] = rec.position;
+  line["x_m"] = rec.x_m;
+  line["y_m"] = rec.y_m;
+  line["height_m"] = rec.height_m;
+  line["tilt_deg"] = rec.tilt_deg;
+  line["pan_deg"] = rec.pan_deg;
+  ojson T = ojson::array();
+  for (int i = 0; i < 16; ++i) T.push_back(M(i / 4, i % 4));
+  line["T_W_C"] = T;
+  line["q_W_C"] = {q.x(), q.y(), q.z(), q.w()};
+  ojson files = ojson::object();
+  for (const auto& [modality, e] : rec.files) {
+    files[modality] = {{"path", e.path}, {"bytes", e.bytes}, {"sha256", e.sha256}};
+  }
+  line["files"] = files;
+  char pose[256];
+  const Eigen::Vector3d t = rec.T_W_C.translation();
+  std::snprintf(pose, sizeof(pose), "%s %.9g %.9g %.9g %.9g %.9g %.9g %.9g", rec.frame_id.c_str(), t.x(), t.y(),
+                t.z(), q.x(), q.y(), q.z(), q.w());
+  appendLineDurable(dir / "poses.txt", pose);
+  // Last: a frame counts as written only once its line is in frames.jsonl.
+  appendLineDurable(dir / "frames.jsonl", line.dump());
+  return rec;
+}
+
+}  // namespace autoland::io

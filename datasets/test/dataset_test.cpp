@@ -1,0 +1,173 @@
+#include <autoland/core/pose.hpp>
+#include <autoland/io/analytic_dataset.hpp>
+#include <autoland/io/dataset.hpp>
+#include <autoland/io/detect_job.hpp>
+#include <autoland/io/files.hpp>
+#include <autoland/sim/analytic_world.hpp>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+namespace autoland::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("autoland_io_test_" + std::to_string(::getpid())) / name;
+  fs::remove_all(p);
+  return p;
+}
+
+TEST(FrameId, FollowsTheConventions) {
+  EXPECT_EQ(makeFrameId(12, 15, 25, 90), "p00012_h15_t25_y090");
+  EXPECT_EQ(makeFrameId(0, 10, 0, 0), "p00000_h10_t00_y000");
+}
+
+TEST(Sha256, KnownVector) {
+  EXPECT_EQ(sha256Hex("abc", 3), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+}
+
+TEST(Dataset, AnalyticDatasetRoundTripsExactly) {
+  const fs::path root = scratch("ramps");
+  AnalyticDatasetJob job;
+  job.world = "ramps";
+  job.out = root;
+  const int n = writeAnalyticDataset(job);
+  ASSERT_EQ(n, 4);
+  const DatasetReader reader(root);
+  ASSERT_EQ(reader.info().scenes.size(), 1u);
+  const std::string scene = reader.info().scenes[0];
+  EXPECT_EQ(reader.info().camera, PinholeCamera::defaultCamera());
+  const auto frames = reader.frames(scene);
+  ASSERT_EQ(frames.size(), 4u);
+  const sim::AnalyticWorld world = sim::AnalyticWorld::named("ramps", 1);
+  for (const FrameRecord& f : frames) {
+    for (const char* m : {"rgb", "depth", "depth_png", "normals", "semantic"}) {
+      ASSERT_TRUE(f.files.count(m)) << m;
+      const fs::path p = reader.sceneDir(scene) / f.files.at(m).path;
+      EXPECT_EQ(fs::file_size(p), f.files.at(m).bytes);
+      EXPECT_EQ(sha256OfFile(p), f.files.at(m).sha256);
+    }
+    const cv::Mat depth = reader.loadDepth(scene, f);
+    const sim::RenderedView view = world.render(reader.info().camera, f.T_W_C);
+    EXPECT_EQ(cv::norm(depth, view.depth_m, cv::NORM_INF), 0.0) << "EXR depth must be exact";
+    // The pose in the file is the mount's pose.
+    const Eigen::Isometry3d T = cameraPoseFromMount({f.x_m, f.y_m, f.height_m}, degToRad(f.tilt_deg), degToRad(f.pan_deg));
+    EXPECT_TRUE(T.matrix().isApprox(f.T_W_C.matrix(), 1e-12));
+    EXPECT_EQ(f.frame_id, makeFrameId(f.position, f.height_m, f.tilt_deg, f.pan_deg));
+  }
+  // The PNG copy is millimetres.
+  FrameRecord png_only = frames[0];
+  png_only.files.erase("depth");
+  const cv::Mat mm = reader.loadDepth(scene, png_only);
+  const cv::Mat exact = reader.loadDepth(scene, frames[0]);
+  EXPECT_LE(cv::norm(mm, exact, cv::NORM_INF), 0.0005 + 1e-6);
+  // poses.txt has one line per frame.
+  std::ifstream poses(reader.sceneDir(scene) / "poses.txt");
+  int lines = 0;
+  for (std::string l; std::getline(poses, l);) ++lines;
+  EXPECT_EQ(lines, 4);
+}
+
+TEST(Dataset, SameWorldAndSeedGiveTheSameBytes) {
+  AnalyticDatasetJob a, b;
+  a.world = b.world = "flat-roof";
+  a.out = scratch("det_a");
+  b.out = scratch("det_b");
+  writeAnalyticDataset(a);
+  writeAnalyticDataset(b);
+  EXPECT_EQ(readTextFile(a.out / "analytic-flat-roof" / "frames.jsonl"),
+            readTextFile(b.out / "analytic-flat-roof" / "frames.jsonl"));
+  AnalyticDatasetJob c = a;
+  c.seed = 2;
+  c.out = scratch("det_c");
+  writeAnalyticDataset(c);
+  EXPECT_NE(readTextFile(a.out / "analytic-flat-roof" / "frames.jsonl"),
+            readTextFile(c.out / "analytic-flat-roof" / "frames.jsonl"));
+}
+
+void expectIoError(const std::function<void()>& f, const std::string& needle) {
+  try {
+    f();
+    FAIL() << "no error; expected one mentioning '" << needle << "'";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST(Dataset, MalformedManifestsNameTheFileAndTheProblem) {
+  const fs::path root = scratch("bad");
+  fs::create_directories(root);
+  expectIoError([&] { DatasetReader r(root); }, "dataset.json");
+  writeFileAtomic(root / "dataset.json", std::string("{not json"));
+  expectIoError([&] { DatasetReader r(root); }, "not valid JSON");
+  writeFileAtomic(root / "dataset.json", std::string(R"({"format": "autoland-dataset", "version": 1})"));
+  expectIoError([&] { DatasetReader r(root); }, "missing key 'intrinsics'");
+  writeFileAtomic(root / "dataset.json", std::string(R"({"format": "autoland-dataset", "version": 3})"));
+  expectIoError([&] { DatasetReader r(root); }, "version 3");
+  writeFileAtomic(root / "dataset.json",
+                  std::string(R"({"format": "autoland-dataset", "version": 1, "scenes": ["s"],
+                  "intrinsics": {"width": 640, "height": 480, "fx": 320, "fy": 320, "cx": 320, "cy": 240}})"));
+  DatasetReader r(root);
+  fs::create_directories(root / "s");
+  expectIoError([&] { r.frames("s"); }, "frames.jsonl");
+  writeFileAtomic(root / "s" / "frames.jsonl", std::string("{\"frame_id\": \"a\", \"files\": {}}\n"));
+  expectIoError([&] { r.frames("s"); }, "missing key 'T_W_C'");
+  writeFileAtomic(root / "s" / "frames.jsonl",
+                  std::string("{\"frame_id\": \"a\", \"T_W_C\": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "
+                              "\"files\": {\"depth\": {\"path\": \"../../etc/passwd\"}}}\n"));
+  expectIoError([&] { r.frames("s"); }, "leaves the scene directory");
+  writeFileAtomic(root / "s" / "frames.jsonl",
+                  std::string("{\"frame_id\": \"a\", \"T_W_C\": [2,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "
+                              "\"files\": {\"depth\": {\"path\": \"depth/a.exr\"}}}\n"));
+  expectIoError([&] { r.frames("s"); }, "rigid");
+  writeFileAtomic(root / "s" / "frames.jsonl",
+                  std::string("{\"frame_id\": \"a\", \"T_W_C\": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "
+                              "\"files\": {\"depth\": {\"path\": \"depth/a.exr\"}}}\n"));
+  const auto frames = r.frames("s");
+  ASSERT_EQ(frames.size(), 1u);
+  expectIoError([&] { r.loadDepth("s", frames[0]); }, "missing");
+}
+
+TEST(DetectJob, WritesSitesJsonWithTheConventionsKeys) {
+  const fs::path root = scratch("flat");
+  AnalyticDatasetJob job;
+  job.world = "flat-roof";
+  job.out = root;
+  writeAnalyticDataset(job);
+  DetectJob d;
+  d.dataset = root;
+  d.out = scratch("flat_out");
+  d.remote_station_W = Eigen::Vector3d(0, 0, 0);
+  const auto summaries = runDetectJob(d);
+  ASSERT_EQ(summaries.size(), 1u);
+  const auto j = nlohmann::json::parse(readTextFile(summaries[0].sites_json));
+  EXPECT_EQ(j.at("method"), "mittal");
+  EXPECT_EQ(j.at("params").at("c2"), 0.4);
+  EXPECT_EQ(j.at("frames").size(), 5u);
+  ASSERT_FALSE(j.at("clusters").empty());
+  double prev = 2.0;
+  for (const auto& c : j.at("clusters")) {
+    EXPECT_LE(c.at("score").get<double>(), prev);
+    prev = c.at("score").get<double>();
+    EXPECT_EQ(c.at("p_W").size(), 3u);
+    EXPECT_FALSE(c.at("members").empty());
+  }
+  for (const auto& f : j.at("frames")) {
+    for (const auto& c : f.at("candidates")) {
+      EXPECT_GE(c.at("score").get<double>(), 0.0);
+      EXPECT_LE(c.at("score").get<double>(), 1.0);
+    }
+  }
+  // The best cluster is the roof top.
+  EXPECT_NEAR(j.at("clusters")[0].at("p_W")[2].get<double>(), 6.0, 0.01);
+  EXPECT_FALSE(j.at("selection").at("lost_link").at("site").is_null());
+  EXPECT_EQ(j.at("sites").size(), summaries[0].sites);
+}
+
+}  // namespace
+}  // namespace autoland::io

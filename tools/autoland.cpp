@@ -1,0 +1,168 @@
+// autoland: one program, one subcommand per job (docs/conventions.md, "Command line"). Each subcommand
+// parses its flags and calls the libraries; no algorithm lives here.
+#include <autoland/config.hpp>
+#include <autoland/core/detector.hpp>
+#include <autoland/io/analytic_dataset.hpp>
+#include <autoland/io/detect_job.hpp>
+#include <autoland/io/files.hpp>
+#include <autoland/sim/analytic_world.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace {
+
+// One line on stderr, whatever the message holds.
+int fail(const std::string& command, const std::string& message) {
+  std::string line = message;
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::cerr << "autoland " << command << ": error: " << line << "\n";
+  return 1;
+}
+
+bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
+
+struct DetectOptions {
+  std::string method = "mittal";
+  std::string dataset;
+  std::string preset;
+  std::vector<double> weights;
+  double threshold = 0.0;
+  bool threshold_given = false;
+  double uav_radius_m = 0.26;
+  bool uav_radius_given = false;
+  std::string out;
+  bool save_costmaps = false;
+  std::string situation = "planned";
+  std::vector<double> remote_station;
+  std::vector<std::string> scenes;
+  int max_frames = 0;
+};
+
+int runDetect(const DetectOptions& o) {
+  autoland::io::DetectJob job;
+  job.method = o.method;
+  job.dataset = o.dataset;
+  job.out = o.out;
+  job.save_costmaps = o.save_costmaps;
+  job.scenes = o.scenes;
+  job.max_frames = o.max_frames;
+  job.config.preset = o.preset;
+  if (o.situation == "low-battery" && o.preset.empty()) job.config.preset = "emergency";
+  if (o.situation == "lost-link" && o.remote_station.empty()) {
+    throw std::invalid_argument("--situation lost-link needs --remote-station X,Y,Z");
+  }
+  if (!o.weights.empty()) {
+    for (int i = 0; i < 4; ++i) job.config.overrides["c" + std::to_string(i + 1)] = o.weights[i];
+  }
+  if (o.threshold_given) job.config.overrides["threshold"] = o.threshold;
+  if (o.uav_radius_given) job.config.overrides["uav_radius_m"] = o.uav_radius_m;
+  if (!o.remote_station.empty()) {
+    job.remote_station_W = Eigen::Vector3d(o.remote_station[0], o.remote_station[1], o.remote_station[2]);
+  }
+  const bool tty = stderrIsTerminal();
+  auto progress = [tty](const std::string& scene, int i, int n) {
+    if (tty) std::fprintf(stderr, "\r[detect] %s: frame %d/%d", scene.c_str(), i + 1, n);
+  };
+  const auto summaries = autoland::io::runDetectJob(job, progress);
+  if (tty) std::fprintf(stderr, "\n");
+  for (const auto& s : summaries) {
+    std::cout << "scene " << s.scene_id << ": " << s.frames << " frames, " << s.candidates << " candidates, "
+              << s.sites << " sites, " << s.clusters << " clusters\n"
+              << "  sites:    " << s.sites_json.string() << "\n";
+    if (!s.pictures_dir.empty()) std::cout << "  pictures: " << s.pictures_dir.string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"autoland: vision-based landing-site detection for UAVs on collapsed buildings"};
+  app.set_version_flag("--version", std::string("autoland ") + AUTOLAND_VERSION_STRING);
+  app.require_subcommand(1);
+
+  // detect
+  DetectOptions d;
+  CLI::App* detect = app.add_subcommand("detect", "Detect landing sites over the frames of a dataset");
+  std::vector<std::string> methods = autoland::detectorRegistry().names();
+  detect->add_option("--method", d.method, "Detector")->check(CLI::IsMember(methods))->capture_default_str();
+  detect->add_option("--dataset", d.dataset, "Dataset directory (with dataset.json)")->required();
+  detect->add_option("--preset", d.preset, "Parameter preset of the paper: sim (default), real, emergency")
+      ->check(CLI::IsMember({"sim", "real", "emergency"}));
+  detect->add_option("--weights", d.weights, "c1,c2,c3,c4: depth accuracy, flatness, steepness, energy")
+      ->delimiter(',')
+      ->expected(4);
+  detect->add_option("--threshold", d.threshold, "Decision-map threshold in [0, 1]");
+  detect->add_option("--uav-radius", d.uav_radius_m, "UAV footprint radius in metres (default 0.26)");
+  detect->add_option("--out", d.out, "Output directory (one sub-directory per scene)")->required();
+  detect->add_flag("--save-costmaps", d.save_costmaps, "Write every costmap and the candidates as PNG");
+  detect->add_option("--situation", d.situation,
+                     "planned (ranked list), low-battery (emergency preset, best site), lost-link")
+      ->check(CLI::IsMember({"planned", "low-battery", "lost-link"}))
+      ->capture_default_str();
+  detect->add_option("--remote-station", d.remote_station, "X,Y,Z of the remote station (world, metres)")
+      ->delimiter(',')
+      ->expected(3);
+  detect->add_option("--scene", d.scenes, "Only these scenes (repeatable)");
+  detect->add_option("--max-frames", d.max_frames, "Only the first N frames of each scene (0 = all)")
+      ->check(CLI::Range(0, 100000000));
+
+  // dataset
+  CLI::App* dataset = app.add_subcommand("dataset", "Make or check datasets");
+  dataset->require_subcommand(1);
+  autoland::io::AnalyticDatasetJob a;
+  std::string world_names;
+  for (const auto& n : autoland::sim::AnalyticWorld::names()) world_names += (world_names.empty() ? "" : ", ") + n;
+  CLI::App* analytic = dataset->add_subcommand(
+      "analytic", "Write a small depth sequence of an analytic world (exact geometry) as a dataset");
+  std::string out_dir;
+  analytic->add_option("--world", a.world, "World: " + world_names)
+      ->check(CLI::IsMember(autoland::sim::AnalyticWorld::names()))
+      ->capture_default_str();
+  analytic->add_option("--seed", a.seed, "Seed of the world's random parts")->capture_default_str();
+  analytic->add_option("--out", out_dir, "Output dataset directory")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string where = "";
+    for (const CLI::App* sub : app.get_subcommands()) {
+      where = sub->get_name();
+      for (const CLI::App* sub2 : sub->get_subcommands()) where += " " + sub2->get_name();
+    }
+    fail(where.empty() ? std::string("") : where, std::string(e.what()) + " (see --help)");
+    return 2;
+  }
+
+  try {
+    if (detect->parsed()) {
+      d.threshold_given = detect->count("--threshold") > 0;
+      d.uav_radius_given = detect->count("--uav-radius") > 0;
+      return runDetect(d);
+    }
+    if (analytic->parsed()) {
+      a.out = out_dir;
+      const int n = autoland::io::writeAnalyticDataset(a);
+      std::cout << "wrote " << n << " frames of analytic world '" << a.world << "' to " << out_dir << "\n";
+      return 0;
+    }
+  } catch (const std::exception& e) {
+    std::string cmd = detect->parsed() ? "detect" : "dataset analytic";
+    return fail(cmd, e.what());
+  }
+  return 0;
+}

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# The command line on bad input: each case must exit non-zero with exactly one line on stderr, and a
+# good run must succeed. Usage: cli_test.sh AUTOLAND WORKDIR
+set -u
+bin=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+failures=0
+passes=0
+
+expect_fail() {  # name, then the command's arguments
+  local name=$1
+  shift
+  "$bin" "$@" >"$work/out.txt" 2>"$work/err.txt"
+  local rc=$?
+  local lines
+  lines=$(wc -l <"$work/err.txt")
+  if [[ $rc -eq 0 ]]; then
+    echo "FAIL $name: exit 0, expected non-zero"
+    failures=$((failures + 1))
+  elif [[ $lines -ne 1 ]]; then
+    echo "FAIL $name: $lines lines on stderr, expected 1:"
+    cat "$work/err.txt"
+    failures=$((failures + 1))
+  else
+    echo "ok   $name: rc=$rc: $(cat "$work/err.txt")"
+    passes=$((passes + 1))
+  fi
+}
+
+expect_ok() {
+  local name=$1
+  shift
+  if "$bin" "$@" >"$work/out.txt" 2>"$work/err.txt"; then
+    echo "ok   $name"
+    passes=$((passes + 1))
+  else
+    echo "FAIL $name: exit $?"
+    cat "$work/err.txt"
+    failures=$((failures + 1))
+  fi
+}
+
+expect_ok "version" --version
+grep -q "^autoland [0-9]" "$work/out.txt" || { echo "FAIL version text"; failures=$((failures + 1)); }
+expect_ok "help" detect --help
+expect_ok "make the pole dataset" dataset analytic --world pole --out "$work/pole"
+
+expect_fail "missing dataset" detect --dataset "$work/nope" --out "$work/o1"
+expect_fail "no subcommand"
+expect_fail "unknown method" detect --method magic --dataset "$work/pole" --out "$work/o2"
+expect_fail "bad preset" detect --preset fast --dataset "$work/pole" --out "$work/o3"
+expect_fail "weights not summing to 1" detect --weights 0.5,0.5,0.5,0.5 --dataset "$work/pole" --out "$work/o4"
+expect_fail "three weights" detect --weights 0.5,0.25,0.25 --dataset "$work/pole" --out "$work/o5"
+expect_fail "absurd threshold" detect --threshold 7 --dataset "$work/pole" --out "$work/o6"
+expect_fail "negative UAV radius" detect --uav-radius -1 --dataset "$work/pole" --out "$work/o7"
+expect_fail "non-numeric radius" detect --uav-radius big --dataset "$work/pole" --out "$work/o8"
+expect_fail "lost link without station" detect --situation lost-link --dataset "$work/pole" --out "$work/o9"
+expect_fail "unknown world" dataset analytic --world moon --out "$work/moon"
+for o in o2 o3 o4 o6 o7; do
+  if [[ -e "$work/$o" ]]; then echo "FAIL $o: output written despite the error"; failures=$((failures + 1)); fi
+done
+
+# A corrupt depth file: valid frames.jsonl, garbage bytes in the EXR.
+cp -r "$work/pole" "$work/corrupt"
+first_exr=$(ls "$work"/corrupt/*/depth/*.exr | head -n1)
+head -c 300 /dev/urandom >"$first_exr"
+expect_fail "corrupt depth file" detect --dataset "$work/corrupt" --out "$work/o10"
+grep -q "$(basename "$first_exr")" "$work/err.txt" || { echo "FAIL corrupt depth: file not named"; failures=$((failures + 1)); }
+
+# A truncated frames.jsonl line and a wrong version.
+cp -r "$work/pole" "$work/torn"
+jsonl=$(ls "$work"/torn/*/frames.jsonl)
+head -c 100 "$jsonl" >"$jsonl.tmp" && mv "$jsonl.tmp" "$jsonl"
+expect_fail "torn frames.jsonl" detect --dataset "$work/torn" --out "$work/o11"
+cp -r "$work/pole" "$work/v2"
+sed -i 's/"version": 1/"version": 2/' "$work/v2/dataset.json"
+expect_fail "version mismatch" detect --dataset "$work/v2" --out "$work/o12"
+grep -q "version" "$work/err.txt" || { echo "FAIL version mismatch not said"; failures=$((failures + 1)); }
+
+# A depth image of the wrong size.
+cp -r "$work/pole" "$work/size"
+sed -i 's/"width": 640/"width": 320/' "$work/size/dataset.json"
+expect_fail "wrong image size" detect --dataset "$work/size" --out "$work/o13"
+
+# An output directory that cannot be made (a file is in the way).
+touch "$work/afile"
+expect_fail "unwritable output" detect --dataset "$work/pole" --out "$work/afile/sub"
+
+# The good run writes sites.json and pictures.
+expect_ok "detect on the pole" detect --dataset "$work/pole" --out "$work/good" --save-costmaps \
+  --situation lost-link --remote-station 0,0,0
+[[ -s "$work/good/analytic-pole/sites.json" ]] || { echo "FAIL no sites.json"; failures=$((failures + 1)); }
+ls "$work"/good/analytic-pole/pictures/*_J.png >/dev/null 2>&1 || { echo "FAIL no decision-map picture"; failures=$((failures + 1)); }
+
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 ]]
