@@ -3,6 +3,5 @@ autoland_add_test(NAME core_test
   LIBS autoland::core autoland::sim)
 if(AUTOLAND_HAVE_PCL)
   autoland_add_test(NAME normals_pcl_test SOURCES normals_pcl_test.cpp
-    LIBS autoland::core autoland::sim ${PCL_LIBRARIES})
-  target_include_directories(normals_pcl_test PRIVATE ${PCL_INCLUDE_DIRS})
+    LIBS autoland::core autoland::sim PCLNormals::PCLNormals)
 endif()

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -91,36 +92,45 @@ void surfaceNormalsWorld(const cv::Mat& clean_m, const cv::Mat& valid, const Pin
   cv::boxFilter(points, sums, -1, cv::Size(window_px, window_px), cv::Point(-1, -1), false,
                 cv::BORDER_CONSTANT);
 
+  // Masked means of the points; NaN where the window holds no valid point, so that every normal that
+  // uses such a mean comes out NaN and is rejected by one comparison below.
+  cv::Mat means(rows, cols, CV_32FC3);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int v = 0; v < rows; ++v) {
+    const cv::Vec4f* s = sums.ptr<cv::Vec4f>(v);
+    cv::Vec3f* m = means.ptr<cv::Vec3f>(v);
+    for (int u = 0; u < cols; ++u) {
+      const float inv = s[u][3] > 0.5f ? 1.0f / s[u][3] : nan;
+      m[u] = cv::Vec3f(s[u][0] * inv, s[u][1] * inv, s[u][2] * inv);
+    }
+  }
+
   normals_W.create(rows, cols, CV_32FC3);
   normal_valid.create(rows, cols, CV_8UC1);
-  normals_W.setTo(cv::Scalar::all(0));
-  normal_valid.setTo(cv::Scalar(0));
-  auto mean = [](const cv::Vec4f& s, Eigen::Vector3f& out) {
-    if (s[3] < 0.5f) return false;
-    out = Eigen::Vector3f(s[0], s[1], s[2]) / s[3];
-    return true;
-  };
+  normals_W.row(0).setTo(cv::Scalar::all(0));
+  normals_W.row(rows - 1).setTo(cv::Scalar::all(0));
+  normal_valid.row(0).setTo(cv::Scalar(0));
+  normal_valid.row(rows - 1).setTo(cv::Scalar(0));
   for (int v = 1; v + 1 < rows; ++v) {
-    const unsigned char* m = valid.ptr<unsigned char>(v);
-    const cv::Vec4f* s_up = sums.ptr<cv::Vec4f>(v - 1);
-    const cv::Vec4f* s_mid = sums.ptr<cv::Vec4f>(v);
-    const cv::Vec4f* s_dn = sums.ptr<cv::Vec4f>(v + 1);
+    const unsigned char* valid_row = valid.ptr<unsigned char>(v);
+    const cv::Vec3f* up = means.ptr<cv::Vec3f>(v - 1);
+    const cv::Vec3f* mid = means.ptr<cv::Vec3f>(v);
+    const cv::Vec3f* dn = means.ptr<cv::Vec3f>(v + 1);
     cv::Vec3f* n_out = normals_W.ptr<cv::Vec3f>(v);
     unsigned char* nv = normal_valid.ptr<unsigned char>(v);
+    n_out[0] = n_out[cols - 1] = cv::Vec3f(0, 0, 0);
+    nv[0] = nv[cols - 1] = 0;
     for (int u = 1; u + 1 < cols; ++u) {
-      if (!m[u]) continue;
-      Eigen::Vector3f left, right, up, down;
-      if (!mean(s_mid[u - 1], left) || !mean(s_mid[u + 1], right) || !mean(s_up[u], up) ||
-          !mean(s_dn[u], down)) {
-        continue;
-      }
       // Image x is to the right and image y down, so (down - up) x (right - left) faces the camera.
-      Eigen::Vector3f n = (down - up).cross(right - left);
-      const float len = n.norm();
-      if (!(len > 1e-12f)) continue;
-      n /= len;
-      n_out[u] = cv::Vec3f(n.x(), n.y(), n.z());
-      nv[u] = 255;
+      const float ax = dn[u][0] - up[u][0], ay = dn[u][1] - up[u][1], az = dn[u][2] - up[u][2];
+      const float bx = mid[u + 1][0] - mid[u - 1][0], by = mid[u + 1][1] - mid[u - 1][1],
+                  bz = mid[u + 1][2] - mid[u - 1][2];
+      const float nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
+      const float len2 = nx * nx + ny * ny + nz * nz;
+      const bool ok = valid_row[u] && len2 > 1e-30f;  // false for NaN as well
+      const float inv = 1.0f / std::sqrt(len2);
+      n_out[u] = ok ? cv::Vec3f(nx * inv, ny * inv, nz * inv) : cv::Vec3f(0, 0, 0);
+      nv[u] = ok ? 255 : 0;
     }
   }
 }

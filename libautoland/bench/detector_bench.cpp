@@ -1,0 +1,204 @@
+// Per-stage run time of the paper's detector on a 640 x 480 frame, one thread (cv::setNumThreads(1)),
+// like the paper's runtime table; the site list and clustering at 1k, 10k and 100k global sites; and
+// PCL's integral-image normals as the reference for the steepness stage (same frame, same run).
+// Run: build/dev/libautoland/bench/detector_bench  (see docs/performance.md)
+#include "../test/support/reference_frames.hpp"
+#if AUTOLAND_BENCH_WITH_PCL
+#include "../test/support/pcl_normals.hpp"
+#endif
+
+#include <autoland/core/costmaps.hpp>
+#include <autoland/core/depth.hpp>
+#include <autoland/core/mittal_detector.hpp>
+#include <autoland/core/site_list.hpp>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/core.hpp>
+
+namespace autoland {
+namespace {
+
+const testing::ReferenceFrame& frame() {
+  static const testing::ReferenceFrame f = testing::referenceFrame("rubble");
+  return f;
+}
+
+// Pixels where both our normals and PCL's are defined and the exact normal is well defined, so that the
+// two mean angular errors are over the same pixels.
+const cv::Mat& comparisonMask() {
+  static const cv::Mat mask = [] {
+    cv::Mat clean, valid, n, nv;
+    sanitizeDepth(frame().view.depth_m, DepthRange(), clean, valid);
+    surfaceNormalsWorld(clean, valid, frame().camera, frame().T_W_C.linear(), 5, n, nv);
+    cv::Mat m = testing::comparableMask(frame()) & nv;
+#if AUTOLAND_BENCH_WITH_PCL
+    testing::PclNormalEstimator pcl;
+    pcl.compute(frame().view.depth_m, frame().camera);
+    cv::Mat pn, pv;
+    pcl.toWorld(frame().T_W_C.linear(), pn, pv);
+    m &= pv;
+#endif
+    return m;
+  }();
+  return mask;
+}
+
+// A detector that has run every stage once on the reference frame.
+MittalDetector& warmDetector() {
+  static MittalDetector det = [] {
+    cv::setNumThreads(1);
+    MittalDetector d(MittalParams::sim());
+    d.detect(frame().view.depth_m, frame().camera, frame().T_W_C);
+    return d;
+  }();
+  return det;
+}
+
+void BM_Stage_DepthAccuracy(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  for (auto _ : state) {
+    d.stageValid(frame().view.depth_m);  // the valid mask is the first step of every stage
+    d.stageDepthAccuracy();
+    benchmark::DoNotOptimize(d.maps().J_DE.data);
+  }
+}
+BENCHMARK(BM_Stage_DepthAccuracy)->Unit(benchmark::kMillisecond);
+
+void BM_Stage_Flatness(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  for (auto _ : state) {
+    d.stageFlatness();
+    benchmark::DoNotOptimize(d.maps().J_FL.data);
+  }
+}
+BENCHMARK(BM_Stage_Flatness)->Unit(benchmark::kMillisecond);
+
+void BM_Stage_Steepness(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  const Eigen::Matrix3d R = frame().T_W_C.linear();
+  for (auto _ : state) {
+    d.stageSteepness(frame().camera, R);
+    benchmark::DoNotOptimize(d.maps().J_N.data);
+  }
+  int n = 0;
+  const cv::Mat mask = comparisonMask() & d.maps().normal_valid;
+  state.counters["mean_err_deg"] = testing::meanAngularErrorDeg(frame(), d.maps().normals_W, mask, &n);
+  state.counters["px_compared"] = n;
+}
+BENCHMARK(BM_Stage_Steepness)->Unit(benchmark::kMillisecond);
+
+#if AUTOLAND_BENCH_WITH_PCL
+void BM_Reference_PclIntegralImageNormals(benchmark::State& state) {
+  cv::setNumThreads(1);
+  testing::PclNormalEstimator pcl;
+  for (auto _ : state) {
+    pcl.compute(frame().view.depth_m, frame().camera);
+    benchmark::DoNotOptimize(pcl.normals.points.data());
+  }
+  cv::Mat n, valid;
+  pcl.toWorld(frame().T_W_C.linear(), n, valid);
+  int count = 0;
+  const cv::Mat mask = comparisonMask() & valid;
+  state.counters["mean_err_deg"] = testing::meanAngularErrorDeg(frame(), n, mask, &count);
+  state.counters["px_compared"] = count;
+}
+BENCHMARK(BM_Reference_PclIntegralImageNormals)->Unit(benchmark::kMillisecond);
+#endif
+
+void BM_Stage_Energy(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  for (auto _ : state) {
+    d.stageEnergy(frame().camera);
+    benchmark::DoNotOptimize(d.maps().J_EC.data);
+  }
+}
+BENCHMARK(BM_Stage_Energy)->Unit(benchmark::kMillisecond);
+
+void BM_Stage_Final(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  for (auto _ : state) {
+    d.stageFinal();
+    benchmark::DoNotOptimize(d.maps().J.data);
+  }
+}
+BENCHMARK(BM_Stage_Final)->Unit(benchmark::kMillisecond);
+
+void BM_Stage_DenseDetection(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  std::size_t n = 0;
+  for (auto _ : state) {
+    auto c = d.stageDense(frame().camera, frame().T_W_C);
+    n = c.size();
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.counters["candidates"] = static_cast<double>(n);
+}
+BENCHMARK(BM_Stage_DenseDetection)->Unit(benchmark::kMillisecond);
+
+// Every costmap plus dense detection: MittalDetector::detect on the frame.
+void BM_CostmapsPlusDense(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  for (auto _ : state) {
+    auto r = d.detect(frame().view.depth_m, frame().camera, frame().T_W_C);
+    benchmark::DoNotOptimize(r.candidates.data());
+  }
+}
+BENCHMARK(BM_CostmapsPlusDense)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// Site list with N sites already (0.2 m grid); each iteration adds one frame of 256 candidates at
+// random places in the same area (most are repeats, the rest join and link clusters).
+void BM_SiteListUpdate(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  SiteList list;
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  std::vector<Candidate> seed;
+  for (int i = 0; i < n; ++i) {
+    Candidate c;
+    c.p_W = Eigen::Vector3d(0.2 * (i % side), 0.2 * (i / side), 0.0);
+    c.score = 0.8;
+    seed.push_back(c);
+  }
+  list.add(seed, 0);
+  sim::SplitMix64 rng(7);
+  std::vector<Candidate> frame_cands(256);
+  int frame_index = 1;
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (Candidate& c : frame_cands) {
+      c.p_W = Eigen::Vector3d(rng.uniform(0, 0.2 * side), rng.uniform(0, 0.2 * side), rng.uniform(0, 0.005));
+      c.score = rng.uniform(0.72, 1.0);
+    }
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(list.add(frame_cands, frame_index++));
+  }
+  state.counters["sites_at_end"] = static_cast<double>(list.size());
+}
+BENCHMARK(BM_SiteListUpdate)->Arg(1000)->Arg(10000)->Arg(100000)->Iterations(300)->Unit(benchmark::kMillisecond);
+
+// Reading the clusters out of the list (centroids, mean scores, members, sorted): done on demand.
+void BM_ClusterExtraction(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  SiteList list;
+  sim::SplitMix64 rng(9);
+  const double side = 0.2 * std::sqrt(static_cast<double>(n));
+  std::vector<Candidate> cs(n);
+  for (Candidate& c : cs) {
+    c.p_W = Eigen::Vector3d(rng.uniform(0, side), rng.uniform(0, side), rng.uniform(0, 0.05));
+    c.score = rng.uniform(0.72, 1.0);
+  }
+  list.add(cs, 0);
+  std::size_t clusters = 0;
+  for (auto _ : state) {
+    auto c = list.clusters();
+    clusters = c.size();
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.counters["sites"] = static_cast<double>(list.size());
+  state.counters["clusters"] = static_cast<double>(clusters);
+}
+BENCHMARK(BM_ClusterExtraction)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace autoland
+
+BENCHMARK_MAIN();

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Installs every Debian package that autoland's build, tests and demo need, with apt-get only.
+# Idempotent: packages already present are left as they are. Run as root (or with sudo).
+# Usage: scripts/install-deps.sh [--onboard]   (--onboard: only what autoland::core needs)
+set -euo pipefail
+
+onboard_packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev libnanoflann-dev
+  libopencv-core-dev libopencv-imgproc-dev
+  libgtest-dev libgmock-dev
+)
+full_packages=(
+  "${onboard_packages[@]}"
+  libopencv-dev            # OpenCV's CMake package (imgcodecs with OpenEXR, ml, ...)
+  nlohmann-json3-dev libcli11-dev libssl-dev
+  libbenchmark-dev
+  libpcl-dev               # reference normals in benchmarks and tests only, never in core
+)
+
+packages=("${full_packages[@]}")
+if [[ ${1:-} == --onboard ]]; then
+  packages=("${onboard_packages[@]}")
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+
+sudo=()
+if [[ $(id -u) -ne 0 ]]; then
+  sudo=(sudo)
+fi
+echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get -o DPkg::Lock::Timeout=600 update -qq
+"${sudo[@]}" apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "${missing[@]}"
