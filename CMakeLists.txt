@@ -22,6 +22,7 @@ option(AUTOLAND_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(AutolandHelpers)
+include(GNUInstallDirs)
 
 if(AUTOLAND_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
