@@ -257,7 +257,7 @@ TEST(Registry, CreatesMittalWithOverridesAndRefusesUnknowns) {
       saw_threshold = true;
       EXPECT_DOUBLE_EQ(v, 0.65);
     }
-    if (k == "nms_radius_m") EXPECT_DOUBLE_EQ(v, 0.8);
+    if (k == "nms_radius_m") EXPECT_DOUBLE_EQ(v, 0.4);
     if (k == "c1") EXPECT_DOUBLE_EQ(v, 0.15);
   }
   EXPECT_TRUE(saw_threshold);

@@ -91,7 +91,7 @@ MittalParams MittalParams::preset(const std::string& name) {
 
 void MittalParams::setUavRadius(double radius_m) {
   uav_radius_m = radius_m;
-  nms_radius_m = 2.0 * radius_m;
+  nms_radius_m = radius_m;
 }
 
 std::vector<std::pair<std::string, double>> MittalParams::list() const {

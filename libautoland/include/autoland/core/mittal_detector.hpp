@@ -6,8 +6,8 @@
 // is at least the UAV radius projected at its depth, fx * uav_radius_m / D. Among candidates:
 //   1. per nms_cell_px x nms_cell_px cell of the image only the best-scoring pixel is kept;
 //   2. the cell winners are taken best first and a winner is dropped when its world point lies within
-//      nms_radius_m (default: the UAV's diameter) of one already taken, so no two candidates of a frame
-//      share a footprint;
+//      nms_radius_m (default: the UAV's radius) of one already taken, so no candidate lies inside
+//      another's footprint, while neighbours stay close enough (< 0.5 m) to be clustered;
 //   3. at most max_candidates are returned, best first.
 // Not thread-safe: a detector reuses its buffers between frames; use one detector per thread.
 #pragma once
@@ -41,7 +41,7 @@ struct MittalParams {
   bool border_is_edge = false;    // count the image border as an edge in J_FL (paper: no)
   int normal_window_px = 5;       // averaging window of the average-3D-gradient normals
   int nms_cell_px = 8;            // dense-candidate rule, step 1
-  double nms_radius_m = 0.52;     // dense-candidate rule, step 2 (2 x uav_radius_m)
+  double nms_radius_m = 0.26;     // dense-candidate rule, step 2 (= uav_radius_m)
   int max_candidates = 256;       // dense-candidate rule, step 3
   SiteListParams sites;           // global list and clustering
 
@@ -54,7 +54,7 @@ struct MittalParams {
   // By name: "sim", "real" or "emergency"; throws std::invalid_argument on any other name.
   static MittalParams preset(const std::string& name);
 
-  void setUavRadius(double radius_m);  // also moves nms_radius_m to the new diameter
+  void setUavRadius(double radius_m);  // also moves nms_radius_m to the new radius
 
   // Every member by name, for sites.json and for overrides.
   std::vector<std::pair<std::string, double>> list() const;
