@@ -82,6 +82,7 @@ if(AUTOLAND_BUILD_TESTS)
                    -DBUILD_DIR=${CMAKE_BINARY_DIR}
                    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/test/package_consumer
                    -DWORK_DIR=${CMAKE_BINARY_DIR}/package_consumer_test
+                   "-DCONSUMER_LINK_FLAGS=$<$<BOOL:${AUTOLAND_SANITIZE}>:-fsanitize=address,undefined>"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/TestPackageConsumer.cmake)
   set_tests_properties(package.consumer_builds_against_install PROPERTIES TIMEOUT 600 LABELS package)
 endif()
