@@ -1,2 +1,31 @@
-# scenes/: no targets yet (see the open issues); AUTOLAND_BUILD_SCENES stays OFF by default until then.
-message(STATUS "autoland: scenes/ has no targets yet")
+# scenes/: procedural collapsed-city scenes (autoland::scenes): CGAL for hulls, booleans and PLY,
+# assimp for glTF export and users' meshes.
+find_package(CGAL 5 REQUIRED)
+find_package(assimp 5 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(autoland_scenes
+  src/scenes/cgal_ops.cpp
+  src/scenes/generator.cpp
+  src/scenes/import.cpp
+  src/scenes/preview.cpp
+  src/scenes/scene.cpp
+  src/scenes/scene_io.cpp
+  src/scenes/trimesh.cpp
+)
+add_library(autoland::scenes ALIAS autoland_scenes)
+set_target_properties(autoland_scenes PROPERTIES EXPORT_NAME scenes OUTPUT_NAME autoland_scenes)
+target_include_directories(autoland_scenes PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(autoland_scenes
+  PUBLIC autoland::core autoland::sim autoland::io opencv_imgproc
+  PRIVATE CGAL::CGAL assimp::assimp nlohmann_json::nlohmann_json)
+# CGAL's headers are heavy: no -Wpedantic noise from them, and less optimisation than -O3 to keep the
+# build inside CI's limits.
+set_source_files_properties(src/scenes/cgal_ops.cpp src/scenes/scene_io.cpp PROPERTIES COMPILE_OPTIONS "-O2;-w")
+
+if(AUTOLAND_BUILD_TESTS)
+  autoland_add_test(NAME scenes_test SOURCES test/scene_test.cpp
+    LIBS autoland::scenes nlohmann_json::nlohmann_json)
+endif()

@@ -15,6 +15,7 @@ full_packages=(
   libopencv-dev            # OpenCV's CMake package (imgcodecs with OpenEXR, ml, ...)
   nlohmann-json3-dev libcli11-dev libssl-dev
   libbenchmark-dev
+  libcgal-dev libgmp-dev libmpfr-dev libassimp-dev   # scenes: hulls, booleans, PLY; glTF and users' meshes
   libpcl-dev               # reference normals in benchmarks and tests only, never in core
 )
 

@@ -2,6 +2,9 @@
 find_package(CLI11 REQUIRED)
 add_executable(autoland autoland.cpp)
 target_link_libraries(autoland PRIVATE autoland::io CLI11::CLI11)
+if(TARGET autoland_scenes)
+  target_link_libraries(autoland PRIVATE autoland::scenes)
+endif()
 install(TARGETS autoland RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(AUTOLAND_BUILD_TESTS)

@@ -7,9 +7,15 @@
 #include <autoland/io/files.hpp>
 #include <autoland/sim/analytic_world.hpp>
 
+#if AUTOLAND_BUILD_SCENES
+#include <autoland/io/pictures.hpp>
+#include <autoland/scenes/scene.hpp>
+#endif
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <unistd.h>
@@ -82,6 +88,78 @@ int runDetect(const DetectOptions& o) {
   return 0;
 }
 
+#if AUTOLAND_BUILD_SCENES
+struct SceneOptions {
+  std::string preset = "city-block";
+  std::uint64_t seed = 1;
+  std::string out;
+  std::vector<std::string> params;  // key=value
+  double size_m = 0.0;
+  bool size_given = false;
+  double damage_ratio = 0.0;
+  bool damage_given = false;
+  std::string mesh;
+  std::string classes;
+  std::string scene_dir;
+  std::string picture;
+};
+
+int runSceneGenerate(const SceneOptions& o) {
+  autoland::scenes::SceneParams p = autoland::scenes::SceneParams::forPreset(o.preset);
+  p.seed = o.seed;
+  if (o.size_given) p.size_m = o.size_m;
+  if (o.damage_given) p.damage_ratio = o.damage_ratio;
+  for (const std::string& kv : o.params) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--param wants KEY=VALUE, got '" + kv + "'");
+    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+    if (key == "ramp_angles_deg") {
+      p.ramp_angles_deg.clear();
+      std::size_t start = 0;
+      while (start <= value.size()) {
+        const std::size_t comma = value.find(',', start);
+        p.ramp_angles_deg.push_back(std::stod(value.substr(start, comma - start)));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+      continue;
+    }
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != value.size() || value.empty()) throw std::invalid_argument("--param " + key + ": '" + value + "' is not a number");
+    p.set(key, v);
+  }
+  p.validate();
+  const autoland::scenes::Scene scene = autoland::scenes::generateScene(p);
+  autoland::scenes::writeScene(scene, o.out);
+  std::cout << "scene " << o.preset << " (seed " << o.seed << "): " << scene.objects().size() << " objects, "
+            << scene.triangleCount() << " triangles -> " << o.out << "\n";
+  return 0;
+}
+
+int runSceneImport(const SceneOptions& o) {
+  const autoland::scenes::Scene scene = autoland::scenes::importMesh(o.mesh, o.classes);
+  autoland::scenes::writeScene(scene, o.out);
+  std::cout << "imported " << o.mesh << ": " << scene.objects().size() << " objects, " << scene.triangleCount()
+            << " triangles -> " << o.out << "\n";
+  return 0;
+}
+
+int runScenePreview(const SceneOptions& o) {
+  const std::filesystem::path ply = std::filesystem::path(o.scene_dir) / "scene.ply";
+  if (!std::filesystem::exists(ply)) throw autoland::io::IoError(ply.string() + ": no such file (is this a scene directory?)");
+  const autoland::scenes::Scene scene = autoland::scenes::readScenePly(ply);
+  autoland::io::writePng(o.picture, autoland::scenes::previewScene(scene));
+  std::cout << "preview of " << scene.triangleCount() << " triangles -> " << o.picture << "\n";
+  return 0;
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -130,6 +208,28 @@ int main(int argc, char** argv) {
   analytic->add_option("--seed", a.seed, "Seed of the world's random parts")->capture_default_str();
   analytic->add_option("--out", out_dir, "Output dataset directory")->required();
 
+#if AUTOLAND_BUILD_SCENES
+  SceneOptions so;
+  CLI::App* scene = app.add_subcommand("scene", "Make, import and look at scenes");
+  scene->require_subcommand(1);
+  CLI::App* generate = scene->add_subcommand("generate", "Generate a procedural collapsed-city scene");
+  generate->add_option("--seed", so.seed, "Seed: picks the world")->capture_default_str();
+  generate->add_option("--preset", so.preset, "city-block, rubble-field, test-flat, test-ramps, test-pole")
+      ->check(CLI::IsMember(autoland::scenes::SceneParams::presets()))
+      ->capture_default_str();
+  generate->add_option("--size", so.size_m, "Side of the square scene in metres");
+  generate->add_option("--damage-ratio", so.damage_ratio, "Share of collapsed buildings, 0 to 1");
+  generate->add_option("--param", so.params, "Any scene parameter as KEY=VALUE (see scene.json params)");
+  generate->add_option("--out", so.out, "Scene directory")->required();
+  CLI::App* import = scene->add_subcommand("import", "Bring a mesh (OBJ, FBX, glTF, PLY) in as a scene");
+  import->add_option("mesh", so.mesh, "Mesh file")->required();
+  import->add_option("--classes", so.classes, "Class map JSON: {\"rules\": [{\"pattern\", \"class\"}], \"default\"}");
+  import->add_option("--out", so.out, "Scene directory")->required();
+  CLI::App* preview = scene->add_subcommand("preview", "Top-down class map and shaded overview as PNG");
+  preview->add_option("scene_dir", so.scene_dir, "Scene directory")->required();
+  preview->add_option("--out", so.picture, "PNG file")->required();
+#endif
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -154,6 +254,15 @@ int main(int argc, char** argv) {
       d.uav_radius_given = detect->count("--uav-radius") > 0;
       return runDetect(d);
     }
+#if AUTOLAND_BUILD_SCENES
+    if (generate->parsed()) {
+      so.size_given = generate->count("--size") > 0;
+      so.damage_given = generate->count("--damage-ratio") > 0;
+      return runSceneGenerate(so);
+    }
+    if (import->parsed()) return runSceneImport(so);
+    if (preview->parsed()) return runScenePreview(so);
+#endif
     if (analytic->parsed()) {
       a.out = out_dir;
       const int n = autoland::io::writeAnalyticDataset(a);
@@ -161,7 +270,11 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const std::exception& e) {
-    std::string cmd = detect->parsed() ? "detect" : "dataset analytic";
+    std::string cmd = "dataset analytic";
+    for (const CLI::App* sub : app.get_subcommands()) {
+      cmd = sub->get_name();
+      for (const CLI::App* sub2 : sub->get_subcommands()) cmd += " " + sub2->get_name();
+    }
     return fail(cmd, e.what());
   }
   return 0;

@@ -88,6 +88,26 @@ expect_fail "wrong image size" detect --dataset "$work/size" --out "$work/o13"
 touch "$work/afile"
 expect_fail "unwritable output" detect --dataset "$work/pole" --out "$work/afile/sub"
 
+# Scenes.
+expect_fail "unknown scene preset" scene generate --preset moon --out "$work/s1"
+expect_fail "negative scene size" scene generate --size -5 --out "$work/s2"
+expect_fail "absurd scene size" scene generate --size 1e9 --out "$work/s3"
+expect_fail "bad scene param" scene generate --param wings=2 --out "$work/s4"
+expect_fail "non-numeric scene param" scene generate --param size_m=big --out "$work/s5"
+expect_fail "unwritable scene dir" scene generate --preset test-pole --out "$work/afile/scene"
+expect_fail "preview of no scene" scene preview "$work/nothing" --out "$work/p.png"
+expect_fail "import of a missing mesh" scene import "$work/none.obj" --classes "$work/none.json" --out "$work/s6"
+printf 'o thing\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$work/tri.obj"
+echo '{"rules": [{"pattern": "nomatch", "class": "Rocks"}]}' >"$work/map.json"
+expect_fail "import with no matching class" scene import "$work/tri.obj" --classes "$work/map.json" --out "$work/s7"
+for o in s1 s2 s3 s4 s5 s6 s7; do
+  if [[ -e "$work/$o" ]]; then echo "FAIL $o: scene output written despite the error"; failures=$((failures + 1)); fi
+done
+expect_ok "scene test-ramps" scene generate --preset test-ramps --param ramp_angles_deg=5,20 --out "$work/ramps"
+expect_ok "scene preview" scene preview "$work/ramps" --out "$work/ramps.png"
+[[ -s "$work/ramps.png" && -s "$work/ramps/scene.glb" && -s "$work/ramps/scene.ply" ]] || { echo "FAIL scene files"; failures=$((failures + 1)); }
+grep -q '"ramp_angles_deg": \[' "$work/ramps/scene.json" || { echo "FAIL ramp angles not in scene.json"; failures=$((failures + 1)); }
+
 # The good run writes sites.json and pictures.
 expect_ok "detect on the pole" detect --dataset "$work/pole" --out "$work/good" --save-costmaps \
   --situation lost-link --remote-station 0,0,0

@@ -1,0 +1,110 @@
+// A procedural collapsed-city scene (docs/conventions.md, "Scene on disk", version 1): triangles with a
+// class id and an instance id each, grouped into objects. Generation is deterministic: the same
+// parameters (seed included) give the same triangles, bit for bit.
+// Not thread-safe; a Scene is built by one thread.
+#pragma once
+
+#include <autoland/core/classes.hpp>
+#include <autoland/scenes/trimesh.hpp>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace autoland::scenes {
+
+inline constexpr int kSceneFormatVersion = 1;
+
+struct SceneParams {
+  std::string preset = "city-block";  // city-block, rubble-field, test-flat, test-ramps, test-pole
+  std::uint64_t seed = 1;
+  double size_m = 150.0;          // side of the square scene (city-block 150, rubble-field 60)
+  double damage_ratio = 0.6;      // share of buildings that are collapsed (city-block)
+  double building_density = 1.0;  // buildings per block, relative
+  double rubble_density = 1.0;    // rubble chunks, relative
+  double vegetation_density = 1.0;  // trees, bushes and grass clumps, relative
+  double car_density = 1.0;       // cars per 100 m of road, relative
+  double terrain_relief_m = 0.8;  // peak-to-peak of the ground's gentle relief
+  double terrain_cell_m = 0.5;    // ground mesh spacing
+  // Analytic test worlds.
+  double flat_size_m = 10.0;      // test-flat: the roof's side
+  double flat_height_m = 6.0;     // test-flat: the roof's height above the ground
+  std::vector<double> ramp_angles_deg = {10.0, 14.0, 16.0, 25.0};  // test-ramps
+  double pole_radius_m = 0.1;     // test-pole
+  double pole_height_m = 8.0;     // test-pole
+
+  // Every parameter by name, for scene.json.
+  std::vector<std::pair<std::string, double>> list() const;
+  // Sets one parameter by its list() name; throws std::invalid_argument on an unknown name.
+  void set(const std::string& name, double value);
+  // The preset's own defaults for size and densities, applied before user overrides.
+  static SceneParams forPreset(const std::string& preset);
+  static std::vector<std::string> presets();
+  // Throws std::invalid_argument naming the parameter and value.
+  void validate() const;
+};
+
+struct SceneObject {
+  int instance = 0;
+  std::uint8_t class_id = 0;
+  std::string kind;  // e.g. "house_flat", "rubble_pile", "car_overturned"
+  std::size_t first_triangle = 0;
+  std::size_t triangle_count = 0;
+  bool closed = false;  // every part of the object is a closed surface
+};
+
+class Scene {
+ public:
+  // Appends an object; returns its instance id (1, 2, ...). Empty meshes are skipped (returns 0).
+  int add(SemanticClass cls, const std::string& kind, const TriMesh& mesh, bool closed);
+
+  const std::vector<Eigen::Vector3f>& vertices() const { return vertices_; }
+  const std::vector<std::array<std::uint32_t, 3>>& triangles() const { return triangles_; }
+  const std::vector<std::uint8_t>& semantic() const { return semantic_; }
+  const std::vector<std::int32_t>& instance() const { return instance_; }
+  const std::vector<SceneObject>& objects() const { return objects_; }
+  std::size_t triangleCount() const { return triangles_.size(); }
+  Eigen::AlignedBox3f bounds() const;
+  // The triangles of one object as a TriMesh (for checks).
+  TriMesh objectMesh(const SceneObject& object) const;
+
+  SceneParams params;
+
+ private:
+  std::vector<Eigen::Vector3f> vertices_;
+  std::vector<std::array<std::uint32_t, 3>> triangles_;
+  std::vector<std::uint8_t> semantic_;
+  std::vector<std::int32_t> instance_;
+  std::vector<SceneObject> objects_;
+};
+
+// Builds the scene of a preset. Throws std::invalid_argument on bad parameters.
+Scene generateScene(const SceneParams& params);
+
+// scene.json (recipe, bounds, classes, objects), scene.glb (assimp: a node per object named
+// "<Class>/<kind>_<instance>", a material per class) and scene.ply (binary, per-face "semantic" and
+// "instance"), each written to a temporary name and renamed, into a directory that is created.
+// A failure leaves no partly written file. Throws io::IoError.
+void writeScene(const Scene& scene, const std::filesystem::path& dir);
+
+// Triangles with classes and instances from a scene.ply written by writeScene (CGAL's PLY reader).
+Scene readScenePly(const std::filesystem::path& ply);
+
+// A user's mesh (OBJ, FBX, glTF, PLY, ... through assimp) as a scene. Each mesh's class comes from the
+// first rule of classes_json whose regular expression matches its node name or material name:
+// {"rules": [{"pattern": "roof|wall", "class": "Houses"}, ...], "default": "Terrain"}; "default" is
+// optional. A PLY with a per-face "semantic" property keeps its classes. Throws io::IoError when the
+// file cannot be read, holds no triangles, or a mesh matches no rule and there is no default.
+Scene importMesh(const std::filesystem::path& mesh, const std::filesystem::path& classes_json);
+
+// Two pictures: a top-down class-coloured map and a shaded oblique overview, side by side (BGR).
+cv::Mat previewScene(const Scene& scene, int tile_px = 800);
+
+}  // namespace autoland::scenes

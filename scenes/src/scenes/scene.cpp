@@ -1,0 +1,154 @@
+#include <autoland/scenes/scene.hpp>
+
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+namespace autoland::scenes {
+
+std::vector<std::string> SceneParams::presets() {
+  return {"city-block", "rubble-field", "test-flat", "test-ramps", "test-pole"};
+}
+
+SceneParams SceneParams::forPreset(const std::string& preset) {
+  SceneParams p;
+  p.preset = preset;
+  if (preset == "city-block") return p;
+  if (preset == "rubble-field") {
+    p.size_m = 60.0;
+    p.damage_ratio = 1.0;
+    p.rubble_density = 1.0;
+    p.vegetation_density = 0.3;
+    p.car_density = 0.0;
+    return p;
+  }
+  if (preset == "test-flat" || preset == "test-ramps" || preset == "test-pole") {
+    p.size_m = 40.0;
+    p.terrain_relief_m = 0.0;
+    p.terrain_cell_m = 2.0;
+    return p;
+  }
+  std::string known;
+  for (const auto& n : presets()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown scene preset '" + preset + "' (known: " + known + ")");
+}
+
+std::vector<std::pair<std::string, double>> SceneParams::list() const {
+  return {{"size_m", size_m},
+          {"damage_ratio", damage_ratio},
+          {"building_density", building_density},
+          {"rubble_density", rubble_density},
+          {"vegetation_density", vegetation_density},
+          {"car_density", car_density},
+          {"terrain_relief_m", terrain_relief_m},
+          {"terrain_cell_m", terrain_cell_m},
+          {"flat_size_m", flat_size_m},
+          {"flat_height_m", flat_height_m},
+          {"pole_radius_m", pole_radius_m},
+          {"pole_height_m", pole_height_m}};
+}
+
+void SceneParams::set(const std::string& n, double v) {
+  if (n == "size_m") size_m = v;
+  else if (n == "damage_ratio") damage_ratio = v;
+  else if (n == "building_density") building_density = v;
+  else if (n == "rubble_density") rubble_density = v;
+  else if (n == "vegetation_density") vegetation_density = v;
+  else if (n == "car_density") car_density = v;
+  else if (n == "terrain_relief_m") terrain_relief_m = v;
+  else if (n == "terrain_cell_m") terrain_cell_m = v;
+  else if (n == "flat_size_m") flat_size_m = v;
+  else if (n == "flat_height_m") flat_height_m = v;
+  else if (n == "pole_radius_m") pole_radius_m = v;
+  else if (n == "pole_height_m") pole_height_m = v;
+  else throw std::invalid_argument("unknown scene parameter '" + n + "'");
+}
+
+void SceneParams::validate() const {
+  forPreset(preset);  // throws on an unknown preset
+  auto check = [](const char* name, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi)) {
+      throw std::invalid_argument(std::string("scene parameter ") + name + " = " + std::to_string(v) +
+                                  " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+  };
+  check("size_m", size_m, 20.0, 1000.0);
+  check("damage_ratio", damage_ratio, 0.0, 1.0);
+  check("building_density", building_density, 0.0, 4.0);
+  check("rubble_density", rubble_density, 0.0, 4.0);
+  check("vegetation_density", vegetation_density, 0.0, 4.0);
+  check("car_density", car_density, 0.0, 4.0);
+  check("terrain_relief_m", terrain_relief_m, 0.0, 20.0);
+  check("terrain_cell_m", terrain_cell_m, 0.1, 10.0);
+  check("flat_size_m", flat_size_m, 1.0, 0.8 * size_m);
+  check("flat_height_m", flat_height_m, 0.1, 100.0);
+  check("pole_radius_m", pole_radius_m, 0.01, 5.0);
+  check("pole_height_m", pole_height_m, 0.1, 100.0);
+  if (ramp_angles_deg.empty() || ramp_angles_deg.size() > 8) {
+    throw std::invalid_argument("scene parameter ramp_angles_deg must list 1 to 8 angles");
+  }
+  for (double a : ramp_angles_deg) check("ramp_angles_deg", a, 0.0, 60.0);
+  // The ground grid of a square scene must stay a sane size.
+  const double cells = size_m / terrain_cell_m;
+  if (cells > 4000.0) {
+    throw std::invalid_argument("scene parameters size_m / terrain_cell_m = " + std::to_string(cells) +
+                                " ground cells a side (at most 4000)");
+  }
+}
+
+int Scene::add(SemanticClass cls, const std::string& kind, const TriMesh& mesh, bool closed) {
+  if (mesh.empty()) return 0;
+  SceneObject o;
+  o.instance = static_cast<int>(objects_.size()) + 1;
+  o.class_id = static_cast<std::uint8_t>(cls);
+  o.kind = kind;
+  o.first_triangle = triangles_.size();
+  o.triangle_count = mesh.triangles.size();
+  o.closed = closed;
+  // Only the vertices that triangles use, in the order they are first used: isolated vertices (which
+  // CGAL's booleans can leave behind) never reach the files.
+  std::vector<std::uint32_t> remap(mesh.vertices.size(), UINT32_MAX);
+  for (const auto& t : mesh.triangles) {
+    std::array<std::uint32_t, 3> tri{};
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t& r = remap[static_cast<std::size_t>(t[k])];
+      if (r == UINT32_MAX) {
+        r = static_cast<std::uint32_t>(vertices_.size());
+        vertices_.push_back(mesh.vertices[static_cast<std::size_t>(t[k])].cast<float>());
+      }
+      tri[k] = r;
+    }
+    triangles_.push_back(tri);
+    semantic_.push_back(o.class_id);
+    instance_.push_back(o.instance);
+  }
+  objects_.push_back(o);
+  return o.instance;
+}
+
+Eigen::AlignedBox3f Scene::bounds() const {
+  Eigen::AlignedBox3f box;
+  for (const auto& v : vertices_) box.extend(v);
+  return box;
+}
+
+TriMesh Scene::objectMesh(const SceneObject& object) const {
+  TriMesh m;
+  std::vector<int> remap(vertices_.size(), -1);
+  for (std::size_t i = object.first_triangle; i < object.first_triangle + object.triangle_count; ++i) {
+    std::array<int, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = triangles_[i][k];
+      if (remap[v] < 0) {
+        remap[v] = static_cast<int>(m.vertices.size());
+        m.vertices.push_back(vertices_[v].cast<double>());
+      }
+      t[k] = remap[v];
+    }
+    m.triangles.push_back(t);
+  }
+  return m;
+}
+
+}  // namespace autoland::scenes

@@ -1,0 +1,227 @@
+// scene.json, scene.glb (assimp) and scene.ply (CGAL) for a Scene, and reading scene.ply back.
+#include <autoland/config.hpp>
+#include <autoland/io/files.hpp>
+#include <autoland/scenes/scene.hpp>
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh/IO/PLY.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/scene.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace autoland::scenes {
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+using PlyKernel = CGAL::Simple_cartesian<float>;
+using PlyMesh = CGAL::Surface_mesh<PlyKernel::Point_3>;
+
+const char* className(std::uint8_t id) {
+  for (const ClassInfo& c : kClasses) {
+    if (c.id == id) return c.name;
+  }
+  return "Void";
+}
+
+std::string sceneJson(const Scene& scene) {
+  const SceneParams& p = scene.params;
+  ojson j;
+  j["format"] = "autoland-scene";
+  j["version"] = kSceneFormatVersion;
+  j["generator"] = std::string("autoland ") + AUTOLAND_VERSION_STRING;
+  j["seed"] = p.seed;
+  j["preset"] = p.preset;
+  ojson params = ojson::object();
+  for (const auto& [name, value] : p.list()) params[name] = value;
+  params["ramp_angles_deg"] = p.ramp_angles_deg;
+  j["params"] = params;
+  const Eigen::AlignedBox3f b = scene.bounds();
+  j["bounds"] = {{"min", {b.min().x(), b.min().y(), b.min().z()}}, {"max", {b.max().x(), b.max().y(), b.max().z()}}};
+  ojson classes = ojson::array();
+  for (const ClassInfo& c : kClasses) {
+    classes.push_back({{"id", c.id}, {"name", c.name}, {"color", {c.color[0], c.color[1], c.color[2]}}});
+  }
+  j["classes"] = classes;
+  j["triangles"] = scene.triangleCount();
+  j["vertices"] = scene.vertices().size();
+  ojson objects = ojson::array();
+  for (const SceneObject& o : scene.objects()) {
+    objects.push_back({{"instance", o.instance}, {"class", className(o.class_id)}, {"class_id", o.class_id},
+                       {"kind", o.kind}, {"triangles", o.triangle_count}, {"closed", o.closed}});
+  }
+  j["objects"] = objects;
+  return j.dump(1) + "\n";
+}
+
+std::string nodeName(const SceneObject& o) {
+  return std::string(className(o.class_id)) + "/" + o.kind + "_" + std::to_string(o.instance);
+}
+
+std::vector<unsigned char> sceneGlb(const Scene& scene) {
+  auto ai = std::make_unique<aiScene>();
+  ai->mRootNode = new aiNode("autoland_scene");
+  ai->mNumMaterials = static_cast<unsigned>(kClasses.size());
+  ai->mMaterials = new aiMaterial*[ai->mNumMaterials];
+  for (std::size_t i = 0; i < kClasses.size(); ++i) {
+    auto* m = new aiMaterial();
+    const aiString name(kClasses[i].name);
+    m->AddProperty(&name, AI_MATKEY_NAME);
+    const aiColor4D colour(kClasses[i].color[0] / 255.0f, kClasses[i].color[1] / 255.0f, kClasses[i].color[2] / 255.0f, 1.0f);
+    m->AddProperty(&colour, 1, AI_MATKEY_COLOR_DIFFUSE);
+    m->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);
+    ai->mMaterials[i] = m;
+  }
+  const auto& objects = scene.objects();
+  ai->mNumMeshes = static_cast<unsigned>(objects.size());
+  ai->mMeshes = new aiMesh*[ai->mNumMeshes];
+  ai->mRootNode->mNumChildren = ai->mNumMeshes;
+  ai->mRootNode->mChildren = new aiNode*[ai->mNumMeshes];
+  const auto& verts = scene.vertices();
+  const auto& tris = scene.triangles();
+  for (std::size_t k = 0; k < objects.size(); ++k) {
+    const SceneObject& o = objects[k];
+    auto* mesh = new aiMesh();
+    mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+    mesh->mMaterialIndex = o.class_id < kClasses.size() ? o.class_id : 0;
+    mesh->mName = aiString(nodeName(o));
+    std::map<std::uint32_t, unsigned> local;
+    std::vector<aiVector3D> vs;
+    mesh->mNumFaces = static_cast<unsigned>(o.triangle_count);
+    mesh->mFaces = new aiFace[mesh->mNumFaces];
+    for (std::size_t t = 0; t < o.triangle_count; ++t) {
+      aiFace& f = mesh->mFaces[t];
+      f.mNumIndices = 3;
+      f.mIndices = new unsigned[3];
+      for (int c = 0; c < 3; ++c) {
+        const std::uint32_t v = tris[o.first_triangle + t][c];
+        auto it = local.find(v);
+        if (it == local.end()) {
+          it = local.emplace(v, static_cast<unsigned>(vs.size())).first;
+          vs.emplace_back(verts[v].x(), verts[v].y(), verts[v].z());
+        }
+        f.mIndices[c] = it->second;
+      }
+    }
+    mesh->mNumVertices = static_cast<unsigned>(vs.size());
+    mesh->mVertices = new aiVector3D[vs.size()];
+    std::copy(vs.begin(), vs.end(), mesh->mVertices);
+    ai->mMeshes[k] = mesh;
+    auto* node = new aiNode(nodeName(o));
+    node->mParent = ai->mRootNode;
+    node->mNumMeshes = 1;
+    node->mMeshes = new unsigned[1]{static_cast<unsigned>(k)};
+    ai->mRootNode->mChildren[k] = node;
+  }
+  Assimp::Exporter exporter;
+  const aiExportDataBlob* blob = exporter.ExportToBlob(ai.get(), "glb2");
+  if (!blob) throw io::IoError(std::string("cannot encode scene.glb: ") + exporter.GetErrorString());
+  const auto* data = static_cast<const unsigned char*>(blob->data);
+  return std::vector<unsigned char>(data, data + blob->size);
+}
+
+std::string scenePly(const Scene& scene) {
+  PlyMesh m;
+  auto semantic = m.add_property_map<PlyMesh::Face_index, std::uint8_t>("f:semantic", 0).first;
+  auto instance = m.add_property_map<PlyMesh::Face_index, std::int32_t>("f:instance", 0).first;
+  std::vector<PlyMesh::Vertex_index> vi;
+  vi.reserve(scene.vertices().size());
+  for (const auto& v : scene.vertices()) vi.push_back(m.add_vertex(PlyKernel::Point_3(v.x(), v.y(), v.z())));
+  const auto& tris = scene.triangles();
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    PlyMesh::Face_index f = m.add_face(vi[tris[i][0]], vi[tris[i][1]], vi[tris[i][2]]);
+    if (f == PlyMesh::null_face()) {
+      // Not representable around a shared vertex (e.g. two fans meeting at a point): give it its own.
+      std::array<PlyMesh::Vertex_index, 3> own;
+      for (int c = 0; c < 3; ++c) {
+        const auto& v = scene.vertices()[tris[i][c]];
+        own[c] = m.add_vertex(PlyKernel::Point_3(v.x(), v.y(), v.z()));
+      }
+      f = m.add_face(own[0], own[1], own[2]);
+    }
+    if (f == PlyMesh::null_face()) throw io::IoError("cannot encode scene.ply: triangle " + std::to_string(i) + " is degenerate");
+    semantic[f] = scene.semantic()[i];
+    instance[f] = scene.instance()[i];
+  }
+  std::ostringstream os(std::ios::binary);
+  CGAL::IO::set_mode(os, CGAL::IO::BINARY);
+  if (!CGAL::IO::write_PLY(os, m, "autoland scene: per-face semantic (class id) and instance")) {
+    throw io::IoError("cannot encode scene.ply");
+  }
+  return os.str();
+}
+
+}  // namespace
+
+void writeScene(const Scene& scene, const fs::path& dir) {
+  // Encode everything first, so that a failure to write leaves nothing of this call behind.
+  const std::string json = sceneJson(scene);
+  const std::vector<unsigned char> glb = sceneGlb(scene);
+  const std::string ply = scenePly(scene);
+  io::ensureWritableDirectory(dir);
+  std::vector<fs::path> written;
+  try {
+    io::writeFileAtomic(dir / "scene.ply", ply);
+    written.push_back(dir / "scene.ply");
+    io::writeFileAtomic(dir / "scene.glb", glb.data(), glb.size());
+    written.push_back(dir / "scene.glb");
+    io::writeFileAtomic(dir / "scene.json", json);  // last: a scene counts once its recipe is there
+  } catch (...) {
+    std::error_code ec;
+    for (const auto& p : written) fs::remove(p, ec);
+    throw;
+  }
+}
+
+Scene readScenePly(const fs::path& ply) {
+  std::ifstream in(ply, std::ios::binary);
+  if (!in) throw io::IoError("cannot read " + ply.string());
+  PlyMesh m;
+  if (!CGAL::IO::read_PLY(in, m)) throw io::IoError(ply.string() + ": not a readable PLY triangle mesh");
+  auto [semantic, has_sem] = m.property_map<PlyMesh::Face_index, std::uint8_t>("f:semantic");
+  auto [instance, has_inst] = m.property_map<PlyMesh::Face_index, std::int32_t>("f:instance");
+  if (!has_sem) throw io::IoError(ply.string() + ": no per-face 'semantic' property (uchar)");
+  // Group faces by instance, in the order instances first appear.
+  std::map<std::int32_t, std::size_t> order;
+  std::vector<std::pair<std::uint8_t, TriMesh>> groups;
+  std::vector<std::map<PlyMesh::Vertex_index, int>> local;
+  for (PlyMesh::Face_index f : m.faces()) {
+    const std::int32_t inst = has_inst ? instance[f] : 0;
+    auto it = order.find(inst);
+    if (it == order.end()) {
+      it = order.emplace(inst, groups.size()).first;
+      groups.emplace_back(semantic[f], TriMesh());
+      local.emplace_back();
+    }
+    TriMesh& t = groups[it->second].second;
+    auto& lv = local[it->second];
+    std::array<int, 3> tri{};
+    int k = 0;
+    for (PlyMesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m)) {
+      if (k >= 3) break;
+      auto vit = lv.find(v);
+      if (vit == lv.end()) {
+        const auto& p = m.point(v);
+        vit = lv.emplace(v, static_cast<int>(t.vertices.size())).first;
+        t.vertices.emplace_back(p.x(), p.y(), p.z());
+      }
+      tri[k++] = vit->second;
+    }
+    if (k != 3) throw io::IoError(ply.string() + ": a face is not a triangle");
+    t.triangles.push_back(tri);
+  }
+  Scene scene;
+  scene.params.preset = "import";
+  for (const auto& [cls, mesh] : groups) scene.add(static_cast<SemanticClass>(cls), "mesh", mesh, false);
+  return scene;
+}
+
+}  // namespace autoland::scenes
