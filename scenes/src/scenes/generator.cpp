@@ -441,14 +441,15 @@ void buildRubbleField(const SceneParams& p, Scene& scene) {
   Rng& rng = b.rng();
   const double half = b.half();
   b.addGround();
-  const int piles = std::max(2, static_cast<int>(p.size_m * p.size_m / 900.0));
+  const int piles = std::max(2, static_cast<int>(p.size_m * p.size_m / 600.0));
   for (int i = 0; i < piles; ++i) {
     const Vector2d c(rng.uniform(-half + 10, half - 10), rng.uniform(-half + 10, half - 10));
     b.addRubblePile(c, rng.uniform(5.0, 9.0), rng.uniform(2.0, 4.5), static_cast<int>(1500 * p.rubble_density), 8, 4);
   }
   for (int i = 0; i < piles * 2; ++i) {
     const Vector2d c(rng.uniform(-half + 5, half - 5), rng.uniform(-half + 5, half - 5));
-    b.addRockField(c, rng.uniform(4.0, 10.0), static_cast<int>(400 * p.rubble_density), 0.1, 2.0, "rubble_field");
+    const double r = rng.uniform(4.0, 10.0);
+    b.addRockField(c, r, static_cast<int>(M_PI * r * r * 5.0 * p.rubble_density), 0.1, 2.0, "rubble_field");
   }
   // Pancaked and broken buildings among the piles.
   for (int i = 0; i < std::max(1, piles / 2); ++i) {
