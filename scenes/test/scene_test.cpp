@@ -87,14 +87,18 @@ TEST(SceneGenerate, SameSeedSameBytesOtherSeedOtherWorld) {
 TEST(SceneGenerate, CityBlockHasEveryClassButSkyInSaneAmounts) {
   const Scene& s = defaultCityBlock();
   const auto per_class = trianglesPerClass(s);
-  for (const ClassInfo& c : kClasses) {
-    if (c.id == static_cast<int>(SemanticClass::kSky)) {
-      EXPECT_EQ(per_class.count(c.id), 0u);
-      continue;
-    }
-    ASSERT_TRUE(per_class.count(c.id)) << c.name << " missing";
-    EXPECT_GE(per_class.at(c.id), 50u) << c.name;
-    EXPECT_LE(per_class.at(c.id), 2'000'000u) << c.name;
+  // Per class: [least, most] triangles of a default block.
+  const std::map<SemanticClass, std::pair<std::size_t, std::size_t>> sane = {
+      {SemanticClass::kTerrain, {100'000, 1'000'000}}, {SemanticClass::kTrees, {500, 50'000}},
+      {SemanticClass::kFlora, {1'000, 100'000}},       {SemanticClass::kRoads, {5'000, 100'000}},
+      {SemanticClass::kRocks, {50'000, 2'000'000}},    {SemanticClass::kHouses, {500, 100'000}},
+      {SemanticClass::kCars, {100, 20'000}},           {SemanticClass::kOther, {100, 10'000}}};
+  EXPECT_EQ(per_class.count(static_cast<std::uint8_t>(SemanticClass::kSky)), 0u);
+  for (const auto& [cls, range] : sane) {
+    const auto id = static_cast<std::uint8_t>(cls);
+    ASSERT_TRUE(per_class.count(id)) << kClasses[id].name << " missing";
+    EXPECT_GE(per_class.at(id), range.first) << kClasses[id].name;
+    EXPECT_LE(per_class.at(id), range.second) << kClasses[id].name;
   }
   EXPECT_GE(s.triangleCount(), 500'000u);
   EXPECT_LE(s.triangleCount(), 3'000'000u);
@@ -142,10 +146,11 @@ TEST(SceneGenerate, ClosedObjectsAreConsistentlyOutwardOriented) {
     for (const TriMesh& part : components(s.objectMesh(o))) {
       const MeshValidity v = checkMesh(part);
       ++checked;
-      if (!v.closed || !v.outward_oriented || v.self_intersects) {
+      if (!v.closed || !v.outward_oriented || v.self_intersects || v.degenerate_faces > 0) {
         ++bad;
         if (bad < 5) ADD_FAILURE() << o.kind << "_" << o.instance << ": closed " << v.closed << " outward "
-                                   << v.outward_oriented << " self-intersects " << v.self_intersects;
+                                   << v.outward_oriented << " self-intersects " << v.self_intersects
+                                   << " degenerate " << v.degenerate_faces;
       }
     }
   }
