@@ -57,6 +57,12 @@ if(AUTOLAND_WITH_PCL AND (AUTOLAND_BUILD_TESTS OR AUTOLAND_BUILD_BENCHMARKS))
   endif()
 endif()
 
+# The git revision goes into every dataset.json; "unknown" outside a checkout.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE AUTOLAND_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _git_rc)
+if(NOT _git_rc EQUAL 0 OR AUTOLAND_GIT_REVISION STREQUAL "")
+  set(AUTOLAND_GIT_REVISION "unknown")
+endif()
 configure_file(cmake/config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/autoland/config.hpp @ONLY)
 
 add_subdirectory(libautoland)

@@ -29,6 +29,32 @@ install(DIRECTORY include/autoland DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT autoland_io NAMESPACE autoland:: FILE autoland_ioTargets.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autoland)
 
+# autoland::datasets: the renderers (Embree, EGL), the sweep, the render job and verify.
+if(AUTOLAND_BUILD_SCENES)
+  find_package(embree 3 REQUIRED)
+  find_package(TBB REQUIRED)
+  find_package(OpenGL REQUIRED COMPONENTS EGL)
+  find_library(AUTOLAND_GLESV2_LIBRARY GLESv2 REQUIRED)
+  add_library(autoland_datasets
+    src/datasets/egl_renderer.cpp
+    src/datasets/embree_renderer.cpp
+    src/datasets/render_job.cpp
+    src/datasets/verify.cpp
+  )
+  add_library(autoland::datasets ALIAS autoland_datasets)
+  set_target_properties(autoland_datasets PROPERTIES EXPORT_NAME datasets OUTPUT_NAME autoland_datasets)
+  target_link_libraries(autoland_datasets
+    PUBLIC autoland::io autoland::scenes
+    PRIVATE embree TBB::tbb OpenGL::EGL ${AUTOLAND_GLESV2_LIBRARY} nlohmann_json::nlohmann_json)
+  if(AUTOLAND_BUILD_TESTS)
+    autoland_add_test(NAME render_test SOURCES test/render_test.cpp
+      LIBS autoland::datasets nlohmann_json::nlohmann_json)
+  endif()
+  if(AUTOLAND_BUILD_BENCHMARKS)
+    autoland_add_benchmark(NAME render_bench SOURCES bench/render_bench.cpp LIBS autoland::datasets)
+  endif()
+endif()
+
 if(AUTOLAND_BUILD_TESTS)
   autoland_add_test(NAME io_test SOURCES test/dataset_test.cpp
     LIBS autoland::io autoland::sim nlohmann_json::nlohmann_json)

@@ -3,7 +3,7 @@ find_package(CLI11 REQUIRED)
 add_executable(autoland autoland.cpp)
 target_link_libraries(autoland PRIVATE autoland::io CLI11::CLI11)
 if(TARGET autoland_scenes)
-  target_link_libraries(autoland PRIVATE autoland::scenes)
+  target_link_libraries(autoland PRIVATE autoland::scenes autoland::datasets)
 endif()
 install(TARGETS autoland RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

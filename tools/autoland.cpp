@@ -3,11 +3,13 @@
 #include <autoland/config.hpp>
 #include <autoland/core/detector.hpp>
 #include <autoland/io/analytic_dataset.hpp>
+#include <autoland/io/dataset.hpp>
 #include <autoland/io/detect_job.hpp>
 #include <autoland/io/files.hpp>
 #include <autoland/sim/analytic_world.hpp>
 
 #if AUTOLAND_BUILD_SCENES
+#include <autoland/datasets/render_job.hpp>
 #include <autoland/io/pictures.hpp>
 #include <autoland/scenes/scene.hpp>
 #endif
@@ -158,6 +160,35 @@ int runScenePreview(const SceneOptions& o) {
   std::cout << "preview of " << scene.triangleCount() << " triangles -> " << o.picture << "\n";
   return 0;
 }
+
+struct RenderOptions {
+  autoland::datasets::RenderJob job;
+  std::string scene_dir, out, shard = "1/1";
+};
+
+int runRender(RenderOptions& o) {
+  o.job.scene_dir = o.scene_dir;
+  o.job.out = o.out;
+  o.job.shard = autoland::datasets::ShardSpec::parse(o.shard);
+  const bool tty = stderrIsTerminal();
+  auto progress = [tty](std::size_t done, std::size_t total, double seconds) {
+    if (!tty || total == 0) return;
+    const double rate = seconds > 0 ? done / seconds : 0.0;
+    const int width = 30;
+    const int filled = static_cast<int>(width * static_cast<double>(done) / total);
+    const double eta = rate > 0 ? (total - done) / rate : 0.0;
+    std::fprintf(stderr, "\r[render] [%s%s] %zu/%zu views, %.1f views/s, ETA %02d:%02d", std::string(filled, '#').c_str(),
+                 std::string(width - filled, '.').c_str(), done, total, rate, static_cast<int>(eta) / 60,
+                 static_cast<int>(eta) % 60);
+  };
+  const auto s = autoland::datasets::runRenderJob(o.job, progress);
+  if (tty) std::fprintf(stderr, "\n");
+  std::cout << "render " << s.scene_id << " (" << o.job.backend << ", shard " << o.shard << "): " << s.rendered
+            << " views rendered, " << s.skipped << " already complete, " << s.planned << " in this shard, "
+            << s.views_dropped << " dropped for clearance, " << s.positions_moved << " positions moved, "
+            << (s.seconds > 0 ? s.rendered / s.seconds : 0.0) << " views/s -> " << o.out << "\n";
+  return 0;
+}
 #endif
 
 }  // namespace
@@ -228,6 +259,28 @@ int main(int argc, char** argv) {
   CLI::App* preview = scene->add_subcommand("preview", "Top-down class map and shaded overview as PNG");
   preview->add_option("scene_dir", so.scene_dir, "Scene directory")->required();
   preview->add_option("--out", so.picture, "PNG file")->required();
+
+  RenderOptions ro;
+  CLI::App* render = app.add_subcommand("render", "Render a scene's views of a sweep as an AutoLand-style dataset");
+  render->add_option("--scene", ro.scene_dir, "Scene directory (scene.ply, scene.json)")->required();
+  render->add_option("--out", ro.out, "Dataset directory (created; re-running resumes)")->required();
+  render->add_option("--sweep", ro.job.sweep, "paper (480 views a position) or quick (8)")
+      ->check(CLI::IsMember({"paper", "quick"}))
+      ->capture_default_str();
+  render->add_option("--positions", ro.job.positions, "Camera positions")->check(CLI::Range(1, 100000))->capture_default_str();
+  render->add_option("--seed", ro.job.seed, "Seed of the camera positions")->capture_default_str();
+  render->add_option("--shard", ro.shard, "K/N: render the K-th of N disjoint slices")->capture_default_str();
+  render->add_option("--backend", ro.job.backend, "embree (ray tracing) or egl (OpenGL rasterisation)")
+      ->check(CLI::IsMember({"embree", "egl"}))
+      ->capture_default_str();
+  render->add_option("--scene-id", ro.job.scene_id, "Scene id in the dataset (default: the scene directory's name)");
+  render->add_option("--isa", ro.job.isa, "Embree ISA: auto, avx2, sse4.2, avx512 (pinned and recorded)")->capture_default_str();
+  CLI::App* verify = dataset->add_subcommand("verify", "Check every file of a dataset: presence, size, hash, decoding");
+  std::string verify_dir;
+  verify->add_option("dataset", verify_dir, "Dataset directory")->required();
+  CLI::App* merge = dataset->add_subcommand("merge", "Join the shard manifests of a sharded render, then verify");
+  std::string merge_dir;
+  merge->add_option("dataset", merge_dir, "Dataset directory")->required();
 #endif
 
   try {
@@ -262,6 +315,19 @@ int main(int argc, char** argv) {
     }
     if (import->parsed()) return runSceneImport(so);
     if (preview->parsed()) return runScenePreview(so);
+    if (render->parsed()) return runRender(ro);
+    if (verify->parsed() || merge->parsed()) {
+      const std::string dir = verify->parsed() ? verify_dir : merge_dir;
+      if (merge->parsed()) std::cout << "merged " << autoland::io::mergeShards(dir) << " frames from shards\n";
+      const auto problems = autoland::datasets::verifyDataset(dir);
+      for (const auto& p : problems) std::cout << "problem: " << p << "\n";
+      if (!problems.empty()) {
+        return fail(verify->parsed() ? "dataset verify" : "dataset merge",
+                    std::to_string(problems.size()) + " problem(s) in " + dir + " (listed on stdout)");
+      }
+      std::cout << "dataset " << dir << " is whole\n";
+      return 0;
+    }
 #endif
     if (analytic->parsed()) {
       a.out = out_dir;

@@ -5,8 +5,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace autoland::io {
 
@@ -210,6 +212,19 @@ DatasetWriter::DatasetWriter(const fs::path& root, const PinholeCamera& camera, 
     : root_(root), camera_(camera), generator_(generator), extra_json_(extra_json) {
   camera_.validate();
   ensureWritableDirectory(root_);
+  const fs::path existing = root_ / "dataset.json";
+  if (fs::exists(existing)) {
+    try {
+      const json j = json::parse(readTextFile(existing));
+      if (j.contains("scenes") && j.at("scenes").is_array()) {
+        for (const auto& s : j.at("scenes")) {
+          if (s.is_string()) scenes_.push_back(s.get<std::string>());
+        }
+      }
+    } catch (const std::exception&) {
+      // An unreadable manifest is rewritten below.
+    }
+  }
   writeManifest();
 }
 
@@ -242,28 +257,64 @@ void DatasetWriter::writeManifest() const {
   writeFileAtomic(root_ / "dataset.json", j.dump(2) + "\n");
 }
 
-void DatasetWriter::beginScene(const std::string& scene_id, const std::string& scene_json) {
+std::vector<std::string> repairManifest(const fs::path& manifest) {
+  std::vector<std::string> ids;
+  if (!fs::exists(manifest)) return ids;
+  const std::string text = readTextFile(manifest);
+  const std::size_t last_newline = text.rfind('\n');
+  const std::size_t keep = last_newline == std::string::npos ? 0 : last_newline + 1;
+  if (keep != text.size()) fs::resize_file(manifest, keep);  // a torn last line: the frame was not written
+  std::size_t start = 0;
+  while (start < keep) {
+    const std::size_t end = text.find('\n', start);
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    try {
+      const json j = json::parse(line);
+      ids.push_back(j.at("frame_id").get<std::string>());
+    } catch (const std::exception&) {
+      throw IoError(manifest.string() + ": a line is not a frame record; remove the file to start over");
+    }
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+std::vector<std::string> DatasetWriter::beginScene(const std::string& scene_id, const std::string& scene_json, bool resume,
+                                                   const std::string& tag) {
   if (scene_id.empty() || scene_id.find('/') != std::string::npos || scene_id == "." || scene_id == "..") {
     throw IoError("DatasetWriter::beginScene: bad scene id '" + scene_id + "'");
   }
   const fs::path dir = root_ / scene_id;
   for (const char* sub : {"", "rgb", "depth", "normals", "semantic"}) ensureWritableDirectory(dir / sub);
   writeFileAtomic(dir / "scene.json", scene_json.empty() ? std::string("{}\n") : scene_json);
-  writeFileAtomic(dir / "frames.jsonl", std::string());
-  writeFileAtomic(dir / "poses.txt", std::string());
   scene_ = scene_id;
-  if (std::find(scenes_.begin(), scenes_.end(), scene_id) == scenes_.end()) scenes_.push_back(scene_id);
-  writeManifest();
+  tag_ = tag;
+  const fs::path frames = dir / (tag.empty() ? "frames.jsonl" : "frames." + tag + ".jsonl");
+  const fs::path poses = dir / (tag.empty() ? "poses.txt" : "poses." + tag + ".txt");
+  std::vector<std::string> done;
+  if (resume) {
+    done = repairManifest(frames);
+    if (!fs::exists(poses)) writeFileAtomic(poses, std::string());
+  } else {
+    writeFileAtomic(frames, std::string());
+    writeFileAtomic(poses, std::string());
+  }
+  if (std::find(scenes_.begin(), scenes_.end(), scene_id) == scenes_.end()) {
+    scenes_.push_back(scene_id);
+    writeManifest();
+  }
+  return done;
 }
 
-FrameRecord DatasetWriter::writeFrame(const FrameRecord& meta, const FrameImages& images) {
-  if (scene_.empty()) throw IoError("DatasetWriter::writeFrame: no scene begun");
-  const fs::path dir = root_ / scene_;
-  FrameRecord rec = meta;
-  rec.files.clear();
-  auto put = [&](const std::string& modality, const std::string& rel, const std::vector<unsigned char>& bytes) {
-    writeFileAtomic(dir / rel, bytes.data(), bytes.size());
-    rec.files[modality] = FileEntry{rel, bytes.size(), sha256Hex(bytes.data(), bytes.size())};
+EncodedFrame encodeFrame(const FrameRecord& meta, const FrameImages& images) {
+  EncodedFrame out;
+  out.record = meta;
+  out.record.files.clear();
+  auto put = [&](const std::string& modality, const std::string& rel, std::vector<unsigned char> bytes) {
+    out.record.files[modality] = FileEntry{rel, bytes.size(), sha256Hex(bytes.data(), bytes.size())};
+    out.payloads.emplace_back(rel, std::move(bytes));
   };
   auto encode = [&](const std::string& ext, const cv::Mat& img, const std::vector<int>& params) {
     std::vector<unsigned char> buf;
@@ -271,10 +322,11 @@ FrameRecord DatasetWriter::writeFrame(const FrameRecord& meta, const FrameImages
     return buf;
   };
   const std::string& id = meta.frame_id;
+  const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
   if (!images.rgb.empty()) {
     cv::Mat bgr;
     cv::cvtColor(images.rgb, bgr, cv::COLOR_RGB2BGR);
-    put("rgb", "rgb/" + id + ".png", encode(".png", bgr, {}));
+    put("rgb", "rgb/" + id + ".png", encode(".png", bgr, png));
   }
   if (!images.depth_m.empty()) {
     put("depth", "depth/" + id + ".exr",
@@ -287,7 +339,7 @@ FrameRecord DatasetWriter::writeFrame(const FrameRecord& meta, const FrameImages
         mm.at<unsigned short>(v, u) = q > 65535.0 ? 0 : static_cast<unsigned short>(q);
       }
     }
-    put("depth_png", "depth/" + id + ".png", encode(".png", mm, {}));
+    put("depth_png", "depth/" + id + ".png", encode(".png", mm, png));
   }
   if (!images.normals_C.empty()) {
     cv::Mat n16(images.normals_C.size(), CV_16UC3);
@@ -295,20 +347,21 @@ FrameRecord DatasetWriter::writeFrame(const FrameRecord& meta, const FrameImages
       for (int u = 0; u < n16.cols; ++u) {
         const cv::Vec3f n = images.normals_C.at<cv::Vec3f>(v, u);
         const bool hit = images.depth_m.empty() || images.depth_m.at<float>(v, u) > 0.0f;
-        cv::Vec3w out(0, 0, 0);
+        cv::Vec3w o(0, 0, 0);
         if (hit) {
           // Stored R, G, B = x, y, z; OpenCV writes BGR, so the channels go in reversed.
-          for (int k = 0; k < 3; ++k) {
-            out[2 - k] = cv::saturate_cast<unsigned short>(std::lround((n[k] + 1.0) * 0.5 * 65535.0));
-          }
+          for (int k = 0; k < 3; ++k) o[2 - k] = cv::saturate_cast<unsigned short>(std::lround((n[k] + 1.0) * 0.5 * 65535.0));
         }
-        n16.at<cv::Vec3w>(v, u) = out;
+        n16.at<cv::Vec3w>(v, u) = o;
       }
     }
-    put("normals", "normals/" + id + ".png", encode(".png", n16, {}));
+    put("normals", "normals/" + id + ".png", encode(".png", n16, png));
   }
-  if (!images.semantic.empty()) put("semantic", "semantic/" + id + ".png", encode(".png", images.semantic, {}));
+  if (!images.semantic.empty()) put("semantic", "semantic/" + id + ".png", encode(".png", images.semantic, png));
+  return out;
+}
 
+std::string frameLine(const FrameRecord& rec) {
   const Eigen::Matrix4d M = rec.T_W_C.matrix();
   const Eigen::Quaterniond q(rec.T_W_C.linear());
   ojson line;
@@ -324,18 +377,87 @@ FrameRecord DatasetWriter::writeFrame(const FrameRecord& meta, const FrameImages
   line["T_W_C"] = T;
   line["q_W_C"] = {q.x(), q.y(), q.z(), q.w()};
   ojson files = ojson::object();
-  for (const auto& [modality, e] : rec.files) {
-    files[modality] = {{"path", e.path}, {"bytes", e.bytes}, {"sha256", e.sha256}};
-  }
+  for (const auto& [modality, e] : rec.files) files[modality] = {{"path", e.path}, {"bytes", e.bytes}, {"sha256", e.sha256}};
   line["files"] = files;
-  char pose[256];
+  return line.dump();
+}
+
+std::string poseLine(const FrameRecord& rec) {
+  const Eigen::Quaterniond q(rec.T_W_C.linear());
   const Eigen::Vector3d t = rec.T_W_C.translation();
-  std::snprintf(pose, sizeof(pose), "%s %.9g %.9g %.9g %.9g %.9g %.9g %.9g", rec.frame_id.c_str(), t.x(), t.y(),
-                t.z(), q.x(), q.y(), q.z(), q.w());
-  appendLineDurable(dir / "poses.txt", pose);
-  // Last: a frame counts as written only once its line is in frames.jsonl.
-  appendLineDurable(dir / "frames.jsonl", line.dump());
-  return rec;
+  char pose[256];
+  std::snprintf(pose, sizeof(pose), "%s %.9g %.9g %.9g %.9g %.9g %.9g %.9g", rec.frame_id.c_str(), t.x(), t.y(), t.z(),
+                q.x(), q.y(), q.z(), q.w());
+  return pose;
+}
+
+FrameRecord DatasetWriter::commitFrame(const EncodedFrame& frame) {
+  if (scene_.empty()) throw IoError("DatasetWriter::commitFrame: no scene begun");
+  const fs::path dir = root_ / scene_;
+  for (const auto& [rel, bytes] : frame.payloads) writeFileAtomic(dir / rel, bytes.data(), bytes.size());
+  appendLineDurable(dir / (tag_.empty() ? "poses.txt" : "poses." + tag_ + ".txt"), poseLine(frame.record));
+  // Last: a frame counts as written only once its line is in the frames manifest.
+  appendLineDurable(dir / (tag_.empty() ? "frames.jsonl" : "frames." + tag_ + ".jsonl"), frameLine(frame.record));
+  return frame.record;
+}
+
+FrameRecord DatasetWriter::writeFrame(const FrameRecord& meta, const FrameImages& images) {
+  return commitFrame(encodeFrame(meta, images));
+}
+
+std::size_t mergeShards(const fs::path& root) {
+  const DatasetReader reader(root);
+  std::size_t total = 0;
+  for (const std::string& scene : reader.info().scenes) {
+    const fs::path dir = root / scene;
+    std::vector<fs::path> frame_files, pose_files;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("frames.shard-", 0) == 0 && e.path().extension() == ".jsonl") frame_files.push_back(e.path());
+      if (name.rfind("poses.shard-", 0) == 0 && e.path().extension() == ".txt") pose_files.push_back(e.path());
+    }
+    if (frame_files.empty()) continue;
+    std::map<std::string, std::string> frames, poses;
+    for (const fs::path& f : frame_files) {
+      repairManifest(f);
+      const std::string text = readTextFile(f);
+      std::size_t start = 0;
+      while (start < text.size()) {
+        const std::size_t end = text.find('\n', start);
+        const std::string line = text.substr(start, end - start);
+        start = end + 1;
+        if (line.empty()) continue;
+        const std::string id = json::parse(line).at("frame_id").get<std::string>();
+        if (!frames.emplace(id, line).second) throw IoError(f.string() + ": frame " + id + " is listed by two shards");
+      }
+    }
+    for (const fs::path& f : pose_files) {
+      const std::string text = readTextFile(f);
+      std::size_t start = 0;
+      while (start < text.size()) {
+        const std::size_t end = text.find('\n', start);
+        if (end == std::string::npos) break;  // a torn pose line belongs to an unlisted frame
+        const std::string line = text.substr(start, end - start);
+        start = end + 1;
+        poses.emplace(line.substr(0, line.find(' ')), line);
+      }
+    }
+    std::string frames_text, poses_text;
+    for (const auto& [id, line] : frames) {
+      frames_text += line + "\n";
+      const auto it = poses.find(id);
+      if (it == poses.end()) throw IoError(dir.string() + ": frame " + id + " has no pose line");
+      poses_text += it->second + "\n";
+    }
+    const std::string old_frames = fs::exists(dir / "frames.jsonl") ? readTextFile(dir / "frames.jsonl") : std::string();
+    if (!old_frames.empty()) throw IoError(dir.string() + ": frames.jsonl is not empty; merge into a fresh dataset");
+    writeFileAtomic(dir / "poses.txt", poses_text);
+    writeFileAtomic(dir / "frames.jsonl", frames_text);
+    for (const fs::path& f : frame_files) fs::remove(f);
+    for (const fs::path& f : pose_files) fs::remove(f);
+    total += frames.size();
+  }
+  return total;
 }
 
 }  // namespace autoland::io

@@ -78,18 +78,41 @@ struct FrameImages {
   cv::Mat semantic;   // CV_8UC1 class ids
 };
 
+// One frame's files, encoded in memory (PNG, EXR) with their hashes: the expensive part, safe to run
+// on several threads at once.
+struct EncodedFrame {
+  FrameRecord record;  // with files filled in
+  std::vector<std::pair<std::string, std::vector<unsigned char>>> payloads;  // relative path, bytes
+};
+EncodedFrame encodeFrame(const FrameRecord& meta, const FrameImages& images);
+
+// The frames.jsonl line of a record, and its poses.txt line.
+std::string frameLine(const FrameRecord& record);
+std::string poseLine(const FrameRecord& record);
+
+// Sorted frame_ids of the complete lines of a manifest; a torn last line (an interrupted append) is cut
+// off the file. Missing file: empty.
+std::vector<std::string> repairManifest(const std::filesystem::path& manifest);
+
 class DatasetWriter {
  public:
   // Creates root and writes dataset.json. extra_json is a JSON object whose keys are added to
-  // dataset.json (sweep, seed, renderer settings, ...).
+  // dataset.json (sweep, seed, renderer settings, ...). Scenes already listed in an existing
+  // dataset.json are kept.
   DatasetWriter(const std::filesystem::path& root, const PinholeCamera& camera,
                 const std::string& generator, const std::string& extra_json);
 
-  // Starts a scene: its directory, scene.json (the recipe) and an empty frames.jsonl and poses.txt.
-  void beginScene(const std::string& scene_id, const std::string& scene_json);
+  // Starts a scene: its directories, scene.json (the recipe), and its manifest: frames.jsonl and
+  // poses.txt, or frames.<tag>.jsonl and poses.<tag>.txt for a shard (tag e.g. "shard-2-of-4"). With
+  // resume the manifest is kept (a torn last line cut off) and the ids of its frames are returned;
+  // without, it starts empty.
+  std::vector<std::string> beginScene(const std::string& scene_id, const std::string& scene_json,
+                                      bool resume = false, const std::string& tag = "");
 
-  // Writes every image of the frame (temporary name, then rename), then appends the frame's line to
-  // frames.jsonl and poses.txt. Returns the record with the files' sizes and hashes.
+  // Writes the frame's files (temporary name, then rename), then appends its line to poses and, last,
+  // to the frames manifest. Returns the record.
+  FrameRecord commitFrame(const EncodedFrame& frame);
+  // encodeFrame + commitFrame.
   FrameRecord writeFrame(const FrameRecord& meta, const FrameImages& images);
 
  private:
@@ -100,6 +123,12 @@ class DatasetWriter {
   std::string extra_json_;
   std::vector<std::string> scenes_;
   std::string scene_;
+  std::string tag_;
 };
+
+// Joins the shard manifests of every scene (frames.shard-*.jsonl, poses.shard-*.txt) into frames.jsonl and
+// poses.txt in frame_id order, refusing a frame listed twice; then removes the shard manifests. Returns
+// the number of frames. Throws IoError.
+std::size_t mergeShards(const std::filesystem::path& root);
 
 }  // namespace autoland::io

@@ -1,0 +1,101 @@
+// `autoland render`: the views of a sweep over a scene, rendered and written as a dataset in the
+// conventions' format; resumable, shardable, deterministic.
+#pragma once
+
+#include <autoland/core/camera.hpp>
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace autoland::scenes {
+class Scene;
+}
+
+namespace autoland::datasets {
+
+class EmbreeRenderer;
+
+// The paper's sweep: tilt 0..55 step 5, pan 0..315 step 45, height 10..30 step 5 (480 views a position).
+// quick: tilt {0, 30}, pan {0, 90}, height {15, 25} (8 views a position), for demos and CI.
+struct Sweep {
+  std::string name;
+  std::vector<double> heights_m;
+  std::vector<double> tilts_deg;
+  std::vector<double> pans_deg;
+  static Sweep paper();
+  static Sweep quick();
+  static Sweep byName(const std::string& name);  // throws std::invalid_argument
+  std::size_t viewsPerPosition() const { return heights_m.size() * tilts_deg.size() * pans_deg.size(); }
+};
+
+// --shard K/N, 1 <= K <= N: the K-th of N disjoint slices (view i belongs to shard i mod N + 1).
+struct ShardSpec {
+  int k = 1;
+  int n = 1;
+  static ShardSpec parse(const std::string& text);  // throws std::invalid_argument on "5/4", "0/2", "x"
+  bool owns(std::size_t index) const { return static_cast<int>(index % static_cast<std::size_t>(n)) == k - 1; }
+  bool whole() const { return n == 1; }
+  std::string tag() const { return "shard-" + std::to_string(k) + "-of-" + std::to_string(n); }
+};
+
+struct ViewPlan {
+  int position = 0;
+  double x_m = 0.0, y_m = 0.0, height_m = 0.0, tilt_deg = 0.0, pan_deg = 0.0;
+  std::string frame_id;
+  Eigen::Isometry3d T_W_C = Eigen::Isometry3d::Identity();
+};
+
+struct Placement {
+  std::vector<ViewPlan> views;  // in frame_id order
+  int positions_moved = 0;      // positions resampled to keep the clearance
+  int views_dropped = 0;        // views left out because no position kept the clearance
+  std::vector<std::string> notes;
+};
+
+// Positions sampled uniformly over the scene's ground (margin_m inside its edge) from the seed; a view's
+// camera sits height_m above the bare terrain under it. A position where a camera would be closer than
+// clearance_m to any geometry is resampled (up to 20 times), then its remaining bad views are dropped.
+Placement planViews(const EmbreeRenderer& renderer, const scenes::Scene& scene, const Sweep& sweep,
+                    int positions, std::uint64_t seed, double clearance_m = 2.0, double margin_m = 10.0);
+
+struct RenderJob {
+  std::filesystem::path scene_dir;
+  std::filesystem::path out;
+  std::string scene_id;          // default: the scene directory's name
+  std::string sweep = "quick";
+  int positions = 2;
+  std::uint64_t seed = 1;
+  ShardSpec shard;
+  std::string backend = "embree";  // embree or egl
+  std::string isa = "auto";
+  PinholeCamera camera = PinholeCamera::defaultCamera();
+  int batch = 8;                 // views rendered and encoded together (in parallel)
+};
+
+struct RenderSummary {
+  std::string scene_id;
+  std::size_t planned = 0;   // views of this shard
+  std::size_t skipped = 0;   // already complete (resume)
+  std::size_t rendered = 0;
+  int positions_moved = 0;
+  int views_dropped = 0;
+  double seconds = 0.0;
+};
+
+using RenderProgress = std::function<void(std::size_t done, std::size_t total, double seconds)>;
+
+// Throws io::IoError (files, a full disk) or std::invalid_argument (parameters); what was written before
+// stays valid: a frame is listed only when all of its files are complete.
+RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress = {});
+
+// `autoland dataset verify`: every listed file exists with its size and hash, decodes, and has the right
+// size and type; missing, extra, corrupt and duplicated frames, unmerged shards and stray temporary files
+// are reported. Empty = the dataset is whole.
+std::vector<std::string> verifyDataset(const std::filesystem::path& root);
+
+}  // namespace autoland::datasets

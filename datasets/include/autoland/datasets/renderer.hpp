@@ -1,0 +1,96 @@
+// Rendering one view of a scene: RGB, planar depth, camera-frame normals, classes and instances.
+// Two backends behind one interface: Embree ray tracing (the reference, with shadows and textures) and
+// OpenGL rasterisation through EGL (headless; Mesa's llvmpipe without a GPU).
+#pragma once
+
+#include <autoland/core/camera.hpp>
+#include <autoland/scenes/scene.hpp>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace autoland::datasets {
+
+struct RenderedFrame {
+  cv::Mat rgb;        // CV_8UC3, RGB order, sRGB
+  cv::Mat depth_m;    // CV_32FC1 planar depth z_C, 0 = no hit
+  cv::Mat normals_C;  // CV_32FC3 unit normals in the camera frame facing the camera, 0 = no hit
+  cv::Mat semantic;   // CV_8UC1 class ids, Sky (3) where no hit
+  cv::Mat instance;   // CV_32SC1 instance ids, 0 where no hit
+};
+
+// Surface look per instance: the class's albedo and a procedural texture (asphalt, concrete, soil, grass,
+// foliage, metal, rock), so that texture-based detectors see a real signal.
+enum class Material : std::uint8_t { kSoil, kGrass, kAsphalt, kConcrete, kRock, kFoliage, kBark, kMetal, kPaint };
+Material materialFor(std::uint8_t class_id, const std::string& kind);
+
+struct LightSettings {
+  double sun_azimuth_deg = 135.0;   // from +x toward +y
+  double sun_elevation_deg = 55.0;  // above the horizon
+  bool shadows = true;              // hard shadows by shadow rays (Embree)
+};
+
+class FrameRenderer {
+ public:
+  virtual ~FrameRenderer() = default;
+  virtual std::string backend() const = 0;
+  // Thread-safe: several views may render at once.
+  virtual void render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const = 0;
+};
+
+// Embree 3. The scene is built once; settings are pinned (ISA, build quality) so that the same machine
+// gives the same pixels. Thread-safe render().
+class EmbreeRenderer final : public FrameRenderer {
+ public:
+  // isa: "auto" (the best the CPU has among avx2 and sse4.2, chosen once and reported) or an Embree ISA
+  // name. materials: one per instance id (index = instance), or empty for class defaults.
+  EmbreeRenderer(const scenes::Scene& scene, std::vector<Material> materials, const LightSettings& light,
+                 const std::string& isa = "auto");
+  ~EmbreeRenderer() override;
+  EmbreeRenderer(const EmbreeRenderer&) = delete;
+  EmbreeRenderer& operator=(const EmbreeRenderer&) = delete;
+
+  std::string backend() const override { return "embree"; }
+  void render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const override;
+
+  std::string isa() const { return isa_; }
+  std::string buildQuality() const { return "high"; }
+  std::string embreeVersion() const;
+
+  // Height of the bare terrain (class Terrain only) under (x, y); NaN where there is none.
+  double terrainHeight(double x, double y) const;
+  // True when no geometry lies within radius_m of p (checked along 26 directions).
+  bool clearOfGeometry(const Eigen::Vector3d& p_W, double radius_m) const;
+
+  // Primary-ray kernels for the benchmark: depth only, packets of 8 or one ray at a time.
+  std::size_t castPrimaryPackets(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, cv::Mat& depth) const;
+  std::size_t castPrimarySingle(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, cv::Mat& depth) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string isa_;
+};
+
+// OpenGL ES 3 through EGL, headless: depth, normals, classes and a simply shaded RGB (no shadows, no
+// texture). One GL context per renderer; render() serialises on it.
+class EglRenderer final : public FrameRenderer {
+ public:
+  explicit EglRenderer(const scenes::Scene& scene, const LightSettings& light);
+  ~EglRenderer() override;
+  EglRenderer(const EglRenderer&) = delete;
+  EglRenderer& operator=(const EglRenderer&) = delete;
+  std::string backend() const override { return "egl"; }
+  void render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const override;
+  std::string glRenderer() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace autoland::datasets

@@ -1,0 +1,389 @@
+#include <autoland/datasets/renderer.hpp>
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace autoland::datasets {
+
+Material materialFor(std::uint8_t class_id, const std::string& kind) {
+  switch (static_cast<SemanticClass>(class_id)) {
+    case SemanticClass::kTerrain: return kind == "grass" ? Material::kGrass : Material::kSoil;
+    case SemanticClass::kTrees: return kind.find("tree") != std::string::npos ? Material::kFoliage : Material::kBark;
+    case SemanticClass::kFlora: return Material::kGrass;
+    case SemanticClass::kRoads: return kind == "sidewalk" ? Material::kConcrete : Material::kAsphalt;
+    case SemanticClass::kRocks: return Material::kRock;
+    case SemanticClass::kHouses: return Material::kConcrete;
+    case SemanticClass::kCars: return Material::kPaint;
+    case SemanticClass::kOther: return Material::kMetal;
+    default: return Material::kSoil;
+  }
+}
+
+namespace {
+
+std::uint32_t hash3(std::int32_t x, std::int32_t y, std::int32_t z, std::uint32_t seed) {
+  std::uint32_t h = seed ^ 0x9E3779B9u;
+  for (std::uint32_t v : {static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), static_cast<std::uint32_t>(z)}) {
+    h ^= v + 0x7F4A7C15u + (h << 6) + (h >> 2);
+    h *= 0x85EBCA6Bu;
+    h ^= h >> 13;
+  }
+  return h;
+}
+
+// Value noise in [0, 1] at scale `cell` metres (trilinear, smoothstep).
+float noise(const Eigen::Vector3f& p, float cell, std::uint32_t seed) {
+  const Eigen::Vector3f q = p / cell;
+  const float fx = std::floor(q.x()), fy = std::floor(q.y()), fz = std::floor(q.z());
+  const auto ix = static_cast<std::int32_t>(fx), iy = static_cast<std::int32_t>(fy), iz = static_cast<std::int32_t>(fz);
+  auto s = [](float t) { return t * t * (3.0f - 2.0f * t); };
+  const float tx = s(q.x() - fx), ty = s(q.y() - fy), tz = s(q.z() - fz);
+  float acc = 0.0f;
+  for (int c = 0; c < 8; ++c) {
+    const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
+    const float w = (dx ? tx : 1 - tx) * (dy ? ty : 1 - ty) * (dz ? tz : 1 - tz);
+    acc += w * static_cast<float>(hash3(ix + dx, iy + dy, iz + dz, seed) & 0xFFFFFF) / 16777215.0f;
+  }
+  return acc;
+}
+
+struct MaterialLook {
+  Eigen::Vector3f albedo;  // linear RGB
+  float fine_cell, fine_amp, coarse_cell, coarse_amp;
+};
+
+MaterialLook look(Material m) {
+  switch (m) {
+    case Material::kSoil: return {{0.28f, 0.20f, 0.13f}, 0.15f, 0.30f, 3.0f, 0.20f};
+    case Material::kGrass: return {{0.13f, 0.28f, 0.07f}, 0.05f, 0.35f, 2.0f, 0.25f};
+    case Material::kAsphalt: return {{0.085f, 0.085f, 0.095f}, 0.08f, 0.25f, 2.0f, 0.10f};
+    case Material::kConcrete: return {{0.46f, 0.44f, 0.41f}, 0.05f, 0.10f, 0.7f, 0.20f};
+    case Material::kRock: return {{0.38f, 0.35f, 0.31f}, 0.10f, 0.25f, 0.8f, 0.15f};
+    case Material::kFoliage: return {{0.06f, 0.19f, 0.05f}, 0.15f, 0.40f, 1.0f, 0.20f};
+    case Material::kBark: return {{0.20f, 0.14f, 0.09f}, 0.05f, 0.30f, 0.5f, 0.10f};
+    case Material::kMetal: return {{0.55f, 0.56f, 0.58f}, 0.50f, 0.05f, 2.0f, 0.05f};
+    case Material::kPaint: return {{0.50f, 0.10f, 0.08f}, 0.30f, 0.04f, 2.0f, 0.04f};
+  }
+  return {{0.3f, 0.3f, 0.3f}, 1.0f, 0.0f, 1.0f, 0.0f};
+}
+
+float srgbEncode(float linear) {
+  const float c = std::min(1.0f, std::max(0.0f, linear));
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+unsigned char toByte(float srgb) { return static_cast<unsigned char>(std::lround(srgb * 255.0f)); }
+
+}  // namespace
+
+struct EmbreeRenderer::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  RTCScene terrain = nullptr;
+  std::vector<std::uint8_t> semantic;
+  std::vector<std::int32_t> instance;
+  std::vector<Material> materials;  // by instance
+  Eigen::Vector3f sun_W;
+  bool shadows = true;
+  float top_z = 0.0f;
+
+  RTCScene build(const scenes::Scene& s, bool terrain_only) {
+    RTCScene sc = rtcNewScene(device);
+    rtcSetSceneBuildQuality(sc, RTC_BUILD_QUALITY_HIGH);
+    rtcSetSceneFlags(sc, RTC_SCENE_FLAG_ROBUST);
+    std::vector<std::uint32_t> tri_ids;
+    for (std::uint32_t t = 0; t < s.triangleCount(); ++t) {
+      if (!terrain_only || s.semantic()[t] == static_cast<std::uint8_t>(SemanticClass::kTerrain)) tri_ids.push_back(t);
+    }
+    if (!tri_ids.empty()) {
+      RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+      // Embree may read 16 bytes at the last vertex: one spare float3.
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                            3 * sizeof(float), s.vertices().size() + 1));
+      for (std::size_t i = 0; i < s.vertices().size(); ++i) {
+        v[3 * i] = s.vertices()[i].x();
+        v[3 * i + 1] = s.vertices()[i].y();
+        v[3 * i + 2] = s.vertices()[i].z();
+      }
+      v[3 * s.vertices().size()] = v[3 * s.vertices().size() + 1] = v[3 * s.vertices().size() + 2] = 0.0f;
+      auto* idx = static_cast<std::uint32_t*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), tri_ids.size()));
+      for (std::size_t k = 0; k < tri_ids.size(); ++k) {
+        for (int c = 0; c < 3; ++c) idx[3 * k + c] = s.triangles()[tri_ids[k]][c];
+      }
+      rtcCommitGeometry(g);
+      rtcAttachGeometry(sc, g);
+      rtcReleaseGeometry(g);
+    }
+    rtcCommitScene(sc);
+    return sc;
+  }
+};
+
+EmbreeRenderer::EmbreeRenderer(const scenes::Scene& scene, std::vector<Material> materials, const LightSettings& light,
+                               const std::string& isa)
+    : impl_(std::make_unique<Impl>()) {
+  if (scene.triangleCount() == 0) throw std::invalid_argument("EmbreeRenderer: the scene has no triangles");
+  isa_ = isa;
+  if (isa_ == "auto") isa_ = __builtin_cpu_supports("avx2") ? "avx2" : "sse4.2";
+  const std::string config = "isa=" + isa_ + ",verbose=0";
+  impl_->device = rtcNewDevice(config.c_str());
+  if (!impl_->device) throw std::runtime_error("EmbreeRenderer: cannot create an Embree device with '" + config + "'");
+  impl_->semantic = scene.semantic();
+  impl_->instance = scene.instance();
+  impl_->materials = std::move(materials);
+  if (impl_->materials.empty()) {
+    impl_->materials.assign(scene.objects().size() + 1, Material::kSoil);
+    for (const auto& o : scene.objects()) impl_->materials[o.instance] = materialFor(o.class_id, o.kind);
+  }
+  const double az = light.sun_azimuth_deg * M_PI / 180.0, el = light.sun_elevation_deg * M_PI / 180.0;
+  impl_->sun_W = Eigen::Vector3f(static_cast<float>(std::cos(el) * std::cos(az)),
+                                 static_cast<float>(std::cos(el) * std::sin(az)), static_cast<float>(std::sin(el)));
+  impl_->shadows = light.shadows;
+  impl_->top_z = scene.bounds().max().z();
+  impl_->scene = impl_->build(scene, false);
+  impl_->terrain = impl_->build(scene, true);
+  if (rtcGetDeviceError(impl_->device) != RTC_ERROR_NONE) throw std::runtime_error("EmbreeRenderer: Embree failed to build the scene");
+}
+
+EmbreeRenderer::~EmbreeRenderer() {
+  if (impl_->scene) rtcReleaseScene(impl_->scene);
+  if (impl_->terrain) rtcReleaseScene(impl_->terrain);
+  if (impl_->device) rtcReleaseDevice(impl_->device);
+}
+
+std::string EmbreeRenderer::embreeVersion() const {
+  return std::to_string(rtcGetDeviceProperty(impl_->device, RTC_DEVICE_PROPERTY_VERSION_MAJOR)) + "." +
+         std::to_string(rtcGetDeviceProperty(impl_->device, RTC_DEVICE_PROPERTY_VERSION_MINOR)) + "." +
+         std::to_string(rtcGetDeviceProperty(impl_->device, RTC_DEVICE_PROPERTY_VERSION_PATCH));
+}
+
+namespace {
+
+struct RayPacket {
+  alignas(32) int valid[8];
+  RTCRayHit8 rh;
+};
+
+void setupPrimary(RayPacket& p, const PinholeCamera& cam, const Eigen::Matrix3f& R, const Eigen::Vector3f& o, int u0,
+                  int v) {
+  for (int k = 0; k < 8; ++k) {
+    const int u = u0 + k;
+    p.valid[k] = u < cam.width ? -1 : 0;
+    const Eigen::Vector3f d = R * Eigen::Vector3f(static_cast<float>((u - cam.cx) / cam.fx),
+                                                  static_cast<float>((v - cam.cy) / cam.fy), 1.0f);
+    p.rh.ray.org_x[k] = o.x();
+    p.rh.ray.org_y[k] = o.y();
+    p.rh.ray.org_z[k] = o.z();
+    p.rh.ray.dir_x[k] = d.x();
+    p.rh.ray.dir_y[k] = d.y();
+    p.rh.ray.dir_z[k] = d.z();
+    p.rh.ray.tnear[k] = 0.0f;
+    p.rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
+    p.rh.ray.time[k] = 0.0f;
+    p.rh.ray.mask[k] = 0xFFFFFFFFu;
+    p.rh.ray.id[k] = static_cast<unsigned>(k);
+    p.rh.ray.flags[k] = 0;
+    p.rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    p.rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+}  // namespace
+
+void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const {
+  const int w = cam.width, h = cam.height;
+  out.rgb.create(h, w, CV_8UC3);
+  out.depth_m.create(h, w, CV_32FC1);
+  out.normals_C.create(h, w, CV_32FC3);
+  out.semantic.create(h, w, CV_8UC1);
+  out.instance.create(h, w, CV_32SC1);
+  const Eigen::Matrix3f R = T_W_C.linear().cast<float>();
+  const Eigen::Matrix3f Rt = R.transpose();
+  const Eigen::Vector3f o = T_W_C.translation().cast<float>();
+  const Eigen::Vector3f sun = impl_->sun_W;
+  const Impl& im = *impl_;
+  for (int v = 0; v < h; ++v) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    for (int u0 = 0; u0 < w; u0 += 8) {
+      RayPacket p;
+      setupPrimary(p, cam, R, o, u0, v);
+      rtcIntersect8(p.valid, im.scene, &ctx, &p.rh);
+      // Shadow rays from the lit side of every hit.
+      alignas(32) int svalid[8];
+      RTCRay8 shadow;
+      Eigen::Vector3f n_face[8];
+      for (int k = 0; k < 8; ++k) {
+        svalid[k] = 0;
+        if (!p.valid[k] || p.rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+        Eigen::Vector3f n(p.rh.hit.Ng_x[k], p.rh.hit.Ng_y[k], p.rh.hit.Ng_z[k]);
+        const Eigen::Vector3f d(p.rh.ray.dir_x[k], p.rh.ray.dir_y[k], p.rh.ray.dir_z[k]);
+        n.normalize();
+        if (n.dot(d) > 0.0f) n = -n;
+        n_face[k] = n;
+        if (!im.shadows || n.dot(sun) <= 0.0f) continue;
+        const float t = p.rh.ray.tfar[k];
+        const Eigen::Vector3f x = o + t * d + n * (1e-3f + 1e-4f * t);
+        svalid[k] = -1;
+        shadow.org_x[k] = x.x();
+        shadow.org_y[k] = x.y();
+        shadow.org_z[k] = x.z();
+        shadow.dir_x[k] = sun.x();
+        shadow.dir_y[k] = sun.y();
+        shadow.dir_z[k] = sun.z();
+        shadow.tnear[k] = 0.0f;
+        shadow.tfar[k] = std::numeric_limits<float>::infinity();
+        shadow.time[k] = 0.0f;
+        shadow.mask[k] = 0xFFFFFFFFu;
+        shadow.id[k] = static_cast<unsigned>(k);
+        shadow.flags[k] = 0;
+      }
+      bool any_shadow = false;
+      for (int k = 0; k < 8; ++k) any_shadow |= svalid[k] != 0;
+      if (any_shadow) rtcOccluded8(svalid, im.scene, &ctx, &shadow);
+      for (int k = 0; k < 8; ++k) {
+        const int u = u0 + k;
+        if (u >= w) break;
+        const Eigen::Vector3f d(p.rh.ray.dir_x[k], p.rh.ray.dir_y[k], p.rh.ray.dir_z[k]);
+        if (p.rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+          out.depth_m.at<float>(v, u) = 0.0f;
+          out.normals_C.at<cv::Vec3f>(v, u) = cv::Vec3f(0, 0, 0);
+          out.semantic.at<unsigned char>(v, u) = static_cast<unsigned char>(SemanticClass::kSky);
+          out.instance.at<int>(v, u) = 0;
+          const float up = std::max(0.0f, d.normalized().z());
+          const Eigen::Vector3f sky = Eigen::Vector3f(0.72f, 0.82f, 0.95f) * (1 - up) + Eigen::Vector3f(0.30f, 0.50f, 0.88f) * up;
+          out.rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(toByte(srgbEncode(sky.x())), toByte(srgbEncode(sky.y())), toByte(srgbEncode(sky.z())));
+          continue;
+        }
+        const unsigned prim = p.rh.hit.primID[k];
+        const float t = p.rh.ray.tfar[k];
+        out.depth_m.at<float>(v, u) = t;  // the ray's z_C component is 1: t is the planar depth
+        const Eigen::Vector3f n = n_face[k];
+        const Eigen::Vector3f n_C = Rt * n;
+        out.normals_C.at<cv::Vec3f>(v, u) = cv::Vec3f(n_C.x(), n_C.y(), n_C.z());
+        out.semantic.at<unsigned char>(v, u) = im.semantic[prim];
+        const std::int32_t inst = im.instance[prim];
+        out.instance.at<int>(v, u) = inst;
+        // Shading: sun (with its shadow) and sky light on a textured albedo.
+        const Material mat = inst >= 0 && static_cast<std::size_t>(inst) < im.materials.size() ? im.materials[inst] : Material::kSoil;
+        const MaterialLook lk = look(mat);
+        const Eigen::Vector3f x = o + t * d;
+        const std::uint32_t seed = static_cast<std::uint32_t>(mat) * 7919u;
+        float tex = 1.0f + lk.fine_amp * (2.0f * noise(x, lk.fine_cell, seed) - 1.0f) +
+                    lk.coarse_amp * (2.0f * noise(x, lk.coarse_cell, seed + 1) - 1.0f);
+        Eigen::Vector3f albedo = lk.albedo * tex;
+        if (mat == Material::kPaint || mat == Material::kRock) {
+          // Per-object colour: cars get a paint colour, rocks a tint.
+          const std::uint32_t hh = hash3(inst, 0, 0, 99);
+          const Eigen::Vector3f tint(0.6f + 0.8f * ((hh & 255) / 255.0f), 0.6f + 0.8f * (((hh >> 8) & 255) / 255.0f),
+                                     0.6f + 0.8f * (((hh >> 16) & 255) / 255.0f));
+          albedo = albedo.cwiseProduct(mat == Material::kPaint ? tint : Eigen::Vector3f::Constant(0.85f) + 0.15f * (tint - Eigen::Vector3f::Constant(1.0f)));
+        }
+        const float cos_sun = std::max(0.0f, n.dot(sun));
+        const bool lit = cos_sun > 0.0f && (!im.shadows || (svalid[k] && shadow.tfar[k] >= 0.0f));
+        const float irradiance = (lit ? 2.6f * cos_sun : 0.0f) + 0.45f * (0.6f + 0.4f * n.z());
+        const Eigen::Vector3f c = albedo * irradiance;
+        out.rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(toByte(srgbEncode(c.x())), toByte(srgbEncode(c.y())), toByte(srgbEncode(c.z())));
+      }
+    }
+  }
+}
+
+double EmbreeRenderer::terrainHeight(double x, double y) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh{};
+  rh.ray.org_x = static_cast<float>(x);
+  rh.ray.org_y = static_cast<float>(y);
+  rh.ray.org_z = impl_->top_z + 10.0f;
+  rh.ray.dir_x = 0.0f;
+  rh.ray.dir_y = 0.0f;
+  rh.ray.dir_z = -1.0f;
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->terrain, &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::numeric_limits<double>::quiet_NaN();
+  return static_cast<double>(rh.ray.org_z) - rh.ray.tfar;
+}
+
+bool EmbreeRenderer::clearOfGeometry(const Eigen::Vector3d& p, double radius) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (!dx && !dy && !dz) continue;
+        const Eigen::Vector3f d = Eigen::Vector3f(static_cast<float>(dx), static_cast<float>(dy), static_cast<float>(dz)).normalized();
+        RTCRay r{};
+        r.org_x = static_cast<float>(p.x());
+        r.org_y = static_cast<float>(p.y());
+        r.org_z = static_cast<float>(p.z());
+        r.dir_x = d.x();
+        r.dir_y = d.y();
+        r.dir_z = d.z();
+        r.tnear = 0.0f;
+        r.tfar = static_cast<float>(radius);
+        r.mask = 0xFFFFFFFFu;
+        rtcOccluded1(impl_->scene, &ctx, &r);
+        if (r.tfar < 0.0f) return false;
+      }
+    }
+  }
+  return true;
+}
+
+std::size_t EmbreeRenderer::castPrimaryPackets(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, cv::Mat& depth) const {
+  depth.create(cam.height, cam.width, CV_32FC1);
+  const Eigen::Matrix3f R = T_W_C.linear().cast<float>();
+  const Eigen::Vector3f o = T_W_C.translation().cast<float>();
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  for (int v = 0; v < cam.height; ++v) {
+    for (int u0 = 0; u0 < cam.width; u0 += 8) {
+      RayPacket p;
+      setupPrimary(p, cam, R, o, u0, v);
+      rtcIntersect8(p.valid, impl_->scene, &ctx, &p.rh);
+      for (int k = 0; k < 8 && u0 + k < cam.width; ++k) {
+        depth.at<float>(v, u0 + k) = p.rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID ? 0.0f : p.rh.ray.tfar[k];
+      }
+    }
+  }
+  return static_cast<std::size_t>(cam.width) * cam.height;
+}
+
+std::size_t EmbreeRenderer::castPrimarySingle(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, cv::Mat& depth) const {
+  depth.create(cam.height, cam.width, CV_32FC1);
+  const Eigen::Matrix3f R = T_W_C.linear().cast<float>();
+  const Eigen::Vector3f o = T_W_C.translation().cast<float>();
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  for (int v = 0; v < cam.height; ++v) {
+    for (int u = 0; u < cam.width; ++u) {
+      const Eigen::Vector3f d = R * Eigen::Vector3f(static_cast<float>((u - cam.cx) / cam.fx),
+                                                    static_cast<float>((v - cam.cy) / cam.fy), 1.0f);
+      RTCRayHit rh{};
+      rh.ray.org_x = o.x();
+      rh.ray.org_y = o.y();
+      rh.ray.org_z = o.z();
+      rh.ray.dir_x = d.x();
+      rh.ray.dir_y = d.y();
+      rh.ray.dir_z = d.z();
+      rh.ray.tnear = 0.0f;
+      rh.ray.tfar = std::numeric_limits<float>::infinity();
+      rh.ray.mask = 0xFFFFFFFFu;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(impl_->scene, &ctx, &rh);
+      depth.at<float>(v, u) = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? 0.0f : rh.ray.tfar;
+    }
+  }
+  return static_cast<std::size_t>(cam.width) * cam.height;
+}
+
+}  // namespace autoland::datasets

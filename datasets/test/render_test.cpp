@@ -1,0 +1,283 @@
+#include <autoland/core/pose.hpp>
+#include <autoland/datasets/render_job.hpp>
+#include <autoland/datasets/renderer.hpp>
+#include <autoland/io/dataset.hpp>
+#include <autoland/io/files.hpp>
+#include <autoland/scenes/scene.hpp>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace autoland::datasets {
+namespace {
+
+namespace fs = std::filesystem;
+const PinholeCamera kCam = PinholeCamera::defaultCamera();
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("autoland_render_test_" + std::to_string(::getpid())) / name;
+  fs::remove_all(p);
+  return p;
+}
+
+scenes::Scene analytic(const std::string& preset) { return scenes::generateScene(scenes::SceneParams::forPreset(preset)); }
+
+TEST(Embree, PlaneAtKnownHeightGivesExactDepthAndNormals) {
+  const scenes::Scene s = analytic("test-flat");  // ground z = 0, roof 10 m square, 6 m high at the origin
+  const EmbreeRenderer r(s, {}, LightSettings());
+  RenderedFrame f;
+  r.render(kCam, cameraPoseFromMount({-12.0, 0.0, 9.0}, 0.0, 0.0), f);  // ground only: 9 m below
+  int checked = 0;
+  for (int v = 0; v < kCam.height; v += 7) {
+    for (int u = 0; u < 200; u += 7) {  // the left part of the image sees only ground
+      ASSERT_NEAR(f.depth_m.at<float>(v, u), 9.0f, 1e-3f);
+      const cv::Vec3f n = f.normals_C.at<cv::Vec3f>(v, u);
+      EXPECT_NEAR(n[2], -1.0f, 1e-5f);  // up in the world is -z for a camera looking down
+      EXPECT_EQ(f.semantic.at<unsigned char>(v, u), static_cast<unsigned char>(SemanticClass::kTerrain));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_NEAR(r.terrainHeight(3.0, 3.0), 0.0, 1e-6);  // the roof is not terrain
+  EXPECT_FALSE(r.clearOfGeometry({0.0, 0.0, 6.5}, 2.0));
+  EXPECT_TRUE(r.clearOfGeometry({0.0, 0.0, 12.0}, 2.0));
+}
+
+TEST(Embree, BoxOfAKnownClassGivesExactClassesAndDepth) {
+  const scenes::Scene s = analytic("test-flat");
+  const EmbreeRenderer r(s, {}, LightSettings());
+  RenderedFrame f;
+  r.render(kCam, cameraPoseFromMount({0.0, 0.0, 16.0}, 0.0, 0.0), f);
+  // The roof (x, y in [-5, 5]) is 10 m below: it spans +-320 * 5 / 10 = 160 px around the centre.
+  for (int v = 240 - 150; v <= 240 + 150; v += 10) {
+    for (int u = 320 - 150; u <= 320 + 150; u += 10) {
+      ASSERT_EQ(f.semantic.at<unsigned char>(v, u), static_cast<unsigned char>(SemanticClass::kHouses)) << u << "," << v;
+      ASSERT_NEAR(f.depth_m.at<float>(v, u), 10.0f, 1e-3f);
+    }
+  }
+  for (int v : {5, 474}) {
+    for (int u : {5, 634}) EXPECT_EQ(f.semantic.at<unsigned char>(v, u), static_cast<unsigned char>(SemanticClass::kTerrain));
+  }
+}
+
+TEST(Embree, RampNormalAngleWithinATenthOfADegree) {
+  const scenes::SceneParams p = scenes::SceneParams::forPreset("test-ramps");
+  const scenes::Scene s = scenes::generateScene(p);
+  const EmbreeRenderer r(s, {}, LightSettings());
+  const std::size_t n = p.ramp_angles_deg.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double y = (static_cast<double>(i) - 0.5 * (n - 1)) * 9.0;
+    const Eigen::Isometry3d T = cameraPoseFromMount({0.0, y, 10.0}, 0.0, 0.0);
+    RenderedFrame f;
+    r.render(kCam, T, f);
+    const cv::Vec3f nc = f.normals_C.at<cv::Vec3f>(240, 320);
+    const Eigen::Vector3d nw = T.linear() * Eigen::Vector3d(nc[0], nc[1], nc[2]);
+    EXPECT_NEAR(radToDeg(std::acos(nw.z())), p.ramp_angles_deg[i], 0.1);
+    // Planar depth: the point is on the ramp plane z = (x + 4) tan(a).
+    const float z = f.depth_m.at<float>(240, 320);
+    EXPECT_NEAR(10.0 - z, 4.0 * std::tan(degToRad(p.ramp_angles_deg[i])), 1e-3);
+  }
+}
+
+TEST(Sweep, PaperAndQuickAndShards) {
+  EXPECT_EQ(Sweep::paper().viewsPerPosition(), 480u);
+  EXPECT_EQ(Sweep::quick().viewsPerPosition(), 8u);
+  EXPECT_THROW(Sweep::byName("slow"), std::invalid_argument);
+  for (const char* bad : {"5/4", "0/2", "x", "1/0", "2", "-1/3", "1/2x"}) {
+    EXPECT_THROW(ShardSpec::parse(bad), std::invalid_argument) << bad;
+  }
+  const ShardSpec s = ShardSpec::parse("2/3");
+  EXPECT_EQ(s.k, 2);
+  EXPECT_EQ(s.n, 3);
+  // Disjoint and covering.
+  for (std::size_t i = 0; i < 30; ++i) {
+    int owners = 0;
+    for (int k = 1; k <= 3; ++k) owners += ShardSpec{k, 3}.owns(i);
+    EXPECT_EQ(owners, 1);
+  }
+}
+
+TEST(Sweep, PosesFollowTheMountConvention) {
+  scenes::SceneParams p = scenes::SceneParams::forPreset("test-flat");
+  const scenes::Scene s = scenes::generateScene(p);
+  const EmbreeRenderer r(s, {}, LightSettings());
+  const Placement plan = planViews(r, s, Sweep::paper(), 2, 3);
+  ASSERT_EQ(plan.views.size() + static_cast<std::size_t>(plan.views_dropped), 960u);
+  for (const ViewPlan& v : plan.views) {
+    const double t = degToRad(v.tilt_deg), pn = degToRad(v.pan_deg);
+    const Eigen::Vector3d axis = v.T_W_C.linear().col(2);
+    EXPECT_TRUE(axis.isApprox(Eigen::Vector3d(std::sin(t) * std::cos(pn), std::sin(t) * std::sin(pn), -std::cos(t)), 1e-9));
+    const Eigen::Vector3d up = -v.T_W_C.linear().col(1);  // image up
+    EXPECT_GT(up.dot(Eigen::Vector3d(std::cos(pn), std::sin(pn), 0.0)), 0.0);
+    EXPECT_NEAR(v.T_W_C.translation().z(), v.height_m, 1e-5);  // flat terrain at z = 0 (float rays)
+    EXPECT_TRUE(r.clearOfGeometry(v.T_W_C.translation(), 2.0));
+    EXPECT_EQ(v.frame_id, io::makeFrameId(v.position, v.height_m, v.tilt_deg, v.pan_deg));
+  }
+}
+
+fs::path smallScene() {
+  static const fs::path dir = [] {
+    const fs::path d = scratch("scene");
+    scenes::SceneParams p = scenes::SceneParams::forPreset("city-block");
+    p.size_m = 40.0;
+    scenes::writeScene(scenes::generateScene(p), d);
+    return d;
+  }();
+  return dir;
+}
+
+RenderJob smallJob(const fs::path& out) {
+  RenderJob j;
+  j.scene_dir = smallScene();
+  j.out = out;
+  j.scene_id = "small";
+  j.positions = 1;
+  return j;
+}
+
+TEST(RenderJob, DeterministicAndVerified) {
+  const fs::path a = scratch("det_a"), b = scratch("det_b");
+  const RenderSummary sa = runRenderJob(smallJob(a));
+  runRenderJob(smallJob(b));
+  EXPECT_EQ(sa.rendered, 8u);
+  EXPECT_EQ(io::readTextFile(a / "small" / "frames.jsonl"), io::readTextFile(b / "small" / "frames.jsonl"));
+  EXPECT_EQ(io::readTextFile(a / "dataset.json"), io::readTextFile(b / "dataset.json"));
+  EXPECT_TRUE(verifyDataset(a).empty());
+  // Re-running skips every frame and changes nothing.
+  const RenderSummary again = runRenderJob(smallJob(a));
+  EXPECT_EQ(again.skipped, 8u);
+  EXPECT_EQ(again.rendered, 0u);
+  EXPECT_EQ(io::readTextFile(a / "small" / "frames.jsonl"), io::readTextFile(b / "small" / "frames.jsonl"));
+  // The detector's reader takes it.
+  const io::DatasetReader reader(a);
+  const auto frames = reader.frames("small");
+  ASSERT_EQ(frames.size(), 8u);
+  EXPECT_EQ(reader.loadDepth("small", frames[0]).type(), CV_32FC1);
+}
+
+TEST(RenderJob, ShardsUnionEqualsTheWholeRender) {
+  const fs::path whole = scratch("whole"), sharded = scratch("sharded");
+  runRenderJob(smallJob(whole));
+  for (int k = 1; k <= 3; ++k) {
+    RenderJob j = smallJob(sharded);
+    j.shard = ShardSpec{k, 3};
+    runRenderJob(j);
+  }
+  EXPECT_FALSE(verifyDataset(sharded).empty());  // unmerged shards are reported
+  EXPECT_EQ(io::mergeShards(sharded), 8u);
+  EXPECT_TRUE(verifyDataset(sharded).empty());
+  for (const char* f : {"dataset.json", "small/frames.jsonl", "small/poses.txt", "small/scene.json"}) {
+    EXPECT_EQ(io::readTextFile(whole / f), io::readTextFile(sharded / f)) << f;
+  }
+}
+
+TEST(RenderJob, ResumeRedoesOnlyIncompleteFrames) {
+  const fs::path whole = scratch("resume_whole"), cut = scratch("resume_cut");
+  runRenderJob(smallJob(whole));
+  runRenderJob(smallJob(cut));
+  // Simulate a run killed while appending frame 6: a torn last line, and a stray temporary file.
+  const fs::path manifest = cut / "small" / "frames.jsonl";
+  std::string text = io::readTextFile(manifest);
+  std::size_t pos = 0;
+  for (int i = 0; i < 5; ++i) pos = text.find('\n', pos) + 1;
+  io::writeFileAtomic(manifest, text.substr(0, pos + 40));
+  const RenderSummary r = runRenderJob(smallJob(cut));
+  EXPECT_EQ(r.skipped, 5u);
+  EXPECT_EQ(r.rendered, 3u);
+  EXPECT_EQ(io::readTextFile(manifest), io::readTextFile(whole / "small" / "frames.jsonl"));
+  EXPECT_TRUE(verifyDataset(cut).empty());
+}
+
+TEST(Verify, CatchesTruncatedCorruptedMissingExtraAndDuplicated) {
+  const fs::path d = scratch("verify");
+  runRenderJob(smallJob(d));
+  const io::DatasetReader reader(d);
+  const auto frames = reader.frames("small");
+  const fs::path dir = d / "small";
+  const fs::path rgb = dir / frames[0].files.at("rgb").path;
+  const fs::path depth = dir / frames[1].files.at("depth").path;
+  const fs::path sem = dir / frames[2].files.at("semantic").path;
+  fs::resize_file(rgb, fs::file_size(rgb) / 2);
+  {
+    std::fstream f(depth, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(100);
+    f.put('\x5a');
+  }
+  fs::remove(sem);
+  io::writeFileAtomic(dir / "rgb" / "p09999_h10_t00_y000.png", std::string("x"));
+  const std::string line = io::readTextFile(dir / "frames.jsonl");
+  io::appendLineDurable(dir / "frames.jsonl", line.substr(0, line.find('\n')));
+  const auto problems = verifyDataset(d);
+  auto has = [&](const std::string& needle) {
+    for (const auto& p : problems) {
+      if (p.find(needle) != std::string::npos) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(has("truncated")) << ::testing::PrintToString(problems);
+  EXPECT_TRUE(has("corrupt"));
+  EXPECT_TRUE(has("missing"));
+  EXPECT_TRUE(has("extra file"));
+  EXPECT_TRUE(has("more than once"));
+}
+
+TEST(RenderJob, BadInputIsRefused) {
+  RenderJob j = smallJob(scratch("bad"));
+  j.scene_dir = scratch("no_scene");
+  EXPECT_THROW(runRenderJob(j), io::IoError);
+  j = smallJob(scratch("bad2"));
+  j.positions = 0;
+  EXPECT_THROW(runRenderJob(j), std::invalid_argument);
+  j = smallJob(scratch("bad3"));
+  j.sweep = "slow";
+  EXPECT_THROW(runRenderJob(j), std::invalid_argument);
+  const fs::path corrupt = scratch("corrupt_scene");
+  fs::create_directories(corrupt);
+  io::writeFileAtomic(corrupt / "scene.json", std::string("{}"));
+  io::writeFileAtomic(corrupt / "scene.ply", std::string("ply\nformat nonsense\n"));
+  j = smallJob(scratch("bad4"));
+  j.scene_dir = corrupt;
+  EXPECT_THROW(runRenderJob(j), io::IoError);
+}
+
+TEST(Egl, AgreesWithEmbree) {
+  const scenes::Scene s = scenes::readScenePly(smallScene() / "scene.ply");
+  const EmbreeRenderer embree(s, {}, LightSettings());
+  std::unique_ptr<EglRenderer> egl;
+  try {
+    egl = std::make_unique<EglRenderer>(s, LightSettings());
+  } catch (const std::exception& e) {
+    FAIL() << "no EGL: " << e.what();
+  }
+  for (const auto& T : {cameraPoseFromMount({0, 0, 15}, 0.0, 0.0), cameraPoseFromMount({3, -4, 12}, degToRad(35), degToRad(45)),
+                        cameraPoseFromMount({-5, 5, 25}, degToRad(55), degToRad(270))}) {
+    RenderedFrame a, b;
+    embree.render(kCam, T, a);
+    egl->render(kCam, T, b);
+    int depth_ok = 0, depth_n = 0, class_ok = 0, class_n = 0;
+    for (int v = 1; v + 1 < kCam.height; ++v) {
+      for (int u = 1; u + 1 < kCam.width; ++u) {
+        const float za = a.depth_m.at<float>(v, u), zb = b.depth_m.at<float>(v, u);
+        ++depth_n;
+        depth_ok += (za == 0.0f && zb == 0.0f) || std::fabs(za - zb) <= 0.01f;
+        const unsigned char c = a.semantic.at<unsigned char>(v, u);
+        bool edge = false;
+        for (int dv = -1; dv <= 1 && !edge; ++dv) {
+          for (int du = -1; du <= 1; ++du) edge |= a.semantic.at<unsigned char>(v + dv, u + du) != c;
+        }
+        if (edge) continue;
+        ++class_n;
+        class_ok += b.semantic.at<unsigned char>(v, u) == c;
+      }
+    }
+    EXPECT_GE(depth_ok, 0.99 * depth_n);
+    EXPECT_GE(class_ok, 0.99 * class_n);
+  }
+}
+
+}  // namespace
+}  // namespace autoland::datasets
