@@ -11,4 +11,9 @@ if(AUTOLAND_BUILD_TESTS)
   add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/cli_test.sh $<TARGET_FILE:autoland>
            ${CMAKE_CURRENT_BINARY_DIR}/cli_test_work)
   set_tests_properties(cli.bad_input PROPERTIES TIMEOUT 300 LABELS cli)
+  if(TARGET autoland_datasets)
+    add_test(NAME cli.render_faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/render_faults.sh $<TARGET_FILE:autoland>
+             ${CMAKE_CURRENT_BINARY_DIR}/render_faults_work)
+    set_tests_properties(cli.render_faults PROPERTIES TIMEOUT 600 LABELS cli RUN_SERIAL TRUE)
+  endif()
 endif()

@@ -25,6 +25,9 @@ const EmbreeRenderer& renderer() {
   return r;
 }
 
+// The scene is built once, before any timing.
+const bool kWarm = (renderer(), true);
+
 // Views like the quick sweep's over the middle of the block.
 std::vector<Eigen::Isometry3d> views() {
   std::vector<Eigen::Isometry3d> v;

@@ -35,20 +35,40 @@ std::uint32_t hash3(std::int32_t x, std::int32_t y, std::int32_t z, std::uint32_
   return h;
 }
 
-// Value noise in [0, 1] at scale `cell` metres (trilinear, smoothstep).
-float noise(const Eigen::Vector3f& p, float cell, std::uint32_t seed) {
-  const Eigen::Vector3f q = p / cell;
-  const float fx = std::floor(q.x()), fy = std::floor(q.y()), fz = std::floor(q.z());
-  const auto ix = static_cast<std::int32_t>(fx), iy = static_cast<std::int32_t>(fy), iz = static_cast<std::int32_t>(fz);
-  auto s = [](float t) { return t * t * (3.0f - 2.0f * t); };
-  const float tx = s(q.x() - fx), ty = s(q.y() - fy), tz = s(q.z() - fz);
-  float acc = 0.0f;
-  for (int c = 0; c < 8; ++c) {
-    const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
-    const float w = (dx ? tx : 1 - tx) * (dy ? ty : 1 - ty) * (dz ? tz : 1 - tz);
-    acc += w * static_cast<float>(hash3(ix + dx, iy + dy, iz + dz, seed) & 0xFFFFFF) / 16777215.0f;
+// Value noise in [0, 1] at scale `cell` metres: trilinear over a 64^3 lattice of hashed values
+// (periodic every 64 cells), smoothstep weights. The lattice is a table so a pixel costs 8 look-ups.
+class NoiseLattice {
+ public:
+  static constexpr int kN = 64;
+  NoiseLattice() {
+    for (int z = 0; z < kN; ++z) {
+      for (int y = 0; y < kN; ++y) {
+        for (int x = 0; x < kN; ++x) values_[(z * kN + y) * kN + x] = static_cast<float>(hash3(x, y, z, 1234u) & 0xFFFF) / 65535.0f;
+      }
+    }
   }
-  return acc;
+  float operator()(const Eigen::Vector3f& p, float cell, int offset) const {
+    const Eigen::Vector3f q = p / cell;
+    const float fx = std::floor(q.x()), fy = std::floor(q.y()), fz = std::floor(q.z());
+    const int ix = static_cast<int>(fx) + offset, iy = static_cast<int>(fy) + 3 * offset, iz = static_cast<int>(fz);
+    auto s = [](float t) { return t * t * (3.0f - 2.0f * t); };
+    const float tx = s(q.x() - fx), ty = s(q.y() - fy), tz = s(q.z() - fz);
+    auto at = [&](int x, int y, int z) { return values_[((z & (kN - 1)) * kN + (y & (kN - 1))) * kN + (x & (kN - 1))]; };
+    const float c00 = at(ix, iy, iz) + tx * (at(ix + 1, iy, iz) - at(ix, iy, iz));
+    const float c10 = at(ix, iy + 1, iz) + tx * (at(ix + 1, iy + 1, iz) - at(ix, iy + 1, iz));
+    const float c01 = at(ix, iy, iz + 1) + tx * (at(ix + 1, iy, iz + 1) - at(ix, iy, iz + 1));
+    const float c11 = at(ix, iy + 1, iz + 1) + tx * (at(ix + 1, iy + 1, iz + 1) - at(ix, iy + 1, iz + 1));
+    const float c0 = c00 + ty * (c10 - c00), c1 = c01 + ty * (c11 - c01);
+    return c0 + tz * (c1 - c0);
+  }
+
+ private:
+  std::vector<float> values_ = std::vector<float>(kN * kN * kN);
+};
+
+const NoiseLattice& lattice() {
+  static const NoiseLattice n;
+  return n;
 }
 
 struct MaterialLook {
@@ -71,12 +91,30 @@ MaterialLook look(Material m) {
   return {{0.3f, 0.3f, 0.3f}, 1.0f, 0.0f, 1.0f, 0.0f};
 }
 
-float srgbEncode(float linear) {
-  const float c = std::min(1.0f, std::max(0.0f, linear));
-  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
+// Linear [0, 1] to an 8-bit sRGB value, through a table (the transfer curve costs a pow per channel).
+class SrgbTable {
+ public:
+  static constexpr int kSize = 4096;
+  SrgbTable() {
+    for (int i = 0; i <= kSize; ++i) {
+      const double c = static_cast<double>(i) / kSize;
+      const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+      table_[i] = static_cast<unsigned char>(std::lround(s * 255.0));
+    }
+  }
+  unsigned char operator()(float linear) const {
+    const float c = std::min(1.0f, std::max(0.0f, linear));
+    return table_[static_cast<int>(c * kSize + 0.5f)];
+  }
 
-unsigned char toByte(float srgb) { return static_cast<unsigned char>(std::lround(srgb * 255.0f)); }
+ private:
+  unsigned char table_[kSize + 1];
+};
+
+const SrgbTable& srgb() {
+  static const SrgbTable t;
+  return t;
+}
 
 }  // namespace
 
@@ -87,6 +125,7 @@ struct EmbreeRenderer::Impl {
   std::vector<std::uint8_t> semantic;
   std::vector<std::int32_t> instance;
   std::vector<Material> materials;  // by instance
+  std::vector<Eigen::Vector3f> outward;  // per triangle, from its counter-clockwise winding
   Eigen::Vector3f sun_W;
   bool shadows = true;
   float top_z = 0.0f;
@@ -94,7 +133,6 @@ struct EmbreeRenderer::Impl {
   RTCScene build(const scenes::Scene& s, bool terrain_only) {
     RTCScene sc = rtcNewScene(device);
     rtcSetSceneBuildQuality(sc, RTC_BUILD_QUALITY_HIGH);
-    rtcSetSceneFlags(sc, RTC_SCENE_FLAG_ROBUST);
     std::vector<std::uint32_t> tri_ids;
     for (std::uint32_t t = 0; t < s.triangleCount(); ++t) {
       if (!terrain_only || s.semantic()[t] == static_cast<std::uint8_t>(SemanticClass::kTerrain)) tri_ids.push_back(t);
@@ -134,6 +172,11 @@ EmbreeRenderer::EmbreeRenderer(const scenes::Scene& scene, std::vector<Material>
   impl_->device = rtcNewDevice(config.c_str());
   if (!impl_->device) throw std::runtime_error("EmbreeRenderer: cannot create an Embree device with '" + config + "'");
   impl_->semantic = scene.semantic();
+  impl_->outward.reserve(scene.triangleCount());
+  for (const auto& t : scene.triangles()) {
+    const Eigen::Vector3f& a = scene.vertices()[t[0]];
+    impl_->outward.push_back((scene.vertices()[t[1]] - a).cross(scene.vertices()[t[2]] - a));
+  }
   impl_->instance = scene.instance();
   impl_->materials = std::move(materials);
   if (impl_->materials.empty()) {
@@ -207,9 +250,12 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
   const Eigen::Vector3f o = T_W_C.translation().cast<float>();
   const Eigen::Vector3f sun = impl_->sun_W;
   const Impl& im = *impl_;
+  const SrgbTable& to8 = srgb();
+  const NoiseLattice& noise = lattice();
   for (int v = 0; v < h; ++v) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring primary rays of one row
     for (int u0 = 0; u0 < w; u0 += 8) {
       RayPacket p;
       setupPrimary(p, cam, R, o, u0, v);
@@ -257,7 +303,7 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
           out.instance.at<int>(v, u) = 0;
           const float up = std::max(0.0f, d.normalized().z());
           const Eigen::Vector3f sky = Eigen::Vector3f(0.72f, 0.82f, 0.95f) * (1 - up) + Eigen::Vector3f(0.30f, 0.50f, 0.88f) * up;
-          out.rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(toByte(srgbEncode(sky.x())), toByte(srgbEncode(sky.y())), toByte(srgbEncode(sky.z())));
+          out.rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(to8(sky.x()), to8(sky.y()), to8(sky.z()));
           continue;
         }
         const unsigned prim = p.rh.hit.primID[k];
@@ -273,9 +319,9 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
         const Material mat = inst >= 0 && static_cast<std::size_t>(inst) < im.materials.size() ? im.materials[inst] : Material::kSoil;
         const MaterialLook lk = look(mat);
         const Eigen::Vector3f x = o + t * d;
-        const std::uint32_t seed = static_cast<std::uint32_t>(mat) * 7919u;
-        float tex = 1.0f + lk.fine_amp * (2.0f * noise(x, lk.fine_cell, seed) - 1.0f) +
-                    lk.coarse_amp * (2.0f * noise(x, lk.coarse_cell, seed + 1) - 1.0f);
+        const int offset = static_cast<int>(mat) * 7;
+        const float tex = 1.0f + lk.fine_amp * (2.0f * noise(x, lk.fine_cell, offset) - 1.0f) +
+                          lk.coarse_amp * (2.0f * noise(x, lk.coarse_cell, offset + 1) - 1.0f);
         Eigen::Vector3f albedo = lk.albedo * tex;
         if (mat == Material::kPaint || mat == Material::kRock) {
           // Per-object colour: cars get a paint colour, rocks a tint.
@@ -288,7 +334,7 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
         const bool lit = cos_sun > 0.0f && (!im.shadows || (svalid[k] && shadow.tfar[k] >= 0.0f));
         const float irradiance = (lit ? 2.6f * cos_sun : 0.0f) + 0.45f * (0.6f + 0.4f * n.z());
         const Eigen::Vector3f c = albedo * irradiance;
-        out.rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(toByte(srgbEncode(c.x())), toByte(srgbEncode(c.y())), toByte(srgbEncode(c.z())));
+        out.rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(to8(c.x()), to8(c.y()), to8(c.z()));
       }
     }
   }
@@ -316,6 +362,17 @@ double EmbreeRenderer::terrainHeight(double x, double y) const {
 bool EmbreeRenderer::clearOfGeometry(const Eigen::Vector3d& p, double radius) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
+  // Inside a closed object the first surface straight up is seen from its back.
+  RTCRayHit up{};
+  up.ray.org_x = static_cast<float>(p.x());
+  up.ray.org_y = static_cast<float>(p.y());
+  up.ray.org_z = static_cast<float>(p.z());
+  up.ray.dir_z = 1.0f;
+  up.ray.tfar = std::numeric_limits<float>::infinity();
+  up.ray.mask = 0xFFFFFFFFu;
+  up.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &ctx, &up);
+  if (up.hit.geomID != RTC_INVALID_GEOMETRY_ID && impl_->outward[up.hit.primID].z() > 0.0f) return false;
   for (int dx = -1; dx <= 1; ++dx) {
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dz = -1; dz <= 1; ++dz) {
@@ -345,6 +402,7 @@ std::size_t EmbreeRenderer::castPrimaryPackets(const PinholeCamera& cam, const E
   const Eigen::Vector3f o = T_W_C.translation().cast<float>();
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   for (int v = 0; v < cam.height; ++v) {
     for (int u0 = 0; u0 < cam.width; u0 += 8) {
       RayPacket p;

@@ -296,6 +296,7 @@ std::vector<std::string> DatasetWriter::beginScene(const std::string& scene_id, 
   std::vector<std::string> done;
   if (resume) {
     done = repairManifest(frames);
+    if (!fs::exists(frames)) writeFileAtomic(frames, std::string());
     if (!fs::exists(poses)) writeFileAtomic(poses, std::string());
   } else {
     writeFileAtomic(frames, std::string());
@@ -318,7 +319,13 @@ EncodedFrame encodeFrame(const FrameRecord& meta, const FrameImages& images) {
   };
   auto encode = [&](const std::string& ext, const cv::Mat& img, const std::vector<int>& params) {
     std::vector<unsigned char> buf;
-    if (!cv::imencode(ext, img, buf, params)) throw IoError("cannot encode " + ext + " for frame " + meta.frame_id);
+    bool ok = false;
+    try {
+      ok = cv::imencode(ext, img, buf, params);
+    } catch (const cv::Exception&) {
+      ok = false;  // OpenCV's EXR encoder goes through a temporary file: a full disk ends here
+    }
+    if (!ok) throw IoError("cannot encode " + ext + " for frame " + meta.frame_id + " (disk full or write limit?)");
     return buf;
   };
   const std::string& id = meta.frame_id;

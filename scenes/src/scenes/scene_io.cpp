@@ -185,7 +185,14 @@ Scene readScenePly(const fs::path& ply) {
   std::ifstream in(ply, std::ios::binary);
   if (!in) throw io::IoError("cannot read " + ply.string());
   PlyMesh m;
-  if (!CGAL::IO::read_PLY(in, m)) throw io::IoError(ply.string() + ": not a readable PLY triangle mesh");
+  std::string comments;
+  bool ok = false;
+  try {
+    ok = CGAL::IO::read_PLY(in, m, comments, false);
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  if (!ok) throw io::IoError(ply.string() + ": not a readable PLY triangle mesh");
   auto [semantic, has_sem] = m.property_map<PlyMesh::Face_index, std::uint8_t>("f:semantic");
   auto [instance, has_inst] = m.property_map<PlyMesh::Face_index, std::int32_t>("f:instance");
   if (!has_sem) throw io::IoError(ply.string() + ": no per-face 'semantic' property (uchar)");

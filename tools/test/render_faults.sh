@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# autoland render under faults: bad arguments, a killed run (SIGKILL) that is resumed, a write limit
+# standing in for a full disk, a sweep with no valid camera. Usage: render_faults.sh AUTOLAND WORKDIR
+set -u
+bin=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+failures=0
+passes=0
+pass() { echo "ok   $1"; passes=$((passes + 1)); }
+fail() { echo "FAIL $1"; failures=$((failures + 1)); }
+
+one_line_error() {  # name, command...
+  local name=$1
+  shift
+  "$@" >"$work/out.txt" 2>"$work/err.txt"
+  local rc=$?
+  if [[ $rc -ne 0 && $(wc -l <"$work/err.txt") -eq 1 ]]; then pass "$name: $(cat "$work/err.txt")"; else
+    fail "$name: rc=$rc, stderr:"; cat "$work/err.txt"; fi
+}
+
+"$bin" scene generate --preset city-block --size 40 --seed 3 --out "$work/scene" >/dev/null || fail "scene"
+
+one_line_error "shard 5/4" "$bin" render --scene "$work/scene" --out "$work/d1" --shard 5/4
+one_line_error "shard 0/2" "$bin" render --scene "$work/scene" --out "$work/d1" --shard 0/2
+one_line_error "missing scene" "$bin" render --scene "$work/nope" --out "$work/d2"
+mkdir -p "$work/corrupt" && echo '{}' >"$work/corrupt/scene.json" && head -c 500 /dev/urandom >"$work/corrupt/scene.ply"
+one_line_error "corrupt scene" "$bin" render --scene "$work/corrupt" --out "$work/d3"
+one_line_error "absurd positions" "$bin" render --scene "$work/scene" --out "$work/d4" --positions 0
+"$bin" scene generate --preset test-flat --size 40 --param flat_size_m=30 --param flat_height_m=60 --out "$work/tower" >/dev/null
+one_line_error "no valid camera" "$bin" render --scene "$work/tower" --out "$work/d5"
+[[ -e "$work/d1/dataset.json" || -e "$work/d5/dataset.json" ]] && fail "a refused render wrote a dataset"
+one_line_error "verify of no dataset" "$bin" dataset verify "$work/none"
+
+# The reference: one uninterrupted render.
+"$bin" render --scene "$work/scene" --out "$work/whole" --positions 6 --scene-id s >/dev/null || fail "whole render"
+total=$(wc -l <"$work/whole/s/frames.jsonl")
+[[ $total -eq 48 ]] && pass "whole render: 48 frames" || fail "whole render has $total frames"
+
+# Killed with SIGKILL part-way, then resumed.
+"$bin" render --scene "$work/scene" --out "$work/killed" --positions 6 --scene-id s >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 400); do
+  n=$( [[ -f "$work/killed/s/frames.jsonl" ]] && wc -l <"$work/killed/s/frames.jsonl" || echo 0)
+  [[ $n -ge 8 ]] && break
+  sleep 0.02
+done
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+n=$(wc -l <"$work/killed/s/frames.jsonl")
+if [[ $n -lt $total ]]; then pass "killed after $n of $total frames"; else fail "the render finished before the kill ($n)"; fi
+"$bin" render --scene "$work/scene" --out "$work/killed" --positions 6 --scene-id s >"$work/out.txt" || fail "resume"
+grep -q "$n already complete" "$work/out.txt" && pass "resume skipped the $n complete frames" || { fail "resume count"; cat "$work/out.txt"; }
+"$bin" dataset verify "$work/killed" >/dev/null && pass "verify after resume" || fail "verify after resume"
+if diff -r "$work/whole" "$work/killed" >/dev/null; then pass "resumed dataset equals the uninterrupted one, file for file"; else
+  fail "resumed dataset differs"; diff -rq "$work/whole" "$work/killed" | head; fi
+
+# A write limit (the shell's file-size limit, SIGXFSZ ignored) makes writes fail as on a full disk.
+(
+  trap '' XFSZ
+  ulimit -f 150
+  exec "$bin" render --scene "$work/scene" --out "$work/full" --positions 6 --scene-id s
+) >"$work/out.txt" 2>"$work/err.txt"
+rc=$?
+if [[ $rc -ne 0 && $(wc -l <"$work/err.txt") -eq 1 ]]; then pass "write failure: $(cat "$work/err.txt")"; else
+  fail "write failure: rc=$rc"; cat "$work/err.txt"; fi
+# Whatever is listed is whole: verify may only complain about files no frame lists.
+"$bin" dataset verify "$work/full" >"$work/verify.txt" 2>/dev/null
+if grep "^problem:" "$work/verify.txt" | grep -v "extra file" | grep -v "no frames" | grep -q .; then
+  fail "a listed frame is not whole after the write failure"; grep "^problem:" "$work/verify.txt" | head
+else
+  pass "no listed frame is incomplete after the write failure"
+fi
+"$bin" render --scene "$work/scene" --out "$work/full" --positions 6 --scene-id s >/dev/null || fail "render after the failure"
+"$bin" dataset verify "$work/full" >/dev/null && pass "verify once the space is back" || fail "verify once the space is back"
+
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 ]]
