@@ -16,6 +16,9 @@ full_packages=(
   nlohmann-json3-dev libcli11-dev libssl-dev
   libbenchmark-dev
   libcgal-dev libgmp-dev libmpfr-dev libassimp-dev   # scenes: hulls, booleans, PLY; glTF and users' meshes
+  libembree-dev libtbb-dev                            # the ray tracer
+  libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri # the EGL raster backend (Mesa's llvmpipe headless)
+  slurmctld slurmd slurm-client munge                 # the single-node Slurm cluster of the scale-out test
   libpcl-dev               # reference normals in benchmarks and tests only, never in core
 )
 

@@ -15,5 +15,9 @@ if(AUTOLAND_BUILD_TESTS)
     add_test(NAME cli.render_faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/render_faults.sh $<TARGET_FILE:autoland>
              ${CMAKE_CURRENT_BINARY_DIR}/render_faults_work)
     set_tests_properties(cli.render_faults PROPERTIES TIMEOUT 600 LABELS cli RUN_SERIAL TRUE)
+    add_test(NAME slurm.array_render_equals_one_process
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/slurm_test.sh $<TARGET_FILE:autoland>
+                     ${CMAKE_CURRENT_BINARY_DIR}/slurm_test_work ${PROJECT_SOURCE_DIR})
+    set_tests_properties(slurm.array_render_equals_one_process PROPERTIES TIMEOUT 900 LABELS slurm RUN_SERIAL TRUE)
   endif()
 endif()

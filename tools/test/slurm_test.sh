@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# A small dataset rendered as a 4-task Slurm array on a single-node cluster, merged and verified, must be
+# identical (files and hashes) to the same dataset rendered in one process. Every daemon started here is
+# stopped again, also on failure. Usage: slurm_test.sh AUTOLAND WORKDIR REPO
+set -u
+bin=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+work=$2
+repo=$3
+rm -rf "$work"
+mkdir -p "$work"
+cluster=$work/cluster
+trap '"$repo/scripts/slurm/local-cluster.sh" stop "$cluster"' EXIT
+failures=0
+passes=0
+pass() { echo "ok   $1"; passes=$((passes + 1)); }
+fail() { echo "FAIL $1"; failures=$((failures + 1)); }
+
+"$bin" scene generate --preset city-block --size 40 --seed 5 --out "$work/scene" >/dev/null || fail "scene"
+"$bin" render --scene "$work/scene" --out "$work/one" --positions 2 --scene-id s >/dev/null || fail "one-process render"
+
+env_line=$("$repo/scripts/slurm/local-cluster.sh" start "$cluster") || { fail "cluster start"; echo "0 passed, 1 failed"; exit 1; }
+eval "$env_line"
+pass "single-node cluster up ($SLURM_CONF)"
+export AUTOLAND_BIN=$bin
+cd "$work"
+ids=$("$repo/scripts/slurm/submit.sh" 4 "$work/scene" "$work/array" --positions 2 --scene-id s) || fail "sbatch"
+array=${ids% *}
+merge=${ids#* }
+state() { scontrol -o show job "$1" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | sort -u | tr '\n' ' '; }
+for _ in $(seq 1 600); do
+  [[ -z $(squeue -h -j "$array,$merge" 2>/dev/null) ]] && break
+  sleep 0.2
+done
+s_array=$(state "$array")
+s_merge=$(state "$merge")
+[[ $s_array == "JobState=COMPLETED " ]] && pass "array job $array: 4 tasks completed" || fail "array job: $s_array"
+[[ $s_merge == "JobState=COMPLETED " ]] && pass "merge-and-verify job $merge completed" || { fail "merge job: $s_merge"; cat "$work"/autoland-merge-*.log; }
+"$bin" dataset verify "$work/array" >/dev/null && pass "verify of the array's dataset" || fail "verify of the array's dataset"
+if diff -r "$work/one" "$work/array" >/dev/null; then pass "array dataset identical to the one-process dataset"; else
+  fail "datasets differ"; diff -rq "$work/one" "$work/array" | head; fi
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 ]]
