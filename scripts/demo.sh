@@ -9,24 +9,29 @@ cd "$(dirname "$0")/.."
 out=${1:-out/demo}
 stage() { echo "[demo] $*"; }
 
-stage "1/5 installing Debian packages"
+stage "1/6 installing Debian packages"
 scripts/install-deps.sh
-stage "2/5 building (preset dev)"
+stage "2/6 building (preset dev)"
 scripts/build.sh dev
 bin=build/dev/tools/autoland
 rm -rf "$out"
-stage "3/5 generating scenes (city-block, rubble-field) and their previews"
+stage "3/6 generating scenes (city-block, rubble-field) and their previews"
 for preset in city-block rubble-field; do
   "$bin" scene generate --preset "$preset" --seed 1 --out "$out/scenes/$preset"
   "$bin" scene preview "$out/scenes/$preset" --out "$out/scenes/$preset/preview.png"
 done
-stage "4/5 making the analytic depth sequence 'mixed'"
+stage "4/6 rendering a quick sweep of the city block (Embree), verifying it"
+"$bin" render --scene "$out/scenes/city-block" --out "$out/dataset-city" --sweep quick --positions 2
+"$bin" dataset verify "$out/dataset-city"
+stage "5/6 making the analytic depth sequence 'mixed'"
 "$bin" dataset analytic --world mixed --seed 1 --out "$out/dataset"
-stage "5/5 detecting landing sites (mittal, sim preset)"
+stage "6/6 detecting landing sites (mittal, sim preset) on both"
 "$bin" detect --method mittal --dataset "$out/dataset" --preset sim --save-costmaps \
   --remote-station 0,0,0 --out "$out/detect"
+"$bin" detect --method mittal --dataset "$out/dataset-city" --preset sim --save-costmaps --out "$out/detect"
 echo
 echo "[demo] done."
 echo "[demo]   scenes:           $out/scenes/{city-block,rubble-field}/ (scene.json, scene.glb, scene.ply, preview.png)"
-echo "[demo]   sites:            $out/detect/analytic-mixed/sites.json"
+echo "[demo]   rendered dataset: $out/dataset-city/ (verified)"
+echo "[demo]   sites:            $out/detect/analytic-mixed/sites.json, $out/detect/city-block/sites.json"
 echo "[demo]   costmap pictures: $out/detect/analytic-mixed/pictures/ (<frame>_J_DE, _J_FL, _J_N, _J_EC, _J, _candidates .png)"

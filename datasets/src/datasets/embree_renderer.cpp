@@ -166,10 +166,23 @@ EmbreeRenderer::EmbreeRenderer(const scenes::Scene& scene, std::vector<Material>
                                const std::string& isa)
     : impl_(std::make_unique<Impl>()) {
   if (scene.triangleCount() == 0) throw std::invalid_argument("EmbreeRenderer: the scene has no triangles");
-  isa_ = isa;
-  if (isa_ == "auto") isa_ = __builtin_cpu_supports("avx2") ? "avx2" : "sse4.2";
-  const std::string config = "isa=" + isa_ + ",verbose=0";
-  impl_->device = rtcNewDevice(config.c_str());
+  // "auto" pins the widest ISA that this CPU and this Embree build both have, and records it.
+  std::vector<std::string> candidates = {isa};
+  if (isa == "auto") {
+    candidates.clear();
+    if (__builtin_cpu_supports("avx512f")) candidates.push_back("avx512");
+    if (__builtin_cpu_supports("avx2")) candidates.push_back("avx2");
+    candidates.push_back("sse4.2");
+  }
+  std::string config;
+  for (const std::string& c : candidates) {
+    config = "isa=" + c + ",verbose=0";
+    impl_->device = rtcNewDevice(config.c_str());
+    if (impl_->device) {
+      isa_ = c;
+      break;
+    }
+  }
   if (!impl_->device) throw std::runtime_error("EmbreeRenderer: cannot create an Embree device with '" + config + "'");
   impl_->semantic = scene.semantic();
   impl_->outward.reserve(scene.triangleCount());
@@ -332,7 +345,7 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
         }
         const float cos_sun = std::max(0.0f, n.dot(sun));
         const bool lit = cos_sun > 0.0f && (!im.shadows || (svalid[k] && shadow.tfar[k] >= 0.0f));
-        const float irradiance = (lit ? 2.6f * cos_sun : 0.0f) + 0.45f * (0.6f + 0.4f * n.z());
+        const float irradiance = (lit ? 1.9f * cos_sun : 0.0f) + 0.40f * (0.6f + 0.4f * n.z());
         const Eigen::Vector3f c = albedo * irradiance;
         out.rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(to8(c.x()), to8(c.y()), to8(c.z()));
       }

@@ -219,8 +219,8 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   for (std::size_t start = 0; start < todo.size(); start += static_cast<std::size_t>(job.batch)) {
     const std::size_t end = std::min(todo.size(), start + static_cast<std::size_t>(job.batch));
     batch.assign(end - start, io::EncodedFrame());
-    // Render and encode in parallel; write and list in order, so the manifest is the same as a
-    // one-thread run's.
+    // Render, encode and write the files in parallel; list the frames in order, so the manifest is the
+    // same as a one-thread run's. An exception in any view stops before its batch is listed.
     tbb::parallel_for(start, end, [&](std::size_t i) {
       const ViewPlan& v = *todo[i];
       RenderedFrame frame;
@@ -240,9 +240,10 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
       images.normals_C = frame.normals_C;
       images.semantic = frame.semantic;
       batch[i - start] = io::encodeFrame(rec, images);
+      writer.writeFiles(batch[i - start]);
     });
     for (const io::EncodedFrame& f : batch) {
-      writer.commitFrame(f);
+      writer.listFrame(f);
       ++summary.rendered;
     }
     if (progress) {

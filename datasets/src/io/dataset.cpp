@@ -398,14 +398,24 @@ std::string poseLine(const FrameRecord& rec) {
   return pose;
 }
 
-FrameRecord DatasetWriter::commitFrame(const EncodedFrame& frame) {
-  if (scene_.empty()) throw IoError("DatasetWriter::commitFrame: no scene begun");
+void DatasetWriter::writeFiles(const EncodedFrame& frame) const {
+  if (scene_.empty()) throw IoError("DatasetWriter::writeFiles: no scene begun");
   const fs::path dir = root_ / scene_;
   for (const auto& [rel, bytes] : frame.payloads) writeFileAtomic(dir / rel, bytes.data(), bytes.size());
+}
+
+FrameRecord DatasetWriter::commitFrame(const EncodedFrame& frame) {
+  writeFiles(frame);
+  listFrame(frame);
+  return frame.record;
+}
+
+void DatasetWriter::listFrame(const EncodedFrame& frame) {
+  if (scene_.empty()) throw IoError("DatasetWriter::listFrame: no scene begun");
+  const fs::path dir = root_ / scene_;
   appendLineDurable(dir / (tag_.empty() ? "poses.txt" : "poses." + tag_ + ".txt"), poseLine(frame.record));
   // Last: a frame counts as written only once its line is in the frames manifest.
   appendLineDurable(dir / (tag_.empty() ? "frames.jsonl" : "frames." + tag_ + ".jsonl"), frameLine(frame.record));
-  return frame.record;
 }
 
 FrameRecord DatasetWriter::writeFrame(const FrameRecord& meta, const FrameImages& images) {

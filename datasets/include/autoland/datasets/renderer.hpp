@@ -46,7 +46,7 @@ class FrameRenderer {
 // gives the same pixels. Thread-safe render().
 class EmbreeRenderer final : public FrameRenderer {
  public:
-  // isa: "auto" (the best the CPU has among avx2 and sse4.2, chosen once and reported) or an Embree ISA
+  // isa: "auto" (the widest of avx512, avx2 and sse4.2 that the CPU has, chosen once and recorded) or an Embree ISA
   // name. materials: one per instance id (index = instance), or empty for class defaults.
   EmbreeRenderer(const scenes::Scene& scene, std::vector<Material> materials, const LightSettings& light,
                  const std::string& isa = "auto");

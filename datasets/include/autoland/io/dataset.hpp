@@ -109,8 +109,12 @@ class DatasetWriter {
   std::vector<std::string> beginScene(const std::string& scene_id, const std::string& scene_json,
                                       bool resume = false, const std::string& tag = "");
 
-  // Writes the frame's files (temporary name, then rename), then appends its line to poses and, last,
-  // to the frames manifest. Returns the record.
+  // Writes the frame's files (temporary name, then rename). Thread-safe for different frames.
+  void writeFiles(const EncodedFrame& frame) const;
+  // Appends the frame's line to poses and, last, to the frames manifest: call once its files are written,
+  // from one thread, in the order the manifest should list the frames.
+  void listFrame(const EncodedFrame& frame);
+  // writeFiles + listFrame. Returns the record.
   FrameRecord commitFrame(const EncodedFrame& frame);
   // encodeFrame + commitFrame.
   FrameRecord writeFrame(const FrameRecord& meta, const FrameImages& images);
