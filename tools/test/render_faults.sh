@@ -75,5 +75,9 @@ fi
 "$bin" render --scene "$work/scene" --out "$work/full" --positions 6 --scene-id s >/dev/null || fail "render after the failure"
 "$bin" dataset verify "$work/full" >/dev/null && pass "verify once the space is back" || fail "verify once the space is back"
 
+# The EGL backend writes a dataset that verifies, from the job's worker threads.
+"$bin" render --scene "$work/scene" --out "$work/egl" --positions 1 --backend egl --scene-id s >/dev/null 2>"$work/err.txt" \
+  && "$bin" dataset verify "$work/egl" >/dev/null && pass "egl backend render verifies" || { fail "egl backend"; cat "$work/err.txt"; }
+
 echo "$passes passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -7,7 +7,11 @@
 #include <GLES3/gl3.h>
 
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <functional>
 #include <mutex>
+#include <thread>
 #include <stdexcept>
 #include <string>
 
@@ -83,7 +87,53 @@ struct EglRenderer::Impl {
   int fb_w = 0, fb_h = 0;
   GLsizei vertex_count = 0;
   Eigen::Vector3f sun;
-  std::mutex mutex;
+  std::mutex mutex;  // one render at a time
+
+  // Every GL call runs on this one thread: GL contexts and the driver's thread state stay on it.
+  std::thread thread;
+  std::mutex queue_mutex;
+  std::condition_variable queue_cv;
+  std::function<void()> task;
+  bool stop = false;
+  std::exception_ptr error;
+
+  void startThread() {
+    thread = std::thread([this] {
+      std::unique_lock<std::mutex> lock(queue_mutex);
+      while (true) {
+        queue_cv.wait(lock, [this] { return stop || task; });
+        if (task) {
+          try {
+            task();
+          } catch (...) {
+            error = std::current_exception();
+          }
+          task = nullptr;
+          queue_cv.notify_all();
+          continue;
+        }
+        if (stop) break;
+      }
+      eglReleaseThread();
+    });
+  }
+  // Runs f on the GL thread and waits; rethrows what it threw.
+  void run(std::function<void()> f) {
+    std::unique_lock<std::mutex> lock(queue_mutex);
+    task = std::move(f);
+    error = nullptr;
+    queue_cv.notify_all();
+    queue_cv.wait(lock, [this] { return !task; });
+    if (error) std::rethrow_exception(error);
+  }
+  void stopThread() {
+    {
+      std::lock_guard<std::mutex> lock(queue_mutex);
+      stop = true;
+    }
+    queue_cv.notify_all();
+    if (thread.joinable()) thread.join();
+  }
 
   void makeCurrent() const {
     if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
@@ -128,6 +178,17 @@ struct EglRenderer::Impl {
 };
 
 EglRenderer::EglRenderer(const scenes::Scene& scene, const LightSettings& light) : impl_(std::make_unique<Impl>()) {
+  impl_->startThread();
+  try {
+    impl_->run([&] { setUp(scene, light); });
+  } catch (...) {
+    impl_->run([this] { tearDown(); });
+    impl_->stopThread();
+    throw;
+  }
+}
+
+void EglRenderer::setUp(const scenes::Scene& scene, const LightSettings& light) {
   Impl& im = *impl_;
   auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (get_platform_display) im.display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
@@ -196,6 +257,14 @@ EglRenderer::EglRenderer(const scenes::Scene& scene, const LightSettings& light)
 }
 
 EglRenderer::~EglRenderer() {
+  try {
+    impl_->run([this] { tearDown(); });
+  } catch (...) {
+  }
+  impl_->stopThread();
+}
+
+void EglRenderer::tearDown() {
   Impl& im = *impl_;
   if (im.context != EGL_NO_CONTEXT) {
     if (eglMakeCurrent(im.display, EGL_NO_SURFACE, EGL_NO_SURFACE, im.context)) {
@@ -207,20 +276,27 @@ EglRenderer::~EglRenderer() {
     im.release();
     eglDestroyContext(im.display, im.context);
   }
-  if (im.display != EGL_NO_DISPLAY) eglTerminate(im.display);
+  im.context = EGL_NO_CONTEXT;
 }
 
 std::string EglRenderer::glRenderer() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  impl_->makeCurrent();
-  const std::string r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  impl_->release();
+  std::string r;
+  impl_->run([&] {
+    impl_->makeCurrent();
+    r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    impl_->release();
+  });
   return r;
 }
 
 void EglRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->run([&] { renderOnGlThread(cam, T_W_C, out); });
+}
+
+void EglRenderer::renderOnGlThread(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const {
   Impl& im = *impl_;
-  std::lock_guard<std::mutex> lock(im.mutex);
   im.makeCurrent();
   const int w = cam.width, h = cam.height;
   im.framebuffer(w, h);

@@ -77,7 +77,8 @@ class EmbreeRenderer final : public FrameRenderer {
 };
 
 // OpenGL ES 3 through EGL, headless: depth, normals, classes and a simply shaded RGB (no shadows, no
-// texture). One GL context per renderer; render() serialises on it.
+// texture). One GL context per renderer, driven by one thread of its own; render() may be called from
+// any thread and serialises on it.
 class EglRenderer final : public FrameRenderer {
  public:
   explicit EglRenderer(const scenes::Scene& scene, const LightSettings& light);
@@ -89,6 +90,9 @@ class EglRenderer final : public FrameRenderer {
   std::string glRenderer() const;
 
  private:
+  void setUp(const scenes::Scene& scene, const LightSettings& light);
+  void tearDown();
+  void renderOnGlThread(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
