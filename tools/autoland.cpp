@@ -164,9 +164,23 @@ int runScenePreview(const SceneOptions& o) {
 struct RenderOptions {
   autoland::datasets::RenderJob job;
   std::string scene_dir, out, shard = "1/1";
+  std::vector<double> intrinsics;
 };
 
 int runRender(RenderOptions& o) {
+  if (!o.intrinsics.empty()) {
+    autoland::PinholeCamera& c = o.job.camera;
+    c.width = static_cast<int>(o.intrinsics[0]);
+    c.height = static_cast<int>(o.intrinsics[1]);
+    c.fx = o.intrinsics[2];
+    c.fy = o.intrinsics[3];
+    c.cx = o.intrinsics[4];
+    c.cy = o.intrinsics[5];
+    if (c.width != o.intrinsics[0] || c.height != o.intrinsics[1] || c.width > 8192 || c.height > 8192) {
+      throw std::invalid_argument("--intrinsics: width and height must be whole numbers up to 8192");
+    }
+    c.validate();
+  }
   o.job.scene_dir = o.scene_dir;
   o.job.out = o.out;
   o.job.shard = autoland::datasets::ShardSpec::parse(o.shard);
@@ -274,6 +288,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"embree", "egl"}))
       ->capture_default_str();
   render->add_option("--scene-id", ro.job.scene_id, "Scene id in the dataset (default: the scene directory's name)");
+  render->add_option("--intrinsics", ro.intrinsics, "W,H,FX,FY,CX,CY (default 640,480,320,320,320,240)")
+      ->delimiter(',')
+      ->expected(6);
   render->add_option("--isa", ro.job.isa, "Embree ISA: auto, avx2, sse4.2, avx512 (pinned and recorded)")->capture_default_str();
   CLI::App* verify = dataset->add_subcommand("verify", "Check every file of a dataset: presence, size, hash, decoding");
   std::string verify_dir;

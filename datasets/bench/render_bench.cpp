@@ -80,7 +80,7 @@ void BM_Views_AllModalities_WithEncoding(benchmark::State& state) {
       io::FrameRecord rec;
       rec.frame_id = "bench";
       rec.T_W_C = vs[i];
-      io::FrameImages img{f.rgb, f.depth_m, f.normals_C, f.semantic};
+      io::FrameImages img{f.rgb, f.depth_m, f.normals_C, f.semantic, f.instance};
       enc[i] = io::encodeFrame(rec, img);
     });
   }

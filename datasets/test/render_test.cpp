@@ -157,6 +157,7 @@ TEST(RenderJob, DeterministicAndVerified) {
   const auto frames = reader.frames("small");
   ASSERT_EQ(frames.size(), 8u);
   EXPECT_EQ(reader.loadDepth("small", frames[0]).type(), CV_32FC1);
+  for (const char* m : {"rgb", "depth", "depth_png", "normals", "semantic", "instance"}) EXPECT_TRUE(frames[0].files.count(m)) << m;
 }
 
 TEST(RenderJob, ShardsUnionEqualsTheWholeRender) {

@@ -31,6 +31,12 @@ one_line_error "absurd positions" "$bin" render --scene "$work/scene" --out "$wo
 "$bin" scene generate --preset test-flat --size 40 --param flat_size_m=30 --param flat_height_m=60 --out "$work/tower" >/dev/null
 one_line_error "no valid camera" "$bin" render --scene "$work/tower" --out "$work/d5"
 [[ -e "$work/d1/dataset.json" || -e "$work/d5/dataset.json" ]] && fail "a refused render wrote a dataset"
+touch "$work/afile"
+one_line_error "unwritable output" "$bin" render --scene "$work/scene" --out "$work/afile/d"
+one_line_error "bad intrinsics" "$bin" render --scene "$work/scene" --out "$work/d6" --intrinsics 640,480,-1,320,320,240
+"$bin" render --scene "$work/scene" --out "$work/small" --positions 1 --intrinsics 320,240,160,160,160,120 --scene-id s >/dev/null \
+  && "$bin" dataset verify "$work/small" >/dev/null && grep -q '"width": 320' "$work/small/dataset.json" \
+  && pass "configurable intrinsics (320x240)" || fail "configurable intrinsics"
 one_line_error "verify of no dataset" "$bin" dataset verify "$work/none"
 
 # The reference: one uninterrupted render.

@@ -239,6 +239,7 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
       images.depth_m = frame.depth_m;
       images.normals_C = frame.normals_C;
       images.semantic = frame.semantic;
+      images.instance = frame.instance;
       batch[i - start] = io::encodeFrame(rec, images);
       writer.writeFiles(batch[i - start]);
     });

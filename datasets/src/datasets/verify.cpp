@@ -21,6 +21,7 @@ int expectedType(const std::string& modality) {
   if (modality == "depth_png") return CV_16UC1;
   if (modality == "normals") return CV_16UC3;
   if (modality == "semantic") return CV_8UC1;
+  if (modality == "instance") return CV_16UC1;
   return -1;
 }
 
@@ -81,7 +82,7 @@ std::vector<std::string> verifyDataset(const fs::path& root) {
       }
     }
     // Files nobody lists: leftovers of a killed run, or frames whose lines were lost.
-    for (const char* sub : {"rgb", "depth", "normals", "semantic"}) {
+    for (const char* sub : {"rgb", "depth", "normals", "semantic", "instance"}) {
       if (!fs::exists(dir / sub)) continue;
       for (const auto& entry : fs::directory_iterator(dir / sub)) {
         const std::string rel = (fs::path(sub) / entry.path().filename()).string();

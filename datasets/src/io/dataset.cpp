@@ -246,7 +246,8 @@ void DatasetWriter::writeManifest() const {
       {"depth", "float32 EXR, planar depth z_C in metres, 0 = no hit"},
       {"depth_png", "uint16 PNG, millimetres, 0 = no hit or beyond 65.535 m"},
       {"normals", "uint16 RGB PNG, (n + 1) / 2 * 65535 of the unit normal in the camera frame, 0 = no hit"},
-      {"semantic", "uint8 PNG, class ids"}};
+      {"semantic", "uint8 PNG, class ids"},
+      {"instance", "uint16 PNG, instance ids of scene.json's objects, 0 = none"}};
   j["frames"] = {{"world", "z up, x east, y north"},
                  {"camera", "OpenCV optical: x right, y down, z forward"},
                  {"pose", "T_W_C maps camera points to world points"}};
@@ -287,7 +288,7 @@ std::vector<std::string> DatasetWriter::beginScene(const std::string& scene_id, 
     throw IoError("DatasetWriter::beginScene: bad scene id '" + scene_id + "'");
   }
   const fs::path dir = root_ / scene_id;
-  for (const char* sub : {"", "rgb", "depth", "normals", "semantic"}) ensureWritableDirectory(dir / sub);
+  for (const char* sub : {"", "rgb", "depth", "normals", "semantic", "instance"}) ensureWritableDirectory(dir / sub);
   writeFileAtomic(dir / "scene.json", scene_json.empty() ? std::string("{}\n") : scene_json);
   scene_ = scene_id;
   tag_ = tag;
@@ -365,6 +366,11 @@ EncodedFrame encodeFrame(const FrameRecord& meta, const FrameImages& images) {
     put("normals", "normals/" + id + ".png", encode(".png", n16, png));
   }
   if (!images.semantic.empty()) put("semantic", "semantic/" + id + ".png", encode(".png", images.semantic, png));
+  if (!images.instance.empty()) {
+    cv::Mat inst16;
+    images.instance.convertTo(inst16, CV_16UC1);  // saturates above 65535 instances
+    put("instance", "instance/" + id + ".png", encode(".png", inst16, png));
+  }
   return out;
 }
 

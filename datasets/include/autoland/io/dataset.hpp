@@ -76,6 +76,7 @@ struct FrameImages {
   cv::Mat depth_m;    // CV_32FC1 planar depth, 0 = no hit (written as EXR and as 16-bit mm PNG)
   cv::Mat normals_C;  // CV_32FC3 unit normals in the camera frame
   cv::Mat semantic;   // CV_8UC1 class ids
+  cv::Mat instance;   // CV_32SC1 instance ids (written as uint16 PNG, 0 = none)
 };
 
 // One frame's files, encoded in memory (PNG, EXR) with their hashes: the expensive part, safe to run
