@@ -13,6 +13,7 @@ endif()
 # Parts of the build. The onboard preset turns everything off but the core and its tests.
 option(AUTOLAND_BUILD_TESTS "Build the Google Test suites" ON)
 option(AUTOLAND_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(AUTOLAND_BUILD_BASELINES "Build autoland::baselines (Park, Forster, Hinzmann)" ON)
 option(AUTOLAND_BUILD_DATASETS "Build autoland::io (dataset reader/writer)" ON)
 option(AUTOLAND_BUILD_SCENES "Build autoland::scenes (procedural scenes; CGAL, assimp)" ON)
 option(AUTOLAND_BUILD_EVAL "Build autoland::eval (ground truth, metrics, reports)" OFF)

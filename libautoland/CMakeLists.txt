@@ -28,6 +28,20 @@ add_library(autoland::sim ALIAS autoland_sim)
 set_target_properties(autoland_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME autoland_sim)
 target_link_libraries(autoland_sim PUBLIC autoland_core)
 
+# autoland::baselines: Park, Forster, Hinzmann behind the detector interface (OpenCV ml for the forest).
+if(AUTOLAND_BUILD_BASELINES)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ml)
+  add_library(autoland_baselines
+    src/baselines/common.cpp
+    src/baselines/forster.cpp
+    src/baselines/hinzmann.cpp
+    src/baselines/park.cpp
+  )
+  add_library(autoland::baselines ALIAS autoland_baselines)
+  set_target_properties(autoland_baselines PROPERTIES EXPORT_NAME baselines OUTPUT_NAME autoland_baselines)
+  target_link_libraries(autoland_baselines PUBLIC autoland_core PRIVATE opencv_ml opencv_imgproc)
+endif()
+
 include(GNUInstallDirs)
 install(TARGETS autoland_core autoland_sim EXPORT autoland_core
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

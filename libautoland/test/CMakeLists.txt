@@ -5,3 +5,6 @@ if(AUTOLAND_HAVE_PCL)
   autoland_add_test(NAME normals_pcl_test SOURCES normals_pcl_test.cpp
     LIBS autoland::core autoland::sim PCLNormals::PCLNormals)
 endif()
+if(AUTOLAND_BUILD_BASELINES)
+  autoland_add_test(NAME baselines_test SOURCES baselines_test.cpp LIBS autoland::baselines autoland::sim)
+endif()

@@ -59,6 +59,7 @@ class Detector {
 struct DetectorConfig {
   std::string preset;
   std::map<std::string, double> overrides;
+  std::map<std::string, std::string> files;  // e.g. {"model": path} for a learned detector
 };
 
 using DetectorFactory = std::function<std::unique_ptr<Detector>(const DetectorConfig&)>;

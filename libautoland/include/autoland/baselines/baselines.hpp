@@ -1,0 +1,185 @@
+// The three earlier landing-site detectors that the paper compares with, behind the Detector interface:
+// Park et al. 2015 (stereo performance index), Forster et al. 2015 (probabilistic 2.5D elevation map) and
+// Hinzmann et al. 2018 (Free LSD: texture classifier, then 3D hazards). docs/baselines.md gives every
+// step; what is not public is our choice, a parameter below with its default.
+// Detectors are not thread-safe: one instance per thread.
+#pragma once
+
+#include <autoland/core/detector.hpp>
+#include <autoland/core/depth.hpp>
+
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace autoland::baselines {
+
+// A parameter struct's members by name (for sites.json, overrides and tuning).
+using FieldList = std::vector<std::pair<std::string, double*>>;
+ParamList listFields(const FieldList& fields);
+void setField(const FieldList& fields, const std::string& name, double value, const std::string& who);
+
+struct CommonParams {
+  double uav_radius_m = 0.26;  // R
+  double margin = 0.2;         // m: R_eff = R (1 + m) (our choice)
+  double max_sites = 10;       // K: sites per frame after greedy NMS at 2 R_eff (our choice)
+  double min_range_m = 0.05;
+  double max_range_m = 60.0;
+  double reff() const { return uav_radius_m * (1.0 + margin); }
+  DepthRange range() const { return DepthRange{min_range_m, max_range_m}; }
+  void addFields(FieldList& f);
+  void validate(const std::string& who) const;
+};
+
+// Best first; drops a candidate whose world point is within radius_m of one already kept; at most k.
+std::vector<Candidate> greedyNms(std::vector<Candidate> candidates, double radius_m, int k);
+
+// ---------------------------------------------------------------- Park et al. 2015
+struct ParkParams {
+  CommonParams common;
+  double stride_px = 8;           // candidate centres on this grid
+  double max_invalid_fraction = 0.10;  // windows with more invalid pixels are rejected
+  double sigma_f_m = 0.05;        // flatness normaliser (height std)
+  double max_deviation_m = 0.10;  // reject when a height is this far from the window's median
+  double z_ref_m = 40.0;          // depth normaliser
+  double d_ref_m = 30.0;          // distance normaliser (energy)
+  double w_d = 1.0 / 3.0;         // weight of the depth cost
+  double w_f = 1.0 / 3.0;         // weight of the flatness cost
+  double w_e = 1.0 / 3.0;         // weight of the energy cost
+  FieldList fields();
+  void validate() const;
+};
+
+class ParkDetector final : public Detector {
+ public:
+  explicit ParkDetector(const ParkParams& params = ParkParams());
+  std::string name() const override { return "park"; }
+  ParamList params() const override;
+  DetectorOutput process(const DetectorFrame& frame) override;
+  double uavRadius() const override { return params_.common.uav_radius_m; }
+  // Every scored window of the last frame before NMS (for tests), best first.
+  const std::vector<Candidate>& scoredWindows() const { return scored_; }
+
+ private:
+  ParkParams params_;
+  std::vector<Candidate> scored_;
+  cv::Mat score_map_;
+};
+
+// ---------------------------------------------------------------- Forster et al. 2015
+struct ForsterParams {
+  CommonParams common;
+  double grid_cells = 256;        // N: the map is N x N cells, centred on the UAV (our choice)
+  double cell_m = 0.1;            // rho (our choice)
+  double k_z = 1e-4;              // depth noise sigma_z = k_z z^2 (1/m): clean simulated depth
+  double sigma0_m = 0.01;         // floor of a measurement's height sigma
+  double q_m2 = 0.0;              // process noise added to observed cells each frame
+  double gate = 0;                // 1: outlier gate at 3 sigma (off: plain recursive fusion)
+  double min_observed = 0.95;     // share of the footprint's cells that must be observed
+  double tau_h_m = 0.05;          // largest height spread in the footprint
+  double tau_sigma_m = 0.10;      // largest height sigma in the footprint
+  FieldList fields();
+  void validate() const;
+};
+
+class ForsterDetector final : public Detector {
+ public:
+  explicit ForsterDetector(const ForsterParams& params = ForsterParams());
+  std::string name() const override { return "forster"; }
+  ParamList params() const override;
+  DetectorOutput process(const DetectorFrame& frame) override;  // update() then query()
+  void reset() override;
+  double uavRadius() const override { return params_.common.uav_radius_m; }
+
+  // Fuse one depth frame into the map (scrolling it to the UAV first).
+  void update(const DetectorFrame& frame);
+  // Sites from the current map; pixels are their projections into `frame` (clamped to the image).
+  std::vector<Candidate> query(const DetectorFrame& frame);
+  // The cell holding world (x, y): false when outside the map or never observed.
+  bool cell(double x, double y, double* mean_m, double* variance_m2) const;
+  const cv::Mat& landableMask() const { return landable_; }  // CV_8UC1 over the grid, row = y
+
+ private:
+  struct Grid;
+  ForsterParams params_;
+  std::shared_ptr<Grid> grid_;
+  cv::Mat landable_, score_;
+};
+
+// ---------------------------------------------------------------- Hinzmann et al. 2018
+inline constexpr int kTextureFeatureCount = 22;
+// 22 texture features of an RGB patch: HSV mean and std (6), Sobel magnitude mean and std (2), uniform
+// LBP(8,1) histogram (10), GLCM (8 grey levels, 1 px, 0 and 90 deg averaged): contrast, homogeneity,
+// energy, correlation (4).
+std::vector<float> textureFeatures(const cv::Mat& rgb, const cv::Rect& patch);
+
+// Binary random forest (OpenCV ml RTrees): p(landable) = share of trees voting landable.
+class TextureClassifier {
+ public:
+  static constexpr int kModelVersion = 1;
+  TextureClassifier();
+  ~TextureClassifier();
+  // samples: rows of kTextureFeatureCount floats; labels 1 landable, 0 not. Fixed seed.
+  void train(const cv::Mat& samples, const std::vector<int>& labels, int trees = 50, int max_depth = 12);
+  float probability(const std::vector<float>& features) const;
+  bool trained() const;
+  // Versioned model file (cv::FileStorage): IoError-like std::runtime_error naming the file on a bad
+  // or foreign file.
+  void save(const std::string& path) const;
+  static TextureClassifier load(const std::string& path);
+
+ private:
+  struct Impl;
+  std::shared_ptr<Impl> impl_;
+};
+
+struct HinzmannParams {
+  CommonParams common;
+  double patch_px = 32;            // texture patches of this size (20 x 15 at 640 x 480)
+  double p_min = 0.5;              // promising when p(landable) reaches this
+  double stride_px = 8;            // candidate centres inside promising regions
+  double theta_max_rad = 0.2617993877991494;  // 15 deg: h_s = theta / theta_max
+  double r_max_m = 0.05;           // h_r = roughness / r_max
+  double approach_height_m = 2.0;  // h_a: the approach point above the site
+  double obstacle_above_m = 0.1;   // points this far above the site plane are obstacles
+  double d_c_m = 1.0;              // clearance falloff
+  double w_s = 0.4, w_r = 0.4, w_o = 0.2;  // hazard weights
+  double obstacle_stride_px = 4;   // obstacle points sampled on this pixel grid
+  FieldList fields();
+  void validate() const;
+};
+
+class HinzmannDetector final : public Detector {
+ public:
+  // Without a trained classifier every patch counts as promising and outputs are flagged degraded.
+  HinzmannDetector(const HinzmannParams& params, TextureClassifier classifier);
+  std::string name() const override { return "hinzmann"; }
+  ParamList params() const override;
+  DetectorOutput process(const DetectorFrame& frame) override;
+  double uavRadius() const override { return params_.common.uav_radius_m; }
+  bool degraded() const { return degraded_; }
+  const cv::Mat& patchProbabilities() const { return p_land_; }  // CV_32FC1, one per patch
+  // Every centre of the last frame that passed slope, roughness and approach, before NMS.
+  const std::vector<Candidate>& acceptedCentres() const { return accepted_; }
+
+ private:
+  HinzmannParams params_;
+  TextureClassifier classifier_;
+  bool degraded_ = false;
+  cv::Mat p_land_, map_;
+  std::vector<Candidate> accepted_;
+};
+
+// Training patches of one frame: features of its RGB patches, labelled by the semantic image (1: at
+// least 80 % Terrain or Flora, 0: at least 80 % other classes; mixed patches and patches with Sky are
+// dropped). Appends to samples (CV_32F rows) and labels.
+void collectTrainingPatches(const cv::Mat& rgb, const cv::Mat& semantic, int patch_px, cv::Mat& samples,
+                            std::vector<int>& labels);
+
+// Adds park, forster and hinzmann (config.files["model"] names the hinzmann model) to the registry.
+void registerBaselines(DetectorRegistry& registry);
+
+}  // namespace autoland::baselines

@@ -1,0 +1,255 @@
+// Forster et al. 2015: a robot-centred 2.5D elevation map with recursive Bayesian height fusion
+// (docs/baselines.md, section 3).
+#include <autoland/baselines/baselines.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace autoland::baselines {
+
+FieldList ForsterParams::fields() {
+  FieldList f;
+  common.addFields(f);
+  f.emplace_back("grid_cells", &grid_cells);
+  f.emplace_back("cell_m", &cell_m);
+  f.emplace_back("k_z", &k_z);
+  f.emplace_back("sigma0_m", &sigma0_m);
+  f.emplace_back("q_m2", &q_m2);
+  f.emplace_back("gate", &gate);
+  f.emplace_back("min_observed", &min_observed);
+  f.emplace_back("tau_h_m", &tau_h_m);
+  f.emplace_back("tau_sigma_m", &tau_sigma_m);
+  return f;
+}
+
+void ForsterParams::validate() const {
+  common.validate("ForsterParams");
+  if (!(grid_cells >= 8 && grid_cells <= 4096 && grid_cells == std::floor(grid_cells))) {
+    throw std::invalid_argument("ForsterParams: grid_cells must be a whole number, 8 to 4096");
+  }
+  if (!(cell_m > 0 && cell_m <= 10)) throw std::invalid_argument("ForsterParams: cell_m must be in (0, 10]");
+  if (!(k_z >= 0 && sigma0_m > 0 && q_m2 >= 0 && tau_h_m > 0 && tau_sigma_m > 0)) {
+    throw std::invalid_argument("ForsterParams: k_z, q_m2 >= 0 and sigma0_m, tau_h_m, tau_sigma_m > 0 needed");
+  }
+  if (!(min_observed >= 0 && min_observed <= 1)) throw std::invalid_argument("ForsterParams: min_observed must be in [0, 1]");
+}
+
+struct ForsterDetector::Grid {
+  int n = 0;
+  double cell = 0.1;
+  long x0 = 0, y0 = 0;  // world cell index of the map's first column and row
+  bool placed = false;
+  cv::Mat mean, var;    // CV_32FC1, var 0 = never observed; storage index = world index mod n
+
+  int slot(long i) const { return static_cast<int>(((i % n) + n) % n); }
+  bool inside(long ix, long iy) const { return ix >= x0 && ix < x0 + n && iy >= y0 && iy < y0 + n; }
+  void clearColumn(long ix) {
+    const int c = slot(ix);
+    for (int r = 0; r < n; ++r) {
+      mean.at<float>(r, c) = 0;
+      var.at<float>(r, c) = 0;
+    }
+  }
+  void clearRow(long iy) {
+    const int r = slot(iy);
+    mean.row(r).setTo(0);
+    var.row(r).setTo(0);
+  }
+  // Centre the window on the UAV's cell; cells that scroll out are cleared.
+  void scrollTo(double x, double y) {
+    const long nx0 = static_cast<long>(std::floor(x / cell)) - n / 2;
+    const long ny0 = static_cast<long>(std::floor(y / cell)) - n / 2;
+    if (!placed || std::labs(nx0 - x0) >= n || std::labs(ny0 - y0) >= n) {
+      mean.setTo(0);
+      var.setTo(0);
+    } else {
+      for (long ix = x0; ix < x0 + n; ++ix) {
+        if (ix < nx0 || ix >= nx0 + n) clearColumn(ix);
+      }
+      for (long iy = y0; iy < y0 + n; ++iy) {
+        if (iy < ny0 || iy >= ny0 + n) clearRow(iy);
+      }
+    }
+    x0 = nx0;
+    y0 = ny0;
+    placed = true;
+  }
+};
+
+ForsterDetector::ForsterDetector(const ForsterParams& params) : params_(params) {
+  params_.validate();
+  reset();
+}
+
+ParamList ForsterDetector::params() const { return listFields(const_cast<ForsterParams&>(params_).fields()); }
+
+void ForsterDetector::reset() {
+  grid_ = std::make_shared<Grid>();
+  grid_->n = static_cast<int>(params_.grid_cells);
+  grid_->cell = params_.cell_m;
+  grid_->mean = cv::Mat::zeros(grid_->n, grid_->n, CV_32FC1);
+  grid_->var = cv::Mat::zeros(grid_->n, grid_->n, CV_32FC1);
+}
+
+void ForsterDetector::update(const DetectorFrame& frame) {
+  const PinholeCamera& cam = frame.camera;
+  checkDepthImage(frame.depth_m, cam, "ForsterDetector::update");
+  Grid& g = *grid_;
+  const Eigen::Matrix3d R = frame.T_W_C.linear();
+  const Eigen::Vector3d t = frame.T_W_C.translation();
+  g.scrollTo(t.x(), t.y());
+  if (params_.q_m2 > 0) {
+    for (int r = 0; r < g.n; ++r) {
+      float* var = g.var.ptr<float>(r);
+      for (int c = 0; c < g.n; ++c) {
+        if (var[c] > 0) var[c] += static_cast<float>(params_.q_m2);
+      }
+    }
+  }
+  const DepthRange range = params_.common.range();
+  for (int v = 0; v < cam.height; ++v) {
+    const float* d = frame.depth_m.ptr<float>(v);
+    for (int u = 0; u < cam.width; ++u) {
+      if (!isValidDepth(d[u], range)) continue;
+      const double z = d[u];
+      const Eigen::Vector3d ray((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
+      const Eigen::Vector3d p = R * (z * ray) + t;
+      const long ix = static_cast<long>(std::floor(p.x() / g.cell)), iy = static_cast<long>(std::floor(p.y() / g.cell));
+      if (!g.inside(ix, iy)) continue;
+      const double sigma_z = params_.k_z * z * z;
+      const double sigma_h = std::max(params_.sigma0_m, std::fabs(R.row(2).dot(ray)) * sigma_z);
+      const double mh = sigma_h * sigma_h;
+      float& mu = g.mean.at<float>(g.slot(iy), g.slot(ix));
+      float& var = g.var.at<float>(g.slot(iy), g.slot(ix));
+      if (var <= 0) {
+        mu = static_cast<float>(p.z());
+        var = static_cast<float>(mh);
+        continue;
+      }
+      if (params_.gate > 0.5 && std::fabs(p.z() - mu) > 3.0 * std::sqrt(var + mh)) {
+        if (p.z() > mu) {
+          mu = static_cast<float>(p.z());
+          var = static_cast<float>(mh);
+        }
+        continue;
+      }
+      const double s2 = var;
+      mu = static_cast<float>((mh * mu + s2 * p.z()) / (s2 + mh));
+      var = static_cast<float>(s2 * mh / (s2 + mh));
+    }
+  }
+}
+
+bool ForsterDetector::cell(double x, double y, double* mean_m, double* variance_m2) const {
+  const Grid& g = *grid_;
+  const long ix = static_cast<long>(std::floor(x / g.cell)), iy = static_cast<long>(std::floor(y / g.cell));
+  if (!g.placed || !g.inside(ix, iy)) return false;
+  const float var = g.var.at<float>(g.slot(iy), g.slot(ix));
+  if (var <= 0) return false;
+  if (mean_m) *mean_m = g.mean.at<float>(g.slot(iy), g.slot(ix));
+  if (variance_m2) *variance_m2 = var;
+  return true;
+}
+
+std::vector<Candidate> ForsterDetector::query(const DetectorFrame& frame) {
+  const Grid& g = *grid_;
+  const int n = g.n;
+  const double reff = params_.common.reff();
+  const int rc = static_cast<int>(std::ceil(reff / g.cell));
+  // Window-ordered copies: row r is world row y0 + r.
+  cv::Mat mean(n, n, CV_32FC1), var(n, n, CV_32FC1);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      mean.at<float>(r, c) = g.mean.at<float>(g.slot(g.y0 + r), g.slot(g.x0 + c));
+      var.at<float>(r, c) = g.var.at<float>(g.slot(g.y0 + r), g.slot(g.x0 + c));
+    }
+  }
+  landable_ = cv::Mat::zeros(n, n, CV_8UC1);
+  cv::Mat sigma_max = cv::Mat::zeros(n, n, CV_32FC1);
+  std::vector<std::pair<int, int>> disk;
+  for (int dy = -rc; dy <= rc; ++dy) {
+    for (int dx = -rc; dx <= rc; ++dx) {
+      if ((dx * g.cell) * (dx * g.cell) + (dy * g.cell) * (dy * g.cell) <= reff * reff) disk.emplace_back(dx, dy);
+    }
+  }
+  for (int r = rc; r < n - rc; ++r) {
+    for (int c = rc; c < n - rc; ++c) {
+      if (var.at<float>(r, c) <= 0) continue;
+      int observed = 0;
+      float lo = 1e30f, hi = -1e30f, smax = 0;
+      for (const auto& [dx, dy] : disk) {
+        const float vv = var.at<float>(r + dy, c + dx);
+        if (vv <= 0) continue;
+        ++observed;
+        const float m = mean.at<float>(r + dy, c + dx);
+        lo = std::min(lo, m);
+        hi = std::max(hi, m);
+        smax = std::max(smax, std::sqrt(vv));
+      }
+      if (observed < params_.min_observed * disk.size()) continue;
+      if (hi - lo > params_.tau_h_m || smax > params_.tau_sigma_m) continue;
+      landable_.at<unsigned char>(r, c) = 255;
+      sigma_max.at<float>(r, c) = smax;
+    }
+  }
+  cv::Mat dist;
+  cv::distanceTransform(landable_, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  score_ = cv::Mat::zeros(n, n, CV_32FC1);
+  const Eigen::Vector3d t = frame.T_W_C.translation();
+  const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
+  struct Cell {
+    double score, dist2;
+    Candidate c;
+  };
+  std::vector<Cell> cells;
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      if (!landable_.at<unsigned char>(r, c)) continue;
+      const double D = dist.at<float>(r, c) * g.cell;
+      const double s = std::min(1.0, D / (2.0 * reff)) * (1.0 - sigma_max.at<float>(r, c) / params_.tau_sigma_m);
+      score_.at<float>(r, c) = static_cast<float>(std::max(0.0, s));
+      if (s <= 0) continue;
+      Candidate cand;
+      cand.p_W = Eigen::Vector3d((g.x0 + c + 0.5) * g.cell, (g.y0 + r + 0.5) * g.cell, mean.at<float>(r, c));
+      const Eigen::Vector3d p_C = T_C_W * cand.p_W;
+      if (p_C.z() <= 0) continue;
+      const Eigen::Vector2d px = frame.camera.project(p_C);
+      cand.u = static_cast<int>(std::lround(px.x()));
+      cand.v = static_cast<int>(std::lround(px.y()));
+      if (cand.u < 0 || cand.v < 0 || cand.u >= frame.camera.width || cand.v >= frame.camera.height) continue;
+      cand.score = std::min(1.0, s);
+      cells.push_back({cand.score, (cand.p_W.head<2>() - t.head<2>()).squaredNorm(), cand});
+    }
+  }
+  // Highest score first; within 1e-3 of each other, the cell closest to the UAV first.
+  std::sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) {
+    const long qa = std::lround(a.score / 1e-3), qb = std::lround(b.score / 1e-3);
+    if (qa != qb) return qa > qb;
+    return a.dist2 < b.dist2;
+  });
+  std::vector<Candidate> ordered;
+  ordered.reserve(cells.size());
+  for (const Cell& c : cells) ordered.push_back(c.c);
+  // greedyNms re-sorts by score (stable): keep the tie order by passing scores already ordered.
+  std::vector<Candidate> out;
+  const double r2 = 4.0 * reff * reff;
+  for (const Candidate& x : ordered) {
+    if (static_cast<int>(out.size()) >= static_cast<int>(params_.common.max_sites)) break;
+    bool near = false;
+    for (const Candidate& y : out) near |= (x.p_W - y.p_W).squaredNorm() < r2;
+    if (!near) out.push_back(x);
+  }
+  return out;
+}
+
+DetectorOutput ForsterDetector::process(const DetectorFrame& frame) {
+  update(frame);
+  DetectorOutput out;
+  out.candidates = query(frame);
+  return out;
+}
+
+}  // namespace autoland::baselines

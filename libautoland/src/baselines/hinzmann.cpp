@@ -1,0 +1,408 @@
+// Hinzmann et al. 2018 (Free LSD): texture classification of image patches by a random forest, then 3D
+// hazard factors on the promising regions (docs/baselines.md, section 4).
+#include <autoland/baselines/baselines.hpp>
+#include <autoland/core/classes.hpp>
+
+#include <Eigen/Eigenvalues>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ml.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace autoland::baselines {
+
+// ---------------------------------------------------------------- features
+std::vector<float> textureFeatures(const cv::Mat& rgb, const cv::Rect& rect) {
+  const cv::Mat patch = rgb(rect);
+  std::vector<float> f;
+  f.reserve(kTextureFeatureCount);
+  cv::Mat hsv;
+  cv::cvtColor(patch, hsv, cv::COLOR_RGB2HSV);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(hsv, mean, stddev);
+  const double scale[3] = {180.0, 255.0, 255.0};
+  for (int c = 0; c < 3; ++c) f.push_back(static_cast<float>(mean[c] / scale[c]));
+  for (int c = 0; c < 3; ++c) f.push_back(static_cast<float>(stddev[c] / scale[c]));
+  cv::Mat grey, gx, gy, mag;
+  cv::cvtColor(patch, grey, cv::COLOR_RGB2GRAY);
+  cv::Sobel(grey, gx, CV_32F, 1, 0);
+  cv::Sobel(grey, gy, CV_32F, 0, 1);
+  cv::magnitude(gx, gy, mag);
+  cv::meanStdDev(mag, mean, stddev);
+  f.push_back(static_cast<float>(mean[0] / 1020.0));
+  f.push_back(static_cast<float>(stddev[0] / 1020.0));
+  // Uniform LBP(8, 1): bins 0..8 count the ones of uniform codes, bin 9 holds the others.
+  float lbp[10] = {0};
+  int lbp_n = 0;
+  const int dx[8] = {-1, 0, 1, 1, 1, 0, -1, -1}, dy[8] = {-1, -1, -1, 0, 1, 1, 1, 0};
+  for (int v = 1; v + 1 < grey.rows; ++v) {
+    for (int u = 1; u + 1 < grey.cols; ++u) {
+      const unsigned char c = grey.at<unsigned char>(v, u);
+      int bits[8], ones = 0;
+      for (int k = 0; k < 8; ++k) {
+        bits[k] = grey.at<unsigned char>(v + dy[k], u + dx[k]) >= c;
+        ones += bits[k];
+      }
+      int transitions = 0;
+      for (int k = 0; k < 8; ++k) transitions += bits[k] != bits[(k + 1) % 8];
+      lbp[transitions <= 2 ? ones : 9] += 1.0f;
+      ++lbp_n;
+    }
+  }
+  for (float b : lbp) f.push_back(lbp_n ? b / lbp_n : 0.0f);
+  // GLCM, 8 grey levels, offsets (1, 0) and (0, 1), symmetric, averaged.
+  double glcm_feat[4] = {0, 0, 0, 0};
+  for (int off = 0; off < 2; ++off) {
+    double P[8][8] = {{0}};
+    double total = 0;
+    for (int v = 0; v + (off == 1) < grey.rows; ++v) {
+      for (int u = 0; u + (off == 0) < grey.cols; ++u) {
+        const int a = grey.at<unsigned char>(v, u) / 32, b = grey.at<unsigned char>(v + (off == 1), u + (off == 0)) / 32;
+        P[a][b] += 1;
+        P[b][a] += 1;
+        total += 2;
+      }
+    }
+    double mu = 0, var = 0;
+    for (int i = 0; i < 8; ++i) {
+      for (int j = 0; j < 8; ++j) {
+        P[i][j] /= total;
+        mu += i * P[i][j];
+      }
+    }
+    for (int i = 0; i < 8; ++i) {
+      for (int j = 0; j < 8; ++j) var += (i - mu) * (i - mu) * P[i][j];
+    }
+    double contrast = 0, homogeneity = 0, energy = 0, corr = 0;
+    for (int i = 0; i < 8; ++i) {
+      for (int j = 0; j < 8; ++j) {
+        contrast += (i - j) * (i - j) * P[i][j];
+        homogeneity += P[i][j] / (1.0 + std::abs(i - j));
+        energy += P[i][j] * P[i][j];
+        corr += (i - mu) * (j - mu) * P[i][j];
+      }
+    }
+    corr = var > 1e-12 ? corr / var : 1.0;  // a uniform patch is perfectly correlated
+    glcm_feat[0] += contrast / 49.0 / 2.0;
+    glcm_feat[1] += homogeneity / 2.0;
+    glcm_feat[2] += energy / 2.0;
+    glcm_feat[3] += corr / 2.0;
+  }
+  for (double g : glcm_feat) f.push_back(static_cast<float>(g));
+  return f;
+}
+
+void collectTrainingPatches(const cv::Mat& rgb, const cv::Mat& semantic, int patch_px, cv::Mat& samples,
+                            std::vector<int>& labels) {
+  for (int v0 = 0; v0 + patch_px <= rgb.rows; v0 += patch_px) {
+    for (int u0 = 0; u0 + patch_px <= rgb.cols; u0 += patch_px) {
+      int pos = 0, neg = 0, sky = 0;
+      for (int v = v0; v < v0 + patch_px; ++v) {
+        for (int u = u0; u < u0 + patch_px; ++u) {
+          const unsigned char c = semantic.at<unsigned char>(v, u);
+          if (c == static_cast<unsigned char>(SemanticClass::kSky) || c == 255) ++sky;
+          else if (c == static_cast<unsigned char>(SemanticClass::kTerrain) || c == static_cast<unsigned char>(SemanticClass::kFlora)) ++pos;
+          else ++neg;
+        }
+      }
+      const int n = patch_px * patch_px;
+      if (sky > 0) continue;
+      int label = -1;
+      if (pos >= 0.8 * n) label = 1;
+      if (neg >= 0.8 * n) label = 0;
+      if (label < 0) continue;
+      const std::vector<float> f = textureFeatures(rgb, cv::Rect(u0, v0, patch_px, patch_px));
+      samples.push_back(cv::Mat(1, kTextureFeatureCount, CV_32F, const_cast<float*>(f.data())).clone());
+      labels.push_back(label);
+    }
+  }
+}
+
+// ---------------------------------------------------------------- classifier
+struct TextureClassifier::Impl {
+  cv::Ptr<cv::ml::RTrees> forest;
+};
+
+TextureClassifier::TextureClassifier() : impl_(std::make_shared<Impl>()) {}
+TextureClassifier::~TextureClassifier() = default;
+
+bool TextureClassifier::trained() const { return impl_->forest && impl_->forest->isTrained(); }
+
+void TextureClassifier::train(const cv::Mat& samples, const std::vector<int>& labels, int trees, int max_depth) {
+  if (samples.rows != static_cast<int>(labels.size()) || samples.cols != kTextureFeatureCount || samples.rows < 2) {
+    throw std::invalid_argument("TextureClassifier::train: need at least 2 samples of 22 features, one label each");
+  }
+  cv::Mat responses(static_cast<int>(labels.size()), 1, CV_32S);
+  for (std::size_t i = 0; i < labels.size(); ++i) responses.at<int>(static_cast<int>(i)) = labels[i];
+  auto forest = cv::ml::RTrees::create();
+  forest->setMaxDepth(max_depth);
+  forest->setMinSampleCount(2);
+  forest->setActiveVarCount(0);  // sqrt(22) features per split
+  forest->setCalculateVarImportance(false);
+  forest->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, trees, 0));
+  cv::theRNG().state = 20180501;  // fixed seed: the same data give the same forest
+  forest->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses));
+  impl_->forest = forest;
+}
+
+float TextureClassifier::probability(const std::vector<float>& features) const {
+  if (!trained()) return 1.0f;
+  cv::Mat votes;
+  impl_->forest->getVotes(cv::Mat(1, kTextureFeatureCount, CV_32F, const_cast<float*>(features.data())), votes, 0);
+  // Row 0: class labels; row 1: the votes for each.
+  int yes = 0, total = 0;
+  for (int c = 0; c < votes.cols; ++c) {
+    total += votes.at<int>(1, c);
+    if (votes.at<int>(0, c) == 1) yes += votes.at<int>(1, c);
+  }
+  return total > 0 ? static_cast<float>(yes) / total : 0.0f;
+}
+
+void TextureClassifier::save(const std::string& path) const {
+  if (!trained()) throw std::runtime_error("TextureClassifier::save: the classifier is not trained");
+  cv::FileStorage fs(path, cv::FileStorage::WRITE);
+  if (!fs.isOpened()) throw std::runtime_error("cannot write model " + path);
+  fs << "autoland_model" << "hinzmann-texture-forest";
+  fs << "version" << kModelVersion;
+  fs << "feature_count" << kTextureFeatureCount;
+  fs << "forest" << "{";
+  impl_->forest->write(fs);
+  fs << "}";
+}
+
+TextureClassifier TextureClassifier::load(const std::string& path) {
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception&) {
+  }
+  if (!fs.isOpened()) throw std::runtime_error("cannot read model " + path);
+  if (static_cast<std::string>(fs["autoland_model"]) != "hinzmann-texture-forest") {
+    throw std::runtime_error(path + ": not a hinzmann texture model");
+  }
+  if (static_cast<int>(fs["version"]) != kModelVersion) {
+    throw std::runtime_error(path + ": model version " + std::to_string(static_cast<int>(fs["version"])) +
+                             ", this build reads version " + std::to_string(kModelVersion));
+  }
+  if (static_cast<int>(fs["feature_count"]) != kTextureFeatureCount) throw std::runtime_error(path + ": wrong feature count");
+  TextureClassifier c;
+  auto forest = cv::ml::RTrees::create();
+  try {
+    forest->read(fs["forest"]);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(path + ": corrupt model (" + std::string(e.what()) + ")");
+  }
+  if (!forest->isTrained()) throw std::runtime_error(path + ": the model holds no trained forest");
+  c.impl_->forest = forest;
+  return c;
+}
+
+// ---------------------------------------------------------------- detector
+FieldList HinzmannParams::fields() {
+  FieldList f;
+  common.addFields(f);
+  f.emplace_back("patch_px", &patch_px);
+  f.emplace_back("p_min", &p_min);
+  f.emplace_back("stride_px", &stride_px);
+  f.emplace_back("theta_max_rad", &theta_max_rad);
+  f.emplace_back("r_max_m", &r_max_m);
+  f.emplace_back("approach_height_m", &approach_height_m);
+  f.emplace_back("obstacle_above_m", &obstacle_above_m);
+  f.emplace_back("d_c_m", &d_c_m);
+  f.emplace_back("w_s", &w_s);
+  f.emplace_back("w_r", &w_r);
+  f.emplace_back("w_o", &w_o);
+  f.emplace_back("obstacle_stride_px", &obstacle_stride_px);
+  return f;
+}
+
+void HinzmannParams::validate() const {
+  common.validate("HinzmannParams");
+  if (!(patch_px >= 4 && patch_px <= 256)) throw std::invalid_argument("HinzmannParams: patch_px must be 4 to 256");
+  if (!(stride_px >= 1 && stride_px <= 256 && obstacle_stride_px >= 1 && obstacle_stride_px <= 64)) {
+    throw std::invalid_argument("HinzmannParams: strides out of range");
+  }
+  if (!(p_min >= 0 && p_min <= 1)) throw std::invalid_argument("HinzmannParams: p_min must be in [0, 1]");
+  if (!(theta_max_rad > 0 && r_max_m > 0 && d_c_m > 0 && approach_height_m >= 0 && obstacle_above_m >= 0)) {
+    throw std::invalid_argument("HinzmannParams: limits must be positive");
+  }
+  for (double w : {w_s, w_r, w_o}) {
+    if (!(w >= 0 && w <= 1)) throw std::invalid_argument("HinzmannParams: weights must be in [0, 1]");
+  }
+  if (std::fabs(w_s + w_r + w_o - 1.0) > 1e-6) throw std::invalid_argument("HinzmannParams: w_s + w_r + w_o must be 1");
+}
+
+HinzmannDetector::HinzmannDetector(const HinzmannParams& params, TextureClassifier classifier)
+    : params_(params), classifier_(std::move(classifier)) {
+  params_.validate();
+}
+
+ParamList HinzmannDetector::params() const {
+  ParamList p = listFields(const_cast<HinzmannParams&>(params_).fields());
+  p.emplace_back("degraded", degraded_ ? 1.0 : 0.0);
+  return p;
+}
+
+namespace {
+
+double pointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+}  // namespace
+
+DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
+  const PinholeCamera& cam = frame.camera;
+  checkDepthImage(frame.depth_m, cam, "HinzmannDetector::process");
+  const HinzmannParams& p = params_;
+  const int ps = static_cast<int>(p.patch_px);
+  const int gw = cam.width / ps, gh = cam.height / ps;
+  cv::Mat clean, valid;
+  sanitizeDepth(frame.depth_m, p.common.range(), clean, valid);
+  const bool have_rgb = !frame.rgb.empty() && frame.rgb.type() == CV_8UC3 && frame.rgb.size() == frame.depth_m.size();
+  degraded_ = !have_rgb || !classifier_.trained();
+  // 1-2. p(landable) per patch.
+  p_land_.create(gh, gw, CV_32FC1);
+  for (int r = 0; r < gh; ++r) {
+    for (int c = 0; c < gw; ++c) {
+      p_land_.at<float>(r, c) = degraded_ ? 1.0f : classifier_.probability(textureFeatures(frame.rgb, cv::Rect(c * ps, r * ps, ps, ps)));
+    }
+  }
+  // 3. Promising regions: 4-connected patches with p >= p_min and enough ground area.
+  cv::Mat promising = p_land_ >= p.p_min, labels;
+  const int n_labels = cv::connectedComponents(promising, labels, 4, CV_32S);
+  std::vector<double> area(static_cast<std::size_t>(n_labels), 0.0);
+  for (int v = 0; v < gh * ps; ++v) {
+    for (int u = 0; u < gw * ps; ++u) {
+      const int l = labels.at<int>(v / ps, u / ps);
+      if (l > 0 && valid.at<unsigned char>(v, u)) {
+        const double z = clean.at<float>(v, u);
+        area[l] += (z / cam.fx) * (z / cam.fy);
+      }
+    }
+  }
+  const double reff = p.common.reff();
+  const double min_area = M_PI * reff * reff;
+  // World points of every pixel, and the sampled obstacle candidates.
+  cv::Mat pw(clean.size(), CV_64FC3);
+  std::vector<Eigen::Vector3d> samples;
+  for (int v = 0; v < cam.height; ++v) {
+    for (int u = 0; u < cam.width; ++u) {
+      if (!valid.at<unsigned char>(v, u)) continue;
+      const Eigen::Vector3d q = frame.T_W_C * cam.backProject(u, v, clean.at<float>(v, u));
+      pw.at<cv::Vec3d>(v, u) = cv::Vec3d(q.x(), q.y(), q.z());
+      const int st = static_cast<int>(p.obstacle_stride_px);
+      if (u % st == 0 && v % st == 0) samples.push_back(q);
+    }
+  }
+  const Eigen::Vector3d uav = frame.T_W_C.translation();
+  std::vector<Candidate> scored;
+  map_ = cv::Mat::zeros(clean.size(), CV_32FC1);
+  const int stride = static_cast<int>(p.stride_px);
+  for (int vc = stride / 2; vc < gh * ps; vc += stride) {
+    for (int uc = stride / 2; uc < gw * ps; uc += stride) {
+      const int l = labels.at<int>(vc / ps, uc / ps);
+      if (l <= 0 || area[l] < min_area || !valid.at<unsigned char>(vc, uc)) continue;
+      const cv::Vec3d cw = pw.at<cv::Vec3d>(vc, uc);
+      const Eigen::Vector3d centre(cw[0], cw[1], cw[2]);
+      // 4. Footprint points: valid pixels within R_eff horizontally (searched in a window around the pixel).
+      const int win = static_cast<int>(std::ceil(3.0 * cam.fx * reff / clean.at<float>(vc, uc))) + 1;
+      std::vector<Eigen::Vector3d> pts;
+      for (int v = std::max(0, vc - win); v <= std::min(cam.height - 1, vc + win); ++v) {
+        for (int u = std::max(0, uc - win); u <= std::min(cam.width - 1, uc + win); ++u) {
+          if (!valid.at<unsigned char>(v, u)) continue;
+          const cv::Vec3d q = pw.at<cv::Vec3d>(v, u);
+          if (std::hypot(q[0] - centre.x(), q[1] - centre.y()) <= reff) pts.emplace_back(q[0], q[1], q[2]);
+        }
+      }
+      if (pts.size() < 10) continue;
+      // 5. PCA plane: slope and roughness.
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const auto& q : pts) mean += q;
+      mean /= static_cast<double>(pts.size());
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (const auto& q : pts) cov += (q - mean) * (q - mean).transpose();
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov / static_cast<double>(pts.size()));
+      Eigen::Vector3d n = eig.eigenvectors().col(0);
+      if (n.z() < 0) n = -n;
+      const double theta = std::acos(std::min(1.0, std::fabs(n.z())));
+      double rms = 0;
+      for (const auto& q : pts) rms += std::pow((q - mean).dot(n), 2);
+      rms = std::sqrt(rms / static_cast<double>(pts.size()));
+      const double h_s = theta / p.theta_max_rad, h_r = rms / p.r_max_m;
+      if (h_s >= 1.0 || h_r >= 1.0) continue;
+      // 6. The approach: straight to h_a above the site, then down; obstacles are points above the plane.
+      const Eigen::Vector3d site = centre, above = centre + Eigen::Vector3d(0, 0, p.approach_height_m);
+      double clearance = std::numeric_limits<double>::infinity();
+      for (const auto& q : samples) {
+        if (std::hypot(q.x() - site.x(), q.y() - site.y()) <= reff) continue;
+        if ((q - mean).dot(n) <= p.obstacle_above_m) continue;
+        clearance = std::min(clearance, std::min(pointSegmentDistance(q, uav, above), pointSegmentDistance(q, above, site)));
+      }
+      const double h_o = clearance < reff ? 1.0 : std::max(0.0, 1.0 - (clearance - reff) / p.d_c_m);
+      if (h_o >= 1.0) continue;
+      const double J = p.w_s * h_s + p.w_r * h_r + p.w_o * h_o;
+      Candidate c;
+      c.u = uc;
+      c.v = vc;
+      c.p_W = centre;
+      c.score = std::clamp(p_land_.at<float>(vc / ps, uc / ps) * (1.0 - J), 0.0, 1.0);
+      scored.push_back(c);
+      map_.at<float>(vc, uc) = static_cast<float>(c.score);
+    }
+  }
+  accepted_ = scored;
+  DetectorOutput out;
+  out.candidates = greedyNms(scored, 2.0 * reff, static_cast<int>(p.common.max_sites));
+  cv::Mat p_img;
+  cv::resize(p_land_, p_img, cv::Size(gw * ps, gh * ps), 0, 0, cv::INTER_NEAREST);
+  cv::Mat p_full = cv::Mat::zeros(clean.size(), CV_32FC1);
+  p_img.copyTo(p_full(cv::Rect(0, 0, gw * ps, gh * ps)));
+  out.maps = {{"p_land", p_full}, {"score", map_}};
+  out.valid = valid;
+  return out;
+}
+
+// ---------------------------------------------------------------- registry
+namespace {
+
+template <class Params>
+void applyOverrides(Params& params, const DetectorConfig& config, const std::string& who) {
+  if (!config.preset.empty() && config.preset != "default") {
+    throw std::invalid_argument(who + ": no preset '" + config.preset + "' (this method has only its defaults)");
+  }
+  FieldList f = params.fields();
+  for (const auto& [k, v] : config.overrides) setField(f, k, v, who);
+  params.validate();
+}
+
+}  // namespace
+
+void registerBaselines(DetectorRegistry& registry) {
+  registry.add("park", "Park et al. 2015: stereo performance index over candidate windows", [](const DetectorConfig& c) {
+    ParkParams p;
+    applyOverrides(p, c, "park");
+    return std::unique_ptr<Detector>(new ParkDetector(p));
+  });
+  registry.add("forster", "Forster et al. 2015: probabilistic 2.5D elevation map over the sequence", [](const DetectorConfig& c) {
+    ForsterParams p;
+    applyOverrides(p, c, "forster");
+    return std::unique_ptr<Detector>(new ForsterDetector(p));
+  });
+  registry.add("hinzmann", "Hinzmann et al. 2018: random-forest texture gate, then slope, roughness and approach",
+               [](const DetectorConfig& c) {
+                 HinzmannParams p;
+                 applyOverrides(p, c, "hinzmann");
+                 TextureClassifier model;
+                 const auto it = c.files.find("model");
+                 if (it != c.files.end() && !it->second.empty()) model = TextureClassifier::load(it->second);
+                 return std::unique_ptr<Detector>(new HinzmannDetector(p, std::move(model)));
+               });
+}
+
+}  // namespace autoland::baselines

@@ -1,0 +1,395 @@
+// The baselines' known answers (docs/baselines.md, the tests of sections 2-5) on analytic worlds.
+#include <autoland/baselines/baselines.hpp>
+#include <autoland/core/mittal_detector.hpp>
+#include <autoland/core/pose.hpp>
+#include <autoland/sim/analytic_world.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace autoland::baselines {
+namespace {
+
+const PinholeCamera kCam = PinholeCamera::defaultCamera();
+
+DetectorFrame frameOf(const sim::AnalyticWorld& world, const Eigen::Isometry3d& T) {
+  DetectorFrame f;
+  f.camera = kCam;
+  f.T_W_C = T;
+  f.depth_m = world.render(kCam, T).depth_m;
+  return f;
+}
+
+sim::AnalyticWorld ground() {
+  sim::AnalyticWorld w;
+  w.addGround(0.0, SemanticClass::kTerrain);
+  return w;
+}
+
+// Random 0.3 m tiles (0 to 0.3 m high) over [-xr, xr] x [-yr, yr], except a flat 3 m x 3 m square at
+// `flat` (its top at 0.15 m).
+sim::AnalyticWorld tiles(double xr, double yr, const Eigen::Vector2d& flat, double tile = 0.3, double hmax = 0.3,
+                         std::uint64_t seed = 11) {
+  sim::AnalyticWorld w = ground();
+  sim::SplitMix64 rng(seed);
+  for (double x = -xr; x < xr; x += tile) {
+    for (double y = -yr; y < yr; y += tile) {
+      const double cx = x + tile / 2, cy = y + tile / 2;
+      if (std::fabs(cx - flat.x()) < 1.5 && std::fabs(cy - flat.y()) < 1.5) continue;
+      w.addBox({x, y, -0.5}, {x + tile, y + tile, rng.uniform(0.0, hmax)}, SemanticClass::kRocks);
+    }
+  }
+  w.addBox({flat.x() - 1.5, flat.y() - 1.5, -0.5}, {flat.x() + 1.5, flat.y() + 1.5, 0.15}, SemanticClass::kRocks);
+  return w;
+}
+
+const Eigen::Isometry3d kNadir20 = cameraPoseFromMount({0, 0, 20}, 0.0, 0.0);
+const double kReff = 0.26 * 1.2;
+
+// ---------------------------------------------------------------- Park
+TEST(Park, PurePlaneEnergyOnlyPicksTheNadir) {
+  ParkParams p;
+  p.w_d = 0;
+  p.w_f = 0;
+  p.w_e = 1;
+  ParkDetector det(p);
+  const DetectorOutput out = det.process(frameOf(ground(), kNadir20));
+  ASSERT_FALSE(out.candidates.empty());
+  EXPECT_LE(std::abs(out.candidates[0].u - 320), 8);
+  EXPECT_LE(std::abs(out.candidates[0].v - 240), 8);
+}
+
+TEST(Park, BoxEdgesAvoidedAndDepthWeightPicksTheTop) {
+  sim::AnalyticWorld w = ground();
+  w.addBox({-2.5, -2.5, -0.5}, {2.5, 2.5, 2.0}, SemanticClass::kHouses);
+  ParkDetector det;
+  const DetectorOutput out = det.process(frameOf(w, kNadir20));
+  ASSERT_FALSE(out.candidates.empty());
+  for (const Candidate& c : out.candidates) {
+    const double ex = 2.5 - std::fabs(c.p_W.x()), ey = 2.5 - std::fabs(c.p_W.y());
+    const double to_edge = (ex > 0 && ey > 0) ? std::min(ex, ey) : std::hypot(std::min(ex, 0.0), std::min(ey, 0.0));
+    EXPECT_GE(to_edge, kReff) << c.p_W.transpose();
+  }
+  ParkParams p;
+  p.w_d = 1;
+  p.w_f = 0;
+  p.w_e = 0;
+  ParkDetector depth_only(p);
+  const DetectorOutput top = depth_only.process(frameOf(w, kNadir20));
+  ASSERT_FALSE(top.candidates.empty());
+  EXPECT_NEAR(top.candidates[0].p_W.z(), 2.0, 1e-6);
+}
+
+TEST(Park, FlatPatchAmongTilesWins) {
+  const Eigen::Vector2d flat(3.0, -2.0);
+  ParkDetector det;
+  const DetectorOutput out = det.process(frameOf(tiles(12, 9, flat), kNadir20));
+  ASSERT_FALSE(out.candidates.empty());
+  const Eigen::Vector3d b = out.candidates[0].p_W;
+  EXPECT_LE(std::max(std::fabs(b.x() - flat.x()), std::fabs(b.y() - flat.y())), 1.5 - kReff) << b.transpose();
+}
+
+TEST(Park, NoWindowWithTooManyInvalidPixels) {
+  DetectorFrame f = frameOf(ground(), kNadir20);
+  f.depth_m(cv::Rect(200, 150, 120, 100)).setTo(std::numeric_limits<float>::quiet_NaN());
+  ParkDetector det;
+  det.process(f);
+  ASSERT_FALSE(det.scoredWindows().empty());
+  for (const Candidate& c : det.scoredWindows()) {
+    const int r = static_cast<int>(std::ceil(kCam.fx * kReff / 20.0));
+    int total = 0, bad = 0;
+    for (int dv = -r; dv <= r; ++dv) {
+      for (int du = -r; du <= r; ++du) {
+        if (du * du + dv * dv > r * r) continue;
+        ++total;
+        bad += !std::isfinite(f.depth_m.at<float>(c.v + dv, c.u + du));
+      }
+    }
+    EXPECT_LE(bad, 0.1 * total) << c.u << "," << c.v;
+  }
+}
+
+// ---------------------------------------------------------------- Forster
+TEST(Forster, OneFrameOfALevelPlaneFusesInClosedForm) {
+  sim::AnalyticWorld w;
+  w.addGround(1.0, SemanticClass::kTerrain);
+  ForsterParams p;
+  ForsterDetector det(p);
+  const Eigen::Isometry3d T = cameraPoseFromMount({0.05, 0.05, 9.0}, 0.0, 0.0);
+  const DetectorFrame f = frameOf(w, T);
+  det.update(f);
+  // Count the pixels of one cell, all at depth 8 m with sigma_h = max(sigma0, k_z z^2) (nadir: |e_z . ray| = 1).
+  const double sigma_h = std::max(p.sigma0_m, p.k_z * 64.0);
+  int n = 0;
+  for (int v = 0; v < kCam.height; ++v) {
+    for (int u = 0; u < kCam.width; ++u) {
+      const Eigen::Vector3d q = T * kCam.backProject(u, v, f.depth_m.at<float>(v, u));
+      n += std::floor(q.x() / 0.1) == 3 && std::floor(q.y() / 0.1) == 2;
+    }
+  }
+  ASSERT_GT(n, 0);
+  double mu = 0, var = 0;
+  ASSERT_TRUE(det.cell(0.35, 0.25, &mu, &var));
+  EXPECT_NEAR(mu, 1.0, 1e-5);
+  EXPECT_NEAR(var, sigma_h * sigma_h / n, 1e-3 * sigma_h * sigma_h / n);
+  for (int k = 2; k <= 4; ++k) {
+    det.update(f);
+    ASSERT_TRUE(det.cell(0.35, 0.25, &mu, &var));
+    EXPECT_NEAR(var, sigma_h * sigma_h / (n * k), 1e-3 * sigma_h * sigma_h / (n * k));  // 1 / frames
+  }
+}
+
+TEST(Forster, NoisyPlaneMeansStayWithinThreeSigma) {
+  sim::AnalyticWorld w;
+  w.addGround(1.0, SemanticClass::kTerrain);
+  ForsterParams p;
+  p.k_z = 1.2e-3;  // a ZED-like rig: sigma_z = 7.7 cm at 8 m
+  ForsterDetector det(p);
+  const Eigen::Isometry3d T = cameraPoseFromMount({0.05, 0.05, 9.0}, 0.0, 0.0);
+  DetectorFrame f = frameOf(w, T);
+  sim::SplitMix64 rng(3);
+  for (int v = 0; v < kCam.height; ++v) {
+    for (int u = 0; u < kCam.width; ++u) {
+      float& z = f.depth_m.at<float>(v, u);
+      const double s = p.k_z * z * z;
+      // Box-Muller from the project's own generator.
+      const double g = std::sqrt(-2.0 * std::log(1.0 - rng.uniform(0, 1))) * std::cos(2 * kPi * rng.uniform(0, 1));
+      z = static_cast<float>(z + s * g);
+    }
+  }
+  det.update(f);
+  const double sigma_h = p.k_z * 64.0;
+  int cells = 0, inside = 0;
+  for (double x = -2.0; x < 2.0; x += 0.1) {
+    for (double y = -2.0; y < 2.0; y += 0.1) {
+      double mu, var;
+      if (!det.cell(x + 0.05, y + 0.05, &mu, &var)) continue;
+      const double n = sigma_h * sigma_h / var;  // pixels fused into the cell
+      ++cells;
+      inside += std::fabs(mu - 1.0) < 3.0 * sigma_h / std::sqrt(n) + 1e-4;
+    }
+  }
+  ASSERT_GT(cells, 1000);
+  EXPECT_GE(inside, 0.99 * cells);
+}
+
+TEST(Forster, FlatSquareAmongTilesWinsAtItsCentre) {
+  const Eigen::Vector2d flat(2.0, 1.0);
+  ForsterDetector det;
+  // The score saturates at D = 2 R_eff, so the square's whole inner part ties; ties go to the cell closest
+  // to the UAV, which hovers over the square's centre.
+  const DetectorOutput out =
+      det.process(frameOf(tiles(12, 9, flat), cameraPoseFromMount({flat.x(), flat.y(), 12}, 0.0, 0.0)));
+  ASSERT_FALSE(out.candidates.empty());
+  const Eigen::Vector3d b = out.candidates[0].p_W;
+  EXPECT_LE(std::fabs(b.x() - flat.x()), 0.1 + 1e-9) << b.transpose();
+  EXPECT_LE(std::fabs(b.y() - flat.y()), 0.1 + 1e-9) << b.transpose();
+}
+
+TEST(Forster, MovingTheUavKeepsWorldHeightsAndClearsWhatScrollsOut) {
+  sim::AnalyticWorld w = ground();
+  w.addBox({-1, -1, -0.5}, {1, 1, 0.5}, SemanticClass::kHouses);
+  ForsterParams p;
+  p.grid_cells = 64;  // 6.4 m: a 1 m move scrolls 10 columns out
+  ForsterDetector det(p);
+  det.update(frameOf(w, cameraPoseFromMount({0.05, 0.05, 8}, 0.0, 0.0)));
+  double before = 0, after = 0, var = 0;
+  ASSERT_TRUE(det.cell(0.55, 0.55, &before, &var));
+  ASSERT_TRUE(det.cell(-3.05, 0.55, nullptr, nullptr));  // the map's west edge
+  sim::AnalyticWorld empty = ground();
+  DetectorFrame moved = frameOf(w, cameraPoseFromMount({1.05, 0.05, 8}, 0.0, 0.0));
+  moved.depth_m.setTo(0.0f);  // no new measurement: only the scroll acts
+  det.update(moved);
+  ASSERT_TRUE(det.cell(0.55, 0.55, &after, &var));
+  EXPECT_EQ(before, after);
+  EXPECT_FALSE(det.cell(-3.05, 0.55, nullptr, nullptr));  // scrolled out and cleared
+  EXPECT_FALSE(det.cell(3.95, 0.55, nullptr, nullptr));   // scrolled in: unobserved
+  det.reset();
+  EXPECT_FALSE(det.cell(0.55, 0.55, nullptr, nullptr));
+}
+
+TEST(Forster, FifteenDegreePlaneHasNoLandableCell) {
+  sim::AnalyticWorld w;
+  w.addRamp(-30, -30, 60, 60, -8.0, degToRad(15.0), SemanticClass::kTerrain);
+  ForsterDetector det;
+  const DetectorOutput out = det.process(frameOf(w, cameraPoseFromMount({0, 0, 12}, 0.0, 0.0)));
+  EXPECT_TRUE(out.candidates.empty());
+  EXPECT_EQ(cv::countNonZero(det.landableMask()), 0);
+}
+
+// ---------------------------------------------------------------- Hinzmann
+cv::Mat twoTextureImage(std::uint64_t seed) {
+  cv::Mat rgb(kCam.height, kCam.width, CV_8UC3);
+  sim::SplitMix64 rng(seed);
+  for (int v = 0; v < rgb.rows; ++v) {
+    for (int u = 0; u < rgb.cols; ++u) {
+      if (u < 320) {
+        const double g = std::sqrt(-2.0 * std::log(1.0 - rng.uniform(0, 1))) * std::cos(2 * kPi * rng.uniform(0, 1));
+        const int n = static_cast<int>(std::lround(2.0 * g));
+        rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<uchar>(110 + n), cv::saturate_cast<uchar>(130 + n),
+                                            cv::saturate_cast<uchar>(100 + n));
+      } else {
+        const bool on = ((u / 2 + v / 2 + static_cast<int>(rng.next() % 3)) % 2) == 0;
+        const uchar c = on ? 235 : 20;
+        rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(c, static_cast<uchar>(rng.next() % 256), c);
+      }
+    }
+  }
+  return rgb;
+}
+
+void patchesOf(const cv::Mat& rgb, cv::Mat& samples, std::vector<int>& labels) {
+  for (int v0 = 0; v0 + 32 <= rgb.rows; v0 += 32) {
+    for (int u0 = 0; u0 + 32 <= rgb.cols; u0 += 32) {
+      const std::vector<float> f = textureFeatures(rgb, cv::Rect(u0, v0, 32, 32));
+      samples.push_back(cv::Mat(1, kTextureFeatureCount, CV_32F, const_cast<float*>(f.data())).clone());
+      labels.push_back(u0 < 320 ? 1 : 0);
+    }
+  }
+}
+
+TextureClassifier trainedTwoTextureForest() {
+  cv::Mat samples;
+  std::vector<int> labels;
+  for (std::uint64_t s = 100; s < 104; ++s) patchesOf(twoTextureImage(s), samples, labels);
+  TextureClassifier c;
+  c.train(samples, labels);
+  return c;
+}
+
+TEST(Hinzmann, TextureForestSeparatesSmoothFromRoughAndPicksTheSmoothHalf) {
+  const TextureClassifier forest = trainedTwoTextureForest();
+  cv::Mat held, truth_unused;
+  std::vector<int> labels;
+  patchesOf(twoTextureImage(999), held, labels);
+  int right = 0;
+  for (int i = 0; i < held.rows; ++i) {
+    std::vector<float> f(held.ptr<float>(i), held.ptr<float>(i) + kTextureFeatureCount);
+    right += (forest.probability(f) >= 0.5f) == (labels[static_cast<std::size_t>(i)] == 1);
+  }
+  EXPECT_GT(right, 0.95 * held.rows);
+  HinzmannDetector det(HinzmannParams(), forest);
+  DetectorFrame f = frameOf(ground(), kNadir20);
+  f.rgb = twoTextureImage(999);
+  const DetectorOutput out = det.process(f);
+  EXPECT_FALSE(det.degraded());
+  ASSERT_FALSE(out.candidates.empty());
+  EXPECT_LT(out.candidates[0].u, 320);
+  for (const Candidate& c : out.candidates) EXPECT_LT(c.u, 320 + 32);
+}
+
+TEST(Hinzmann, PoleOnTheApproachRejectsTheSite) {
+  // A stride-grid pixel about 4 m from the nadir, and a 6 m pole 0.5 m from it toward the nadir.
+  const int uc = 4 + 8 * 28, vc = 4 + 8 * 30;  // (228, 244)
+  const Eigen::Vector3d site = kNadir20 * kCam.backProject(uc, vc, 20.0);
+  ASSERT_GT(site.head<2>().norm(), 3.0);
+  const Eigen::Vector2d toward_nadir = -site.head<2>().normalized();
+  auto acceptedNear = [&](const sim::AnalyticWorld& w) {
+    HinzmannDetector det{HinzmannParams(), TextureClassifier()};
+    det.process(frameOf(w, kNadir20));
+    EXPECT_TRUE(det.degraded());
+    for (const Candidate& c : det.acceptedCentres()) {
+      if (c.u == uc && c.v == vc) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(acceptedNear(ground()));
+  sim::AnalyticWorld with_pole = ground();
+  const Eigen::Vector2d pole = site.head<2>() + 0.5 * toward_nadir;
+  with_pole.addCylinder({pole.x(), pole.y(), 0.0}, 0.15, 6.0, SemanticClass::kOther);
+  EXPECT_FALSE(acceptedNear(with_pole));
+}
+
+TEST(Hinzmann, TiltedHalfIsRejected) {
+  sim::AnalyticWorld w = ground();
+  // Image left is world +y for a nadir view with pan 0: a 20-degree plane over y > 0.
+  w.addRamp(-25, 0, 50, 40, -3.0, degToRad(20.0), SemanticClass::kTerrain);
+  HinzmannDetector det{HinzmannParams(), TextureClassifier()};
+  det.process(frameOf(w, kNadir20));
+  ASSERT_FALSE(det.acceptedCentres().empty());
+  for (const Candidate& c : det.acceptedCentres()) EXPECT_LT(c.p_W.y(), 0.0) << c.p_W.transpose();
+}
+
+TEST(Hinzmann, RoughTilesAreRejected) {
+  sim::AnalyticWorld w = ground();
+  sim::SplitMix64 rng(5);
+  // The left half of the nadir view at 20 m (world y > 0) is 0.1 m tiles.
+  for (int i = 0; i < 300; ++i) {
+    for (int j = 0; j < 200; ++j) {
+      const double x = -15.0 + 0.1 * i, y = 0.1 * j;
+      w.addBox({x, y, -0.5}, {x + 0.1, y + 0.1, rng.uniform(0.0, 0.3)}, SemanticClass::kRocks);
+    }
+  }
+  HinzmannParams p;
+  HinzmannDetector det(p, TextureClassifier());
+  det.process(frameOf(w, kNadir20));
+  ASSERT_FALSE(det.acceptedCentres().empty());
+  // Within 30 degrees of the optical axis. Farther out, tall tiles hide the low ones from this single
+  // view and the visible surface fits a plane better than the tiles do (docs/baselines-impl.md).
+  int oblique_accepted = 0;
+  for (const Candidate& c : det.acceptedCentres()) {
+    const bool inside_tiles = c.p_W.y() > kReff && c.p_W.y() < 20 - kReff && std::fabs(c.p_W.x()) < 15 - kReff;
+    if (!inside_tiles) continue;
+    if (c.p_W.head<2>().norm() < 20.0 * std::tan(degToRad(30.0))) {
+      ADD_FAILURE() << "rough tiles accepted at " << c.p_W.transpose();
+    } else {
+      ++oblique_accepted;
+    }
+  }
+  RecordProperty("oblique_accepted", oblique_accepted);
+}
+
+TEST(Hinzmann, ModelFileIsVersioned) {
+  const TextureClassifier forest = trainedTwoTextureForest();
+  const std::string path = ::testing::TempDir() + "/hinzmann_model.yml";
+  forest.save(path);
+  const TextureClassifier back = TextureClassifier::load(path);
+  const std::vector<float> f = textureFeatures(twoTextureImage(5), cv::Rect(0, 0, 32, 32));
+  EXPECT_EQ(back.probability(f), forest.probability(f));
+  EXPECT_THROW(TextureClassifier::load(::testing::TempDir() + "/none.yml"), std::runtime_error);
+  {
+    cv::FileStorage fs(::testing::TempDir() + "/foreign.yml", cv::FileStorage::WRITE);
+    fs << "autoland_model" << "hinzmann-texture-forest" << "version" << 99 << "feature_count" << 22;
+  }
+  EXPECT_THROW(TextureClassifier::load(::testing::TempDir() + "/foreign.yml"), std::runtime_error);
+}
+
+// ---------------------------------------------------------------- all four
+TEST(AllDetectors, InterfaceCrossChecks) {
+  DetectorRegistry reg;
+  reg.add("mittal", "", makeMittalDetector);
+  registerBaselines(reg);
+  const sim::AnalyticWorld world = sim::AnalyticWorld::named("flat-roof", 2);
+  const Eigen::Isometry3d T = cameraPoseFromMount({-3, 1, 16}, degToRad(20), degToRad(30));
+  for (const std::string name : {"mittal", "park", "forster", "hinzmann"}) {
+    auto a = reg.create(name, {}), b = reg.create(name, {});
+    DetectorFrame f = frameOf(world, T);
+    f.depth_m(cv::Rect(300, 200, 60, 60)).setTo(std::numeric_limits<float>::quiet_NaN());
+    const DetectorOutput oa = a->process(f), ob = b->process(f);
+    ASSERT_EQ(oa.candidates.size(), ob.candidates.size()) << name;  // deterministic
+    for (std::size_t i = 0; i < oa.candidates.size(); ++i) {
+      const Candidate& c = oa.candidates[i];
+      EXPECT_EQ(c.score, ob.candidates[i].score) << name;
+      EXPECT_GE(c.score, 0.0) << name;
+      EXPECT_LE(c.score, 1.0) << name;
+      ASSERT_TRUE(c.u >= 0 && c.v >= 0 && c.u < kCam.width && c.v < kCam.height) << name;
+      if (name == "forster") continue;  // map cells: the pixel is the projection of the cell
+      const float z = f.depth_m.at<float>(c.v, c.u);
+      ASSERT_TRUE(std::isfinite(z)) << name << ": a site on a NaN pixel";
+      EXPECT_LT((T * kCam.backProject(c.u, c.v, z) - c.p_W).norm(), 1e-6) << name;
+    }
+    EXPECT_FALSE(oa.candidates.empty()) << name;
+    a->reset();
+    DetectorFrame nan = f;
+    nan.depth_m = cv::Mat(kCam.height, kCam.width, CV_32FC1, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+    EXPECT_TRUE(a->process(nan).candidates.empty()) << name;
+  }
+  EXPECT_THROW(reg.create("park", DetectorConfig{"fast", {}, {}}), std::invalid_argument);
+  EXPECT_THROW(reg.create("forster", DetectorConfig{"", {{"wings", 1.0}}, {}}), std::invalid_argument);
+  EXPECT_THROW(reg.create("hinzmann", DetectorConfig{"", {}, {{"model", "/nonexistent/model.yml"}}}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace autoland::baselines
