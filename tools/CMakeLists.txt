@@ -1,7 +1,7 @@
 # The autoland program: one subcommand per job, each a thin layer over the libraries.
 find_package(CLI11 REQUIRED)
 add_executable(autoland autoland.cpp)
-target_link_libraries(autoland PRIVATE autoland::io CLI11::CLI11)
+target_link_libraries(autoland PRIVATE autoland::io autoland::baselines CLI11::CLI11)
 if(TARGET autoland_scenes)
   target_link_libraries(autoland PRIVATE autoland::scenes autoland::datasets)
 endif()
@@ -15,6 +15,9 @@ if(AUTOLAND_BUILD_TESTS)
     add_test(NAME cli.render_faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/render_faults.sh $<TARGET_FILE:autoland>
              ${CMAKE_CURRENT_BINARY_DIR}/render_faults_work)
     set_tests_properties(cli.render_faults PROPERTIES TIMEOUT 600 LABELS cli RUN_SERIAL TRUE)
+    add_test(NAME cli.baselines COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/baselines_cli.sh $<TARGET_FILE:autoland>
+             ${CMAKE_CURRENT_BINARY_DIR}/baselines_cli_work)
+    set_tests_properties(cli.baselines PROPERTIES TIMEOUT 600 LABELS cli)
     add_test(NAME slurm.array_render_equals_one_process
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/slurm_test.sh $<TARGET_FILE:autoland>
                      ${CMAKE_CURRENT_BINARY_DIR}/slurm_test_work ${PROJECT_SOURCE_DIR})

@@ -8,7 +8,9 @@
 #include <autoland/io/files.hpp>
 #include <autoland/sim/analytic_world.hpp>
 
+#include <autoland/baselines/baselines.hpp>
 #if AUTOLAND_BUILD_SCENES
+#include <autoland/datasets/baseline_jobs.hpp>
 #include <autoland/datasets/render_job.hpp>
 #include <autoland/io/pictures.hpp>
 #include <autoland/scenes/scene.hpp>
@@ -52,6 +54,8 @@ struct DetectOptions {
   std::vector<double> remote_station;
   std::vector<std::string> scenes;
   int max_frames = 0;
+  std::string model;
+  std::string params_json;
 };
 
 int runDetect(const DetectOptions& o) {
@@ -63,7 +67,11 @@ int runDetect(const DetectOptions& o) {
   job.scenes = o.scenes;
   job.max_frames = o.max_frames;
   job.config.preset = o.preset;
-  if (o.situation == "low-battery" && o.preset.empty()) job.config.preset = "emergency";
+  if (!o.model.empty()) job.config.files["model"] = o.model;
+#if AUTOLAND_BUILD_SCENES
+  if (!o.params_json.empty()) job.config.overrides = autoland::datasets::readParamsJson(o.params_json);
+#endif
+  if (o.situation == "low-battery" && o.preset.empty() && o.method == "mittal") job.config.preset = "emergency";
   if (o.situation == "lost-link" && o.remote_station.empty()) {
     throw std::invalid_argument("--situation lost-link needs --remote-station X,Y,Z");
   }
@@ -208,6 +216,7 @@ int runRender(RenderOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  autoland::baselines::registerBaselines(autoland::detectorRegistry());
   CLI::App app{"autoland: vision-based landing-site detection for UAVs on collapsed buildings"};
   app.set_version_flag("--version", std::string("autoland ") + AUTOLAND_VERSION_STRING);
   app.require_subcommand(1);
@@ -237,6 +246,8 @@ int main(int argc, char** argv) {
   detect->add_option("--scene", d.scenes, "Only these scenes (repeatable)");
   detect->add_option("--max-frames", d.max_frames, "Only the first N frames of each scene (0 = all)")
       ->check(CLI::Range(0, 100000000));
+  detect->add_option("--model", d.model, "Model file of a learned detector (hinzmann: from autoland train hinzmann)");
+  detect->add_option("--params", d.params_json, "PARAMS.json from autoland tune (its \"params\"; flags win)");
 
   // dataset
   CLI::App* dataset = app.add_subcommand("dataset", "Make or check datasets");
@@ -292,6 +303,20 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->expected(6);
   render->add_option("--isa", ro.job.isa, "Embree ISA: auto, avx2, sse4.2, avx512 (pinned and recorded)")->capture_default_str();
+  std::string train_dataset, train_out;
+  int train_max_frames = 0;
+  CLI::App* train = app.add_subcommand("train", "Train a learned detector");
+  train->require_subcommand(1);
+  CLI::App* train_h = train->add_subcommand("hinzmann", "The texture forest of hinzmann, from rendered RGB and classes");
+  train_h->add_option("--dataset", train_dataset, "Dataset with rgb and semantic images")->required();
+  train_h->add_option("--out", train_out, "Model file to write")->required();
+  train_h->add_option("--max-frames", train_max_frames, "Only the first N frames of each scene")->check(CLI::Range(0, 100000000));
+  std::string tune_method = "park", tune_dataset, tune_out, tune_model;
+  CLI::App* tune = app.add_subcommand("tune", "Grid-search a detector's main parameters for the best safe-site rate");
+  tune->add_option("--method", tune_method, "Detector")->check(CLI::IsMember(methods))->capture_default_str();
+  tune->add_option("--dataset", tune_dataset, "Dataset (its scenes must be rebuildable: analytic or generated)")->required();
+  tune->add_option("--out", tune_out, "PARAMS.json to write")->required();
+  tune->add_option("--model", tune_model, "Model file for hinzmann");
   CLI::App* verify = dataset->add_subcommand("verify", "Check every file of a dataset: presence, size, hash, decoding");
   std::string verify_dir;
   verify->add_option("dataset", verify_dir, "Dataset directory")->required();
@@ -333,6 +358,22 @@ int main(int argc, char** argv) {
     if (import->parsed()) return runSceneImport(so);
     if (preview->parsed()) return runScenePreview(so);
     if (render->parsed()) return runRender(ro);
+    if (train_h->parsed()) {
+      const auto r = autoland::datasets::trainHinzmann(train_dataset, train_out, train_max_frames);
+      std::cout << "trained hinzmann on " << r.patches - r.held_out << " patches of " << r.frames << " frames ("
+                << r.positives << " landable in all); held-out accuracy " << r.held_out_accuracy << " on " << r.held_out
+                << " patches -> " << train_out << "\n";
+      return 0;
+    }
+    if (tune->parsed()) {
+      autoland::DetectorConfig base;
+      if (!tune_model.empty()) base.files["model"] = tune_model;
+      const auto r = autoland::datasets::tuneDetector(tune_method, base, tune_dataset, tune_out);
+      std::cout << "tuned " << tune_method << " on " << r.frames << " frames: best safe-site rate " << r.best_rate << " with";
+      for (const auto& [k, v] : r.best) std::cout << " " << k << "=" << v;
+      std::cout << " -> " << tune_out << "\n";
+      return 0;
+    }
     if (verify->parsed() || merge->parsed()) {
       const std::string dir = verify->parsed() ? verify_dir : merge_dir;
       if (merge->parsed()) std::cout << "merged " << autoland::io::mergeShards(dir) << " frames from shards\n";

@@ -372,6 +372,28 @@ double EmbreeRenderer::terrainHeight(double x, double y) const {
   return static_cast<double>(rh.ray.org_z) - rh.ray.tfar;
 }
 
+bool EmbreeRenderer::surfaceBelow(double x, double y, double* z_m, Eigen::Vector3d* normal_W) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh{};
+  rh.ray.org_x = static_cast<float>(x);
+  rh.ray.org_y = static_cast<float>(y);
+  rh.ray.org_z = impl_->top_z + 10.0f;
+  rh.ray.dir_z = -1.0f;
+  rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  if (z_m) *z_m = static_cast<double>(rh.ray.org_z) - rh.ray.tfar;
+  if (normal_W) {
+    Eigen::Vector3d n(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+    n.normalize();
+    *normal_W = n.z() < 0 ? Eigen::Vector3d(-n) : n;
+  }
+  return true;
+}
+
 bool EmbreeRenderer::clearOfGeometry(const Eigen::Vector3d& p, double radius) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);

@@ -207,6 +207,16 @@ cv::Mat DatasetReader::loadRgb(const std::string& scene_id, const FrameRecord& f
   return rgb;
 }
 
+cv::Mat DatasetReader::loadSemantic(const std::string& scene_id, const FrameRecord& frame) const {
+  const auto it = frame.files.find("semantic");
+  if (it == frame.files.end()) return {};
+  const fs::path path = insideScene(sceneDir(scene_id), it->second.path, "frame " + frame.frame_id);
+  cv::Mat sem = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  if (sem.empty() || sem.type() != CV_8UC1) throw IoError(path.string() + ": cannot decode the class image (uint8, one channel)");
+  if (sem.cols != info_.camera.width || sem.rows != info_.camera.height) throw IoError(path.string() + ": class image has the wrong size");
+  return sem;
+}
+
 DatasetWriter::DatasetWriter(const fs::path& root, const PinholeCamera& camera, const std::string& generator,
                              const std::string& extra_json)
     : root_(root), camera_(camera), generator_(generator), extra_json_(extra_json) {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace autoland::baselines {
@@ -174,6 +175,11 @@ void TextureClassifier::save(const std::string& path) const {
 
 TextureClassifier TextureClassifier::load(const std::string& path) {
   cv::FileStorage fs;
+  if (FILE* f = std::fopen(path.c_str(), "rb")) {
+    std::fclose(f);
+  } else {
+    throw std::runtime_error("cannot read model " + path + ": no such file");
+  }
   try {
     fs.open(path, cv::FileStorage::READ);
   } catch (const cv::Exception&) {

@@ -65,6 +65,8 @@ class DatasetReader {
   cv::Mat loadDepth(const std::string& scene_id, const FrameRecord& frame) const;
   // RGB (CV_8UC3, RGB order), or an empty Mat when the frame has none.
   cv::Mat loadRgb(const std::string& scene_id, const FrameRecord& frame) const;
+  // Class ids (CV_8UC1), or an empty Mat when the frame has none.
+  cv::Mat loadSemantic(const std::string& scene_id, const FrameRecord& frame) const;
 
  private:
   DatasetInfo info_;

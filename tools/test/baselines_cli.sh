@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The baselines from the command line: train hinzmann on a rendered dataset, detect with all four methods,
+# tune one on an analytic dataset and use the result; bad models and parameter files.
+# Usage: baselines_cli.sh AUTOLAND WORKDIR
+set -u
+bin=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+failures=0
+passes=0
+pass() { echo "ok   $1"; passes=$((passes + 1)); }
+fail() { echo "FAIL $1"; failures=$((failures + 1)); }
+one_line_error() {
+  local name=$1
+  shift
+  "$@" >"$work/out.txt" 2>"$work/err.txt"
+  local rc=$?
+  if [[ $rc -ne 0 && $(wc -l <"$work/err.txt") -eq 1 ]]; then pass "$name: $(cat "$work/err.txt")"; else
+    fail "$name: rc=$rc"; cat "$work/err.txt"; fi
+}
+
+"$bin" scene generate --preset city-block --size 60 --seed 2 --out "$work/scene" >/dev/null || fail "scene"
+"$bin" render --scene "$work/scene" --out "$work/data" --positions 3 --scene-id city >/dev/null || fail "render"
+if "$bin" train hinzmann --dataset "$work/data" --out "$work/model.yml" >"$work/out.txt"; then
+  pass "train hinzmann: $(cat "$work/out.txt")"
+else
+  fail "train hinzmann"
+fi
+for m in mittal park forster hinzmann; do
+  extra=()
+  [[ $m == hinzmann ]] && extra=(--model "$work/model.yml")
+  if "$bin" detect --method "$m" "${extra[@]}" --dataset "$work/data" --out "$work/det-$m" --save-costmaps >"$work/out.txt" \
+    && grep -q "\"method\": \"$m\"" "$work/det-$m/city/sites.json"; then
+    pass "detect $m: $(head -n1 "$work/out.txt")"
+  else
+    fail "detect $m"
+  fi
+done
+"$bin" dataset analytic --world flat-roof --out "$work/analytic" >/dev/null || fail "analytic dataset"
+if "$bin" tune --method park --dataset "$work/analytic" --out "$work/park.json" >"$work/out.txt"; then
+  pass "tune park: $(cat "$work/out.txt")"
+else
+  fail "tune park"; cat "$work/out.txt"
+fi
+"$bin" detect --method park --params "$work/park.json" --dataset "$work/analytic" --out "$work/det-tuned" >/dev/null \
+  && pass "detect with the tuned parameters" || fail "detect with the tuned parameters"
+
+one_line_error "missing model" "$bin" detect --method hinzmann --model "$work/none.yml" --dataset "$work/data" --out "$work/x1"
+echo "not: a model" >"$work/bad.yml"
+one_line_error "foreign model" "$bin" detect --method hinzmann --model "$work/bad.yml" --dataset "$work/data" --out "$work/x2"
+echo "{" >"$work/bad.json"
+one_line_error "corrupt params file" "$bin" detect --method park --params "$work/bad.json" --dataset "$work/data" --out "$work/x3"
+echo '{"params": {"wings": 2}}' >"$work/wings.json"
+one_line_error "unknown parameter in params file" "$bin" detect --method park --params "$work/wings.json" --dataset "$work/data" --out "$work/x4"
+one_line_error "preset for a baseline" "$bin" detect --method forster --preset real --dataset "$work/data" --out "$work/x5"
+one_line_error "train on no dataset" "$bin" train hinzmann --dataset "$work/none" --out "$work/m2.yml"
+for o in x1 x2 x3 x4 x5; do [[ -e "$work/$o" ]] && fail "$o: output written despite the error"; done
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 ]]
