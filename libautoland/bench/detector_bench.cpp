@@ -11,6 +11,12 @@
 #include <autoland/core/depth.hpp>
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/site_list.hpp>
+#if AUTOLAND_BENCH_WITH_BASELINES
+#include <autoland/baselines/baselines.hpp>
+#include <autoland/core/detector.hpp>
+#endif
+
+#include <algorithm>
 
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
@@ -197,6 +203,75 @@ void BM_ClusterExtraction(benchmark::State& state) {
   state.counters["clusters"] = static_cast<double>(clusters);
 }
 BENCHMARK(BM_ClusterExtraction)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+#if AUTOLAND_BENCH_WITH_BASELINES
+DetectorFrame benchFrame() {
+  DetectorFrame f;
+  f.camera = frame().camera;
+  f.T_W_C = frame().T_W_C;
+  f.depth_m = frame().view.depth_m;
+  f.rgb = sim::shadeView(frame().view, frame().T_W_C.linear());
+  return f;
+}
+
+// The paper's method through the same interface, for the comparison rows.
+void BM_Method_Mittal(benchmark::State& state) {
+  cv::setNumThreads(1);
+  auto det = makeMittalDetector({});
+  const DetectorFrame f = benchFrame();
+  for (auto _ : state) benchmark::DoNotOptimize(det->process(f).candidates.data());
+}
+BENCHMARK(BM_Method_Mittal)->Unit(benchmark::kMillisecond);
+
+void BM_Method_Park(benchmark::State& state) {
+  cv::setNumThreads(1);
+  baselines::ParkDetector det;
+  const DetectorFrame f = benchFrame();
+  for (auto _ : state) benchmark::DoNotOptimize(det.process(f).candidates.data());
+}
+BENCHMARK(BM_Method_Park)->Unit(benchmark::kMillisecond);
+
+void BM_Method_Forster_Update(benchmark::State& state) {
+  cv::setNumThreads(1);
+  baselines::ForsterDetector det;
+  const DetectorFrame f = benchFrame();
+  for (auto _ : state) det.update(f);
+}
+BENCHMARK(BM_Method_Forster_Update)->Unit(benchmark::kMillisecond);
+
+void BM_Method_Forster_Query(benchmark::State& state) {
+  cv::setNumThreads(1);
+  baselines::ForsterDetector det;
+  const DetectorFrame f = benchFrame();
+  det.update(f);
+  for (auto _ : state) benchmark::DoNotOptimize(det.query(f).data());
+}
+BENCHMARK(BM_Method_Forster_Query)->Unit(benchmark::kMillisecond);
+
+// A forest trained on the frame's own patches (labels from its classes): the texture stage's real cost.
+void BM_Method_Hinzmann(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const DetectorFrame f = benchFrame();
+  cv::Mat samples;
+  std::vector<int> labels;
+  baselines::collectTrainingPatches(f.rgb, frame().view.semantic, 32, samples, labels);
+  baselines::TextureClassifier forest;
+  if (std::count(labels.begin(), labels.end(), 1) > 0 && std::count(labels.begin(), labels.end(), 0) > 0) forest.train(samples, labels);
+  baselines::HinzmannDetector det(baselines::HinzmannParams(), forest);
+  for (auto _ : state) benchmark::DoNotOptimize(det.process(f).candidates.data());
+  state.counters["degraded"] = det.degraded() ? 1 : 0;
+}
+BENCHMARK(BM_Method_Hinzmann)->Unit(benchmark::kMillisecond);
+
+// Hinzmann with every patch promising (no forest): the 3D hazard stage over the whole image.
+void BM_Method_Hinzmann_AllPromising(benchmark::State& state) {
+  cv::setNumThreads(1);
+  baselines::HinzmannDetector det{baselines::HinzmannParams(), baselines::TextureClassifier()};
+  const DetectorFrame f = benchFrame();
+  for (auto _ : state) benchmark::DoNotOptimize(det.process(f).candidates.data());
+}
+BENCHMARK(BM_Method_Hinzmann_AllPromising)->Unit(benchmark::kMillisecond);
+#endif
 
 }  // namespace
 }  // namespace autoland

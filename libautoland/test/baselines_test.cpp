@@ -391,5 +391,37 @@ TEST(AllDetectors, InterfaceCrossChecks) {
   EXPECT_THROW(reg.create("hinzmann", DetectorConfig{"", {}, {{"model", "/nonexistent/model.yml"}}}), std::runtime_error);
 }
 
+// docs/baselines.md section 5: a flat road strip beside a debris pile whose top (a 5-degree slab wider than
+// 2 R_eff) is 2 m above the road. Which region each method picks is recorded, not asserted; each must pick.
+TEST(AllDetectors, RoadOrRubbleTopIsRecorded) {
+  sim::AnalyticWorld w = ground();
+  w.addBox({-12, -15, -0.5}, {-4, 15, 0.02}, SemanticClass::kRoads);  // the road, x in [-12, -4]
+  sim::SplitMix64 rng(8);
+  for (int i = 0; i < 400; ++i) {  // the pile around x = 5
+    const double r = 5.0 * std::sqrt(rng.uniform(0, 1)), a = rng.uniform(0, 2 * kPi);
+    const double x = 5.0 + r * std::cos(a), y = r * std::sin(a);
+    const double s = rng.uniform(0.3, 1.0);
+    w.addSphere({x, y, std::max(0.0, 1.8 * (1.0 - r / 5.0)) - 0.3 * s}, s, SemanticClass::kRocks);
+  }
+  w.addOrientedBox({5.0, 0.0, 2.0}, {1.4, 1.4, 0.3},
+                   Eigen::AngleAxisd(degToRad(5.0), Eigen::Vector3d::UnitY()).toRotationMatrix(), SemanticClass::kHouses);
+  DetectorRegistry reg;
+  reg.add("mittal", "", makeMittalDetector);
+  registerBaselines(reg);
+  const Eigen::Isometry3d T = cameraPoseFromMount({0, 0, 18}, 0.0, 0.0);
+  for (const std::string name : {"mittal", "park", "forster", "hinzmann"}) {
+    auto det = reg.create(name, {});
+    const DetectorOutput out = det->process(frameOf(w, T));
+    ASSERT_FALSE(out.candidates.empty()) << name;
+    const Eigen::Vector3d b = out.candidates[0].p_W;
+    const std::string region = b.z() > 1.5                                            ? "rubble top"
+                               : (b.x() >= -12 && b.x() <= -4 && std::fabs(b.z() - 0.02) < 0.01) ? "road"
+                               : (std::hypot(b.x() - 5.0, b.y()) < 5.0)                       ? "pile"
+                                                                                              : "bare ground";
+    RecordProperty(name, region);
+    std::cout << name << " picks the " << region << " at " << b.transpose() << "\n";
+  }
+}
+
 }  // namespace
 }  // namespace autoland::baselines
