@@ -29,9 +29,17 @@ stage "6/6 detecting landing sites (mittal, sim preset) on both"
 "$bin" detect --method mittal --dataset "$out/dataset" --preset sim --save-costmaps \
   --remote-station 0,0,0 --out "$out/detect"
 "$bin" detect --method mittal --dataset "$out/dataset-city" --preset sim --save-costmaps --out "$out/detect"
+stage "6/6 and the three baselines on the city block (hinzmann's texture forest trained on it first)"
+"$bin" train hinzmann --dataset "$out/dataset-city" --out "$out/hinzmann-model.yml"
+for m in park forster hinzmann; do
+  model=()
+  [[ $m == hinzmann ]] && model=(--model "$out/hinzmann-model.yml")
+  "$bin" detect --method "$m" "${model[@]}" --dataset "$out/dataset-city" --save-costmaps --out "$out/detect-$m"
+done
 echo
 echo "[demo] done."
 echo "[demo]   scenes:           $out/scenes/{city-block,rubble-field}/ (scene.json, scene.glb, scene.ply, preview.png)"
 echo "[demo]   rendered dataset: $out/dataset-city/ (verified)"
 echo "[demo]   sites:            $out/detect/analytic-mixed/sites.json, $out/detect/city-block/sites.json"
+echo "[demo]   baselines:        $out/detect-{park,forster,hinzmann}/city-block/sites.json"
 echo "[demo]   costmap pictures: $out/detect/analytic-mixed/pictures/ (<frame>_J_DE, _J_FL, _J_N, _J_EC, _J, _candidates .png)"
