@@ -42,6 +42,18 @@ if(AUTOLAND_BUILD_BASELINES)
   target_link_libraries(autoland_baselines PUBLIC autoland_core PRIVATE opencv_ml opencv_imgproc)
 endif()
 
+# autoland::plan: OctoMap occupancy, RRT* (OMPL), minimum-snap trajectories with NLopt time allocation.
+if(AUTOLAND_BUILD_PLAN)
+  find_package(octomap REQUIRED)
+  find_package(ompl REQUIRED)
+  find_package(NLopt REQUIRED)
+  add_library(autoland_plan src/plan/min_snap.cpp src/plan/occupancy.cpp src/plan/planner.cpp)
+  add_library(autoland::plan ALIAS autoland_plan)
+  set_target_properties(autoland_plan PROPERTIES EXPORT_NAME plan OUTPUT_NAME autoland_plan)
+  target_include_directories(autoland_plan SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(autoland_plan PUBLIC autoland_core PRIVATE ${OCTOMAP_LIBRARIES} ${OMPL_LIBRARIES} ${NLOPT_LIBRARIES})
+endif()
+
 include(GNUInstallDirs)
 install(TARGETS autoland_core autoland_sim EXPORT autoland_core
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,0 +1,49 @@
+// Occupancy for planning (docs/planning.md section 3): an OctoMap built from depth frames, and the
+// inflated point and motion checks. Not thread-safe for integrate(); the queries are const.
+#pragma once
+
+#include <autoland/core/camera.hpp>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include <memory>
+
+namespace autoland::plan {
+
+class OccupancyMap {
+ public:
+  explicit OccupancyMap(double resolution_m = 0.5);
+  ~OccupancyMap();
+  OccupancyMap(OccupancyMap&&) noexcept;
+  OccupancyMap& operator=(OccupancyMap&&) noexcept;
+
+  // Rays from the camera to every valid pixel (every `stride`-th in both directions) within max_range_m:
+  // the end points occupied, the cells on the way free.
+  void integrate(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+                 double max_range_m = 40.0, int stride = 4);
+  void setOccupied(const Eigen::Vector3d& p_W);  // for hand-made maps
+  void setFree(const Eigen::Vector3d& p_W);
+
+  double resolution() const;
+  bool empty() const;
+  std::size_t occupiedCount() const;
+  Eigen::AlignedBox3d bounds() const;  // metric extent of the known cells
+
+  enum class Cell { kFree, kOccupied, kUnknown };
+  Cell cell(const Eigen::Vector3d& p_W) const;
+
+  // Invalid when an occupied voxel centre (or, with unknown_blocked, an unknown one) lies within
+  // rho + res sqrt(3) / 2 of p.
+  bool pointValid(const Eigen::Vector3d& p_W, double rho_m, bool unknown_blocked) const;
+  // Every step of at most res / 2 along the segment is valid.
+  bool segmentValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double rho_m, bool unknown_blocked) const;
+  // Distance from p to the nearest occupied voxel centre within `search_m` (infinity when none).
+  double distanceToOccupied(const Eigen::Vector3d& p_W, double search_m) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace autoland::plan

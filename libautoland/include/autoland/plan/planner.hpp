@@ -1,0 +1,64 @@
+// The landing planner (docs/planning.md sections 3-4): RRT* (OMPL) to an approach point above the site
+// in the OctoMap, greedy line-of-sight pruning, a minimum-snap trajectory with optimised times, scaled to
+// the limits, checked against the map and repaired; then the vertical descent.
+#pragma once
+
+#include <autoland/plan/min_snap.hpp>
+#include <autoland/plan/occupancy.hpp>
+
+#include <Eigen/Core>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace autoland::plan {
+
+struct PlannerParams {
+  double uav_radius_m = 0.4;        // robot radius for the inflation
+  double margin_m = 0.5;            // added to the radius: rho = radius + margin
+  double approach_height_m = 2.0;   // h_a above the site
+  double min_clearance_z_m = 1.0;   // the path stays this far above the map's lowest known cell
+  double v_max_mps = 2.0;
+  double a_max_mps2 = 2.0;
+  double time_limit_s = 1.5;        // RRT* budget
+  double rrt_range_m = 3.0;         // maximum edge
+  double goal_bias = 0.05;
+  unsigned seed = 42;               // OMPL's random seed (deterministic plans)
+  bool unknown_blocked = true;      // unknown space blocks (landing policy)
+  double box_margin_m = 5.0;        // the planning box around start and approach point
+  double k_T = 500.0;               // time penalty of the time optimisation
+  int max_repairs = 10;
+  void validate() const;
+};
+
+// A planning request that cannot be met: the message says why (one line).
+class PlanningError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PlanResult {
+  std::vector<Eigen::Vector3d> rrt_path;    // RRT* states, start to approach point
+  std::vector<Eigen::Vector3d> waypoints;   // after pruning (and repairs), then the site
+  Trajectory trajectory;                    // through the waypoints, descent included
+  int repairs = 0;
+  bool stop_and_go = false;                 // the fallback was needed
+  double planning_s = 0.0;
+  double rrt_s = 0.0;
+};
+
+PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start_W, const Eigen::Vector3d& site_W,
+                       const PlannerParams& params);
+
+// RRT* alone (OMPL) between two points: the states of the solution; throws PlanningError when none.
+std::vector<Eigen::Vector3d> planRrtStar(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                                         const PlannerParams& params, const Eigen::AlignedBox3d& box);
+// Greedy line of sight: keeps the start, the needed corners and the goal.
+std::vector<Eigen::Vector3d> pruneLineOfSight(const std::vector<Eigen::Vector3d>& path, const OccupancyMap& map,
+                                              double rho_m, bool unknown_blocked);
+
+// Sampled states every dt seconds, end included.
+std::vector<TrajectoryState> sample(const Trajectory& trajectory, double dt_s);
+
+}  // namespace autoland::plan

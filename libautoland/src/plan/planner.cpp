@@ -1,0 +1,209 @@
+#include <autoland/plan/planner.hpp>
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+namespace autoland::plan {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+void PlannerParams::validate() const {
+  auto positive = [](const char* n, double v) {
+    if (!(v > 0 && std::isfinite(v))) throw std::invalid_argument(std::string("PlannerParams: ") + n + " must be positive");
+  };
+  positive("uav_radius_m", uav_radius_m);
+  positive("v_max_mps", v_max_mps);
+  positive("a_max_mps2", a_max_mps2);
+  positive("time_limit_s", time_limit_s);
+  positive("rrt_range_m", rrt_range_m);
+  positive("approach_height_m", approach_height_m);
+  if (!(margin_m >= 0 && box_margin_m >= 0 && k_T >= 0 && goal_bias >= 0 && goal_bias <= 1 && max_repairs >= 0)) {
+    throw std::invalid_argument("PlannerParams: margin, box margin, k_T, goal bias or repairs out of range");
+  }
+  if (v_max_mps > 50 || a_max_mps2 > 100) throw std::invalid_argument("PlannerParams: limits beyond any multirotor");
+}
+
+namespace {
+
+Eigen::Vector3d toEigen(const ob::State* s) {
+  const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
+  return {r->values[0], r->values[1], r->values[2]};
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> planRrtStar(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                                         const PlannerParams& p, const Eigen::AlignedBox3d& box) {
+  static std::once_flag once;
+  std::call_once(once, [&] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(p.seed);  // before any OMPL generator exists: every plan of the process is seeded
+  });
+  const double rho = p.uav_radius_m + p.margin_m;
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  ob::RealVectorBounds bounds(3);
+  for (int i = 0; i < 3; ++i) {
+    bounds.setLow(i, box.min()[i]);
+    bounds.setHigh(i, box.max()[i]);
+  }
+  space->setBounds(bounds);
+  og::SimpleSetup ss(space);
+  ss.setStateValidityChecker([&](const ob::State* s) { return map.pointValid(toEigen(s), rho, p.unknown_blocked); });
+  ss.getSpaceInformation()->setStateValidityCheckingResolution(0.25 / space->getMaximumExtent());
+  ob::ScopedState<> s0(space), s1(space);
+  for (int i = 0; i < 3; ++i) {
+    s0[i] = start[i];
+    s1[i] = goal[i];
+  }
+  ss.setStartAndGoalStates(s0, s1, 0.25);
+  auto planner = std::make_shared<og::RRTstar>(ss.getSpaceInformation());
+  planner->setRange(p.rrt_range_m);
+  planner->setGoalBias(p.goal_bias);
+  planner->setRewireFactor(1.1);
+  ss.setPlanner(planner);
+  ss.getProblemDefinition()->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(ss.getSpaceInformation()));
+  // An iteration budget (deterministic) with the time limit as a guard.
+  const auto t0 = std::chrono::steady_clock::now();
+  long iterations = 0;
+  const long max_iterations = static_cast<long>(2000.0 * p.time_limit_s);
+  const ob::PlannerTerminationCondition ptc([&] {
+    return ++iterations > max_iterations ||
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > 4.0 * p.time_limit_s;
+  });
+  const ob::PlannerStatus status = ss.solve(ptc);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) throw PlanningError("RRT* found no collision-free path within its budget");
+  std::vector<Eigen::Vector3d> out;
+  for (const ob::State* s : ss.getSolutionPath().getStates()) out.push_back(toEigen(s));
+  return out;
+}
+
+std::vector<Eigen::Vector3d> pruneDense(const std::vector<Eigen::Vector3d>& path, const OccupancyMap& map, double rho,
+                                        bool unknown_blocked);
+
+std::vector<Eigen::Vector3d> pruneLineOfSight(const std::vector<Eigen::Vector3d>& path, const OccupancyMap& map, double rho,
+                                              bool unknown_blocked) {
+  if (path.size() <= 2) return path;
+  // Densified first (steps of at most res / 2), so that the points kept can sit where the free space
+  // turns, not only at the planner's states.
+  std::vector<Eigen::Vector3d> dense{path.front()};
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const int n = std::max(1, static_cast<int>(std::ceil((path[k] - path[k - 1]).norm() / (0.5 * map.resolution()))));
+    for (int i = 1; i <= n; ++i) dense.push_back(path[k - 1] + (path[k] - path[k - 1]) * (static_cast<double>(i) / n));
+  }
+  return pruneDense(dense, map, rho, unknown_blocked);
+}
+
+std::vector<Eigen::Vector3d> pruneDense(const std::vector<Eigen::Vector3d>& path, const OccupancyMap& map, double rho,
+                                        bool unknown_blocked) {
+  std::vector<Eigen::Vector3d> out{path.front()};
+  std::size_t i = 0;
+  while (i + 1 < path.size()) {
+    std::size_t j = path.size() - 1;
+    while (j > i + 1 && !map.segmentValid(path[i], path[j], rho, unknown_blocked)) --j;
+    out.push_back(path[j]);
+    i = j;
+  }
+  return out;
+}
+
+std::vector<TrajectoryState> sample(const Trajectory& tr, double dt) {
+  std::vector<TrajectoryState> out;
+  const double T = tr.duration();
+  const int n = static_cast<int>(std::floor(T / dt + 1e-9));
+  for (int i = 0; i <= n; ++i) out.push_back(tr.state(i * dt));
+  if (out.empty() || out.back().t < T - 1e-9) out.push_back(tr.state(T));
+  return out;
+}
+
+namespace {
+
+// First segment whose samples collide, or -1.
+int firstCollision(const Trajectory& tr, const OccupancyMap& map, double rho, bool unknown_blocked, double dt) {
+  double t0 = 0;
+  for (std::size_t k = 0; k < tr.segments.size(); ++k) {
+    const double T = tr.segments[k].T;
+    const int n = std::max(2, static_cast<int>(std::ceil(T / dt)));
+    for (int i = 0; i <= n; ++i) {
+      if (!map.pointValid(tr.state(t0 + T * i / n).p, rho, unknown_blocked)) return static_cast<int>(k);
+    }
+    t0 += T;
+  }
+  return -1;
+}
+
+Trajectory smooth(const std::vector<Eigen::Vector3d>& wps, const PlannerParams& p, bool stop) {
+  MinSnapOptions o;
+  o.stop_at_waypoints = stop;
+  std::vector<double> T = initialTimes(wps, p.v_max_mps, p.a_max_mps2);
+  if (!stop) {
+    TimeOptions to;
+    to.k_T = p.k_T;
+    T = optimizeTimes(wps, T, to, o);
+  }
+  Trajectory tr = solveMinSnap(wps, T, o);
+  scaleToLimits(tr, p.v_max_mps, p.a_max_mps2);
+  return tr;
+}
+
+}  // namespace
+
+PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& site, const PlannerParams& p) {
+  p.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  if (map.empty()) throw PlanningError("the occupancy map is empty");
+  if (!start.allFinite() || !site.allFinite()) throw PlanningError("start and site must be finite");
+  const double rho = p.uav_radius_m + p.margin_m, res = map.resolution();
+  const Eigen::Vector3d above_site = site + Eigen::Vector3d(0, 0, res);
+  if (map.cell(above_site) == OccupancyMap::Cell::kOccupied) throw PlanningError("the site is inside an obstacle");
+  if (map.cell(above_site) == OccupancyMap::Cell::kUnknown && p.unknown_blocked) throw PlanningError("the site is in unknown space");
+  if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError("the start is inside or too close to an obstacle (or in unknown space)");
+  const Eigen::Vector3d approach = site + Eigen::Vector3d(0, 0, p.approach_height_m);
+  if (!map.pointValid(approach, rho, p.unknown_blocked)) throw PlanningError("the approach point above the site is blocked");
+  // The planning box: around start and approach point, above the map's floor.
+  Eigen::AlignedBox3d box;
+  box.extend(start);
+  box.extend(approach);
+  box.min() -= Eigen::Vector3d::Constant(p.box_margin_m);
+  box.max() += Eigen::Vector3d::Constant(p.box_margin_m);
+  const Eigen::AlignedBox3d known = map.bounds();
+  box.min().z() = std::max(box.min().z(), known.min().z() + p.min_clearance_z_m);
+  PlanResult r;
+  const auto t_rrt = std::chrono::steady_clock::now();
+  r.rrt_path = planRrtStar(map, start, approach, p, box);
+  r.rrt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_rrt).count();
+  std::vector<Eigen::Vector3d> wps = pruneLineOfSight(r.rrt_path, map, rho, p.unknown_blocked);
+  wps.back() = approach;
+  const double dt = 0.5 * res / p.v_max_mps;
+  Trajectory flight = smooth(wps, p, false);
+  for (int hit = firstCollision(flight, map, rho, p.unknown_blocked, dt); hit >= 0;
+       hit = firstCollision(flight, map, rho, p.unknown_blocked, dt)) {
+    if (r.repairs >= p.max_repairs) {
+      flight = smooth(wps, p, true);  // stop-and-go: exactly on the free straight segments
+      r.stop_and_go = true;
+      break;
+    }
+    wps.insert(wps.begin() + hit + 1, 0.5 * (wps[hit] + wps[hit + 1]));
+    flight = smooth(wps, p, false);
+    ++r.repairs;
+  }
+  // The vertical, rest-to-rest descent from the approach point to the site.
+  const Trajectory descent = smooth({approach, site}, p, true);
+  r.trajectory = flight;
+  r.trajectory.segments.insert(r.trajectory.segments.end(), descent.segments.begin(), descent.segments.end());
+  r.trajectory.snap_cost += descent.snap_cost;
+  r.waypoints = wps;
+  r.waypoints.push_back(site);
+  r.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace autoland::plan

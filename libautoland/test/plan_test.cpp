@@ -1,0 +1,257 @@
+// The planner's known answers (docs/planning.md section 6).
+#include <autoland/core/pose.hpp>
+#include <autoland/plan/min_snap.hpp>
+#include <autoland/plan/occupancy.hpp>
+#include <autoland/plan/planner.hpp>
+#include <autoland/sim/analytic_world.hpp>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace autoland::plan {
+namespace {
+
+TEST(MinSnap, QMatchesGaussLegendreAndAMatchesDerivatives) {
+  // 10-point Gauss-Legendre nodes and weights on [-1, 1].
+  const double x[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244, 0.8650633666889845, 0.9739065285171717};
+  const double w[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820, 0.1494513491505806, 0.0666713443086881};
+  sim::SplitMix64 rng(1);
+  for (double T : {0.7, 1.0, 2.3}) {
+    Coeffs c;
+    for (int i = 0; i < kCoeffs; ++i) c[i] = rng.uniform(-1, 1);
+    double integral = 0;
+    for (int k = 0; k < 5; ++k) {
+      for (double sgn : {-1.0, 1.0}) {
+        const double t = 0.5 * T * (1 + sgn * x[k]);
+        integral += 0.5 * T * w[k] * std::pow(evalPoly(c, t, 4), 2);
+      }
+    }
+    const auto Q = snapCost(T);
+    EXPECT_NEAR(c.dot(Q * c), integral, 1e-9 * std::max(1.0, integral));
+    EXPECT_TRUE(Q.isApprox(Q.transpose()));
+    EXPECT_EQ(Q.topRows(4).norm(), 0.0);
+    EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Q).eigenvalues().minCoeff(), -1e-6 * Q.norm());
+    const auto A = endpointMap(T);
+    const Coeffs d = A * c;
+    for (int r = 0; r < 5; ++r) {
+      EXPECT_NEAR(d[r], evalPoly(c, 0, r), 1e-12);
+      EXPECT_NEAR(d[5 + r], evalPoly(c, T, r), 1e-9 * std::max(1.0, std::fabs(d[5 + r])));
+    }
+    EXPECT_TRUE((A.inverse() * A).isIdentity(T == 1.0 ? 1e-10 : 1e-8)) << T;
+  }
+}
+
+TEST(MinSnap, OneRestToRestSegmentHasTheKnownPolynomial) {
+  double J = 0;
+  const auto c = solveAxis({0, 1}, {1}, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero(), false, &J);
+  ASSERT_EQ(c.size(), 1u);
+  const double expected[5] = {126, -420, 540, -315, 70};
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(c[0][i], 0.0, 1e-9);
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(c[0][5 + i], expected[i], 1e-6);
+  EXPECT_NEAR(J, 1814400.0 / 11.0, 1e-3);
+  for (double t : {0.1, 0.3, 0.45}) EXPECT_NEAR(evalPoly(c[0], t, 0) + evalPoly(c[0], 1 - t, 0), 1.0, 1e-12);
+  EXPECT_NEAR(evalPoly(c[0], 0.5, 0), 0.5, 1e-12);
+  EXPECT_NEAR(evalPoly(c[0], 0.5, 2), 0.0, 1e-9);
+  EXPECT_NEAR(evalPoly(c[0], 0.5, 4), 0.0, 1e-7);
+  Trajectory tr = solveMinSnap({{0, 0, 0}, {1, 0, 0}}, {1.0});
+  EXPECT_NEAR(tr.peak(1), 315.0 / 128.0, 1e-9);
+  EXPECT_NEAR(tr.peak(2), 9.372, 1e-3);
+  // Distance D over time T: J = J1 D^2 / T^7, peak v = 2.4609 D / T.
+  double J2 = 0;
+  solveAxis({0, 3}, {2}, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero(), false, &J2);
+  EXPECT_NEAR(J2, 1814400.0 / 11.0 * 9.0 / 128.0, 1e-6 * J2);
+  EXPECT_NEAR(solveMinSnap({{0, 0, 0}, {3, 0, 0}}, {2.0}).peak(1), 2.4609 * 3.0 / 2.0, 1e-3);
+}
+
+TEST(MinSnap, TwoSegmentsAndOptimality) {
+  double J = 0;
+  const auto c = solveAxis({0, 1, 2}, {1, 1}, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero(), false, &J);
+  EXPECT_NEAR(J, 4032.0, 1e-6);
+  EXPECT_NEAR(evalPoly(c[0], 1.0, 1), 91.0 / 40.0, 1e-9);
+  EXPECT_NEAR(evalPoly(c[0], 1.0, 2), 0.0, 1e-8);
+  EXPECT_NEAR(evalPoly(c[0], 1.0, 3), -77.0 / 5.0, 1e-7);
+  EXPECT_NEAR(evalPoly(c[0], 1.0, 4), 0.0, 1e-6);
+  double J1 = 0;
+  solveAxis({0, 2}, {2}, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero(), false, &J1);
+  EXPECT_NEAR(J1, 5154.5, 0.1);
+  EXPECT_LE(J, J1);
+  // C4 continuity and the waypoint at the junction.
+  for (int r = 0; r <= 4; ++r) EXPECT_NEAR(evalPoly(c[0], 1.0, r), evalPoly(c[1], 0.0, r), 1e-7) << r;
+  EXPECT_NEAR(evalPoly(c[0], 1.0, 0), 1.0, 1e-12);
+  // Any other choice of the free derivatives costs more: perturb the junction's velocity.
+  for (double dv : {-0.3, 0.2}) {
+    const Eigen::Matrix<double, 10, 10> A = endpointMap(1.0).inverse();
+    Coeffs d0, d1;
+    for (int r = 0; r < 5; ++r) {
+      d0[r] = evalPoly(c[0], 0, r);
+      d0[5 + r] = evalPoly(c[0], 1, r);
+      d1[r] = evalPoly(c[1], 0, r);
+      d1[5 + r] = evalPoly(c[1], 1, r);
+    }
+    d0[6] += dv;
+    d1[1] += dv;
+    const Coeffs c0 = A * d0, c1 = A * d1;
+    EXPECT_GT(c0.dot(snapCost(1) * c0) + c1.dot(snapCost(1) * c1), J);
+  }
+}
+
+TEST(MinSnap, TimeOptimisationHitsTheClosedFormOptimum) {
+  TimeOptions to;
+  to.k_T = 1.0;
+  to.ftol_rel = 1e-8;
+  const auto T = optimizeTimes({{0, 0, 0}, {1, 0, 0}}, {2.0}, to);
+  const double expected = std::pow(7.0 * 1814400.0 / 11.0 / 1.0, 1.0 / 8.0);
+  EXPECT_NEAR(expected, 5.7254, 1e-4);
+  EXPECT_NEAR(T[0], expected, 0.005 * expected);
+  to.k_T = 100.0;
+  const auto T2 = optimizeTimes({{0, 0, 0}, {1, 0, 0}}, {2.0}, to);
+  EXPECT_LT(T2[0], T[0]);  // a larger time penalty flies faster
+}
+
+TEST(MinSnap, StretchingMeetsTheLimits) {
+  EXPECT_NEAR(initialTimes({{0, 0, 0}, {1, 0, 0}}, 2, 2)[0], std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(initialTimes({{0, 0, 0}, {10, 0, 0}}, 2, 2)[0], 6.0, 1e-12);
+  Trajectory tr = solveMinSnap({{0, 0, 0}, {4, 1, 0}, {6, 5, 2}, {9, 5, 2}}, {1.0, 1.0, 1.0});
+  const double v0 = tr.peak(1), a0 = tr.peak(2);
+  const double s = scaleToLimits(tr, 2.0, 1.5);
+  EXPECT_GT(s, 1.0);
+  EXPECT_LE(tr.peak(1), 2.0 * 1.001);
+  EXPECT_LE(tr.peak(2), 1.5 * 1.001);
+  EXPECT_NEAR(tr.peak(1), v0 / s, 1e-6 * v0);
+  EXPECT_NEAR(tr.peak(2), a0 / (s * s), 1e-6 * a0);
+  // Roots and dense sampling agree.
+  double vs = 0;
+  for (const auto& st : sample(tr, 0.001)) vs = std::max(vs, st.v.norm());
+  EXPECT_NEAR(vs, tr.peak(1), 1e-3);
+}
+
+OccupancyMap wallMap() {
+  OccupancyMap m(0.5);
+  for (double x = -2; x <= 12; x += 0.5) {
+    for (double y = -10; y <= 10; y += 0.5) {
+      for (double z = 0.25; z <= 7; z += 0.5) m.setFree({x, y, z});
+    }
+  }
+  for (double y = -5; y <= 5; y += 0.25) {
+    for (double z = 0.0; z <= 6; z += 0.25) m.setOccupied({5.0, y, z});
+  }
+  return m;
+}
+
+TEST(Occupancy, InflatedValidityAndUnknownPolicy) {
+  OccupancyMap m(0.5);
+  for (double x = -3; x <= 3; x += 0.5) {
+    for (double y = -3; y <= 3; y += 0.5) {
+      for (double z = -3; z <= 3; z += 0.5) m.setFree({x, y, z});
+    }
+  }
+  m.setOccupied({0.25, 0.25, 0.25});  // voxel centre (0.25, 0.25, 0.25)
+  const double rho = 0.9, reach = rho + 0.5 * std::sqrt(3.0) / 2;
+  EXPECT_FALSE(m.pointValid({0.25 + reach - 0.1, 0.25, 0.25}, rho, true));
+  EXPECT_TRUE(m.pointValid({0.25 + reach + 0.5, 0.25, 0.25}, rho, true));
+  EXPECT_FALSE(m.pointValid({0.25 + rho - 0.1, 0.25, 0.25}, rho, true));
+  EXPECT_TRUE(m.pointValid({0.25 + rho + 0.5 + 0.5, 0.25, 0.25}, rho, true));
+  const Eigen::Vector3d edge(2.9, 2.9, 2.9);  // near unknown space
+  EXPECT_FALSE(m.pointValid(edge, rho, true));
+  EXPECT_TRUE(m.pointValid(edge, rho, false));
+}
+
+TEST(RrtStar, AroundAWall) {
+  const OccupancyMap m = wallMap();
+  PlannerParams p;
+  p.uav_radius_m = 0.4;
+  p.margin_m = 0.5;
+  p.time_limit_s = 4.0;  // an 8000-iteration budget
+  Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -9, 1), Eigen::Vector3d(11, 9, 4));
+  const auto path = planRrtStar(m, {0, 0, 2}, {10, 0, 2}, p, box);
+  const double rho = 0.9;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector3d a = path[i - 1], b = path[i];
+    for (double t = 0; t <= 1.0; t += 0.1 / std::max(0.1, (b - a).norm())) EXPECT_TRUE(m.pointValid(a + t * (b - a), rho, true));
+  }
+  double length = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  const double Y = 5.0 + 0.125 + rho;  // wall edge plus inflation
+  EXPECT_GE(length, 2 * std::sqrt(25 + Y * Y) - 0.5);
+  EXPECT_LE(length, 1.10 * 2 * std::sqrt(25 + Y * Y) + 1.0);
+  const auto pruned = pruneLineOfSight(path, m, rho, true);
+  // docs/planning.md expects 3-4 points. Here the inflated wall end is round (reach 1.33 m) and the
+  // RRT* path hugs it, so greedy pruning over the path's own states keeps 5-6 (docs/planning-impl.md).
+  EXPECT_GE(pruned.size(), 3u);
+  EXPECT_LE(pruned.size(), 6u);
+  RecordProperty("pruned_points", static_cast<int>(pruned.size()));
+  for (std::size_t i = 1; i < pruned.size(); ++i) EXPECT_TRUE(m.segmentValid(pruned[i - 1], pruned[i], rho, true));
+  EXPECT_EQ(pruneLineOfSight(pruned, m, rho, true).size(), pruned.size());  // idempotent
+  // An empty map: two points, the straight line.
+  OccupancyMap open(0.5);
+  for (double x = -3; x <= 23; x += 0.5) {
+    for (double y = -4; y <= 4; y += 0.5) {
+      for (double z = 0.25; z <= 6; z += 0.5) open.setFree({x, y, z});
+    }
+  }
+  const auto straight = pruneLineOfSight(planRrtStar(open, {0, 0, 2}, {20, 0, 2}, p, Eigen::AlignedBox3d(Eigen::Vector3d(-0.5, -2, 1), Eigen::Vector3d(20.5, 2, 3))), open, rho, true);
+  ASSERT_EQ(straight.size(), 2u);
+  EXPECT_NEAR((straight[1] - straight[0]).norm(), 20.0, 0.25);
+}
+
+TEST(Planner, StopAndGoFallbackStaysOnStraightLines) {
+  const std::vector<Eigen::Vector3d> wps = {{0, 0, 0}, {4, 0, 0}, {4, 3, 1}};
+  MinSnapOptions o;
+  o.stop_at_waypoints = true;
+  const Trajectory tr = solveMinSnap(wps, initialTimes(wps, 2, 2), o);
+  double t0 = 0;
+  for (std::size_t k = 0; k < tr.segments.size(); ++k) {
+    const Eigen::Vector3d a = wps[k], d = (wps[k + 1] - wps[k]).normalized();
+    for (double t = 0; t <= tr.segments[k].T; t += 0.05) {
+      const Eigen::Vector3d p = tr.state(t0 + t).p - a;
+      EXPECT_LT((p - p.dot(d) * d).norm(), 1e-9);
+    }
+    t0 += tr.segments[k].T;
+  }
+}
+
+// On an analytic scene: a map from rendered depth, a plan to a roof, and every sampled state of the final
+// trajectory at least the UAV's radius from every occupied voxel.
+TEST(Planner, LandingOnARoofKeepsClearOfEveryVoxel) {
+  sim::AnalyticWorld world = sim::AnalyticWorld::named("ground", 1);
+  world.addBox({-3, -3, -0.5}, {3, 3, 6}, SemanticClass::kHouses);       // the roof to land on
+  world.addBox({-10, -1, -0.5}, {-7, 1, 12}, SemanticClass::kHouses);    // a tower between start and roof
+  OccupancyMap map(0.5);
+  const PinholeCamera cam = PinholeCamera::defaultCamera();
+  for (double x : {-16.0, -12.0, -8.0, -4.0, 0.0}) {
+    for (double tilt : {0.0, 30.0}) {
+      const Eigen::Isometry3d T = cameraPoseFromMount({x, 0.0, 18.0}, degToRad(tilt), 0.0);
+      map.integrate(world.render(cam, T).depth_m, cam, T, 60.0, 2);
+    }
+  }
+  PlannerParams p;
+  p.uav_radius_m = 0.4;
+  p.margin_m = 0.3;
+  const Eigen::Vector3d start(-16, 0, 14), site(0, 0, 6);
+  const PlanResult r = planLanding(map, start, site, p);
+  ASSERT_GE(r.waypoints.size(), 2u);
+  EXPECT_LT((r.trajectory.state(r.trajectory.duration()).p - site).norm(), 1e-6);
+  EXPECT_LT((r.trajectory.state(0).p - start).norm(), 1e-6);
+  EXPECT_LE(r.trajectory.peak(1), p.v_max_mps * 1.001);
+  EXPECT_LE(r.trajectory.peak(2), p.a_max_mps2 * 1.001);
+  const auto states = sample(r.trajectory, 0.01);
+  const double descent_start = r.trajectory.duration() - r.trajectory.segments.back().T;
+  for (const auto& s : states) {
+    if (s.t >= descent_start) continue;  // the descent ends on the roof's own voxels
+    EXPECT_GE(map.distanceToOccupied(s.p, 3.0), p.uav_radius_m) << s.p.transpose();
+  }
+  // Bad requests.
+  EXPECT_THROW(planLanding(map, start, {0, 0, 3}, p), PlanningError);   // inside the building
+  EXPECT_THROW(planLanding(map, start, {0, 60, 0}, p), PlanningError);  // unknown space
+  EXPECT_THROW(planLanding(map, {-8.5, 0, 6}, site, p), PlanningError); // start inside the tower
+  EXPECT_THROW(planLanding(OccupancyMap(0.5), start, site, p), PlanningError);
+  PlannerParams bad = p;
+  bad.v_max_mps = -1;
+  EXPECT_THROW(planLanding(map, start, site, bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace autoland::plan
