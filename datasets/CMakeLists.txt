@@ -38,6 +38,7 @@ if(AUTOLAND_BUILD_SCENES)
   add_library(autoland_datasets
     src/datasets/baseline_jobs.cpp
     src/datasets/egl_renderer.cpp
+    src/datasets/plan_job.cpp
     src/datasets/embree_renderer.cpp
     src/datasets/render_job.cpp
     src/datasets/verify.cpp
@@ -45,7 +46,7 @@ if(AUTOLAND_BUILD_SCENES)
   add_library(autoland::datasets ALIAS autoland_datasets)
   set_target_properties(autoland_datasets PROPERTIES EXPORT_NAME datasets OUTPUT_NAME autoland_datasets)
   target_link_libraries(autoland_datasets
-    PUBLIC autoland::io autoland::scenes autoland::baselines
+    PUBLIC autoland::io autoland::scenes autoland::baselines autoland::plan
     PRIVATE embree TBB::tbb OpenGL::EGL ${AUTOLAND_GLESV2_LIBRARY} nlohmann_json::nlohmann_json)
   if(AUTOLAND_BUILD_TESTS)
     autoland_add_test(NAME render_test SOURCES test/render_test.cpp

@@ -18,6 +18,9 @@ if(AUTOLAND_BUILD_TESTS)
     add_test(NAME cli.baselines COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/baselines_cli.sh $<TARGET_FILE:autoland>
              ${CMAKE_CURRENT_BINARY_DIR}/baselines_cli_work)
     set_tests_properties(cli.baselines PROPERTIES TIMEOUT 600 LABELS cli)
+    add_test(NAME cli.plan COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/plan_cli.sh $<TARGET_FILE:autoland>
+             ${CMAKE_CURRENT_BINARY_DIR}/plan_cli_work)
+    set_tests_properties(cli.plan PROPERTIES TIMEOUT 600 LABELS cli)
     add_test(NAME slurm.array_render_equals_one_process
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/slurm_test.sh $<TARGET_FILE:autoland>
                      ${CMAKE_CURRENT_BINARY_DIR}/slurm_test_work ${PROJECT_SOURCE_DIR})

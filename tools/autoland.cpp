@@ -11,6 +11,7 @@
 #include <autoland/baselines/baselines.hpp>
 #if AUTOLAND_BUILD_SCENES
 #include <autoland/datasets/baseline_jobs.hpp>
+#include <autoland/datasets/plan_job.hpp>
 #include <autoland/datasets/render_job.hpp>
 #include <autoland/io/pictures.hpp>
 #include <autoland/scenes/scene.hpp>
@@ -317,6 +318,23 @@ int main(int argc, char** argv) {
   tune->add_option("--dataset", tune_dataset, "Dataset (its scenes must be rebuildable: analytic or generated)")->required();
   tune->add_option("--out", tune_out, "PARAMS.json to write")->required();
   tune->add_option("--model", tune_model, "Model file for hinzmann");
+  autoland::datasets::PlanJob pj;
+  std::vector<double> plan_site, plan_start;
+  std::string plan_out, plan_from_sites;
+  CLI::App* plan = app.add_subcommand("plan", "Plan a landing trajectory in an OctoMap of a dataset's depth frames");
+  plan->add_option("--dataset", pj.dataset, "Dataset whose frames build the map")->required();
+  plan->add_option("--site", plan_site, "X,Y,Z of the landing site (world, metres)")->delimiter(',')->expected(3);
+  plan->add_option("--from-sites", plan_from_sites, "sites.json of autoland detect to choose the site from");
+  plan->add_option("--mode", pj.mode, "With --from-sites: planned (best cluster), low-battery, lost-link")
+      ->check(CLI::IsMember({"planned", "low-battery", "lost-link"}))
+      ->capture_default_str();
+  plan->add_option("--start", plan_start, "X,Y,Z of the start (default: the last frame's camera)")->delimiter(',')->expected(3);
+  plan->add_option("--scene", pj.scene, "Scene of the dataset (default: the first)");
+  plan->add_option("--resolution", pj.resolution_m, "OctoMap resolution in metres")->capture_default_str();
+  plan->add_option("--uav-radius", pj.params.uav_radius_m, "UAV radius for the inflation")->capture_default_str();
+  plan->add_option("--v-max", pj.params.v_max_mps, "Velocity limit (m/s)")->capture_default_str();
+  plan->add_option("--a-max", pj.params.a_max_mps2, "Acceleration limit (m/s^2)")->capture_default_str();
+  plan->add_option("--out", plan_out, "Output directory (trajectory.json, waypoints.csv, plan.png)")->required();
   CLI::App* verify = dataset->add_subcommand("verify", "Check every file of a dataset: presence, size, hash, decoding");
   std::string verify_dir;
   verify->add_option("dataset", verify_dir, "Dataset directory")->required();
@@ -358,6 +376,17 @@ int main(int argc, char** argv) {
     if (import->parsed()) return runSceneImport(so);
     if (preview->parsed()) return runScenePreview(so);
     if (render->parsed()) return runRender(ro);
+    if (plan->parsed()) {
+      if (plan_site.size() == 3) pj.site_W = Eigen::Vector3d(plan_site[0], plan_site[1], plan_site[2]);
+      if (plan_start.size() == 3) pj.start_W = Eigen::Vector3d(plan_start[0], plan_start[1], plan_start[2]);
+      pj.from_sites = plan_from_sites;
+      pj.out = plan_out;
+      const auto s = autoland::datasets::runPlanJob(pj);
+      std::cout << "plan: " << s.result.waypoints.size() << " waypoints, " << s.result.trajectory.duration() << " s, "
+                << s.length_m << " m, peak " << s.result.trajectory.peak(1) << " m/s, planned in " << s.result.planning_s
+                << " s (" << s.result.repairs << " repairs) -> " << plan_out << "\n";
+      return 0;
+    }
     if (train_h->parsed()) {
       const auto r = autoland::datasets::trainHinzmann(train_dataset, train_out, train_max_frames);
       std::cout << "trained hinzmann on " << r.patches - r.held_out << " patches of " << r.frames << " frames ("

@@ -213,6 +213,50 @@ TEST(Planner, StopAndGoFallbackStaysOnStraightLines) {
   }
 }
 
+TEST(Planner, RepairKeepsAnLShapedCorridorFree) {
+  // A corridor 3 m wide along +x, then along +y: the smooth curve through the corner cuts it.
+  OccupancyMap m(0.5);
+  for (double x = -4; x <= 14; x += 0.5) {
+    for (double y = -4; y <= 14; y += 0.5) {
+      for (double z = -2; z <= 6; z += 0.5) {
+        const bool corridor = (y >= -1.5 && y <= 1.5 && x <= 11.5) || (x >= 8.5 && x <= 11.5 && y >= -1.5);
+        if (corridor && z >= 0.5 && z <= 3.5) m.setFree({x, y, z});
+        else m.setOccupied({x, y, z});
+      }
+    }
+  }
+  PlannerParams p;
+  p.uav_radius_m = 0.3;
+  p.margin_m = 0.2;
+  p.v_max_mps = 4.0;
+  p.a_max_mps2 = 4.0;
+  p.k_T = 50.0;
+  std::vector<Eigen::Vector3d> wps = {{0, 0, 2}, {10, 0, 2}, {10, 10, 2}};
+  ASSERT_TRUE(m.segmentValid(wps[0], wps[1], 0.5, true));
+  ASSERT_TRUE(m.segmentValid(wps[1], wps[2], 0.5, true));
+  // Without repair the smooth curve leaves the corridor.
+  MinSnapOptions o;
+  Trajectory raw = solveMinSnap(wps, initialTimes(wps, p.v_max_mps, p.a_max_mps2), o);
+  bool raw_collides = false;
+  for (const auto& s : sample(raw, 0.02)) raw_collides |= !m.pointValid(s.p, 0.5, true);
+  EXPECT_TRUE(raw_collides);
+  int repairs = 0;
+  bool fallback = false;
+  const Trajectory tr = flyThrough(wps, m, p, &repairs, &fallback);
+  EXPECT_GT(wps.size(), 3u);
+  EXPECT_GT(repairs + (fallback ? 1 : 0), 0);
+  for (const auto& s : sample(tr, 0.01)) EXPECT_TRUE(m.pointValid(s.p, 0.5, true)) << s.p.transpose();
+  // Continuity up to snap at every waypoint.
+  double t = 0;
+  for (std::size_t k = 0; k + 1 < tr.segments.size(); ++k) {
+    t += tr.segments[k].T;
+    const TrajectoryState a = tr.state(t - 1e-9), b = tr.state(t + 1e-9);
+    EXPECT_LT((a.p - b.p).norm(), 1e-6);
+    EXPECT_LT((a.v - b.v).norm(), 1e-5);
+    EXPECT_LT((a.a - b.a).norm(), 1e-4);
+  }
+}
+
 // On an analytic scene: a map from rendered depth, a plan to a roof, and every sampled state of the final
 // trajectory at least the UAV's radius from every occupied voxel.
 TEST(Planner, LandingOnARoofKeepsClearOfEveryVoxel) {

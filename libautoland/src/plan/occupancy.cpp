@@ -97,6 +97,14 @@ bool OccupancyMap::segmentValid(const Eigen::Vector3d& a, const Eigen::Vector3d&
   return true;
 }
 
+std::vector<Eigen::Vector3d> OccupancyMap::occupiedCentres() const {
+  std::vector<Eigen::Vector3d> out;
+  for (auto it = impl_->tree.begin_leafs(); it != impl_->tree.end_leafs(); ++it) {
+    if (impl_->tree.isNodeOccupied(*it)) out.emplace_back(it.getX(), it.getY(), it.getZ());
+  }
+  return out;
+}
+
 double OccupancyMap::distanceToOccupied(const Eigen::Vector3d& p, double search) const {
   const double res = resolution();
   const int k = static_cast<int>(std::ceil(search / res));

@@ -156,6 +156,29 @@ Trajectory smooth(const std::vector<Eigen::Vector3d>& wps, const PlannerParams& 
 
 }  // namespace
 
+Trajectory flyThrough(std::vector<Eigen::Vector3d>& wps, const OccupancyMap& map, const PlannerParams& p, int* repairs,
+                      bool* stop_and_go) {
+  const double rho = p.uav_radius_m + p.margin_m;
+  const double dt = 0.5 * map.resolution() / p.v_max_mps;
+  int n = 0;
+  bool fallback = false;
+  Trajectory flight = smooth(wps, p, false);
+  for (int hit = firstCollision(flight, map, rho, p.unknown_blocked, dt); hit >= 0;
+       hit = firstCollision(flight, map, rho, p.unknown_blocked, dt)) {
+    if (n >= p.max_repairs) {
+      flight = smooth(wps, p, true);  // stop-and-go: exactly on the free straight segments
+      fallback = true;
+      break;
+    }
+    wps.insert(wps.begin() + hit + 1, 0.5 * (wps[hit] + wps[hit + 1]));
+    flight = smooth(wps, p, false);
+    ++n;
+  }
+  if (repairs) *repairs = n;
+  if (stop_and_go) *stop_and_go = fallback;
+  return flight;
+}
+
 PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& site, const PlannerParams& p) {
   p.validate();
   const auto t0 = std::chrono::steady_clock::now();
@@ -182,19 +205,7 @@ PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, co
   r.rrt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_rrt).count();
   std::vector<Eigen::Vector3d> wps = pruneLineOfSight(r.rrt_path, map, rho, p.unknown_blocked);
   wps.back() = approach;
-  const double dt = 0.5 * res / p.v_max_mps;
-  Trajectory flight = smooth(wps, p, false);
-  for (int hit = firstCollision(flight, map, rho, p.unknown_blocked, dt); hit >= 0;
-       hit = firstCollision(flight, map, rho, p.unknown_blocked, dt)) {
-    if (r.repairs >= p.max_repairs) {
-      flight = smooth(wps, p, true);  // stop-and-go: exactly on the free straight segments
-      r.stop_and_go = true;
-      break;
-    }
-    wps.insert(wps.begin() + hit + 1, 0.5 * (wps[hit] + wps[hit + 1]));
-    flight = smooth(wps, p, false);
-    ++r.repairs;
-  }
+  const Trajectory flight = flyThrough(wps, map, p, &r.repairs, &r.stop_and_go);
   // The vertical, rest-to-rest descent from the approach point to the site.
   const Trajectory descent = smooth({approach, site}, p, true);
   r.trajectory = flight;

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include <memory>
+#include <vector>
 
 namespace autoland::plan {
 
@@ -38,6 +39,8 @@ class OccupancyMap {
   bool pointValid(const Eigen::Vector3d& p_W, double rho_m, bool unknown_blocked) const;
   // Every step of at most res / 2 along the segment is valid.
   bool segmentValid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double rho_m, bool unknown_blocked) const;
+  // Centres of the occupied leaves (for pictures).
+  std::vector<Eigen::Vector3d> occupiedCentres() const;
   // Distance from p to the nearest occupied voxel centre within `search_m` (infinity when none).
   double distanceToOccupied(const Eigen::Vector3d& p_W, double search_m) const;
 

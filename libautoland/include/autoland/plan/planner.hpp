@@ -58,6 +58,12 @@ std::vector<Eigen::Vector3d> planRrtStar(const OccupancyMap& map, const Eigen::V
 std::vector<Eigen::Vector3d> pruneLineOfSight(const std::vector<Eigen::Vector3d>& path, const OccupancyMap& map,
                                               double rho_m, bool unknown_blocked);
 
+// A rest-to-rest minimum-snap trajectory through the waypoints (times optimised, scaled to the limits),
+// collision-checked in the map and repaired by inserting the midpoint of a colliding segment's straight
+// line (up to max_repairs times), then the stop-and-go fallback. wps gains the inserted points.
+Trajectory flyThrough(std::vector<Eigen::Vector3d>& wps, const OccupancyMap& map, const PlannerParams& params, int* repairs,
+                      bool* stop_and_go);
+
 // Sampled states every dt seconds, end included.
 std::vector<TrajectoryState> sample(const Trajectory& trajectory, double dt_s);
 
