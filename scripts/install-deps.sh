@@ -19,6 +19,7 @@ full_packages=(
   libembree-dev libtbb-dev                            # the ray tracer
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri # the EGL raster backend (Mesa's llvmpipe headless)
   slurmctld slurmd slurm-client munge                 # the single-node Slurm cluster of the scale-out test
+  liboctomap-dev libompl-dev libnlopt-cxx-dev         # the landing planner: OctoMap, RRT*, time allocation
   libpcl-dev               # reference normals in benchmarks and tests only, never in core
 )
 
