@@ -197,6 +197,22 @@ TEST(RrtStar, AroundAWall) {
   EXPECT_NEAR((straight[1] - straight[0]).norm(), 20.0, 0.25);
 }
 
+TEST(RrtStar, NoPathThroughAFullWallIsAnError) {
+  OccupancyMap m(0.5);
+  for (double x = -2; x <= 12; x += 0.5) {
+    for (double y = -4; y <= 4; y += 0.5) {
+      for (double z = 0.25; z <= 5; z += 0.5) {
+        if (std::fabs(x - 5.0) < 0.5) m.setOccupied({x, y, z});
+        else m.setFree({x, y, z});
+      }
+    }
+  }
+  PlannerParams p;
+  p.time_limit_s = 0.3;
+  EXPECT_THROW(planRrtStar(m, {0, 0, 2}, {10, 0, 2}, p, Eigen::AlignedBox3d(Eigen::Vector3d(-1, -3, 1), Eigen::Vector3d(11, 3, 4))),
+               PlanningError);
+}
+
 TEST(Planner, StopAndGoFallbackStaysOnStraightLines) {
   const std::vector<Eigen::Vector3d> wps = {{0, 0, 0}, {4, 0, 0}, {4, 3, 1}};
   MinSnapOptions o;
