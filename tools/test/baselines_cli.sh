@@ -7,18 +7,8 @@ bin=$1
 work=$2
 rm -rf "$work"
 mkdir -p "$work"
-failures=0
-passes=0
-pass() { echo "ok   $1"; passes=$((passes + 1)); }
-fail() { echo "FAIL $1"; failures=$((failures + 1)); }
-one_line_error() {
-  local name=$1
-  shift
-  "$@" >"$work/out.txt" 2>"$work/err.txt"
-  local rc=$?
-  if [[ $rc -ne 0 && $(wc -l <"$work/err.txt") -eq 1 ]]; then pass "$name: $(cat "$work/err.txt")"; else
-    fail "$name: rc=$rc"; cat "$work/err.txt"; fi
-}
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
 
 "$bin" scene generate --preset city-block --size 60 --seed 2 --out "$work/scene" >/dev/null || fail "scene"
 "$bin" render --scene "$work/scene" --out "$work/data" --positions 3 --scene-id city >/dev/null || fail "render"
@@ -56,5 +46,4 @@ one_line_error "unknown parameter in params file" "$bin" detect --method park --
 one_line_error "preset for a baseline" "$bin" detect --method forster --preset real --dataset "$work/data" --out "$work/x5"
 one_line_error "train on no dataset" "$bin" train hinzmann --dataset "$work/none" --out "$work/m2.yml"
 for o in x1 x2 x3 x4 x5; do [[ -e "$work/$o" ]] && fail "$o: output written despite the error"; done
-echo "$passes passed, $failures failed"
-[[ $failures -eq 0 ]]
+finish

@@ -6,44 +6,28 @@ bin=$1
 work=$2
 rm -rf "$work"
 mkdir -p "$work"
-failures=0
-passes=0
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
 
-expect_fail() {  # name, then the command's arguments
+expect_fail() {  # name, then the program's arguments
   local name=$1
   shift
-  "$bin" "$@" >"$work/out.txt" 2>"$work/err.txt"
-  local rc=$?
-  local lines
-  lines=$(wc -l <"$work/err.txt")
-  if [[ $rc -eq 0 ]]; then
-    echo "FAIL $name: exit 0, expected non-zero"
-    failures=$((failures + 1))
-  elif [[ $lines -ne 1 ]]; then
-    echo "FAIL $name: $lines lines on stderr, expected 1:"
-    cat "$work/err.txt"
-    failures=$((failures + 1))
-  else
-    echo "ok   $name: rc=$rc: $(cat "$work/err.txt")"
-    passes=$((passes + 1))
-  fi
+  one_line_error "$name" "$bin" "$@"
 }
 
 expect_ok() {
   local name=$1
   shift
   if "$bin" "$@" >"$work/out.txt" 2>"$work/err.txt"; then
-    echo "ok   $name"
-    passes=$((passes + 1))
+    pass "$name"
   else
-    echo "FAIL $name: exit $?"
+    fail "$name: exit $?"
     cat "$work/err.txt"
-    failures=$((failures + 1))
   fi
 }
 
 expect_ok "version" --version
-grep -q "^autoland [0-9]" "$work/out.txt" || { echo "FAIL version text"; failures=$((failures + 1)); }
+grep -q "^autoland [0-9]" "$work/out.txt" || fail "version text"
 expect_ok "help" detect --help
 expect_ok "make the pole dataset" dataset analytic --world pole --out "$work/pole"
 
@@ -59,7 +43,7 @@ expect_fail "non-numeric radius" detect --uav-radius big --dataset "$work/pole" 
 expect_fail "lost link without station" detect --situation lost-link --dataset "$work/pole" --out "$work/o9"
 expect_fail "unknown world" dataset analytic --world moon --out "$work/moon"
 for o in o2 o3 o4 o6 o7; do
-  if [[ -e "$work/$o" ]]; then echo "FAIL $o: output written despite the error"; failures=$((failures + 1)); fi
+  if [[ -e "$work/$o" ]]; then fail "$o: output written despite the error"; fi
 done
 
 # A corrupt depth file: valid frames.jsonl, garbage bytes in the EXR.
@@ -67,7 +51,7 @@ cp -r "$work/pole" "$work/corrupt"
 first_exr=$(ls "$work"/corrupt/*/depth/*.exr | head -n1)
 head -c 300 /dev/urandom >"$first_exr"
 expect_fail "corrupt depth file" detect --dataset "$work/corrupt" --out "$work/o10"
-grep -q "$(basename "$first_exr")" "$work/err.txt" || { echo "FAIL corrupt depth: file not named"; failures=$((failures + 1)); }
+grep -q "$(basename "$first_exr")" "$work/err.txt" || fail "corrupt depth: file not named"
 
 # A truncated frames.jsonl line and a wrong version.
 cp -r "$work/pole" "$work/torn"
@@ -77,7 +61,7 @@ expect_fail "torn frames.jsonl" detect --dataset "$work/torn" --out "$work/o11"
 cp -r "$work/pole" "$work/v2"
 sed -i 's/"version": 1/"version": 2/' "$work/v2/dataset.json"
 expect_fail "version mismatch" detect --dataset "$work/v2" --out "$work/o12"
-grep -q "version" "$work/err.txt" || { echo "FAIL version mismatch not said"; failures=$((failures + 1)); }
+grep -q "version" "$work/err.txt" || fail "version mismatch not said"
 
 # A depth image of the wrong size.
 cp -r "$work/pole" "$work/size"
@@ -101,18 +85,17 @@ printf 'o thing\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$work/tri.obj"
 echo '{"rules": [{"pattern": "nomatch", "class": "Rocks"}]}' >"$work/map.json"
 expect_fail "import with no matching class" scene import "$work/tri.obj" --classes "$work/map.json" --out "$work/s7"
 for o in s1 s2 s3 s4 s5 s6 s7; do
-  if [[ -e "$work/$o" ]]; then echo "FAIL $o: scene output written despite the error"; failures=$((failures + 1)); fi
+  if [[ -e "$work/$o" ]]; then fail "$o: scene output written despite the error"; fi
 done
 expect_ok "scene test-ramps" scene generate --preset test-ramps --param ramp_angles_deg=5,20 --out "$work/ramps"
 expect_ok "scene preview" scene preview "$work/ramps" --out "$work/ramps.png"
-[[ -s "$work/ramps.png" && -s "$work/ramps/scene.glb" && -s "$work/ramps/scene.ply" ]] || { echo "FAIL scene files"; failures=$((failures + 1)); }
-grep -q '"ramp_angles_deg": \[' "$work/ramps/scene.json" || { echo "FAIL ramp angles not in scene.json"; failures=$((failures + 1)); }
+[[ -s "$work/ramps.png" && -s "$work/ramps/scene.glb" && -s "$work/ramps/scene.ply" ]] || fail "scene files"
+grep -q '"ramp_angles_deg": \[' "$work/ramps/scene.json" || fail "ramp angles not in scene.json"
 
 # The good run writes sites.json and pictures.
 expect_ok "detect on the pole" detect --dataset "$work/pole" --out "$work/good" --save-costmaps \
   --situation lost-link --remote-station 0,0,0
-[[ -s "$work/good/analytic-pole/sites.json" ]] || { echo "FAIL no sites.json"; failures=$((failures + 1)); }
-ls "$work"/good/analytic-pole/pictures/*_J.png >/dev/null 2>&1 || { echo "FAIL no decision-map picture"; failures=$((failures + 1)); }
+[[ -s "$work/good/analytic-pole/sites.json" ]] || fail "no sites.json"
+ls "$work"/good/analytic-pole/pictures/*_J.png >/dev/null 2>&1 || fail "no decision-map picture"
 
-echo "$passes passed, $failures failed"
-[[ $failures -eq 0 ]]
+finish

@@ -6,18 +6,8 @@ bin=$1
 work=$2
 rm -rf "$work"
 mkdir -p "$work"
-failures=0
-passes=0
-pass() { echo "ok   $1"; passes=$((passes + 1)); }
-fail() { echo "FAIL $1"; failures=$((failures + 1)); }
-one_line_error() {
-  local name=$1
-  shift
-  "$@" >"$work/out.txt" 2>"$work/err.txt"
-  local rc=$?
-  if [[ $rc -ne 0 && $(wc -l <"$work/err.txt") -eq 1 ]]; then pass "$name: $(cat "$work/err.txt")"; else
-    fail "$name: rc=$rc"; cat "$work/err.txt"; fi
-}
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
 "$bin" dataset analytic --world flat-roof --out "$work/d" >/dev/null || fail "dataset"
 if "$bin" plan --dataset "$work/d" --site 0,0,6 --start -8,0,15 --out "$work/p1" >"$work/out.txt"; then
   pass "plan to the roof: $(cat "$work/out.txt")"
@@ -41,5 +31,4 @@ one_line_error "missing dataset" "$bin" plan --dataset "$work/none" --site 0,0,6
 echo '{"clusters": []}' >"$work/empty_sites.json"
 one_line_error "no clusters to choose from" "$bin" plan --dataset "$work/d" --from-sites "$work/empty_sites.json" --out "$work/x7"
 for o in x1 x2 x3 x4 x5 x6 x7; do [[ -e "$work/$o/trajectory.json" ]] && fail "$o: a trajectory was written"; done
-echo "$passes passed, $failures failed"
-[[ $failures -eq 0 ]]
+finish

@@ -6,19 +6,8 @@ bin=$1
 work=$2
 rm -rf "$work"
 mkdir -p "$work"
-failures=0
-passes=0
-pass() { echo "ok   $1"; passes=$((passes + 1)); }
-fail() { echo "FAIL $1"; failures=$((failures + 1)); }
-
-one_line_error() {  # name, command...
-  local name=$1
-  shift
-  "$@" >"$work/out.txt" 2>"$work/err.txt"
-  local rc=$?
-  if [[ $rc -ne 0 && $(wc -l <"$work/err.txt") -eq 1 ]]; then pass "$name: $(cat "$work/err.txt")"; else
-    fail "$name: rc=$rc, stderr:"; cat "$work/err.txt"; fi
-}
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
 
 "$bin" scene generate --preset city-block --size 40 --seed 3 --out "$work/scene" >/dev/null || fail "scene"
 
@@ -85,5 +74,4 @@ fi
 "$bin" render --scene "$work/scene" --out "$work/egl" --positions 1 --backend egl --scene-id s >/dev/null 2>"$work/err.txt" \
   && "$bin" dataset verify "$work/egl" >/dev/null && pass "egl backend render verifies" || { fail "egl backend"; cat "$work/err.txt"; }
 
-echo "$passes passed, $failures failed"
-[[ $failures -eq 0 ]]
+finish

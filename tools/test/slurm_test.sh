@@ -10,10 +10,8 @@ rm -rf "$work"
 mkdir -p "$work"
 cluster=$work/cluster
 trap '"$repo/scripts/slurm/local-cluster.sh" stop "$cluster"' EXIT
-failures=0
-passes=0
-pass() { echo "ok   $1"; passes=$((passes + 1)); }
-fail() { echo "FAIL $1"; failures=$((failures + 1)); }
+# shellcheck source=lib.sh
+source "$repo/tools/test/lib.sh"
 
 "$bin" scene generate --preset city-block --size 40 --seed 5 --out "$work/scene" >/dev/null || fail "scene"
 "$bin" render --scene "$work/scene" --out "$work/one" --positions 2 --scene-id s >/dev/null || fail "one-process render"
@@ -38,5 +36,4 @@ s_merge=$(state "$merge")
 "$bin" dataset verify "$work/array" >/dev/null && pass "verify of the array's dataset" || fail "verify of the array's dataset"
 if diff -r "$work/one" "$work/array" >/dev/null; then pass "array dataset identical to the one-process dataset"; else
   fail "datasets differ"; diff -rq "$work/one" "$work/array" | head; fi
-echo "$passes passed, $failures failed"
-[[ $failures -eq 0 ]]
+finish
