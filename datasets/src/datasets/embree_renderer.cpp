@@ -353,45 +353,39 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
   }
 }
 
-double EmbreeRenderer::terrainHeight(double x, double y) const {
+namespace {
+
+// A ray straight down from above the scene: the hit's height and geometric normal.
+bool castDown(RTCScene scene, float top_z, double x, double y, double* z, Eigen::Vector3d* n) {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh{};
   rh.ray.org_x = static_cast<float>(x);
   rh.ray.org_y = static_cast<float>(y);
-  rh.ray.org_z = impl_->top_z + 10.0f;
-  rh.ray.dir_x = 0.0f;
-  rh.ray.dir_y = 0.0f;
+  rh.ray.org_z = top_z + 10.0f;
   rh.ray.dir_z = -1.0f;
-  rh.ray.tnear = 0.0f;
   rh.ray.tfar = std::numeric_limits<float>::infinity();
   rh.ray.mask = 0xFFFFFFFFu;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->terrain, &ctx, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::numeric_limits<double>::quiet_NaN();
-  return static_cast<double>(rh.ray.org_z) - rh.ray.tfar;
+  rtcIntersect1(scene, &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  if (z) *z = static_cast<double>(rh.ray.org_z) - rh.ray.tfar;
+  if (n) {
+    *n = Eigen::Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
+    if (n->z() < 0) *n = -*n;
+  }
+  return true;
+}
+
+}  // namespace
+
+double EmbreeRenderer::terrainHeight(double x, double y) const {
+  double z = 0;
+  return castDown(impl_->terrain, impl_->top_z, x, y, &z, nullptr) ? z : std::numeric_limits<double>::quiet_NaN();
 }
 
 bool EmbreeRenderer::surfaceBelow(double x, double y, double* z_m, Eigen::Vector3d* normal_W) const {
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  RTCRayHit rh{};
-  rh.ray.org_x = static_cast<float>(x);
-  rh.ray.org_y = static_cast<float>(y);
-  rh.ray.org_z = impl_->top_z + 10.0f;
-  rh.ray.dir_z = -1.0f;
-  rh.ray.tfar = std::numeric_limits<float>::infinity();
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->scene, &ctx, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-  if (z_m) *z_m = static_cast<double>(rh.ray.org_z) - rh.ray.tfar;
-  if (normal_W) {
-    Eigen::Vector3d n(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-    n.normalize();
-    *normal_W = n.z() < 0 ? Eigen::Vector3d(-n) : n;
-  }
-  return true;
+  return castDown(impl_->scene, impl_->top_z, x, y, z_m, normal_W);
 }
 
 bool EmbreeRenderer::clearOfGeometry(const Eigen::Vector3d& p, double radius) const {
