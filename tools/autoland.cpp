@@ -334,6 +334,8 @@ int main(int argc, char** argv) {
   plan->add_option("--uav-radius", pj.params.uav_radius_m, "UAV radius for the inflation")->capture_default_str();
   plan->add_option("--v-max", pj.params.v_max_mps, "Velocity limit (m/s)")->capture_default_str();
   plan->add_option("--a-max", pj.params.a_max_mps2, "Acceleration limit (m/s^2)")->capture_default_str();
+  std::vector<double> plan_v0;
+  plan->add_option("--start-velocity", plan_v0, "VX,VY,VZ measured at the start (default: at rest)")->delimiter(',')->expected(3);
   plan->add_option("--out", plan_out, "Output directory (trajectory.json, waypoints.csv, plan.png)")->required();
   CLI::App* verify = dataset->add_subcommand("verify", "Check every file of a dataset: presence, size, hash, decoding");
   std::string verify_dir;
@@ -379,6 +381,7 @@ int main(int argc, char** argv) {
     if (plan->parsed()) {
       if (plan_site.size() == 3) pj.site_W = Eigen::Vector3d(plan_site[0], plan_site[1], plan_site[2]);
       if (plan_start.size() == 3) pj.start_W = Eigen::Vector3d(plan_start[0], plan_start[1], plan_start[2]);
+      if (plan_v0.size() == 3) pj.params.start_velocity = Eigen::Vector3d(plan_v0[0], plan_v0[1], plan_v0[2]);
       pj.from_sites = plan_from_sites;
       pj.out = plan_out;
       const auto s = autoland::datasets::runPlanJob(pj);

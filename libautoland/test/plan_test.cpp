@@ -303,6 +303,17 @@ TEST(Planner, LandingOnARoofKeepsClearOfEveryVoxel) {
     if (s.t >= descent_start) continue;  // the descent ends on the roof's own voxels
     EXPECT_GE(map.distanceToOccupied(s.p, 3.0), p.uav_radius_m) << s.p.transpose();
   }
+  // From a measured velocity: the trajectory starts with it and still keeps the limits and the clearance.
+  PlannerParams moving = p;
+  moving.start_velocity = Eigen::Vector3d(1.0, 0.0, -0.5);
+  const PlanResult m = planLanding(map, start, site, moving);
+  EXPECT_LT((m.trajectory.state(0).v - moving.start_velocity).norm(), 1e-6);
+  EXPECT_LE(m.trajectory.peak(1), p.v_max_mps * 1.001);
+  EXPECT_LE(m.trajectory.peak(2), p.a_max_mps2 * 1.001);
+  const double m_descent = m.trajectory.duration() - m.trajectory.segments.back().T;
+  for (const auto& s : sample(m.trajectory, 0.01)) {
+    if (s.t < m_descent) EXPECT_GE(map.distanceToOccupied(s.p, 3.0), p.uav_radius_m);
+  }
   // Bad requests.
   EXPECT_THROW(planLanding(map, start, {0, 0, 3}, p), PlanningError);   // inside the building
   EXPECT_THROW(planLanding(map, start, {0, 60, 0}, p), PlanningError);  // unknown space

@@ -30,6 +30,9 @@ void PlannerParams::validate() const {
     throw std::invalid_argument("PlannerParams: margin, box margin, k_T, goal bias or repairs out of range");
   }
   if (v_max_mps > 50 || a_max_mps2 > 100) throw std::invalid_argument("PlannerParams: limits beyond any multirotor");
+  if (!start_velocity.allFinite() || !start_acceleration.allFinite()) {
+    throw std::invalid_argument("PlannerParams: the start velocity and acceleration must be finite");
+  }
 }
 
 namespace {
@@ -140,9 +143,13 @@ int firstCollision(const Trajectory& tr, const OccupancyMap& map, double rho, bo
   return -1;
 }
 
-Trajectory smooth(const std::vector<Eigen::Vector3d>& wps, const PlannerParams& p, bool stop) {
+Trajectory smooth(const std::vector<Eigen::Vector3d>& wps, const PlannerParams& p, bool stop, bool from_start) {
   MinSnapOptions o;
   o.stop_at_waypoints = stop;
+  if (from_start) {
+    o.start_velocity = p.start_velocity;
+    o.start_acceleration = p.start_acceleration;
+  }
   std::vector<double> T = initialTimes(wps, p.v_max_mps, p.a_max_mps2);
   if (!stop) {
     TimeOptions to;
@@ -150,7 +157,22 @@ Trajectory smooth(const std::vector<Eigen::Vector3d>& wps, const PlannerParams& 
     T = optimizeTimes(wps, T, to, o);
   }
   Trajectory tr = solveMinSnap(wps, T, o);
-  scaleToLimits(tr, p.v_max_mps, p.a_max_mps2);
+  const bool at_rest = o.start_velocity.isZero() && o.start_acceleration.isZero();
+  if (at_rest) {
+    scaleToLimits(tr, p.v_max_mps, p.a_max_mps2);  // stretching keeps a rest-to-rest solution optimal
+    return tr;
+  }
+  // With a measured start the boundary derivatives must stay as measured: stretch the times and solve again.
+  for (int it = 0; it < 20; ++it) {
+    const double rv = tr.peak(1) / p.v_max_mps, ra = tr.peak(2) / p.a_max_mps2;
+    if (rv <= 1.0 + 1e-3 && ra <= 1.0 + 1e-3) return tr;
+    const double s = std::max({1.0, rv, std::sqrt(ra)}) * (1.0 + 1e-3);
+    for (double& t : T) t *= s;
+    tr = solveMinSnap(wps, T, o);
+  }
+  if (tr.peak(1) > p.v_max_mps * (1.0 + 1e-3) || tr.peak(2) > p.a_max_mps2 * (1.0 + 1e-3)) {
+    throw PlanningError("the limits cannot be met from the measured start velocity and acceleration");
+  }
   return tr;
 }
 
@@ -162,16 +184,16 @@ Trajectory flyThrough(std::vector<Eigen::Vector3d>& wps, const OccupancyMap& map
   const double dt = 0.5 * map.resolution() / p.v_max_mps;
   int n = 0;
   bool fallback = false;
-  Trajectory flight = smooth(wps, p, false);
+  Trajectory flight = smooth(wps, p, false, true);
   for (int hit = firstCollision(flight, map, rho, p.unknown_blocked, dt); hit >= 0;
        hit = firstCollision(flight, map, rho, p.unknown_blocked, dt)) {
     if (n >= p.max_repairs) {
-      flight = smooth(wps, p, true);  // stop-and-go: exactly on the free straight segments
+      flight = smooth(wps, p, true, true);  // stop-and-go: exactly on the free straight segments
       fallback = true;
       break;
     }
     wps.insert(wps.begin() + hit + 1, 0.5 * (wps[hit] + wps[hit + 1]));
-    flight = smooth(wps, p, false);
+    flight = smooth(wps, p, false, true);
     ++n;
   }
   if (repairs) *repairs = n;
@@ -207,7 +229,7 @@ PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, co
   wps.back() = approach;
   const Trajectory flight = flyThrough(wps, map, p, &r.repairs, &r.stop_and_go);
   // The vertical, rest-to-rest descent from the approach point to the site.
-  const Trajectory descent = smooth({approach, site}, p, true);
+  const Trajectory descent = smooth({approach, site}, p, true, false);
   r.trajectory = flight;
   r.trajectory.segments.insert(r.trajectory.segments.end(), descent.segments.begin(), descent.segments.end());
   r.trajectory.snap_cost += descent.snap_cost;

@@ -29,6 +29,8 @@ struct PlannerParams {
   double box_margin_m = 5.0;        // the planning box around start and approach point
   double k_T = 500.0;               // time penalty of the time optimisation
   int max_repairs = 10;
+  Eigen::Vector3d start_velocity = Eigen::Vector3d::Zero();      // measured in flight (rest: zero)
+  Eigen::Vector3d start_acceleration = Eigen::Vector3d::Zero();  // measured in flight (rest: zero)
   void validate() const;
 };
 
