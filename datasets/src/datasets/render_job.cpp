@@ -225,15 +225,7 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
       const ViewPlan& v = *todo[i];
       RenderedFrame frame;
       renderer.render(job.camera, v.T_W_C, frame);
-      io::FrameRecord rec;
-      rec.frame_id = v.frame_id;
-      rec.position = v.position;
-      rec.x_m = v.x_m;
-      rec.y_m = v.y_m;
-      rec.height_m = v.height_m;
-      rec.tilt_deg = v.tilt_deg;
-      rec.pan_deg = v.pan_deg;
-      rec.T_W_C = v.T_W_C;
+      const io::FrameRecord rec = io::viewRecord(v.position, v.x_m, v.y_m, v.height_m, v.tilt_deg, v.pan_deg, v.T_W_C);
       io::FrameImages images;
       images.rgb = frame.rgb;
       images.depth_m = frame.depth_m;

@@ -26,15 +26,9 @@ int writeAnalyticDataset(const AnalyticDatasetJob& job) {
   scene["primitives"] = world.primitives().size();
   writer.beginScene(scene_id, scene.dump(2) + "\n");
   for (const sim::ViewSpec& s : views) {
-    FrameRecord rec;
-    rec.frame_id = makeFrameId(s.position, s.height_m, s.tilt_deg, s.pan_deg);
-    rec.position = s.position;
-    rec.x_m = s.x_m;
-    rec.y_m = s.y_m;
-    rec.height_m = s.height_m;
-    rec.tilt_deg = s.tilt_deg;
-    rec.pan_deg = s.pan_deg;
-    rec.T_W_C = cameraPoseFromMount({s.x_m, s.y_m, s.height_m}, degToRad(s.tilt_deg), degToRad(s.pan_deg));
+    const FrameRecord rec =
+        viewRecord(s.position, s.x_m, s.y_m, s.height_m, s.tilt_deg, s.pan_deg,
+                   cameraPoseFromMount({s.x_m, s.y_m, s.height_m}, degToRad(s.tilt_deg), degToRad(s.pan_deg)));
     const sim::RenderedView view = world.render(job.camera, rec.T_W_C);
     FrameImages images;
     images.depth_m = view.depth_m;

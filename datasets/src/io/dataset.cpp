@@ -24,6 +24,20 @@ std::string makeFrameId(int position, double height_m, double tilt_deg, double p
   return buf;
 }
 
+FrameRecord viewRecord(int position, double x_m, double y_m, double height_m, double tilt_deg, double pan_deg,
+                       const Eigen::Isometry3d& T_W_C) {
+  FrameRecord rec;
+  rec.frame_id = makeFrameId(position, height_m, tilt_deg, pan_deg);
+  rec.position = position;
+  rec.x_m = x_m;
+  rec.y_m = y_m;
+  rec.height_m = height_m;
+  rec.tilt_deg = tilt_deg;
+  rec.pan_deg = pan_deg;
+  rec.T_W_C = T_W_C;
+  return rec;
+}
+
 namespace {
 
 // Key access with one clear message naming the file and the key.

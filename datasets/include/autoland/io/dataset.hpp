@@ -41,6 +41,10 @@ struct FrameRecord {
 // p<position, 5 digits>_h<height m, 2 digits>_t<tilt deg, 2 digits>_y<pan deg, 3 digits>.
 std::string makeFrameId(int position, double height_m, double tilt_deg, double pan_deg);
 
+// The record of one view of a sweep (files still empty): its id, position, placement and pose.
+FrameRecord viewRecord(int position, double x_m, double y_m, double height_m, double tilt_deg, double pan_deg,
+                       const Eigen::Isometry3d& T_W_C);
+
 struct DatasetInfo {
   std::filesystem::path root;
   int version = 0;
