@@ -15,3 +15,19 @@ function(autoland_add_benchmark)
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} benchmark::benchmark)
 endfunction()
+
+# autoland_add_library(<part> SOURCES <files...> [INCLUDE_DIR <dir>])
+# The library autoland_<part> with its namespaced alias autoland::<part> and export name <part>; the
+# include directory (default: ./include of the calling directory) is public in the build and installed.
+function(autoland_add_library PART)
+  cmake_parse_arguments(ARG "" "INCLUDE_DIR" "SOURCES" ${ARGN})
+  if(NOT ARG_INCLUDE_DIR)
+    set(ARG_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  endif()
+  add_library(autoland_${PART} ${ARG_SOURCES})
+  add_library(autoland::${PART} ALIAS autoland_${PART})
+  set_target_properties(autoland_${PART} PROPERTIES EXPORT_NAME ${PART} OUTPUT_NAME autoland_${PART})
+  target_include_directories(autoland_${PART} PUBLIC
+    $<BUILD_INTERFACE:${ARG_INCLUDE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+endfunction()

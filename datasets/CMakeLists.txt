@@ -4,7 +4,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED)
 
-add_library(autoland_io
+autoland_add_library(io SOURCES
   src/io/analytic_dataset.cpp
   src/io/dataset.cpp
   src/io/detect_job.cpp
@@ -12,11 +12,6 @@ add_library(autoland_io
   src/io/pictures.cpp
   src/io/sites_json.cpp
 )
-add_library(autoland::io ALIAS autoland_io)
-set_target_properties(autoland_io PROPERTIES EXPORT_NAME io OUTPUT_NAME autoland_io)
-target_include_directories(autoland_io PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(autoland_io
   PUBLIC autoland::core autoland::sim opencv_imgcodecs
   PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto)
@@ -35,7 +30,7 @@ if(AUTOLAND_BUILD_SCENES)
   find_package(TBB REQUIRED)
   find_package(OpenGL REQUIRED COMPONENTS EGL)
   find_library(AUTOLAND_GLESV2_LIBRARY GLESv2 REQUIRED)
-  add_library(autoland_datasets
+  autoland_add_library(datasets SOURCES
     src/datasets/baseline_jobs.cpp
     src/datasets/egl_renderer.cpp
     src/datasets/plan_job.cpp
@@ -43,8 +38,6 @@ if(AUTOLAND_BUILD_SCENES)
     src/datasets/render_job.cpp
     src/datasets/verify.cpp
   )
-  add_library(autoland::datasets ALIAS autoland_datasets)
-  set_target_properties(autoland_datasets PROPERTIES EXPORT_NAME datasets OUTPUT_NAME autoland_datasets)
   target_link_libraries(autoland_datasets
     PUBLIC autoland::io autoland::scenes autoland::baselines autoland::plan
     PRIVATE embree TBB::tbb OpenGL::EGL ${AUTOLAND_GLESV2_LIBRARY} nlohmann_json::nlohmann_json)

@@ -2,7 +2,7 @@
 #   autoland::core  detector, costmaps, site list, selection (OpenCV core+imgproc, Eigen, nanoflann)
 #   autoland::sim   analytic worlds ray cast exactly, for tests and small reproducible sequences
 
-add_library(autoland_core
+autoland_add_library(core SOURCES
   src/core/camera.cpp
   src/core/costmaps.cpp
   src/core/depth.cpp
@@ -12,33 +12,24 @@ add_library(autoland_core
   src/core/selection.cpp
   src/core/site_list.cpp
 )
-add_library(autoland::core ALIAS autoland_core)
-set_target_properties(autoland_core PROPERTIES EXPORT_NAME core OUTPUT_NAME autoland_core)
-target_include_directories(autoland_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(autoland_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_link_libraries(autoland_core
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
   PRIVATE nanoflann::nanoflann)
 target_compile_features(autoland_core PUBLIC cxx_std_17)
 
-add_library(autoland_sim src/sim/analytic_world.cpp)
-add_library(autoland::sim ALIAS autoland_sim)
-set_target_properties(autoland_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME autoland_sim)
+autoland_add_library(sim SOURCES src/sim/analytic_world.cpp)
 target_link_libraries(autoland_sim PUBLIC autoland_core)
 
 # autoland::baselines: Park, Forster, Hinzmann behind the detector interface (OpenCV ml for the forest).
 if(AUTOLAND_BUILD_BASELINES)
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ml)
-  add_library(autoland_baselines
+  autoland_add_library(baselines SOURCES
     src/baselines/common.cpp
     src/baselines/forster.cpp
     src/baselines/hinzmann.cpp
     src/baselines/park.cpp
   )
-  add_library(autoland::baselines ALIAS autoland_baselines)
-  set_target_properties(autoland_baselines PROPERTIES EXPORT_NAME baselines OUTPUT_NAME autoland_baselines)
   target_link_libraries(autoland_baselines PUBLIC autoland_core PRIVATE opencv_ml opencv_imgproc)
 endif()
 
@@ -47,9 +38,7 @@ if(AUTOLAND_BUILD_PLAN)
   find_package(octomap REQUIRED)
   find_package(ompl REQUIRED)
   find_package(NLopt REQUIRED)
-  add_library(autoland_plan src/plan/min_snap.cpp src/plan/occupancy.cpp src/plan/planner.cpp)
-  add_library(autoland::plan ALIAS autoland_plan)
-  set_target_properties(autoland_plan PROPERTIES EXPORT_NAME plan OUTPUT_NAME autoland_plan)
+  autoland_add_library(plan SOURCES src/plan/min_snap.cpp src/plan/occupancy.cpp src/plan/planner.cpp)
   target_include_directories(autoland_plan SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
   target_link_libraries(autoland_plan PUBLIC autoland_core PRIVATE ${OCTOMAP_LIBRARIES} ${OMPL_LIBRARIES} ${NLOPT_LIBRARIES})
 endif()

@@ -4,7 +4,7 @@ find_package(CGAL 5 REQUIRED)
 find_package(assimp 5 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_library(autoland_scenes
+autoland_add_library(scenes SOURCES
   src/scenes/cgal_ops.cpp
   src/scenes/generator.cpp
   src/scenes/import.cpp
@@ -13,11 +13,6 @@ add_library(autoland_scenes
   src/scenes/scene_io.cpp
   src/scenes/trimesh.cpp
 )
-add_library(autoland::scenes ALIAS autoland_scenes)
-set_target_properties(autoland_scenes PROPERTIES EXPORT_NAME scenes OUTPUT_NAME autoland_scenes)
-target_include_directories(autoland_scenes PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(autoland_scenes
   PUBLIC autoland::core autoland::sim autoland::io opencv_imgproc
   PRIVATE CGAL::CGAL assimp::assimp nlohmann_json::nlohmann_json)
