@@ -3,7 +3,7 @@ find_package(CLI11 REQUIRED)
 add_executable(autoland autoland.cpp)
 target_link_libraries(autoland PRIVATE autoland::io autoland::baselines CLI11::CLI11)
 if(TARGET autoland_scenes)
-  target_link_libraries(autoland PRIVATE autoland::scenes autoland::datasets)
+  target_link_libraries(autoland PRIVATE autoland::scenes autoland::datasets autoland::eval)
 endif()
 install(TARGETS autoland RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -13,6 +13,7 @@
 #include <autoland/datasets/baseline_jobs.hpp>
 #include <autoland/datasets/plan_job.hpp>
 #include <autoland/datasets/render_job.hpp>
+#include <autoland/eval/truth.hpp>
 #include <autoland/io/pictures.hpp>
 #include <autoland/scenes/scene.hpp>
 #endif
@@ -337,6 +338,18 @@ int main(int argc, char** argv) {
   std::vector<double> plan_v0;
   plan->add_option("--start-velocity", plan_v0, "VX,VY,VZ measured at the start (default: at rest)")->delimiter(',')->expected(3);
   plan->add_option("--out", plan_out, "Output directory (trajectory.json, waypoints.csv, plan.png)")->required();
+  autoland::eval::TruthParams tp;
+  std::string truth_scene, truth_out;
+  CLI::App* eval = app.add_subcommand("eval", "Evaluate detectors against the scenes' exact geometry");
+  eval->require_subcommand(1);
+  CLI::App* truth = eval->add_subcommand("truth", "Ground-truth landability map of a scene (images and truth.json)");
+  truth->add_option("scene_dir", truth_scene, "Scene directory (scene.ply)")->required();
+  truth->add_option("--out", truth_out, "Output directory (default: SCENE_DIR/truth)");
+  truth->add_option("--cell", tp.cell_m, "Grid spacing in metres")->capture_default_str();
+  truth->add_option("--uav-radius", tp.uav_radius_m, "UAV radius R in metres")->capture_default_str();
+  truth->add_option("--margin", tp.margin_m, "Added to R for the footprint")->capture_default_str();
+  truth->add_option("--max-slope", tp.max_slope_deg, "Steepest landable plane, degrees")->capture_default_str();
+  truth->add_option("--roughness", tp.roughness_m, "Largest deviation from the plane, metres")->capture_default_str();
   CLI::App* verify = dataset->add_subcommand("verify", "Check every file of a dataset: presence, size, hash, decoding");
   std::string verify_dir;
   verify->add_option("dataset", verify_dir, "Dataset directory")->required();
@@ -378,6 +391,18 @@ int main(int argc, char** argv) {
     if (import->parsed()) return runSceneImport(so);
     if (preview->parsed()) return runScenePreview(so);
     if (render->parsed()) return runRender(ro);
+    if (truth->parsed()) {
+      tp.validate();
+      const std::filesystem::path ply = std::filesystem::path(truth_scene) / "scene.ply";
+      if (!std::filesystem::exists(ply)) throw autoland::io::IoError(ply.string() + ": no such file (is this a scene directory?)");
+      const auto m = autoland::eval::computeLandability(autoland::scenes::readScenePly(ply), tp);
+      const std::filesystem::path out = truth_out.empty() ? std::filesystem::path(truth_scene) / "truth" : std::filesystem::path(truth_out);
+      autoland::eval::writeLandability(m, out);
+      std::cout << "truth: " << m.landable.cols << "x" << m.landable.rows << " cells of " << tp.cell_m << " m, "
+                << cv::countNonZero(m.landable) << " landable, " << cv::countNonZero(m.mission) << " mission-relevant -> " << out.string()
+                << "\n";
+      return 0;
+    }
     if (plan->parsed()) {
       if (plan_site.size() == 3) pj.site_W = Eigen::Vector3d(plan_site[0], plan_site[1], plan_site[2]);
       if (plan_start.size() == 3) pj.start_W = Eigen::Vector3d(plan_start[0], plan_start[1], plan_start[2]);

@@ -92,6 +92,12 @@ expect_ok "scene preview" scene preview "$work/ramps" --out "$work/ramps.png"
 [[ -s "$work/ramps.png" && -s "$work/ramps/scene.glb" && -s "$work/ramps/scene.ply" ]] || fail "scene files"
 grep -q '"ramp_angles_deg": \[' "$work/ramps/scene.json" || fail "ramp angles not in scene.json"
 
+# Ground truth of a scene.
+expect_fail "truth of no scene" eval truth "$work/nothing"
+expect_fail "truth with an absurd cell" eval truth "$work/ramps" --cell 0
+expect_ok "truth of the ramps" eval truth "$work/ramps" --out "$work/truth"
+[[ -s "$work/truth/truth.json" && -s "$work/truth/landable.png" && -s "$work/truth/landability.png" ]] || fail "truth files"
+
 # The good run writes sites.json and pictures.
 expect_ok "detect on the pole" detect --dataset "$work/pole" --out "$work/good" --save-costmaps \
   --situation lost-link --remote-station 0,0,0

@@ -356,7 +356,7 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
 namespace {
 
 // A ray straight down from above the scene: the hit's height and geometric normal.
-bool castDown(RTCScene scene, float top_z, double x, double y, double* z, Eigen::Vector3d* n) {
+bool castDown(RTCScene scene, float top_z, double x, double y, double* z, Eigen::Vector3d* n, unsigned* prim = nullptr) {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh{};
@@ -370,6 +370,7 @@ bool castDown(RTCScene scene, float top_z, double x, double y, double* z, Eigen:
   rtcIntersect1(scene, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   if (z) *z = static_cast<double>(rh.ray.org_z) - rh.ray.tfar;
+  if (prim) *prim = rh.hit.primID;
   if (n) {
     *n = Eigen::Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
     if (n->z() < 0) *n = -*n;
@@ -384,8 +385,11 @@ double EmbreeRenderer::terrainHeight(double x, double y) const {
   return castDown(impl_->terrain, impl_->top_z, x, y, &z, nullptr) ? z : std::numeric_limits<double>::quiet_NaN();
 }
 
-bool EmbreeRenderer::surfaceBelow(double x, double y, double* z_m, Eigen::Vector3d* normal_W) const {
-  return castDown(impl_->scene, impl_->top_z, x, y, z_m, normal_W);
+bool EmbreeRenderer::surfaceBelow(double x, double y, double* z_m, Eigen::Vector3d* normal_W, std::uint8_t* class_id) const {
+  unsigned prim = 0;
+  if (!castDown(impl_->scene, impl_->top_z, x, y, z_m, normal_W, &prim)) return false;
+  if (class_id) *class_id = impl_->semantic[prim];
+  return true;
 }
 
 bool EmbreeRenderer::clearOfGeometry(const Eigen::Vector3d& p, double radius) const {

@@ -64,7 +64,7 @@ class EmbreeRenderer final : public FrameRenderer {
   // Height of the bare terrain (class Terrain only) under (x, y); NaN where there is none.
   double terrainHeight(double x, double y) const;
   // The highest surface under (x, y) (any class): its height and unit normal; false where there is none.
-  bool surfaceBelow(double x, double y, double* z_m, Eigen::Vector3d* normal_W) const;
+  bool surfaceBelow(double x, double y, double* z_m, Eigen::Vector3d* normal_W, std::uint8_t* class_id = nullptr) const;
   // True when no geometry lies within radius_m of p (checked along 26 directions).
   bool clearOfGeometry(const Eigen::Vector3d& p_W, double radius_m) const;
 

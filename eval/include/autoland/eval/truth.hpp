@@ -1,0 +1,49 @@
+// Ground-truth landability from a scene's exact geometry (the evaluation toolkit's first part): the top
+// surface on a fine grid, and for each cell whether a UAV of radius R (plus a margin) can land there.
+// A cell is landable when, over the footprint disk: every cell has a surface (no hole), the least-squares
+// plane is at most max_slope_deg steep, no cell deviates from it by more than roughness_m (no step, no
+// drop, no edge), no cell is Trees, Flora or Sky; and no cell of the ring around the footprint rises more
+// than clearance_m above the plane (no obstacle). Landable cells on Rocks or Houses are mission-relevant
+// (a bioradar can look into the debris there).
+#pragma once
+
+#include <autoland/scenes/scene.hpp>
+
+#include <opencv2/core.hpp>
+
+#include <filesystem>
+
+namespace autoland::eval {
+
+struct TruthParams {
+  double cell_m = 0.05;          // grid spacing
+  double uav_radius_m = 0.26;    // R
+  double margin_m = 0.05;        // added to R for the footprint
+  double max_slope_deg = 15.0;   // steepest plane
+  double roughness_m = 0.05;     // largest deviation from the plane inside the footprint
+  double ring_m = 0.30;          // width of the obstacle ring around the footprint
+  double clearance_m = 0.50;     // an obstacle rises more than this above the plane
+  void validate() const;         // throws std::invalid_argument naming the member
+};
+
+struct LandabilityMap {
+  double x0 = 0, y0 = 0, cell = 0.05;  // world position of cell (0, 0)'s centre; row = y, column = x
+  cv::Mat height;    // CV_32FC1 top-surface height, NaN where nothing is hit
+  cv::Mat semantic;  // CV_8UC1 class of the top surface, 255 where nothing is hit
+  cv::Mat landable;  // CV_8UC1, 255 = landable
+  cv::Mat mission;   // CV_8UC1, 255 = landable on Rocks or Houses
+  TruthParams params;
+  bool cellOf(double x, double y, int* col, int* row) const;
+  bool landableAt(double x, double y) const;
+};
+
+// Over the scene's bounds (or `region`, x-y, when given); cells closer than footprint + ring to the
+// region's edge are not judged (not landable). Parallel over rows (TBB).
+LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams& params,
+                                  const cv::Rect2d& region = cv::Rect2d());
+
+// truth.json (georeference, parameters, counts), landable.png (mask), landability.png (a picture:
+// landable green, mission-relevant cyan, not landable in the class colours, darker), height.exr.
+void writeLandability(const LandabilityMap& map, const std::filesystem::path& dir);
+
+}  // namespace autoland::eval

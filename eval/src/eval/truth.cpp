@@ -1,0 +1,166 @@
+#include <autoland/datasets/renderer.hpp>
+#include <autoland/eval/truth.hpp>
+#include <autoland/io/files.hpp>
+#include <autoland/io/pictures.hpp>
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace autoland::eval {
+
+void TruthParams::validate() const {
+  auto check = [](const char* n, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi)) {
+      throw std::invalid_argument(std::string("TruthParams: ") + n + " = " + std::to_string(v) + " is outside [" +
+                                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+  };
+  check("cell_m", cell_m, 0.005, 1.0);
+  check("uav_radius_m", uav_radius_m, 0.01, 10.0);
+  check("margin_m", margin_m, 0.0, 10.0);
+  check("max_slope_deg", max_slope_deg, 0.0, 89.0);
+  check("roughness_m", roughness_m, 0.0, 10.0);
+  check("ring_m", ring_m, 0.0, 10.0);
+  check("clearance_m", clearance_m, 0.0, 100.0);
+}
+
+bool LandabilityMap::cellOf(double x, double y, int* col, int* row) const {
+  const int c = static_cast<int>(std::lround((x - x0) / cell)), r = static_cast<int>(std::lround((y - y0) / cell));
+  if (c < 0 || r < 0 || c >= landable.cols || r >= landable.rows) return false;
+  *col = c;
+  *row = r;
+  return true;
+}
+
+bool LandabilityMap::landableAt(double x, double y) const {
+  int c = 0, r = 0;
+  return cellOf(x, y, &c, &r) && landable.at<unsigned char>(r, c) != 0;
+}
+
+LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams& p, const cv::Rect2d& region) {
+  p.validate();
+  if (scene.triangleCount() == 0) throw std::invalid_argument("computeLandability: the scene has no triangles");
+  const datasets::EmbreeRenderer rt(scene, {}, datasets::LightSettings());
+  cv::Rect2d area = region;
+  if (area.width <= 0 || area.height <= 0) {
+    const auto b = scene.bounds();
+    area = cv::Rect2d(b.min().x(), b.min().y(), b.sizes().x(), b.sizes().y());
+  }
+  LandabilityMap m;
+  m.params = p;
+  m.cell = p.cell_m;
+  m.x0 = area.x + 0.5 * p.cell_m;
+  m.y0 = area.y + 0.5 * p.cell_m;
+  const int nx = std::max(1, static_cast<int>(std::floor(area.width / p.cell_m)));
+  const int ny = std::max(1, static_cast<int>(std::floor(area.height / p.cell_m)));
+  if (static_cast<double>(nx) * ny > 4.0e8) throw std::invalid_argument("computeLandability: the grid would exceed 4e8 cells");
+  m.height.create(ny, nx, CV_32FC1);
+  m.semantic.create(ny, nx, CV_8UC1);
+  tbb::parallel_for(0, ny, [&](int r) {
+    for (int c = 0; c < nx; ++c) {
+      double z = 0;
+      std::uint8_t cls = 255;
+      const bool hit = rt.surfaceBelow(m.x0 + c * p.cell_m, m.y0 + r * p.cell_m, &z, nullptr, &cls);
+      m.height.at<float>(r, c) = hit ? static_cast<float>(z) : std::numeric_limits<float>::quiet_NaN();
+      m.semantic.at<unsigned char>(r, c) = hit ? cls : 255;
+    }
+  });
+  // Footprint and ring offsets; the plane fit's pseudo-inverse is the same for every full footprint.
+  const double rf = p.uav_radius_m + p.margin_m, rr = rf + p.ring_m;
+  const int kf = static_cast<int>(std::ceil(rf / p.cell_m)), kr = static_cast<int>(std::ceil(rr / p.cell_m));
+  std::vector<cv::Point> foot, ring;
+  for (int dy = -kr; dy <= kr; ++dy) {
+    for (int dx = -kr; dx <= kr; ++dx) {
+      const double d = std::hypot(dx, dy) * p.cell_m;
+      if (d <= rf) foot.emplace_back(dx, dy);
+      else if (d <= rr) ring.emplace_back(dx, dy);
+    }
+  }
+  Eigen::MatrixXd A(foot.size(), 3);
+  for (std::size_t i = 0; i < foot.size(); ++i) A.row(static_cast<Eigen::Index>(i)) << foot[i].x * p.cell_m, foot[i].y * p.cell_m, 1.0;
+  const Eigen::MatrixXd pinv = (A.transpose() * A).inverse() * A.transpose();  // 3 x n
+  const double max_grad = std::tan(p.max_slope_deg * M_PI / 180.0);
+  m.landable = cv::Mat::zeros(ny, nx, CV_8UC1);
+  m.mission = cv::Mat::zeros(ny, nx, CV_8UC1);
+  tbb::parallel_for(kr, std::max(kr, ny - kr), [&](int r) {
+    Eigen::VectorXd z(static_cast<Eigen::Index>(foot.size()));
+    for (int c = kr; c < nx - kr; ++c) {
+      bool ok = true;
+      bool bears = true, debris = true;
+      for (std::size_t i = 0; i < foot.size() && ok; ++i) {
+        const float h = m.height.at<float>(r + foot[i].y, c + foot[i].x);
+        const unsigned char cls = m.semantic.at<unsigned char>(r + foot[i].y, c + foot[i].x);
+        if (!std::isfinite(h)) ok = false;
+        z[static_cast<Eigen::Index>(i)] = h;
+        bears &= cls != static_cast<unsigned char>(SemanticClass::kTrees) && cls != static_cast<unsigned char>(SemanticClass::kFlora) &&
+                 cls != static_cast<unsigned char>(SemanticClass::kSky) && cls != 255;
+        debris &= cls == static_cast<unsigned char>(SemanticClass::kRocks) || cls == static_cast<unsigned char>(SemanticClass::kHouses);
+      }
+      if (!ok || !bears) continue;
+      const Eigen::Vector3d plane = pinv * z;  // z = a x + b y + c around the cell
+      if (std::hypot(plane[0], plane[1]) > max_grad) continue;
+      double dev = 0;
+      for (std::size_t i = 0; i < foot.size(); ++i) {
+        dev = std::max(dev, std::fabs(z[static_cast<Eigen::Index>(i)] - (plane[0] * foot[i].x * p.cell_m + plane[1] * foot[i].y * p.cell_m + plane[2])));
+      }
+      if (dev > p.roughness_m) continue;
+      bool clear = true;
+      for (const cv::Point& o : ring) {
+        const float h = m.height.at<float>(r + o.y, c + o.x);
+        if (std::isfinite(h) && h - (plane[0] * o.x * p.cell_m + plane[1] * o.y * p.cell_m + plane[2]) > p.clearance_m) {
+          clear = false;
+          break;
+        }
+      }
+      if (!clear) continue;
+      m.landable.at<unsigned char>(r, c) = 255;
+      if (debris) m.mission.at<unsigned char>(r, c) = 255;
+    }
+  });
+  return m;
+}
+
+void writeLandability(const LandabilityMap& m, const std::filesystem::path& dir) {
+  io::ensureWritableDirectory(dir);
+  cv::Mat picture(m.landable.size(), CV_8UC3);
+  for (int r = 0; r < picture.rows; ++r) {
+    for (int c = 0; c < picture.cols; ++c) {
+      const unsigned char cls = m.semantic.at<unsigned char>(r, c);
+      cv::Vec3b col(0, 0, 0);
+      if (m.mission.at<unsigned char>(r, c)) col = cv::Vec3b(255, 255, 0);        // cyan (BGR)
+      else if (m.landable.at<unsigned char>(r, c)) col = cv::Vec3b(60, 200, 60);   // green
+      else if (cls < kClasses.size()) {
+        const auto& k = kClasses[cls].color;
+        col = cv::Vec3b(k[2] / 3, k[1] / 3, k[0] / 3);
+      }
+      picture.at<cv::Vec3b>(picture.rows - 1 - r, c) = col;  // north up
+    }
+  }
+  cv::Mat mask;
+  cv::flip(m.landable, mask, 0);
+  std::vector<unsigned char> exr;
+  cv::Mat height;
+  cv::flip(m.height, height, 0);
+  if (!cv::imencode(".exr", height, exr)) throw io::IoError("cannot encode height.exr");
+  nlohmann::ordered_json j;
+  j["format"] = "autoland-landability";
+  j["version"] = 1;
+  j["georeference"] = {{"x0_m", m.x0}, {"y0_m", m.y0}, {"cell_m", m.cell}, {"columns", m.landable.cols}, {"rows", m.landable.rows},
+                       {"images", "row 0 is the northernmost row (largest y); the column index grows with x"}};
+  j["params"] = {{"uav_radius_m", m.params.uav_radius_m}, {"margin_m", m.params.margin_m}, {"max_slope_deg", m.params.max_slope_deg},
+                 {"roughness_m", m.params.roughness_m}, {"ring_m", m.params.ring_m}, {"clearance_m", m.params.clearance_m}};
+  j["landable_cells"] = cv::countNonZero(m.landable);
+  j["mission_relevant_cells"] = cv::countNonZero(m.mission);
+  io::writePng(dir / "landable.png", mask);
+  io::writePng(dir / "landability.png", picture);
+  io::writeFileAtomic(dir / "height.exr", exr.data(), exr.size());
+  io::writeFileAtomic(dir / "truth.json", j.dump(2) + "\n");
+}
+
+}  // namespace autoland::eval

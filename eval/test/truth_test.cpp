@@ -1,0 +1,62 @@
+// Ground truth on the analytic scene presets has the exact answer.
+#include <autoland/eval/truth.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace autoland::eval {
+namespace {
+
+scenes::Scene preset(const std::string& name) { return scenes::generateScene(scenes::SceneParams::forPreset(name)); }
+
+TEST(Truth, FlatRoofIsLandableAwayFromItsEdgesByR) {
+  const scenes::Scene s = preset("test-flat");  // a 10 m roof, 6 m high, at the origin
+  const LandabilityMap m = computeLandability(s, TruthParams(), cv::Rect2d(-8, -8, 16, 16));
+  const double rf = 0.26 + 0.05;
+  EXPECT_TRUE(m.landableAt(0, 0));
+  EXPECT_TRUE(m.landableAt(5.0 - rf - 0.1, 0.0));
+  EXPECT_FALSE(m.landableAt(5.0 - rf + 0.1, 0.0));  // the footprint would overhang the edge
+  EXPECT_FALSE(m.landableAt(5.0 + 0.2, 0.0));        // at the wall's foot: the wall is an obstacle
+  EXPECT_TRUE(m.landableAt(6.5, 0.0));               // open ground beyond the ring
+  int c = 0, r = 0;
+  ASSERT_TRUE(m.cellOf(0, 0, &c, &r));
+  EXPECT_NEAR(m.height.at<float>(r, c), 6.0f, 1e-4f);
+  EXPECT_TRUE(m.mission.at<unsigned char>(r, c));  // the roof is Houses
+  ASSERT_TRUE(m.cellOf(6.5, 0, &c, &r));
+  EXPECT_FALSE(m.mission.at<unsigned char>(r, c));  // the ground is Terrain
+}
+
+TEST(Truth, RampsAreLandableBelowFifteenDegreesOnly) {
+  const scenes::SceneParams p = scenes::SceneParams::forPreset("test-ramps");
+  const scenes::Scene s = scenes::generateScene(p);
+  const LandabilityMap m = computeLandability(s, TruthParams(), cv::Rect2d(-6, -20, 12, 40));
+  const std::size_t n = p.ramp_angles_deg.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double y = (static_cast<double>(i) - 0.5 * (n - 1)) * 9.0;
+    EXPECT_EQ(m.landableAt(0.0, y), p.ramp_angles_deg[i] < 15.0) << p.ramp_angles_deg[i] << " deg";
+  }
+}
+
+TEST(Truth, APolesSurroundingsAreNotLandable) {
+  const scenes::Scene s = preset("test-pole");  // 0.1 m radius, 8 m high, at the origin
+  const LandabilityMap m = computeLandability(s, TruthParams(), cv::Rect2d(-4, -4, 8, 8));
+  EXPECT_FALSE(m.landableAt(0.0, 0.0));
+  EXPECT_FALSE(m.landableAt(0.3, 0.0));
+  EXPECT_FALSE(m.landableAt(0.0, -0.5));
+  EXPECT_TRUE(m.landableAt(2.0, 0.0));
+  const double keep = 0.1 + 0.26 + 0.05 + 0.30;  // pole + footprint + ring
+  for (double d = 0.0; d < keep - 0.1; d += 0.05) EXPECT_FALSE(m.landableAt(d, 0.0)) << d;
+}
+
+TEST(Truth, BadParametersAreRefused) {
+  TruthParams p;
+  p.cell_m = 0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = TruthParams();
+  p.max_slope_deg = 120;
+  EXPECT_THROW(computeLandability(preset("test-pole"), p), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace autoland::eval
