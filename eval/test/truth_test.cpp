@@ -1,9 +1,12 @@
 // Ground truth on the analytic scene presets has the exact answer.
+#include <autoland/core/pose.hpp>
+#include <autoland/datasets/renderer.hpp>
 #include <autoland/eval/truth.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace autoland::eval {
 namespace {
@@ -47,6 +50,26 @@ TEST(Truth, APolesSurroundingsAreNotLandable) {
   EXPECT_TRUE(m.landableAt(2.0, 0.0));
   const double keep = 0.1 + 0.26 + 0.05 + 0.30;  // pole + footprint + ring
   for (double d = 0.0; d < keep - 0.1; d += 0.05) EXPECT_FALSE(m.landableAt(d, 0.0)) << d;
+}
+
+TEST(Truth, FrameMaskFollowsTheMapAndTheSurface) {
+  const scenes::Scene s = preset("test-flat");
+  const LandabilityMap m = computeLandability(s, TruthParams(), cv::Rect2d(-18, -18, 36, 36));
+  const datasets::EmbreeRenderer r(s, {}, datasets::LightSettings());
+  const PinholeCamera cam = PinholeCamera::defaultCamera();
+  const Eigen::Isometry3d T = cameraPoseFromMount({0, 0, 16}, 0.0, 0.0);
+  datasets::RenderedFrame f;
+  r.render(cam, T, f);
+  const cv::Mat mask = frameMask(m, f.depth_m, cam, T);
+  EXPECT_EQ(mask.at<unsigned char>(240, 320), 255);  // the roof's centre, 10 m below
+  // The roof edge at x = 5 (image row 240 - 5 * 320 / 10 = 80): the footprint overhangs there.
+  EXPECT_EQ(mask.at<unsigned char>(82, 320), 0);
+  // Ground far from the house (image corner) is landable, a NaN pixel is not.
+  EXPECT_EQ(mask.at<unsigned char>(5, 5), 255);
+  cv::Mat holes = f.depth_m.clone();
+  holes.at<float>(240, 320) = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(frameMask(m, holes, cam, T).at<unsigned char>(240, 320), 0);
+  EXPECT_THROW(frameMask(m, cv::Mat(10, 10, CV_32FC1), cam, T), std::invalid_argument);
 }
 
 TEST(Truth, BadParametersAreRefused) {

@@ -1,3 +1,4 @@
+#include <autoland/core/depth.hpp>
 #include <autoland/datasets/renderer.hpp>
 #include <autoland/eval/truth.hpp>
 #include <autoland/io/files.hpp>
@@ -124,6 +125,25 @@ LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams&
     }
   });
   return m;
+}
+
+cv::Mat frameMask(const LandabilityMap& map, const cv::Mat& depth, const PinholeCamera& cam, const Eigen::Isometry3d& T,
+                  double tol) {
+  checkDepthImage(depth, cam, "frameMask");
+  cv::Mat mask = cv::Mat::zeros(depth.size(), CV_8UC1);
+  for (int v = 0; v < depth.rows; ++v) {
+    const float* d = depth.ptr<float>(v);
+    unsigned char* out = mask.ptr<unsigned char>(v);
+    for (int u = 0; u < depth.cols; ++u) {
+      if (!std::isfinite(d[u]) || d[u] <= 0.0f) continue;
+      const Eigen::Vector3d p = T * cam.backProject(u, v, d[u]);
+      int c = 0, r = 0;
+      if (!map.cellOf(p.x(), p.y(), &c, &r)) continue;
+      const float h = map.height.at<float>(r, c);
+      if (std::isfinite(h) && std::fabs(p.z() - h) <= tol && map.landable.at<unsigned char>(r, c)) out[u] = 255;
+    }
+  }
+  return mask;
 }
 
 void writeLandability(const LandabilityMap& m, const std::filesystem::path& dir) {

@@ -7,7 +7,10 @@
 // (a bioradar can look into the debris there).
 #pragma once
 
+#include <autoland/core/camera.hpp>
 #include <autoland/scenes/scene.hpp>
+
+#include <Eigen/Geometry>
 
 #include <opencv2/core.hpp>
 
@@ -41,6 +44,12 @@ struct LandabilityMap {
 // region's edge are not judged (not landable). Parallel over rows (TBB).
 LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams& params,
                                   const cv::Rect2d& region = cv::Rect2d());
+
+// The ground-truth landable mask of one frame (CV_8UC1, 255 = landable): a valid pixel is landable when its
+// back-projected point lies on the map's top surface (within surface_tolerance_m) in a landable cell.
+// Invalid pixels and pixels outside the map are 0.
+cv::Mat frameMask(const LandabilityMap& map, const cv::Mat& depth_m, const PinholeCamera& camera,
+                  const Eigen::Isometry3d& T_W_C, double surface_tolerance_m = 0.10);
 
 // truth.json (georeference, parameters, counts), landable.png (mask), landability.png (a picture:
 // landable green, mission-relevant cyan, not landable in the class colours, darker), height.exr.
