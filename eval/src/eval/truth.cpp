@@ -1,3 +1,4 @@
+#include <autoland/core/check.hpp>
 #include <autoland/core/depth.hpp>
 #include <autoland/datasets/renderer.hpp>
 #include <autoland/eval/truth.hpp>
@@ -16,12 +17,7 @@
 namespace autoland::eval {
 
 void TruthParams::validate() const {
-  auto check = [](const char* n, double v, double lo, double hi) {
-    if (!(v >= lo && v <= hi)) {
-      throw std::invalid_argument(std::string("TruthParams: ") + n + " = " + std::to_string(v) + " is outside [" +
-                                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-  };
+  auto check = [](const char* n, double v, double lo, double hi) { checkRange("TruthParams", n, v, lo, hi); };
   check("cell_m", cell_m, 0.005, 1.0);
   check("uav_radius_m", uav_radius_m, 0.01, 10.0);
   check("margin_m", margin_m, 0.0, 10.0);

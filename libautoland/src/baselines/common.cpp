@@ -1,4 +1,5 @@
 #include <autoland/baselines/baselines.hpp>
+#include <autoland/core/check.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -32,12 +33,7 @@ void CommonParams::addFields(FieldList& f) {
 }
 
 void CommonParams::validate(const std::string& who) const {
-  auto check = [&](const char* n, double v, double lo, double hi) {
-    if (!(v >= lo && v <= hi)) {
-      throw std::invalid_argument(who + ": " + n + " = " + std::to_string(v) + " is outside [" + std::to_string(lo) +
-                                  ", " + std::to_string(hi) + "]");
-    }
-  };
+  auto check = [&](const char* n, double v, double lo, double hi) { checkRange(who, n, v, lo, hi); };
   check("uav_radius_m", uav_radius_m, 1e-3, 50.0);
   check("margin", margin, 0.0, 5.0);
   check("max_sites", max_sites, 1.0, 10000.0);

@@ -1,3 +1,4 @@
+#include <autoland/core/check.hpp>
 #include <autoland/core/costmaps.hpp>
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/pose.hpp>
@@ -130,11 +131,7 @@ void MittalParams::validate() const {
     throw std::invalid_argument("MittalParams::validate: " + what + " = " + std::to_string(value) +
                                 " (" + rule + ")");
   };
-  auto inRange = [&](const char* name, double v, double lo, double hi) {
-    if (!(v >= lo && v <= hi)) {
-      fail(name, v, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-  };
+  auto inRange = [](const char* name, double v, double lo, double hi) { checkRange("MittalParams::validate", name, v, lo, hi); };
   inRange("c1", c1, 0.0, 1.0);
   inRange("c2", c2, 0.0, 1.0);
   inRange("c3", c3, 0.0, 1.0);

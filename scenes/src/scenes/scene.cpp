@@ -1,3 +1,4 @@
+#include <autoland/core/check.hpp>
 #include <autoland/scenes/scene.hpp>
 
 #include <climits>
@@ -67,12 +68,7 @@ void SceneParams::set(const std::string& n, double v) {
 
 void SceneParams::validate() const {
   forPreset(preset);  // throws on an unknown preset
-  auto check = [](const char* name, double v, double lo, double hi) {
-    if (!(v >= lo && v <= hi)) {
-      throw std::invalid_argument(std::string("scene parameter ") + name + " = " + std::to_string(v) +
-                                  " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-  };
+  auto check = [](const char* name, double v, double lo, double hi) { checkRange("scene parameter", name, v, lo, hi); };
   check("size_m", size_m, 20.0, 1000.0);
   check("damage_ratio", damage_ratio, 0.0, 1.0);
   check("building_density", building_density, 0.0, 4.0);
