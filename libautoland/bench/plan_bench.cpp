@@ -44,20 +44,21 @@ void report(benchmark::State& state, const Trajectory& tr) {
   state.counters["peak_v"] = tr.peak(1);
 }
 
-void BM_RrtStarAlone_StopAndGo(benchmark::State& state) {
+// The same UAV for both.
+PlannerParams benchParams() {
   PlannerParams p;
   p.uav_radius_m = 0.4;
   p.margin_m = 0.3;
+  return p;
+}
+
+void BM_RrtStarAlone_StopAndGo(benchmark::State& state) {
+  const PlannerParams p = benchParams();
   map();
   Trajectory tr;
   for (auto _ : state) {
-    Eigen::AlignedBox3d box;
-    box.extend(kStart);
-    box.extend(kSite + Eigen::Vector3d(0, 0, p.approach_height_m));
-    box.min() -= Eigen::Vector3d::Constant(p.box_margin_m);
-    box.max() += Eigen::Vector3d::Constant(p.box_margin_m);
-    box.min().z() = std::max(box.min().z(), map().bounds().min().z() + p.min_clearance_z_m);
-    std::vector<Eigen::Vector3d> path = planRrtStar(map(), kStart, kSite + Eigen::Vector3d(0, 0, p.approach_height_m), p, box);
+    const Eigen::Vector3d approach = kSite + Eigen::Vector3d(0, 0, p.approach_height_m);
+    std::vector<Eigen::Vector3d> path = planRrtStar(map(), kStart, approach, p, planningBox(map(), kStart, approach, p));
     path.push_back(kSite);
     MinSnapOptions o;
     o.stop_at_waypoints = true;
@@ -69,9 +70,7 @@ void BM_RrtStarAlone_StopAndGo(benchmark::State& state) {
 BENCHMARK(BM_RrtStarAlone_StopAndGo)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 void BM_Joint_RrtStarPruneMinSnap(benchmark::State& state) {
-  PlannerParams p;
-  p.uav_radius_m = 0.4;
-  p.margin_m = 0.3;
+  const PlannerParams p = benchParams();
   map();
   PlanResult r;
   for (auto _ : state) r = planLanding(map(), kStart, kSite, p);

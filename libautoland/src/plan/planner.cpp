@@ -201,6 +201,17 @@ Trajectory flyThrough(std::vector<Eigen::Vector3d>& wps, const OccupancyMap& map
   return flight;
 }
 
+Eigen::AlignedBox3d planningBox(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& approach,
+                                const PlannerParams& p) {
+  Eigen::AlignedBox3d box;
+  box.extend(start);
+  box.extend(approach);
+  box.min() -= Eigen::Vector3d::Constant(p.box_margin_m);
+  box.max() += Eigen::Vector3d::Constant(p.box_margin_m);
+  box.min().z() = std::max(box.min().z(), map.bounds().min().z() + p.min_clearance_z_m);
+  return box;
+}
+
 PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& site, const PlannerParams& p) {
   p.validate();
   const auto t0 = std::chrono::steady_clock::now();
@@ -213,14 +224,7 @@ PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, co
   if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError("the start is inside or too close to an obstacle (or in unknown space)");
   const Eigen::Vector3d approach = site + Eigen::Vector3d(0, 0, p.approach_height_m);
   if (!map.pointValid(approach, rho, p.unknown_blocked)) throw PlanningError("the approach point above the site is blocked");
-  // The planning box: around start and approach point, above the map's floor.
-  Eigen::AlignedBox3d box;
-  box.extend(start);
-  box.extend(approach);
-  box.min() -= Eigen::Vector3d::Constant(p.box_margin_m);
-  box.max() += Eigen::Vector3d::Constant(p.box_margin_m);
-  const Eigen::AlignedBox3d known = map.bounds();
-  box.min().z() = std::max(box.min().z(), known.min().z() + p.min_clearance_z_m);
+  const Eigen::AlignedBox3d box = planningBox(map, start, approach, p);
   PlanResult r;
   const auto t_rrt = std::chrono::steady_clock::now();
   r.rrt_path = planRrtStar(map, start, approach, p, box);

@@ -53,6 +53,11 @@ struct PlanResult {
 PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start_W, const Eigen::Vector3d& site_W,
                        const PlannerParams& params);
 
+// The RRT* search box: around start and approach point by box_margin_m, above the map's lowest known
+// cell by min_clearance_z_m.
+Eigen::AlignedBox3d planningBox(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& approach,
+                                const PlannerParams& params);
+
 // RRT* alone (OMPL) between two points: the states of the solution; throws PlanningError when none.
 std::vector<Eigen::Vector3d> planRrtStar(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                                          const PlannerParams& params, const Eigen::AlignedBox3d& box);
