@@ -13,6 +13,8 @@
 #include <autoland/datasets/baseline_jobs.hpp>
 #include <autoland/datasets/plan_job.hpp>
 #include <autoland/datasets/render_job.hpp>
+#include <autoland/eval/evaluate.hpp>
+#include <autoland/eval/regress.hpp>
 #include <autoland/eval/truth.hpp>
 #include <autoland/io/pictures.hpp>
 #include <autoland/scenes/scene.hpp>
@@ -20,6 +22,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -213,6 +216,113 @@ int runRender(RenderOptions& o) {
             << (s.seconds > 0 ? s.rendered / s.seconds : 0.0) << " views/s -> " << o.out << "\n";
   return 0;
 }
+
+struct EvalOptions {
+  autoland::eval::EvalJob job;
+  std::string methods = "mittal,park,forster,hinzmann";
+  std::vector<std::string> presets;  // method=preset
+  std::string model;
+  std::vector<std::string> params;   // method=PARAMS.json
+};
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s + ",") {
+    if (c == ',') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else if (c != ' ') {
+      cur += c;
+    }
+  }
+  return out;
+}
+
+std::pair<std::string, std::string> splitPair(const std::string& s, const char* flag) {
+  const auto eq = s.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == s.size()) {
+    throw std::invalid_argument(std::string(flag) + " '" + s + "' is not METHOD=VALUE");
+  }
+  return {s.substr(0, eq), s.substr(eq + 1)};
+}
+
+int runEval(EvalOptions& o) {
+  auto& job = o.job;
+  job.methods = splitList(o.methods);
+  for (const auto& m : job.methods) {
+    if (!autoland::detectorRegistry().contains(m)) {
+      std::string known;
+      for (const auto& n : autoland::detectorRegistry().names()) known += (known.empty() ? "" : ", ") + n;
+      throw std::invalid_argument("unknown method '" + m + "' (known: " + known + ")");
+    }
+  }
+  const auto listed = [&](const std::string& m) {
+    if (std::find(job.methods.begin(), job.methods.end(), m) == job.methods.end()) {
+      throw std::invalid_argument("'" + m + "' is configured but not in --methods");
+    }
+  };
+  for (const auto& p : o.presets) {
+    const auto [m, v] = splitPair(p, "--preset");
+    listed(m);
+    job.configs[m].preset = v;
+  }
+  for (const auto& p : o.params) {
+    const auto [m, v] = splitPair(p, "--params");
+    listed(m);
+    job.configs[m].overrides = autoland::datasets::readParamsJson(v);
+  }
+  if (!o.model.empty()) job.configs["hinzmann"].files["model"] = o.model;
+  const bool tty = stderrIsTerminal();
+  std::string last;
+  auto progress = [&](const std::string& stage, int i, int n) {
+    if (stage != last) {
+      if (tty && !last.empty()) std::fprintf(stderr, "\n");
+      if (!tty) std::fprintf(stderr, "[eval] %s\n", stage.c_str());
+      last = stage;
+    }
+    if (tty) std::fprintf(stderr, "\r[eval] %s %d/%d", stage.c_str(), i + 1, n);
+  };
+  const auto r = autoland::eval::runEval(job, progress);
+  if (tty) std::fprintf(stderr, "\n");
+  for (const auto& s : r.summaries) {
+    std::printf("%-9s %4d frames  top-1 safe %.3f [%.3f, %.3f]  top-5 %.3f  top-1 cluster %.3f  AP %.3f  %.2f ms/frame\n",
+                s.method.c_str(), s.frames, s.top1.value, s.top1.lo, s.top1.hi, s.top5.value, s.seq_top1.value, s.ap.value,
+                s.ms_median);
+  }
+  std::cout << "report: " << r.report.string() << "\n";
+  return 0;
+}
+
+int runRegress(const std::string& golden_path, const std::vector<std::string>& sites, bool update,
+               const CLI::App& cmd, autoland::eval::RegressTolerance tol) {
+  std::vector<autoland::eval::SiteSet> current;
+  for (const auto& s : sites) current.push_back(autoland::eval::readSitesJson(s));
+  if (update) {
+    autoland::eval::Golden g;
+    if (std::filesystem::exists(golden_path)) g.tolerance = autoland::eval::readGolden(golden_path).tolerance;
+    if (cmd.count("--position-tol")) g.tolerance.position_m = tol.position_m;
+    if (cmd.count("--score-tol")) g.tolerance.score = tol.score;
+    g.sets = current;
+    autoland::eval::writeGolden(g, golden_path);
+    std::size_t n = 0;
+    for (const auto& s : current) n += s.sites.size();
+    std::cout << "golden " << golden_path << " rewritten: " << current.size() << " set(s), " << n << " sites\n";
+    return 0;
+  }
+  const autoland::eval::Golden g = autoland::eval::readGolden(golden_path);
+  autoland::eval::RegressTolerance use = g.tolerance;
+  if (cmd.count("--position-tol")) use.position_m = tol.position_m;
+  if (cmd.count("--score-tol")) use.score = tol.score;
+  const auto rep = autoland::eval::compareSites(g.sets, current, use);
+  for (const auto& l : rep.lines) std::cout << l << "\n";
+  if (!rep.pass()) {
+    return fail("eval regress", std::to_string(rep.differences) + " difference(s) against " + golden_path +
+                                    " (listed on stdout; --update rewrites the golden file on purpose)");
+  }
+  std::cout << "sites match " << golden_path << " (position " << use.position_m << " m, score " << use.score << ")\n";
+  return 0;
+}
 #endif
 
 }  // namespace
@@ -340,8 +450,36 @@ int main(int argc, char** argv) {
   plan->add_option("--out", plan_out, "Output directory (trajectory.json, waypoints.csv, plan.png)")->required();
   autoland::eval::TruthParams tp;
   std::string truth_scene, truth_out;
-  CLI::App* eval = app.add_subcommand("eval", "Evaluate detectors against the scenes' exact geometry");
-  eval->require_subcommand(1);
+  CLI::App* eval = app.add_subcommand("eval", "Evaluate detectors against the scenes' exact geometry (metrics, report.html)");
+  eval->require_subcommand(0, 1);
+  EvalOptions eo;
+  std::string eval_dataset, eval_out, eval_scenes;
+  eval->add_option("--dataset", eval_dataset, "Rendered dataset (scene meshes in it, or --scenes)");
+  eval->add_option("--methods", eo.methods, "Comma-separated detectors")->capture_default_str();
+  eval->add_option("--out", eval_out, "Output directory (metrics.json, metrics.csv, frames.csv, report.html)");
+  eval->add_option("--scenes", eval_scenes, "Directory of scene directories (<DIR>/<scene_id>/scene.ply)");
+  eval->add_option("--preset", eo.presets, "METHOD=PRESET, e.g. mittal=sim (repeatable)");
+  eval->add_option("--params", eo.params, "METHOD=PARAMS.json from autoland tune (repeatable)");
+  eval->add_option("--model", eo.model, "hinzmann's texture forest (from autoland train hinzmann)");
+  eval->add_option("--max-frames", eo.job.max_frames, "Only the first N frames of each scene (0 = all)")->check(CLI::Range(0, 100000000));
+  eval->add_option("--resamples", eo.job.resamples, "Bootstrap resamples")->check(CLI::Range(1, 1000000))->capture_default_str();
+  eval->add_option("--seed", eo.job.seed, "Bootstrap seed")->capture_default_str();
+  eval->add_option("--examples", eo.job.examples, "Example frames in the report")->check(CLI::Range(0, 20))->capture_default_str();
+  eval->add_option("--surface-tolerance", eo.job.surface_tolerance_m, "A site further than this off the top surface is not safe (m)")
+      ->capture_default_str();
+  eval->add_option("--uav-radius", eo.job.truth.uav_radius_m, "UAV radius R of the ground truth")->capture_default_str();
+  eval->add_option("--max-slope", eo.job.truth.max_slope_deg, "Steepest landable plane of the ground truth (deg)")->capture_default_str();
+  eval->add_option("--roughness", eo.job.truth.roughness_m, "Roughness limit of the ground truth (m)")->capture_default_str();
+  CLI::App* regress = eval->add_subcommand("regress", "Compare sites.json files with a golden file of scored sites");
+  std::string golden;
+  std::vector<std::string> regress_sites;
+  bool regress_update = false;
+  autoland::eval::RegressTolerance rtol;
+  regress->add_option("--golden", golden, "Golden file (autoland-golden-sites)")->required();
+  regress->add_option("--sites", regress_sites, "sites.json of detect or eval (repeatable)")->required();
+  regress->add_flag("--update", regress_update, "Rewrite the golden file from these sites, on purpose");
+  regress->add_option("--position-tol", rtol.position_m, "Largest move of a site (m; default: the golden file's)");
+  regress->add_option("--score-tol", rtol.score, "Largest score change (default: the golden file's)");
   CLI::App* truth = eval->add_subcommand("truth", "Ground-truth landability map of a scene (images and truth.json)");
   truth->add_option("scene_dir", truth_scene, "Scene directory (scene.ply)")->required();
   truth->add_option("--out", truth_out, "Output directory (default: SCENE_DIR/truth)");
@@ -391,6 +529,17 @@ int main(int argc, char** argv) {
     if (import->parsed()) return runSceneImport(so);
     if (preview->parsed()) return runScenePreview(so);
     if (render->parsed()) return runRender(ro);
+    if (regress->parsed()) {
+      if (!(rtol.position_m > 0) || !(rtol.score >= 0)) throw std::invalid_argument("tolerances must be positive");
+      return runRegress(golden, regress_sites, regress_update, *regress, rtol);
+    }
+    if (eval->parsed() && !truth->parsed()) {
+      if (eval_dataset.empty() || eval_out.empty()) throw std::invalid_argument("--dataset and --out are required (see --help)");
+      eo.job.dataset = eval_dataset;
+      eo.job.out = eval_out;
+      eo.job.scenes_dir = eval_scenes;
+      return runEval(eo);
+    }
     if (truth->parsed()) {
       tp.validate();
       const std::filesystem::path ply = std::filesystem::path(truth_scene) / "scene.ply";

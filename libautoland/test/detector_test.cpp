@@ -218,7 +218,9 @@ TEST(Mittal, CandidatesAreBoundedAndFootprintApart) {
   const MittalResult r = det.detect(depth, kCam, T);
   ASSERT_EQ(r.candidates.size(), 40u);
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {
-    if (i > 0) EXPECT_LE(r.candidates[i].score, r.candidates[i - 1].score);
+    if (i > 0) {
+      EXPECT_LE(r.candidates[i].score, r.candidates[i - 1].score);
+    }
     for (std::size_t j = 0; j < i; ++j) {
       EXPECT_GE((r.candidates[i].p_W - r.candidates[j].p_W).norm(), p.nms_radius_m);
     }
@@ -257,8 +259,12 @@ TEST(Registry, CreatesMittalWithOverridesAndRefusesUnknowns) {
       saw_threshold = true;
       EXPECT_DOUBLE_EQ(v, 0.65);
     }
-    if (k == "nms_radius_m") EXPECT_DOUBLE_EQ(v, 0.4);
-    if (k == "c1") EXPECT_DOUBLE_EQ(v, 0.15);
+    if (k == "nms_radius_m") {
+      EXPECT_DOUBLE_EQ(v, 0.4);
+    }
+    if (k == "c1") {
+      EXPECT_DOUBLE_EQ(v, 0.15);
+    }
   }
   EXPECT_TRUE(saw_threshold);
   EXPECT_EQ(det->siteListParams().cluster_dz_m, 0.05);

@@ -200,6 +200,11 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   const std::vector<std::string> done_ids =
       writer.beginScene(scene_id, scene_json, true, job.shard.whole() ? std::string() : job.shard.tag());
   const std::set<std::string> done(done_ids.begin(), done_ids.end());
+  // The scene's mesh travels with the dataset, so that evaluation finds its ground truth there.
+  const fs::path mesh_copy = job.out / scene_id / "scene.ply";
+  if (!fs::exists(mesh_copy) || fs::file_size(mesh_copy) != fs::file_size(ply)) {
+    io::writeFileAtomic(mesh_copy, io::readTextFile(ply));
+  }
 
   std::vector<const ViewPlan*> todo;
   RenderSummary summary;

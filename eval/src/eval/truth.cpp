@@ -70,7 +70,7 @@ LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams&
   });
   // Footprint and ring offsets; the plane fit's pseudo-inverse is the same for every full footprint.
   const double rf = p.uav_radius_m + p.margin_m, rr = rf + p.ring_m;
-  const int kf = static_cast<int>(std::ceil(rf / p.cell_m)), kr = static_cast<int>(std::ceil(rr / p.cell_m));
+  const int kr = static_cast<int>(std::ceil(rr / p.cell_m));
   std::vector<cv::Point> foot, ring;
   for (int dy = -kr; dy <= kr; ++dy) {
     for (int dx = -kr; dx <= kr; ++dx) {
@@ -124,19 +124,23 @@ LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams&
 }
 
 cv::Mat frameMask(const LandabilityMap& map, const cv::Mat& depth, const PinholeCamera& cam, const Eigen::Isometry3d& T,
-                  double tol) {
+                  double tol, cv::Mat* judged) {
   checkDepthImage(depth, cam, "frameMask");
   cv::Mat mask = cv::Mat::zeros(depth.size(), CV_8UC1);
+  if (judged) *judged = cv::Mat::zeros(depth.size(), CV_8UC1);
   for (int v = 0; v < depth.rows; ++v) {
     const float* d = depth.ptr<float>(v);
     unsigned char* out = mask.ptr<unsigned char>(v);
+    unsigned char* seen = judged ? judged->ptr<unsigned char>(v) : nullptr;
     for (int u = 0; u < depth.cols; ++u) {
       if (!std::isfinite(d[u]) || d[u] <= 0.0f) continue;
       const Eigen::Vector3d p = T * cam.backProject(u, v, d[u]);
       int c = 0, r = 0;
       if (!map.cellOf(p.x(), p.y(), &c, &r)) continue;
       const float h = map.height.at<float>(r, c);
-      if (std::isfinite(h) && std::fabs(p.z() - h) <= tol && map.landable.at<unsigned char>(r, c)) out[u] = 255;
+      if (!std::isfinite(h)) continue;
+      if (seen) seen[u] = 255;
+      if (std::fabs(p.z() - h) <= tol && map.landable.at<unsigned char>(r, c)) out[u] = 255;
     }
   }
   return mask;

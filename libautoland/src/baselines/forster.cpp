@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -246,9 +247,14 @@ std::vector<Candidate> ForsterDetector::query(const DetectorFrame& frame) {
 }
 
 DetectorOutput ForsterDetector::process(const DetectorFrame& frame) {
+  const auto t0 = std::chrono::steady_clock::now();
   update(frame);
+  const auto t1 = std::chrono::steady_clock::now();
   DetectorOutput out;
   out.candidates = query(frame);
+  const auto t2 = std::chrono::steady_clock::now();
+  out.stage_ms = {{"map update", std::chrono::duration<double, std::milli>(t1 - t0).count()},
+                  {"query", std::chrono::duration<double, std::milli>(t2 - t1).count()}};
   return out;
 }
 

@@ -370,6 +370,7 @@ DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
   cv::Mat p_full = cv::Mat::zeros(clean.size(), CV_32FC1);
   p_img.copyTo(p_full(cv::Rect(0, 0, gw * ps, gh * ps)));
   out.maps = {{"p_land", p_full}, {"score", map_}};
+  out.decision_map = 0;  // the texture classifier's per-patch landability (the score map is sparse)
   out.valid = valid;
   return out;
 }

@@ -114,6 +114,7 @@ DetectorOutput ParkDetector::process(const DetectorFrame& frame) {
   DetectorOutput out;
   out.candidates = greedyNms(scored_, 2.0 * reff, static_cast<int>(p.common.max_sites));
   out.maps = {{"PI_score", score_map_}};
+  out.decision_map = 0;
   out.valid = valid;
   return out;
 }

@@ -64,6 +64,8 @@ class MittalAdapter final : public Detector {
     const MittalMaps& m = *r.maps;
     out.maps = {{"J_DE", m.J_DE}, {"J_FL", m.J_FL}, {"J_N", m.J_N}, {"J_EC", m.J_EC}, {"J", m.J}};
     out.valid = m.valid;
+    out.decision_map = 4;
+    out.stage_ms = std::move(r.stage_ms);
     return out;
   }
 

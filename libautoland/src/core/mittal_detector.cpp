@@ -4,6 +4,7 @@
 #include <autoland/core/pose.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -275,15 +276,29 @@ std::vector<Candidate> MittalDetector::stageDense(const PinholeCamera& camera,
 MittalResult MittalDetector::detect(const cv::Mat& depth_m, const PinholeCamera& camera,
                                     const Eigen::Isometry3d& T_W_C) {
   checkDepthImage(depth_m, camera, "MittalDetector::detect");
-  stageValid(depth_m);
-  stageDepthAccuracy();
-  stageFlatness();
-  stageSteepness(camera, T_W_C.linear());
-  stageEnergy(camera);
-  stageFinal();
   MittalResult result;
+  result.stage_ms.reserve(7);
+  auto t0 = std::chrono::steady_clock::now();
+  const auto lap = [&](const char* stage) {
+    const auto t1 = std::chrono::steady_clock::now();
+    result.stage_ms.emplace_back(stage, std::chrono::duration<double, std::milli>(t1 - t0).count());
+    t0 = t1;
+  };
+  stageValid(depth_m);
+  lap("valid");
+  stageDepthAccuracy();
+  lap("depth accuracy");
+  stageFlatness();
+  lap("flatness");
+  stageSteepness(camera, T_W_C.linear());
+  lap("steepness");
+  stageEnergy(camera);
+  lap("energy");
+  stageFinal();
+  lap("final");
   result.valid_pixels = valid_pixels_;
   result.candidates = stageDense(camera, T_W_C, &result);
+  lap("dense");
   result.maps = &maps_;
   return result;
 }

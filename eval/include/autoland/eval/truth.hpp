@@ -47,9 +47,10 @@ LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams&
 
 // The ground-truth landable mask of one frame (CV_8UC1, 255 = landable): a valid pixel is landable when its
 // back-projected point lies on the map's top surface (within surface_tolerance_m) in a landable cell.
-// Invalid pixels and pixels outside the map are 0.
+// Invalid pixels and pixels outside the map are 0. `judged`, when given, receives the pixels the truth
+// speaks for (CV_8UC1, 255): valid depth whose point falls on a map cell that has a surface.
 cv::Mat frameMask(const LandabilityMap& map, const cv::Mat& depth_m, const PinholeCamera& camera,
-                  const Eigen::Isometry3d& T_W_C, double surface_tolerance_m = 0.10);
+                  const Eigen::Isometry3d& T_W_C, double surface_tolerance_m = 0.10, cv::Mat* judged = nullptr);
 
 // truth.json (georeference, parameters, counts), landable.png (mask), landability.png (a picture:
 // landable green, mission-relevant cyan, not landable in the class colours, darker), height.exr.

@@ -37,6 +37,11 @@ struct DetectorOutput {
   std::vector<Candidate> candidates;  // best first, scores in [0, 1]
   std::vector<NamedMap> maps;         // optional, valid until the next process() call
   cv::Mat valid;                      // CV_8UC1 valid-depth mask of the frame, optional
+  // Index into maps of the per-pixel decision map (higher = more landable), the one that evaluation
+  // scores against the ground-truth mask; -1 when the method has none in the image.
+  int decision_map = -1;
+  // Wall time of the method's stages for this frame (milliseconds, in order), empty when it has none.
+  std::vector<std::pair<std::string, double>> stage_ms;
 };
 
 using ParamList = std::vector<std::pair<std::string, double>>;

@@ -88,6 +88,9 @@ struct MittalResult {
   int valid_pixels = 0;
   int above_threshold = 0;              // pixels with J >= threshold
   int passed_filters = 0;               // of those, pixels that also pass slope and size
+  // Wall time of each stage of detect() in milliseconds: valid, depth accuracy, flatness, steepness,
+  // energy, final, dense.
+  std::vector<std::pair<std::string, double>> stage_ms;
 };
 
 class MittalDetector {

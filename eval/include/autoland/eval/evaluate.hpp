@@ -1,0 +1,118 @@
+// `autoland eval` as a library call: run registered detectors over every frame of a rendered dataset,
+// judge their sites and decision maps against the ground truth of each scene's exact mesh, and write
+// metrics.json, metrics.csv, frames.csv, sites.json per method and scene, the truth maps and report.html.
+#pragma once
+
+#include <autoland/core/detector.hpp>
+#include <autoland/eval/metrics.hpp>
+#include <autoland/eval/truth.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace autoland::eval {
+
+struct EvalJob {
+  std::filesystem::path dataset;
+  std::filesystem::path out;
+  // Where the scenes' meshes are: <scenes_dir>/<scene_id>/scene.ply. Empty: <dataset>/<scene_id>/scene.ply
+  // (autoland render keeps a copy there).
+  std::filesystem::path scenes_dir;
+  std::vector<std::string> methods;
+  std::map<std::string, DetectorConfig> configs;  // per method; a method not listed gets its default
+  TruthParams truth;
+  double surface_tolerance_m = 0.10;  // a site off the top surface by more than this is not safe
+  int max_frames = 0;                 // per scene, 0 = all
+  int resamples = 1000;               // bootstrap resamples
+  std::uint64_t seed = 1;             // bootstrap seed
+  double level = 0.95;                // interval level
+  int examples = 3;                   // example frames in the report
+  void validate() const;              // throws std::invalid_argument naming the member
+};
+
+// One method on one frame.
+struct FrameMetrics {
+  std::string scene, preset, frame_id, method;
+  double height_m = 0, tilt_deg = 0, pan_deg = 0;
+  int candidates = 0;
+  double top1 = kNaN, top5 = kNaN, top10 = kNaN;  // safe rates of the best-first candidates
+  double top1_debris = kNaN;                      // 1 when the best candidate lies on Rocks or Houses
+  double top1_safe_debris = kNaN;                 // 1 when it is safe and on Rocks or Houses
+  double top1_z_error_m = kNaN;                   // |z error| of the best candidate
+  double ap = kNaN;                               // of this frame's decision map (NaN: none or no positives)
+  double truth_share = kNaN;                      // share of valid pixels that are landable in truth
+  double ms = 0;                                  // process() wall time
+  std::vector<std::pair<std::string, double>> stage_ms;
+  bool has_map = false;
+  ScoreHistogram histogram;
+};
+
+// One method on one scene's sequence (clusters of the global site list).
+struct SequenceMetrics {
+  std::string scene, method;
+  int clusters = 0;
+  double top1 = kNaN, top5 = kNaN, top10 = kNaN;
+  double top1_debris = kNaN;
+  std::filesystem::path sites_json;
+};
+
+struct MethodSummary {
+  std::string method;
+  int frames = 0;
+  Interval top1, top5, top10;                  // over frames
+  Interval seq_top1, seq_top5, seq_top10;      // over sequences
+  Interval debris, safe_debris;                // mission relevance of top-1 candidates
+  Interval seq_debris;                         // of top-1 clusters
+  Interval ap;                                 // decision map, resampled over frames
+  std::vector<PrPoint> pr;
+  double z_error_median_m = kNaN, z_error_p95_m = kNaN;
+  double ms_median = kNaN, ms_p95 = kNaN;
+  std::vector<std::pair<std::string, std::pair<double, double>>> stages;  // name -> (median, p95) ms
+  std::map<double, Interval> by_tilt, by_height;  // top-1 over frames
+  std::map<std::string, Interval> by_preset;
+};
+
+// An example frame for the report: PNG bytes of each picture.
+struct ExampleFrame {
+  std::string scene, frame_id;
+  double height_m = 0, tilt_deg = 0;
+  std::vector<unsigned char> marked;                           // each method's best site marked
+  std::vector<unsigned char> truth;                            // ground-truth landable mask over the image
+  std::vector<std::pair<std::string, std::vector<unsigned char>>> maps;  // "method map" -> picture
+};
+
+struct EvalResult {
+  std::vector<std::string> methods;
+  std::vector<std::string> scenes;
+  std::map<std::string, std::string> scene_presets;
+  std::vector<FrameMetrics> frames;
+  std::vector<SequenceMetrics> sequences;
+  std::vector<MethodSummary> summaries;
+  std::vector<ExampleFrame> examples;
+  std::filesystem::path report;
+};
+
+// Progress: stage text, done, total.
+using EvalProgress = std::function<void(const std::string&, int, int)>;
+
+// Summaries from per-frame and per-sequence metrics (what runEval does after the detection pass).
+std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, const std::vector<FrameMetrics>& frames,
+                                     const std::vector<SequenceMetrics>& sequences, int resamples, std::uint64_t seed,
+                                     double level);
+
+// Throws io::IoError (files) or std::invalid_argument (methods, parameters) with a one-line message; every
+// detector is built and every scene's mesh found before anything is written.
+EvalResult runEval(const EvalJob& job, const EvalProgress& progress = {});
+
+// The files of a result (metrics.json, metrics.csv, frames.csv, report.html) in `dir`.
+void writeMetrics(const EvalResult& result, const EvalJob& job, const std::filesystem::path& dir);
+void writeReport(const EvalResult& result, const EvalJob& job, const std::filesystem::path& path);
+
+// The paper's comparison colours (cyan ours, red Park, green Forster, yellow Hinzmann), RGB; grey otherwise.
+cv::Scalar methodColour(const std::string& method);
+
+}  // namespace autoland::eval

@@ -1,0 +1,483 @@
+#include <autoland/core/check.hpp>
+#include <autoland/core/site_list.hpp>
+#include <autoland/eval/evaluate.hpp>
+#include <autoland/io/dataset.hpp>
+#include <autoland/io/pictures.hpp>
+#include <autoland/io/sites_json.hpp>
+#include <autoland/scenes/scene.hpp>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace autoland::eval {
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+void EvalJob::validate() const {
+  if (methods.empty()) throw std::invalid_argument("methods: give at least one method");
+  std::set<std::string> seen;
+  for (const auto& m : methods) {
+    if (!seen.insert(m).second) throw std::invalid_argument("methods: '" + m + "' is listed twice");
+  }
+  truth.validate();
+  checkRange("eval", "surface_tolerance_m", surface_tolerance_m, 1e-4, 10.0);
+  checkRange("eval", "max_frames", max_frames, 0, 1e9);
+  checkRange("eval", "resamples", resamples, 1, 1e6);
+  checkRange("eval", "level", level, 0.5, 0.999);
+  checkRange("eval", "examples", examples, 0, 20);
+}
+
+cv::Scalar methodColour(const std::string& m) {
+  if (m == "mittal") return {0, 255, 255};
+  if (m == "park") return {255, 40, 40};
+  if (m == "forster") return {40, 220, 40};
+  if (m == "hinzmann") return {255, 230, 0};
+  return {200, 200, 200};
+}
+
+namespace {
+
+std::vector<unsigned char> encodeJpeg(const cv::Mat& bgr, int width = 320) {
+  cv::Mat small;
+  cv::resize(bgr, small, cv::Size(width, bgr.rows * width / bgr.cols), 0, 0, cv::INTER_AREA);
+  std::vector<unsigned char> bytes;
+  if (!cv::imencode(".jpg", small, bytes, {cv::IMWRITE_JPEG_QUALITY, 88})) throw io::IoError("JPEG encoding failed");
+  return bytes;
+}
+
+cv::Mat baseBgr(const cv::Mat& rgb, const cv::Mat& depth) {
+  cv::Mat bgr;
+  if (!rgb.empty()) {
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    return bgr;
+  }
+  cv::Mat grey;
+  cv::Mat d = depth.clone();
+  cv::patchNaNs(d, 0.0);
+  double lo = 0, hi = 1;
+  cv::minMaxLoc(d, &lo, &hi);
+  d.convertTo(grey, CV_8UC1, hi > 0 ? 255.0 / hi : 1.0);
+  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
+  return bgr;
+}
+
+std::vector<bool> safeFlags(const std::vector<SiteTruth>& t) {
+  std::vector<bool> out;
+  out.reserve(t.size());
+  for (const auto& s : t) out.push_back(s.safe);
+  return out;
+}
+
+// The frames shown in the report: per scene its first frame at the smallest tilt, then per scene its
+// first frame at the largest tilt, until `count`.
+std::set<std::pair<std::string, std::string>> chooseExamples(
+    const std::vector<std::pair<std::string, std::vector<io::FrameRecord>>>& scenes, int count) {
+  std::set<std::pair<std::string, std::string>> chosen;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const auto& [scene, frames] : scenes) {
+      if (static_cast<int>(chosen.size()) >= count || frames.empty()) continue;
+      const auto cmp = [](const io::FrameRecord& a, const io::FrameRecord& b) { return a.tilt_deg < b.tilt_deg; };
+      const io::FrameRecord& f = pass == 0 ? *std::min_element(frames.begin(), frames.end(), cmp)
+                                           : *std::max_element(frames.begin(), frames.end(), cmp);
+      chosen.insert({scene, f.frame_id});
+    }
+  }
+  return chosen;
+}
+
+std::string scenePreset(const fs::path& scene_json) {
+  if (!fs::exists(scene_json)) return "";
+  try {
+    const auto j = nlohmann::json::parse(io::readTextFile(scene_json));
+    if (j.contains("preset") && j.at("preset").is_string()) return j.at("preset").get<std::string>();
+  } catch (const nlohmann::json::exception&) {
+  }
+  return "";
+}
+
+}  // namespace
+
+std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, const std::vector<FrameMetrics>& frames,
+                                     const std::vector<SequenceMetrics>& sequences, int resamples, std::uint64_t seed,
+                                     double level) {
+  std::vector<MethodSummary> out;
+  for (const std::string& m : methods) {
+    MethodSummary s;
+    s.method = m;
+    std::vector<double> top1, top5, top10, debris, safe_debris, zerr, ms;
+    std::map<std::string, std::vector<double>> stage;
+    std::vector<std::string> stage_order;
+    std::map<double, std::vector<double>> tilt, height;
+    std::map<std::string, std::vector<double>> preset;
+    std::vector<ScoreHistogram> hists;
+    for (const FrameMetrics& f : frames) {
+      if (f.method != m) continue;
+      ++s.frames;
+      top1.push_back(f.top1);
+      top5.push_back(f.top5);
+      top10.push_back(f.top10);
+      debris.push_back(f.top1_debris);
+      safe_debris.push_back(f.top1_safe_debris);
+      zerr.push_back(f.top1_z_error_m);
+      ms.push_back(f.ms);
+      for (const auto& [name, t] : f.stage_ms) {
+        if (!stage.count(name)) stage_order.push_back(name);
+        stage[name].push_back(t);
+      }
+      tilt[f.tilt_deg].push_back(f.top1);
+      height[f.height_m].push_back(f.top1);
+      preset[f.preset.empty() ? std::string("(none)") : f.preset].push_back(f.top1);
+      if (f.has_map) hists.push_back(f.histogram);
+    }
+    // Every interval gets its own seed derived from the job's, so intervals do not share resamples.
+    std::uint64_t k = seed * 1000003ULL;
+    s.top1 = bootstrapMean(top1, resamples, ++k, level);
+    s.top5 = bootstrapMean(top5, resamples, ++k, level);
+    s.top10 = bootstrapMean(top10, resamples, ++k, level);
+    s.debris = bootstrapMean(debris, resamples, ++k, level);
+    s.safe_debris = bootstrapMean(safe_debris, resamples, ++k, level);
+    std::vector<double> q1, q5, q10, qd;
+    for (const SequenceMetrics& q : sequences) {
+      if (q.method != m) continue;
+      q1.push_back(q.top1);
+      q5.push_back(q.top5);
+      q10.push_back(q.top10);
+      qd.push_back(q.top1_debris);
+    }
+    s.seq_top1 = bootstrapMean(q1, resamples, ++k, level);
+    s.seq_top5 = bootstrapMean(q5, resamples, ++k, level);
+    s.seq_top10 = bootstrapMean(q10, resamples, ++k, level);
+    s.seq_debris = bootstrapMean(qd, resamples, ++k, level);
+    if (!hists.empty()) {
+      s.ap = bootstrapAp(hists, resamples, ++k, level);
+      ScoreHistogram all;
+      for (const auto& h : hists) all += h;
+      s.pr = prCurve(all);
+    }
+    s.z_error_median_m = quantile(zerr, 0.5);
+    s.z_error_p95_m = quantile(zerr, 0.95);
+    s.ms_median = quantile(ms, 0.5);
+    s.ms_p95 = quantile(ms, 0.95);
+    for (const auto& name : stage_order) s.stages.push_back({name, {quantile(stage[name], 0.5), quantile(stage[name], 0.95)}});
+    for (auto& [key, v] : tilt) s.by_tilt[key] = bootstrapMean(v, resamples, ++k, level);
+    for (auto& [key, v] : height) s.by_height[key] = bootstrapMean(v, resamples, ++k, level);
+    for (auto& [key, v] : preset) s.by_preset[key] = bootstrapMean(v, resamples, ++k, level);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
+  job.validate();
+  const io::DatasetReader reader(job.dataset);
+  const PinholeCamera& camera = reader.info().camera;
+
+  // Everything that can be refused is checked before anything is written.
+  std::vector<std::unique_ptr<Detector>> detectors;
+  for (const std::string& m : job.methods) {
+    const auto it = job.configs.find(m);
+    detectors.push_back(detectorRegistry().create(m, it == job.configs.end() ? DetectorConfig() : it->second));
+  }
+  EvalResult result;
+  result.methods = job.methods;
+  result.scenes = reader.info().scenes;
+  if (result.scenes.empty()) throw io::IoError((job.dataset / "dataset.json").string() + ": the dataset has no scenes");
+  std::vector<std::pair<std::string, std::vector<io::FrameRecord>>> scene_frames;
+  std::map<std::string, fs::path> meshes;
+  for (const std::string& scene : result.scenes) {
+    const fs::path mesh = (job.scenes_dir.empty() ? reader.sceneDir(scene) : job.scenes_dir / scene) / "scene.ply";
+    if (!fs::exists(mesh)) {
+      throw io::IoError(mesh.string() + ": no such file (the scene's mesh is needed for its ground truth; give --scenes DIR)");
+    }
+    meshes[scene] = mesh;
+    std::vector<io::FrameRecord> frames = reader.frames(scene);
+    if (job.max_frames > 0 && static_cast<int>(frames.size()) > job.max_frames) frames.resize(job.max_frames);
+    scene_frames.emplace_back(scene, std::move(frames));
+    std::string preset = scenePreset(reader.sceneDir(scene) / "scene.json");
+    if (preset.empty()) preset = scenePreset(mesh.parent_path() / "scene.json");
+    result.scene_presets[scene] = preset;
+  }
+  io::ensureWritableDirectory(job.out);
+  const auto examples = chooseExamples(scene_frames, job.examples);
+
+  for (const auto& [scene, frames] : scene_frames) {
+    if (progress) progress("truth " + scene, 0, 1);
+    const LandabilityMap truth = computeLandability(scenes::readScenePly(meshes[scene]), job.truth);
+    writeLandability(truth, job.out / "truth" / scene);
+    std::vector<SiteList> lists;
+    std::vector<io::SitesDocument> docs(detectors.size());
+    for (std::size_t d = 0; d < detectors.size(); ++d) {
+      detectors[d]->reset();
+      lists.emplace_back(detectors[d]->siteListParams());
+      docs[d].method = detectors[d]->name();
+      const auto it = job.configs.find(job.methods[d]);
+      docs[d].preset = it == job.configs.end() ? std::string() : it->second.preset;
+      docs[d].scene_id = scene;
+      docs[d].params = detectors[d]->params();
+    }
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      if (progress) progress("detect " + scene, static_cast<int>(i), static_cast<int>(frames.size()));
+      const io::FrameRecord& rec = frames[i];
+      DetectorFrame frame;
+      frame.frame_id = rec.frame_id;
+      frame.depth_m = reader.loadDepth(scene, rec);
+      frame.rgb = reader.loadRgb(scene, rec);
+      frame.camera = camera;
+      frame.T_W_C = rec.T_W_C;
+      cv::Mat judged;
+      const cv::Mat mask = frameMask(truth, frame.depth_m, camera, rec.T_W_C, job.surface_tolerance_m, &judged);
+      const int judged_px = cv::countNonZero(judged);
+      const bool is_example = examples.count({scene, rec.frame_id}) > 0;
+      ExampleFrame example;
+      cv::Mat marked;
+      if (is_example) {
+        example.scene = scene;
+        example.frame_id = rec.frame_id;
+        example.height_m = rec.height_m;
+        example.tilt_deg = rec.tilt_deg;
+        marked = baseBgr(frame.rgb, frame.depth_m);
+        cv::Mat overlay = marked.clone();
+        overlay.setTo(cv::Scalar(40, 40, 40), judged == 0);
+        cv::Mat green(marked.size(), CV_8UC3, cv::Scalar(60, 200, 60)), red(marked.size(), CV_8UC3, cv::Scalar(60, 60, 200));
+        cv::Mat blend;
+        cv::addWeighted(marked, 0.4, green, 0.6, 0.0, blend);
+        blend.copyTo(overlay, mask);
+        cv::addWeighted(marked, 0.5, red, 0.5, 0.0, blend);
+        cv::Mat bad = (judged != 0) & (mask == 0);
+        blend.copyTo(overlay, bad);
+        example.truth = encodeJpeg(overlay);
+      }
+      for (std::size_t d = 0; d < detectors.size(); ++d) {
+        const auto t0 = std::chrono::steady_clock::now();
+        DetectorOutput out = detectors[d]->process(frame);
+        const auto t1 = std::chrono::steady_clock::now();
+        FrameMetrics fm;
+        fm.scene = scene;
+        fm.preset = result.scene_presets[scene];
+        fm.frame_id = rec.frame_id;
+        fm.method = job.methods[d];
+        fm.height_m = rec.height_m;
+        fm.tilt_deg = rec.tilt_deg;
+        fm.pan_deg = rec.pan_deg;
+        fm.ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+        fm.stage_ms = out.stage_ms;
+        fm.candidates = static_cast<int>(out.candidates.size());
+        fm.truth_share = judged_px > 0 ? static_cast<double>(cv::countNonZero(mask)) / judged_px : kNaN;
+        std::vector<SiteTruth> judged_sites;
+        for (const Candidate& c : out.candidates) judged_sites.push_back(judgeSite(truth, c.p_W, job.surface_tolerance_m));
+        const std::vector<bool> safe = safeFlags(judged_sites);
+        fm.top1 = topKRate(safe, 1);
+        fm.top5 = topKRate(safe, 5);
+        fm.top10 = topKRate(safe, 10);
+        if (!judged_sites.empty()) {
+          fm.top1_debris = judged_sites[0].debris ? 1.0 : 0.0;
+          fm.top1_safe_debris = judged_sites[0].debris && judged_sites[0].safe ? 1.0 : 0.0;
+          fm.top1_z_error_m = std::fabs(judged_sites[0].z_error_m);
+        }
+        if (out.decision_map >= 0 && out.decision_map < static_cast<int>(out.maps.size())) {
+          fm.has_map = true;
+          fm.histogram.add(out.maps[out.decision_map].map, mask, judged);
+          fm.ap = averagePrecision(fm.histogram);
+        }
+        if (is_example) {
+          if (!out.candidates.empty()) {
+            const Candidate& best = out.candidates.front();
+            const double z = std::max(0.1f, frame.depth_m.at<float>(best.v, best.u));
+            const int r = std::max(4, static_cast<int>(std::lround(camera.fx * detectors[d]->uavRadius() / z)));
+            const cv::Scalar rgb = methodColour(fm.method);
+            const cv::Scalar bgr(rgb[2], rgb[1], rgb[0]);
+            cv::circle(marked, {best.u, best.v}, r + 3, cv::Scalar(0, 0, 0), 5, cv::LINE_AA);
+            cv::circle(marked, {best.u, best.v}, r + 3, bgr, 3, cv::LINE_AA);
+            cv::drawMarker(marked, {best.u, best.v}, bgr, cv::MARKER_CROSS, 10, 2);
+          }
+          const cv::Mat valid = out.valid.empty() ? cv::Mat(frame.depth_m > 0) : out.valid;
+          if (fm.method == "mittal") {
+            for (const NamedMap& nm : out.maps) example.maps.push_back({"mittal " + nm.name, encodeJpeg(io::colourizeMap(nm.map, valid))});
+          } else if (fm.has_map) {
+            const NamedMap& nm = out.maps[out.decision_map];
+            example.maps.push_back({fm.method + " " + nm.name, encodeJpeg(io::colourizeMap(nm.map, valid))});
+          }
+        }
+        lists[d].add(out.candidates, static_cast<int>(i));
+        docs[d].site_frame_ids.push_back(rec.frame_id);
+        docs[d].frames.push_back({rec.frame_id, std::move(out.candidates)});
+        result.frames.push_back(std::move(fm));
+      }
+      if (is_example) {
+        example.marked = encodeJpeg(marked, 480);
+        result.examples.push_back(std::move(example));
+      }
+    }
+    for (std::size_t d = 0; d < detectors.size(); ++d) {
+      SequenceMetrics q;
+      q.scene = scene;
+      q.method = job.methods[d];
+      docs[d].sites = &lists[d];
+      docs[d].clusters = lists[d].clusters();
+      docs[d].dropped_candidates = lists[d].droppedCount();
+      std::vector<SiteTruth> judged_clusters;
+      for (const Cluster& c : docs[d].clusters) judged_clusters.push_back(judgeSite(truth, c.p_W, job.surface_tolerance_m));
+      const std::vector<bool> safe = safeFlags(judged_clusters);
+      q.clusters = static_cast<int>(docs[d].clusters.size());
+      q.top1 = topKRate(safe, 1);
+      q.top5 = topKRate(safe, 5);
+      q.top10 = topKRate(safe, 10);
+      if (!judged_clusters.empty()) q.top1_debris = judged_clusters[0].debris ? 1.0 : 0.0;
+      q.sites_json = job.out / "sites" / q.method / scene / "sites.json";
+      io::ensureWritableDirectory(q.sites_json.parent_path());
+      io::writeFileAtomic(q.sites_json, io::sitesToJson(docs[d]));
+      result.sequences.push_back(std::move(q));
+    }
+  }
+  result.summaries = summarize(job.methods, result.frames, result.sequences, job.resamples, job.seed, job.level);
+  if (progress) progress("writing metrics and report", 0, 1);
+  writeMetrics(result, job, job.out);
+  result.report = job.out / "report.html";
+  writeReport(result, job, result.report);
+  return result;
+}
+
+// ---------------------------------------------------------------- metrics files
+namespace {
+
+ojson num(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+
+ojson intervalJson(const Interval& i) {
+  return {{"value", num(i.value)}, {"lo", num(i.lo)}, {"hi", num(i.hi)}, {"n", i.n}};
+}
+
+std::string csvNum(double v) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+std::string keyOf(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) {
+  io::ensureWritableDirectory(dir);
+  ojson j;
+  j["format"] = "autoland-eval";
+  j["version"] = 1;
+  j["dataset"] = fs::absolute(job.dataset).lexically_normal().string();
+  j["methods"] = r.methods;
+  ojson scenes = ojson::array();
+  for (const auto& s : r.scenes) scenes.push_back({{"scene", s}, {"preset", r.scene_presets.at(s)}});
+  j["scenes"] = scenes;
+  const TruthParams& t = job.truth;
+  j["truth"] = {{"cell_m", t.cell_m}, {"uav_radius_m", t.uav_radius_m}, {"margin_m", t.margin_m},
+                {"max_slope_deg", t.max_slope_deg}, {"roughness_m", t.roughness_m}, {"ring_m", t.ring_m},
+                {"clearance_m", t.clearance_m}, {"surface_tolerance_m", job.surface_tolerance_m}};
+  j["bootstrap"] = {{"resamples", job.resamples}, {"seed", job.seed}, {"level", job.level}};
+  ojson methods = ojson::object();
+  for (const MethodSummary& s : r.summaries) {
+    ojson m;
+    m["frames"] = s.frames;
+    m["frame_top1"] = intervalJson(s.top1);
+    m["frame_top5"] = intervalJson(s.top5);
+    m["frame_top10"] = intervalJson(s.top10);
+    m["sequence_top1"] = intervalJson(s.seq_top1);
+    m["sequence_top5"] = intervalJson(s.seq_top5);
+    m["sequence_top10"] = intervalJson(s.seq_top10);
+    m["top1_debris"] = intervalJson(s.debris);
+    m["top1_safe_debris"] = intervalJson(s.safe_debris);
+    m["sequence_top1_debris"] = intervalJson(s.seq_debris);
+    m["average_precision"] = intervalJson(s.ap);
+    ojson pr = ojson::array();
+    for (const PrPoint& p : s.pr) pr.push_back({num(p.threshold), num(p.precision), num(p.recall)});
+    m["pr_curve"] = {{"columns", {"threshold", "precision", "recall"}}, {"points", pr}};
+    m["z_error_m"] = {{"median", num(s.z_error_median_m)}, {"p95", num(s.z_error_p95_m)}};
+    ojson rt = {{"median_ms", num(s.ms_median)}, {"p95_ms", num(s.ms_p95)}};
+    ojson stages = ojson::array();
+    for (const auto& [name, q] : s.stages) stages.push_back({{"stage", name}, {"median_ms", num(q.first)}, {"p95_ms", num(q.second)}});
+    rt["stages"] = stages;
+    m["runtime"] = rt;
+    ojson bt = ojson::object(), bh = ojson::object(), bp = ojson::object();
+    for (const auto& [k, v] : s.by_tilt) bt[keyOf(k)] = intervalJson(v);
+    for (const auto& [k, v] : s.by_height) bh[keyOf(k)] = intervalJson(v);
+    for (const auto& [k, v] : s.by_preset) bp[k] = intervalJson(v);
+    m["frame_top1_by"] = {{"tilt_deg", bt}, {"height_m", bh}, {"preset", bp}};
+    methods[s.method] = m;
+  }
+  j["results"] = methods;
+  ojson seqs = ojson::array();
+  for (const SequenceMetrics& q : r.sequences) {
+    seqs.push_back({{"scene", q.scene}, {"method", q.method}, {"clusters", q.clusters}, {"top1", num(q.top1)},
+                    {"top5", num(q.top5)}, {"top10", num(q.top10)}, {"top1_debris", num(q.top1_debris)},
+                    {"sites", fs::relative(q.sites_json, dir).string()}});
+  }
+  j["sequences"] = seqs;
+  io::writeFileAtomic(dir / "metrics.json", j.dump(1) + "\n");
+
+  std::ostringstream csv;
+  csv << "method,metric,group,value,lo,hi,n\n";
+  const auto row = [&](const std::string& m, const std::string& metric, const std::string& group, const Interval& i) {
+    csv << m << "," << metric << "," << group << "," << csvNum(i.value) << "," << csvNum(i.lo) << "," << csvNum(i.hi) << ","
+        << i.n << "\n";
+  };
+  const auto point = [&](const std::string& m, const std::string& metric, double v, int n) {
+    Interval i;
+    i.value = v;
+    i.n = n;
+    row(m, metric, "all", i);
+  };
+  for (const MethodSummary& s : r.summaries) {
+    row(s.method, "frame_top1", "all", s.top1);
+    row(s.method, "frame_top5", "all", s.top5);
+    row(s.method, "frame_top10", "all", s.top10);
+    row(s.method, "sequence_top1", "all", s.seq_top1);
+    row(s.method, "sequence_top5", "all", s.seq_top5);
+    row(s.method, "sequence_top10", "all", s.seq_top10);
+    row(s.method, "top1_debris", "all", s.debris);
+    row(s.method, "top1_safe_debris", "all", s.safe_debris);
+    row(s.method, "sequence_top1_debris", "all", s.seq_debris);
+    row(s.method, "average_precision", "all", s.ap);
+    point(s.method, "z_error_median_m", s.z_error_median_m, s.frames);
+    point(s.method, "z_error_p95_m", s.z_error_p95_m, s.frames);
+    point(s.method, "runtime_median_ms", s.ms_median, s.frames);
+    point(s.method, "runtime_p95_ms", s.ms_p95, s.frames);
+    for (const auto& [name, q] : s.stages) {
+      point(s.method, "stage_median_ms:" + name, q.first, s.frames);
+      point(s.method, "stage_p95_ms:" + name, q.second, s.frames);
+    }
+    for (const auto& [k, v] : s.by_tilt) row(s.method, "frame_top1", "tilt_deg=" + keyOf(k), v);
+    for (const auto& [k, v] : s.by_height) row(s.method, "frame_top1", "height_m=" + keyOf(k), v);
+    for (const auto& [k, v] : s.by_preset) row(s.method, "frame_top1", "preset=" + k, v);
+  }
+  io::writeFileAtomic(dir / "metrics.csv", csv.str());
+
+  std::ostringstream fc;
+  fc << "scene,preset,frame_id,height_m,tilt_deg,pan_deg,method,candidates,top1,top5,top10,top1_debris,"
+        "top1_safe_debris,top1_z_error_m,average_precision,truth_landable_share,ms,stages_ms\n";
+  for (const FrameMetrics& f : r.frames) {
+    fc << f.scene << "," << f.preset << "," << f.frame_id << "," << csvNum(f.height_m) << "," << csvNum(f.tilt_deg) << ","
+       << csvNum(f.pan_deg) << "," << f.method << "," << f.candidates << "," << csvNum(f.top1) << "," << csvNum(f.top5) << ","
+       << csvNum(f.top10) << "," << csvNum(f.top1_debris) << "," << csvNum(f.top1_safe_debris) << ","
+       << csvNum(f.top1_z_error_m) << "," << csvNum(f.ap) << "," << csvNum(f.truth_share) << "," << csvNum(f.ms) << ",";
+    for (std::size_t i = 0; i < f.stage_ms.size(); ++i) {
+      fc << (i ? ";" : "") << f.stage_ms[i].first << "=" << csvNum(f.stage_ms[i].second);
+    }
+    fc << "\n";
+  }
+  io::writeFileAtomic(dir / "frames.csv", fc.str());
+}
+
+}  // namespace autoland::eval

@@ -1,0 +1,168 @@
+#include <autoland/core/classes.hpp>
+#include <autoland/eval/metrics.hpp>
+#include <autoland/sim/analytic_world.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace autoland::eval {
+
+SiteTruth judgeSite(const LandabilityMap& map, const Eigen::Vector3d& p_W, double tol) {
+  SiteTruth t;
+  int c = 0, r = 0;
+  if (!p_W.allFinite() || !map.cellOf(p_W.x(), p_W.y(), &c, &r)) return t;
+  const float h = map.height.at<float>(r, c);
+  if (!std::isfinite(h)) return t;
+  t.z_error_m = p_W.z() - h;
+  const unsigned char cls = map.semantic.at<unsigned char>(r, c);
+  t.debris = cls == static_cast<unsigned char>(SemanticClass::kRocks) || cls == static_cast<unsigned char>(SemanticClass::kHouses);
+  t.on_surface = std::fabs(t.z_error_m) <= tol;
+  t.safe = t.on_surface && map.landable.at<unsigned char>(r, c) != 0;
+  return t;
+}
+
+double topKRate(const std::vector<bool>& safe, int k) {
+  if (k < 1) throw std::invalid_argument("topKRate: k must be >= 1");
+  const std::size_t n = std::min<std::size_t>(safe.size(), static_cast<std::size_t>(k));
+  if (n == 0) return kNaN;
+  return static_cast<double>(std::count(safe.begin(), safe.begin() + static_cast<std::ptrdiff_t>(n), true)) /
+         static_cast<double>(n);
+}
+
+void ScoreHistogram::add(const cv::Mat& score, const cv::Mat& truth, const cv::Mat& valid) {
+  if (score.type() != CV_32FC1 || truth.type() != CV_8UC1 || truth.size() != score.size() ||
+      (!valid.empty() && (valid.type() != CV_8UC1 || valid.size() != score.size()))) {
+    throw std::invalid_argument("ScoreHistogram::add: score CV_32FC1, truth and valid CV_8UC1 of one size");
+  }
+  for (int v = 0; v < score.rows; ++v) {
+    const float* s = score.ptr<float>(v);
+    const unsigned char* t = truth.ptr<unsigned char>(v);
+    const unsigned char* ok = valid.empty() ? nullptr : valid.ptr<unsigned char>(v);
+    for (int u = 0; u < score.cols; ++u) {
+      if ((ok && !ok[u]) || std::isnan(s[u])) continue;
+      const int bin = std::clamp(static_cast<int>(std::floor(s[u] * kBins)), 0, kBins - 1);
+      ++(t[u] ? positive : negative)[bin];
+    }
+  }
+}
+
+ScoreHistogram& ScoreHistogram::operator+=(const ScoreHistogram& o) {
+  for (int i = 0; i < kBins; ++i) {
+    positive[i] += o.positive[i];
+    negative[i] += o.negative[i];
+  }
+  return *this;
+}
+
+std::uint64_t ScoreHistogram::positives() const {
+  std::uint64_t n = 0;
+  for (auto c : positive) n += c;
+  return n;
+}
+
+std::uint64_t ScoreHistogram::total() const {
+  std::uint64_t n = positives();
+  for (auto c : negative) n += c;
+  return n;
+}
+
+std::vector<PrPoint> prCurve(const ScoreHistogram& h) {
+  std::vector<PrPoint> curve;
+  const double P = static_cast<double>(h.positives());
+  std::uint64_t tp = 0, fp = 0;
+  for (int i = ScoreHistogram::kBins - 1; i >= 0; --i) {
+    if (h.positive[i] + h.negative[i] == 0) continue;  // same operating point as the bin above
+    tp += h.positive[i];
+    fp += h.negative[i];
+    PrPoint p;
+    p.threshold = static_cast<double>(i) / ScoreHistogram::kBins;
+    p.precision = static_cast<double>(tp) / static_cast<double>(tp + fp);
+    p.recall = P > 0 ? static_cast<double>(tp) / P : 0.0;
+    curve.push_back(p);
+  }
+  return curve;
+}
+
+double averagePrecision(const ScoreHistogram& h) {
+  if (h.positives() == 0) return kNaN;
+  double ap = 0.0, prev_recall = 0.0;
+  for (const PrPoint& p : prCurve(h)) {
+    ap += (p.recall - prev_recall) * p.precision;
+    prev_recall = p.recall;
+  }
+  return ap;
+}
+
+double quantile(std::vector<double> v, double q) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const double pos = std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+namespace {
+
+void checkBootstrap(int resamples, double level) {
+  if (resamples < 1) throw std::invalid_argument("bootstrap: resamples must be >= 1");
+  if (!(level > 0.0 && level < 1.0)) throw std::invalid_argument("bootstrap: level must be in (0, 1)");
+}
+
+// Percentile interval of resampled statistics; `stat` gets the drawn indices.
+template <class Stat>
+Interval percentileBootstrap(double value, std::size_t n, int resamples, std::uint64_t seed, double level,
+                             Stat stat) {
+  Interval out;
+  out.value = value;
+  out.n = static_cast<int>(n);
+  if (n == 0) return out;
+  sim::SplitMix64 rng(seed);
+  std::vector<std::size_t> idx(n);
+  std::vector<double> stats;
+  stats.reserve(static_cast<std::size_t>(resamples));
+  for (int b = 0; b < resamples; ++b) {
+    for (auto& i : idx) i = static_cast<std::size_t>(rng.next() % n);
+    stats.push_back(stat(idx));
+  }
+  out.lo = quantile(stats, (1.0 - level) / 2.0);
+  out.hi = quantile(stats, 1.0 - (1.0 - level) / 2.0);
+  return out;
+}
+
+}  // namespace
+
+Interval bootstrapMean(const std::vector<double>& values, int resamples, std::uint64_t seed, double level) {
+  checkBootstrap(resamples, level);
+  std::vector<double> v;
+  for (double x : values) {
+    if (std::isfinite(x)) v.push_back(x);
+  }
+  double mean = kNaN;
+  if (!v.empty()) {
+    mean = 0.0;
+    for (double x : v) mean += x;
+    mean /= static_cast<double>(v.size());
+  }
+  return percentileBootstrap(mean, v.size(), resamples, seed, level, [&](const std::vector<std::size_t>& idx) {
+    double s = 0.0;
+    for (auto i : idx) s += v[i];
+    return s / static_cast<double>(idx.size());
+  });
+}
+
+Interval bootstrapAp(const std::vector<ScoreHistogram>& frames, int resamples, std::uint64_t seed, double level) {
+  checkBootstrap(resamples, level);
+  ScoreHistogram all;
+  for (const auto& f : frames) all += f;
+  return percentileBootstrap(averagePrecision(all), frames.size(), resamples, seed, level,
+                             [&](const std::vector<std::size_t>& idx) {
+                               ScoreHistogram h;
+                               for (auto i : idx) h += frames[i];
+                               return averagePrecision(h);
+                             });
+}
+
+}  // namespace autoland::eval

@@ -1,0 +1,395 @@
+// report.html: one self-contained page (inline CSS, inline SVG figures, pictures as data URIs, no network).
+#include <autoland/config.hpp>
+#include <autoland/eval/evaluate.hpp>
+#include <autoland/io/files.hpp>
+
+#include <openssl/evp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+namespace autoland::eval {
+
+namespace {
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string dataUri(const std::vector<unsigned char>& jpeg) {
+  std::string b64(4 * ((jpeg.size() + 2) / 3) + 1, '\0');
+  const int n = EVP_EncodeBlock(reinterpret_cast<unsigned char*>(b64.data()), jpeg.data(), static_cast<int>(jpeg.size()));
+  b64.resize(static_cast<std::size_t>(n));
+  return "data:image/jpeg;base64," + b64;
+}
+
+std::string fmt(double v, int digits = 3) {
+  if (!std::isfinite(v)) return "&ndash;";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string cell(const Interval& i) {
+  if (i.n == 0 || !std::isfinite(i.value)) return "<td>&ndash;</td>";
+  return "<td>" + fmt(i.value) + " <span class=ci>[" + fmt(i.lo) + ", " + fmt(i.hi) + "]</span><br><span class=n>n=" +
+         std::to_string(i.n) + "</span></td>";
+}
+
+std::string hexColour(const std::string& m) {
+  if (m == "mittal") return "#00b8c8";
+  if (m == "park") return "#e53935";
+  if (m == "forster") return "#2e9e44";
+  if (m == "hinzmann") return "#d4a800";
+  return "#777777";
+}
+
+// A plot frame: width x height, axes with ticks; maps data to pixels.
+struct Axes {
+  double w = 560, h = 300, left = 55, right = 15, top = 30, bottom = 45;
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  double px(double x) const { return left + (x - x0) / (x1 - x0) * (w - left - right); }
+  double py(double y) const { return h - bottom - (y - y0) / (y1 - y0) * (h - top - bottom); }
+};
+
+std::string svgOpen(const Axes& a, const std::string& id, const std::string& title) {
+  std::ostringstream s;
+  s << "<svg id=\"" << id << "\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" << a.w << "\" height=\"" << a.h
+    << "\" viewBox=\"0 0 " << a.w << " " << a.h << "\" role=\"img\"><title>" << esc(title) << "</title>"
+    << "<text x=\"" << a.w / 2 << "\" y=\"18\" text-anchor=\"middle\" class=t>" << esc(title) << "</text>";
+  return s.str();
+}
+
+std::string yAxis(const Axes& a, const std::string& label, int ticks = 5) {
+  std::ostringstream s;
+  for (int i = 0; i <= ticks; ++i) {
+    const double y = a.y0 + (a.y1 - a.y0) * i / ticks;
+    s << "<line x1=\"" << a.left << "\" x2=\"" << a.w - a.right << "\" y1=\"" << a.py(y) << "\" y2=\"" << a.py(y)
+      << "\" class=grid /><text x=\"" << a.left - 6 << "\" y=\"" << a.py(y) + 4 << "\" text-anchor=\"end\">"
+      << fmt(y, a.y1 - a.y0 >= 5 ? 0 : 1) << "</text>";
+  }
+  s << "<text transform=\"translate(14," << (a.top + a.h - a.bottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
+    << esc(label) << "</text>";
+  return s.str();
+}
+
+std::string legend(const Axes& a, const std::vector<std::string>& names, const std::vector<std::string>& colours) {
+  std::ostringstream s;
+  double x = a.left;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    s << "<rect x=\"" << x << "\" y=\"" << a.h - 14 << "\" width=\"10\" height=\"10\" fill=\"" << colours[i] << "\"/>"
+      << "<text x=\"" << x + 14 << "\" y=\"" << a.h - 5 << "\">" << esc(names[i]) << "</text>";
+    x += 24 + 7.0 * static_cast<double>(names[i].size());
+  }
+  return s.str();
+}
+
+std::string whisker(const Axes& a, double x, const Interval& i) {
+  if (!std::isfinite(i.lo) || !std::isfinite(i.hi)) return "";
+  std::ostringstream s;
+  s << "<line x1=\"" << x << "\" x2=\"" << x << "\" y1=\"" << a.py(i.lo) << "\" y2=\"" << a.py(i.hi)
+    << "\" class=wh /><line x1=\"" << x - 4 << "\" x2=\"" << x + 4 << "\" y1=\"" << a.py(i.lo) << "\" y2=\"" << a.py(i.lo)
+    << "\" class=wh /><line x1=\"" << x - 4 << "\" x2=\"" << x + 4 << "\" y1=\"" << a.py(i.hi) << "\" y2=\"" << a.py(i.hi)
+    << "\" class=wh />";
+  return s.str();
+}
+
+// Safe rates per method: one group per metric, one bar per method, with interval whiskers.
+std::string safeRateBars(const std::vector<MethodSummary>& ss) {
+  Axes a;
+  a.w = 720;
+  const std::vector<std::pair<std::string, Interval MethodSummary::*>> metrics = {
+      {"top-1 (frames)", &MethodSummary::top1}, {"top-5 (frames)", &MethodSummary::top5},
+      {"top-10 (frames)", &MethodSummary::top10}, {"top-1 cluster", &MethodSummary::seq_top1},
+      {"top-1 on debris", &MethodSummary::debris}};
+  std::ostringstream s;
+  s << svgOpen(a, "fig-safe-rate", "Safe rate per method (95 % bootstrap intervals)") << yAxis(a, "share safe");
+  const double gw = (a.w - a.left - a.right) / static_cast<double>(metrics.size());
+  const double bw = (gw - 16) / static_cast<double>(std::max<std::size_t>(1, ss.size()));
+  std::vector<std::string> names, colours;
+  for (std::size_t g = 0; g < metrics.size(); ++g) {
+    const double gx = a.left + gw * static_cast<double>(g) + 8;
+    s << "<text x=\"" << gx + (gw - 16) / 2 << "\" y=\"" << a.h - a.bottom + 16 << "\" text-anchor=\"middle\">"
+      << esc(metrics[g].first) << "</text>";
+    for (std::size_t m = 0; m < ss.size(); ++m) {
+      const Interval& i = ss[m].*(metrics[g].second);
+      const double x = gx + bw * static_cast<double>(m);
+      if (std::isfinite(i.value)) {
+        s << "<rect x=\"" << x + 1 << "\" y=\"" << a.py(i.value) << "\" width=\"" << bw - 2 << "\" height=\""
+          << a.py(0) - a.py(i.value) << "\" fill=\"" << hexColour(ss[m].method) << "\"><title>" << esc(ss[m].method) << " "
+          << esc(metrics[g].first) << ": " << fmt(i.value) << "</title></rect>" << whisker(a, x + bw / 2, i);
+      }
+    }
+  }
+  for (const auto& m : ss) {
+    names.push_back(m.method);
+    colours.push_back(hexColour(m.method));
+  }
+  s << legend(a, names, colours) << "</svg>";
+  return s.str();
+}
+
+// One line per method of top-1 safe rate against a key (tilt or height), with whiskers.
+std::string safeRateLines(const std::vector<MethodSummary>& ss, bool tilt) {
+  Axes a;
+  std::set<double> keys;
+  for (const auto& m : ss) {
+    for (const auto& [k, v] : tilt ? m.by_tilt : m.by_height) keys.insert(k);
+  }
+  if (keys.empty()) keys = {0.0, 1.0};
+  a.x0 = *keys.begin();
+  a.x1 = *keys.rbegin();
+  const double pad = std::max(1.0, (a.x1 - a.x0) * 0.08);
+  a.x0 -= pad;
+  a.x1 += pad;
+  std::ostringstream s;
+  const std::string id = tilt ? "fig-safe-vs-tilt" : "fig-safe-vs-height";
+  s << svgOpen(a, id, tilt ? "Top-1 safe rate against camera tilt" : "Top-1 safe rate against flight height")
+    << yAxis(a, "top-1 safe rate");
+  for (double k : keys) {
+    s << "<text x=\"" << a.px(k) << "\" y=\"" << a.h - a.bottom + 16 << "\" text-anchor=\"middle\">" << fmt(k, 0)
+      << "</text>";
+  }
+  s << "<text x=\"" << (a.left + a.w - a.right) / 2 << "\" y=\"" << a.h - a.bottom + 30 << "\" text-anchor=\"middle\">"
+    << (tilt ? "tilt (deg)" : "height (m)") << "</text>";
+  std::vector<std::string> names, colours;
+  for (std::size_t mi = 0; mi < ss.size(); ++mi) {
+    const auto& m = ss[mi];
+    const auto& by = tilt ? m.by_tilt : m.by_height;
+    const double dx = (static_cast<double>(mi) - (static_cast<double>(ss.size()) - 1) / 2) * 4;  // keep whiskers apart
+    std::ostringstream pts;
+    for (const auto& [k, v] : by) {
+      if (std::isfinite(v.value)) pts << a.px(k) + dx << "," << a.py(v.value) << " ";
+    }
+    s << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << hexColour(m.method) << "\" points=\"" << pts.str() << "\"/>";
+    for (const auto& [k, v] : by) {
+      if (!std::isfinite(v.value)) continue;
+      s << "<circle cx=\"" << a.px(k) + dx << "\" cy=\"" << a.py(v.value) << "\" r=\"3.5\" fill=\"" << hexColour(m.method)
+        << "\"><title>" << esc(m.method) << ": " << fmt(v.value) << " (n=" << v.n << ")</title></circle>"
+        << whisker(a, a.px(k) + dx, v);
+    }
+    names.push_back(m.method);
+    colours.push_back(hexColour(m.method));
+  }
+  s << legend(a, names, colours) << "</svg>";
+  return s.str();
+}
+
+std::string prFigure(const std::vector<MethodSummary>& ss) {
+  Axes a;
+  a.w = 420;
+  a.h = 340;
+  std::ostringstream s;
+  s << svgOpen(a, "fig-pr", "Precision-recall of the decision maps") << yAxis(a, "precision");
+  for (int i = 0; i <= 5; ++i) {
+    s << "<text x=\"" << a.px(i / 5.0) << "\" y=\"" << a.h - a.bottom + 16 << "\" text-anchor=\"middle\">" << fmt(i / 5.0, 1)
+      << "</text>";
+  }
+  s << "<text x=\"" << (a.left + a.w - a.right) / 2 << "\" y=\"" << a.h - a.bottom + 30
+    << "\" text-anchor=\"middle\">recall</text>";
+  std::vector<std::string> names, colours;
+  for (const auto& m : ss) {
+    if (m.pr.empty()) continue;
+    std::ostringstream pts;
+    pts << a.px(0) << "," << a.py(m.pr.front().precision) << " ";
+    for (const PrPoint& p : m.pr) pts << a.px(p.recall) << "," << a.py(p.precision) << " ";
+    s << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << hexColour(m.method) << "\" points=\"" << pts.str()
+      << "\"><title>" << esc(m.method) << " AP " << fmt(m.ap.value) << "</title></polyline>";
+    names.push_back(m.method + " (AP " + fmt(m.ap.value, 2) + ")");
+    colours.push_back(hexColour(m.method));
+  }
+  if (names.empty()) s << "<text x=\"" << a.w / 2 << "\" y=\"" << a.h / 2 << "\" text-anchor=\"middle\">no method gave a decision map</text>";
+  s << legend(a, names, colours) << "</svg>";
+  return s.str();
+}
+
+// Median run time per frame, stacked by stage where the method has stages.
+std::string runtimeFigure(const std::vector<MethodSummary>& ss) {
+  Axes a;
+  a.w = 720;
+  a.h = 60 + 34 * static_cast<double>(ss.size()) + 40;
+  a.left = 90;
+  double longest = 1.0;
+  for (const auto& m : ss) longest = std::max(longest, std::isfinite(m.ms_median) ? m.ms_median : 0.0);
+  a.x0 = 0;
+  a.x1 = longest * 1.1;
+  static const char* shades[] = {"#4e79a7", "#f28e2b", "#76b7b2", "#59a14f", "#edc948", "#b07aa1", "#ff9da7", "#9c755f"};
+  std::ostringstream s;
+  s << svgOpen(a, "fig-runtime", "Median run time per frame by stage (ms)");
+  for (int i = 0; i <= 5; ++i) {
+    const double x = a.x1 * i / 5;
+    s << "<line x1=\"" << a.px(x) << "\" x2=\"" << a.px(x) << "\" y1=\"30\" y2=\"" << a.h - 40 << "\" class=grid /><text x=\""
+      << a.px(x) << "\" y=\"" << a.h - 26 << "\" text-anchor=\"middle\">" << fmt(x, 1) << "</text>";
+  }
+  for (std::size_t mi = 0; mi < ss.size(); ++mi) {
+    const auto& m = ss[mi];
+    const double y = 40 + 34 * static_cast<double>(mi);
+    s << "<text x=\"" << a.left - 6 << "\" y=\"" << y + 16 << "\" text-anchor=\"end\">" << esc(m.method) << "</text>";
+    double x = 0;
+    if (m.stages.empty()) {
+      s << "<rect x=\"" << a.px(0) << "\" y=\"" << y << "\" width=\"" << a.px(m.ms_median) - a.px(0) << "\" height=\"24\" fill=\""
+        << hexColour(m.method) << "\"><title>" << esc(m.method) << " total " << fmt(m.ms_median, 2) << " ms</title></rect>";
+      continue;
+    }
+    for (std::size_t k = 0; k < m.stages.size(); ++k) {
+      const double t = m.stages[k].second.first;
+      if (!std::isfinite(t)) continue;
+      s << "<rect x=\"" << a.px(x) << "\" y=\"" << y << "\" width=\"" << std::max(0.5, a.px(x + t) - a.px(x))
+        << "\" height=\"24\" fill=\"" << shades[k % 8] << "\" stroke=\"" << hexColour(m.method) << "\"><title>" << esc(m.method)
+        << " " << esc(m.stages[k].first) << ": " << fmt(t, 2) << " ms</title></rect>";
+      x += t;
+    }
+  }
+  s << "</svg>";
+  return s.str();
+}
+
+const char* kStyle = R"(
+body{font:14px/1.45 'DejaVu Sans',sans-serif;margin:24px auto;max-width:1180px;color:#222}
+h1{font-size:22px}h2{font-size:18px;margin-top:32px;border-bottom:1px solid #ccc}
+table{border-collapse:collapse;margin:8px 0}td,th{border:1px solid #ccc;padding:4px 8px;text-align:right;vertical-align:top}
+th{background:#f2f2f2}td:first-child,th:first-child{text-align:left}.ci{color:#666;font-size:12px}.n{color:#999;font-size:11px}
+svg{background:#fff;border:1px solid #ddd;margin:4px}svg text{font-size:11px;fill:#333}svg text.t{font-size:13px;font-weight:bold}
+.grid{stroke:#e4e4e4}.wh{stroke:#222;stroke-width:1.2}figure{display:inline-block;margin:6px}figcaption{font-size:12px;color:#555}
+.ex{display:flex;flex-wrap:wrap;gap:6px;align-items:flex-start}.ex img{border:1px solid #ccc;display:block}
+.sw{display:inline-block;width:12px;height:12px;margin-right:4px;vertical-align:middle}
+)";
+
+// The page checks itself: every figure has drawn content and every picture decoded. The result is in
+// <body data-status> ("ok" or what failed), for browsers run headless by the tests.
+const char* kScript = R"(
+(function(){
+  var errors=[];
+  window.addEventListener('error',function(e){errors.push('script error: '+e.message);});
+  window.addEventListener('load',function(){
+    var figs=document.querySelectorAll('figure[data-figure]');
+    figs.forEach(function(f){
+      var svg=f.querySelector('svg'),img=f.querySelector('img');
+      if(svg){if(svg.querySelectorAll('rect,polyline,circle,line').length===0)errors.push('empty figure '+f.dataset.figure);}
+      else if(img){if(!(img.complete&&img.naturalWidth>0))errors.push('picture did not load: '+f.dataset.figure);}
+      else errors.push('figure without content: '+f.dataset.figure);
+    });
+    document.body.dataset.figures=String(figs.length);
+    document.body.dataset.status=errors.length?errors.join('; '):'ok';
+  });
+})();
+)";
+
+}  // namespace
+
+void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem::path& path) {
+  std::ostringstream h;
+  int frames = 0;
+  for (const auto& s : r.summaries) frames = std::max(frames, s.frames);
+  h << "<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>autoland evaluation</title><style>" << kStyle
+    << "</style><script>" << kScript << "</script></head><body data-status=loading>";
+  h << "<h1>autoland evaluation: landing sites against the scenes' exact geometry</h1>";
+  h << "<p>Dataset <code>" << esc(std::filesystem::absolute(job.dataset).lexically_normal().string()) << "</code>, " << frames
+    << " frames per method over " << r.scenes.size() << " scene(s): ";
+  for (std::size_t i = 0; i < r.scenes.size(); ++i) {
+    h << (i ? ", " : "") << "<b>" << esc(r.scenes[i]) << "</b>";
+    const std::string& p = r.scene_presets.at(r.scenes[i]);
+    if (!p.empty()) h << " (" << esc(p) << ")";
+  }
+  h << ". autoland " << AUTOLAND_VERSION_STRING << " (" << esc(AUTOLAND_GIT_REVISION) << ").</p>";
+  h << "<p>Methods: ";
+  for (const auto& m : r.methods) h << "<span class=sw style=\"background:" << hexColour(m) << "\"></span>" << esc(m) << " &nbsp; ";
+  const TruthParams& t = job.truth;
+  h << "</p><p>A site is <b>safe</b> when it lies on the top surface (within " << fmt(job.surface_tolerance_m, 2)
+    << " m) of a ground-truth landable cell: over a footprint of radius " << fmt(t.uav_radius_m + t.margin_m, 2)
+    << " m the plane is at most " << fmt(t.max_slope_deg, 1) << "&deg; steep, nothing deviates from it by more than "
+    << fmt(t.roughness_m, 2) << " m, nothing is missing, no tree, flora or sky, and nothing in a " << fmt(t.ring_m, 2)
+    << " m ring rises more than " << fmt(t.clearance_m, 2) << " m (grid " << fmt(t.cell_m, 2)
+    << " m). Top-k safe rate: the share of a method's first k sites (best first) that are safe, averaged over frames "
+       "(per-frame candidates) or over sequences (clusters of the global site list). Intervals: "
+    << fmt(job.level * 100, 0) << " % percentile bootstrap over frames (" << job.resamples << " resamples, seed " << job.seed
+    << ").</p>";
+
+  h << "<h2>Safe rates</h2><table><tr><th>method</th><th>frames</th><th>top-1</th><th>top-5</th><th>top-10</th>"
+       "<th>top-1 cluster</th><th>top-5 clusters</th><th>top-10 clusters</th><th>decision-map AP</th>"
+       "<th>top-1 on debris</th><th>top-1 safe on debris</th><th>|z error| median / p95 (m)</th></tr>";
+  for (const auto& s : r.summaries) {
+    h << "<tr><td><span class=sw style=\"background:" << hexColour(s.method) << "\"></span>" << esc(s.method) << "</td><td>"
+      << s.frames << "</td>" << cell(s.top1) << cell(s.top5) << cell(s.top10) << cell(s.seq_top1) << cell(s.seq_top5)
+      << cell(s.seq_top10) << cell(s.ap) << cell(s.debris) << cell(s.safe_debris) << "<td>" << fmt(s.z_error_median_m)
+      << " / " << fmt(s.z_error_p95_m) << "</td></tr>";
+  }
+  h << "</table>";
+  h << "<figure data-figure=safe-rate>" << safeRateBars(r.summaries) << "</figure>";
+  h << "<figure data-figure=pr>" << prFigure(r.summaries) << "</figure>";
+  h << "<h2>By camera tilt, flight height and scene preset</h2>";
+  h << "<figure data-figure=safe-vs-tilt>" << safeRateLines(r.summaries, true) << "</figure>";
+  h << "<figure data-figure=safe-vs-height>" << safeRateLines(r.summaries, false) << "</figure>";
+  std::set<std::string> presets;
+  for (const auto& s : r.summaries) {
+    for (const auto& [k, v] : s.by_preset) presets.insert(k);
+  }
+  h << "<table><tr><th>top-1 safe rate</th>";
+  for (const auto& p : presets) h << "<th>" << esc(p) << "</th>";
+  h << "</tr>";
+  for (const auto& s : r.summaries) {
+    h << "<tr><td>" << esc(s.method) << "</td>";
+    for (const auto& p : presets) {
+      const auto it = s.by_preset.find(p);
+      h << (it == s.by_preset.end() ? std::string("<td>&ndash;</td>") : cell(it->second));
+    }
+    h << "</tr>";
+  }
+  h << "</table>";
+
+  h << "<h2>Run time per frame</h2><p>Wall time of each method's <code>process()</code> on one thread, median and 95th "
+       "percentile over the frames (ms), and the stages where a method reports them. The paper's table (i7-8750H, "
+       "640&times;480): depth accuracy 5.1, flatness 91.7, steepness 25.1, energy 5.1, final map 5.1, candidates 11.0, "
+       "site list 125.5 ms.</p><table><tr><th>method / stage</th><th>median ms</th><th>p95 ms</th></tr>";
+  for (const auto& s : r.summaries) {
+    h << "<tr><td><b>" << esc(s.method) << "</b> (whole frame)</td><td>" << fmt(s.ms_median, 2) << "</td><td>"
+      << fmt(s.ms_p95, 2) << "</td></tr>";
+    for (const auto& [name, q] : s.stages) {
+      h << "<tr><td>&nbsp;&nbsp;" << esc(name) << "</td><td>" << fmt(q.first, 2) << "</td><td>" << fmt(q.second, 2)
+        << "</td></tr>";
+    }
+  }
+  h << "</table><figure data-figure=runtime>" << runtimeFigure(r.summaries) << "</figure>";
+
+  h << "<h2>Example frames</h2><p>Each method's best site of the frame, circled at the UAV's footprint (cyan mittal, "
+       "red park, green forster, yellow hinzmann); the ground truth (green landable, red not landable, grey not "
+       "judged); and the maps (blue low, red high).</p>";
+  for (std::size_t e = 0; e < r.examples.size(); ++e) {
+    const ExampleFrame& x = r.examples[e];
+    h << "<h3>" << esc(x.scene) << " / " << esc(x.frame_id) << " (height " << fmt(x.height_m, 0) << " m, tilt "
+      << fmt(x.tilt_deg, 0) << "&deg;)</h3><div class=ex>";
+    h << "<figure data-figure=\"example-" << e << "-sites\"><img alt=\"best sites\" src=\"" << dataUri(x.marked)
+      << "\"><figcaption>best site per method</figcaption></figure>";
+    h << "<figure data-figure=\"example-" << e << "-truth\"><img alt=\"ground truth\" src=\"" << dataUri(x.truth)
+      << "\"><figcaption>ground-truth landable</figcaption></figure>";
+    for (std::size_t k = 0; k < x.maps.size(); ++k) {
+      h << "<figure data-figure=\"example-" << e << "-map-" << k << "\"><img alt=\"" << esc(x.maps[k].first) << "\" src=\""
+        << dataUri(x.maps[k].second) << "\"><figcaption>" << esc(x.maps[k].first) << "</figcaption></figure>";
+    }
+    h << "</div>";
+  }
+  h << "<h2>Sequences</h2><table><tr><th>scene</th><th>method</th><th>clusters</th><th>top-1</th><th>top-5</th>"
+       "<th>top-10</th><th>top-1 on debris</th></tr>";
+  for (const auto& q : r.sequences) {
+    h << "<tr><td>" << esc(q.scene) << "</td><td>" << esc(q.method) << "</td><td>" << q.clusters << "</td><td>" << fmt(q.top1)
+      << "</td><td>" << fmt(q.top5) << "</td><td>" << fmt(q.top10) << "</td><td>" << fmt(q.top1_debris, 0) << "</td></tr>";
+  }
+  h << "</table><p>Files beside this page: <code>metrics.json</code>, <code>metrics.csv</code>, <code>frames.csv</code>, "
+       "<code>sites/&lt;method&gt;/&lt;scene&gt;/sites.json</code>, <code>truth/&lt;scene&gt;/</code>.</p></body></html>\n";
+  io::writeFileAtomic(path, h.str());
+}
+
+}  // namespace autoland::eval
