@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package that autoland's build, tests and demo need, with apt-get only.
 # Idempotent: packages already present are left as they are. Run as root (or with sudo).
-# Usage: scripts/install-deps.sh [--onboard]   (--onboard: only what autoland::core needs)
+# Usage: scripts/install-deps.sh [--onboard | --tests]
+#   --onboard: only what autoland::core needs; --tests: everything, and the browser the report test opens
 set -euo pipefail
 
 onboard_packages=(
@@ -23,10 +24,18 @@ full_packages=(
   libpcl-dev               # reference normals in benchmarks and tests only, never in core
 )
 
+test_packages=(
+  "${full_packages[@]}"
+  chromium fonts-dejavu-core   # the evaluation report opened headless by its test
+)
+
 packages=("${full_packages[@]}")
-if [[ ${1:-} == --onboard ]]; then
-  packages=("${onboard_packages[@]}")
-fi
+case ${1:-} in
+  --onboard) packages=("${onboard_packages[@]}") ;;
+  --tests) packages=("${test_packages[@]}") ;;
+  "") ;;
+  *) echo "install-deps: unknown option '$1' (expected --onboard or --tests)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

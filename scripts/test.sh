@@ -7,7 +7,7 @@ preset=${1:-dev}
 if [[ $preset == onboard ]]; then
   scripts/install-deps.sh --onboard
 else
-  scripts/install-deps.sh
+  scripts/install-deps.sh --tests
 fi
 scripts/build.sh "$preset"
 ctest --preset "$preset" --output-on-failure -j "${AUTOLAND_JOBS:-$(nproc)}"

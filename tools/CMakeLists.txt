@@ -21,6 +21,13 @@ if(AUTOLAND_BUILD_TESTS)
     add_test(NAME cli.plan COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/plan_cli.sh $<TARGET_FILE:autoland>
              ${CMAKE_CURRENT_BINARY_DIR}/plan_cli_work)
     set_tests_properties(cli.plan PROPERTIES TIMEOUT 600 LABELS cli)
+    add_test(NAME cli.eval_report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/eval_cli.sh $<TARGET_FILE:autoland>
+             ${CMAKE_CURRENT_BINARY_DIR}/eval_cli_work)
+    set_tests_properties(cli.eval_report PROPERTIES TIMEOUT 600 LABELS "cli;eval")
+    add_test(NAME eval.regress_golden_sites
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/regress_cli.sh $<TARGET_FILE:autoland>
+                     ${CMAKE_CURRENT_BINARY_DIR}/regress_cli_work ${PROJECT_SOURCE_DIR}/eval/test/golden/rubble-small-seed3.json)
+    set_tests_properties(eval.regress_golden_sites PROPERTIES TIMEOUT 600 LABELS "eval;regression")
     add_test(NAME slurm.array_render_equals_one_process
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/slurm_test.sh $<TARGET_FILE:autoland>
                      ${CMAKE_CURRENT_BINARY_DIR}/slurm_test_work ${PROJECT_SOURCE_DIR})

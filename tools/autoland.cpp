@@ -276,12 +276,10 @@ int runEval(EvalOptions& o) {
   const bool tty = stderrIsTerminal();
   std::string last;
   auto progress = [&](const std::string& stage, int i, int n) {
-    if (stage != last) {
-      if (tty && !last.empty()) std::fprintf(stderr, "\n");
-      if (!tty) std::fprintf(stderr, "[eval] %s\n", stage.c_str());
-      last = stage;
-    }
-    if (tty) std::fprintf(stderr, "\r[eval] %s %d/%d", stage.c_str(), i + 1, n);
+    if (!tty) return;
+    if (stage != last && !last.empty()) std::fprintf(stderr, "\n");
+    last = stage;
+    std::fprintf(stderr, "\r[eval] %s %d/%d", stage.c_str(), i + 1, n);
   };
   const auto r = autoland::eval::runEval(job, progress);
   if (tty) std::fprintf(stderr, "\n");

@@ -279,6 +279,17 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
       Eigen::Vector3f n_face[8];
       for (int k = 0; k < 8; ++k) {
         svalid[k] = 0;
+        // Every lane is well formed, active or not: Embree's narrower packet kernels (SSE4.2 splits 8 into
+        // 4 + 4) check lanes beyond the active mask.
+        shadow.org_x[k] = shadow.org_y[k] = shadow.org_z[k] = 0.0f;
+        shadow.dir_x[k] = shadow.dir_y[k] = 0.0f;
+        shadow.dir_z[k] = 1.0f;
+        shadow.tnear[k] = 0.0f;
+        shadow.tfar[k] = 0.0f;
+        shadow.time[k] = 0.0f;
+        shadow.mask[k] = 0xFFFFFFFFu;
+        shadow.id[k] = static_cast<unsigned>(k);
+        shadow.flags[k] = 0;
         if (!p.valid[k] || p.rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
         Eigen::Vector3f n(p.rh.hit.Ng_x[k], p.rh.hit.Ng_y[k], p.rh.hit.Ng_z[k]);
         const Eigen::Vector3f d(p.rh.ray.dir_x[k], p.rh.ray.dir_y[k], p.rh.ray.dir_z[k]);

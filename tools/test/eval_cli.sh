@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# `autoland eval` end to end on a small rendered scene: every method, the files it writes, the report
+# opened in headless Chromium (it must load without errors and draw every figure), and bad input.
+# Usage: eval_cli.sh AUTOLAND WORKDIR
+set -u
+bin=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+
+"$bin" scene generate --preset rubble-field --size 30 --seed 3 --out "$work/scenes/rubble-small" >/dev/null || fail "scene"
+"$bin" render --scene "$work/scenes/rubble-small" --out "$work/data" --sweep quick --positions 1 >/dev/null || fail "render"
+[[ -f "$work/data/rubble-small/scene.ply" ]] && pass "render keeps the mesh beside the frames" || fail "no scene.ply in the dataset"
+"$bin" train hinzmann --dataset "$work/data" --out "$work/model.yml" >/dev/null || fail "train hinzmann"
+
+if "$bin" eval --dataset "$work/data" --methods mittal,park,forster,hinzmann --model "$work/model.yml" \
+  --preset mittal=sim --resamples 200 --out "$work/report" >"$work/out.txt" 2>"$work/err.txt"; then
+  pass "eval: $(grep -c 'frames  top-1' "$work/out.txt") methods summarised"
+else
+  fail "eval"; cat "$work/err.txt"
+fi
+for f in metrics.json metrics.csv frames.csv report.html truth/rubble-small/truth.json \
+  sites/mittal/rubble-small/sites.json sites/hinzmann/rubble-small/sites.json; do
+  [[ -s "$work/report/$f" ]] || fail "missing $f"
+done
+# 8 frames x 4 methods, plus the header.
+[[ $(wc -l <"$work/report/frames.csv") -eq 33 ]] && pass "frames.csv has a row per frame and method" \
+  || fail "frames.csv has $(wc -l <"$work/report/frames.csv") lines"
+for m in mittal park forster hinzmann; do
+  grep -q "^$m,frame_top1,all," "$work/report/metrics.csv" || fail "metrics.csv lacks $m's top-1 rate"
+  grep -q "^$m,frame_top1,tilt_deg=30," "$work/report/metrics.csv" || fail "metrics.csv lacks $m by tilt"
+done
+grep -q '"format": "autoland-eval"' "$work/report/metrics.json" && pass "metrics.json" || fail "metrics.json format"
+if grep -o 'https\?://[^" ]*' "$work/report/report.html" | grep -v '^http://www.w3.org/2000/svg$' | grep -q .; then
+  fail "the report refers to the network"
+else
+  pass "the report is self-contained"
+fi
+
+# The report in a real browser: loads, its own check says every figure drew and every picture decoded.
+chromium_bin=$(command -v chromium || command -v chromium-browser || true)
+if [[ -z $chromium_bin ]]; then
+  fail "chromium is not installed (scripts/install-deps.sh --tests installs it)"
+else
+  timeout 120 "$chromium_bin" --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run \
+    --virtual-time-budget=10000 --dump-dom "file://$(realpath "$work/report/report.html")" \
+    >"$work/dom.html" 2>"$work/chromium.err"
+  status=$(grep -o 'data-status="[^"]*"' "$work/dom.html" | head -n1)
+  figures=$(grep -o 'data-figures="[0-9]*"' "$work/dom.html" | grep -o '[0-9]*')
+  if [[ $status == 'data-status="ok"' && ${figures:-0} -ge 10 ]]; then
+    pass "chromium loaded the report: $status, $figures figures"
+  else
+    fail "chromium: ${status:-no status} figures=${figures:-none}"
+    tail -n 5 "$work/chromium.err"
+  fi
+  grep -q 'Uncaught' "$work/chromium.err" && fail "script errors in the console: $(grep Uncaught "$work/chromium.err")"
+  for id in fig-safe-rate fig-pr fig-safe-vs-tilt fig-safe-vs-height fig-runtime; do
+    grep -q "<svg id=\"$id\"" "$work/dom.html" || fail "figure $id is not in the rendered page"
+  done
+  [[ $(grep -o '<img ' "$work/dom.html" | wc -l) -ge 4 ]] || fail "example pictures are missing"
+fi
+
+# Bad input: one line, non-zero, nothing written.
+one_line_error "no dataset" "$bin" eval --dataset "$work/none" --methods mittal --out "$work/x1"
+one_line_error "unknown method" "$bin" eval --dataset "$work/data" --methods mittal,magic --out "$work/x2"
+one_line_error "method twice" "$bin" eval --dataset "$work/data" --methods mittal,mittal --out "$work/x3"
+one_line_error "preset of an unlisted method" "$bin" eval --dataset "$work/data" --methods park --preset mittal=sim --out "$work/x4"
+one_line_error "unknown preset" "$bin" eval --dataset "$work/data" --methods mittal --preset mittal=lunar --out "$work/x5"
+one_line_error "hinzmann with a missing model" "$bin" eval --dataset "$work/data" --methods hinzmann --model "$work/none.yml" --out "$work/x6"
+one_line_error "no --out" "$bin" eval --dataset "$work/data" --methods mittal
+one_line_error "absurd tolerance" "$bin" eval --dataset "$work/data" --methods mittal --surface-tolerance -1 --out "$work/x7"
+mv "$work/data/rubble-small/scene.ply" "$work/scene.ply.away"
+one_line_error "no mesh for the ground truth" "$bin" eval --dataset "$work/data" --methods mittal --out "$work/x8"
+"$bin" eval --dataset "$work/data" --scenes "$work/scenes" --methods mittal --resamples 50 --examples 0 --out "$work/x9" >/dev/null \
+  && [[ -s "$work/x9/report.html" ]] && pass "--scenes finds the mesh elsewhere" || fail "--scenes"
+mv "$work/scene.ply.away" "$work/data/rubble-small/scene.ply"
+for o in x1 x2 x3 x4 x5 x6 x7 x8; do [[ -e "$work/$o" ]] && fail "$o: output written despite the error"; done
+finish
