@@ -1,45 +1,52 @@
 #!/usr/bin/env bash
-# The README's main job: installs, builds, generates a city-block and a rubble-field scene with previews,
-# makes a small analytic depth sequence (the one the tests use:
-# a flat roof among rubble, ramps of 10 to 25 degrees and a thin pole), runs `autoland detect` on it
-# with costmap pictures, and says where the results are.
+# The README's main job, the whole pipeline on a fresh machine: installs, builds, generates a city-block
+# and a rubble-field scene, renders a quick sweep of each (Embree), trains hinzmann's texture forest on a
+# third scene, runs all four detectors, evaluates them against the scenes' exact geometry, and prints
+# where the report is. Each stage prints a progress line with the time since the start.
 # Usage: scripts/demo.sh [OUT_DIR]   (default: out/demo)
+#   DEMO_POSITIONS=N  camera positions per scene (default 6: 48 views per scene)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/demo}
-stage() { echo "[demo] $*"; }
+positions=${DEMO_POSITIONS:-6}
+start=$(date +%s)
+stage() { printf '[demo %4ds] %s\n' "$(($(date +%s) - start))" "$*"; }
 
-stage "1/6 installing Debian packages"
+stage "1/7 installing Debian packages"
 scripts/install-deps.sh
-stage "2/6 building (preset dev)"
+stage "2/7 building (preset dev)"
 scripts/build.sh dev
 bin=build/dev/tools/autoland
 rm -rf "$out"
-stage "3/6 generating scenes (city-block, rubble-field) and their previews"
+stage "3/7 generating scenes: city-block and rubble-field (seed 1), and a training scene (city-block, seed 2)"
 for preset in city-block rubble-field; do
   "$bin" scene generate --preset "$preset" --seed 1 --out "$out/scenes/$preset"
   "$bin" scene preview "$out/scenes/$preset" --out "$out/scenes/$preset/preview.png"
 done
-stage "4/6 rendering a quick sweep of the city block (Embree), verifying it"
-"$bin" render --scene "$out/scenes/city-block" --out "$out/dataset-city" --sweep quick --positions 2
-"$bin" dataset verify "$out/dataset-city"
-stage "5/6 making the analytic depth sequence 'mixed'"
-"$bin" dataset analytic --world mixed --seed 1 --out "$out/dataset"
-stage "6/6 detecting landing sites (mittal, sim preset) on both"
-"$bin" detect --method mittal --dataset "$out/dataset" --preset sim --save-costmaps \
-  --remote-station 0,0,0 --out "$out/detect"
-"$bin" detect --method mittal --dataset "$out/dataset-city" --preset sim --save-costmaps --out "$out/detect"
-stage "6/6 and the three baselines on the city block (hinzmann's texture forest trained on it first)"
-"$bin" train hinzmann --dataset "$out/dataset-city" --out "$out/hinzmann-model.yml"
-for m in park forster hinzmann; do
+"$bin" scene generate --preset city-block --seed 2 --size 80 --out "$out/training/scene"
+stage "4/7 rendering a quick sweep of both scenes ($positions positions each) and verifying the dataset"
+for preset in city-block rubble-field; do
+  "$bin" render --scene "$out/scenes/$preset" --out "$out/dataset" --sweep quick --positions "$positions"
+done
+"$bin" dataset verify "$out/dataset"
+stage "5/7 training hinzmann's texture forest on the training scene (not on the evaluated ones)"
+"$bin" render --scene "$out/training/scene" --out "$out/training/dataset" --sweep quick --positions 3 --scene-id training
+"$bin" train hinzmann --dataset "$out/training/dataset" --out "$out/hinzmann-model.yml"
+stage "6/7 detecting with each method on its own (sites.json and costmap pictures)"
+for m in mittal park forster hinzmann; do
   model=()
   [[ $m == hinzmann ]] && model=(--model "$out/hinzmann-model.yml")
-  "$bin" detect --method "$m" "${model[@]}" --dataset "$out/dataset-city" --save-costmaps --out "$out/detect-$m"
+  "$bin" detect --method "$m" "${model[@]}" --dataset "$out/dataset" --max-frames 4 --save-costmaps --out "$out/detect-$m"
 done
+stage "7/7 evaluating mittal, park, forster and hinzmann against the ground truth of the exact meshes"
+"$bin" eval --dataset "$out/dataset" --methods mittal,park,forster,hinzmann --model "$out/hinzmann-model.yml" \
+  --out "$out/eval"
 echo
-echo "[demo] done."
+stage "done."
+echo "[demo]   report:           $out/eval/report.html (self-contained; open it in a browser)"
+echo "[demo]   metrics:          $out/eval/metrics.json, metrics.csv, frames.csv"
 echo "[demo]   scenes:           $out/scenes/{city-block,rubble-field}/ (scene.json, scene.glb, scene.ply, preview.png)"
-echo "[demo]   rendered dataset: $out/dataset-city/ (verified)"
-echo "[demo]   sites:            $out/detect/analytic-mixed/sites.json, $out/detect/city-block/sites.json"
-echo "[demo]   baselines:        $out/detect-{park,forster,hinzmann}/city-block/sites.json"
-echo "[demo]   costmap pictures: $out/detect/analytic-mixed/pictures/ (<frame>_J_DE, _J_FL, _J_N, _J_EC, _J, _candidates .png)"
+echo "[demo]   rendered dataset: $out/dataset/ (verified)"
+echo "[demo]   sites:            $out/eval/sites/<method>/<scene>/sites.json"
+echo "[demo]   ground truth:     $out/eval/truth/<scene>/landability.png (landable green, mission-relevant cyan)"
+echo "[demo]   costmap pictures: $out/detect-mittal/<scene>/pictures/ (<frame>_J_DE, _J_FL, _J_N, _J_EC, _J, _candidates .png)"
