@@ -118,7 +118,7 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
     std::map<std::string, std::vector<double>> stage;
     std::vector<std::string> stage_order;
     std::map<double, std::vector<double>> tilt, height;
-    std::map<std::string, std::vector<double>> preset;
+    std::map<std::string, std::vector<double>> preset, preset_debris;
     std::vector<ScoreHistogram> hists;
     for (const FrameMetrics& f : frames) {
       if (f.method != m) continue;
@@ -136,7 +136,9 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
       }
       tilt[f.tilt_deg].push_back(f.top1);
       height[f.height_m].push_back(f.top1);
-      preset[f.preset.empty() ? std::string("(none)") : f.preset].push_back(f.top1);
+      const std::string pk = f.preset.empty() ? std::string("(none)") : f.preset;
+      preset[pk].push_back(f.top1);
+      preset_debris[pk].push_back(f.top1_debris);
       if (f.has_map) hists.push_back(f.histogram);
     }
     // Every interval gets its own seed derived from the job's, so intervals do not share resamples.
@@ -172,6 +174,7 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
     for (auto& [key, v] : tilt) s.by_tilt[key] = bootstrapMean(v, resamples, ++k, level);
     for (auto& [key, v] : height) s.by_height[key] = bootstrapMean(v, resamples, ++k, level);
     for (auto& [key, v] : preset) s.by_preset[key] = bootstrapMean(v, resamples, ++k, level);
+    for (auto& [key, v] : preset_debris) s.debris_by_preset[key] = bootstrapMean(v, resamples, ++k, level);
     out.push_back(std::move(s));
   }
   return out;
@@ -340,6 +343,18 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
     }
   }
   result.summaries = summarize(job.methods, result.frames, result.sequences, job.resamples, job.seed, job.level);
+  for (std::size_t d = 0; d < detectors.size(); ++d) {
+    MethodSummary& s = result.summaries[d];
+    for (const auto& [name, value] : detectors[d]->params()) {
+      if (name == "threshold") s.threshold = value;
+    }
+    // The curve runs from the highest threshold down: the last point at or above the method's threshold.
+    for (const PrPoint& p : s.pr) {
+      if (p.threshold + 1e-9 < s.threshold) break;
+      s.precision_at_threshold = p.precision;
+      s.recall_at_threshold = p.recall;
+    }
+  }
   if (progress) progress("writing metrics and report", 0, 1);
   writeMetrics(result, job, job.out);
   result.report = job.out / "report.html";
@@ -403,6 +418,8 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     m["average_precision"] = intervalJson(s.ap);
     ojson pr = ojson::array();
     for (const PrPoint& p : s.pr) pr.push_back({num(p.threshold), num(p.precision), num(p.recall)});
+    m["at_threshold"] = {{"threshold", s.threshold}, {"precision", num(s.precision_at_threshold)},
+                         {"recall", num(s.recall_at_threshold)}};
     m["pr_curve"] = {{"columns", {"threshold", "precision", "recall"}}, {"points", pr}};
     m["z_error_m"] = {{"median", num(s.z_error_median_m)}, {"p95", num(s.z_error_p95_m)}};
     ojson rt = {{"median_ms", num(s.ms_median)}, {"p95_ms", num(s.ms_p95)}};
@@ -415,6 +432,9 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     for (const auto& [k, v] : s.by_height) bh[keyOf(k)] = intervalJson(v);
     for (const auto& [k, v] : s.by_preset) bp[k] = intervalJson(v);
     m["frame_top1_by"] = {{"tilt_deg", bt}, {"height_m", bh}, {"preset", bp}};
+    ojson dp = ojson::object();
+    for (const auto& [k, v] : s.debris_by_preset) dp[k] = intervalJson(v);
+    m["top1_debris_by"] = {{"preset", dp}};
     methods[s.method] = m;
   }
   j["results"] = methods;
@@ -450,6 +470,8 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     row(s.method, "top1_safe_debris", "all", s.safe_debris);
     row(s.method, "sequence_top1_debris", "all", s.seq_debris);
     row(s.method, "average_precision", "all", s.ap);
+    point(s.method, "precision_at_threshold", s.precision_at_threshold, s.frames);
+    point(s.method, "recall_at_threshold", s.recall_at_threshold, s.frames);
     point(s.method, "z_error_median_m", s.z_error_median_m, s.frames);
     point(s.method, "z_error_p95_m", s.z_error_p95_m, s.frames);
     point(s.method, "runtime_median_ms", s.ms_median, s.frames);
@@ -461,6 +483,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     for (const auto& [k, v] : s.by_tilt) row(s.method, "frame_top1", "tilt_deg=" + keyOf(k), v);
     for (const auto& [k, v] : s.by_height) row(s.method, "frame_top1", "height_m=" + keyOf(k), v);
     for (const auto& [k, v] : s.by_preset) row(s.method, "frame_top1", "preset=" + k, v);
+    for (const auto& [k, v] : s.debris_by_preset) row(s.method, "top1_debris", "preset=" + k, v);
   }
   io::writeFileAtomic(dir / "metrics.csv", csv.str());
 

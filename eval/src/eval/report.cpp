@@ -212,7 +212,12 @@ std::string prFigure(const std::vector<MethodSummary>& ss) {
     colours.push_back(hexColour(m.method));
   }
   if (names.empty()) s << "<text x=\"" << a.w / 2 << "\" y=\"" << a.h / 2 << "\" text-anchor=\"middle\">no method gave a decision map</text>";
-  s << legend(a, names, colours) << "</svg>";
+  for (std::size_t i = 0; i < names.size(); ++i) {  // a column in the plot's lower left, where curves rarely go
+    const double y = a.py(0) - 16.0 * static_cast<double>(names.size() - i);
+    s << "<rect x=\"" << a.left + 10 << "\" y=\"" << y << "\" width=\"10\" height=\"10\" fill=\"" << colours[i] << "\"/><text x=\""
+      << a.left + 24 << "\" y=\"" << y + 9 << "\">" << esc(names[i]) << "</text>";
+  }
+  s << "</svg>";
   return s.str();
 }
 
@@ -320,11 +325,13 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
 
   h << "<h2>Safe rates</h2><table><tr><th>method</th><th>frames</th><th>top-1</th><th>top-5</th><th>top-10</th>"
        "<th>top-1 cluster</th><th>top-5 clusters</th><th>top-10 clusters</th><th>decision-map AP</th>"
+       "<th>precision / recall at the method's threshold</th>"
        "<th>top-1 on debris</th><th>top-1 safe on debris</th><th>|z error| median / p95 (m)</th></tr>";
   for (const auto& s : r.summaries) {
     h << "<tr><td><span class=sw style=\"background:" << hexColour(s.method) << "\"></span>" << esc(s.method) << "</td><td>"
       << s.frames << "</td>" << cell(s.top1) << cell(s.top5) << cell(s.top10) << cell(s.seq_top1) << cell(s.seq_top5)
-      << cell(s.seq_top10) << cell(s.ap) << cell(s.debris) << cell(s.safe_debris) << "<td>" << fmt(s.z_error_median_m)
+      << cell(s.seq_top10) << cell(s.ap) << "<td>" << fmt(s.precision_at_threshold) << " / " << fmt(s.recall_at_threshold)
+      << "<br><span class=n>at " << fmt(s.threshold, 2) << "</span></td>" << cell(s.debris) << cell(s.safe_debris) << "<td>" << fmt(s.z_error_median_m)
       << " / " << fmt(s.z_error_p95_m) << "</td></tr>";
   }
   h << "</table>";
@@ -337,14 +344,17 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
   for (const auto& s : r.summaries) {
     for (const auto& [k, v] : s.by_preset) presets.insert(k);
   }
-  h << "<table><tr><th>top-1 safe rate</th>";
-  for (const auto& p : presets) h << "<th>" << esc(p) << "</th>";
+  h << "<table><tr><th>by scene preset</th>";
+  for (const auto& p : presets) h << "<th>top-1 safe, " << esc(p) << "</th>";
+  for (const auto& p : presets) h << "<th>top-1 on debris, " << esc(p) << "</th>";
   h << "</tr>";
   for (const auto& s : r.summaries) {
     h << "<tr><td>" << esc(s.method) << "</td>";
-    for (const auto& p : presets) {
-      const auto it = s.by_preset.find(p);
-      h << (it == s.by_preset.end() ? std::string("<td>&ndash;</td>") : cell(it->second));
+    for (const auto* by : {&s.by_preset, &s.debris_by_preset}) {
+      for (const auto& p : presets) {
+        const auto it = by->find(p);
+        h << (it == by->end() ? std::string("<td>&ndash;</td>") : cell(it->second));
+      }
     }
     h << "</tr>";
   }

@@ -69,11 +69,15 @@ struct MethodSummary {
   Interval seq_debris;                         // of top-1 clusters
   Interval ap;                                 // decision map, resampled over frames
   std::vector<PrPoint> pr;
+  // The decision map's operating point at the method's own threshold (its "threshold" parameter, 0.5 when
+  // it has none): precision and recall of calling pixels at or above it landable.
+  double threshold = 0.5, precision_at_threshold = kNaN, recall_at_threshold = kNaN;
   double z_error_median_m = kNaN, z_error_p95_m = kNaN;
   double ms_median = kNaN, ms_p95 = kNaN;
   std::vector<std::pair<std::string, std::pair<double, double>>> stages;  // name -> (median, p95) ms
   std::map<double, Interval> by_tilt, by_height;  // top-1 over frames
   std::map<std::string, Interval> by_preset;
+  std::map<std::string, Interval> debris_by_preset;  // top-1 on debris per scene preset
 };
 
 // An example frame for the report: PNG bytes of each picture.
