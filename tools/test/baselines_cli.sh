@@ -3,10 +3,6 @@
 # tune one on an analytic dataset and use the result; bad models and parameter files.
 # Usage: baselines_cli.sh AUTOLAND WORKDIR
 set -u
-bin=$1
-work=$2
-rm -rf "$work"
-mkdir -p "$work"
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
 

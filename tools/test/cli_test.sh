@@ -2,10 +2,6 @@
 # The command line on bad input: each case must exit non-zero with exactly one line on stderr, and a
 # good run must succeed. Usage: cli_test.sh AUTOLAND WORKDIR
 set -u
-bin=$1
-work=$2
-rm -rf "$work"
-mkdir -p "$work"
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
 

@@ -3,10 +3,6 @@
 # opened in headless Chromium (it must load without errors and draw every figure), and bad input.
 # Usage: eval_cli.sh AUTOLAND WORKDIR
 set -u
-bin=$1
-work=$2
-rm -rf "$work"
-mkdir -p "$work"
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
 

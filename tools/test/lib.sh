@@ -1,5 +1,12 @@
 # Shared helpers of the command-line test scripts: counters, pass/fail lines and the one-line-error check.
-# Source it after setting $work; end with `finish`.
+# Source it from a script called as `SCRIPT AUTOLAND WORKDIR`: it sets $bin and $work and empties the work
+# directory (a script that sets $work itself keeps it). End with `finish`.
+if [[ -z ${work:-} ]]; then
+  bin=$1
+  work=$2
+  rm -rf "$work"
+  mkdir -p "$work"
+fi
 failures=0
 passes=0
 pass() { echo "ok   $1"; passes=$((passes + 1)); }

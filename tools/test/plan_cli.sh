@@ -2,10 +2,6 @@
 # autoland plan: a trajectory from a site and from sites.json, and the requests it must refuse.
 # Usage: plan_cli.sh AUTOLAND WORKDIR
 set -u
-bin=$1
-work=$2
-rm -rf "$work"
-mkdir -p "$work"
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
 "$bin" dataset analytic --world flat-roof --out "$work/d" >/dev/null || fail "dataset"

@@ -5,11 +5,7 @@
 # file it is given.
 # Usage: regress_cli.sh AUTOLAND WORKDIR GOLDEN
 set -u
-bin=$1
-work=$2
 golden=$3
-rm -rf "$work"
-mkdir -p "$work"
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
 

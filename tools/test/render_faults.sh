@@ -2,10 +2,6 @@
 # autoland render under faults: bad arguments, a killed run (SIGKILL) that is resumed, a write limit
 # standing in for a full disk, a sweep with no valid camera. Usage: render_faults.sh AUTOLAND WORKDIR
 set -u
-bin=$1
-work=$2
-rm -rf "$work"
-mkdir -p "$work"
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
 
