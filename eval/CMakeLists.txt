@@ -8,6 +8,6 @@ autoland_add_library(eval SOURCES src/eval/truth.cpp src/eval/metrics.cpp src/ev
 target_link_libraries(autoland_eval PUBLIC autoland::scenes autoland::io
                       PRIVATE autoland::datasets TBB::tbb nlohmann_json::nlohmann_json OpenSSL::Crypto)
 if(AUTOLAND_BUILD_TESTS)
-  autoland_add_test(NAME eval_test SOURCES test/truth_test.cpp test/metrics_test.cpp
+  autoland_add_test(NAME eval_test SOURCES test/truth_test.cpp test/metrics_test.cpp test/evaluate_test.cpp
                     LIBS autoland::eval autoland::datasets autoland::baselines)
 endif()

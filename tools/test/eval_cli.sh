@@ -41,7 +41,7 @@ if [[ -z $chromium_bin ]]; then
   fail "chromium is not installed (scripts/install-deps.sh --tests installs it)"
 else
   timeout 120 "$chromium_bin" --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run \
-    --virtual-time-budget=10000 --dump-dom "file://$(realpath "$work/report/report.html")" \
+    --user-data-dir="$work/chromium-profile" --virtual-time-budget=10000 --dump-dom "file://$(realpath "$work/report/report.html")" \
     >"$work/dom.html" 2>"$work/chromium.err"
   status=$(grep -o 'data-status="[^"]*"' "$work/dom.html" | head -n1)
   figures=$(grep -o 'data-figures="[0-9]*"' "$work/dom.html" | grep -o '[0-9]*')
