@@ -37,15 +37,59 @@ void EvalJob::validate() const {
   checkRange("eval", "examples", examples, 0, 20);
 }
 
-cv::Scalar methodColour(const std::string& m) {
-  if (m == "mittal") return {0, 255, 255};
-  if (m == "park") return {255, 40, 40};
-  if (m == "forster") return {40, 220, 40};
-  if (m == "hinzmann") return {255, 230, 0};
-  return {200, 200, 200};
+namespace {
+
+// The paper's comparison colours: pure for marks on pictures, darker for lines and bars on white.
+struct MethodColours {
+  const char* method;
+  cv::Scalar rgb;
+  const char* hex;
+};
+const MethodColours kColours[] = {{"mittal", {0, 255, 255}, "#00b8c8"},
+                                  {"park", {255, 40, 40}, "#e53935"},
+                                  {"forster", {40, 220, 40}, "#2e9e44"},
+                                  {"hinzmann", {255, 230, 0}, "#d4a800"}};
+const MethodColours kOther = {"", {200, 200, 200}, "#777777"};
+
+const MethodColours& coloursOf(const std::string& m) {
+  for (const auto& c : kColours) {
+    if (m == c.method) return c;
+  }
+  return kOther;
 }
 
+}  // namespace
+
+cv::Scalar methodColour(const std::string& m) { return coloursOf(m).rgb; }
+std::string methodColourHex(const std::string& m) { return coloursOf(m).hex; }
+
 namespace {
+
+// The ground truth over a frame's picture (BGR): landable green, judged but not landable red, not judged
+// (no depth, off the map) grey.
+cv::Mat truthOverlay(const cv::Mat& bgr, const cv::Mat& mask, const cv::Mat& judged) {
+  cv::Mat overlay = bgr.clone();
+  overlay.setTo(cv::Scalar(40, 40, 40), judged == 0);
+  const cv::Mat green(bgr.size(), CV_8UC3, cv::Scalar(60, 200, 60)), red(bgr.size(), CV_8UC3, cv::Scalar(60, 60, 200));
+  cv::Mat blend;
+  cv::addWeighted(bgr, 0.4, green, 0.6, 0.0, blend);
+  blend.copyTo(overlay, mask);
+  cv::addWeighted(bgr, 0.5, red, 0.5, 0.0, blend);
+  blend.copyTo(overlay, (judged != 0) & (mask == 0));
+  return overlay;
+}
+
+// A method's best site circled at the UAV's footprint, projected at the site's depth.
+void markSite(cv::Mat& bgr, const Candidate& c, const cv::Mat& depth, const PinholeCamera& camera, double radius_m,
+              const std::string& method) {
+  const double z = std::max(0.1f, depth.at<float>(c.v, c.u));
+  const int r = std::max(4, static_cast<int>(std::lround(camera.fx * radius_m / z)));
+  const cv::Scalar rgb = methodColour(method);
+  const cv::Scalar colour(rgb[2], rgb[1], rgb[0]);
+  cv::circle(bgr, {c.u, c.v}, r + 3, cv::Scalar(0, 0, 0), 5, cv::LINE_AA);
+  cv::circle(bgr, {c.u, c.v}, r + 3, colour, 3, cv::LINE_AA);
+  cv::drawMarker(bgr, {c.u, c.v}, colour, cv::MARKER_CROSS, 10, 2);
+}
 
 std::vector<unsigned char> encodeJpeg(const cv::Mat& bgr, int width = 320) {
   cv::Mat small;
@@ -249,16 +293,7 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
         example.height_m = rec.height_m;
         example.tilt_deg = rec.tilt_deg;
         marked = baseBgr(frame.rgb, frame.depth_m);
-        cv::Mat overlay = marked.clone();
-        overlay.setTo(cv::Scalar(40, 40, 40), judged == 0);
-        cv::Mat green(marked.size(), CV_8UC3, cv::Scalar(60, 200, 60)), red(marked.size(), CV_8UC3, cv::Scalar(60, 60, 200));
-        cv::Mat blend;
-        cv::addWeighted(marked, 0.4, green, 0.6, 0.0, blend);
-        blend.copyTo(overlay, mask);
-        cv::addWeighted(marked, 0.5, red, 0.5, 0.0, blend);
-        cv::Mat bad = (judged != 0) & (mask == 0);
-        blend.copyTo(overlay, bad);
-        example.truth = encodeJpeg(overlay);
+        example.truth = encodeJpeg(truthOverlay(marked, mask, judged));
       }
       for (std::size_t d = 0; d < detectors.size(); ++d) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -294,14 +329,7 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
         }
         if (is_example) {
           if (!out.candidates.empty()) {
-            const Candidate& best = out.candidates.front();
-            const double z = std::max(0.1f, frame.depth_m.at<float>(best.v, best.u));
-            const int r = std::max(4, static_cast<int>(std::lround(camera.fx * detectors[d]->uavRadius() / z)));
-            const cv::Scalar rgb = methodColour(fm.method);
-            const cv::Scalar bgr(rgb[2], rgb[1], rgb[0]);
-            cv::circle(marked, {best.u, best.v}, r + 3, cv::Scalar(0, 0, 0), 5, cv::LINE_AA);
-            cv::circle(marked, {best.u, best.v}, r + 3, bgr, 3, cv::LINE_AA);
-            cv::drawMarker(marked, {best.u, best.v}, bgr, cv::MARKER_CROSS, 10, 2);
+            markSite(marked, out.candidates.front(), frame.depth_m, camera, detectors[d]->uavRadius(), fm.method);
           }
           const cv::Mat valid = out.valid.empty() ? cv::Mat(frame.depth_m > 0) : out.valid;
           if (fm.method == "mittal") {

@@ -49,13 +49,7 @@ std::string cell(const Interval& i) {
          std::to_string(i.n) + "</span></td>";
 }
 
-std::string hexColour(const std::string& m) {
-  if (m == "mittal") return "#00b8c8";
-  if (m == "park") return "#e53935";
-  if (m == "forster") return "#2e9e44";
-  if (m == "hinzmann") return "#d4a800";
-  return "#777777";
-}
+std::string hexColour(const std::string& m) { return methodColourHex(m); }
 
 // A plot frame: width x height, axes with ticks; maps data to pixels.
 struct Axes {

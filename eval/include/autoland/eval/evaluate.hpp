@@ -116,7 +116,9 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress = {});
 void writeMetrics(const EvalResult& result, const EvalJob& job, const std::filesystem::path& dir);
 void writeReport(const EvalResult& result, const EvalJob& job, const std::filesystem::path& path);
 
-// The paper's comparison colours (cyan ours, red Park, green Forster, yellow Hinzmann), RGB; grey otherwise.
+// The paper's comparison colours (cyan ours, red Park, green Forster, yellow Hinzmann; grey otherwise): RGB
+// for marks on pictures, and a darker "#rrggbb" of the same hue for lines and bars on a white page.
 cv::Scalar methodColour(const std::string& method);
+std::string methodColourHex(const std::string& method);
 
 }  // namespace autoland::eval
