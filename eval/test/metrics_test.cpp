@@ -131,6 +131,7 @@ TEST(Summarize, HandMadeFrames) {
     f.tilt_deg = tilt;
     f.height_m = 15;
     f.preset = "p";
+    f.candidates = 10;
     f.top1 = top1;
     f.top5 = top1;
     f.top10 = top1;
@@ -143,6 +144,8 @@ TEST(Summarize, HandMadeFrames) {
   add("x", 30, 0, 30);
   add("x", 30, 1, 40);
   add("y", 0, 0, 5);
+  add("y", 0, NAN, 5);  // a frame without a site: counted, not rated
+  frames.back().candidates = 0;
   SequenceMetrics q;
   q.method = "x";
   q.top1 = 1;
@@ -158,6 +161,10 @@ TEST(Summarize, HandMadeFrames) {
   EXPECT_DOUBLE_EQ(s[0].stages[0].second.first, 12.5);
   EXPECT_DOUBLE_EQ(s[0].seq_top1.value, 1.0);
   EXPECT_DOUBLE_EQ(s[1].top1.value, 0.0);
+  EXPECT_EQ(s[1].frames, 2);
+  EXPECT_EQ(s[1].frames_without_sites, 1);
+  EXPECT_EQ(s[1].top1.n, 1);
+  EXPECT_EQ(s[0].frames_without_sites, 0);
   EXPECT_EQ(s[1].seq_top1.n, 0);
   EXPECT_TRUE(std::isnan(s[1].ap.value));
 }

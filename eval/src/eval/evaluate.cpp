@@ -167,6 +167,7 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
     for (const FrameMetrics& f : frames) {
       if (f.method != m) continue;
       ++s.frames;
+      if (f.candidates == 0) ++s.frames_without_sites;
       top1.push_back(f.top1);
       top5.push_back(f.top5);
       top10.push_back(f.top10);
@@ -434,6 +435,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
   for (const MethodSummary& s : r.summaries) {
     ojson m;
     m["frames"] = s.frames;
+    m["frames_without_sites"] = s.frames_without_sites;
     m["frame_top1"] = intervalJson(s.top1);
     m["frame_top5"] = intervalJson(s.top5);
     m["frame_top10"] = intervalJson(s.top10);
@@ -498,6 +500,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     row(s.method, "top1_safe_debris", "all", s.safe_debris);
     row(s.method, "sequence_top1_debris", "all", s.seq_debris);
     row(s.method, "average_precision", "all", s.ap);
+    point(s.method, "frames_without_sites", s.frames_without_sites, s.frames);
     point(s.method, "precision_at_threshold", s.precision_at_threshold, s.frames);
     point(s.method, "recall_at_threshold", s.recall_at_threshold, s.frames);
     point(s.method, "z_error_median_m", s.z_error_median_m, s.frames);

@@ -317,13 +317,13 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
     << fmt(job.level * 100, 0) << " % percentile bootstrap over frames (" << job.resamples << " resamples, seed " << job.seed
     << ").</p>";
 
-  h << "<h2>Safe rates</h2><table><tr><th>method</th><th>frames</th><th>top-1</th><th>top-5</th><th>top-10</th>"
+  h << "<h2>Safe rates</h2><table><tr><th>method</th><th>frames (without a site)</th><th>top-1</th><th>top-5</th><th>top-10</th>"
        "<th>top-1 cluster</th><th>top-5 clusters</th><th>top-10 clusters</th><th>decision-map AP</th>"
        "<th>precision / recall at the method's threshold</th>"
        "<th>top-1 on debris</th><th>top-1 safe on debris</th><th>|z error| median / p95 (m)</th></tr>";
   for (const auto& s : r.summaries) {
     h << "<tr><td><span class=sw style=\"background:" << hexColour(s.method) << "\"></span>" << esc(s.method) << "</td><td>"
-      << s.frames << "</td>" << cell(s.top1) << cell(s.top5) << cell(s.top10) << cell(s.seq_top1) << cell(s.seq_top5)
+      << s.frames << " (" << s.frames_without_sites << ")</td>" << cell(s.top1) << cell(s.top5) << cell(s.top10) << cell(s.seq_top1) << cell(s.seq_top5)
       << cell(s.seq_top10) << cell(s.ap) << "<td>" << fmt(s.precision_at_threshold) << " / " << fmt(s.recall_at_threshold)
       << "<br><span class=n>at " << fmt(s.threshold, 2) << "</span></td>" << cell(s.debris) << cell(s.safe_debris) << "<td>" << fmt(s.z_error_median_m)
       << " / " << fmt(s.z_error_p95_m) << "</td></tr>";

@@ -63,6 +63,7 @@ struct SequenceMetrics {
 struct MethodSummary {
   std::string method;
   int frames = 0;
+  int frames_without_sites = 0;                // frames where the method proposed nothing (left out of the rates)
   Interval top1, top5, top10;                  // over frames
   Interval seq_top1, seq_top5, seq_top10;      // over sequences
   Interval debris, safe_debris;                // mission relevance of top-1 candidates
