@@ -408,6 +408,14 @@ std::string csvNum(double v) {
   return s.str();
 }
 
+// A text field of RFC 4180 CSV: quoted when it holds a comma, a quote or a line break.
+std::string csvText(const std::string& t) {
+  if (t.find_first_of(",\"\r\n") == std::string::npos) return t;
+  std::string q = "\"";
+  for (char c : t) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
 std::string keyOf(double v) {
   std::ostringstream s;
   s << v;
@@ -480,7 +488,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
   std::ostringstream csv;
   csv << "method,metric,group,value,lo,hi,n\n";
   const auto row = [&](const std::string& m, const std::string& metric, const std::string& group, const Interval& i) {
-    csv << m << "," << metric << "," << group << "," << csvNum(i.value) << "," << csvNum(i.lo) << "," << csvNum(i.hi) << ","
+    csv << csvText(m) << "," << csvText(metric) << "," << csvText(group) << "," << csvNum(i.value) << "," << csvNum(i.lo) << "," << csvNum(i.hi) << ","
         << i.n << "\n";
   };
   const auto point = [&](const std::string& m, const std::string& metric, double v, int n) {
@@ -522,7 +530,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
   fc << "scene,preset,frame_id,height_m,tilt_deg,pan_deg,method,candidates,top1,top5,top10,top1_debris,"
         "top1_safe_debris,top1_z_error_m,average_precision,truth_landable_share,ms,stages_ms\n";
   for (const FrameMetrics& f : r.frames) {
-    fc << f.scene << "," << f.preset << "," << f.frame_id << "," << csvNum(f.height_m) << "," << csvNum(f.tilt_deg) << ","
+    fc << csvText(f.scene) << "," << csvText(f.preset) << "," << csvText(f.frame_id) << "," << csvNum(f.height_m) << "," << csvNum(f.tilt_deg) << ","
        << csvNum(f.pan_deg) << "," << f.method << "," << f.candidates << "," << csvNum(f.top1) << "," << csvNum(f.top5) << ","
        << csvNum(f.top10) << "," << csvNum(f.top1_debris) << "," << csvNum(f.top1_safe_debris) << ","
        << csvNum(f.top1_z_error_m) << "," << csvNum(f.ap) << "," << csvNum(f.truth_share) << "," << csvNum(f.ms) << ",";
