@@ -281,7 +281,13 @@ int runEval(EvalOptions& o) {
     last = stage;
     std::fprintf(stderr, "\r[eval] %s %d/%d", stage.c_str(), i + 1, n);
   };
-  const auto r = autoland::eval::runEval(job, progress);
+  autoland::eval::EvalResult r;
+  try {
+    r = autoland::eval::runEval(job, progress);
+  } catch (...) {
+    if (tty && !last.empty()) std::fprintf(stderr, "\n");  // the error gets a line of its own
+    throw;
+  }
   if (tty) std::fprintf(stderr, "\n");
   for (const auto& s : r.summaries) {
     std::printf("%-9s %4d frames  top-1 safe %.3f [%.3f, %.3f]  top-5 %.3f  top-1 cluster %.3f  AP %.3f  %.2f ms/frame\n",
@@ -297,6 +303,7 @@ int runRegress(const std::string& golden_path, const std::vector<std::string>& s
   std::vector<autoland::eval::SiteSet> current;
   for (const auto& s : sites) current.push_back(autoland::eval::readSitesJson(s));
   if (update) {
+    autoland::eval::compareSites(current, current, tol);  // refuses two sets of one method and scene
     autoland::eval::Golden g;
     if (std::filesystem::exists(golden_path)) g.tolerance = autoland::eval::readGolden(golden_path).tolerance;
     if (cmd.count("--position-tol")) g.tolerance.position_m = tol.position_m;

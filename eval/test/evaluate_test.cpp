@@ -11,6 +11,8 @@
 #include <fstream>
 #include <iterator>
 
+#include <unistd.h>
+
 namespace autoland::eval {
 namespace {
 
@@ -18,7 +20,7 @@ namespace fs = std::filesystem;
 
 // Each test renders its own copy: ctest runs the tests of this file as separate processes, in parallel.
 fs::path renderFlatRoof(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("autoland_evaluate_test_" + name);
+  const fs::path dir = fs::temp_directory_path() / ("autoland_evaluate_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   scenes::writeScene(scenes::generateScene(scenes::SceneParams::forPreset("test-flat")), dir / "scenes" / "flat");
   datasets::RenderJob rj;
@@ -66,6 +68,19 @@ TEST(Evaluate, FlatRoofSceneEndToEnd) {
   }
   EXPECT_EQ(r.summaries[0].stages.size(), 7u);  // mittal's stages
   EXPECT_GT(r.summaries[0].ap.value, 0.5);
+  // The operating point at mittal's threshold is the curve's last point at or above it.
+  const MethodSummary& mittal = r.summaries[0];
+  EXPECT_DOUBLE_EQ(mittal.threshold, 0.72);
+  const PrPoint* at = nullptr;
+  for (const PrPoint& p : mittal.pr) {
+    if (p.threshold + 1e-9 >= 0.72) at = &p;
+  }
+  ASSERT_NE(at, nullptr);
+  EXPECT_DOUBLE_EQ(mittal.precision_at_threshold, at->precision);
+  EXPECT_DOUBLE_EQ(mittal.recall_at_threshold, at->recall);
+  EXPECT_GT(mittal.recall_at_threshold, 0.0);
+  EXPECT_LT(mittal.recall_at_threshold, 1.0);
+  EXPECT_EQ(mittal.sequences_without_sites, 0);
   EXPECT_TRUE(std::isnan(r.summaries[2].ap.value));  // forster has no image map
   ASSERT_EQ(r.sequences.size(), 3u);
   for (const SequenceMetrics& q : r.sequences) {
@@ -83,6 +98,14 @@ TEST(Evaluate, FlatRoofSceneEndToEnd) {
   for (const char* id : {"fig-safe-rate", "fig-pr", "fig-safe-vs-tilt", "fig-safe-vs-height", "fig-runtime"}) {
     EXPECT_NE(page.find(id), std::string::npos) << id;
   }
+  // A second run into the same directory replaces the first's files.
+  job.methods = {"mittal"};
+  job.examples = 0;
+  const EvalResult again = runEval(job);
+  EXPECT_EQ(again.frames.size(), 8u);
+  std::ifstream csv2(job.out / "frames.csv");
+  EXPECT_EQ(std::count(std::istreambuf_iterator<char>(csv2), std::istreambuf_iterator<char>(), '\n'), 1 + 8);
+  fs::remove_all(dir);
 }
 
 TEST(Evaluate, RefusesBeforeWriting) {
@@ -101,6 +124,7 @@ TEST(Evaluate, RefusesBeforeWriting) {
   job.resamples = 0;
   EXPECT_THROW(runEval(job), std::invalid_argument);
   EXPECT_FALSE(fs::exists(job.out));
+  fs::remove_all(dir);
 }
 
 }  // namespace

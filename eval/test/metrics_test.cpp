@@ -10,6 +10,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
+
+#include <unistd.h>
 
 namespace autoland::eval {
 namespace {
@@ -55,6 +58,12 @@ TEST(JudgeSite, HandMadeMap) {
   EXPECT_TRUE(std::isnan(judgeSite(m, {3.0, 2.0, 2.0}).z_error_m));
   EXPECT_FALSE(judgeSite(m, {9.0, 0.0, 2.0}).safe);  // off the map
   EXPECT_FALSE(judgeSite(m, {NAN, 0.0, 2.0}).safe);
+  // The border the truth did not judge counts as off the map.
+  LandabilityMap bordered = handMap();
+  bordered.border = 1;
+  EXPECT_FALSE(judgeSite(bordered, {0.0, 0.0, 2.0}).on_surface);
+  EXPECT_TRUE(std::isnan(judgeSite(bordered, {0.0, 0.0, 2.0}).z_error_m));
+  EXPECT_TRUE(judgeSite(bordered, {1.0, 1.0, 2.0}).on_surface);
 }
 
 TEST(TopK, SharesOfTheFirstK) {
@@ -95,6 +104,13 @@ TEST(PrecisionRecall, FourPixels) {
   none.add((cv::Mat_<float>(1, 2) << 0.9f, 0.1f), cv::Mat::zeros(1, 2, CV_8UC1));
   EXPECT_TRUE(std::isnan(averagePrecision(none)));
   EXPECT_THROW(h.add(score, cv::Mat::zeros(2, 2, CV_8UC1)), std::invalid_argument);
+  // Scores outside [0, 1], infinite ones included, are clamped into the end bins.
+  ScoreHistogram wild;
+  const float inf = std::numeric_limits<float>::infinity();
+  wild.add((cv::Mat_<float>(1, 4) << inf, 1e30f, -inf, -5.0f), (cv::Mat_<unsigned char>(1, 4) << 255, 255, 0, 0));
+  EXPECT_EQ(wild.positive[ScoreHistogram::kBins - 1], 2u);
+  EXPECT_EQ(wild.negative[0], 2u);
+  EXPECT_DOUBLE_EQ(averagePrecision(wild), 1.0);
 }
 
 TEST(Quantile, Interpolates) {
@@ -222,19 +238,30 @@ TEST(Regress, PassesOnGoldenAndNamesEachChange) {
   EXPECT_TRUE(r.pass());
   EXPECT_NE(r.lines.back().find("note"), std::string::npos);
 
-  // Sets must pair up by method and scene.
+  // Sets must pair up by method and scene, once each.
   SiteSet other = g;
   other.scene = "elsewhere";
   r = compareSites({g}, {other}, tol);
   EXPECT_EQ(r.differences, 2);
+  EXPECT_THROW(compareSites({g}, {g, moved}, tol), std::invalid_argument);
+  EXPECT_THROW(compareSites({g, g}, {g}, tol), std::invalid_argument);
 }
 
 TEST(Regress, GoldenFileRoundTripAndBadFiles) {
-  const auto dir = std::filesystem::temp_directory_path() / "autoland_regress_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("autoland_regress_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   Golden g;
   g.tolerance.position_m = 0.07;
   g.sets = {goldenSet()};
+  g.sets[0].sites[0].p_W = {14.430213, 0.27240004, -3.0};
+  g.sets[0].sites[0].score = 0.828160004;
+  writeGolden(g, dir / "golden.json");
+  const std::string text = io::readTextFile(dir / "golden.json");
+  // Rounded to what the tolerances can see, and printed short.
+  EXPECT_NE(text.find("14.4302,"), std::string::npos) << text.substr(0, 400);
+  EXPECT_NE(text.find("0.2724,"), std::string::npos);
+  EXPECT_NE(text.find("0.82816,"), std::string::npos);
+  g.sets[0].sites[0] = goldenSet().sites[0];
   writeGolden(g, dir / "golden.json");
   const Golden back = readGolden(dir / "golden.json");
   EXPECT_DOUBLE_EQ(back.tolerance.position_m, 0.07);
@@ -252,6 +279,9 @@ TEST(Regress, GoldenFileRoundTripAndBadFiles) {
     EXPECT_NE(std::string(e.what()).find("version 2"), std::string::npos) << e.what();
   }
   EXPECT_THROW(readSitesJson(dir / "missing.json"), io::IoError);
+  io::writeFileAtomic(dir / "neg.json", std::string("{\"format\": \"autoland-golden-sites\", \"version\": 1, \"tolerance\": "
+                                                    "{\"position_m\": 0.1, \"score\": 0.02, \"match_m\": -1}, \"sets\": []}"));
+  EXPECT_THROW(readGolden(dir / "neg.json"), io::IoError);
   std::filesystem::remove_all(dir);
 }
 

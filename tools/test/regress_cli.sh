@@ -49,6 +49,7 @@ cp "$golden" "$work/golden-copy.json"
   || fail "the updated golden file does not pass"
 cmp -s "$golden" "$work/golden-copy.json" && fail "--update did not change the copy"
 
+one_line_error "one set given twice" "$bin" eval regress --golden "$golden" "${sites[@]}" --sites "$work/det-park/rubble-small/sites.json"
 one_line_error "missing golden file" "$bin" eval regress --golden "$work/none.json" "${sites[@]}"
 echo '{"format": "autoland-golden-sites", "version": 9}' >"$work/v9.json"
 one_line_error "golden file of another version" "$bin" eval regress --golden "$work/v9.json" "${sites[@]}"

@@ -80,9 +80,10 @@ cv::Mat truthOverlay(const cv::Mat& bgr, const cv::Mat& mask, const cv::Mat& jud
 }
 
 // A method's best site circled at the UAV's footprint, projected at the site's depth.
-void markSite(cv::Mat& bgr, const Candidate& c, const cv::Mat& depth, const PinholeCamera& camera, double radius_m,
-              const std::string& method) {
-  const double z = std::max(0.1f, depth.at<float>(c.v, c.u));
+void markSite(cv::Mat& bgr, const Candidate& c, const Eigen::Isometry3d& T_W_C, const PinholeCamera& camera,
+              double radius_m, const std::string& method) {
+  if (c.u < 0 || c.v < 0 || c.u >= bgr.cols || c.v >= bgr.rows) return;
+  const double z = std::max(0.5, (T_W_C.inverse() * c.p_W).z());  // the site's own depth, not its pixel's
   const int r = std::max(4, static_cast<int>(std::lround(camera.fx * radius_m / z)));
   const cv::Scalar rgb = methodColour(method);
   const cv::Scalar colour(rgb[2], rgb[1], rgb[0]);
@@ -196,6 +197,7 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
     std::vector<double> q1, q5, q10, qd;
     for (const SequenceMetrics& q : sequences) {
       if (q.method != m) continue;
+      if (q.clusters == 0) ++s.sequences_without_sites;
       q1.push_back(q.top1);
       q5.push_back(q.top5);
       q10.push_back(q.top10);
@@ -256,6 +258,13 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
     result.scene_presets[scene] = preset;
   }
   io::ensureWritableDirectory(job.out);
+  // A run into a directory of an earlier one: its summaries go first, so that a run that fails half-way
+  // leaves no report that speaks for sites it did not write.
+  for (const char* f : {"report.html", "metrics.json", "metrics.csv", "frames.csv"}) {
+    std::error_code ec;
+    fs::remove(job.out / f, ec);
+    if (ec) throw io::IoError((job.out / f).string() + ": cannot remove the earlier run's file (" + ec.message() + ")");
+  }
   const auto examples = chooseExamples(scene_frames, job.examples);
 
   for (const auto& [scene, frames] : scene_frames) {
@@ -330,7 +339,7 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
         }
         if (is_example) {
           if (!out.candidates.empty()) {
-            markSite(marked, out.candidates.front(), frame.depth_m, camera, detectors[d]->uavRadius(), fm.method);
+            markSite(marked, out.candidates.front(), rec.T_W_C, camera, detectors[d]->uavRadius(), fm.method);
           }
           const cv::Mat valid = out.valid.empty() ? cv::Mat(frame.depth_m > 0) : out.valid;
           if (fm.method == "mittal") {
@@ -444,6 +453,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     ojson m;
     m["frames"] = s.frames;
     m["frames_without_sites"] = s.frames_without_sites;
+    m["sequences_without_sites"] = s.sequences_without_sites;
     m["frame_top1"] = intervalJson(s.top1);
     m["frame_top5"] = intervalJson(s.top5);
     m["frame_top10"] = intervalJson(s.top10);
@@ -509,6 +519,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     row(s.method, "sequence_top1_debris", "all", s.seq_debris);
     row(s.method, "average_precision", "all", s.ap);
     point(s.method, "frames_without_sites", s.frames_without_sites, s.frames);
+    point(s.method, "sequences_without_sites", s.sequences_without_sites, s.seq_top1.n + s.sequences_without_sites);
     point(s.method, "precision_at_threshold", s.precision_at_threshold, s.frames);
     point(s.method, "recall_at_threshold", s.recall_at_threshold, s.frames);
     point(s.method, "z_error_median_m", s.z_error_median_m, s.frames);
@@ -531,13 +542,14 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
         "top1_safe_debris,top1_z_error_m,average_precision,truth_landable_share,ms,stages_ms\n";
   for (const FrameMetrics& f : r.frames) {
     fc << csvText(f.scene) << "," << csvText(f.preset) << "," << csvText(f.frame_id) << "," << csvNum(f.height_m) << "," << csvNum(f.tilt_deg) << ","
-       << csvNum(f.pan_deg) << "," << f.method << "," << f.candidates << "," << csvNum(f.top1) << "," << csvNum(f.top5) << ","
+       << csvNum(f.pan_deg) << "," << csvText(f.method) << "," << f.candidates << "," << csvNum(f.top1) << "," << csvNum(f.top5) << ","
        << csvNum(f.top10) << "," << csvNum(f.top1_debris) << "," << csvNum(f.top1_safe_debris) << ","
        << csvNum(f.top1_z_error_m) << "," << csvNum(f.ap) << "," << csvNum(f.truth_share) << "," << csvNum(f.ms) << ",";
+    std::string stages;
     for (std::size_t i = 0; i < f.stage_ms.size(); ++i) {
-      fc << (i ? ";" : "") << f.stage_ms[i].first << "=" << csvNum(f.stage_ms[i].second);
+      stages += (i ? ";" : "") + f.stage_ms[i].first + "=" + csvNum(f.stage_ms[i].second);
     }
-    fc << "\n";
+    fc << csvText(stages) << "\n";
   }
   io::writeFileAtomic(dir / "frames.csv", fc.str());
 }

@@ -11,7 +11,7 @@ namespace autoland::eval {
 SiteTruth judgeSite(const LandabilityMap& map, const Eigen::Vector3d& p_W, double tol) {
   SiteTruth t;
   int c = 0, r = 0;
-  if (!p_W.allFinite() || !map.cellOf(p_W.x(), p_W.y(), &c, &r)) return t;
+  if (!p_W.allFinite() || !map.cellOf(p_W.x(), p_W.y(), &c, &r) || !map.judgedCell(c, r)) return t;
   const float h = map.height.at<float>(r, c);
   if (!std::isfinite(h)) return t;
   t.z_error_m = p_W.z() - h;
@@ -41,7 +41,8 @@ void ScoreHistogram::add(const cv::Mat& score, const cv::Mat& truth, const cv::M
     const unsigned char* ok = valid.empty() ? nullptr : valid.ptr<unsigned char>(v);
     for (int u = 0; u < score.cols; ++u) {
       if ((ok && !ok[u]) || std::isnan(s[u])) continue;
-      const int bin = std::clamp(static_cast<int>(std::floor(s[u] * kBins)), 0, kBins - 1);
+      const float x = std::min(std::max(s[u], 0.0f), 1.0f);  // before the cast: inf and huge values are safe
+      const int bin = std::min(kBins - 1, static_cast<int>(x * kBins));
       ++(t[u] ? positive : negative)[bin];
     }
   }

@@ -77,6 +77,9 @@ Golden readGolden(const fs::path& path) {
     g.tolerance.position_m = t.at("position_m").get<double>();
     g.tolerance.score = t.at("score").get<double>();
     g.tolerance.match_m = t.at("match_m").get<double>();
+    if (!(g.tolerance.position_m > 0) || !(g.tolerance.score >= 0) || !(g.tolerance.match_m > 0)) {
+      throw std::invalid_argument("tolerance: position_m and match_m must be > 0 and score >= 0");
+    }
     for (const auto& s : j.at("sets")) g.sets.push_back(setOf(s));
   } catch (const std::exception& e) {
     throw io::IoError(path.string() + ": " + e.what());
@@ -94,9 +97,10 @@ void writeGolden(const Golden& g, const fs::path& path) {
     ojson clusters = ojson::array();
     for (const ScoredSite& c : s.sites) {
       // Rounded to what the tolerances can see, so that the file diffs readably.
-      const auto r = [](double v, double q) { return std::round(v / q) * q; };
-      clusters.push_back({{"p_W", {r(c.p_W.x(), 1e-4), r(c.p_W.y(), 1e-4), r(c.p_W.z(), 1e-4)}},
-                          {"score", r(c.score, 1e-5)}, {"members", c.members}});
+      // Divided by an exact power of ten, so that each prints short (0.2724, not 0.27240000000000003).
+      const auto r = [](double v, double scale) { return std::round(v * scale) / scale; };
+      clusters.push_back({{"p_W", {r(c.p_W.x(), 1e4), r(c.p_W.y(), 1e4), r(c.p_W.z(), 1e4)}},
+                          {"score", r(c.score, 1e5)}, {"members", c.members}});
     }
     sets.push_back({{"method", s.method}, {"scene", s.scene}, {"threshold", s.threshold}, {"clusters", clusters}});
   }
@@ -106,6 +110,16 @@ void writeGolden(const Golden& g, const fs::path& path) {
 
 RegressReport compareSites(const std::vector<SiteSet>& golden, const std::vector<SiteSet>& current,
                            const RegressTolerance& tol) {
+  const auto checkUnique = [](const std::vector<SiteSet>& sets, const char* side) {
+    std::map<std::pair<std::string, std::string>, int> n;
+    for (const SiteSet& s : sets) {
+      if (++n[{s.method, s.scene}] == 2) {
+        throw std::invalid_argument("two site sets of " + s.method + " / " + s.scene + " in " + side);
+      }
+    }
+  };
+  checkUnique(golden, "the golden file");
+  checkUnique(current, "the given sites");
   RegressReport rep;
   std::map<std::pair<std::string, std::string>, const SiteSet*> cur;
   for (const SiteSet& s : current) cur[{s.method, s.scene}] = &s;

@@ -202,14 +202,14 @@ std::string prFigure(const std::vector<MethodSummary>& ss) {
     for (const PrPoint& p : m.pr) pts << a.px(p.recall) << "," << a.py(p.precision) << " ";
     s << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << hexColour(m.method) << "\" points=\"" << pts.str()
       << "\"><title>" << esc(m.method) << " AP " << fmt(m.ap.value) << "</title></polyline>";
-    names.push_back(m.method + " (AP " + fmt(m.ap.value, 2) + ")");
+    names.push_back(esc(m.method) + " (AP " + fmt(m.ap.value, 2) + ")");  // already HTML
     colours.push_back(hexColour(m.method));
   }
   if (names.empty()) s << "<text x=\"" << a.w / 2 << "\" y=\"" << a.h / 2 << "\" text-anchor=\"middle\">no method gave a decision map</text>";
   for (std::size_t i = 0; i < names.size(); ++i) {  // a column in the plot's lower left, where curves rarely go
     const double y = a.py(0) - 16.0 * static_cast<double>(names.size() - i);
     s << "<rect x=\"" << a.left + 10 << "\" y=\"" << y << "\" width=\"10\" height=\"10\" fill=\"" << colours[i] << "\"/><text x=\""
-      << a.left + 24 << "\" y=\"" << y + 9 << "\">" << esc(names[i]) << "</text>";
+      << a.left + 24 << "\" y=\"" << y + 9 << "\">" << names[i] << "</text>";
   }
   s << "</svg>";
   return s.str();
@@ -318,12 +318,15 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
     << ").</p>";
 
   h << "<h2>Safe rates</h2><table><tr><th>method</th><th>frames (without a site)</th><th>top-1</th><th>top-5</th><th>top-10</th>"
-       "<th>top-1 cluster</th><th>top-5 clusters</th><th>top-10 clusters</th><th>decision-map AP</th>"
+       "<th>sequences (without a site)</th><th>top-1 cluster</th><th>top-5 clusters</th><th>top-10 clusters</th>"
+       "<th>decision-map AP</th>"
        "<th>precision / recall at the method's threshold</th>"
        "<th>top-1 on debris</th><th>top-1 safe on debris</th><th>|z error| median / p95 (m)</th></tr>";
   for (const auto& s : r.summaries) {
     h << "<tr><td><span class=sw style=\"background:" << hexColour(s.method) << "\"></span>" << esc(s.method) << "</td><td>"
-      << s.frames << " (" << s.frames_without_sites << ")</td>" << cell(s.top1) << cell(s.top5) << cell(s.top10) << cell(s.seq_top1) << cell(s.seq_top5)
+      << s.frames << " (" << s.frames_without_sites << ")</td>" << cell(s.top1) << cell(s.top5) << cell(s.top10)
+      << "<td>" << s.seq_top1.n + s.sequences_without_sites << " (" << s.sequences_without_sites << ")</td>"
+      << cell(s.seq_top1) << cell(s.seq_top5)
       << cell(s.seq_top10) << cell(s.ap) << "<td>" << fmt(s.precision_at_threshold) << " / " << fmt(s.recall_at_threshold)
       << "<br><span class=n>at " << fmt(s.threshold, 2) << "</span></td>" << cell(s.debris) << cell(s.safe_debris) << "<td>" << fmt(s.z_error_median_m)
       << " / " << fmt(s.z_error_p95_m) << "</td></tr>";

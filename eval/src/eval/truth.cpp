@@ -85,6 +85,7 @@ LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams&
   const double max_grad = std::tan(p.max_slope_deg * M_PI / 180.0);
   m.landable = cv::Mat::zeros(ny, nx, CV_8UC1);
   m.mission = cv::Mat::zeros(ny, nx, CV_8UC1);
+  m.border = kr;
   tbb::parallel_for(kr, std::max(kr, ny - kr), [&](int r) {
     Eigen::VectorXd z(static_cast<Eigen::Index>(foot.size()));
     for (int c = kr; c < nx - kr; ++c) {
@@ -136,7 +137,7 @@ cv::Mat frameMask(const LandabilityMap& map, const cv::Mat& depth, const Pinhole
       if (!std::isfinite(d[u]) || d[u] <= 0.0f) continue;
       const Eigen::Vector3d p = T * cam.backProject(u, v, d[u]);
       int c = 0, r = 0;
-      if (!map.cellOf(p.x(), p.y(), &c, &r)) continue;
+      if (!map.cellOf(p.x(), p.y(), &c, &r) || !map.judgedCell(c, r)) continue;
       const float h = map.height.at<float>(r, c);
       if (!std::isfinite(h)) continue;
       if (seen) seen[u] = 255;
@@ -172,6 +173,7 @@ void writeLandability(const LandabilityMap& m, const std::filesystem::path& dir)
   j["format"] = "autoland-landability";
   j["version"] = 1;
   j["georeference"] = {{"x0_m", m.x0}, {"y0_m", m.y0}, {"cell_m", m.cell}, {"columns", m.landable.cols}, {"rows", m.landable.rows},
+                       {"unjudged_border_cells", m.border},
                        {"images", "row 0 is the northernmost row (largest y); the column index grows with x"}};
   j["params"] = {{"uav_radius_m", m.params.uav_radius_m}, {"margin_m", m.params.margin_m}, {"max_slope_deg", m.params.max_slope_deg},
                  {"roughness_m", m.params.roughness_m}, {"ring_m", m.params.ring_m}, {"clearance_m", m.params.clearance_m}};

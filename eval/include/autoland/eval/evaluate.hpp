@@ -66,6 +66,7 @@ struct MethodSummary {
   int frames_without_sites = 0;                // frames where the method proposed nothing (left out of the rates)
   Interval top1, top5, top10;                  // over frames
   Interval seq_top1, seq_top5, seq_top10;      // over sequences
+  int sequences_without_sites = 0;             // sequences without a cluster (left out of the rates)
   Interval debris, safe_debris;                // mission relevance of top-1 candidates
   Interval seq_debris;                         // of top-1 clusters
   Interval ap;                                 // decision map, resampled over frames

@@ -19,10 +19,10 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // One site against the ground truth.
 struct SiteTruth {
-  bool on_surface = false;  // inside the map, on a cell with a surface, |z error| <= the tolerance
+  bool on_surface = false;  // on a judged cell with a surface, |z error| <= the tolerance
   bool safe = false;        // on_surface and the cell is landable
   bool debris = false;      // the cell's top surface is Rocks or Houses (mission relevance), safe or not
-  double z_error_m = kNaN;  // site z minus the top-surface height of its cell; NaN off the map
+  double z_error_m = kNaN;  // site z minus the top-surface height of its cell; NaN off the judged map
 };
 SiteTruth judgeSite(const LandabilityMap& map, const Eigen::Vector3d& p_W, double surface_tolerance_m = 0.10);
 
@@ -67,7 +67,8 @@ struct Interval {
 // drawn with a seeded generator (same inputs and seed, same interval). n = 0: all NaN.
 Interval bootstrapMean(const std::vector<double>& values, int resamples = 1000, std::uint64_t seed = 1,
                        double level = 0.95);
-// Average precision of the summed histograms, with the interval from resampling the frames.
+// Average precision of the summed histograms, with the interval from resampling the frames. A resample
+// without any landable pixel has no AP and is left out of the interval (n stays the number of frames).
 Interval bootstrapAp(const std::vector<ScoreHistogram>& frames, int resamples = 1000, std::uint64_t seed = 1,
                      double level = 0.95);
 

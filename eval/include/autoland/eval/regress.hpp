@@ -49,7 +49,8 @@ struct RegressReport {
   bool pass() const { return differences == 0; }
 };
 // Every golden set must have a current set of the same method and scene and the other way round; within
-// a set, sites are paired greedily (golden best first, nearest current site within match_m).
+// a set, sites are paired greedily (golden best first, nearest current site within match_m). Two sets of
+// the same method and scene on one side are refused (std::invalid_argument).
 RegressReport compareSites(const std::vector<SiteSet>& golden, const std::vector<SiteSet>& current,
                            const RegressTolerance& tolerance);
 

@@ -36,8 +36,13 @@ struct LandabilityMap {
   cv::Mat landable;  // CV_8UC1, 255 = landable
   cv::Mat mission;   // CV_8UC1, 255 = landable on Rocks or Houses
   TruthParams params;
+  int border = 0;    // cells along each edge that are not judged (closer than footprint + ring to it)
   bool cellOf(double x, double y, int* col, int* row) const;
   bool landableAt(double x, double y) const;
+  // Inside the judged part of the grid (the truth says landable or not there); the border is not.
+  bool judgedCell(int col, int row) const {
+    return col >= border && row >= border && col < landable.cols - border && row < landable.rows - border;
+  }
 };
 
 // Over the scene's bounds (or `region`, x-y, when given); cells closer than footprint + ring to the
@@ -48,7 +53,7 @@ LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams&
 // The ground-truth landable mask of one frame (CV_8UC1, 255 = landable): a valid pixel is landable when its
 // back-projected point lies on the map's top surface (within surface_tolerance_m) in a landable cell.
 // Invalid pixels and pixels outside the map are 0. `judged`, when given, receives the pixels the truth
-// speaks for (CV_8UC1, 255): valid depth whose point falls on a map cell that has a surface.
+// speaks for (CV_8UC1, 255): valid depth whose point falls on a judged map cell that has a surface.
 cv::Mat frameMask(const LandabilityMap& map, const cv::Mat& depth_m, const PinholeCamera& camera,
                   const Eigen::Isometry3d& T_W_C, double surface_tolerance_m = 0.10, cv::Mat* judged = nullptr);
 
