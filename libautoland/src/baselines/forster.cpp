@@ -1,12 +1,14 @@
 // Forster et al. 2015: a robot-centred 2.5D elevation map with recursive Bayesian height fusion
 // (docs/baselines.md, section 3).
 #include <autoland/baselines/baselines.hpp>
+#include <autoland/core/check.hpp>
 
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace autoland::baselines {
@@ -27,15 +29,19 @@ FieldList ForsterParams::fields() {
 }
 
 void ForsterParams::validate() const {
-  common.validate("ForsterParams");
-  if (!(grid_cells >= 8 && grid_cells <= 4096 && grid_cells == std::floor(grid_cells))) {
-    throw std::invalid_argument("ForsterParams: grid_cells must be a whole number, 8 to 4096");
-  }
-  if (!(cell_m > 0 && cell_m <= 10)) throw std::invalid_argument("ForsterParams: cell_m must be in (0, 10]");
-  if (!(k_z >= 0 && sigma0_m > 0 && q_m2 >= 0 && tau_h_m > 0 && tau_sigma_m > 0)) {
-    throw std::invalid_argument("ForsterParams: k_z, q_m2 >= 0 and sigma0_m, tau_h_m, tau_sigma_m > 0 needed");
-  }
-  if (!(min_observed >= 0 && min_observed <= 1)) throw std::invalid_argument("ForsterParams: min_observed must be in [0, 1]");
+  const std::string who = "ForsterParams";
+  common.validate(who);
+  checkRange(who, "grid_cells", grid_cells, 8, 4096);
+  if (grid_cells != std::floor(grid_cells)) throw std::invalid_argument(who + ": grid_cells must be a whole number");
+  checkPositive(who, "cell_m", cell_m);
+  checkRange(who, "cell_m", cell_m, 0, 10);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  checkRange(who, "k_z", k_z, 0, inf);
+  checkRange(who, "q_m2", q_m2, 0, inf);
+  checkPositive(who, "sigma0_m", sigma0_m);
+  checkPositive(who, "tau_h_m", tau_h_m);
+  checkPositive(who, "tau_sigma_m", tau_sigma_m);
+  checkRange(who, "min_observed", min_observed, 0, 1);
 }
 
 struct ForsterDetector::Grid {

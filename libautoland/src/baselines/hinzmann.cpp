@@ -1,6 +1,7 @@
 // Hinzmann et al. 2018 (Free LSD): texture classification of image patches by a random forest, then 3D
 // hazard factors on the promising regions (docs/baselines.md, section 4).
 #include <autoland/baselines/baselines.hpp>
+#include <autoland/core/check.hpp>
 #include <autoland/core/classes.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <stdexcept>
 
@@ -225,19 +227,22 @@ FieldList HinzmannParams::fields() {
 }
 
 void HinzmannParams::validate() const {
-  common.validate("HinzmannParams");
-  if (!(patch_px >= 4 && patch_px <= 256)) throw std::invalid_argument("HinzmannParams: patch_px must be 4 to 256");
-  if (!(stride_px >= 1 && stride_px <= 256 && obstacle_stride_px >= 1 && obstacle_stride_px <= 64)) {
-    throw std::invalid_argument("HinzmannParams: strides out of range");
-  }
-  if (!(p_min >= 0 && p_min <= 1)) throw std::invalid_argument("HinzmannParams: p_min must be in [0, 1]");
-  if (!(theta_max_rad > 0 && r_max_m > 0 && d_c_m > 0 && approach_height_m >= 0 && obstacle_above_m >= 0)) {
-    throw std::invalid_argument("HinzmannParams: limits must be positive");
-  }
-  for (double w : {w_s, w_r, w_o}) {
-    if (!(w >= 0 && w <= 1)) throw std::invalid_argument("HinzmannParams: weights must be in [0, 1]");
-  }
-  if (std::fabs(w_s + w_r + w_o - 1.0) > 1e-6) throw std::invalid_argument("HinzmannParams: w_s + w_r + w_o must be 1");
+  const std::string who = "HinzmannParams";
+  common.validate(who);
+  checkRange(who, "patch_px", patch_px, 4, 256);
+  checkRange(who, "stride_px", stride_px, 1, 256);
+  checkRange(who, "obstacle_stride_px", obstacle_stride_px, 1, 64);
+  checkRange(who, "p_min", p_min, 0, 1);
+  checkPositive(who, "theta_max_rad", theta_max_rad);
+  checkPositive(who, "r_max_m", r_max_m);
+  checkPositive(who, "d_c_m", d_c_m);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  checkRange(who, "approach_height_m", approach_height_m, 0, inf);
+  checkRange(who, "obstacle_above_m", obstacle_above_m, 0, inf);
+  checkRange(who, "w_s", w_s, 0, 1);
+  checkRange(who, "w_r", w_r, 0, 1);
+  checkRange(who, "w_o", w_o, 0, 1);
+  if (std::fabs(w_s + w_r + w_o - 1.0) > 1e-6) throw std::invalid_argument(who + ": w_s + w_r + w_o must be 1");
 }
 
 HinzmannDetector::HinzmannDetector(const HinzmannParams& params, TextureClassifier classifier)

@@ -1,10 +1,12 @@
 // Park et al. 2015: a stereo performance index over candidate windows (docs/baselines.md, section 2).
 #include <autoland/baselines/baselines.hpp>
+#include <autoland/core/check.hpp>
 
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace autoland::baselines {
@@ -25,16 +27,18 @@ FieldList ParkParams::fields() {
 }
 
 void ParkParams::validate() const {
-  common.validate("ParkParams");
-  if (!(stride_px >= 1 && stride_px <= 256)) throw std::invalid_argument("ParkParams: stride_px must be 1 to 256");
-  if (!(max_invalid_fraction >= 0 && max_invalid_fraction <= 1)) throw std::invalid_argument("ParkParams: max_invalid_fraction must be in [0, 1]");
-  if (!(sigma_f_m > 0 && max_deviation_m > 0 && z_ref_m > 0 && d_ref_m > 0)) {
-    throw std::invalid_argument("ParkParams: sigma_f_m, max_deviation_m, z_ref_m and d_ref_m must be positive");
-  }
-  for (double w : {w_d, w_f, w_e}) {
-    if (!(w >= 0 && w <= 1)) throw std::invalid_argument("ParkParams: weights must be in [0, 1]");
-  }
-  if (std::fabs(w_d + w_f + w_e - 1.0) > 1e-6) throw std::invalid_argument("ParkParams: w_d + w_f + w_e must be 1");
+  const std::string who = "ParkParams";
+  common.validate(who);
+  checkRange(who, "stride_px", stride_px, 1, 256);
+  checkRange(who, "max_invalid_fraction", max_invalid_fraction, 0, 1);
+  checkPositive(who, "sigma_f_m", sigma_f_m);
+  checkPositive(who, "max_deviation_m", max_deviation_m);
+  checkPositive(who, "z_ref_m", z_ref_m);
+  checkPositive(who, "d_ref_m", d_ref_m);
+  checkRange(who, "w_d", w_d, 0, 1);
+  checkRange(who, "w_f", w_f, 0, 1);
+  checkRange(who, "w_e", w_e, 0, 1);
+  if (std::fabs(w_d + w_f + w_e - 1.0) > 1e-6) throw std::invalid_argument(who + ": w_d + w_f + w_e must be 1");
 }
 
 ParkDetector::ParkDetector(const ParkParams& params) : params_(params) { params_.validate(); }

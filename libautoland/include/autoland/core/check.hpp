@@ -15,4 +15,9 @@ inline void checkRange(const std::string& who, const char* name, double value, d
   }
 }
 
+// Throws std::invalid_argument "<who>: <name> = <value> must be > 0" unless value > 0 (+inf passes, NaN not).
+inline void checkPositive(const std::string& who, const char* name, double value) {
+  if (!(value > 0.0)) throw std::invalid_argument(who + ": " + name + " = " + std::to_string(value) + " must be > 0");
+}
+
 }  // namespace autoland
