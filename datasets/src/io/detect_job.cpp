@@ -24,10 +24,7 @@ std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgre
   std::unique_ptr<Detector> detector = detectorRegistry().create(job.method, job.config);
   ensureWritableDirectory(job.out);
 
-  double min_safe = 0.0;
-  for (const auto& [name, value] : detector->params()) {
-    if (name == "threshold") min_safe = value;
-  }
+  const double min_safe = paramOr(detector->params(), "threshold", 0.0);
 
   std::vector<DetectSummary> summaries;
   for (const std::string& scene : scenes) {

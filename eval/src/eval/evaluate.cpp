@@ -383,9 +383,7 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
   result.summaries = summarize(job.methods, result.frames, result.sequences, job.resamples, job.seed, job.level);
   for (std::size_t d = 0; d < detectors.size(); ++d) {
     MethodSummary& s = result.summaries[d];
-    for (const auto& [name, value] : detectors[d]->params()) {
-      if (name == "threshold") s.threshold = value;
-    }
+    s.threshold = paramOr(detectors[d]->params(), "threshold", s.threshold);
     // The curve runs from the highest threshold down: the last point at or above the method's threshold.
     for (const PrPoint& p : s.pr) {
       if (p.threshold + 1e-9 < s.threshold) break;

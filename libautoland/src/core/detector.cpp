@@ -47,6 +47,13 @@ DetectorRegistry& detectorRegistry() {
   return registry;
 }
 
+double paramOr(const ParamList& params, const std::string& name, double fallback) {
+  for (const auto& [n, v] : params) {
+    if (n == name) return v;
+  }
+  return fallback;
+}
+
 namespace {
 
 class MittalAdapter final : public Detector {

@@ -46,6 +46,9 @@ struct DetectorOutput {
 
 using ParamList = std::vector<std::pair<std::string, double>>;
 
+// The value of the parameter called name, or fallback when the list has none of that name.
+double paramOr(const ParamList& params, const std::string& name, double fallback);
+
 // Scored candidates out of frames; some detectors keep state over a sequence.
 // Implementations are not thread-safe: use one instance per thread.
 class Detector {
