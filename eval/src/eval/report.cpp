@@ -49,7 +49,6 @@ std::string cell(const Interval& i) {
          std::to_string(i.n) + "</span></td>";
 }
 
-std::string hexColour(const std::string& m) { return methodColourHex(m); }
 
 // A plot frame: width x height, axes with ticks; maps data to pixels.
 struct Axes {
@@ -123,14 +122,14 @@ std::string safeRateBars(const std::vector<MethodSummary>& ss) {
       const double x = gx + bw * static_cast<double>(m);
       if (std::isfinite(i.value)) {
         s << "<rect x=\"" << x + 1 << "\" y=\"" << a.py(i.value) << "\" width=\"" << bw - 2 << "\" height=\""
-          << a.py(0) - a.py(i.value) << "\" fill=\"" << hexColour(ss[m].method) << "\"><title>" << esc(ss[m].method) << " "
+          << a.py(0) - a.py(i.value) << "\" fill=\"" << methodColourHex(ss[m].method) << "\"><title>" << esc(ss[m].method) << " "
           << esc(metrics[g].first) << ": " << fmt(i.value) << "</title></rect>" << whisker(a, x + bw / 2, i);
       }
     }
   }
   for (const auto& m : ss) {
     names.push_back(m.method);
-    colours.push_back(hexColour(m.method));
+    colours.push_back(methodColourHex(m.method));
   }
   s << legend(a, names, colours) << "</svg>";
   return s.str();
@@ -168,15 +167,15 @@ std::string safeRateLines(const std::vector<MethodSummary>& ss, bool tilt) {
     for (const auto& [k, v] : by) {
       if (std::isfinite(v.value)) pts << a.px(k) + dx << "," << a.py(v.value) << " ";
     }
-    s << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << hexColour(m.method) << "\" points=\"" << pts.str() << "\"/>";
+    s << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << methodColourHex(m.method) << "\" points=\"" << pts.str() << "\"/>";
     for (const auto& [k, v] : by) {
       if (!std::isfinite(v.value)) continue;
-      s << "<circle cx=\"" << a.px(k) + dx << "\" cy=\"" << a.py(v.value) << "\" r=\"3.5\" fill=\"" << hexColour(m.method)
+      s << "<circle cx=\"" << a.px(k) + dx << "\" cy=\"" << a.py(v.value) << "\" r=\"3.5\" fill=\"" << methodColourHex(m.method)
         << "\"><title>" << esc(m.method) << ": " << fmt(v.value) << " (n=" << v.n << ")</title></circle>"
         << whisker(a, a.px(k) + dx, v);
     }
     names.push_back(m.method);
-    colours.push_back(hexColour(m.method));
+    colours.push_back(methodColourHex(m.method));
   }
   s << legend(a, names, colours) << "</svg>";
   return s.str();
@@ -200,10 +199,10 @@ std::string prFigure(const std::vector<MethodSummary>& ss) {
     std::ostringstream pts;
     pts << a.px(0) << "," << a.py(m.pr.front().precision) << " ";
     for (const PrPoint& p : m.pr) pts << a.px(p.recall) << "," << a.py(p.precision) << " ";
-    s << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << hexColour(m.method) << "\" points=\"" << pts.str()
+    s << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << methodColourHex(m.method) << "\" points=\"" << pts.str()
       << "\"><title>" << esc(m.method) << " AP " << fmt(m.ap.value) << "</title></polyline>";
     names.push_back(esc(m.method) + " (AP " + fmt(m.ap.value, 2) + ")");  // already HTML
-    colours.push_back(hexColour(m.method));
+    colours.push_back(methodColourHex(m.method));
   }
   if (names.empty()) s << "<text x=\"" << a.w / 2 << "\" y=\"" << a.h / 2 << "\" text-anchor=\"middle\">no method gave a decision map</text>";
   for (std::size_t i = 0; i < names.size(); ++i) {  // a column in the plot's lower left, where curves rarely go
@@ -240,14 +239,14 @@ std::string runtimeFigure(const std::vector<MethodSummary>& ss) {
     double x = 0;
     if (m.stages.empty()) {
       s << "<rect x=\"" << a.px(0) << "\" y=\"" << y << "\" width=\"" << a.px(m.ms_median) - a.px(0) << "\" height=\"24\" fill=\""
-        << hexColour(m.method) << "\"><title>" << esc(m.method) << " total " << fmt(m.ms_median, 2) << " ms</title></rect>";
+        << methodColourHex(m.method) << "\"><title>" << esc(m.method) << " total " << fmt(m.ms_median, 2) << " ms</title></rect>";
       continue;
     }
     for (std::size_t k = 0; k < m.stages.size(); ++k) {
       const double t = m.stages[k].second.first;
       if (!std::isfinite(t)) continue;
       s << "<rect x=\"" << a.px(x) << "\" y=\"" << y << "\" width=\"" << std::max(0.5, a.px(x + t) - a.px(x))
-        << "\" height=\"24\" fill=\"" << shades[k % 8] << "\" stroke=\"" << hexColour(m.method) << "\"><title>" << esc(m.method)
+        << "\" height=\"24\" fill=\"" << shades[k % 8] << "\" stroke=\"" << methodColourHex(m.method) << "\"><title>" << esc(m.method)
         << " " << esc(m.stages[k].first) << ": " << fmt(t, 2) << " ms</title></rect>";
       x += t;
     }
@@ -305,7 +304,7 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
   }
   h << ". autoland " << AUTOLAND_VERSION_STRING << " (" << esc(AUTOLAND_GIT_REVISION) << ").</p>";
   h << "<p>Methods: ";
-  for (const auto& m : r.methods) h << "<span class=sw style=\"background:" << hexColour(m) << "\"></span>" << esc(m) << " &nbsp; ";
+  for (const auto& m : r.methods) h << "<span class=sw style=\"background:" << methodColourHex(m) << "\"></span>" << esc(m) << " &nbsp; ";
   const TruthParams& t = job.truth;
   h << "</p><p>A site is <b>safe</b> when it lies on the top surface (within " << fmt(job.surface_tolerance_m, 2)
     << " m) of a ground-truth landable cell: over a footprint of radius " << fmt(t.uav_radius_m + t.margin_m, 2)
@@ -323,7 +322,7 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
        "<th>precision / recall at the method's threshold</th>"
        "<th>top-1 on debris</th><th>top-1 safe on debris</th><th>|z error| median / p95 (m)</th></tr>";
   for (const auto& s : r.summaries) {
-    h << "<tr><td><span class=sw style=\"background:" << hexColour(s.method) << "\"></span>" << esc(s.method) << "</td><td>"
+    h << "<tr><td><span class=sw style=\"background:" << methodColourHex(s.method) << "\"></span>" << esc(s.method) << "</td><td>"
       << s.frames << " (" << s.frames_without_sites << ")</td>" << cell(s.top1) << cell(s.top5) << cell(s.top10)
       << "<td>" << s.seq_top1.n + s.sequences_without_sites << " (" << s.sequences_without_sites << ")</td>"
       << cell(s.seq_top1) << cell(s.seq_top5)
