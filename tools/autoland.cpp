@@ -23,6 +23,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -32,8 +33,29 @@
 
 namespace {
 
+bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
+
+// The progress line of a long job, shown only when stderr is a terminal: redrawn in place, and ended
+// before anything else goes to stderr, an error included.
+bool progress_open = false;
+__attribute__((format(printf, 1, 2))) void showProgress(const char* format, ...) {
+  static const bool tty = stderrIsTerminal();
+  if (!tty) return;
+  std::fputc('\r', stderr);
+  va_list args;
+  va_start(args, format);
+  std::vfprintf(stderr, format, args);
+  va_end(args);
+  progress_open = true;
+}
+void endProgress() {
+  if (progress_open) std::fputc('\n', stderr);
+  progress_open = false;
+}
+
 // One line on stderr, whatever the message holds.
 int fail(const std::string& command, const std::string& message) {
+  endProgress();
   std::string line = message;
   for (char& c : line) {
     if (c == '\n' || c == '\r') c = ' ';
@@ -41,8 +63,6 @@ int fail(const std::string& command, const std::string& message) {
   std::cerr << "autoland " << command << ": error: " << line << "\n";
   return 1;
 }
-
-bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 struct DetectOptions {
   std::string method = "mittal";
@@ -88,12 +108,9 @@ int runDetect(const DetectOptions& o) {
   if (!o.remote_station.empty()) {
     job.remote_station_W = Eigen::Vector3d(o.remote_station[0], o.remote_station[1], o.remote_station[2]);
   }
-  const bool tty = stderrIsTerminal();
-  auto progress = [tty](const std::string& scene, int i, int n) {
-    if (tty) std::fprintf(stderr, "\r[detect] %s: frame %d/%d", scene.c_str(), i + 1, n);
-  };
+  auto progress = [](const std::string& scene, int i, int n) { showProgress("[detect] %s: frame %d/%d", scene.c_str(), i + 1, n); };
   const auto summaries = autoland::io::runDetectJob(job, progress);
-  if (tty) std::fprintf(stderr, "\n");
+  endProgress();
   for (const auto& s : summaries) {
     std::cout << "scene " << s.scene_id << ": " << s.frames << " frames, " << s.candidates << " candidates, "
               << s.sites << " sites, " << s.clusters << " clusters\n"
@@ -119,15 +136,22 @@ struct SceneOptions {
   std::string picture;
 };
 
+// "NAME=VALUE" of a repeatable flag; form names the expected shape in the error ("KEY=VALUE").
+std::pair<std::string, std::string> splitPair(const std::string& s, const char* flag, const char* form) {
+  const auto eq = s.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == s.size()) {
+    throw std::invalid_argument(std::string(flag) + " wants " + form + ", got '" + s + "'");
+  }
+  return {s.substr(0, eq), s.substr(eq + 1)};
+}
+
 int runSceneGenerate(const SceneOptions& o) {
   autoland::scenes::SceneParams p = autoland::scenes::SceneParams::forPreset(o.preset);
   p.seed = o.seed;
   if (o.size_given) p.size_m = o.size_m;
   if (o.damage_given) p.damage_ratio = o.damage_ratio;
   for (const std::string& kv : o.params) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw std::invalid_argument("--param wants KEY=VALUE, got '" + kv + "'");
-    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+    const auto [key, value] = splitPair(kv, "--param", "KEY=VALUE");
     if (key == "ramp_angles_deg") {
       p.ramp_angles_deg.clear();
       std::size_t start = 0;
@@ -197,19 +221,18 @@ int runRender(RenderOptions& o) {
   o.job.scene_dir = o.scene_dir;
   o.job.out = o.out;
   o.job.shard = autoland::datasets::ShardSpec::parse(o.shard);
-  const bool tty = stderrIsTerminal();
-  auto progress = [tty](std::size_t done, std::size_t total, double seconds) {
-    if (!tty || total == 0) return;
+  auto progress = [](std::size_t done, std::size_t total, double seconds) {
+    if (total == 0) return;
     const double rate = seconds > 0 ? done / seconds : 0.0;
     const int width = 30;
     const int filled = static_cast<int>(width * static_cast<double>(done) / total);
     const double eta = rate > 0 ? (total - done) / rate : 0.0;
-    std::fprintf(stderr, "\r[render] [%s%s] %zu/%zu views, %.1f views/s, ETA %02d:%02d", std::string(filled, '#').c_str(),
+    showProgress("[render] [%s%s] %zu/%zu views, %.1f views/s, ETA %02d:%02d", std::string(filled, '#').c_str(),
                  std::string(width - filled, '.').c_str(), done, total, rate, static_cast<int>(eta) / 60,
                  static_cast<int>(eta) % 60);
   };
   const auto s = autoland::datasets::runRenderJob(o.job, progress);
-  if (tty) std::fprintf(stderr, "\n");
+  endProgress();
   std::cout << "render " << s.scene_id << " (" << o.job.backend << ", shard " << o.shard << "): " << s.rendered
             << " views rendered, " << s.skipped << " already complete, " << s.planned << " in this shard, "
             << s.views_dropped << " dropped for clearance, " << s.positions_moved << " positions moved, "
@@ -239,14 +262,6 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 
-std::pair<std::string, std::string> splitPair(const std::string& s, const char* flag) {
-  const auto eq = s.find('=');
-  if (eq == std::string::npos || eq == 0 || eq + 1 == s.size()) {
-    throw std::invalid_argument(std::string(flag) + " '" + s + "' is not METHOD=VALUE");
-  }
-  return {s.substr(0, eq), s.substr(eq + 1)};
-}
-
 int runEval(EvalOptions& o) {
   auto& job = o.job;
   job.methods = splitList(o.methods);
@@ -263,32 +278,24 @@ int runEval(EvalOptions& o) {
     }
   };
   for (const auto& p : o.presets) {
-    const auto [m, v] = splitPair(p, "--preset");
+    const auto [m, v] = splitPair(p, "--preset", "METHOD=PRESET");
     listed(m);
     job.configs[m].preset = v;
   }
   for (const auto& p : o.params) {
-    const auto [m, v] = splitPair(p, "--params");
+    const auto [m, v] = splitPair(p, "--params", "METHOD=PARAMS.json");
     listed(m);
     job.configs[m].overrides = autoland::datasets::readParamsJson(v);
   }
   if (!o.model.empty()) job.configs["hinzmann"].files["model"] = o.model;
-  const bool tty = stderrIsTerminal();
   std::string last;
   auto progress = [&](const std::string& stage, int i, int n) {
-    if (!tty) return;
-    if (stage != last && !last.empty()) std::fprintf(stderr, "\n");
+    if (stage != last) endProgress();  // each stage keeps its own line
     last = stage;
-    std::fprintf(stderr, "\r[eval] %s %d/%d", stage.c_str(), i + 1, n);
+    showProgress("[eval] %s %d/%d", stage.c_str(), i + 1, n);
   };
-  autoland::eval::EvalResult r;
-  try {
-    r = autoland::eval::runEval(job, progress);
-  } catch (...) {
-    if (tty && !last.empty()) std::fprintf(stderr, "\n");  // the error gets a line of its own
-    throw;
-  }
-  if (tty) std::fprintf(stderr, "\n");
+  const auto r = autoland::eval::runEval(job, progress);
+  endProgress();
   for (const auto& s : r.summaries) {
     std::printf("%-9s %4d frames  top-1 safe %.3f [%.3f, %.3f]  top-5 %.3f  top-1 cluster %.3f  AP %.3f  %.2f ms/frame\n",
                 s.method.c_str(), s.frames, s.top1.value, s.top1.lo, s.top1.hi, s.top5.value, s.seq_top1.value, s.ap.value,
