@@ -78,6 +78,20 @@ fs::path insideScene(const fs::path& scene_dir, const std::string& rel, const st
   return scene_dir / p;
 }
 
+// A frame's file, present and of the size its manifest lists (when it lists one): a file cut short by a
+// killed write or a full disk is named here, before a decoder sees it.
+fs::path listedFile(const fs::path& scene_dir, const FileEntry& e, const std::string& frame_id, const char* what) {
+  const fs::path path = insideScene(scene_dir, e.path, "frame " + frame_id);
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw IoError(path.string() + ": " + what + " file is missing");
+  if (e.bytes > 0 && size != e.bytes) {
+    throw IoError(path.string() + ": " + std::to_string(size) + " bytes, frames.jsonl lists " + std::to_string(e.bytes) +
+                  " (cut short or changed)");
+  }
+  return path;
+}
+
 }  // namespace
 
 DatasetReader::DatasetReader(const fs::path& root) {
@@ -186,8 +200,7 @@ std::vector<FrameRecord> DatasetReader::frames(const std::string& scene_id) cons
 cv::Mat DatasetReader::loadDepth(const std::string& scene_id, const FrameRecord& frame) const {
   const bool exr = frame.files.count("depth") > 0;
   const FileEntry& e = exr ? frame.files.at("depth") : frame.files.at("depth_png");
-  const fs::path path = insideScene(sceneDir(scene_id), e.path, "frame " + frame.frame_id);
-  if (!fs::exists(path)) throw IoError(path.string() + ": depth file is missing");
+  const fs::path path = listedFile(sceneDir(scene_id), e, frame.frame_id, "depth");
   cv::Mat raw = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (raw.empty()) throw IoError(path.string() + ": cannot decode the depth image (corrupt or not an image)");
   cv::Mat depth;
@@ -210,7 +223,7 @@ cv::Mat DatasetReader::loadDepth(const std::string& scene_id, const FrameRecord&
 cv::Mat DatasetReader::loadRgb(const std::string& scene_id, const FrameRecord& frame) const {
   const auto it = frame.files.find("rgb");
   if (it == frame.files.end()) return {};
-  const fs::path path = insideScene(sceneDir(scene_id), it->second.path, "frame " + frame.frame_id);
+  const fs::path path = listedFile(sceneDir(scene_id), it->second, frame.frame_id, "RGB");
   cv::Mat bgr = cv::imread(path.string(), cv::IMREAD_COLOR);
   if (bgr.empty()) throw IoError(path.string() + ": cannot decode the RGB image");
   if (bgr.cols != info_.camera.width || bgr.rows != info_.camera.height) {
@@ -224,7 +237,7 @@ cv::Mat DatasetReader::loadRgb(const std::string& scene_id, const FrameRecord& f
 cv::Mat DatasetReader::loadSemantic(const std::string& scene_id, const FrameRecord& frame) const {
   const auto it = frame.files.find("semantic");
   if (it == frame.files.end()) return {};
-  const fs::path path = insideScene(sceneDir(scene_id), it->second.path, "frame " + frame.frame_id);
+  const fs::path path = listedFile(sceneDir(scene_id), it->second, frame.frame_id, "class");
   cv::Mat sem = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (sem.empty() || sem.type() != CV_8UC1) throw IoError(path.string() + ": cannot decode the class image (uint8, one channel)");
   if (sem.cols != info_.camera.width || sem.rows != info_.camera.height) throw IoError(path.string() + ": class image has the wrong size");
