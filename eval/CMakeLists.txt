@@ -9,5 +9,5 @@ target_link_libraries(autoland_eval PUBLIC autoland::scenes autoland::io
                       PRIVATE autoland::datasets TBB::tbb nlohmann_json::nlohmann_json OpenSSL::Crypto)
 if(AUTOLAND_BUILD_TESTS)
   autoland_add_test(NAME eval_test SOURCES test/truth_test.cpp test/metrics_test.cpp test/evaluate_test.cpp
-                    LIBS autoland::eval autoland::datasets autoland::baselines)
+                    LIBS autoland::eval autoland::datasets autoland::baselines nlohmann_json::nlohmann_json)
 endif()

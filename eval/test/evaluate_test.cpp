@@ -3,13 +3,17 @@
 #include <autoland/baselines/baselines.hpp>
 #include <autoland/datasets/render_job.hpp>
 #include <autoland/eval/evaluate.hpp>
+#include <autoland/io/dataset.hpp>
+#include <autoland/io/files.hpp>
 #include <autoland/scenes/scene.hpp>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include <unistd.h>
 
@@ -124,6 +128,70 @@ TEST(Evaluate, RefusesBeforeWriting) {
   job.resamples = 0;
   EXPECT_THROW(runEval(job), std::invalid_argument);
   EXPECT_FALSE(fs::exists(job.out));
+  fs::remove_all(dir);
+}
+
+// NaN and zero depth are invalid pixels: the evaluation runs, judges none of them, and no method's best
+// site lies in a hole. A depth file cut short stops it with the file's name, before any report is written.
+TEST(Evaluate, HolesInTheDepthAndACutFile) {
+  registerOnce();
+  const fs::path dir = renderFlatRoof("holes");
+  const io::DatasetReader reader(dir / "data");
+  {
+    io::DatasetWriter writer(dir / "holes", reader.info().camera, "evaluate_test", "{}");
+    writer.beginScene("flat", io::readTextFile(dir / "data" / "flat" / "scene.json"));
+    for (const io::FrameRecord& rec : reader.frames("flat")) {
+      io::FrameImages im;
+      im.depth_m = reader.loadDepth("flat", rec).clone();
+      im.depth_m(cv::Rect(100, 100, 200, 150)).setTo(std::numeric_limits<float>::quiet_NaN());
+      im.depth_m(cv::Rect(400, 260, 120, 120)).setTo(0.0f);
+      im.rgb = reader.loadRgb("flat", rec);
+      writer.writeFrame(rec, im);
+    }
+  }
+  EvalJob job;
+  job.dataset = dir / "holes";
+  job.scenes_dir = dir / "scenes";
+  job.out = dir / "out";
+  job.methods = {"mittal", "park", "forster"};
+  job.resamples = 50;
+  const EvalResult r = runEval(job);
+  ASSERT_EQ(r.frames.size(), 3u * 8u);
+  const cv::Rect nan_hole(100, 100, 200, 150), zero_hole(400, 260, 120, 120);
+  for (const std::string method : {"mittal", "park"}) {  // forster's sites come from its map, not pixels
+    const auto doc = nlohmann::json::parse(io::readTextFile(job.out / "sites" / method / "flat" / "sites.json"));
+    int best_sites = 0;
+    for (const auto& frame : doc.at("frames")) {
+      if (frame.at("candidates").empty()) continue;
+      const auto& best = frame.at("candidates")[0];
+      const cv::Point px(best.at("u").get<int>(), best.at("v").get<int>());
+      EXPECT_FALSE(nan_hole.contains(px) || zero_hole.contains(px)) << method << " picked a hole in " << frame.at("frame_id");
+      ++best_sites;
+    }
+    EXPECT_GT(best_sites, 0) << method;
+  }
+  for (const MethodSummary& s : r.summaries) {
+    EXPECT_EQ(s.frames, 8) << s.method;
+    EXPECT_GT(s.top1.n, 0) << s.method;
+  }
+  for (const FrameMetrics& f : r.frames) {
+    EXPECT_TRUE(std::isfinite(f.truth_share)) << f.frame_id;
+    if (f.has_map) {
+      EXPECT_FALSE(std::isnan(f.ap)) << f.method << " " << f.frame_id;
+    }
+  }
+  // Cut one depth file short, as a killed copy would.
+  const auto first = reader.frames("flat").front();
+  const fs::path depth = dir / "holes" / "flat" / first.files.at("depth").path;
+  fs::resize_file(depth, fs::file_size(depth) / 2);
+  try {
+    runEval(job);
+    FAIL() << "a cut depth file was read";
+  } catch (const io::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(depth.filename().string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cut short"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(job.out / "report.html"));  // the earlier run's report does not outlive a failed run
   fs::remove_all(dir);
 }
 

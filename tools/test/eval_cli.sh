@@ -58,6 +58,27 @@ else
   [[ $(grep -o '<img ' "$work/dom.html" | wc -l) -ge 4 ]] || fail "example pictures are missing"
 fi
 
+# A killed run never leaves a report that is not its own: the earlier one is gone or the new one is whole.
+"$bin" eval --dataset "$work/data" --methods mittal,park,forster,hinzmann --model "$work/model.yml" --resamples 200 \
+  --out "$work/report" >/dev/null 2>&1 &
+pid=$!
+sleep 1
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+if [[ ! -e "$work/report/report.html" ]] || grep -q '</html>' "$work/report/report.html"; then
+  pass "killed run: no stale or partial report"
+else
+  fail "killed run left a partial report"
+fi
+"$bin" eval --dataset "$work/data" --methods mittal --resamples 50 --out "$work/report" >/dev/null 2>&1 \
+  && grep -q '</html>' "$work/report/report.html" && pass "a run after the killed one completes" || fail "rerun after kill"
+cp -r "$work/data" "$work/cut"
+depth=$(ls "$work/cut/rubble-small/depth/"*.exr | head -n1)
+head -c 1000 "$depth" >"$depth.part" && mv "$depth.part" "$depth"
+one_line_error "a depth file cut short" "$bin" eval --dataset "$work/cut" --methods mittal --out "$work/x10"
+grep -q "$(basename "$depth")" "$work/err.txt" || fail "the error does not name the cut file"
+[[ -e "$work/x10/report.html" ]] && fail "a report was written despite the cut file"
+
 # Bad input: one line, non-zero, nothing written.
 one_line_error "no dataset" "$bin" eval --dataset "$work/none" --methods mittal --out "$work/x1"
 one_line_error "unknown method" "$bin" eval --dataset "$work/data" --methods mittal,magic --out "$work/x2"
