@@ -23,6 +23,10 @@ for m in mittal park forster hinzmann; do
     fail "detect $m"
   fi
 done
+# Without --save-costmaps too, hinzmann gets the frames' colour and uses its forest (not degraded).
+"$bin" detect --method hinzmann --model "$work/model.yml" --dataset "$work/data" --out "$work/det-plain" >/dev/null \
+  && grep -q '"degraded": 0' "$work/det-plain/city/sites.json" && pass "hinzmann uses its forest without pictures" \
+  || fail "hinzmann ran degraded without --save-costmaps"
 "$bin" dataset analytic --world flat-roof --out "$work/analytic" >/dev/null || fail "analytic dataset"
 if "$bin" tune --method park --dataset "$work/analytic" --out "$work/park.json" >"$work/out.txt"; then
   pass "tune park: $(cat "$work/out.txt")"

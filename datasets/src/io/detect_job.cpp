@@ -1,4 +1,3 @@
-#include <autoland/core/selection.hpp>
 #include <autoland/io/dataset.hpp>
 #include <autoland/io/detect_job.hpp>
 #include <autoland/io/pictures.hpp>
@@ -36,12 +35,7 @@ std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgre
     if (job.save_costmaps) ensureWritableDirectory(pictures);
 
     detector->reset();
-    SiteList sites(detector->siteListParams());
-    SitesDocument doc;
-    doc.method = detector->name();
-    doc.preset = job.config.preset;
-    doc.scene_id = scene;
-    doc.params = detector->params();
+    SequenceSites sequence(*detector, job.config.preset, scene);
     DetectSummary summary;
     summary.scene_id = scene;
     for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -52,11 +46,9 @@ std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgre
       frame.depth_m = reader.loadDepth(scene, rec);
       frame.camera = reader.info().camera;
       frame.T_W_C = rec.T_W_C;
-      if (job.save_costmaps) frame.rgb = reader.loadRgb(scene, rec);
+      frame.rgb = reader.loadRgb(scene, rec);  // a learned detector reads the texture (hinzmann)
       DetectorOutput out = detector->process(frame);
-      sites.add(out.candidates, static_cast<int>(i));
       summary.candidates += out.candidates.size();
-      doc.site_frame_ids.push_back(rec.frame_id);
       if (job.save_costmaps) {
         for (const NamedMap& m : out.maps) {
           writePng(pictures / (rec.frame_id + "_" + m.name + ".png"), colourizeMap(m.map, out.valid));
@@ -64,21 +56,13 @@ std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgre
         writePng(pictures / (rec.frame_id + "_candidates.png"),
                  drawCandidates(frame.rgb, frame.depth_m, frame.camera, out.candidates, detector->uavRadius()));
       }
-      doc.frames.push_back({rec.frame_id, std::move(out.candidates)});
+      sequence.add(rec.frame_id, std::move(out.candidates));
     }
-    doc.sites = &sites;
-    doc.clusters = sites.clusters();
-    doc.dropped_candidates = sites.droppedCount();
-    doc.low_battery = chooseLowBattery(doc.clusters);
-    if (job.remote_station_W) {
-      doc.remote_station_W = job.remote_station_W;
-      doc.lost_link_min_score = min_safe;
-      doc.lost_link = chooseLostLink(doc.clusters, *job.remote_station_W, min_safe);
-    }
+    const SitesDocument& doc = sequence.finish(job.remote_station_W, min_safe);
     summary.sites_json = scene_out / "sites.json";
     writeFileAtomic(summary.sites_json, sitesToJson(doc));
     summary.frames = static_cast<int>(frames.size());
-    summary.sites = sites.size();
+    summary.sites = sequence.sites().size();
     summary.clusters = doc.clusters.size();
     if (job.save_costmaps) summary.pictures_dir = pictures;
     summaries.push_back(summary);

@@ -1,3 +1,4 @@
+#include <autoland/core/selection.hpp>
 #include <autoland/io/sites_json.hpp>
 
 #include <nlohmann/json.hpp>
@@ -62,6 +63,33 @@ std::string sitesToJson(const SitesDocument& doc) {
   }
   j["selection"] = sel;
   return j.dump(1) + "\n";
+}
+
+SequenceSites::SequenceSites(const Detector& detector, const std::string& preset, const std::string& scene_id)
+    : detector_(&detector), sites_(detector.siteListParams()) {
+  doc_.method = detector.name();
+  doc_.preset = preset;
+  doc_.scene_id = scene_id;
+}
+
+void SequenceSites::add(const std::string& frame_id, std::vector<Candidate> candidates) {
+  sites_.add(candidates, static_cast<int>(doc_.frames.size()));
+  doc_.site_frame_ids.push_back(frame_id);
+  doc_.frames.push_back({frame_id, std::move(candidates)});
+}
+
+const SitesDocument& SequenceSites::finish(const std::optional<Eigen::Vector3d>& remote_station_W, double min_safe) {
+  doc_.params = detector_->params();
+  doc_.sites = &sites_;
+  doc_.clusters = sites_.clusters();
+  doc_.dropped_candidates = sites_.droppedCount();
+  doc_.low_battery = chooseLowBattery(doc_.clusters);
+  if (remote_station_W) {
+    doc_.remote_station_W = remote_station_W;
+    doc_.lost_link_min_score = min_safe;
+    doc_.lost_link = chooseLostLink(doc_.clusters, *remote_station_W, min_safe);
+  }
+  return doc_;
 }
 
 }  // namespace autoland::io

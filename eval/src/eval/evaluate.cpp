@@ -1,5 +1,4 @@
 #include <autoland/core/check.hpp>
-#include <autoland/core/site_list.hpp>
 #include <autoland/eval/evaluate.hpp>
 #include <autoland/io/dataset.hpp>
 #include <autoland/io/pictures.hpp>
@@ -271,16 +270,11 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
     if (progress) progress("truth " + scene, 0, 1);
     const LandabilityMap truth = computeLandability(scenes::readScenePly(meshes[scene]), job.truth);
     writeLandability(truth, job.out / "truth" / scene);
-    std::vector<SiteList> lists;
-    std::vector<io::SitesDocument> docs(detectors.size());
+    std::vector<io::SequenceSites> sequences;
     for (std::size_t d = 0; d < detectors.size(); ++d) {
       detectors[d]->reset();
-      lists.emplace_back(detectors[d]->siteListParams());
-      docs[d].method = detectors[d]->name();
       const auto it = job.configs.find(job.methods[d]);
-      docs[d].preset = it == job.configs.end() ? std::string() : it->second.preset;
-      docs[d].scene_id = scene;
-      docs[d].params = detectors[d]->params();
+      sequences.emplace_back(*detectors[d], it == job.configs.end() ? std::string() : it->second.preset, scene);
     }
     for (std::size_t i = 0; i < frames.size(); ++i) {
       if (progress) progress("detect " + scene, static_cast<int>(i), static_cast<int>(frames.size()));
@@ -342,16 +336,11 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
             markSite(marked, out.candidates.front(), rec.T_W_C, camera, detectors[d]->uavRadius(), fm.method);
           }
           const cv::Mat valid = out.valid.empty() ? cv::Mat(frame.depth_m > 0) : out.valid;
-          if (fm.method == "mittal") {
-            for (const NamedMap& nm : out.maps) example.maps.push_back({"mittal " + nm.name, encodeJpeg(io::colourizeMap(nm.map, valid))});
-          } else if (fm.has_map) {
-            const NamedMap& nm = out.maps[out.decision_map];
+          for (const NamedMap& nm : out.maps) {
             example.maps.push_back({fm.method + " " + nm.name, encodeJpeg(io::colourizeMap(nm.map, valid))});
           }
         }
-        lists[d].add(out.candidates, static_cast<int>(i));
-        docs[d].site_frame_ids.push_back(rec.frame_id);
-        docs[d].frames.push_back({rec.frame_id, std::move(out.candidates)});
+        sequences[d].add(rec.frame_id, std::move(out.candidates));
         result.frames.push_back(std::move(fm));
       }
       if (is_example) {
@@ -363,20 +352,18 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
       SequenceMetrics q;
       q.scene = scene;
       q.method = job.methods[d];
-      docs[d].sites = &lists[d];
-      docs[d].clusters = lists[d].clusters();
-      docs[d].dropped_candidates = lists[d].droppedCount();
+      const io::SitesDocument& doc = sequences[d].finish();
       std::vector<SiteTruth> judged_clusters;
-      for (const Cluster& c : docs[d].clusters) judged_clusters.push_back(judgeSite(truth, c.p_W, job.surface_tolerance_m));
+      for (const Cluster& c : doc.clusters) judged_clusters.push_back(judgeSite(truth, c.p_W, job.surface_tolerance_m));
       const std::vector<bool> safe = safeFlags(judged_clusters);
-      q.clusters = static_cast<int>(docs[d].clusters.size());
+      q.clusters = static_cast<int>(doc.clusters.size());
       q.top1 = topKRate(safe, 1);
       q.top5 = topKRate(safe, 5);
       q.top10 = topKRate(safe, 10);
       if (!judged_clusters.empty()) q.top1_debris = judged_clusters[0].debris ? 1.0 : 0.0;
       q.sites_json = job.out / "sites" / q.method / scene / "sites.json";
       io::ensureWritableDirectory(q.sites_json.parent_path());
-      io::writeFileAtomic(q.sites_json, io::sitesToJson(docs[d]));
+      io::writeFileAtomic(q.sites_json, io::sitesToJson(doc));
       result.sequences.push_back(std::move(q));
     }
   }

@@ -37,4 +37,25 @@ struct SitesDocument {
 
 std::string sitesToJson(const SitesDocument& doc);
 
+// One detector's sequence on one scene as sites.json holds it, built frame by frame: the candidates of
+// each frame in order, the global site list, and at the end its clusters and the landing choices. What
+// `autoland detect` and `autoland eval` both write.
+class SequenceSites {
+ public:
+  SequenceSites(const Detector& detector, const std::string& preset, const std::string& scene_id);
+  // The next frame's candidates (best first).
+  void add(const std::string& frame_id, std::vector<Candidate> candidates);
+  // The detector's parameters as they stand after the sequence (a detector may report state, such as
+  // hinzmann's "degraded"), the clusters, the low-battery choice and, with a remote station, the lost-link
+  // choice among clusters scoring at least min_safe. The document refers to this object's site list.
+  const SitesDocument& finish(const std::optional<Eigen::Vector3d>& remote_station_W = std::nullopt,
+                              double min_safe = 0.0);
+  const SiteList& sites() const { return sites_; }
+
+ private:
+  const Detector* detector_;
+  SiteList sites_;
+  SitesDocument doc_;
+};
+
 }  // namespace autoland::io
