@@ -1,6 +1,7 @@
 // autoland: one program, one subcommand per job (docs/conventions.md, "Command line"). Each subcommand
 // parses its flags and calls the libraries; no algorithm lives here.
 #include <autoland/config.hpp>
+#include <autoland/core/check.hpp>
 #include <autoland/core/detector.hpp>
 #include <autoland/io/analytic_dataset.hpp>
 #include <autoland/io/dataset.hpp>
@@ -25,6 +26,7 @@
 #include <algorithm>
 #include <cstdarg>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -542,7 +544,8 @@ int main(int argc, char** argv) {
     if (preview->parsed()) return runScenePreview(so);
     if (render->parsed()) return runRender(ro);
     if (regress->parsed()) {
-      if (!(rtol.position_m > 0) || !(rtol.score >= 0)) throw std::invalid_argument("tolerances must be positive");
+      autoland::checkPositive("eval regress", "--position-tol", rtol.position_m);
+      autoland::checkRange("eval regress", "--score-tol", rtol.score, 0, std::numeric_limits<double>::infinity());
       return runRegress(golden, regress_sites, regress_update, *regress, rtol);
     }
     if (eval->parsed() && !truth->parsed()) {

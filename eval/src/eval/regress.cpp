@@ -1,3 +1,4 @@
+#include <autoland/core/check.hpp>
 #include <autoland/eval/regress.hpp>
 #include <autoland/io/files.hpp>
 
@@ -5,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 namespace autoland::eval {
@@ -77,9 +79,9 @@ Golden readGolden(const fs::path& path) {
     g.tolerance.position_m = t.at("position_m").get<double>();
     g.tolerance.score = t.at("score").get<double>();
     g.tolerance.match_m = t.at("match_m").get<double>();
-    if (!(g.tolerance.position_m > 0) || !(g.tolerance.score >= 0) || !(g.tolerance.match_m > 0)) {
-      throw std::invalid_argument("tolerance: position_m and match_m must be > 0 and score >= 0");
-    }
+    checkPositive("tolerance", "position_m", g.tolerance.position_m);
+    checkRange("tolerance", "score", g.tolerance.score, 0, std::numeric_limits<double>::infinity());
+    checkPositive("tolerance", "match_m", g.tolerance.match_m);
     for (const auto& s : j.at("sets")) g.sets.push_back(setOf(s));
   } catch (const std::exception& e) {
     throw io::IoError(path.string() + ": " + e.what());
