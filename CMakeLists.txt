@@ -32,11 +32,21 @@ if(AUTOLAND_SANITIZE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-if(AUTOLAND_BUILD_EVAL AND NOT AUTOLAND_BUILD_SCENES)
-  message(FATAL_ERROR "AUTOLAND_BUILD_EVAL needs AUTOLAND_BUILD_SCENES")
+# What needs what (docs/architecture.md): the evaluation judges on the scenes' meshes with the renderer;
+# the renderer (part of datasets/) needs the scenes; the tools need the dataset formats.
+if(AUTOLAND_BUILD_EVAL AND NOT (AUTOLAND_BUILD_SCENES AND AUTOLAND_BUILD_DATASETS))
+  message(FATAL_ERROR "AUTOLAND_BUILD_EVAL needs AUTOLAND_BUILD_SCENES and AUTOLAND_BUILD_DATASETS")
 endif()
-if((AUTOLAND_BUILD_TOOLS OR AUTOLAND_BUILD_SCENES) AND NOT AUTOLAND_BUILD_DATASETS)
-  message(FATAL_ERROR "AUTOLAND_BUILD_TOOLS and AUTOLAND_BUILD_SCENES need AUTOLAND_BUILD_DATASETS")
+if(AUTOLAND_BUILD_SCENES AND NOT AUTOLAND_BUILD_DATASETS)
+  message(FATAL_ERROR "AUTOLAND_BUILD_SCENES needs AUTOLAND_BUILD_DATASETS (the renderer writes datasets)")
+endif()
+if(AUTOLAND_BUILD_TOOLS AND NOT AUTOLAND_BUILD_DATASETS)
+  message(FATAL_ERROR "AUTOLAND_BUILD_TOOLS needs AUTOLAND_BUILD_DATASETS")
+endif()
+# JSON files are read and written by everything above the core.
+set(AUTOLAND_NEED_JSON OFF)
+if(AUTOLAND_BUILD_DATASETS OR AUTOLAND_BUILD_SCENES)
+  set(AUTOLAND_NEED_JSON ON)
 endif()
 
 # Core dependencies: what flies.

@@ -1,56 +1,55 @@
-# datasets/: the dataset format's reader and writer, pictures, and the detect job (autoland::io).
-# Later: the Embree renderer and the EGL backend.
+# datasets/: two parts (docs/architecture.md).
+#   autoland::io        the file formats: the dataset's reader and writer, verify and merge, sites.json,
+#                       PARAMS.json, pictures, hashes
+#   autoland::datasets  the renderers (Embree, EGL), the sweep and the resumable, shardable render job
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
-find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED)
 
 autoland_add_library(io SOURCES
-  src/io/analytic_dataset.cpp
   src/io/dataset.cpp
-  src/io/detect_job.cpp
-  src/io/files.cpp
+  src/io/hash.cpp
+  src/io/params_file.cpp
   src/io/pictures.cpp
   src/io/sites_json.cpp
+  src/io/verify.cpp
 )
 target_link_libraries(autoland_io
-  PUBLIC autoland::core autoland::sim opencv_imgcodecs
-  PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto)
+  PUBLIC autoland::core opencv_imgcodecs
+  PRIVATE autoland::json OpenSSL::Crypto)
 
 include(GNUInstallDirs)
-install(TARGETS autoland_io EXPORT autoland_io
+install(TARGETS autoland_io autoland_json EXPORT autoland_io
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/autoland DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT autoland_io NAMESPACE autoland:: FILE autoland_ioTargets.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autoland)
 
-# autoland::datasets: the renderers (Embree, EGL), the sweep, the render job and verify.
+# The renderer needs the scenes it renders.
 if(AUTOLAND_BUILD_SCENES)
   find_package(embree 3 REQUIRED)
   find_package(TBB REQUIRED)
   find_package(OpenGL REQUIRED COMPONENTS EGL)
   find_library(AUTOLAND_GLESV2_LIBRARY GLESv2 REQUIRED)
   autoland_add_library(datasets SOURCES
-    src/datasets/baseline_jobs.cpp
     src/datasets/egl_renderer.cpp
-    src/datasets/plan_job.cpp
     src/datasets/embree_renderer.cpp
     src/datasets/render_job.cpp
-    src/datasets/verify.cpp
   )
   target_link_libraries(autoland_datasets
-    PUBLIC autoland::io autoland::scenes autoland::baselines autoland::plan
-    PRIVATE embree TBB::tbb OpenGL::EGL ${AUTOLAND_GLESV2_LIBRARY} nlohmann_json::nlohmann_json)
+    PUBLIC autoland::io autoland::scenes
+    PRIVATE embree TBB::tbb OpenGL::EGL ${AUTOLAND_GLESV2_LIBRARY} autoland::json)
   if(AUTOLAND_BUILD_TESTS)
     autoland_add_test(NAME render_test SOURCES test/render_test.cpp
-      LIBS autoland::datasets nlohmann_json::nlohmann_json)
+      LIBS autoland::datasets autoland::json)
   endif()
   if(AUTOLAND_BUILD_BENCHMARKS)
     autoland_add_benchmark(NAME render_bench SOURCES bench/render_bench.cpp LIBS autoland::datasets)
   endif()
 endif()
 
-if(AUTOLAND_BUILD_TESTS)
+if(AUTOLAND_BUILD_TESTS AND AUTOLAND_BUILD_TOOLS)
+  # The reader is tested on datasets that the analytic and detect jobs (tools/jobs) write.
   autoland_add_test(NAME io_test SOURCES test/dataset_test.cpp
-    LIBS autoland::io autoland::sim nlohmann_json::nlohmann_json)
+    LIBS autoland::io autoland::jobs autoland::sim autoland::json)
 endif()

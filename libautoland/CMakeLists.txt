@@ -1,6 +1,20 @@
-# libautoland: the library that also flies.
-#   autoland::core  detector, costmaps, site list, selection (OpenCV core+imgproc, Eigen, nanoflann)
-#   autoland::sim   analytic worlds ray cast exactly, for tests and small reproducible sequences
+# libautoland: the library that also flies, bottom to top (docs/architecture.md).
+#   autoland::base       errors, crash-safe files, the seeded RNG, range checks, typed parameter tables
+#   autoland::json       reading JSON files with format and version checks (nlohmann-json); not onboard
+#   autoland::core       detector, costmaps, site list, selection (OpenCV core+imgproc, Eigen, nanoflann)
+#   autoland::sim        analytic worlds ray cast exactly, for tests and small reproducible sequences
+#   autoland::baselines  Park, Forster, Hinzmann behind the detector interface
+#   autoland::plan       OctoMap occupancy, RRT* (OMPL), minimum-snap trajectories (NLopt)
+#   autoland::detectors  the process-wide registry with every detector of this build
+
+autoland_add_library(base SOURCES src/base/files.cpp src/base/params.cpp src/base/rng.cpp)
+target_compile_features(autoland_base PUBLIC cxx_std_17)
+
+if(AUTOLAND_NEED_JSON)
+  find_package(nlohmann_json 3 REQUIRED)
+  autoland_add_library(json SOURCES src/base/json_file.cpp)
+  target_link_libraries(autoland_json PUBLIC autoland::base nlohmann_json::nlohmann_json)
+endif()
 
 autoland_add_library(core SOURCES
   src/core/camera.cpp
@@ -8,15 +22,15 @@ autoland_add_library(core SOURCES
   src/core/depth.cpp
   src/core/detector.cpp
   src/core/mittal_detector.cpp
+  src/core/nms.cpp
   src/core/pose.cpp
   src/core/selection.cpp
   src/core/site_list.cpp
 )
 target_include_directories(autoland_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_link_libraries(autoland_core
-  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
+  PUBLIC autoland::base Eigen3::Eigen opencv_core opencv_imgproc
   PRIVATE nanoflann::nanoflann)
-target_compile_features(autoland_core PUBLIC cxx_std_17)
 
 autoland_add_library(sim SOURCES src/sim/analytic_world.cpp)
 target_link_libraries(autoland_sim PUBLIC autoland_core)
@@ -33,6 +47,12 @@ if(AUTOLAND_BUILD_BASELINES)
   target_link_libraries(autoland_baselines PUBLIC autoland_core PRIVATE opencv_ml opencv_imgproc)
 endif()
 
+autoland_add_library(detectors SOURCES src/detectors/all.cpp)
+target_link_libraries(autoland_detectors PUBLIC autoland::core)
+if(AUTOLAND_BUILD_BASELINES)
+  target_link_libraries(autoland_detectors PRIVATE autoland::baselines)
+endif()
+
 # autoland::plan: OctoMap occupancy, RRT* (OMPL), minimum-snap trajectories with NLopt time allocation.
 if(AUTOLAND_BUILD_PLAN)
   find_package(octomap REQUIRED)
@@ -44,7 +64,7 @@ if(AUTOLAND_BUILD_PLAN)
 endif()
 
 include(GNUInstallDirs)
-install(TARGETS autoland_core autoland_sim EXPORT autoland_core
+install(TARGETS autoland_base autoland_core autoland_sim EXPORT autoland_core
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/autoland DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,26 +1,26 @@
 # scenes/: procedural collapsed-city scenes (autoland::scenes): CGAL for hulls, booleans and PLY,
-# assimp for glTF export and users' meshes.
+# assimp for glTF export and users' meshes. Below the dataset formats: it needs only the base.
 find_package(CGAL 5 REQUIRED)
 find_package(assimp 5 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 
 autoland_add_library(scenes SOURCES
   src/scenes/cgal_ops.cpp
   src/scenes/generator.cpp
   src/scenes/import.cpp
   src/scenes/preview.cpp
+  src/scenes/recipe.cpp
   src/scenes/scene.cpp
   src/scenes/scene_io.cpp
   src/scenes/trimesh.cpp
 )
 target_link_libraries(autoland_scenes
-  PUBLIC autoland::core autoland::sim autoland::io opencv_imgproc
-  PRIVATE CGAL::CGAL assimp::assimp nlohmann_json::nlohmann_json)
+  PUBLIC autoland::core opencv_imgproc
+  PRIVATE autoland::json CGAL::CGAL assimp::assimp)
 # CGAL's headers are heavy: no -Wpedantic noise from them, and less optimisation than -O3 to keep the
 # build inside CI's limits.
 set_source_files_properties(src/scenes/cgal_ops.cpp src/scenes/scene_io.cpp PROPERTIES COMPILE_OPTIONS "-O2;-w")
 
 if(AUTOLAND_BUILD_TESTS)
   autoland_add_test(NAME scenes_test SOURCES test/scene_test.cpp
-    LIBS autoland::scenes nlohmann_json::nlohmann_json)
+    LIBS autoland::scenes autoland::io autoland::json)
 endif()

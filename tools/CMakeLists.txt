@@ -1,10 +1,57 @@
-# The autoland program: one subcommand per job, each a thin layer over the libraries.
+# tools/: the autoland program (docs/architecture.md).
+#   autoland::jobs  one library call per job (detect, dataset analytic, plan, train, tune), each built
+#                   when the parts it needs are
+#   autoland        the command line: a table of subcommands, one source file each, thin over the jobs
+#                   and the libraries
 find_package(CLI11 REQUIRED)
-add_executable(autoland autoland.cpp)
-target_link_libraries(autoland PRIVATE autoland::io autoland::baselines CLI11::CLI11)
-if(TARGET autoland_scenes)
-  target_link_libraries(autoland PRIVATE autoland::scenes autoland::datasets autoland::eval)
+
+set(_jobs src/detect.cpp src/analytic.cpp)
+set(_cli cli/main.cpp cli/common.cpp cli/detect.cpp cli/dataset.cpp)
+set(_subcommands "detect;dataset analytic;dataset verify;dataset merge")
+if(AUTOLAND_BUILD_PLAN)
+  list(APPEND _jobs src/plan.cpp)
+  list(APPEND _cli cli/plan.cpp)
+  list(APPEND _subcommands "plan")
 endif()
+if(AUTOLAND_BUILD_BASELINES)
+  list(APPEND _jobs src/train.cpp)
+  list(APPEND _cli cli/train.cpp)
+  list(APPEND _subcommands "train hinzmann")
+endif()
+if(AUTOLAND_BUILD_SCENES)
+  list(APPEND _cli cli/scene.cpp cli/render.cpp)
+  list(APPEND _subcommands "scene generate;scene import;scene preview;render")
+endif()
+if(AUTOLAND_BUILD_EVAL)
+  list(APPEND _jobs src/tune.cpp)
+  list(APPEND _cli cli/eval.cpp cli/tune.cpp)
+  list(APPEND _subcommands "eval;eval truth;eval regress;tune")
+endif()
+list(JOIN _subcommands ", " _subcommand_text)
+message(STATUS "autoland subcommands: ${_subcommand_text}")
+
+list(TRANSFORM _jobs PREPEND jobs/)
+add_library(autoland_jobs ${_jobs})
+add_library(autoland::jobs ALIAS autoland_jobs)
+target_include_directories(autoland_jobs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/jobs/include)
+target_link_libraries(autoland_jobs PUBLIC autoland::io autoland::detectors PRIVATE autoland::sim autoland::json)
+if(AUTOLAND_BUILD_PLAN)
+  target_link_libraries(autoland_jobs PUBLIC autoland::plan)
+endif()
+if(AUTOLAND_BUILD_BASELINES)
+  target_link_libraries(autoland_jobs PRIVATE autoland::baselines)
+endif()
+if(AUTOLAND_BUILD_EVAL)
+  target_link_libraries(autoland_jobs PUBLIC autoland::eval PRIVATE autoland::scenes)
+endif()
+
+add_executable(autoland ${_cli})
+target_link_libraries(autoland PRIVATE autoland::jobs autoland::detectors CLI11::CLI11)
+if(AUTOLAND_BUILD_SCENES)
+  target_link_libraries(autoland PRIVATE autoland::scenes autoland::datasets)
+endif()
+# CLI11 is header-only and heavy: parsed once for all the subcommands' files.
+target_precompile_headers(autoland PRIVATE <CLI/CLI.hpp>)
 install(TARGETS autoland RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(AUTOLAND_BUILD_TESTS)

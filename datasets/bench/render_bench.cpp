@@ -60,7 +60,7 @@ BENCHMARK(BM_PrimaryRays_Single_OneCore)->Unit(benchmark::kMillisecond)->UseReal
 // All modalities (RGB with shadow rays, depth, normals, classes, instances), views in parallel on every core.
 void BM_Views_AllModalities_NoEncoding(benchmark::State& state) {
   const auto vs = views();
-  std::vector<RenderedFrame> frames(vs.size());
+  std::vector<FrameImages> frames(vs.size());
   for (auto _ : state) {
     tbb::parallel_for(std::size_t(0), vs.size(), [&](std::size_t i) { renderer().render(kCam, vs[i], frames[i]); });
   }
@@ -75,13 +75,12 @@ void BM_Views_AllModalities_WithEncoding(benchmark::State& state) {
   double bytes = 0;
   for (auto _ : state) {
     tbb::parallel_for(std::size_t(0), vs.size(), [&](std::size_t i) {
-      RenderedFrame f;
+      FrameImages f;
       renderer().render(kCam, vs[i], f);
       io::FrameRecord rec;
       rec.frame_id = "bench";
       rec.T_W_C = vs[i];
-      io::FrameImages img{f.rgb, f.depth_m, f.normals_C, f.semantic, f.instance};
-      enc[i] = io::encodeFrame(rec, img);
+      enc[i] = io::encodeFrame(rec, f);
     });
   }
   for (const auto& e : enc) {

@@ -1,8 +1,9 @@
 #include <autoland/core/pose.hpp>
-#include <autoland/io/analytic_dataset.hpp>
+#include <autoland/jobs/analytic.hpp>
 #include <autoland/io/dataset.hpp>
-#include <autoland/io/detect_job.hpp>
-#include <autoland/io/files.hpp>
+#include <autoland/io/hash.hpp>
+#include <autoland/jobs/detect.hpp>
+#include <autoland/base/files.hpp>
 #include <autoland/sim/analytic_world.hpp>
 
 #include <gtest/gtest.h>
@@ -33,10 +34,10 @@ TEST(Sha256, KnownVector) {
 
 TEST(Dataset, AnalyticDatasetRoundTripsExactly) {
   const fs::path root = scratch("ramps");
-  AnalyticDatasetJob job;
+  jobs::AnalyticDatasetJob job;
   job.world = "ramps";
   job.out = root;
-  const int n = writeAnalyticDataset(job);
+  const int n = jobs::writeAnalyticDataset(job);
   ASSERT_EQ(n, 4);
   const DatasetReader reader(root);
   ASSERT_EQ(reader.info().scenes.size(), 1u);
@@ -53,7 +54,7 @@ TEST(Dataset, AnalyticDatasetRoundTripsExactly) {
       EXPECT_EQ(sha256OfFile(p), f.files.at(m).sha256);
     }
     const cv::Mat depth = reader.loadDepth(scene, f);
-    const sim::RenderedView view = world.render(reader.info().camera, f.T_W_C);
+    const FrameImages view = world.render(reader.info().camera, f.T_W_C);
     EXPECT_EQ(cv::norm(depth, view.depth_m, cv::NORM_INF), 0.0) << "EXR depth must be exact";
     // The pose in the file is the mount's pose.
     const Eigen::Isometry3d T = cameraPoseFromMount({f.x_m, f.y_m, f.height_m}, degToRad(f.tilt_deg), degToRad(f.pan_deg));
@@ -74,18 +75,18 @@ TEST(Dataset, AnalyticDatasetRoundTripsExactly) {
 }
 
 TEST(Dataset, SameWorldAndSeedGiveTheSameBytes) {
-  AnalyticDatasetJob a, b;
+  jobs::AnalyticDatasetJob a, b;
   a.world = b.world = "flat-roof";
   a.out = scratch("det_a");
   b.out = scratch("det_b");
-  writeAnalyticDataset(a);
-  writeAnalyticDataset(b);
+  jobs::writeAnalyticDataset(a);
+  jobs::writeAnalyticDataset(b);
   EXPECT_EQ(readTextFile(a.out / "analytic-flat-roof" / "frames.jsonl"),
             readTextFile(b.out / "analytic-flat-roof" / "frames.jsonl"));
-  AnalyticDatasetJob c = a;
+  jobs::AnalyticDatasetJob c = a;
   c.seed = 2;
   c.out = scratch("det_c");
-  writeAnalyticDataset(c);
+  jobs::writeAnalyticDataset(c);
   EXPECT_NE(readTextFile(a.out / "analytic-flat-roof" / "frames.jsonl"),
             readTextFile(c.out / "analytic-flat-roof" / "frames.jsonl"));
 }
@@ -135,15 +136,15 @@ TEST(Dataset, MalformedManifestsNameTheFileAndTheProblem) {
 
 TEST(DetectJob, WritesSitesJsonWithTheConventionsKeys) {
   const fs::path root = scratch("flat");
-  AnalyticDatasetJob job;
+  jobs::AnalyticDatasetJob job;
   job.world = "flat-roof";
   job.out = root;
-  writeAnalyticDataset(job);
-  DetectJob d;
+  jobs::writeAnalyticDataset(job);
+  jobs::DetectJob d;
   d.dataset = root;
   d.out = scratch("flat_out");
   d.remote_station_W = Eigen::Vector3d(0, 0, 0);
-  const auto summaries = runDetectJob(d);
+  const auto summaries = jobs::runDetectJob(d);
   ASSERT_EQ(summaries.size(), 1u);
   const auto j = nlohmann::json::parse(readTextFile(summaries[0].sites_json));
   EXPECT_EQ(j.at("method"), "mittal");

@@ -2,7 +2,7 @@
 #include <autoland/datasets/render_job.hpp>
 #include <autoland/datasets/renderer.hpp>
 #include <autoland/io/dataset.hpp>
-#include <autoland/io/files.hpp>
+#include <autoland/base/files.hpp>
 #include <autoland/scenes/scene.hpp>
 
 #include <gtest/gtest.h>
@@ -29,7 +29,7 @@ scenes::Scene analytic(const std::string& preset) { return scenes::generateScene
 TEST(Embree, PlaneAtKnownHeightGivesExactDepthAndNormals) {
   const scenes::Scene s = analytic("test-flat");  // ground z = 0, roof 10 m square, 6 m high at the origin
   const EmbreeRenderer r(s, {}, LightSettings());
-  RenderedFrame f;
+  FrameImages f;
   r.render(kCam, cameraPoseFromMount({-12.0, 0.0, 9.0}, 0.0, 0.0), f);  // ground only: 9 m below
   int checked = 0;
   for (int v = 0; v < kCam.height; v += 7) {
@@ -50,7 +50,7 @@ TEST(Embree, PlaneAtKnownHeightGivesExactDepthAndNormals) {
 TEST(Embree, BoxOfAKnownClassGivesExactClassesAndDepth) {
   const scenes::Scene s = analytic("test-flat");
   const EmbreeRenderer r(s, {}, LightSettings());
-  RenderedFrame f;
+  FrameImages f;
   r.render(kCam, cameraPoseFromMount({0.0, 0.0, 16.0}, 0.0, 0.0), f);
   // The roof (x, y in [-5, 5]) is 10 m below: it spans +-320 * 5 / 10 = 160 px around the centre.
   for (int v = 240 - 150; v <= 240 + 150; v += 10) {
@@ -72,7 +72,7 @@ TEST(Embree, RampNormalAngleWithinATenthOfADegree) {
   for (std::size_t i = 0; i < n; ++i) {
     const double y = (static_cast<double>(i) - 0.5 * (n - 1)) * 9.0;
     const Eigen::Isometry3d T = cameraPoseFromMount({0.0, y, 10.0}, 0.0, 0.0);
-    RenderedFrame f;
+    FrameImages f;
     r.render(kCam, T, f);
     const cv::Vec3f nc = f.normals_C.at<cv::Vec3f>(240, 320);
     const Eigen::Vector3d nw = T.linear() * Eigen::Vector3d(nc[0], nc[1], nc[2]);
@@ -144,14 +144,14 @@ TEST(RenderJob, DeterministicAndVerified) {
   const RenderSummary sa = runRenderJob(smallJob(a));
   runRenderJob(smallJob(b));
   EXPECT_EQ(sa.rendered, 8u);
-  EXPECT_EQ(io::readTextFile(a / "small" / "frames.jsonl"), io::readTextFile(b / "small" / "frames.jsonl"));
-  EXPECT_EQ(io::readTextFile(a / "dataset.json"), io::readTextFile(b / "dataset.json"));
-  EXPECT_TRUE(verifyDataset(a).empty());
+  EXPECT_EQ(readTextFile(a / "small" / "frames.jsonl"), readTextFile(b / "small" / "frames.jsonl"));
+  EXPECT_EQ(readTextFile(a / "dataset.json"), readTextFile(b / "dataset.json"));
+  EXPECT_TRUE(io::verifyDataset(a).empty());
   // Re-running skips every frame and changes nothing.
   const RenderSummary again = runRenderJob(smallJob(a));
   EXPECT_EQ(again.skipped, 8u);
   EXPECT_EQ(again.rendered, 0u);
-  EXPECT_EQ(io::readTextFile(a / "small" / "frames.jsonl"), io::readTextFile(b / "small" / "frames.jsonl"));
+  EXPECT_EQ(readTextFile(a / "small" / "frames.jsonl"), readTextFile(b / "small" / "frames.jsonl"));
   // The detector's reader takes it.
   const io::DatasetReader reader(a);
   const auto frames = reader.frames("small");
@@ -168,11 +168,11 @@ TEST(RenderJob, ShardsUnionEqualsTheWholeRender) {
     j.shard = ShardSpec{k, 3};
     runRenderJob(j);
   }
-  EXPECT_FALSE(verifyDataset(sharded).empty());  // unmerged shards are reported
+  EXPECT_FALSE(io::verifyDataset(sharded).empty());  // unmerged shards are reported
   EXPECT_EQ(io::mergeShards(sharded), 8u);
-  EXPECT_TRUE(verifyDataset(sharded).empty());
+  EXPECT_TRUE(io::verifyDataset(sharded).empty());
   for (const char* f : {"dataset.json", "small/frames.jsonl", "small/poses.txt", "small/scene.json"}) {
-    EXPECT_EQ(io::readTextFile(whole / f), io::readTextFile(sharded / f)) << f;
+    EXPECT_EQ(readTextFile(whole / f), readTextFile(sharded / f)) << f;
   }
 }
 
@@ -182,15 +182,15 @@ TEST(RenderJob, ResumeRedoesOnlyIncompleteFrames) {
   runRenderJob(smallJob(cut));
   // Simulate a run killed while appending frame 6: a torn last line, and a stray temporary file.
   const fs::path manifest = cut / "small" / "frames.jsonl";
-  std::string text = io::readTextFile(manifest);
+  std::string text = readTextFile(manifest);
   std::size_t pos = 0;
   for (int i = 0; i < 5; ++i) pos = text.find('\n', pos) + 1;
-  io::writeFileAtomic(manifest, text.substr(0, pos + 40));
+  writeFileAtomic(manifest, text.substr(0, pos + 40));
   const RenderSummary r = runRenderJob(smallJob(cut));
   EXPECT_EQ(r.skipped, 5u);
   EXPECT_EQ(r.rendered, 3u);
-  EXPECT_EQ(io::readTextFile(manifest), io::readTextFile(whole / "small" / "frames.jsonl"));
-  EXPECT_TRUE(verifyDataset(cut).empty());
+  EXPECT_EQ(readTextFile(manifest), readTextFile(whole / "small" / "frames.jsonl"));
+  EXPECT_TRUE(io::verifyDataset(cut).empty());
 }
 
 TEST(Verify, CatchesTruncatedCorruptedMissingExtraAndDuplicated) {
@@ -209,10 +209,10 @@ TEST(Verify, CatchesTruncatedCorruptedMissingExtraAndDuplicated) {
     f.put('\x5a');
   }
   fs::remove(sem);
-  io::writeFileAtomic(dir / "rgb" / "p09999_h10_t00_y000.png", std::string("x"));
-  const std::string line = io::readTextFile(dir / "frames.jsonl");
-  io::appendLineDurable(dir / "frames.jsonl", line.substr(0, line.find('\n')));
-  const auto problems = verifyDataset(d);
+  writeFileAtomic(dir / "rgb" / "p09999_h10_t00_y000.png", std::string("x"));
+  const std::string line = readTextFile(dir / "frames.jsonl");
+  appendLineDurable(dir / "frames.jsonl", line.substr(0, line.find('\n')));
+  const auto problems = io::verifyDataset(d);
   auto has = [&](const std::string& needle) {
     for (const auto& p : problems) {
       if (p.find(needle) != std::string::npos) return true;
@@ -229,7 +229,7 @@ TEST(Verify, CatchesTruncatedCorruptedMissingExtraAndDuplicated) {
 TEST(RenderJob, BadInputIsRefused) {
   RenderJob j = smallJob(scratch("bad"));
   j.scene_dir = scratch("no_scene");
-  EXPECT_THROW(runRenderJob(j), io::IoError);
+  EXPECT_THROW(runRenderJob(j), IoError);
   j = smallJob(scratch("bad2"));
   j.positions = 0;
   EXPECT_THROW(runRenderJob(j), std::invalid_argument);
@@ -238,11 +238,11 @@ TEST(RenderJob, BadInputIsRefused) {
   EXPECT_THROW(runRenderJob(j), std::invalid_argument);
   const fs::path corrupt = scratch("corrupt_scene");
   fs::create_directories(corrupt);
-  io::writeFileAtomic(corrupt / "scene.json", std::string("{}"));
-  io::writeFileAtomic(corrupt / "scene.ply", std::string("ply\nformat nonsense\n"));
+  writeFileAtomic(corrupt / "scene.json", std::string("{}"));
+  writeFileAtomic(corrupt / "scene.ply", std::string("ply\nformat nonsense\n"));
   j = smallJob(scratch("bad4"));
   j.scene_dir = corrupt;
-  EXPECT_THROW(runRenderJob(j), io::IoError);
+  EXPECT_THROW(runRenderJob(j), IoError);
 }
 
 TEST(Egl, AgreesWithEmbree) {
@@ -256,7 +256,7 @@ TEST(Egl, AgreesWithEmbree) {
   }
   for (const auto& T : {cameraPoseFromMount({0, 0, 15}, 0.0, 0.0), cameraPoseFromMount({3, -4, 12}, degToRad(35), degToRad(45)),
                         cameraPoseFromMount({-5, 5, 25}, degToRad(55), degToRad(270))}) {
-    RenderedFrame a, b;
+    FrameImages a, b;
     embree.render(kCam, T, a);
     egl->render(kCam, T, b);
     int depth_ok = 0, depth_n = 0, class_ok = 0, class_n = 0;

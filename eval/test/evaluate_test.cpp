@@ -4,7 +4,7 @@
 #include <autoland/datasets/render_job.hpp>
 #include <autoland/eval/evaluate.hpp>
 #include <autoland/io/dataset.hpp>
-#include <autoland/io/files.hpp>
+#include <autoland/base/files.hpp>
 #include <autoland/scenes/scene.hpp>
 
 #include <gtest/gtest.h>
@@ -35,12 +35,8 @@ fs::path renderFlatRoof(const std::string& name) {
   return dir;
 }
 
-void registerOnce() {
-  if (!detectorRegistry().contains("forster")) baselines::registerBaselines(detectorRegistry());
-}
 
 TEST(Evaluate, FlatRoofSceneEndToEnd) {
-  registerOnce();
   const fs::path dir = renderFlatRoof("end_to_end");
   EvalJob job;
   job.dataset = dir / "data";
@@ -113,7 +109,6 @@ TEST(Evaluate, FlatRoofSceneEndToEnd) {
 }
 
 TEST(Evaluate, RefusesBeforeWriting) {
-  registerOnce();
   const fs::path dir = renderFlatRoof("refusals");
   EvalJob job;
   job.dataset = dir / "data";
@@ -134,14 +129,13 @@ TEST(Evaluate, RefusesBeforeWriting) {
 // NaN and zero depth are invalid pixels: the evaluation runs, judges none of them, and no method's best
 // site lies in a hole. A depth file cut short stops it with the file's name, before any report is written.
 TEST(Evaluate, HolesInTheDepthAndACutFile) {
-  registerOnce();
   const fs::path dir = renderFlatRoof("holes");
   const io::DatasetReader reader(dir / "data");
   {
     io::DatasetWriter writer(dir / "holes", reader.info().camera, "evaluate_test", "{}");
-    writer.beginScene("flat", io::readTextFile(dir / "data" / "flat" / "scene.json"));
+    writer.beginScene("flat", readTextFile(dir / "data" / "flat" / "scene.json"));
     for (const io::FrameRecord& rec : reader.frames("flat")) {
-      io::FrameImages im;
+      FrameImages im;
       im.depth_m = reader.loadDepth("flat", rec).clone();
       im.depth_m(cv::Rect(100, 100, 200, 150)).setTo(std::numeric_limits<float>::quiet_NaN());
       im.depth_m(cv::Rect(400, 260, 120, 120)).setTo(0.0f);
@@ -159,7 +153,7 @@ TEST(Evaluate, HolesInTheDepthAndACutFile) {
   ASSERT_EQ(r.frames.size(), 3u * 8u);
   const cv::Rect nan_hole(100, 100, 200, 150), zero_hole(400, 260, 120, 120);
   for (const std::string method : {"mittal", "park"}) {  // forster's sites come from its map, not pixels
-    const auto doc = nlohmann::json::parse(io::readTextFile(job.out / "sites" / method / "flat" / "sites.json"));
+    const auto doc = nlohmann::json::parse(readTextFile(job.out / "sites" / method / "flat" / "sites.json"));
     int best_sites = 0;
     for (const auto& frame : doc.at("frames")) {
       if (frame.at("candidates").empty()) continue;
@@ -187,7 +181,7 @@ TEST(Evaluate, HolesInTheDepthAndACutFile) {
   try {
     runEval(job);
     FAIL() << "a cut depth file was read";
-  } catch (const io::IoError& e) {
+  } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find(depth.filename().string()), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("cut short"), std::string::npos) << e.what();
   }

@@ -4,7 +4,7 @@
 #include <autoland/eval/evaluate.hpp>
 #include <autoland/eval/metrics.hpp>
 #include <autoland/eval/regress.hpp>
-#include <autoland/io/files.hpp>
+#include <autoland/base/files.hpp>
 
 #include <gtest/gtest.h>
 
@@ -256,7 +256,7 @@ TEST(Regress, GoldenFileRoundTripAndBadFiles) {
   g.sets[0].sites[0].p_W = {14.430213, 0.27240004, -3.0};
   g.sets[0].sites[0].score = 0.828160004;
   writeGolden(g, dir / "golden.json");
-  const std::string text = io::readTextFile(dir / "golden.json");
+  const std::string text = readTextFile(dir / "golden.json");
   // Rounded to what the tolerances can see, and printed short.
   EXPECT_NE(text.find("14.4302,"), std::string::npos) << text.substr(0, 400);
   EXPECT_NE(text.find("0.2724,"), std::string::npos);
@@ -269,19 +269,19 @@ TEST(Regress, GoldenFileRoundTripAndBadFiles) {
   EXPECT_EQ(back.sets[0].sites.size(), 4u);
   EXPECT_DOUBLE_EQ(back.sets[0].threshold, 0.72);
   EXPECT_TRUE(compareSites(back.sets, {goldenSet()}, back.tolerance).pass());
-  io::writeFileAtomic(dir / "bad.json", std::string("{\"format\": \"autoland-golden-sites\", \"version\": 1"));
-  EXPECT_THROW(readGolden(dir / "bad.json"), io::IoError);
-  io::writeFileAtomic(dir / "v2.json", std::string("{\"format\": \"autoland-golden-sites\", \"version\": 2}"));
+  writeFileAtomic(dir / "bad.json", std::string("{\"format\": \"autoland-golden-sites\", \"version\": 1"));
+  EXPECT_THROW(readGolden(dir / "bad.json"), IoError);
+  writeFileAtomic(dir / "v2.json", std::string("{\"format\": \"autoland-golden-sites\", \"version\": 2}"));
   try {
     readGolden(dir / "v2.json");
     FAIL() << "version 2 accepted";
-  } catch (const io::IoError& e) {
+  } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find("version 2"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(readSitesJson(dir / "missing.json"), io::IoError);
-  io::writeFileAtomic(dir / "neg.json", std::string("{\"format\": \"autoland-golden-sites\", \"version\": 1, \"tolerance\": "
+  EXPECT_THROW(readSitesJson(dir / "missing.json"), IoError);
+  writeFileAtomic(dir / "neg.json", std::string("{\"format\": \"autoland-golden-sites\", \"version\": 1, \"tolerance\": "
                                                     "{\"position_m\": 0.1, \"score\": 0.02, \"match_m\": -1}, \"sets\": []}"));
-  EXPECT_THROW(readGolden(dir / "neg.json"), io::IoError);
+  EXPECT_THROW(readGolden(dir / "neg.json"), IoError);
   std::filesystem::remove_all(dir);
 }
 

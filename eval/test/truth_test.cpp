@@ -58,7 +58,7 @@ TEST(Truth, FrameMaskFollowsTheMapAndTheSurface) {
   const datasets::EmbreeRenderer r(s, {}, datasets::LightSettings());
   const PinholeCamera cam = PinholeCamera::defaultCamera();
   const Eigen::Isometry3d T = cameraPoseFromMount({0, 0, 16}, 0.0, 0.0);
-  datasets::RenderedFrame f;
+  FrameImages f;
   r.render(cam, T, f);
   const cv::Mat mask = frameMask(m, f.depth_m, cam, T);
   EXPECT_EQ(mask.at<unsigned char>(240, 320), 255);  // the roof's centre, 10 m below

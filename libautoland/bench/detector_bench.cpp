@@ -165,7 +165,7 @@ void BM_SiteListUpdate(benchmark::State& state) {
     seed.push_back(c);
   }
   list.add(seed, 0);
-  sim::SplitMix64 rng(7);
+  SplitMix64 rng(7);
   std::vector<Candidate> frame_cands(256);
   int frame_index = 1;
   for (auto _ : state) {
@@ -185,7 +185,7 @@ BENCHMARK(BM_SiteListUpdate)->Arg(1000)->Arg(10000)->Arg(100000)->Iterations(300
 void BM_ClusterExtraction(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   SiteList list;
-  sim::SplitMix64 rng(9);
+  SplitMix64 rng(9);
   const double side = 0.2 * std::sqrt(static_cast<double>(n));
   std::vector<Candidate> cs(n);
   for (Candidate& c : cs) {

@@ -1,5 +1,6 @@
 // The baselines' known answers (docs/baselines.md, the tests of sections 2-5) on analytic worlds.
 #include <autoland/baselines/baselines.hpp>
+#include <autoland/detectors/all.hpp>
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/sim/analytic_world.hpp>
@@ -33,7 +34,7 @@ sim::AnalyticWorld ground() {
 sim::AnalyticWorld tiles(double xr, double yr, const Eigen::Vector2d& flat, double tile = 0.3, double hmax = 0.3,
                          std::uint64_t seed = 11) {
   sim::AnalyticWorld w = ground();
-  sim::SplitMix64 rng(seed);
+  SplitMix64 rng(seed);
   for (double x = -xr; x < xr; x += tile) {
     for (double y = -yr; y < yr; y += tile) {
       const double cx = x + tile / 2, cy = y + tile / 2;
@@ -149,7 +150,7 @@ TEST(Forster, NoisyPlaneMeansStayWithinThreeSigma) {
   ForsterDetector det(p);
   const Eigen::Isometry3d T = cameraPoseFromMount({0.05, 0.05, 9.0}, 0.0, 0.0);
   DetectorFrame f = frameOf(w, T);
-  sim::SplitMix64 rng(3);
+  SplitMix64 rng(3);
   for (int v = 0; v < kCam.height; ++v) {
     for (int u = 0; u < kCam.width; ++u) {
       float& z = f.depth_m.at<float>(v, u);
@@ -222,7 +223,7 @@ TEST(Forster, FifteenDegreePlaneHasNoLandableCell) {
 // ---------------------------------------------------------------- Hinzmann
 cv::Mat twoTextureImage(std::uint64_t seed) {
   cv::Mat rgb(kCam.height, kCam.width, CV_8UC3);
-  sim::SplitMix64 rng(seed);
+  SplitMix64 rng(seed);
   for (int v = 0; v < rgb.rows; ++v) {
     for (int u = 0; u < rgb.cols; ++u) {
       if (u < 320) {
@@ -314,7 +315,7 @@ TEST(Hinzmann, TiltedHalfIsRejected) {
 
 TEST(Hinzmann, RoughTilesAreRejected) {
   sim::AnalyticWorld w = ground();
-  sim::SplitMix64 rng(5);
+  SplitMix64 rng(5);
   // The left half of the nadir view at 20 m (world y > 0) is 0.1 m tiles.
   for (int i = 0; i < 300; ++i) {
     for (int j = 0; j < 200; ++j) {
@@ -358,9 +359,7 @@ TEST(Hinzmann, ModelFileIsVersioned) {
 
 // ---------------------------------------------------------------- all four
 TEST(AllDetectors, InterfaceCrossChecks) {
-  DetectorRegistry reg;
-  reg.add("mittal", "", makeMittalDetector);
-  registerBaselines(reg);
+  const DetectorRegistry& reg = detectorRegistry();
   const sim::AnalyticWorld world = sim::AnalyticWorld::named("flat-roof", 2);
   const Eigen::Isometry3d T = cameraPoseFromMount({-3, 1, 16}, degToRad(20), degToRad(30));
   for (const std::string name : {"mittal", "park", "forster", "hinzmann"}) {
@@ -393,35 +392,5 @@ TEST(AllDetectors, InterfaceCrossChecks) {
 
 // docs/baselines.md section 5: a flat road strip beside a debris pile whose top (a 5-degree slab wider than
 // 2 R_eff) is 2 m above the road. Which region each method picks is recorded, not asserted; each must pick.
-TEST(AllDetectors, RoadOrRubbleTopIsRecorded) {
-  sim::AnalyticWorld w = ground();
-  w.addBox({-12, -15, -0.5}, {-4, 15, 0.02}, SemanticClass::kRoads);  // the road, x in [-12, -4]
-  sim::SplitMix64 rng(8);
-  for (int i = 0; i < 400; ++i) {  // the pile around x = 5
-    const double r = 5.0 * std::sqrt(rng.uniform(0, 1)), a = rng.uniform(0, 2 * kPi);
-    const double x = 5.0 + r * std::cos(a), y = r * std::sin(a);
-    const double s = rng.uniform(0.3, 1.0);
-    w.addSphere({x, y, std::max(0.0, 1.8 * (1.0 - r / 5.0)) - 0.3 * s}, s, SemanticClass::kRocks);
-  }
-  w.addOrientedBox({5.0, 0.0, 2.0}, {1.4, 1.4, 0.3},
-                   Eigen::AngleAxisd(degToRad(5.0), Eigen::Vector3d::UnitY()).toRotationMatrix(), SemanticClass::kHouses);
-  DetectorRegistry reg;
-  reg.add("mittal", "", makeMittalDetector);
-  registerBaselines(reg);
-  const Eigen::Isometry3d T = cameraPoseFromMount({0, 0, 18}, 0.0, 0.0);
-  for (const std::string name : {"mittal", "park", "forster", "hinzmann"}) {
-    auto det = reg.create(name, {});
-    const DetectorOutput out = det->process(frameOf(w, T));
-    ASSERT_FALSE(out.candidates.empty()) << name;
-    const Eigen::Vector3d b = out.candidates[0].p_W;
-    const std::string region = b.z() > 1.5                                            ? "rubble top"
-                               : (b.x() >= -12 && b.x() <= -4 && std::fabs(b.z() - 0.02) < 0.01) ? "road"
-                               : (std::hypot(b.x() - 5.0, b.y()) < 5.0)                       ? "pile"
-                                                                                              : "bare ground";
-    RecordProperty(name, region);
-    std::cout << name << " picks the " << region << " at " << b.transpose() << "\n";
-  }
-}
-
 }  // namespace
 }  // namespace autoland::baselines

@@ -153,7 +153,7 @@ TEST(Normals, TiltedCameraOverLevelGroundStillSeesSlopeZero) {
   const sim::AnalyticWorld world = sim::AnalyticWorld::named("ground", 1);
   const PinholeCamera cam = PinholeCamera::defaultCamera();
   const Eigen::Isometry3d T = cameraPoseFromMount({0, 0, 10}, degToRad(30.0), degToRad(40.0));
-  const sim::RenderedView view = world.render(cam, T);
+  const FrameImages view = world.render(cam, T);
   cv::Mat clean, valid, normals, nvalid, J_N;
   ASSERT_GT(sanitizeDepth(view.depth_m, DepthRange(), clean, valid), 200000);
   surfaceNormalsWorld(clean, valid, cam, T.linear(), 5, normals, nvalid);
@@ -178,7 +178,7 @@ TEST(Normals, RampAnglesAreRecoveredWithinATenthOfADegree) {
   for (const sim::RampInfo& ramp : sim::rampsOfRampsWorld()) {
     const Eigen::Vector3d above = ramp.top_center_W + Eigen::Vector3d(0, 0, 8.0);
     const Eigen::Isometry3d T = cameraPoseFromMount(above, 0.0, 0.0);
-    const sim::RenderedView view = world.render(cam, T);
+    const FrameImages view = world.render(cam, T);
     cv::Mat clean, valid, normals, nvalid, J_N;
     sanitizeDepth(view.depth_m, DepthRange(), clean, valid);
     surfaceNormalsWorld(clean, valid, cam, T.linear(), 5, normals, nvalid);

@@ -1,5 +1,6 @@
 // The paper's detector on analytic worlds with known answers.
 #include <autoland/core/detector.hpp>
+#include <autoland/detectors/all.hpp>
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/sim/analytic_world.hpp>
@@ -79,7 +80,7 @@ TEST(Mittal, FlatRoofAmongRubble) {
   MittalDetector det(MittalParams::sim());
   for (double h : {15.0, 25.0}) {
     const Eigen::Isometry3d T = cameraPoseFromMount({0, 0, h}, 0.0, 0.0);
-    const sim::RenderedView view = world.render(kCam, T);
+    const FrameImages view = world.render(kCam, T);
     const MittalResult r = det.detect(view.depth_m, kCam, T);
     ASSERT_FALSE(r.candidates.empty()) << "height " << h;
     // The best candidates are on the roof, at least the UAV radius inside its edge.
@@ -107,7 +108,7 @@ TEST(Mittal, RampsBelowFifteenDegreesAcceptedAboveRejected) {
   for (const sim::RampInfo& ramp : sim::rampsOfRampsWorld()) {
     // Close over the ramp so that it fills the view.
     const Eigen::Isometry3d T = cameraPoseFromMount(ramp.top_center_W + Eigen::Vector3d(0, 0, 5), 0.0, 0.0);
-    const sim::RenderedView view = world.render(kCam, T);
+    const FrameImages view = world.render(kCam, T);
     const MittalResult r = det.detect(view.depth_m, kCam, T);
     int on_ramp = 0;
     for (const Candidate& c : r.candidates) {
@@ -128,7 +129,7 @@ TEST(Mittal, NothingOnOrBesideAThinPole) {
   MittalDetector det(MittalParams::sim());
   for (double h : {10.0, 20.0}) {
     const Eigen::Isometry3d T = cameraPoseFromMount({2.0, 0.0, h}, 0.0, 0.0);
-    const sim::RenderedView view = world.render(kCam, T);
+    const FrameImages view = world.render(kCam, T);
     const MittalResult r = det.detect(view.depth_m, kCam, T);
     EXPECT_FALSE(r.candidates.empty());  // level ground all around
     for (const Candidate& c : r.candidates) {
@@ -230,7 +231,7 @@ TEST(Mittal, CandidatesAreBoundedAndFootprintApart) {
 TEST(Mittal, DeterministicOutput) {
   const sim::AnalyticWorld world = sim::AnalyticWorld::named("flat-roof", 3);
   const Eigen::Isometry3d T = cameraPoseFromMount({-8, 0, 15}, degToRad(30), 0.0);
-  const sim::RenderedView view = world.render(kCam, T);
+  const FrameImages view = world.render(kCam, T);
   MittalDetector a, b;
   const auto ra = a.detect(view.depth_m, kCam, T).candidates;
   const auto rb = b.detect(view.depth_m, kCam, T).candidates;

@@ -18,7 +18,7 @@ TEST(MinSnap, QMatchesGaussLegendreAndAMatchesDerivatives) {
   // 10-point Gauss-Legendre nodes and weights on [-1, 1].
   const double x[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244, 0.8650633666889845, 0.9739065285171717};
   const double w[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820, 0.1494513491505806, 0.0666713443086881};
-  sim::SplitMix64 rng(1);
+  SplitMix64 rng(1);
   for (double T : {0.7, 1.0, 2.3}) {
     Coeffs c;
     for (int i = 0; i < kCoeffs; ++i) c[i] = rng.uniform(-1, 1);
@@ -312,7 +312,9 @@ TEST(Planner, LandingOnARoofKeepsClearOfEveryVoxel) {
   EXPECT_LE(m.trajectory.peak(2), p.a_max_mps2 * 1.001);
   const double m_descent = m.trajectory.duration() - m.trajectory.segments.back().T;
   for (const auto& s : sample(m.trajectory, 0.01)) {
-    if (s.t < m_descent) EXPECT_GE(map.distanceToOccupied(s.p, 3.0), p.uav_radius_m);
+    if (s.t < m_descent) {
+      EXPECT_GE(map.distanceToOccupied(s.p, 3.0), p.uav_radius_m);
+    }
   }
   // Bad requests.
   EXPECT_THROW(planLanding(map, start, {0, 0, 3}, p), PlanningError);   // inside the building

@@ -75,7 +75,7 @@ TEST(SiteList, MemoryIsBounded) {
 
 // The incremental union-find gives exactly the clusters of a batch single-linkage run.
 TEST(SiteList, IncrementalEqualsBatchSingleLinkage) {
-  sim::SplitMix64 rng(42);
+  SplitMix64 rng(42);
   SiteListParams p;
   p.cluster_dz_m = 0.05;
   SiteList list(p);

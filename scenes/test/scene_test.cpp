@@ -1,15 +1,19 @@
 #include <autoland/core/pose.hpp>
-#include <autoland/io/files.hpp>
+#include <autoland/base/files.hpp>
+#include <autoland/io/hash.hpp>
 #include <autoland/scenes/scene.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <set>
+#include <sstream>
 
 namespace autoland::scenes {
 namespace {
@@ -211,7 +215,7 @@ fs::path writeClassMap(const fs::path& dir) {
   nlohmann::json j;
   for (const ClassInfo& c : kClasses) j["rules"].push_back({{"pattern", std::string("^") + c.name + "/"}, {"class", c.name}});
   fs::create_directories(dir);
-  io::writeFileAtomic(dir / "classes.json", j.dump());
+  writeFileAtomic(dir / "classes.json", j.dump());
   return dir / "classes.json";
 }
 
@@ -230,7 +234,7 @@ TEST(SceneIo, GlbAndPlyRoundTripThroughImport) {
   EXPECT_EQ(from_ply.instance(), s.instance());
   EXPECT_EQ(from_ply.vertices().size() >= s.vertices().size(), true);
   // scene.json describes the same objects.
-  const auto j = nlohmann::json::parse(io::readTextFile(dir / "scene.json"));
+  const auto j = nlohmann::json::parse(readTextFile(dir / "scene.json"));
   EXPECT_EQ(j.at("format"), "autoland-scene");
   EXPECT_EQ(j.at("version"), 1);
   EXPECT_EQ(j.at("objects").size(), s.objects().size());
@@ -321,14 +325,14 @@ TEST(SceneBadInput, ParametersAndPresetsAreChecked) {
   p = SceneParams();
   p.damage_ratio = 1.5;
   EXPECT_THROW(generateScene(p), std::invalid_argument);
-  EXPECT_THROW(p.set("wings", 2.0), std::invalid_argument);
+  EXPECT_THROW(setParam(p, SceneParams::table(), "wings", 2.0, "test"), std::invalid_argument);
 }
 
 TEST(SceneBadInput, UnwritableDirectoryLeavesNothing) {
   const fs::path base = scratch("unwritable");
   fs::create_directories(base);
-  io::writeFileAtomic(base / "file", std::string("x"));
-  EXPECT_THROW(writeScene(generateScene(preset("test-pole")), base / "file" / "scene"), io::IoError);
+  writeFileAtomic(base / "file", std::string("x"));
+  EXPECT_THROW(writeScene(generateScene(preset("test-pole")), base / "file" / "scene"), IoError);
   EXPECT_FALSE(fs::exists(base / "file" / "scene"));
 }
 
@@ -336,24 +340,384 @@ TEST(SceneBadInput, ImportRefusesMissingPointOnlyAndUnmatchedMeshes) {
   const fs::path dir = scratch("import_bad");
   fs::create_directories(dir);
   const fs::path classes = writeClassMap(dir);
-  EXPECT_THROW(importMesh(dir / "none.obj", classes), io::IoError);
-  io::writeFileAtomic(dir / "points.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\np 1 2 3\n"));
-  EXPECT_THROW(importMesh(dir / "points.obj", classes), io::IoError);
-  io::writeFileAtomic(dir / "garbage.obj", std::string("\x01\x02 this is not a mesh \xff"));
-  EXPECT_THROW(importMesh(dir / "garbage.obj", classes), io::IoError);
-  io::writeFileAtomic(dir / "tri.obj", std::string("o thing\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_THROW(importMesh(dir / "none.obj", classes), IoError);
+  writeFileAtomic(dir / "points.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\np 1 2 3\n"));
+  EXPECT_THROW(importMesh(dir / "points.obj", classes), IoError);
+  writeFileAtomic(dir / "garbage.obj", std::string("\x01\x02 this is not a mesh \xff"));
+  EXPECT_THROW(importMesh(dir / "garbage.obj", classes), IoError);
+  writeFileAtomic(dir / "tri.obj", std::string("o thing\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
   try {
     importMesh(dir / "tri.obj", classes);
     FAIL() << "a mesh matching no class was accepted";
-  } catch (const io::IoError& e) {
+  } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find("matches no class"), std::string::npos) << e.what();
   }
-  io::writeFileAtomic(dir / "map2.json", std::string(R"({"rules": [{"pattern": "thing", "class": "Rocks"}]})"));
+  writeFileAtomic(dir / "map2.json", std::string(R"({"rules": [{"pattern": "thing", "class": "Rocks"}]})"));
   const Scene s = importMesh(dir / "tri.obj", dir / "map2.json");
   ASSERT_EQ(s.triangleCount(), 1u);
   EXPECT_EQ(s.semantic()[0], static_cast<std::uint8_t>(SemanticClass::kRocks));
-  io::writeFileAtomic(dir / "map3.json", std::string(R"({"rules": [{"pattern": "x", "class": "Lava"}]})"));
-  EXPECT_THROW(importMesh(dir / "tri.obj", dir / "map3.json"), io::IoError);
+  writeFileAtomic(dir / "map3.json", std::string(R"({"rules": [{"pattern": "x", "class": "Lava"}]})"));
+  EXPECT_THROW(importMesh(dir / "tri.obj", dir / "map3.json"), IoError);
+}
+
+// ---- Axes: glTF 2.0 is +Y up, autoland is +Z up ----------------------------------------------------
+
+// A binary glTF 2.0 file (specification, "GLB File Format Specification"): a 12-byte header (magic
+// "glTF", version 2, total length), a JSON chunk padded with spaces and a BIN chunk padded with zeros,
+// each chunk's length a multiple of 4.
+std::string makeGlb(const nlohmann::json& gltf, std::string bin) {
+  std::string json = gltf.dump();
+  while (json.size() % 4 != 0) json.push_back(' ');
+  while (bin.size() % 4 != 0) bin.push_back('\0');
+  std::string out;
+  auto u32 = [&out](std::uint32_t v) {
+    char b[4];
+    std::memcpy(b, &v, 4);  // little-endian host (x86-64, aarch64)
+    out.append(b, 4);
+  };
+  const std::uint32_t total = 12 + 8 + static_cast<std::uint32_t>(json.size()) + 8 + static_cast<std::uint32_t>(bin.size());
+  u32(0x46546C67u);  // "glTF"
+  u32(2);
+  u32(total);
+  u32(static_cast<std::uint32_t>(json.size()));
+  u32(0x4E4F534Au);  // "JSON"
+  out += json;
+  u32(static_cast<std::uint32_t>(bin.size()));
+  u32(0x004E4942u);  // "BIN\0"
+  out += bin;
+  return out;
+}
+
+// The JSON chunk of a GLB file, after checking its header.
+nlohmann::json glbJson(const fs::path& file) {
+  const std::string b = readTextFile(file);
+  auto u32 = [&b](std::size_t at) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, b.data() + at, 4);
+    return v;
+  };
+  EXPECT_GE(b.size(), 20u);
+  if (b.size() < 20) return {};
+  EXPECT_EQ(u32(0), 0x46546C67u) << "magic";
+  EXPECT_EQ(u32(4), 2u) << "version";
+  EXPECT_EQ(u32(8), b.size()) << "length";
+  const std::uint32_t json_len = u32(12);
+  EXPECT_EQ(u32(16), 0x4E4F534Au) << "first chunk is JSON";
+  EXPECT_LE(20u + json_len, b.size());
+  return nlohmann::json::parse(b.substr(20, json_len));
+}
+
+// Appends raw values to a BIN buffer, 4-byte aligned; returns the byte offset.
+template <class T>
+std::size_t appendBin(std::string& bin, const std::vector<T>& values) {
+  while (bin.size() % 4 != 0) bin.push_back('\0');
+  const std::size_t at = bin.size();
+  bin.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+  return at;
+}
+
+double signedVolume(const TriMesh& m) {
+  double v = 0;
+  for (const auto& t : m.triangles) v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6.0;
+  return v;
+}
+
+Eigen::AlignedBox3d boundsOf(const TriMesh& m) {
+  Eigen::AlignedBox3d b;
+  for (const auto& v : m.vertices) b.extend(v);
+  return b;
+}
+
+// A hand-written glTF 2.0 world, y up: a 40 m ground square at y = 0 (uint16 indices) and a 4 m box
+// standing on it (uint32 indices), the box's node translated to z = 7 (glTF), i.e. autoland y = -7.
+fs::path writeHandGlb(const fs::path& dir) {
+  std::vector<float> ground = {-20, 0, -20, 20, 0, -20, 20, 0, 20, -20, 0, 20};
+  std::vector<std::uint16_t> ground_idx = {0, 2, 1, 0, 3, 2};  // counter-clockwise seen from +y
+  std::vector<float> box;
+  for (int i = 0; i < 8; ++i) {
+    box.push_back((i & 1) ? 2.0f : -2.0f);
+    box.push_back((i & 2) ? 4.0f : 0.0f);
+    box.push_back((i & 4) ? 2.0f : -2.0f);
+  }
+  const int quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  std::vector<std::uint32_t> box_idx;
+  for (const auto& q : quads) {
+    for (int k : {q[0], q[1], q[2], q[0], q[2], q[3]}) box_idx.push_back(static_cast<std::uint32_t>(k));
+  }
+  TriMesh check;  // the box as written must be outward oriented (in glTF axes already)
+  for (int i = 0; i < 8; ++i) check.vertices.emplace_back(box[3 * i], box[3 * i + 1], box[3 * i + 2]);
+  for (std::size_t t = 0; t < box_idx.size(); t += 3) {
+    check.triangles.push_back({int(box_idx[t]), int(box_idx[t + 1]), int(box_idx[t + 2])});
+  }
+  EXPECT_NEAR(signedVolume(check), 64.0, 1e-9);
+
+  std::string bin;
+  const std::size_t o_gp = appendBin(bin, ground), o_gi = appendBin(bin, ground_idx);
+  const std::size_t o_bp = appendBin(bin, box), o_bi = appendBin(bin, box_idx);
+  using nlohmann::json;
+  auto view = [](std::size_t offset, std::size_t length, int target) {
+    return json{{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}, {"target", target}};
+  };
+  json g;
+  g["asset"] = {{"version", "2.0"}, {"generator", "autoland scene_test (by hand)"}};
+  g["scene"] = 0;
+  g["scenes"] = json::array({{{"nodes", {0, 1}}}});
+  g["nodes"] = json::array({{{"name", "ground_node"}, {"mesh", 0}},
+                            {{"name", "box_node"}, {"mesh", 1}, {"translation", {0.0, 0.0, 7.0}}}});
+  g["meshes"] = json::array({{{"name", "ground"}, {"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}, {"mode", 4}}}}},
+                             {{"name", "box"}, {"primitives", {{{"attributes", {{"POSITION", 2}}}, {"indices", 3}, {"mode", 4}}}}}});
+  g["buffers"] = json::array({{{"byteLength", bin.size()}}});
+  g["bufferViews"] = json::array({view(o_gp, ground.size() * 4, 34962), view(o_gi, ground_idx.size() * 2, 34963),
+                                  view(o_bp, box.size() * 4, 34962), view(o_bi, box_idx.size() * 4, 34963)});
+  g["accessors"] = json::array(
+      {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", {-20.0, 0.0, -20.0}}, {"max", {20.0, 0.0, 20.0}}},
+       {{"bufferView", 1}, {"componentType", 5123}, {"count", ground_idx.size()}, {"type", "SCALAR"}},
+       {{"bufferView", 2}, {"componentType", 5126}, {"count", 8}, {"type", "VEC3"}, {"min", {-2.0, 0.0, -2.0}}, {"max", {2.0, 4.0, 2.0}}},
+       {{"bufferView", 3}, {"componentType", 5125}, {"count", box_idx.size()}, {"type", "SCALAR"}}});
+  fs::create_directories(dir);
+  writeFileAtomic(dir / "hand.glb", makeGlb(g, bin));
+  writeFileAtomic(dir / "hand_classes.json",
+                      std::string(R"({"rules": [{"pattern": "ground", "class": "Terrain"}, {"pattern": "box", "class": "Houses"}]})"));
+  return dir / "hand.glb";
+}
+
+TEST(SceneAxes, HandWrittenYUpGlbImportsZUp) {
+  const fs::path dir = scratch("hand_glb");
+  const fs::path glb = writeHandGlb(dir);
+  const Scene s = importMesh(glb, dir / "hand_classes.json");
+  ASSERT_EQ(s.objects().size(), 2u);
+  bool saw_ground = false, saw_box = false;
+  for (const SceneObject& o : s.objects()) {
+    const TriMesh m = s.objectMesh(o);
+    const Eigen::AlignedBox3d b = boundsOf(m);
+    if (o.class_id == static_cast<std::uint8_t>(SemanticClass::kTerrain)) {
+      saw_ground = true;
+      EXPECT_EQ(m.triangles.size(), 2u);
+      EXPECT_NEAR(b.min().z(), 0.0, 1e-6);
+      EXPECT_LT(b.sizes().z(), 1e-6) << "the ground must be level (z up)";
+      EXPECT_NEAR(b.min().x(), -20.0, 1e-5);
+      EXPECT_NEAR(b.max().x(), 20.0, 1e-5);
+      EXPECT_NEAR(b.min().y(), -20.0, 1e-5);
+      EXPECT_NEAR(b.max().y(), 20.0, 1e-5);
+      for (const auto& t : m.triangles) {  // faces up
+        EXPECT_GT((m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).z(), 0.0);
+      }
+    } else {
+      saw_box = true;
+      EXPECT_EQ(o.class_id, static_cast<std::uint8_t>(SemanticClass::kHouses));
+      EXPECT_EQ(m.triangles.size(), 12u);
+      EXPECT_NEAR(b.min().z(), 0.0, 1e-5);
+      EXPECT_NEAR(b.max().z(), 4.0, 1e-5);
+      EXPECT_NEAR(b.min().x(), -2.0, 1e-5);
+      EXPECT_NEAR(b.max().x(), 2.0, 1e-5);
+      EXPECT_NEAR(b.min().y(), -9.0, 1e-5);  // glTF z in [5, 9] is autoland y in [-9, -5]
+      EXPECT_NEAR(b.max().y(), -5.0, 1e-5);
+      EXPECT_NEAR(signedVolume(m), 64.0, 1e-4) << "a rotation keeps the box outward oriented";
+    }
+  }
+  EXPECT_TRUE(saw_ground);
+  EXPECT_TRUE(saw_box);
+  // Told the file is z up, nothing is turned: the box stands along y.
+  const Scene raw = importMesh(glb, dir / "hand_classes.json", UpAxis::kZ);
+  EXPECT_NEAR(raw.bounds().max().y(), 4.0, 1e-5);
+  EXPECT_NEAR(raw.bounds().max().z(), 20.0, 1e-5);
+}
+
+TEST(SceneAxes, SceneGlbIsYUpWithAccessorBoundsInGltfAxes) {
+  SceneParams p = preset("test-flat");
+  p.flat_height_m = 6.5;
+  const Scene s = generateScene(p);
+  const fs::path dir = scratch("glb_axes");
+  writeScene(s, dir);
+  const nlohmann::json g = glbJson(dir / "scene.glb");
+  ASSERT_TRUE(g.is_object());
+  EXPECT_EQ(g.at("asset").at("version"), "2.0");
+  // The vertices carry the conversion; no node rotates or scales them.
+  for (const auto& n : g.value("nodes", nlohmann::json::array())) {
+    EXPECT_FALSE(n.contains("rotation") && n.at("rotation") != nlohmann::json({0.0, 0.0, 0.0, 1.0})) << n.dump();
+    if (n.contains("matrix")) {
+      const auto m = n.at("matrix").get<std::vector<double>>();
+      for (int i = 0; i < 16; ++i) EXPECT_NEAR(m[i], (i % 5 == 0) ? 1.0 : 0.0, 1e-12) << n.dump();
+    }
+  }
+  Eigen::AlignedBox3d gltf;
+  int positions = 0;
+  for (const auto& mesh : g.at("meshes")) {
+    for (const auto& prim : mesh.at("primitives")) {
+      const auto& acc = g.at("accessors").at(prim.at("attributes").at("POSITION").get<std::size_t>());
+      ASSERT_TRUE(acc.contains("min") && acc.contains("max")) << "POSITION accessors need min and max";
+      gltf.extend(Eigen::Vector3d(acc["min"][0], acc["min"][1], acc["min"][2]));
+      gltf.extend(Eigen::Vector3d(acc["max"][0], acc["max"][1], acc["max"][2]));
+      ++positions;
+    }
+  }
+  EXPECT_EQ(positions, static_cast<int>(s.objects().size()));
+  const Eigen::AlignedBox3f b = s.bounds();
+  EXPECT_NEAR(gltf.min().x(), b.min().x(), 1e-4);
+  EXPECT_NEAR(gltf.max().x(), b.max().x(), 1e-4);
+  EXPECT_NEAR(gltf.min().y(), b.min().z(), 1e-4) << "glTF y is autoland z";
+  EXPECT_NEAR(gltf.max().y(), b.max().z(), 1e-4) << "glTF y is autoland z";
+  EXPECT_NEAR(gltf.min().z(), -b.max().y(), 1e-4) << "glTF z is autoland -y";
+  EXPECT_NEAR(gltf.max().z(), -b.min().y(), 1e-4) << "glTF z is autoland -y";
+  EXPECT_NEAR(gltf.max().y(), 6.5, 1e-4) << "the roof is the highest point, up in glTF";
+}
+
+TEST(SceneAxes, GlbRoundTripKeepsHeights) {
+  const Scene s = generateScene(preset("test-ramps"));
+  const fs::path dir = scratch("glb_heights");
+  writeScene(s, dir);
+  const fs::path classes = writeClassMap(scratch("classes_heights"));
+  const Scene back = importMesh(dir / "scene.glb", classes);
+  ASSERT_EQ(back.objects().size(), s.objects().size());
+  for (std::size_t i = 0; i < s.objects().size(); ++i) {
+    const TriMesh a = s.objectMesh(s.objects()[i]), b = back.objectMesh(back.objects()[i]);
+    EXPECT_EQ(back.objects()[i].class_id, s.objects()[i].class_id);
+    ASSERT_EQ(b.triangles.size(), a.triangles.size());
+    const Eigen::AlignedBox3d ba = boundsOf(a), bb = boundsOf(b);
+    EXPECT_LT((ba.min() - bb.min()).cwiseAbs().maxCoeff(), 1e-4) << s.objects()[i].kind;
+    EXPECT_LT((ba.max() - bb.max()).cwiseAbs().maxCoeff(), 1e-4) << s.objects()[i].kind;
+    EXPECT_NEAR(signedVolume(b), signedVolume(a), 1e-3 * (1.0 + std::fabs(signedVolume(a)))) << "winding kept";
+  }
+  // Triangle by triangle: the same heights.
+  double worst = 0;
+  for (std::size_t t = 0; t < s.triangleCount(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      worst = std::max(worst, double(std::fabs(s.vertices()[s.triangles()[t][k]].z() - back.vertices()[back.triangles()[t][k]].z())));
+    }
+  }
+  EXPECT_LT(worst, 1e-4);
+  // scene.ply is z up as it is; an explicit y turns it like any y-up file.
+  const Scene ply = importMesh(dir / "scene.ply", "");
+  EXPECT_LT((ply.bounds().max() - s.bounds().max()).cwiseAbs().maxCoeff(), 1e-5f);
+  const Scene ply_y = importMesh(dir / "scene.ply", "", UpAxis::kY);
+  EXPECT_NEAR(ply_y.bounds().max().z(), s.bounds().max().y(), 1e-4);
+  EXPECT_NEAR(ply_y.bounds().min().y(), -s.bounds().max().z(), 1e-4);
+}
+
+TEST(SceneAxes, FilesWithoutUpAxisFollowAssimpYUpAndPlyIsZUp) {
+  const fs::path dir = scratch("up_default");
+  fs::create_directories(dir);
+  writeFileAtomic(dir / "map.json", std::string(R"({"rules": [], "default": "Rocks"})"));
+  writeFileAtomic(dir / "tri.obj", std::string("o thing\nv 0 3 0\nv 1 3 0\nv 0 3 1\nf 1 2 3\n"));
+  const Scene obj = importMesh(dir / "tri.obj", dir / "map.json");
+  EXPECT_NEAR(obj.bounds().min().z(), 3.0, 1e-6);
+  EXPECT_NEAR(obj.bounds().max().y(), 0.0, 1e-6);
+  EXPECT_NEAR(obj.bounds().min().y(), -1.0, 1e-6);
+  EXPECT_NEAR(importMesh(dir / "tri.obj", dir / "map.json", UpAxis::kZ).bounds().min().y(), 3.0, 1e-6);
+  writeFileAtomic(dir / "tri.ply", std::string("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                                   "end_header\n0 0 5\n1 0 5\n0 1 5\n3 0 1 2\n"));
+  EXPECT_NEAR(importMesh(dir / "tri.ply", dir / "map.json").bounds().min().z(), 5.0, 1e-6);
+  EXPECT_NEAR(importMesh(dir / "tri.ply", dir / "map.json", UpAxis::kY).bounds().min().y(), -5.0, 1e-6);
+}
+
+// ---- Hostile meshes --------------------------------------------------------------------------------
+
+std::string asciiPly(const std::vector<std::array<float, 3>>& v, const std::vector<std::vector<int>>& faces, bool semantic) {
+  std::ostringstream o;
+  o << "ply\nformat ascii 1.0\nelement vertex " << v.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
+    << "element face " << faces.size() << "\nproperty list uchar int vertex_indices\n";
+  if (semantic) o << "property uchar semantic\nproperty int instance\n";
+  o << "end_header\n";
+  for (const auto& p : v) o << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for (const auto& f : faces) {
+    o << f.size();
+    for (int i : f) o << " " << i;
+    if (semantic) o << " 4 1";
+    o << "\n";
+  }
+  return o.str();
+}
+
+std::string binaryPly(const std::vector<std::array<float, 3>>& v, const std::vector<std::vector<int>>& faces, bool semantic) {
+  std::ostringstream o;
+  o << "ply\nformat binary_little_endian 1.0\nelement vertex " << v.size()
+    << "\nproperty float x\nproperty float y\nproperty float z\n"
+    << "element face " << faces.size() << "\nproperty list uchar int vertex_indices\n";
+  if (semantic) o << "property uchar semantic\nproperty int instance\n";
+  o << "end_header\n";
+  std::string s = o.str();
+  auto raw = [&s](const void* p, std::size_t n) { s.append(static_cast<const char*>(p), n); };
+  for (const auto& p : v) raw(p.data(), 12);
+  for (const auto& f : faces) {
+    const auto n = static_cast<std::uint8_t>(f.size());
+    raw(&n, 1);
+    for (int i : f) raw(&i, 4);
+    if (semantic) {
+      const std::uint8_t cls = 4;
+      const std::int32_t inst = 1;
+      raw(&cls, 1);
+      raw(&inst, 4);
+    }
+  }
+  return s;
+}
+
+// importMesh must throw IoError with one line that names the file.
+void expectRefused(const fs::path& file, const fs::path& classes, const std::string& what) {
+  try {
+    const Scene s = importMesh(file, classes);
+    ADD_FAILURE() << what << ": accepted (" << s.triangleCount() << " triangles)";
+  } catch (const IoError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(file.string()), std::string::npos) << what << ": " << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << what << ": " << msg;
+  }
+}
+
+TEST(SceneBadInput, HostilePlyIsRefusedNotACrash) {
+  const fs::path dir = scratch("hostile_ply");
+  fs::create_directories(dir);
+  writeFileAtomic(dir / "map.json", std::string(R"({"rules": [], "default": "Rocks"})"));
+  const fs::path map = dir / "map.json";
+  const std::vector<std::array<float, 3>> tri = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}};
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const std::vector<std::array<float, 3>> with_nan = {{{0, 0, 0}}, {{nan, 0, 0}}, {{0, 1, 0}}};
+  for (bool semantic : {true, false}) {
+    const std::string kind = semantic ? "semantic" : "plain";
+    auto write = [&](const std::string& name, const std::string& bytes) {
+      const fs::path f = dir / (kind + "_" + name + ".ply");
+      writeFileAtomic(f, bytes);
+      return f;
+    };
+    expectRefused(write("index_past_end", asciiPly(tri, {{0, 1, 99}}, semantic)), map, kind + " index past the end");
+    expectRefused(write("index_huge", binaryPly(tri, {{0, 1, 2}, {2, 1, 1 << 30}}, semantic)), map, kind + " huge index");
+    expectRefused(write("index_negative", binaryPly(tri, {{0, -1, 2}}, semantic)), map, kind + " negative index");
+    expectRefused(write("nan", binaryPly(with_nan, {{0, 1, 2}}, semantic)), map, kind + " NaN vertex");
+    expectRefused(write("two_vertex_face", asciiPly(tri, {{0, 1}}, semantic)), map, kind + " face of two vertices");
+    expectRefused(write("empty_face", asciiPly(tri, {{}}, semantic)), map, kind + " face of no vertices");
+    // A sane file of the same kind still reads.
+    const Scene ok = importMesh(write("sane", binaryPly(tri, {{0, 1, 2}}, semantic)), map);
+    EXPECT_EQ(ok.triangleCount(), 1u) << kind;
+  }
+  // readScenePly itself (the datasets' and eval's reader) refuses too.
+  EXPECT_THROW(readScenePly(dir / "semantic_index_past_end.ply"), IoError);
+  EXPECT_THROW(readScenePly(dir / "semantic_nan.ply"), IoError);
+}
+
+TEST(SceneBadInput, GlbWithIndexPastItsVerticesIsRefused) {
+  std::vector<float> pos = {0, 0, 0, 1, 0, 0, 0, 0, 1};
+  std::vector<std::uint16_t> idx = {0, 2, 99, 0};
+  std::string bin;
+  const std::size_t op = appendBin(bin, pos), oi = appendBin(bin, idx);
+  using nlohmann::json;
+  json g;
+  g["asset"] = {{"version", "2.0"}};
+  g["scene"] = 0;
+  g["scenes"] = json::array({{{"nodes", {0}}}});
+  g["nodes"] = json::array({{{"name", "bad"}, {"mesh", 0}}});
+  g["meshes"] = json::array({{{"name", "bad"}, {"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}});
+  g["buffers"] = json::array({{{"byteLength", bin.size()}}});
+  g["bufferViews"] = json::array({{{"buffer", 0}, {"byteOffset", op}, {"byteLength", 36}},
+                                  {{"buffer", 0}, {"byteOffset", oi}, {"byteLength", 6}}});
+  g["accessors"] = json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"},
+                                 {"min", {0.0, 0.0, 0.0}}, {"max", {1.0, 0.0, 1.0}}},
+                                {{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}});
+  const fs::path dir = scratch("hostile_glb");
+  fs::create_directories(dir);
+  writeFileAtomic(dir / "bad.glb", makeGlb(g, bin));
+  writeFileAtomic(dir / "map.json", std::string(R"({"rules": [], "default": "Rocks"})"));
+  EXPECT_THROW(importMesh(dir / "bad.glb", dir / "map.json"), IoError);
 }
 
 }  // namespace

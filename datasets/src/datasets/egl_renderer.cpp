@@ -290,12 +290,12 @@ std::string EglRenderer::glRenderer() const {
   return r;
 }
 
-void EglRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const {
+void EglRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, FrameImages& out) const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   impl_->run([&] { renderOnGlThread(cam, T_W_C, out); });
 }
 
-void EglRenderer::renderOnGlThread(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const {
+void EglRenderer::renderOnGlThread(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, FrameImages& out) const {
   Impl& im = *impl_;
   im.makeCurrent();
   const int w = cam.width, h = cam.height;

@@ -251,7 +251,7 @@ void setupPrimary(RayPacket& p, const PinholeCamera& cam, const Eigen::Matrix3f&
 
 }  // namespace
 
-void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const {
+void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, FrameImages& out) const {
   const int w = cam.width, h = cam.height;
   out.rgb.create(h, w, CV_8UC3);
   out.depth_m.create(h, w, CV_32FC1);

@@ -3,7 +3,7 @@
 #include <autoland/datasets/render_job.hpp>
 #include <autoland/datasets/renderer.hpp>
 #include <autoland/io/dataset.hpp>
-#include <autoland/io/files.hpp>
+#include <autoland/base/files.hpp>
 #include <autoland/scenes/scene.hpp>
 #include <autoland/sim/analytic_world.hpp>
 
@@ -79,7 +79,7 @@ Placement planViews(const EmbreeRenderer& renderer, const scenes::Scene& scene, 
   const double x0 = ground.min().x() + margin_m, x1 = ground.max().x() - margin_m;
   const double y0 = ground.min().y() + margin_m, y1 = ground.max().y() - margin_m;
   if (!(x1 > x0 && y1 > y0)) throw std::invalid_argument("the scene is too small for the placement margin");
-  sim::SplitMix64 rng(seed * 0xD1B54A32D192ED03ull + 5);
+  SplitMix64 rng(seed * 0xD1B54A32D192ED03ull + 5);
   Placement out;
   for (int pos = 0; pos < positions; ++pos) {
     std::vector<bool> height_ok;
@@ -155,25 +155,15 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   job.camera.validate();
   const fs::path ply = job.scene_dir / "scene.ply", recipe = job.scene_dir / "scene.json";
   if (!fs::exists(ply) || !fs::exists(recipe)) {
-    throw io::IoError(job.scene_dir.string() + " is not a scene directory (scene.ply and scene.json are needed)");
+    throw IoError(job.scene_dir.string() + " is not a scene directory (scene.ply and scene.json are needed)");
   }
   const scenes::Scene scene = scenes::readScenePly(ply);
-  const std::string scene_json = io::readTextFile(recipe);
-  nlohmann::json recipe_j;
-  try {
-    recipe_j = nlohmann::json::parse(scene_json);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw io::IoError(recipe.string() + ": not valid JSON (" + e.what() + ")");
-  }
+  const std::string scene_json = readTextFile(recipe);
+  const scenes::SceneRecipe recipe_read = scenes::readSceneRecipe(recipe);
   // Materials from the recipe's object kinds.
   std::vector<Material> materials(scene.objects().size() + 1, Material::kSoil);
-  if (recipe_j.contains("objects") && recipe_j.at("objects").is_array()) {
-    for (const auto& o : recipe_j.at("objects")) {
-      const int inst = o.value("instance", 0);
-      if (inst > 0 && static_cast<std::size_t>(inst) < materials.size()) {
-        materials[inst] = materialFor(static_cast<std::uint8_t>(o.value("class_id", 0)), o.value("kind", std::string()));
-      }
-    }
+  for (const auto& o : recipe_read.objects) {
+    if (o.instance > 0 && static_cast<std::size_t>(o.instance) < materials.size()) materials[o.instance] = materialFor(o.class_id, o.kind);
   }
   LightSettings light;
   const EmbreeRenderer embree(scene, materials, light, job.isa);
@@ -203,7 +193,7 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   // The scene's mesh travels with the dataset, so that evaluation finds its ground truth there.
   const fs::path mesh_copy = job.out / scene_id / "scene.ply";
   if (!fs::exists(mesh_copy) || fs::file_size(mesh_copy) != fs::file_size(ply)) {
-    io::writeFileAtomic(mesh_copy, io::readTextFile(ply));
+    writeFileAtomic(mesh_copy, readTextFile(ply));
   }
 
   std::vector<const ViewPlan*> todo;
@@ -228,16 +218,10 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
     // same as a one-thread run's. An exception in any view stops before its batch is listed.
     tbb::parallel_for(start, end, [&](std::size_t i) {
       const ViewPlan& v = *todo[i];
-      RenderedFrame frame;
+      FrameImages frame;
       renderer.render(job.camera, v.T_W_C, frame);
       const io::FrameRecord rec = io::viewRecord(v.position, v.x_m, v.y_m, v.height_m, v.tilt_deg, v.pan_deg, v.T_W_C);
-      io::FrameImages images;
-      images.rgb = frame.rgb;
-      images.depth_m = frame.depth_m;
-      images.normals_C = frame.normals_C;
-      images.semantic = frame.semantic;
-      images.instance = frame.instance;
-      batch[i - start] = io::encodeFrame(rec, images);
+      batch[i - start] = io::encodeFrame(rec, frame);
       writer.writeFiles(batch[i - start]);
     });
     for (const io::EncodedFrame& f : batch) {

@@ -1,7 +1,9 @@
 #include <autoland/core/classes.hpp>
 #include <autoland/io/dataset.hpp>
 
-#include <nlohmann/json.hpp>
+#include <autoland/base/files.hpp>
+#include <autoland/base/json_file.hpp>
+#include <autoland/io/hash.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -40,34 +42,6 @@ FrameRecord viewRecord(int position, double x_m, double y_m, double height_m, do
 
 namespace {
 
-// Key access with one clear message naming the file and the key.
-const json& need(const json& obj, const char* key, const std::string& where) {
-  if (!obj.is_object() || !obj.contains(key)) throw IoError(where + ": missing key '" + key + "'");
-  return obj.at(key);
-}
-
-double needNumber(const json& obj, const char* key, const std::string& where) {
-  const json& v = need(obj, key, where);
-  if (!v.is_number()) throw IoError(where + ": key '" + key + "' must be a number");
-  const double d = v.get<double>();
-  if (!std::isfinite(d)) throw IoError(where + ": key '" + key + "' is not finite");
-  return d;
-}
-
-std::string needString(const json& obj, const char* key, const std::string& where) {
-  const json& v = need(obj, key, where);
-  if (!v.is_string()) throw IoError(where + ": key '" + key + "' must be a string");
-  return v.get<std::string>();
-}
-
-json parseJson(const std::string& text, const std::string& where) {
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw IoError(where + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-}
-
 // A relative path that stays inside the scene directory.
 fs::path insideScene(const fs::path& scene_dir, const std::string& rel, const std::string& where) {
   const fs::path p(rel);
@@ -100,32 +74,24 @@ DatasetReader::DatasetReader(const fs::path& root) {
   if (!fs::exists(root)) throw IoError("dataset " + root.string() + " does not exist");
   if (!fs::exists(manifest)) throw IoError(where + ": no such file (is this an autoland dataset?)");
   const json j = parseJson(readTextFile(manifest), where);
-  if (!j.is_object()) throw IoError(where + ": must hold a JSON object");
-  if (needString(j, "format", where) != "autoland-dataset") {
-    throw IoError(where + ": format is '" + j.at("format").get<std::string>() + "', expected 'autoland-dataset'");
-  }
-  const double version = needNumber(j, "version", where);
-  if (version != kDatasetFormatVersion) {
-    throw IoError(where + ": version " + j.at("version").dump() + " is not supported (this reader reads version " +
-                  std::to_string(kDatasetFormatVersion) + ")");
-  }
+  const int version = checkFormat(j, where, "autoland-dataset", kDatasetFormatVersion);
   info_.root = root;
-  info_.version = static_cast<int>(version);
+  info_.version = version;
   if (j.contains("generator") && j.at("generator").is_string()) info_.generator = j.at("generator").get<std::string>();
-  const json& in = need(j, "intrinsics", where);
+  const json& in = jsonKey(j, "intrinsics", where);
   const std::string wi = where + " intrinsics";
-  info_.camera.width = static_cast<int>(needNumber(in, "width", wi));
-  info_.camera.height = static_cast<int>(needNumber(in, "height", wi));
-  info_.camera.fx = needNumber(in, "fx", wi);
-  info_.camera.fy = needNumber(in, "fy", wi);
-  info_.camera.cx = needNumber(in, "cx", wi);
-  info_.camera.cy = needNumber(in, "cy", wi);
+  info_.camera.width = static_cast<int>(jsonNumber(in, "width", wi));
+  info_.camera.height = static_cast<int>(jsonNumber(in, "height", wi));
+  info_.camera.fx = jsonNumber(in, "fx", wi);
+  info_.camera.fy = jsonNumber(in, "fy", wi);
+  info_.camera.cx = jsonNumber(in, "cx", wi);
+  info_.camera.cy = jsonNumber(in, "cy", wi);
   try {
     info_.camera.validate();
   } catch (const std::invalid_argument& e) {
     throw IoError(where + ": bad intrinsics (" + e.what() + ")");
   }
-  const json& scenes = need(j, "scenes", where);
+  const json& scenes = jsonKey(j, "scenes", where);
   if (!scenes.is_array() || scenes.empty()) throw IoError(where + ": 'scenes' must be a non-empty array");
   for (const json& s : scenes) {
     if (!s.is_string() || s.get<std::string>().empty()) throw IoError(where + ": every scene id must be a string");
@@ -133,12 +99,13 @@ DatasetReader::DatasetReader(const fs::path& root) {
   }
 }
 
-std::vector<FrameRecord> DatasetReader::frames(const std::string& scene_id) const {
+std::vector<FrameRecord> DatasetReader::frames(const std::string& scene_id, Duplicates duplicates) const {
   const fs::path dir = sceneDir(scene_id);
   const fs::path path = dir / "frames.jsonl";
   if (!fs::exists(path)) throw IoError(path.string() + ": no such file (scene '" + scene_id + "')");
   const std::string text = readTextFile(path);
   std::vector<FrameRecord> out;
+  std::map<std::string, int> line_of;  // frame_id -> its line, to refuse one listed twice
   std::size_t start = 0;
   int line_no = 0;
   while (start < text.size()) {
@@ -151,7 +118,10 @@ std::vector<FrameRecord> DatasetReader::frames(const std::string& scene_id) cons
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const json j = parseJson(line, where);
     FrameRecord f;
-    f.frame_id = needString(j, "frame_id", where);
+    f.frame_id = jsonString(j, "frame_id", where);
+    if (const auto [it, fresh] = line_of.emplace(f.frame_id, line_no); !fresh && duplicates == Duplicates::kRefuse) {
+      throw IoError(where + ": frame_id '" + f.frame_id + "' is listed twice (first on line " + std::to_string(it->second) + ")");
+    }
     if (j.contains("position") && j.at("position").is_number()) f.position = j.at("position").get<int>();
     auto opt = [&](const char* key, double* dst) {
       if (j.contains(key) && j.at(key).is_number()) *dst = j.at(key).get<double>();
@@ -161,7 +131,7 @@ std::vector<FrameRecord> DatasetReader::frames(const std::string& scene_id) cons
     opt("height_m", &f.height_m);
     opt("tilt_deg", &f.tilt_deg);
     opt("pan_deg", &f.pan_deg);
-    const json& T = need(j, "T_W_C", where);
+    const json& T = jsonKey(j, "T_W_C", where);
     if (!T.is_array() || T.size() != 16) throw IoError(where + ": T_W_C must be 16 numbers (row-major 4x4)");
     Eigen::Matrix4d M;
     for (int i = 0; i < 16; ++i) {
@@ -175,11 +145,11 @@ std::vector<FrameRecord> DatasetReader::frames(const std::string& scene_id) cons
       throw IoError(where + ": T_W_C is not a rigid transform");
     }
     f.T_W_C.matrix() = M;
-    const json& files = need(j, "files", where);
+    const json& files = jsonKey(j, "files", where);
     if (!files.is_object()) throw IoError(where + ": 'files' must be an object");
     for (auto it = files.begin(); it != files.end(); ++it) {
       FileEntry e;
-      e.path = needString(it.value(), "path", where + " files." + it.key());
+      e.path = jsonString(it.value(), "path", where + " files." + it.key());
       if (it.value().contains("bytes") && it.value().at("bytes").is_number_unsigned()) {
         e.bytes = it.value().at("bytes").get<std::uint64_t>();
       }
@@ -218,6 +188,16 @@ cv::Mat DatasetReader::loadDepth(const std::string& scene_id, const FrameRecord&
                   std::to_string(info_.camera.height));
   }
   return depth;
+}
+
+DetectorFrame DatasetReader::loadFrame(const std::string& scene_id, const FrameRecord& frame) const {
+  DetectorFrame f;
+  f.frame_id = frame.frame_id;
+  f.depth_m = loadDepth(scene_id, frame);
+  f.rgb = loadRgb(scene_id, frame);  // a learned detector reads the texture (hinzmann)
+  f.camera = info_.camera;
+  f.T_W_C = frame.T_W_C;
+  return f;
 }
 
 cv::Mat DatasetReader::loadRgb(const std::string& scene_id, const FrameRecord& frame) const {

@@ -1,4 +1,4 @@
-#include <autoland/io/files.hpp>
+#include <autoland/base/files.hpp>
 #include <autoland/io/pictures.hpp>
 
 #include <opencv2/imgcodecs.hpp>

@@ -1,7 +1,9 @@
 #include <autoland/core/selection.hpp>
 #include <autoland/io/sites_json.hpp>
 
-#include <nlohmann/json.hpp>
+#include <autoland/base/json_file.hpp>
+
+#include <cmath>
 
 namespace autoland::io {
 
@@ -27,6 +29,7 @@ std::string sitesToJson(const SitesDocument& doc) {
   ojson params = ojson::object();
   for (const auto& [name, value] : doc.params) params[name] = value;
   j["params"] = params;
+  j["min_safe_score"] = doc.min_safe_score;
   ojson frames = ojson::array();
   for (const FrameCandidates& f : doc.frames) {
     ojson cands = ojson::array();
@@ -56,7 +59,7 @@ std::string sitesToJson(const SitesDocument& doc) {
   sel["low_battery"] = doc.low_battery ? clusterJson(*doc.low_battery) : ojson(nullptr);
   if (doc.remote_station_W) {
     sel["lost_link"] = {{"remote_station_W", point(*doc.remote_station_W)},
-                        {"min_score", doc.lost_link_min_score},
+                        {"min_score", doc.min_safe_score},
                         {"site", doc.lost_link ? clusterJson(*doc.lost_link) : ojson(nullptr)}};
   } else {
     sel["lost_link"] = nullptr;
@@ -78,18 +81,75 @@ void SequenceSites::add(const std::string& frame_id, std::vector<Candidate> cand
   doc_.frames.push_back({frame_id, std::move(candidates)});
 }
 
-const SitesDocument& SequenceSites::finish(const std::optional<Eigen::Vector3d>& remote_station_W, double min_safe) {
+const SitesDocument& SequenceSites::finish(const std::optional<Eigen::Vector3d>& remote_station_W) {
   doc_.params = detector_->params();
+  doc_.min_safe_score = detector_->minSafeScore();
   doc_.sites = &sites_;
   doc_.clusters = sites_.clusters();
   doc_.dropped_candidates = sites_.droppedCount();
   doc_.low_battery = chooseLowBattery(doc_.clusters);
   if (remote_station_W) {
     doc_.remote_station_W = remote_station_W;
-    doc_.lost_link_min_score = min_safe;
-    doc_.lost_link = chooseLostLink(doc_.clusters, *remote_station_W, min_safe);
+    doc_.lost_link = chooseLostLink(doc_.clusters, *remote_station_W, doc_.min_safe_score);
   }
   return doc_;
+}
+
+namespace {
+
+SitesFile::Site siteOf(const nlohmann::json& c, const std::string& where) {
+  SitesFile::Site s;
+  const nlohmann::json& p = jsonKey(c, "p_W", where);
+  if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) {
+    throw IoError(where + ": p_W must be [x, y, z]");
+  }
+  s.p_W = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+  s.score = jsonNumber(c, "score", where);
+  if (c.contains("members")) {
+    const nlohmann::json& m = c.at("members");
+    if (m.is_array()) s.members = static_cast<int>(m.size());
+    else if (m.is_number_integer()) s.members = m.get<int>();
+    else throw IoError(where + ": members must be a list or a count");
+  }
+  if (!s.p_W.allFinite()) throw IoError(where + ": p_W is not finite");
+  return s;
+}
+
+}  // namespace
+
+SitesFile readSitesFile(const std::filesystem::path& path) {
+  const std::string where = path.string();
+  const nlohmann::json j = readJsonFile(path);
+  SitesFile f;
+  f.version = checkFormat(j, where, "autoland-sites", kSitesFormatVersion);
+  f.method = jsonString(j, "method", where);
+  f.scene = jsonString(j, "scene", where);
+  if (j.contains("preset") && j.at("preset").is_string()) f.preset = j.at("preset").get<std::string>();
+  if (j.contains("params")) {
+    const nlohmann::json& params = j.at("params");
+    if (!params.is_object()) throw IoError(where + ": params must be an object");
+    for (auto it = params.begin(); it != params.end(); ++it) {
+      if (!it.value().is_number()) throw IoError(where + ": params." + it.key() + " must be a number");
+      f.params.emplace_back(it.key(), it.value().get<double>());
+    }
+  }
+  if (j.contains("min_safe_score")) f.min_safe_score = jsonNumber(j, "min_safe_score", where);
+  const nlohmann::json& clusters = jsonKey(j, "clusters", where);
+  if (!clusters.is_array()) throw IoError(where + ": clusters must be a list");
+  for (std::size_t i = 0; i < clusters.size(); ++i) {
+    f.clusters.push_back(siteOf(clusters[i], where + " clusters[" + std::to_string(i) + "]"));
+  }
+  if (j.contains("selection") && j.at("selection").is_object()) {
+    const nlohmann::json& sel = j.at("selection");
+    if (sel.contains("low_battery") && !sel.at("low_battery").is_null()) {
+      f.low_battery = siteOf(sel.at("low_battery"), where + " selection.low_battery");
+    }
+    if (sel.contains("lost_link") && sel.at("lost_link").is_object() && sel.at("lost_link").contains("site") &&
+        !sel.at("lost_link").at("site").is_null()) {
+      f.lost_link = siteOf(sel.at("lost_link").at("site"), where + " selection.lost_link");
+    }
+  }
+  return f;
 }
 
 }  // namespace autoland::io

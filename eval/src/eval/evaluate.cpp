@@ -1,4 +1,6 @@
-#include <autoland/core/check.hpp>
+#include <autoland/base/check.hpp>
+#include <autoland/base/files.hpp>
+#include <autoland/detectors/all.hpp>
 #include <autoland/eval/evaluate.hpp>
 #include <autoland/io/dataset.hpp>
 #include <autoland/io/pictures.hpp>
@@ -36,31 +38,14 @@ void EvalJob::validate() const {
   checkRange("eval", "examples", examples, 0, 20);
 }
 
-namespace {
-
-// The paper's comparison colours: pure for marks on pictures, darker for lines and bars on white.
-struct MethodColours {
-  const char* method;
-  cv::Scalar rgb;
-  const char* hex;
-};
-const MethodColours kColours[] = {{"mittal", {0, 255, 255}, "#00b8c8"},
-                                  {"park", {255, 40, 40}, "#e53935"},
-                                  {"forster", {40, 220, 40}, "#2e9e44"},
-                                  {"hinzmann", {255, 230, 0}, "#d4a800"}};
-const MethodColours kOther = {"", {200, 200, 200}, "#777777"};
-
-const MethodColours& coloursOf(const std::string& m) {
-  for (const auto& c : kColours) {
-    if (m == c.method) return c;
-  }
-  return kOther;
+cv::Scalar methodColour(const std::string& m) {
+  if (!detectorRegistry().contains(m)) return {200, 200, 200};
+  const auto& c = detectorRegistry().info(m).colour_rgb;
+  return {static_cast<double>(c[0]), static_cast<double>(c[1]), static_cast<double>(c[2])};
 }
-
-}  // namespace
-
-cv::Scalar methodColour(const std::string& m) { return coloursOf(m).rgb; }
-std::string methodColourHex(const std::string& m) { return coloursOf(m).hex; }
+std::string methodColourHex(const std::string& m) {
+  return detectorRegistry().contains(m) ? detectorRegistry().info(m).colour_hex : std::string("#777777");
+}
 
 namespace {
 
@@ -95,7 +80,7 @@ std::vector<unsigned char> encodeJpeg(const cv::Mat& bgr, int width = 320) {
   cv::Mat small;
   cv::resize(bgr, small, cv::Size(width, bgr.rows * width / bgr.cols), 0, 0, cv::INTER_AREA);
   std::vector<unsigned char> bytes;
-  if (!cv::imencode(".jpg", small, bytes, {cv::IMWRITE_JPEG_QUALITY, 88})) throw io::IoError("JPEG encoding failed");
+  if (!cv::imencode(".jpg", small, bytes, {cv::IMWRITE_JPEG_QUALITY, 88})) throw IoError("JPEG encoding failed");
   return bytes;
 }
 
@@ -139,14 +124,14 @@ std::set<std::pair<std::string, std::string>> chooseExamples(
   return chosen;
 }
 
+// The preset of a scene's recipe; "" when there is none (a foreign or missing scene.json).
 std::string scenePreset(const fs::path& scene_json) {
   if (!fs::exists(scene_json)) return "";
   try {
-    const auto j = nlohmann::json::parse(io::readTextFile(scene_json));
-    if (j.contains("preset") && j.at("preset").is_string()) return j.at("preset").get<std::string>();
-  } catch (const nlohmann::json::exception&) {
+    return scenes::readSceneRecipe(scene_json).params.preset;
+  } catch (const IoError&) {
+    return "";
   }
-  return "";
 }
 
 }  // namespace
@@ -240,13 +225,13 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
   EvalResult result;
   result.methods = job.methods;
   result.scenes = reader.info().scenes;
-  if (result.scenes.empty()) throw io::IoError((job.dataset / "dataset.json").string() + ": the dataset has no scenes");
+  if (result.scenes.empty()) throw IoError((job.dataset / "dataset.json").string() + ": the dataset has no scenes");
   std::vector<std::pair<std::string, std::vector<io::FrameRecord>>> scene_frames;
   std::map<std::string, fs::path> meshes;
   for (const std::string& scene : result.scenes) {
     const fs::path mesh = (job.scenes_dir.empty() ? reader.sceneDir(scene) : job.scenes_dir / scene) / "scene.ply";
     if (!fs::exists(mesh)) {
-      throw io::IoError(mesh.string() + ": no such file (the scene's mesh is needed for its ground truth; give --scenes DIR)");
+      throw IoError(mesh.string() + ": no such file (the scene's mesh is needed for its ground truth; give --scenes DIR)");
     }
     meshes[scene] = mesh;
     std::vector<io::FrameRecord> frames = reader.frames(scene);
@@ -256,13 +241,13 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
     if (preset.empty()) preset = scenePreset(mesh.parent_path() / "scene.json");
     result.scene_presets[scene] = preset;
   }
-  io::ensureWritableDirectory(job.out);
+  ensureWritableDirectory(job.out);
   // A run into a directory of an earlier one: its summaries go first, so that a run that fails half-way
   // leaves no report that speaks for sites it did not write.
   for (const char* f : {"report.html", "metrics.json", "metrics.csv", "frames.csv"}) {
     std::error_code ec;
     fs::remove(job.out / f, ec);
-    if (ec) throw io::IoError((job.out / f).string() + ": cannot remove the earlier run's file (" + ec.message() + ")");
+    if (ec) throw IoError((job.out / f).string() + ": cannot remove the earlier run's file (" + ec.message() + ")");
   }
   const auto examples = chooseExamples(scene_frames, job.examples);
 
@@ -279,12 +264,7 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
     for (std::size_t i = 0; i < frames.size(); ++i) {
       if (progress) progress("detect " + scene, static_cast<int>(i), static_cast<int>(frames.size()));
       const io::FrameRecord& rec = frames[i];
-      DetectorFrame frame;
-      frame.frame_id = rec.frame_id;
-      frame.depth_m = reader.loadDepth(scene, rec);
-      frame.rgb = reader.loadRgb(scene, rec);
-      frame.camera = camera;
-      frame.T_W_C = rec.T_W_C;
+      const DetectorFrame frame = reader.loadFrame(scene, rec);
       cv::Mat judged;
       const cv::Mat mask = frameMask(truth, frame.depth_m, camera, rec.T_W_C, job.surface_tolerance_m, &judged);
       const int judged_px = cv::countNonZero(judged);
@@ -362,15 +342,15 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
       q.top10 = topKRate(safe, 10);
       if (!judged_clusters.empty()) q.top1_debris = judged_clusters[0].debris ? 1.0 : 0.0;
       q.sites_json = job.out / "sites" / q.method / scene / "sites.json";
-      io::ensureWritableDirectory(q.sites_json.parent_path());
-      io::writeFileAtomic(q.sites_json, io::sitesToJson(doc));
+      ensureWritableDirectory(q.sites_json.parent_path());
+      writeFileAtomic(q.sites_json, io::sitesToJson(doc));
       result.sequences.push_back(std::move(q));
     }
   }
   result.summaries = summarize(job.methods, result.frames, result.sequences, job.resamples, job.seed, job.level);
   for (std::size_t d = 0; d < detectors.size(); ++d) {
     MethodSummary& s = result.summaries[d];
-    s.threshold = paramOr(detectors[d]->params(), "threshold", s.threshold);
+    s.threshold = detectors[d]->minSafeScore();
     // The curve runs from the highest threshold down: the last point at or above the method's threshold.
     for (const PrPoint& p : s.pr) {
       if (p.threshold + 1e-9 < s.threshold) break;
@@ -419,7 +399,7 @@ std::string keyOf(double v) {
 }  // namespace
 
 void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) {
-  io::ensureWritableDirectory(dir);
+  ensureWritableDirectory(dir);
   ojson j;
   j["format"] = "autoland-eval";
   j["version"] = 1;
@@ -478,7 +458,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
                     {"sites", fs::relative(q.sites_json, dir).string()}});
   }
   j["sequences"] = seqs;
-  io::writeFileAtomic(dir / "metrics.json", j.dump(1) + "\n");
+  writeFileAtomic(dir / "metrics.json", j.dump(1) + "\n");
 
   std::ostringstream csv;
   csv << "method,metric,group,value,lo,hi,n\n";
@@ -520,7 +500,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     for (const auto& [k, v] : s.by_preset) row(s.method, "frame_top1", "preset=" + k, v);
     for (const auto& [k, v] : s.debris_by_preset) row(s.method, "top1_debris", "preset=" + k, v);
   }
-  io::writeFileAtomic(dir / "metrics.csv", csv.str());
+  writeFileAtomic(dir / "metrics.csv", csv.str());
 
   std::ostringstream fc;
   fc << "scene,preset,frame_id,height_m,tilt_deg,pan_deg,method,candidates,top1,top5,top10,top1_debris,"
@@ -536,7 +516,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     }
     fc << csvText(stages) << "\n";
   }
-  io::writeFileAtomic(dir / "frames.csv", fc.str());
+  writeFileAtomic(dir / "frames.csv", fc.str());
 }
 
 }  // namespace autoland::eval

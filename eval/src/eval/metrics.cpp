@@ -120,7 +120,7 @@ Interval percentileBootstrap(double value, std::size_t n, int resamples, std::ui
   out.value = value;
   out.n = static_cast<int>(n);
   if (n == 0) return out;
-  sim::SplitMix64 rng(seed);
+  SplitMix64 rng(seed);
   std::vector<std::size_t> idx(n);
   std::vector<double> stats;
   stats.reserve(static_cast<std::size_t>(resamples));

@@ -1,8 +1,9 @@
-#include <autoland/core/check.hpp>
+#include <autoland/base/check.hpp>
 #include <autoland/eval/regress.hpp>
-#include <autoland/io/files.hpp>
+#include <autoland/base/files.hpp>
+#include <autoland/base/json_file.hpp>
+#include <autoland/io/sites_json.hpp>
 
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -15,14 +16,6 @@ namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
 
 namespace {
-
-nlohmann::json parseFile(const fs::path& path) {
-  try {
-    return nlohmann::json::parse(io::readTextFile(path));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw io::IoError(path.string() + ": not valid JSON (" + e.what() + ")");
-  }
-}
 
 ScoredSite siteOf(const nlohmann::json& c) {
   ScoredSite s;
@@ -60,21 +53,28 @@ std::string num(double v, const char* f = "%.3f") {
 }  // namespace
 
 SiteSet readSitesJson(const fs::path& path) {
-  const nlohmann::json j = parseFile(path);
-  try {
-    if (j.value("format", std::string("autoland-sites")) != "autoland-sites") throw std::invalid_argument("not an autoland-sites file");
-    return setOf(j);
-  } catch (const std::exception& e) {
-    throw io::IoError(path.string() + ": " + e.what());
+  const io::SitesFile f = io::readSitesFile(path);
+  SiteSet s;
+  s.method = f.method;
+  s.scene = f.scene;
+  // The method's own minimum safe score; files written before sites.json carried it: the threshold
+  // parameter (0 when the params have none).
+  if (f.min_safe_score) {
+    s.threshold = *f.min_safe_score;
+  } else {
+    for (const auto& [name, value] : f.params) {
+      if (name == "threshold") s.threshold = value;
+    }
   }
+  for (const auto& c : f.clusters) s.sites.push_back({c.p_W, c.score, c.members});
+  return s;
 }
 
 Golden readGolden(const fs::path& path) {
-  const nlohmann::json j = parseFile(path);
+  const nlohmann::json j = readJsonFile(path);
+  checkFormat(j, path.string(), "autoland-golden-sites", 1);
   Golden g;
   try {
-    if (j.value("format", std::string()) != "autoland-golden-sites") throw std::invalid_argument("not an autoland-golden-sites file");
-    if (j.value("version", 0) != 1) throw std::invalid_argument("version " + j.value("version", nlohmann::json()).dump() + " (expected 1)");
     const auto& t = j.at("tolerance");
     g.tolerance.position_m = t.at("position_m").get<double>();
     g.tolerance.score = t.at("score").get<double>();
@@ -84,7 +84,7 @@ Golden readGolden(const fs::path& path) {
     checkPositive("tolerance", "match_m", g.tolerance.match_m);
     for (const auto& s : j.at("sets")) g.sets.push_back(setOf(s));
   } catch (const std::exception& e) {
-    throw io::IoError(path.string() + ": " + e.what());
+    throw IoError(path.string() + ": " + e.what());
   }
   return g;
 }
@@ -107,7 +107,7 @@ void writeGolden(const Golden& g, const fs::path& path) {
     sets.push_back({{"method", s.method}, {"scene", s.scene}, {"threshold", s.threshold}, {"clusters", clusters}});
   }
   j["sets"] = sets;
-  io::writeFileAtomic(path, j.dump(1) + "\n");
+  writeFileAtomic(path, j.dump(1) + "\n");
 }
 
 RegressReport compareSites(const std::vector<SiteSet>& golden, const std::vector<SiteSet>& current,

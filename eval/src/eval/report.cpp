@@ -1,7 +1,7 @@
 // report.html: one self-contained page (inline CSS, inline SVG figures, pictures as data URIs, no network).
 #include <autoland/config.hpp>
 #include <autoland/eval/evaluate.hpp>
-#include <autoland/io/files.hpp>
+#include <autoland/base/files.hpp>
 
 #include <openssl/evp.h>
 
@@ -395,7 +395,7 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
   }
   h << "</table><p>Files beside this page: <code>metrics.json</code>, <code>metrics.csv</code>, <code>frames.csv</code>, "
        "<code>sites/&lt;method&gt;/&lt;scene&gt;/sites.json</code>, <code>truth/&lt;scene&gt;/</code>.</p></body></html>\n";
-  io::writeFileAtomic(path, h.str());
+  writeFileAtomic(path, h.str());
 }
 
 }  // namespace autoland::eval

@@ -1,12 +1,12 @@
-#include <autoland/core/check.hpp>
+#include <autoland/base/check.hpp>
 #include <autoland/core/depth.hpp>
 #include <autoland/datasets/renderer.hpp>
 #include <autoland/eval/truth.hpp>
-#include <autoland/io/files.hpp>
+#include <autoland/base/files.hpp>
+#include <autoland/base/json_file.hpp>
 #include <autoland/io/pictures.hpp>
 
 #include <Eigen/Dense>
-#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <tbb/parallel_for.h>
 
@@ -49,6 +49,13 @@ LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams&
     const auto b = scene.bounds();
     area = cv::Rect2d(b.min().x(), b.min().y(), b.sizes().x(), b.sizes().y());
   }
+  return computeLandability([&rt](double x, double y, double* z, std::uint8_t* cls) { return rt.surfaceBelow(x, y, z, nullptr, cls); },
+                            area, p);
+}
+
+LandabilityMap computeLandability(const SurfaceProbe& probe, const cv::Rect2d& area, const TruthParams& p) {
+  p.validate();
+  if (!(area.width > 0 && area.height > 0)) throw std::invalid_argument("computeLandability: the region is empty");
   LandabilityMap m;
   m.params = p;
   m.cell = p.cell_m;
@@ -63,7 +70,7 @@ LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams&
     for (int c = 0; c < nx; ++c) {
       double z = 0;
       std::uint8_t cls = 255;
-      const bool hit = rt.surfaceBelow(m.x0 + c * p.cell_m, m.y0 + r * p.cell_m, &z, nullptr, &cls);
+      const bool hit = probe(m.x0 + c * p.cell_m, m.y0 + r * p.cell_m, &z, &cls);
       m.height.at<float>(r, c) = hit ? static_cast<float>(z) : std::numeric_limits<float>::quiet_NaN();
       m.semantic.at<unsigned char>(r, c) = hit ? cls : 255;
     }
@@ -148,7 +155,7 @@ cv::Mat frameMask(const LandabilityMap& map, const cv::Mat& depth, const Pinhole
 }
 
 void writeLandability(const LandabilityMap& m, const std::filesystem::path& dir) {
-  io::ensureWritableDirectory(dir);
+  ensureWritableDirectory(dir);
   cv::Mat picture(m.landable.size(), CV_8UC3);
   for (int r = 0; r < picture.rows; ++r) {
     for (int c = 0; c < picture.cols; ++c) {
@@ -168,7 +175,7 @@ void writeLandability(const LandabilityMap& m, const std::filesystem::path& dir)
   std::vector<unsigned char> exr;
   cv::Mat height;
   cv::flip(m.height, height, 0);
-  if (!cv::imencode(".exr", height, exr)) throw io::IoError("cannot encode height.exr");
+  if (!cv::imencode(".exr", height, exr)) throw IoError("cannot encode height.exr");
   nlohmann::ordered_json j;
   j["format"] = "autoland-landability";
   j["version"] = 1;
@@ -179,10 +186,55 @@ void writeLandability(const LandabilityMap& m, const std::filesystem::path& dir)
                  {"roughness_m", m.params.roughness_m}, {"ring_m", m.params.ring_m}, {"clearance_m", m.params.clearance_m}};
   j["landable_cells"] = cv::countNonZero(m.landable);
   j["mission_relevant_cells"] = cv::countNonZero(m.mission);
+  j["files"] = {{"landable", "landable.png"}, {"mission", "mission.png"}, {"semantic", "semantic.png"}, {"height", "height.exr"},
+                {"picture", "landability.png"}};
+  cv::Mat mission, semantic;
+  cv::flip(m.mission, mission, 0);
+  cv::flip(m.semantic, semantic, 0);
   io::writePng(dir / "landable.png", mask);
+  io::writePng(dir / "mission.png", mission);
+  io::writePng(dir / "semantic.png", semantic);
   io::writePng(dir / "landability.png", picture);
-  io::writeFileAtomic(dir / "height.exr", exr.data(), exr.size());
-  io::writeFileAtomic(dir / "truth.json", j.dump(2) + "\n");
+  writeFileAtomic(dir / "height.exr", exr.data(), exr.size());
+  writeFileAtomic(dir / "truth.json", j.dump(2) + "\n");  // last: the map counts once its description is there
+}
+
+LandabilityMap readLandability(const std::filesystem::path& dir) {
+  const std::filesystem::path json_path = dir / "truth.json";
+  const std::string where = json_path.string();
+  const nlohmann::json j = readJsonFile(json_path);
+  checkFormat(j, where, "autoland-landability", 1);
+  LandabilityMap m;
+  const nlohmann::json& g = jsonKey(j, "georeference", where);
+  m.x0 = jsonNumber(g, "x0_m", where);
+  m.y0 = jsonNumber(g, "y0_m", where);
+  m.cell = jsonNumber(g, "cell_m", where);
+  m.params.cell_m = m.cell;
+  m.border = static_cast<int>(jsonNumber(g, "unjudged_border_cells", where));
+  const int cols = static_cast<int>(jsonNumber(g, "columns", where)), rows = static_cast<int>(jsonNumber(g, "rows", where));
+  const nlohmann::json& pj = jsonKey(j, "params", where);
+  m.params.uav_radius_m = jsonNumber(pj, "uav_radius_m", where);
+  m.params.margin_m = jsonNumber(pj, "margin_m", where);
+  m.params.max_slope_deg = jsonNumber(pj, "max_slope_deg", where);
+  m.params.roughness_m = jsonNumber(pj, "roughness_m", where);
+  m.params.ring_m = jsonNumber(pj, "ring_m", where);
+  m.params.clearance_m = jsonNumber(pj, "clearance_m", where);
+  const auto image = [&](const char* name, int type) {
+    const std::filesystem::path path = dir / name;
+    cv::Mat img = std::filesystem::exists(path) ? cv::imread(path.string(), cv::IMREAD_UNCHANGED) : cv::Mat();
+    if (img.empty()) throw IoError(path.string() + ": missing or not an image (a landability map needs it)");
+    if (img.type() != type || img.cols != cols || img.rows != rows) {
+      throw IoError(path.string() + ": not a " + std::to_string(cols) + "x" + std::to_string(rows) + " map of the type truth.json describes");
+    }
+    cv::Mat out;
+    cv::flip(img, out, 0);  // stored north up
+    return out;
+  };
+  m.landable = image("landable.png", CV_8UC1);
+  m.mission = image("mission.png", CV_8UC1);
+  m.semantic = image("semantic.png", CV_8UC1);
+  m.height = image("height.exr", CV_32FC1);
+  return m;
 }
 
 }  // namespace autoland::eval

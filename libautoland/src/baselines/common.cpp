@@ -1,62 +1,25 @@
+#include <autoland/base/check.hpp>
 #include <autoland/baselines/baselines.hpp>
-#include <autoland/core/check.hpp>
-
-#include <algorithm>
-#include <cmath>
-#include <stdexcept>
 
 namespace autoland::baselines {
 
-ParamList listFields(const FieldList& fields) {
-  ParamList out;
-  for (const auto& [name, ptr] : fields) out.emplace_back(name, *ptr);
-  return out;
-}
-
-void setField(const FieldList& fields, const std::string& name, double value, const std::string& who) {
-  for (const auto& [n, ptr] : fields) {
-    if (n == name) {
-      if (!std::isfinite(value)) throw std::invalid_argument(who + ": " + name + " must be finite");
-      *ptr = value;
-      return;
-    }
-  }
-  throw std::invalid_argument(who + ": unknown parameter '" + name + "'");
-}
-
-void CommonParams::addFields(FieldList& f) {
-  f.emplace_back("uav_radius_m", &uav_radius_m);
-  f.emplace_back("margin", &margin);
-  f.emplace_back("max_sites", &max_sites);
-  f.emplace_back("min_range_m", &min_range_m);
-  f.emplace_back("max_range_m", &max_range_m);
+const ParamTable<CommonParams>& CommonParams::table() {
+  using P = CommonParams;
+  static const ParamTable<P> t = {
+      {"uav_radius_m", "m", 1e-3, 50, "UAV footprint radius R", [](P& p) -> ParamRef { return &p.uav_radius_m; }},
+      {"margin", "", 0, 5, "R_eff = R (1 + margin)", [](P& p) -> ParamRef { return &p.margin; }},
+      {"max_sites", "", 1, 10000, "sites per frame after NMS at 2 R_eff", [](P& p) -> ParamRef { return &p.max_sites; }},
+      {"min_range_m", "m", 0, 1e4, "nearer depth is no measurement", [](P& p) -> ParamRef { return &p.min_range_m; }},
+      {"max_range_m", "m", 0, 1e5, "farther depth is no measurement", [](P& p) -> ParamRef { return &p.max_range_m; }},
+      {"min_safe_score", "", 0, 1, "a site scoring at least this is called safe (lost link, operating point)",
+       [](P& p) -> ParamRef { return &p.min_safe_score; }},
+  };
+  return t;
 }
 
 void CommonParams::validate(const std::string& who) const {
-  auto check = [&](const char* n, double v, double lo, double hi) { checkRange(who, n, v, lo, hi); };
-  check("uav_radius_m", uav_radius_m, 1e-3, 50.0);
-  check("margin", margin, 0.0, 5.0);
-  check("max_sites", max_sites, 1.0, 10000.0);
-  check("min_range_m", min_range_m, 0.0, 1e4);
-  check("max_range_m", max_range_m, min_range_m + 1e-6, 1e5);
-}
-
-std::vector<Candidate> greedyNms(std::vector<Candidate> c, double radius_m, int k) {
-  std::stable_sort(c.begin(), c.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
-  std::vector<Candidate> out;
-  const double r2 = radius_m * radius_m;
-  for (const Candidate& x : c) {
-    if (static_cast<int>(out.size()) >= k) break;
-    bool near = false;
-    for (const Candidate& y : out) {
-      if ((x.p_W - y.p_W).squaredNorm() < r2) {
-        near = true;
-        break;
-      }
-    }
-    if (!near) out.push_back(x);
-  }
-  return out;
+  checkParams(*this, table(), who);
+  checkRange(who, "max_range_m", max_range_m, min_range_m + 1e-6, 1e5);
 }
 
 }  // namespace autoland::baselines

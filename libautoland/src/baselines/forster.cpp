@@ -1,7 +1,9 @@
 // Forster et al. 2015: a robot-centred 2.5D elevation map with recursive Bayesian height fusion
 // (docs/baselines.md, section 3).
-#include <autoland/baselines/baselines.hpp>
-#include <autoland/core/check.hpp>
+#include <autoland/base/check.hpp>
+#include <autoland/core/nms.hpp>
+
+#include "factory.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -13,35 +15,33 @@
 
 namespace autoland::baselines {
 
-FieldList ForsterParams::fields() {
-  FieldList f;
-  common.addFields(f);
-  f.emplace_back("grid_cells", &grid_cells);
-  f.emplace_back("cell_m", &cell_m);
-  f.emplace_back("k_z", &k_z);
-  f.emplace_back("sigma0_m", &sigma0_m);
-  f.emplace_back("q_m2", &q_m2);
-  f.emplace_back("gate", &gate);
-  f.emplace_back("min_observed", &min_observed);
-  f.emplace_back("tau_h_m", &tau_h_m);
-  f.emplace_back("tau_sigma_m", &tau_sigma_m);
-  return f;
+const ParamTable<ForsterParams>& ForsterParams::table() {
+  using P = ForsterParams;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  static const ParamTable<P> t = [] {
+    ParamTable<P> t;
+    appendParams<P, CommonParams>(t, CommonParams::table(), [](P& p) -> CommonParams& { return p.common; });
+    t.insert(t.end(), {
+        {"grid_cells", "", 8, 4096, "the map is N x N cells, centred on the UAV", [](P& p) -> ParamRef { return &p.grid_cells; }},
+        {"cell_m", "m", 1e-6, 10, "cell size rho", [](P& p) -> ParamRef { return &p.cell_m; }},
+        {"k_z", "1/m", 0, inf, "depth noise sigma_z = k_z z^2", [](P& p) -> ParamRef { return &p.k_z; }},
+        {"sigma0_m", "m", 1e-9, inf, "floor of a measurement's height sigma", [](P& p) -> ParamRef { return &p.sigma0_m; }},
+        {"q_m2", "m^2", 0, inf, "process noise added to observed cells each frame", [](P& p) -> ParamRef { return &p.q_m2; }},
+        {"gate", "", 0, 1, "outlier gate at 3 sigma", [](P& p) -> ParamRef { return &p.gate; }},
+        {"min_observed", "", 0, 1, "share of the footprint's cells that must be observed",
+         [](P& p) -> ParamRef { return &p.min_observed; }},
+        {"tau_h_m", "m", 1e-9, inf, "largest height spread in the footprint", [](P& p) -> ParamRef { return &p.tau_h_m; }},
+        {"tau_sigma_m", "m", 1e-9, inf, "largest height sigma in the footprint", [](P& p) -> ParamRef { return &p.tau_sigma_m; }},
+    });
+    return t;
+  }();
+  return t;
 }
 
 void ForsterParams::validate() const {
   const std::string who = "ForsterParams";
   common.validate(who);
-  checkRange(who, "grid_cells", grid_cells, 8, 4096);
-  if (grid_cells != std::floor(grid_cells)) throw std::invalid_argument(who + ": grid_cells must be a whole number");
-  checkPositive(who, "cell_m", cell_m);
-  checkRange(who, "cell_m", cell_m, 0, 10);
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  checkRange(who, "k_z", k_z, 0, inf);
-  checkRange(who, "q_m2", q_m2, 0, inf);
-  checkPositive(who, "sigma0_m", sigma0_m);
-  checkPositive(who, "tau_h_m", tau_h_m);
-  checkPositive(who, "tau_sigma_m", tau_sigma_m);
-  checkRange(who, "min_observed", min_observed, 0, 1);
+  checkParams(*this, table(), who);
 }
 
 struct ForsterDetector::Grid {
@@ -91,11 +91,11 @@ ForsterDetector::ForsterDetector(const ForsterParams& params) : params_(params) 
   reset();
 }
 
-ParamList ForsterDetector::params() const { return listFields(const_cast<ForsterParams&>(params_).fields()); }
+ParamList ForsterDetector::params() const { return listParams(params_, ForsterParams::table()); }
 
 void ForsterDetector::reset() {
   grid_ = std::make_shared<Grid>();
-  grid_->n = static_cast<int>(params_.grid_cells);
+  grid_->n = params_.grid_cells;
   grid_->cell = params_.cell_m;
   grid_->mean = cv::Mat::zeros(grid_->n, grid_->n, CV_32FC1);
   grid_->var = cv::Mat::zeros(grid_->n, grid_->n, CV_32FC1);
@@ -136,7 +136,7 @@ void ForsterDetector::update(const DetectorFrame& frame) {
         var = static_cast<float>(mh);
         continue;
       }
-      if (params_.gate > 0.5 && std::fabs(p.z() - mu) > 3.0 * std::sqrt(var + mh)) {
+      if (params_.gate && std::fabs(p.z() - mu) > 3.0 * std::sqrt(var + mh)) {
         if (p.z() > mu) {
           mu = static_cast<float>(p.z());
           var = static_cast<float>(mh);
@@ -240,16 +240,7 @@ std::vector<Candidate> ForsterDetector::query(const DetectorFrame& frame) {
   std::vector<Candidate> ordered;
   ordered.reserve(cells.size());
   for (const Cell& c : cells) ordered.push_back(c.c);
-  // greedyNms re-sorts by score (stable): keep the tie order by passing scores already ordered.
-  std::vector<Candidate> out;
-  const double r2 = 4.0 * reff * reff;
-  for (const Candidate& x : ordered) {
-    if (static_cast<int>(out.size()) >= static_cast<int>(params_.common.max_sites)) break;
-    bool near = false;
-    for (const Candidate& y : out) near |= (x.p_W - y.p_W).squaredNorm() < r2;
-    if (!near) out.push_back(x);
-  }
-  return out;
+  return suppressNearby(ordered, 2.0 * reff, static_cast<std::size_t>(params_.common.max_sites));
 }
 
 DetectorOutput ForsterDetector::process(const DetectorFrame& frame) {
@@ -262,6 +253,21 @@ DetectorOutput ForsterDetector::process(const DetectorFrame& frame) {
   out.stage_ms = {{"map update", std::chrono::duration<double, std::milli>(t1 - t0).count()},
                   {"query", std::chrono::duration<double, std::milli>(t2 - t1).count()}};
   return out;
+}
+
+DetectorInfo forsterDetectorInfo() {
+  DetectorInfo i;
+  i.name = "forster";
+  i.description = "Forster et al. 2015: probabilistic 2.5D elevation map over the sequence";
+  i.presets = defaultPresetOnly();
+  i.tuning_grid = {{"tau_h_m", {0.03, 0.05, 0.08}}, {"cell_m", {0.1, 0.2}}};
+  i.colour_rgb = {40, 220, 40};
+  i.colour_hex = "#2e9e44";
+  i.params = paramDocs(ForsterParams(), ForsterParams::table());
+  i.factory = [](const DetectorConfig& c) -> std::unique_ptr<Detector> {
+    return std::make_unique<ForsterDetector>(paramsFromConfig<ForsterParams>(c, "forster"));
+  };
+  return i;
 }
 
 }  // namespace autoland::baselines

@@ -1,7 +1,10 @@
 // Hinzmann et al. 2018 (Free LSD): texture classification of image patches by a random forest, then 3D
 // hazard factors on the promising regions (docs/baselines.md, section 4).
-#include <autoland/baselines/baselines.hpp>
-#include <autoland/core/check.hpp>
+#include <autoland/base/check.hpp>
+#include <autoland/base/files.hpp>
+#include <autoland/core/nms.hpp>
+
+#include "factory.hpp"
 #include <autoland/core/classes.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -145,8 +148,17 @@ void TextureClassifier::train(const cv::Mat& samples, const std::vector<int>& la
   forest->setActiveVarCount(0);  // sqrt(22) features per split
   forest->setCalculateVarImportance(false);
   forest->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, trees, 0));
-  cv::theRNG().state = 20180501;  // fixed seed: the same data give the same forest
-  forest->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses));
+  // OpenCV's forest draws from the thread's global RNG: a fixed seed gives the same forest from the same
+  // data, and the caller's RNG state is put back afterwards so that other code's numbers do not change.
+  const cv::RNG caller_rng = cv::theRNG();
+  cv::theRNG().state = 20180501;
+  try {
+    forest->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses));
+  } catch (...) {
+    cv::theRNG() = caller_rng;
+    throw;
+  }
+  cv::theRNG() = caller_rng;
   impl_->forest = forest;
 }
 
@@ -165,14 +177,15 @@ float TextureClassifier::probability(const std::vector<float>& features) const {
 
 void TextureClassifier::save(const std::string& path) const {
   if (!trained()) throw std::runtime_error("TextureClassifier::save: the classifier is not trained");
-  cv::FileStorage fs(path, cv::FileStorage::WRITE);
-  if (!fs.isOpened()) throw std::runtime_error("cannot write model " + path);
+  // Encoded in memory, then written through a temporary name and a rename like every other file.
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
   fs << "autoland_model" << "hinzmann-texture-forest";
   fs << "version" << kModelVersion;
   fs << "feature_count" << kTextureFeatureCount;
   fs << "forest" << "{";
   impl_->forest->write(fs);
   fs << "}";
+  writeFileAtomic(path, fs.releaseAndGetString());
 }
 
 TextureClassifier TextureClassifier::load(const std::string& path) {
@@ -208,40 +221,38 @@ TextureClassifier TextureClassifier::load(const std::string& path) {
 }
 
 // ---------------------------------------------------------------- detector
-FieldList HinzmannParams::fields() {
-  FieldList f;
-  common.addFields(f);
-  f.emplace_back("patch_px", &patch_px);
-  f.emplace_back("p_min", &p_min);
-  f.emplace_back("stride_px", &stride_px);
-  f.emplace_back("theta_max_rad", &theta_max_rad);
-  f.emplace_back("r_max_m", &r_max_m);
-  f.emplace_back("approach_height_m", &approach_height_m);
-  f.emplace_back("obstacle_above_m", &obstacle_above_m);
-  f.emplace_back("d_c_m", &d_c_m);
-  f.emplace_back("w_s", &w_s);
-  f.emplace_back("w_r", &w_r);
-  f.emplace_back("w_o", &w_o);
-  f.emplace_back("obstacle_stride_px", &obstacle_stride_px);
-  return f;
+const ParamTable<HinzmannParams>& HinzmannParams::table() {
+  using P = HinzmannParams;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  static const ParamTable<P> t = [] {
+    ParamTable<P> t;
+    appendParams<P, CommonParams>(t, CommonParams::table(), [](P& p) -> CommonParams& { return p.common; });
+    t.insert(t.end(), {
+        {"patch_px", "px", 4, 256, "texture patches of this size", [](P& p) -> ParamRef { return &p.patch_px; }},
+        {"p_min", "", 0, 1, "a patch is promising when p(landable) reaches this", [](P& p) -> ParamRef { return &p.p_min; }},
+        {"stride_px", "px", 1, 256, "candidate centres inside promising regions", [](P& p) -> ParamRef { return &p.stride_px; }},
+        {"theta_max_rad", "rad", 1e-9, inf, "h_s = theta / theta_max", [](P& p) -> ParamRef { return &p.theta_max_rad; }},
+        {"r_max_m", "m", 1e-9, inf, "h_r = roughness / r_max", [](P& p) -> ParamRef { return &p.r_max_m; }},
+        {"approach_height_m", "m", 0, inf, "h_a: the approach point above the site",
+         [](P& p) -> ParamRef { return &p.approach_height_m; }},
+        {"obstacle_above_m", "m", 0, inf, "points this far above the site plane are obstacles",
+         [](P& p) -> ParamRef { return &p.obstacle_above_m; }},
+        {"d_c_m", "m", 1e-9, inf, "clearance falloff", [](P& p) -> ParamRef { return &p.d_c_m; }},
+        {"w_s", "", 0, 1, "weight of the slope hazard", [](P& p) -> ParamRef { return &p.w_s; }},
+        {"w_r", "", 0, 1, "weight of the roughness hazard", [](P& p) -> ParamRef { return &p.w_r; }},
+        {"w_o", "", 0, 1, "weight of the obstacle hazard", [](P& p) -> ParamRef { return &p.w_o; }},
+        {"obstacle_stride_px", "px", 1, 64, "obstacle points sampled on this pixel grid",
+         [](P& p) -> ParamRef { return &p.obstacle_stride_px; }},
+    });
+    return t;
+  }();
+  return t;
 }
 
 void HinzmannParams::validate() const {
   const std::string who = "HinzmannParams";
   common.validate(who);
-  checkRange(who, "patch_px", patch_px, 4, 256);
-  checkRange(who, "stride_px", stride_px, 1, 256);
-  checkRange(who, "obstacle_stride_px", obstacle_stride_px, 1, 64);
-  checkRange(who, "p_min", p_min, 0, 1);
-  checkPositive(who, "theta_max_rad", theta_max_rad);
-  checkPositive(who, "r_max_m", r_max_m);
-  checkPositive(who, "d_c_m", d_c_m);
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  checkRange(who, "approach_height_m", approach_height_m, 0, inf);
-  checkRange(who, "obstacle_above_m", obstacle_above_m, 0, inf);
-  checkRange(who, "w_s", w_s, 0, 1);
-  checkRange(who, "w_r", w_r, 0, 1);
-  checkRange(who, "w_o", w_o, 0, 1);
+  checkParams(*this, table(), who);
   if (std::fabs(w_s + w_r + w_o - 1.0) > 1e-6) throw std::invalid_argument(who + ": w_s + w_r + w_o must be 1");
 }
 
@@ -251,7 +262,7 @@ HinzmannDetector::HinzmannDetector(const HinzmannParams& params, TextureClassifi
 }
 
 ParamList HinzmannDetector::params() const {
-  ParamList p = listFields(const_cast<HinzmannParams&>(params_).fields());
+  ParamList p = listParams(params_, HinzmannParams::table());
   p.emplace_back("degraded", degraded_ ? 1.0 : 0.0);
   return p;
 }
@@ -271,7 +282,7 @@ DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
   const PinholeCamera& cam = frame.camera;
   checkDepthImage(frame.depth_m, cam, "HinzmannDetector::process");
   const HinzmannParams& p = params_;
-  const int ps = static_cast<int>(p.patch_px);
+  const int ps = p.patch_px;
   const int gw = cam.width / ps, gh = cam.height / ps;
   cv::Mat clean, valid;
   sanitizeDepth(frame.depth_m, p.common.range(), clean, valid);
@@ -307,14 +318,14 @@ DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
       if (!valid.at<unsigned char>(v, u)) continue;
       const Eigen::Vector3d q = frame.T_W_C * cam.backProject(u, v, clean.at<float>(v, u));
       pw.at<cv::Vec3d>(v, u) = cv::Vec3d(q.x(), q.y(), q.z());
-      const int st = static_cast<int>(p.obstacle_stride_px);
+      const int st = p.obstacle_stride_px;
       if (u % st == 0 && v % st == 0) samples.push_back(q);
     }
   }
   const Eigen::Vector3d uav = frame.T_W_C.translation();
   std::vector<Candidate> scored;
   map_ = cv::Mat::zeros(clean.size(), CV_32FC1);
-  const int stride = static_cast<int>(p.stride_px);
+  const int stride = p.stride_px;
   for (int vc = stride / 2; vc < gh * ps; vc += stride) {
     for (int uc = stride / 2; uc < gw * ps; uc += stride) {
       const int l = labels.at<int>(vc / ps, uc / ps);
@@ -369,7 +380,7 @@ DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
   }
   accepted_ = scored;
   DetectorOutput out;
-  out.candidates = greedyNms(scored, 2.0 * reff, static_cast<int>(p.common.max_sites));
+  out.candidates = suppressNearbyByScore(scored, 2.0 * reff, static_cast<std::size_t>(p.common.max_sites));
   cv::Mat p_img;
   cv::resize(p_land_, p_img, cv::Size(gw * ps, gh * ps), 0, 0, cv::INTER_NEAREST);
   cv::Mat p_full = cv::Mat::zeros(clean.size(), CV_32FC1);
@@ -381,40 +392,24 @@ DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
 }
 
 // ---------------------------------------------------------------- registry
-namespace {
-
-template <class Params>
-void applyOverrides(Params& params, const DetectorConfig& config, const std::string& who) {
-  if (!config.preset.empty() && config.preset != "default") {
-    throw std::invalid_argument(who + ": no preset '" + config.preset + "' (this method has only its defaults)");
-  }
-  FieldList f = params.fields();
-  for (const auto& [k, v] : config.overrides) setField(f, k, v, who);
-  params.validate();
-}
-
-}  // namespace
-
-void registerBaselines(DetectorRegistry& registry) {
-  registry.add("park", "Park et al. 2015: stereo performance index over candidate windows", [](const DetectorConfig& c) {
-    ParkParams p;
-    applyOverrides(p, c, "park");
-    return std::unique_ptr<Detector>(new ParkDetector(p));
-  });
-  registry.add("forster", "Forster et al. 2015: probabilistic 2.5D elevation map over the sequence", [](const DetectorConfig& c) {
-    ForsterParams p;
-    applyOverrides(p, c, "forster");
-    return std::unique_ptr<Detector>(new ForsterDetector(p));
-  });
-  registry.add("hinzmann", "Hinzmann et al. 2018: random-forest texture gate, then slope, roughness and approach",
-               [](const DetectorConfig& c) {
-                 HinzmannParams p;
-                 applyOverrides(p, c, "hinzmann");
-                 TextureClassifier model;
-                 const auto it = c.files.find("model");
-                 if (it != c.files.end() && !it->second.empty()) model = TextureClassifier::load(it->second);
-                 return std::unique_ptr<Detector>(new HinzmannDetector(p, std::move(model)));
-               });
+DetectorInfo hinzmannDetectorInfo() {
+  DetectorInfo i;
+  i.name = "hinzmann";
+  i.description = "Hinzmann et al. 2018: random-forest texture gate, then slope, roughness and approach";
+  i.presets = defaultPresetOnly();
+  i.tuning_grid = {{"p_min", {0.3, 0.5, 0.7}}, {"r_max_m", {0.03, 0.05}}};
+  i.colour_rgb = {255, 230, 0};
+  i.colour_hex = "#d4a800";
+  i.files = {{"model", "texture forest from autoland train hinzmann; without it every patch is promising (degraded)", false}};
+  i.params = paramDocs(HinzmannParams(), HinzmannParams::table());
+  i.factory = [](const DetectorConfig& c) -> std::unique_ptr<Detector> {
+    const HinzmannParams p = paramsFromConfig<HinzmannParams>(c, "hinzmann");
+    TextureClassifier model;
+    const auto it = c.files.find("model");
+    if (it != c.files.end() && !it->second.empty()) model = TextureClassifier::load(it->second);
+    return std::make_unique<HinzmannDetector>(p, std::move(model));
+  };
+  return i;
 }
 
 }  // namespace autoland::baselines

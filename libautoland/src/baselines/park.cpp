@@ -1,6 +1,8 @@
 // Park et al. 2015: a stereo performance index over candidate windows (docs/baselines.md, section 2).
-#include <autoland/baselines/baselines.hpp>
-#include <autoland/core/check.hpp>
+#include <autoland/base/check.hpp>
+#include <autoland/core/nms.hpp>
+
+#include "factory.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -11,39 +13,39 @@
 
 namespace autoland::baselines {
 
-FieldList ParkParams::fields() {
-  FieldList f;
-  common.addFields(f);
-  f.emplace_back("stride_px", &stride_px);
-  f.emplace_back("max_invalid_fraction", &max_invalid_fraction);
-  f.emplace_back("sigma_f_m", &sigma_f_m);
-  f.emplace_back("max_deviation_m", &max_deviation_m);
-  f.emplace_back("z_ref_m", &z_ref_m);
-  f.emplace_back("d_ref_m", &d_ref_m);
-  f.emplace_back("w_d", &w_d);
-  f.emplace_back("w_f", &w_f);
-  f.emplace_back("w_e", &w_e);
-  return f;
+const ParamTable<ParkParams>& ParkParams::table() {
+  using P = ParkParams;
+  static const ParamTable<P> t = [] {
+    ParamTable<P> t;
+    appendParams<P, CommonParams>(t, CommonParams::table(), [](P& p) -> CommonParams& { return p.common; });
+    t.insert(t.end(), {
+        {"stride_px", "px", 1, 256, "candidate centres on this grid", [](P& p) -> ParamRef { return &p.stride_px; }},
+        {"max_invalid_fraction", "", 0, 1, "windows with more invalid pixels are rejected",
+         [](P& p) -> ParamRef { return &p.max_invalid_fraction; }},
+        {"sigma_f_m", "m", 1e-9, 1e3, "flatness normaliser (height std)", [](P& p) -> ParamRef { return &p.sigma_f_m; }},
+        {"max_deviation_m", "m", 1e-9, 1e3, "reject a window with a height this far from its median",
+         [](P& p) -> ParamRef { return &p.max_deviation_m; }},
+        {"z_ref_m", "m", 1e-9, 1e5, "depth normaliser", [](P& p) -> ParamRef { return &p.z_ref_m; }},
+        {"d_ref_m", "m", 1e-9, 1e5, "distance normaliser (energy)", [](P& p) -> ParamRef { return &p.d_ref_m; }},
+        {"w_d", "", 0, 1, "weight of the depth cost", [](P& p) -> ParamRef { return &p.w_d; }},
+        {"w_f", "", 0, 1, "weight of the flatness cost", [](P& p) -> ParamRef { return &p.w_f; }},
+        {"w_e", "", 0, 1, "weight of the energy cost", [](P& p) -> ParamRef { return &p.w_e; }},
+    });
+    return t;
+  }();
+  return t;
 }
 
 void ParkParams::validate() const {
   const std::string who = "ParkParams";
   common.validate(who);
-  checkRange(who, "stride_px", stride_px, 1, 256);
-  checkRange(who, "max_invalid_fraction", max_invalid_fraction, 0, 1);
-  checkPositive(who, "sigma_f_m", sigma_f_m);
-  checkPositive(who, "max_deviation_m", max_deviation_m);
-  checkPositive(who, "z_ref_m", z_ref_m);
-  checkPositive(who, "d_ref_m", d_ref_m);
-  checkRange(who, "w_d", w_d, 0, 1);
-  checkRange(who, "w_f", w_f, 0, 1);
-  checkRange(who, "w_e", w_e, 0, 1);
+  checkParams(*this, table(), who);
   if (std::fabs(w_d + w_f + w_e - 1.0) > 1e-6) throw std::invalid_argument(who + ": w_d + w_f + w_e must be 1");
 }
 
 ParkDetector::ParkDetector(const ParkParams& params) : params_(params) { params_.validate(); }
 
-ParamList ParkDetector::params() const { return listFields(const_cast<ParkParams&>(params_).fields()); }
+ParamList ParkDetector::params() const { return listParams(params_, ParkParams::table()); }
 
 DetectorOutput ParkDetector::process(const DetectorFrame& frame) {
   const PinholeCamera& cam = frame.camera;
@@ -67,7 +69,7 @@ DetectorOutput ParkDetector::process(const DetectorFrame& frame) {
   score_map_.create(clean.size(), CV_32FC1);
   score_map_.setTo(0);
   scored_.clear();
-  const int stride = static_cast<int>(p.stride_px);
+  const int stride = p.stride_px;
   std::vector<float> hs;
   for (int vc = stride / 2; vc < cam.height; vc += stride) {
     for (int uc = stride / 2; uc < cam.width; uc += stride) {
@@ -116,11 +118,26 @@ DetectorOutput ParkDetector::process(const DetectorFrame& frame) {
   }
   std::stable_sort(scored_.begin(), scored_.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
   DetectorOutput out;
-  out.candidates = greedyNms(scored_, 2.0 * reff, static_cast<int>(p.common.max_sites));
+  out.candidates = suppressNearbyByScore(scored_, 2.0 * reff, static_cast<std::size_t>(p.common.max_sites));
   out.maps = {{"PI_score", score_map_}};
   out.decision_map = 0;
   out.valid = valid;
   return out;
+}
+
+DetectorInfo parkDetectorInfo() {
+  DetectorInfo i;
+  i.name = "park";
+  i.description = "Park et al. 2015: stereo performance index over candidate windows";
+  i.presets = defaultPresetOnly();
+  i.tuning_grid = {{"sigma_f_m", {0.03, 0.05, 0.1}}, {"max_deviation_m", {0.05, 0.1}}};
+  i.colour_rgb = {255, 40, 40};
+  i.colour_hex = "#e53935";
+  i.params = paramDocs(ParkParams(), ParkParams::table());
+  i.factory = [](const DetectorConfig& c) -> std::unique_ptr<Detector> {
+    return std::make_unique<ParkDetector>(paramsFromConfig<ParkParams>(c, "park"));
+  };
+  return i;
 }
 
 }  // namespace autoland::baselines

@@ -1,26 +1,51 @@
 #include <autoland/core/detector.hpp>
 #include <autoland/core/mittal_detector.hpp>
 
-#include <mutex>
+#include <algorithm>
 #include <stdexcept>
 
 namespace autoland {
 
-void DetectorRegistry::add(const std::string& name, const std::string& description,
-                           DetectorFactory factory) {
-  if (name.empty() || !factory) throw std::invalid_argument("DetectorRegistry::add: empty name or factory");
-  entries_[name] = Entry{description, std::move(factory)};
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
-std::unique_ptr<Detector> DetectorRegistry::create(const std::string& name,
-                                                   const DetectorConfig& config) const {
+}  // namespace
+
+void DetectorRegistry::add(DetectorInfo info) {
+  if (info.name.empty() || !info.factory) throw std::invalid_argument("DetectorRegistry::add: empty name or factory");
+  if (entries_.count(info.name)) throw std::invalid_argument("DetectorRegistry::add: '" + info.name + "' is registered already");
+  const std::string name = info.name;
+  entries_.emplace(name, std::move(info));
+}
+
+const DetectorInfo& DetectorRegistry::info(const std::string& name) const {
   const auto it = entries_.find(name);
-  if (it == entries_.end()) {
-    std::string known;
-    for (const auto& e : entries_) known += (known.empty() ? "" : ", ") + e.first;
-    throw std::invalid_argument("unknown detector method '" + name + "' (known: " + known + ")");
+  if (it == entries_.end()) throw std::invalid_argument("unknown detector method '" + name + "' (known: " + joined(names()) + ")");
+  return it->second;
+}
+
+std::unique_ptr<Detector> DetectorRegistry::create(const std::string& name, const DetectorConfig& config) const {
+  const DetectorInfo& i = info(name);
+  if (!config.preset.empty() && std::find(i.presets.begin(), i.presets.end(), config.preset) == i.presets.end()) {
+    throw std::invalid_argument(name + ": no preset '" + config.preset + "' (" +
+                                (i.presets.size() > 1 ? "presets: " + joined(i.presets) : "this method has only its defaults") + ")");
   }
-  return it->second.factory(config);
+  for (const auto& [key, path] : config.files) {
+    const bool known = std::any_of(i.files.begin(), i.files.end(), [&](const DetectorFile& f) { return f.key == key; });
+    if (!known) throw std::invalid_argument(name + ": reads no '" + key + "' file");
+  }
+  for (const DetectorFile& f : i.files) {
+    const auto it = config.files.find(f.key);
+    if (f.required && (it == config.files.end() || it->second.empty())) {
+      throw std::invalid_argument(name + ": needs its '" + f.key + "' file (" + f.doc + ")");
+    }
+  }
+  return i.factory(config);
 }
 
 bool DetectorRegistry::contains(const std::string& name) const { return entries_.count(name) > 0; }
@@ -29,29 +54,6 @@ std::vector<std::string> DetectorRegistry::names() const {
   std::vector<std::string> out;
   for (const auto& e : entries_) out.push_back(e.first);
   return out;
-}
-
-std::string DetectorRegistry::description(const std::string& name) const {
-  const auto it = entries_.find(name);
-  return it == entries_.end() ? std::string() : it->second.description;
-}
-
-DetectorRegistry& detectorRegistry() {
-  static DetectorRegistry registry;
-  static std::once_flag once;
-  std::call_once(once, [] {
-    registry.add("mittal",
-                 "the paper's costmap detector (depth accuracy, flatness, steepness, energy)",
-                 makeMittalDetector);
-  });
-  return registry;
-}
-
-double paramOr(const ParamList& params, const std::string& name, double fallback) {
-  for (const auto& [n, v] : params) {
-    if (n == name) return v;
-  }
-  return fallback;
 }
 
 namespace {
@@ -63,6 +65,7 @@ class MittalAdapter final : public Detector {
   ParamList params() const override { return detector_.params().list(); }
   SiteListParams siteListParams() const override { return detector_.params().sites; }
   double uavRadius() const override { return detector_.params().uav_radius_m; }
+  double minSafeScore() const override { return detector_.params().threshold; }
 
   DetectorOutput process(const DetectorFrame& frame) override {
     MittalResult r = detector_.detect(frame.depth_m, frame.camera, frame.T_W_C);
@@ -93,6 +96,20 @@ std::unique_ptr<Detector> makeMittalDetector(const DetectorConfig& config) {
   }
   params.validate();
   return std::make_unique<MittalAdapter>(params);
+}
+
+DetectorInfo mittalDetectorInfo() {
+  DetectorInfo i;
+  i.name = "mittal";
+  i.description = "the paper's costmap detector (depth accuracy, flatness, steepness, energy)";
+  i.presets = {"sim", "real", "emergency"};
+  i.emergency_preset = "emergency";
+  i.tuning_grid = {{"threshold", {0.6, 0.72, 0.8}}, {"canny_low_m", {0.04, 0.08}}};
+  i.colour_rgb = {0, 255, 255};
+  i.colour_hex = "#00b8c8";
+  i.params = paramDocs(MittalParams::sim(), MittalParams::table());
+  i.factory = makeMittalDetector;
+  return i;
 }
 
 }  // namespace autoland

@@ -1,6 +1,7 @@
-#include <autoland/core/check.hpp>
+#include <autoland/base/check.hpp>
 #include <autoland/core/costmaps.hpp>
 #include <autoland/core/mittal_detector.hpp>
+#include <autoland/core/nms.hpp>
 #include <autoland/core/pose.hpp>
 
 #include <algorithm>
@@ -12,52 +13,39 @@
 
 namespace autoland {
 
-namespace {
-
-// The names of list() and set(), in the order sites.json shows them.
-const std::vector<const char*>& fieldNames() {
-  static const std::vector<const char*> names = {
-      "c1", "c2", "c3", "c4", "threshold", "uav_radius_m", "theta_th_rad", "max_slope_rad",
-      "min_range_m", "max_range_m", "canny_low_m", "canny_high_m", "border_is_edge",
-      "normal_window_px", "nms_cell_px", "nms_radius_m", "max_candidates", "dedup_radius_m",
-      "cluster_distance_m", "cluster_dz_m", "max_sites"};
-  return names;
+const ParamTable<MittalParams>& MittalParams::table() {
+  using P = MittalParams;
+  static const ParamTable<P> t = [] {
+    ParamTable<P> t = {
+        {"c1", "", 0, 1, "weight of depth accuracy J_DE (eq. 6)", [](P& p) -> ParamRef { return &p.c1; }},
+        {"c2", "", 0, 1, "weight of flatness J_FL", [](P& p) -> ParamRef { return &p.c2; }},
+        {"c3", "", 0, 1, "weight of steepness J_N", [](P& p) -> ParamRef { return &p.c3; }},
+        {"c4", "", 0, 1, "weight of energy J_EC", [](P& p) -> ParamRef { return &p.c4; }},
+        {"threshold", "", 0, 1, "a pixel with J below this is no candidate", [](P& p) -> ParamRef { return &p.threshold; }},
+        {"uav_radius_m", "m", 1e-3, 50, "UAV footprint radius of the size filter (also sets nms_radius_m)",
+         [](P& p) -> ParamRef { return &p.uav_radius_m; }},
+        {"theta_th_rad", "rad", 1e-3, kPi / 2, "J_N's width, the steepest slope to perch on",
+         [](P& p) -> ParamRef { return &p.theta_th_rad; }},
+        {"max_slope_rad", "rad", 0, kPi, "hard slope limit of candidates", [](P& p) -> ParamRef { return &p.max_slope_rad; }},
+        {"min_range_m", "m", 0, 1e4, "nearer depth is no measurement", [](P& p) -> ParamRef { return &p.range.min_range_m; }},
+        {"max_range_m", "m", 0, 1e5, "farther depth is no measurement", [](P& p) -> ParamRef { return &p.range.max_range_m; }},
+        {"canny_low_m", "m", 1e-4, 30, "Canny hysteresis, lower threshold (a depth step)",
+         [](P& p) -> ParamRef { return &p.canny_low_m; }},
+        {"canny_high_m", "m", 1e-4, 30, "Canny hysteresis, upper threshold (a depth step)",
+         [](P& p) -> ParamRef { return &p.canny_high_m; }},
+        {"border_is_edge", "", 0, 1, "count the image border as an edge in J_FL", [](P& p) -> ParamRef { return &p.border_is_edge; }},
+        {"normal_window_px", "px", 1, 31, "averaging window of the normals (odd)", [](P& p) -> ParamRef { return &p.normal_window_px; }},
+        {"nms_cell_px", "px", 1, 512, "dense-candidate rule, step 1: one winner per cell", [](P& p) -> ParamRef { return &p.nms_cell_px; }},
+        {"nms_radius_m", "m", 0, 1e3, "dense-candidate rule, step 2: no candidate within this of a better one",
+         [](P& p) -> ParamRef { return &p.nms_radius_m; }},
+        {"max_candidates", "", 1, 1e6, "dense-candidate rule, step 3: at most this many a frame",
+         [](P& p) -> ParamRef { return &p.max_candidates; }},
+    };
+    appendParams<P, SiteListParams>(t, SiteListParams::table(), [](P& p) -> SiteListParams& { return p.sites; });
+    return t;
+  }();
+  return t;
 }
-
-double getField(const MittalParams& p, const std::string& n) {
-  if (n == "c1") return p.c1;
-  if (n == "c2") return p.c2;
-  if (n == "c3") return p.c3;
-  if (n == "c4") return p.c4;
-  if (n == "threshold") return p.threshold;
-  if (n == "uav_radius_m") return p.uav_radius_m;
-  if (n == "theta_th_rad") return p.theta_th_rad;
-  if (n == "max_slope_rad") return p.max_slope_rad;
-  if (n == "min_range_m") return p.range.min_range_m;
-  if (n == "max_range_m") return p.range.max_range_m;
-  if (n == "canny_low_m") return p.canny_low_m;
-  if (n == "canny_high_m") return p.canny_high_m;
-  if (n == "border_is_edge") return p.border_is_edge ? 1.0 : 0.0;
-  if (n == "normal_window_px") return p.normal_window_px;
-  if (n == "nms_cell_px") return p.nms_cell_px;
-  if (n == "nms_radius_m") return p.nms_radius_m;
-  if (n == "max_candidates") return p.max_candidates;
-  if (n == "dedup_radius_m") return p.sites.dedup_radius_m;
-  if (n == "cluster_distance_m") return p.sites.cluster_distance_m;
-  if (n == "cluster_dz_m") return p.sites.cluster_dz_m;
-  if (n == "max_sites") return static_cast<double>(p.sites.max_sites);
-  throw std::invalid_argument("MittalParams: unknown parameter '" + n + "'");
-}
-
-int toInt(const std::string& n, double value) {
-  if (!std::isfinite(value) || value != std::floor(value) || std::fabs(value) > 1e9) {
-    throw std::invalid_argument("MittalParams::set: " + n + " must be an integer, got " +
-                                std::to_string(value));
-  }
-  return static_cast<int>(value);
-}
-
-}  // namespace
 
 MittalParams MittalParams::sim() { return MittalParams(); }
 
@@ -96,64 +84,25 @@ void MittalParams::setUavRadius(double radius_m) {
   nms_radius_m = radius_m;
 }
 
-std::vector<std::pair<std::string, double>> MittalParams::list() const {
-  std::vector<std::pair<std::string, double>> out;
-  for (const char* n : fieldNames()) out.emplace_back(n, getField(*this, n));
-  return out;
-}
+ParamList MittalParams::list() const { return listParams(*this, table()); }
 
-void MittalParams::set(const std::string& n, double value) {
-  if (n == "c1") c1 = value;
-  else if (n == "c2") c2 = value;
-  else if (n == "c3") c3 = value;
-  else if (n == "c4") c4 = value;
-  else if (n == "threshold") threshold = value;
-  else if (n == "uav_radius_m") setUavRadius(value);
-  else if (n == "theta_th_rad") theta_th_rad = value;
-  else if (n == "max_slope_rad") max_slope_rad = value;
-  else if (n == "min_range_m") range.min_range_m = value;
-  else if (n == "max_range_m") range.max_range_m = value;
-  else if (n == "canny_low_m") canny_low_m = value;
-  else if (n == "canny_high_m") canny_high_m = value;
-  else if (n == "border_is_edge") border_is_edge = toInt(n, value) != 0;
-  else if (n == "normal_window_px") normal_window_px = toInt(n, value);
-  else if (n == "nms_cell_px") nms_cell_px = toInt(n, value);
-  else if (n == "nms_radius_m") nms_radius_m = value;
-  else if (n == "max_candidates") max_candidates = toInt(n, value);
-  else if (n == "dedup_radius_m") sites.dedup_radius_m = value;
-  else if (n == "cluster_distance_m") sites.cluster_distance_m = value;
-  else if (n == "cluster_dz_m") sites.cluster_dz_m = value;
-  else if (n == "max_sites") sites.max_sites = static_cast<std::size_t>(toInt(n, value));
-  else throw std::invalid_argument("MittalParams::set: unknown parameter '" + n + "'");
+void MittalParams::set(const std::string& name, double value) {
+  setParam(*this, table(), name, value, "MittalParams");
+  if (name == "uav_radius_m") nms_radius_m = uav_radius_m;  // the footprint moves the NMS radius with it
 }
 
 void MittalParams::validate() const {
-  auto fail = [](const std::string& what, double value, const std::string& rule) {
-    throw std::invalid_argument("MittalParams::validate: " + what + " = " + std::to_string(value) +
-                                " (" + rule + ")");
-  };
-  auto inRange = [](const char* name, double v, double lo, double hi) { checkRange("MittalParams::validate", name, v, lo, hi); };
-  inRange("c1", c1, 0.0, 1.0);
-  inRange("c2", c2, 0.0, 1.0);
-  inRange("c3", c3, 0.0, 1.0);
-  inRange("c4", c4, 0.0, 1.0);
+  const std::string who = "MittalParams::validate";
+  checkParams(*this, table(), who);
   const double sum = c1 + c2 + c3 + c4;
-  if (std::fabs(sum - 1.0) > 1e-6) fail("c1 + c2 + c3 + c4", sum, "the weights must sum to 1");
-  inRange("threshold", threshold, 0.0, 1.0);
-  inRange("uav_radius_m", uav_radius_m, 1e-3, 50.0);
-  inRange("theta_th_rad", theta_th_rad, 1e-3, kPi / 2);
-  inRange("max_slope_rad", max_slope_rad, 0.0, kPi);
-  inRange("min_range_m", range.min_range_m, 0.0, 1e4);
-  inRange("max_range_m", range.max_range_m, range.min_range_m + 1e-6, 1e5);
-  inRange("canny_low_m", canny_low_m, 1e-4, 30.0);
-  inRange("canny_high_m", canny_high_m, canny_low_m, 30.0);
-  if (normal_window_px < 1 || normal_window_px > 31 || normal_window_px % 2 == 0) {
-    fail("normal_window_px", normal_window_px, "must be odd, 1 to 31");
+  if (std::fabs(sum - 1.0) > 1e-6) {
+    throw std::invalid_argument(who + ": c1 + c2 + c3 + c4 = " + std::to_string(sum) + " (the weights must sum to 1)");
   }
-  inRange("nms_cell_px", nms_cell_px, 1, 512);
-  inRange("nms_radius_m", nms_radius_m, 0.0, 1e3);
-  inRange("max_candidates", max_candidates, 1, 1e6);
-  sites.validate();
+  checkRange(who, "max_range_m", range.max_range_m, range.min_range_m + 1e-6, 1e5);
+  checkRange(who, "canny_high_m", canny_high_m, canny_low_m, 30.0);
+  if (normal_window_px % 2 == 0) {
+    throw std::invalid_argument(who + ": normal_window_px = " + std::to_string(normal_window_px) + " (must be odd, 1 to 31)");
+  }
 }
 
 MittalDetector::MittalDetector(const MittalParams& params) : params_(params) { params_.validate(); }
@@ -248,29 +197,17 @@ std::vector<Candidate> MittalDetector::stageDense(const PinholeCamera& camera,
     return J[a] != J[b] ? J[a] > J[b] : a < b;  // ties broken by pixel order: deterministic
   });
 
-  std::vector<Candidate> out;
-  const double nms_r2 = params_.nms_radius_m * params_.nms_radius_m;
+  std::vector<Candidate> ordered;
+  ordered.reserve(winners.size());
   for (int idx : winners) {
-    if (static_cast<int>(out.size()) >= params_.max_candidates) break;
-    const int v = idx / cols, u = idx % cols;
-    const double z = maps_.clean_m.at<float>(v, u);
-    const Eigen::Vector3d p_W = T_W_C * camera.backProject(u, v, z);
-    bool near_taken = false;
-    for (const Candidate& c : out) {
-      if ((c.p_W - p_W).squaredNorm() < nms_r2) {
-        near_taken = true;
-        break;
-      }
-    }
-    if (near_taken) continue;
     Candidate c;
-    c.u = u;
-    c.v = v;
-    c.p_W = p_W;
+    c.v = idx / cols;
+    c.u = idx % cols;
+    c.p_W = T_W_C * camera.backProject(c.u, c.v, maps_.clean_m.at<float>(c.v, c.u));
     c.score = std::min(1.0, std::max(0.0, static_cast<double>(J[idx])));
-    out.push_back(c);
+    ordered.push_back(c);
   }
-  return out;
+  return suppressNearby(ordered, params_.nms_radius_m, static_cast<std::size_t>(params_.max_candidates));
 }
 
 MittalResult MittalDetector::detect(const cv::Mat& depth_m, const PinholeCamera& camera,

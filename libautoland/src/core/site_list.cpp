@@ -14,18 +14,21 @@
 
 namespace autoland {
 
-void SiteListParams::validate() const {
-  auto fail = [](const std::string& what, double value) {
-    throw std::invalid_argument("SiteListParams::validate: " + what + " = " + std::to_string(value) +
-                                " is out of range");
+const ParamTable<SiteListParams>& SiteListParams::table() {
+  using P = SiteListParams;
+  static const ParamTable<P> t = {
+      {"dedup_radius_m", "m", 0, 100, "a candidate closer than this to a site is a repeat",
+       [](P& p) -> ParamRef { return &p.dedup_radius_m; }},
+      {"cluster_distance_m", "m", 0, 1000, "single-linkage Euclidean threshold",
+       [](P& p) -> ParamRef { return &p.cluster_distance_m; }},
+      {"cluster_dz_m", "m", 0, 1000, "single-linkage z-difference threshold", [](P& p) -> ParamRef { return &p.cluster_dz_m; }},
+      {"max_sites", "", 1, 1e9, "hard bound on the list's memory (about 100 bytes a site)",
+       [](P& p) -> ParamRef { return &p.max_sites; }},
   };
-  if (!(dedup_radius_m >= 0.0 && dedup_radius_m <= 100.0)) fail("dedup_radius_m", dedup_radius_m);
-  if (!(cluster_distance_m >= 0.0 && cluster_distance_m <= 1000.0)) {
-    fail("cluster_distance_m", cluster_distance_m);
-  }
-  if (!(cluster_dz_m >= 0.0 && cluster_dz_m <= 1000.0)) fail("cluster_dz_m", cluster_dz_m);
-  if (max_sites < 1 || max_sites > 1'000'000'000) fail("max_sites", static_cast<double>(max_sites));
+  return t;
 }
+
+void SiteListParams::validate() const { checkParams(*this, table(), "SiteListParams::validate"); }
 
 struct SiteList::Impl {
   // nanoflann's dataset adaptor over the site vector.

@@ -43,10 +43,10 @@ void OccupancyMap::setFree(const Eigen::Vector3d& p) {
 double OccupancyMap::resolution() const { return impl_->tree.getResolution(); }
 bool OccupancyMap::empty() const { return impl_->tree.size() == 0; }
 
-std::size_t OccupancyMap::occupiedCount() const {
-  std::size_t n = 0;
-  for (auto it = impl_->tree.begin_leafs(); it != impl_->tree.end_leafs(); ++it) n += impl_->tree.isNodeOccupied(*it);
-  return n;
+bool OccupancyMap::representable(const Eigen::Vector3d& p) const {
+  if (!p.allFinite()) return false;
+  octomap::OcTreeKey key;
+  return impl_->tree.coordToKeyChecked(p.x(), p.y(), p.z(), key);
 }
 
 Eigen::AlignedBox3d OccupancyMap::bounds() const {
@@ -61,6 +61,7 @@ Eigen::AlignedBox3d OccupancyMap::bounds() const {
 }
 
 OccupancyMap::Cell OccupancyMap::cell(const Eigen::Vector3d& p) const {
+  if (!representable(p)) return Cell::kUnknown;  // OctoMap's own search would print an error line
   const octomap::OcTreeNode* n =
       impl_->tree.search(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
   if (!n) return Cell::kUnknown;

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 
 namespace autoland::plan {
@@ -217,6 +218,18 @@ PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, co
   const auto t0 = std::chrono::steady_clock::now();
   if (map.empty()) throw PlanningError("the occupancy map is empty");
   if (!start.allFinite() || !site.allFinite()) throw PlanningError("start and site must be finite");
+  const auto text = [](const Eigen::Vector3d& v) {
+    char b[128];
+    std::snprintf(b, sizeof b, "(%g, %g, %g)", v.x(), v.y(), v.z());
+    return std::string(b);
+  };
+  const Eigen::AlignedBox3d known = map.bounds();
+  for (const auto& [what, q] : {std::pair<const char*, Eigen::Vector3d>{"start", start}, {"site", site}}) {
+    if (!map.representable(q) || !map.representable(q + Eigen::Vector3d(0, 0, p.approach_height_m))) {
+      throw PlanningError(std::string("the ") + what + " " + text(q) + " is outside the range of the occupancy map (mapped: " +
+                          text(known.min()) + " to " + text(known.max()) + ")");
+    }
+  }
   const double rho = p.uav_radius_m + p.margin_m, res = map.resolution();
   const Eigen::Vector3d above_site = site + Eigen::Vector3d(0, 0, res);
   if (map.cell(above_site) == OccupancyMap::Cell::kOccupied) throw PlanningError("the site is inside an obstacle");

@@ -8,19 +8,6 @@
 
 namespace autoland::sim {
 
-std::uint64_t SplitMix64::next() {
-  std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-double SplitMix64::uniform(double lo, double hi) {
-  // 53 random bits into [0, 1): exact in double on every platform.
-  const double u = static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0);
-  return lo + (hi - lo) * u;
-}
-
 void AnalyticWorld::push(Primitive p) {
   p.instance = next_instance_++;
   primitives_.push_back(std::move(p));
@@ -242,7 +229,7 @@ bool AnalyticWorld::castRay(const Eigen::Vector3d& o_W, const Eigen::Vector3d& d
   return true;
 }
 
-RenderedView AnalyticWorld::render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C) const {
+FrameImages AnalyticWorld::render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C) const {
   const int w = camera.width, h = camera.height;
   const Eigen::Matrix3d R = T_W_C.linear();
   const Eigen::Vector3d o = T_W_C.translation();
@@ -300,7 +287,7 @@ RenderedView AnalyticWorld::render(const PinholeCamera& camera, const Eigen::Iso
     }
   }
 
-  RenderedView view;
+  FrameImages view;
   view.depth_m.create(h, w, CV_32FC1);
   view.normals_C.create(h, w, CV_32FC3);
   view.semantic.create(h, w, CV_8UC1);
@@ -441,7 +428,7 @@ std::vector<ViewSpec> namedSequence(const std::string& world_name) {
   return views;
 }
 
-cv::Mat shadeView(const RenderedView& view, const Eigen::Matrix3d& R_W_C) {
+cv::Mat shadeView(const FrameImages& view, const Eigen::Matrix3d& R_W_C) {
   const Eigen::Vector3d sun_W = Eigen::Vector3d(0.4, 0.3, 0.87).normalized();
   const Eigen::Vector3d sun_C = R_W_C.transpose() * sun_W;
   cv::Mat rgb(view.depth_m.size(), CV_8UC3);

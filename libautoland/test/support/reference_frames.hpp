@@ -15,7 +15,7 @@ struct ReferenceFrame {
   std::string name;
   PinholeCamera camera = PinholeCamera::defaultCamera();
   Eigen::Isometry3d T_W_C;
-  sim::RenderedView view;
+  FrameImages view;
 };
 
 // "rubble": nadir at 15 m over the flat roof among rubble; "ramps": nadir at 12 m over the 16-degree

@@ -14,7 +14,7 @@ namespace {
 using Eigen::Isometry3d;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
-using Rng = sim::SplitMix64;
+using Rng = SplitMix64;
 
 Isometry3d pose(const Vector3d& t, double yaw = 0.0, double roll = 0.0, double pitch = 0.0) {
   Isometry3d T = Isometry3d::Identity();

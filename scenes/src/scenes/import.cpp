@@ -1,5 +1,5 @@
 // Users' meshes into scenes (assimp), with classes from node or material names.
-#include <autoland/io/files.hpp>
+#include <autoland/base/files.hpp>
 #include <autoland/scenes/scene.hpp>
 
 #include <assimp/Importer.hpp>
@@ -7,6 +7,8 @@
 #include <assimp/scene.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <regex>
 
@@ -28,7 +30,7 @@ std::uint8_t classByName(const std::string& name, const std::string& where) {
   }
   std::string known;
   for (const ClassInfo& c : kClasses) known += (known.empty() ? "" : ", ") + std::string(c.name);
-  throw io::IoError(where + ": unknown class '" + name + "' (known: " + known + ")");
+  throw IoError(where + ": unknown class '" + name + "' (known: " + known + ")");
 }
 
 struct ClassMap {
@@ -41,48 +43,72 @@ ClassMap readClassMap(const fs::path& path) {
   const std::string where = path.string();
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(io::readTextFile(path));
+    j = nlohmann::json::parse(readTextFile(path));
   } catch (const nlohmann::json::parse_error& e) {
-    throw io::IoError(where + ": not valid JSON (" + e.what() + ")");
+    throw IoError(where + ": not valid JSON (" + e.what() + ")");
   }
   ClassMap map;
   if (!j.is_object() || !j.contains("rules") || !j.at("rules").is_array()) {
-    throw io::IoError(where + ": expected {\"rules\": [{\"pattern\": REGEX, \"class\": NAME}, ...]}");
+    throw IoError(where + ": expected {\"rules\": [{\"pattern\": REGEX, \"class\": NAME}, ...]}");
   }
   for (const auto& r : j.at("rules")) {
     if (!r.is_object() || !r.contains("pattern") || !r.contains("class") || !r.at("pattern").is_string() ||
         !r.at("class").is_string()) {
-      throw io::IoError(where + ": every rule needs a string 'pattern' and a string 'class'");
+      throw IoError(where + ": every rule needs a string 'pattern' and a string 'class'");
     }
     const std::string text = r.at("pattern").get<std::string>();
     try {
       map.rules.push_back({std::regex(text, std::regex::icase | std::regex::ECMAScript), text,
                            classByName(r.at("class").get<std::string>(), where)});
     } catch (const std::regex_error& e) {
-      throw io::IoError(where + ": bad pattern '" + text + "' (" + e.what() + ")");
+      throw IoError(where + ": bad pattern '" + text + "' (" + e.what() + ")");
     }
   }
   if (j.contains("default")) {
-    if (!j.at("default").is_string()) throw io::IoError(where + ": 'default' must be a class name");
+    if (!j.at("default").is_string()) throw IoError(where + ": 'default' must be a class name");
     map.has_default = true;
     map.default_class = classByName(j.at("default").get<std::string>(), where);
   }
   return map;
 }
 
-void collect(const aiScene* ai, const aiNode* node, const aiMatrix4x4& parent, const ClassMap& map,
-             const fs::path& file, Scene& scene, std::size_t& triangles) {
+// The rotation that takes the file's up axis to autoland's +z (det +1, so triangle winding is kept).
+Eigen::Matrix3d upRotation(int axis, int sign) {
+  Eigen::Matrix3d R;
+  if (axis == 2 && sign > 0) R = Eigen::Matrix3d::Identity();                       // z up
+  else if (axis == 2) R << 1, 0, 0, 0, -1, 0, 0, 0, -1;                             // -z up
+  else if (axis == 1 && sign > 0) R << 1, 0, 0, 0, 0, -1, 0, 1, 0;                  // y up: (x, -z, y)
+  else if (axis == 1) R << 1, 0, 0, 0, 0, 1, 0, -1, 0;                              // -y up: (x, z, -y)
+  else if (sign > 0) R << 0, 0, -1, 0, 1, 0, 1, 0, 0;                               // x up: (-z, y, x)
+  else R << 0, 0, 1, 0, 1, 0, -1, 0, 0;                                             // -x up: (z, y, -x)
+  return R;
+}
+
+void collect(const aiScene* ai, const aiNode* node, const aiMatrix4x4& parent, const Eigen::Matrix3d& up,
+             const ClassMap& map, const fs::path& file, Scene& scene, std::size_t& triangles) {
   const aiMatrix4x4 T = parent * node->mTransformation;
   for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+    if (node->mMeshes[k] >= ai->mNumMeshes) throw IoError(file.string() + ": a node refers to a mesh that does not exist");
     const aiMesh* mesh = ai->mMeshes[node->mMeshes[k]];
     TriMesh t;
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D p = T * mesh->mVertices[v];
-      t.vertices.emplace_back(p.x, p.y, p.z);
+      const Eigen::Vector3d q = up * Eigen::Vector3d(p.x, p.y, p.z);
+      if (!q.allFinite()) {
+        throw IoError(file.string() + ": vertex " + std::to_string(v) + " of mesh '" + mesh->mName.C_Str() +
+                          "' is not finite after its node's transform");
+      }
+      t.vertices.push_back(q);
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      for (unsigned c = 0; c < 3; ++c) {
+        if (face.mIndices[c] >= mesh->mNumVertices) {
+          throw IoError(file.string() + ": face " + std::to_string(f) + " refers to vertex " +
+                            std::to_string(face.mIndices[c]) + " but there are only " + std::to_string(mesh->mNumVertices));
+        }
+      }
       t.triangles.push_back({static_cast<int>(face.mIndices[0]), static_cast<int>(face.mIndices[1]),
                              static_cast<int>(face.mIndices[2])});
     }
@@ -102,7 +128,7 @@ void collect(const aiScene* ai, const aiNode* node, const aiMatrix4x4& parent, c
     }
     if (cls < 0) {
       if (!map.has_default) {
-        throw io::IoError(file.string() + ": node '" + node_name + "' (material '" + material +
+        throw IoError(file.string() + ": node '" + node_name + "' (material '" + material +
                           "') matches no class rule and the class map has no default");
       }
       cls = map.default_class;
@@ -114,7 +140,7 @@ void collect(const aiScene* ai, const aiNode* node, const aiMatrix4x4& parent, c
     scene.add(static_cast<SemanticClass>(cls), kind, t, false);
     triangles += t.triangles.size();
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(ai, node->mChildren[c], T, map, file, scene, triangles);
+  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(ai, node->mChildren[c], T, up, map, file, scene, triangles);
 }
 
 bool plyHasSemantic(const fs::path& path) {
@@ -127,30 +153,115 @@ bool plyHasSemantic(const fs::path& path) {
   return false;
 }
 
+// What the importer produced, checked before any post-processing step reads it (those index vertex
+// arrays with the faces' indices unchecked): every face index in range, every vertex finite. Returns
+// the first problem, or an empty string.
+std::string aiSceneProblem(const aiScene* ai) {
+  if (ai->mNumMeshes > 0 && !ai->mMeshes) return "no mesh table";
+  for (unsigned m = 0; m < ai->mNumMeshes; ++m) {
+    const aiMesh* mesh = ai->mMeshes[m];
+    if (!mesh) return "mesh " + std::to_string(m) + " is missing";
+    const std::string name = "mesh " + std::to_string(m) + " ('" + mesh->mName.C_Str() + "')";
+    if (mesh->mNumVertices > 0 && !mesh->mVertices) return name + " has no vertex positions";
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        return name + ": vertex " + std::to_string(v) + " has a non-finite coordinate";
+      }
+    }
+    if (mesh->mNumFaces > 0 && !mesh->mFaces) return name + " has no face table";
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 0 || !face.mIndices) return name + ": face " + std::to_string(f) + " has no vertices";
+      for (unsigned c = 0; c < face.mNumIndices; ++c) {
+        if (face.mIndices[c] >= mesh->mNumVertices) {
+          return name + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(face.mIndices[c]) +
+                 " but there are only " + std::to_string(mesh->mNumVertices);
+        }
+      }
+    }
+  }
+  return {};
+}
+
+// A number from the scene's metadata, whatever numeric type the importer stored it as.
+bool metaNumber(const aiMetadata* meta, const char* key, double& out) {
+  if (!meta) return false;
+  for (unsigned i = 0; i < meta->mNumProperties; ++i) {
+    if (std::string(meta->mKeys[i].C_Str()) != key) continue;
+    const aiMetadataEntry& e = meta->mValues[i];
+    if (!e.mData) return false;
+    switch (e.mType) {
+      case AI_INT32: out = *static_cast<const std::int32_t*>(e.mData); return true;
+      case AI_UINT64: out = static_cast<double>(*static_cast<const std::uint64_t*>(e.mData)); return true;
+      case AI_FLOAT: out = *static_cast<const float*>(e.mData); return true;
+      case AI_DOUBLE: out = *static_cast<const double*>(e.mData); return true;
+      default: return false;
+    }
+  }
+  return false;
+}
+
+// The file's up axis (0 x, 1 y, 2 z) and its sign, when it is not given: z for PLY (autoland's own
+// format), y for glTF (the specification), otherwise the metadata "UpAxis"/"UpAxisSign" (as assimp's
+// FBX importer sets them) and, without them, assimp's own convention, y up.
+std::pair<int, int> autoUpAxis(const std::string& ext, const aiScene* ai) {
+  if (ext == ".ply") return {2, 1};
+  if (ext == ".gltf" || ext == ".glb") return {1, 1};
+  double axis = 1, sign = 1;
+  if (metaNumber(ai->mMetaData, "UpAxis", axis) && (axis == 0 || axis == 1 || axis == 2)) {
+    if (!metaNumber(ai->mMetaData, "UpAxisSign", sign)) sign = 1;
+    return {static_cast<int>(axis), sign < 0 ? -1 : 1};
+  }
+  return {1, 1};
+}
+
+// A copy of a scene with every vertex rotated (classes, kinds and object order kept).
+Scene rotated(const Scene& s, const Eigen::Matrix3d& R) {
+  Scene out;
+  out.params = s.params;
+  for (const SceneObject& o : s.objects()) {
+    TriMesh m = s.objectMesh(o);
+    for (auto& v : m.vertices) v = R * v;
+    out.add(static_cast<SemanticClass>(o.class_id), o.kind, m, o.closed);
+  }
+  return out;
+}
+
 }  // namespace
 
-Scene importMesh(const fs::path& mesh, const fs::path& classes_json) {
-  if (!fs::exists(mesh)) throw io::IoError("mesh " + mesh.string() + " does not exist");
+Scene importMesh(const fs::path& mesh, const fs::path& classes_json, UpAxis up) {
+  if (!fs::exists(mesh)) throw IoError("mesh " + mesh.string() + " does not exist");
   std::string ext = mesh.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(c));
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".ply" && plyHasSemantic(mesh)) {
-    Scene s = readScenePly(mesh);
-    if (s.triangleCount() == 0) throw io::IoError(mesh.string() + ": holds no triangles");
+    Scene s = readScenePly(mesh);  // autoland's own axes: z up
+    if (s.triangleCount() == 0) throw IoError(mesh.string() + ": holds no triangles");
+    if (up == UpAxis::kY) s = rotated(s, upRotation(1, 1));
     return s;
   }
-  if (classes_json.empty()) throw io::IoError("importing " + mesh.string() + " needs a class map (--classes MAP.json)");
+  if (classes_json.empty()) throw IoError("importing " + mesh.string() + " needs a class map (--classes MAP.json)");
   const ClassMap map = readClassMap(classes_json);
   Assimp::Importer importer;
-  const aiScene* ai = importer.ReadFile(mesh.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                           aiProcess_SortByPType);
+  const aiScene* ai = importer.ReadFile(mesh.string(), 0);
   if (!ai || !ai->mRootNode) {
-    throw io::IoError("cannot read mesh " + mesh.string() + ": " + importer.GetErrorString());
+    throw IoError("cannot read mesh " + mesh.string() + ": " + importer.GetErrorString());
   }
+  if (const std::string problem = aiSceneProblem(ai); !problem.empty()) {
+    throw IoError("cannot read mesh " + mesh.string() + ": " + problem);
+  }
+  ai = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (!ai || !ai->mRootNode) {
+    throw IoError("cannot read mesh " + mesh.string() + ": " + importer.GetErrorString());
+  }
+  std::pair<int, int> axis{2, 1};
+  if (up == UpAxis::kY) axis = {1, 1};
+  else if (up == UpAxis::kAuto) axis = autoUpAxis(ext, ai);
   Scene scene;
   scene.params.preset = "import";
   std::size_t triangles = 0;
-  collect(ai, ai->mRootNode, aiMatrix4x4(), map, mesh, scene, triangles);
-  if (triangles == 0) throw io::IoError(mesh.string() + ": holds no triangles (points or lines only?)");
+  collect(ai, ai->mRootNode, aiMatrix4x4(), upRotation(axis.first, axis.second), map, mesh, scene, triangles);
+  if (triangles == 0) throw IoError(mesh.string() + ": holds no triangles (points or lines only?)");
   return scene;
 }
 

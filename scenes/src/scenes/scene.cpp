@@ -1,4 +1,4 @@
-#include <autoland/core/check.hpp>
+#include <autoland/base/check.hpp>
 #include <autoland/scenes/scene.hpp>
 
 #include <climits>
@@ -35,56 +35,34 @@ SceneParams SceneParams::forPreset(const std::string& preset) {
   throw std::invalid_argument("unknown scene preset '" + preset + "' (known: " + known + ")");
 }
 
-std::vector<std::pair<std::string, double>> SceneParams::list() const {
-  return {{"size_m", size_m},
-          {"damage_ratio", damage_ratio},
-          {"building_density", building_density},
-          {"rubble_density", rubble_density},
-          {"vegetation_density", vegetation_density},
-          {"car_density", car_density},
-          {"terrain_relief_m", terrain_relief_m},
-          {"terrain_cell_m", terrain_cell_m},
-          {"flat_size_m", flat_size_m},
-          {"flat_height_m", flat_height_m},
-          {"pole_radius_m", pole_radius_m},
-          {"pole_height_m", pole_height_m}};
-}
-
-void SceneParams::set(const std::string& n, double v) {
-  if (n == "size_m") size_m = v;
-  else if (n == "damage_ratio") damage_ratio = v;
-  else if (n == "building_density") building_density = v;
-  else if (n == "rubble_density") rubble_density = v;
-  else if (n == "vegetation_density") vegetation_density = v;
-  else if (n == "car_density") car_density = v;
-  else if (n == "terrain_relief_m") terrain_relief_m = v;
-  else if (n == "terrain_cell_m") terrain_cell_m = v;
-  else if (n == "flat_size_m") flat_size_m = v;
-  else if (n == "flat_height_m") flat_height_m = v;
-  else if (n == "pole_radius_m") pole_radius_m = v;
-  else if (n == "pole_height_m") pole_height_m = v;
-  else throw std::invalid_argument("unknown scene parameter '" + n + "'");
+const ParamTable<SceneParams>& SceneParams::table() {
+  using P = SceneParams;
+  static const ParamTable<P> t = {
+      {"size_m", "m", 20, 1000, "side of the square scene", [](P& p) -> ParamRef { return &p.size_m; }},
+      {"damage_ratio", "", 0, 1, "share of buildings that are collapsed", [](P& p) -> ParamRef { return &p.damage_ratio; }},
+      {"building_density", "", 0, 4, "buildings per block, relative", [](P& p) -> ParamRef { return &p.building_density; }},
+      {"rubble_density", "", 0, 4, "rubble chunks, relative", [](P& p) -> ParamRef { return &p.rubble_density; }},
+      {"vegetation_density", "", 0, 4, "trees, bushes and grass clumps, relative", [](P& p) -> ParamRef { return &p.vegetation_density; }},
+      {"car_density", "", 0, 4, "cars per 100 m of road, relative", [](P& p) -> ParamRef { return &p.car_density; }},
+      {"terrain_relief_m", "m", 0, 20, "peak-to-peak of the ground's gentle relief", [](P& p) -> ParamRef { return &p.terrain_relief_m; }},
+      {"terrain_cell_m", "m", 0.1, 10, "ground mesh spacing", [](P& p) -> ParamRef { return &p.terrain_cell_m; }},
+      {"flat_size_m", "m", 1, 800, "test-flat: the roof's side (at most 0.8 size_m)", [](P& p) -> ParamRef { return &p.flat_size_m; }},
+      {"flat_height_m", "m", 0.1, 100, "test-flat: the roof's height above the ground", [](P& p) -> ParamRef { return &p.flat_height_m; }},
+      {"pole_radius_m", "m", 0.01, 5, "test-pole: the pole's radius", [](P& p) -> ParamRef { return &p.pole_radius_m; }},
+      {"pole_height_m", "m", 0.1, 100, "test-pole: the pole's height", [](P& p) -> ParamRef { return &p.pole_height_m; }},
+      {"ramp_angles_deg", "deg", 0, 60, "test-ramps: 1 to 8 ramp angles", [](P& p) -> ParamRef { return &p.ramp_angles_deg; }},
+  };
+  return t;
 }
 
 void SceneParams::validate() const {
   forPreset(preset);  // throws on an unknown preset
-  auto check = [](const char* name, double v, double lo, double hi) { checkRange("scene parameter", name, v, lo, hi); };
-  check("size_m", size_m, 20.0, 1000.0);
-  check("damage_ratio", damage_ratio, 0.0, 1.0);
-  check("building_density", building_density, 0.0, 4.0);
-  check("rubble_density", rubble_density, 0.0, 4.0);
-  check("vegetation_density", vegetation_density, 0.0, 4.0);
-  check("car_density", car_density, 0.0, 4.0);
-  check("terrain_relief_m", terrain_relief_m, 0.0, 20.0);
-  check("terrain_cell_m", terrain_cell_m, 0.1, 10.0);
-  check("flat_size_m", flat_size_m, 1.0, 0.8 * size_m);
-  check("flat_height_m", flat_height_m, 0.1, 100.0);
-  check("pole_radius_m", pole_radius_m, 0.01, 5.0);
-  check("pole_height_m", pole_height_m, 0.1, 100.0);
+  const std::string who = "scene parameter";
+  checkParams(*this, table(), who);
+  checkRange(who, "flat_size_m", flat_size_m, 1.0, 0.8 * size_m);
   if (ramp_angles_deg.empty() || ramp_angles_deg.size() > 8) {
     throw std::invalid_argument("scene parameter ramp_angles_deg must list 1 to 8 angles");
   }
-  for (double a : ramp_angles_deg) check("ramp_angles_deg", a, 0.0, 60.0);
   // The ground grid of a square scene must stay a sane size.
   const double cells = size_m / terrain_cell_m;
   if (cells > 4000.0) {

@@ -1,6 +1,7 @@
 // scene.json, scene.glb (assimp) and scene.ply (CGAL) for a Scene, and reading scene.ply back.
 #include <autoland/config.hpp>
-#include <autoland/io/files.hpp>
+#include <autoland/base/files.hpp>
+#include <autoland/base/json_file.hpp>
 #include <autoland/scenes/scene.hpp>
 
 #include <CGAL/Simple_cartesian.h>
@@ -10,7 +11,9 @@
 #include <assimp/scene.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -40,10 +43,7 @@ std::string sceneJson(const Scene& scene) {
   j["generator"] = std::string("autoland ") + AUTOLAND_VERSION_STRING;
   j["seed"] = p.seed;
   j["preset"] = p.preset;
-  ojson params = ojson::object();
-  for (const auto& [name, value] : p.list()) params[name] = value;
-  params["ramp_angles_deg"] = p.ramp_angles_deg;
-  j["params"] = params;
+  j["params"] = paramsToJson(p, SceneParams::table());
   const Eigen::AlignedBox3f b = scene.bounds();
   j["bounds"] = {{"min", {b.min().x(), b.min().y(), b.min().z()}}, {"max", {b.max().x(), b.max().y(), b.max().z()}}};
   ojson classes = ojson::array();
@@ -106,7 +106,8 @@ std::vector<unsigned char> sceneGlb(const Scene& scene) {
         auto it = local.find(v);
         if (it == local.end()) {
           it = local.emplace(v, static_cast<unsigned>(vs.size())).first;
-          vs.emplace_back(verts[v].x(), verts[v].y(), verts[v].z());
+          // glTF 2.0 is +Y up: glTF (x, y, z) = autoland (x, z, -y), a rotation (winding is kept).
+          vs.emplace_back(verts[v].x(), verts[v].z(), -verts[v].y());
         }
         f.mIndices[c] = it->second;
       }
@@ -123,7 +124,7 @@ std::vector<unsigned char> sceneGlb(const Scene& scene) {
   }
   Assimp::Exporter exporter;
   const aiExportDataBlob* blob = exporter.ExportToBlob(ai.get(), "glb2");
-  if (!blob) throw io::IoError(std::string("cannot encode scene.glb: ") + exporter.GetErrorString());
+  if (!blob) throw IoError(std::string("cannot encode scene.glb: ") + exporter.GetErrorString());
   const auto* data = static_cast<const unsigned char*>(blob->data);
   return std::vector<unsigned char>(data, data + blob->size);
 }
@@ -147,14 +148,14 @@ std::string scenePly(const Scene& scene) {
       }
       f = m.add_face(own[0], own[1], own[2]);
     }
-    if (f == PlyMesh::null_face()) throw io::IoError("cannot encode scene.ply: triangle " + std::to_string(i) + " is degenerate");
+    if (f == PlyMesh::null_face()) throw IoError("cannot encode scene.ply: triangle " + std::to_string(i) + " is degenerate");
     semantic[f] = scene.semantic()[i];
     instance[f] = scene.instance()[i];
   }
   std::ostringstream os(std::ios::binary);
   CGAL::IO::set_mode(os, CGAL::IO::BINARY);
   if (!CGAL::IO::write_PLY(os, m, "autoland scene: per-face semantic (class id) and instance")) {
-    throw io::IoError("cannot encode scene.ply");
+    throw IoError("cannot encode scene.ply");
   }
   return os.str();
 }
@@ -166,14 +167,14 @@ void writeScene(const Scene& scene, const fs::path& dir) {
   const std::string json = sceneJson(scene);
   const std::vector<unsigned char> glb = sceneGlb(scene);
   const std::string ply = scenePly(scene);
-  io::ensureWritableDirectory(dir);
+  ensureWritableDirectory(dir);
   std::vector<fs::path> written;
   try {
-    io::writeFileAtomic(dir / "scene.ply", ply);
+    writeFileAtomic(dir / "scene.ply", ply);
     written.push_back(dir / "scene.ply");
-    io::writeFileAtomic(dir / "scene.glb", glb.data(), glb.size());
+    writeFileAtomic(dir / "scene.glb", glb.data(), glb.size());
     written.push_back(dir / "scene.glb");
-    io::writeFileAtomic(dir / "scene.json", json);  // last: a scene counts once its recipe is there
+    writeFileAtomic(dir / "scene.json", json);  // last: a scene counts once its recipe is there
   } catch (...) {
     std::error_code ec;
     for (const auto& p : written) fs::remove(p, ec);
@@ -181,9 +182,57 @@ void writeScene(const Scene& scene, const fs::path& dir) {
   }
 }
 
+namespace {
+
+// CGAL's Surface_mesh PLY reader indexes its vertex table with the file's face indices unchecked (an
+// index past the vertex list is a wild read). So the file is first read as a polygon soup, which only
+// stores the indices, and checked here: every face has 3 or more vertices, every index is in range and
+// every vertex is finite. Returns the first problem, or an empty string.
+std::string plySoupProblem(const std::string& bytes) {
+  std::istringstream in(bytes, std::ios::binary);
+  std::vector<PlyKernel::Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  bool ok = false;
+  try {
+    ok = CGAL::IO::read_PLY(in, points, polygons, CGAL::parameters::verbose(false));
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  if (!ok) return "not a readable PLY mesh";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& p = points[i];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
+      return "vertex " + std::to_string(i) + " has a non-finite coordinate";
+    }
+  }
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    if (polygons[f].size() < 3) {
+      return "face " + std::to_string(f) + " has " + std::to_string(polygons[f].size()) + " vertices (at least 3 needed)";
+    }
+    for (std::size_t v : polygons[f]) {
+      if (v >= points.size()) {
+        return "face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " but there are only " +
+               std::to_string(points.size());
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
 Scene readScenePly(const fs::path& ply) {
-  std::ifstream in(ply, std::ios::binary);
-  if (!in) throw io::IoError("cannot read " + ply.string());
+  std::string bytes;
+  {
+    std::ifstream in(ply, std::ios::binary);
+    if (!in) throw IoError("cannot read " + ply.string());
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (in.bad()) throw IoError("cannot read " + ply.string());
+  }
+  if (const std::string problem = plySoupProblem(bytes); !problem.empty()) {
+    throw IoError(ply.string() + ": " + problem);
+  }
+  std::istringstream in(bytes, std::ios::binary);
   PlyMesh m;
   std::string comments;
   bool ok = false;
@@ -192,10 +241,10 @@ Scene readScenePly(const fs::path& ply) {
   } catch (const std::exception&) {
     ok = false;
   }
-  if (!ok) throw io::IoError(ply.string() + ": not a readable PLY triangle mesh");
+  if (!ok) throw IoError(ply.string() + ": not a readable PLY mesh (or faces a half-edge mesh cannot hold)");
   auto [semantic, has_sem] = m.property_map<PlyMesh::Face_index, std::uint8_t>("f:semantic");
   auto [instance, has_inst] = m.property_map<PlyMesh::Face_index, std::int32_t>("f:instance");
-  if (!has_sem) throw io::IoError(ply.string() + ": no per-face 'semantic' property (uchar)");
+  if (!has_sem) throw IoError(ply.string() + ": no per-face 'semantic' property (uchar)");
   // Group faces by instance, in the order instances first appear.
   std::map<std::int32_t, std::size_t> order;
   std::vector<std::pair<std::uint8_t, TriMesh>> groups;
@@ -210,20 +259,19 @@ Scene readScenePly(const fs::path& ply) {
     }
     TriMesh& t = groups[it->second].second;
     auto& lv = local[it->second];
-    std::array<int, 3> tri{};
-    int k = 0;
+    std::vector<int> poly;
     for (PlyMesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m)) {
-      if (k >= 3) break;
       auto vit = lv.find(v);
       if (vit == lv.end()) {
         const auto& p = m.point(v);
         vit = lv.emplace(v, static_cast<int>(t.vertices.size())).first;
         t.vertices.emplace_back(p.x(), p.y(), p.z());
       }
-      tri[k++] = vit->second;
+      poly.push_back(vit->second);
     }
-    if (k != 3) throw io::IoError(ply.string() + ": a face is not a triangle");
-    t.triangles.push_back(tri);
+    if (poly.size() < 3) throw IoError(ply.string() + ": a face has fewer than 3 vertices");
+    // A polygon becomes a fan of triangles (scene.ply holds triangles only).
+    for (std::size_t k = 1; k + 1 < poly.size(); ++k) t.triangles.push_back({poly[0], poly[k], poly[k + 1]});
   }
   Scene scene;
   scene.params.preset = "import";

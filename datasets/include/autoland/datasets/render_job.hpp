@@ -89,13 +89,9 @@ struct RenderSummary {
 
 using RenderProgress = std::function<void(std::size_t done, std::size_t total, double seconds)>;
 
-// Throws io::IoError (files, a full disk) or std::invalid_argument (parameters); what was written before
+// Throws IoError (files, a full disk) or std::invalid_argument (parameters); what was written before
 // stays valid: a frame is listed only when all of its files are complete.
 RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress = {});
 
-// `autoland dataset verify`: every listed file exists with its size and hash, decodes, and has the right
-// size and type; missing, extra, corrupt and duplicated frames, unmerged shards and stray temporary files
-// are reported. Empty = the dataset is whole.
-std::vector<std::string> verifyDataset(const std::filesystem::path& root);
 
 }  // namespace autoland::datasets

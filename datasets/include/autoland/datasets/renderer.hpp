@@ -4,6 +4,7 @@
 #pragma once
 
 #include <autoland/core/camera.hpp>
+#include <autoland/core/frame_images.hpp>
 #include <autoland/scenes/scene.hpp>
 
 #include <Eigen/Geometry>
@@ -14,14 +15,6 @@
 #include <vector>
 
 namespace autoland::datasets {
-
-struct RenderedFrame {
-  cv::Mat rgb;        // CV_8UC3, RGB order, sRGB
-  cv::Mat depth_m;    // CV_32FC1 planar depth z_C, 0 = no hit
-  cv::Mat normals_C;  // CV_32FC3 unit normals in the camera frame facing the camera, 0 = no hit
-  cv::Mat semantic;   // CV_8UC1 class ids, Sky (3) where no hit
-  cv::Mat instance;   // CV_32SC1 instance ids, 0 where no hit
-};
 
 // Surface look per instance: the class's albedo and a procedural texture (asphalt, concrete, soil, grass,
 // foliage, metal, rock), so that texture-based detectors see a real signal.
@@ -39,7 +32,7 @@ class FrameRenderer {
   virtual ~FrameRenderer() = default;
   virtual std::string backend() const = 0;
   // Thread-safe: several views may render at once.
-  virtual void render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const = 0;
+  virtual void render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, FrameImages& out) const = 0;
 };
 
 // Embree 3. The scene is built once; settings are pinned (ISA, build quality) so that the same machine
@@ -55,7 +48,7 @@ class EmbreeRenderer final : public FrameRenderer {
   EmbreeRenderer& operator=(const EmbreeRenderer&) = delete;
 
   std::string backend() const override { return "embree"; }
-  void render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const override;
+  void render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, FrameImages& out) const override;
 
   std::string isa() const { return isa_; }
   std::string buildQuality() const { return "high"; }
@@ -88,13 +81,13 @@ class EglRenderer final : public FrameRenderer {
   EglRenderer(const EglRenderer&) = delete;
   EglRenderer& operator=(const EglRenderer&) = delete;
   std::string backend() const override { return "egl"; }
-  void render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const override;
+  void render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, FrameImages& out) const override;
   std::string glRenderer() const;
 
  private:
   void setUp(const scenes::Scene& scene, const LightSettings& light);
   void tearDown();
-  void renderOnGlThread(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, RenderedFrame& out) const;
+  void renderOnGlThread(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, FrameImages& out) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -5,7 +5,9 @@
 #pragma once
 
 #include <autoland/core/camera.hpp>
-#include <autoland/io/files.hpp>
+#include <autoland/core/frame_images.hpp>
+#include <autoland/base/errors.hpp>
+#include <autoland/core/detector.hpp>
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -61,28 +63,23 @@ class DatasetReader {
   const DatasetInfo& info() const { return info_; }
   std::filesystem::path sceneDir(const std::string& scene_id) const { return info_.root / scene_id; }
 
-  // Every frame of a scene, in file order, from <scene>/frames.jsonl.
-  std::vector<FrameRecord> frames(const std::string& scene_id) const;
+  // Every frame of a scene, in file order, from <scene>/frames.jsonl. A frame_id listed twice is refused
+  // (IoError naming both lines), unless the caller lists duplicates to report them itself (verify).
+  enum class Duplicates { kRefuse, kList };
+  std::vector<FrameRecord> frames(const std::string& scene_id, Duplicates duplicates = Duplicates::kRefuse) const;
 
   // Planar depth in metres (CV_32FC1) from the EXR, or from the 16-bit PNG (mm) when there is no EXR.
   // Checks that the file decodes to the intrinsics' size.
   cv::Mat loadDepth(const std::string& scene_id, const FrameRecord& frame) const;
   // RGB (CV_8UC3, RGB order), or an empty Mat when the frame has none.
   cv::Mat loadRgb(const std::string& scene_id, const FrameRecord& frame) const;
+  // What a detector takes of a frame: its depth, its RGB when it has one, the intrinsics and the pose.
+  DetectorFrame loadFrame(const std::string& scene_id, const FrameRecord& frame) const;
   // Class ids (CV_8UC1), or an empty Mat when the frame has none.
   cv::Mat loadSemantic(const std::string& scene_id, const FrameRecord& frame) const;
 
  private:
   DatasetInfo info_;
-};
-
-// What one frame's files hold; empty images are not written.
-struct FrameImages {
-  cv::Mat rgb;        // CV_8UC3, RGB order
-  cv::Mat depth_m;    // CV_32FC1 planar depth, 0 = no hit (written as EXR and as 16-bit mm PNG)
-  cv::Mat normals_C;  // CV_32FC3 unit normals in the camera frame
-  cv::Mat semantic;   // CV_8UC1 class ids
-  cv::Mat instance;   // CV_32SC1 instance ids (written as uint16 PNG, 0 = none)
 };
 
 // One frame's files, encoded in memory (PNG, EXR) with their hashes: the expensive part, safe to run
@@ -141,5 +138,10 @@ class DatasetWriter {
 // poses.txt in frame_id order, refusing a frame listed twice; then removes the shard manifests. Returns
 // the number of frames. Throws IoError.
 std::size_t mergeShards(const std::filesystem::path& root);
+
+// `autoland dataset verify`: every listed file exists with its size and hash, decodes, and has the right
+// size and type; missing, extra, corrupt and duplicated frames, unmerged shards and stray temporary files
+// are reported. Empty = the dataset is whole.
+std::vector<std::string> verifyDataset(const std::filesystem::path& root);
 
 }  // namespace autoland::io

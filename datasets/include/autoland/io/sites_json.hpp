@@ -1,11 +1,13 @@
 // sites.json of docs/conventions.md ("Landing sites on disk"): method, params, per-frame candidates,
-// the global site list and its clusters (best first), plus the landing choice for each situation.
+// the global site list and its clusters (best first), plus the landing choice for each situation; its
+// writer and its reader.
 #pragma once
 
 #include <autoland/core/candidate.hpp>
 #include <autoland/core/detector.hpp>
 #include <autoland/core/site_list.hpp>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +26,7 @@ struct SitesDocument {
   std::string preset;
   std::string scene_id;
   ParamList params;
+  double min_safe_score = 0.0;  // the method's own (Detector::minSafeScore)
   std::vector<FrameCandidates> frames;
   std::vector<std::string> site_frame_ids;  // frame_id of each site's frame (by Site::frame_index)
   const SiteList* sites = nullptr;
@@ -31,7 +34,6 @@ struct SitesDocument {
   std::optional<Cluster> low_battery;   // best cluster (meaningful with the emergency preset)
   std::optional<Cluster> lost_link;     // safe cluster closest to the remote station
   std::optional<Eigen::Vector3d> remote_station_W;
-  double lost_link_min_score = 0.0;
   std::size_t dropped_candidates = 0;
 };
 
@@ -47,9 +49,9 @@ class SequenceSites {
   void add(const std::string& frame_id, std::vector<Candidate> candidates);
   // The detector's parameters as they stand after the sequence (a detector may report state, such as
   // hinzmann's "degraded"), the clusters, the low-battery choice and, with a remote station, the lost-link
-  // choice among clusters scoring at least min_safe. The document refers to this object's site list.
-  const SitesDocument& finish(const std::optional<Eigen::Vector3d>& remote_station_W = std::nullopt,
-                              double min_safe = 0.0);
+  // choice among clusters scoring at least the detector's minimum safe score. The document refers to this
+  // object's site list.
+  const SitesDocument& finish(const std::optional<Eigen::Vector3d>& remote_station_W = std::nullopt);
   const SiteList& sites() const { return sites_; }
 
  private:
@@ -57,5 +59,24 @@ class SequenceSites {
   SiteList sites_;
   SitesDocument doc_;
 };
+
+// What a reader gets back of a sites.json: the method, its parameters and the sequence's clusters and
+// landing choices (the per-frame candidates and the site list are left in the file).
+struct SitesFile {
+  struct Site {
+    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+    double score = 0.0;
+    int members = 0;
+  };
+  int version = 0;
+  std::string method, preset, scene;
+  ParamList params;
+  std::optional<double> min_safe_score;  // absent in files written before it was added
+  std::vector<Site> clusters;             // best first
+  std::optional<Site> low_battery;
+  std::optional<Site> lost_link;
+};
+// Refuses a foreign format or a newer version, and malformed entries, with one IoError naming the file.
+SitesFile readSitesFile(const std::filesystem::path& path);
 
 }  // namespace autoland::io

@@ -71,8 +71,8 @@ struct MethodSummary {
   Interval seq_debris;                         // of top-1 clusters
   Interval ap;                                 // decision map, resampled over frames
   std::vector<PrPoint> pr;
-  // The decision map's operating point at the method's own threshold (its "threshold" parameter, 0.5 when
-  // it has none): precision and recall of calling pixels at or above it landable.
+  // The decision map's operating point at the method's own threshold (Detector::minSafeScore): precision
+  // and recall of calling pixels at or above it landable.
   double threshold = 0.5, precision_at_threshold = kNaN, recall_at_threshold = kNaN;
   double z_error_median_m = kNaN, z_error_p95_m = kNaN;
   double ms_median = kNaN, ms_p95 = kNaN;
@@ -110,7 +110,7 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
                                      const std::vector<SequenceMetrics>& sequences, int resamples, std::uint64_t seed,
                                      double level);
 
-// Throws io::IoError (files) or std::invalid_argument (methods, parameters) with a one-line message; every
+// Throws IoError (files) or std::invalid_argument (methods, parameters) with a one-line message; every
 // detector is built and every scene's mesh found before anything is written.
 EvalResult runEval(const EvalJob& job, const EvalProgress& progress = {});
 
@@ -118,8 +118,9 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress = {});
 void writeMetrics(const EvalResult& result, const EvalJob& job, const std::filesystem::path& dir);
 void writeReport(const EvalResult& result, const EvalJob& job, const std::filesystem::path& path);
 
-// The paper's comparison colours (cyan ours, red Park, green Forster, yellow Hinzmann; grey otherwise): RGB
-// for marks on pictures, and a darker "#rrggbb" of the same hue for lines and bars on a white page.
+// A method's colour from its registry entry (the paper's: cyan ours, red Park, green Forster, yellow
+// Hinzmann; grey for a name the registry does not know): RGB for marks on pictures, and a darker
+// "#rrggbb" of the same hue for lines and bars on a white page.
 cv::Scalar methodColour(const std::string& method);
 std::string methodColourHex(const std::string& method);
 

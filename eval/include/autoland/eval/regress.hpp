@@ -31,11 +31,11 @@ struct RegressTolerance {
   double match_m = 1.0;      // sites further apart than this are different sites
 };
 
-// A sites.json of `autoland detect` or `autoland eval` (its clusters). Throws io::IoError naming the file.
+// A sites.json of `autoland detect` or `autoland eval` (its clusters). Throws IoError naming the file.
 SiteSet readSitesJson(const std::filesystem::path& sites_json);
 
 // The golden file (format "autoland-golden-sites", version 1): the sets and the tolerances it was made
-// with. Throws io::IoError naming the file.
+// with. Throws IoError naming the file.
 struct Golden {
   RegressTolerance tolerance;
   std::vector<SiteSet> sets;

@@ -14,7 +14,9 @@
 
 #include <opencv2/core.hpp>
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 
 namespace autoland::eval {
 
@@ -45,8 +47,14 @@ struct LandabilityMap {
   }
 };
 
-// Over the scene's bounds (or `region`, x-y, when given); cells closer than footprint + ring to the
-// region's edge are not judged (not landable). Parallel over rows (TBB).
+// The top surface under (x, y): its height and class; false where there is none. Called from several
+// threads at once.
+using SurfaceProbe = std::function<bool(double x_m, double y_m, double* z_m, std::uint8_t* class_id)>;
+
+// Over `region` (x-y); cells closer than footprint + ring to the region's edge are not judged (not
+// landable). Parallel over rows (TBB).
+LandabilityMap computeLandability(const SurfaceProbe& probe, const cv::Rect2d& region, const TruthParams& params);
+// The same over a scene's exact mesh (Embree), over its bounds or `region` when given.
 LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams& params,
                                   const cv::Rect2d& region = cv::Rect2d());
 
@@ -59,6 +67,9 @@ cv::Mat frameMask(const LandabilityMap& map, const cv::Mat& depth_m, const Pinho
 
 // truth.json (georeference, parameters, counts), landable.png (mask), landability.png (a picture:
 // landable green, mission-relevant cyan, not landable in the class colours, darker), height.exr.
+// mission.png and semantic.png (uint8 per cell) beside them, so that readLandability() gets the map back.
 void writeLandability(const LandabilityMap& map, const std::filesystem::path& dir);
+// The map writeLandability() wrote (truth.json's format and version checked; IoError naming the file).
+LandabilityMap readLandability(const std::filesystem::path& dir);
 
 }  // namespace autoland::eval

@@ -17,30 +17,26 @@
 
 namespace autoland::baselines {
 
-// A parameter struct's members by name (for sites.json, overrides and tuning).
-using FieldList = std::vector<std::pair<std::string, double*>>;
-ParamList listFields(const FieldList& fields);
-void setField(const FieldList& fields, const std::string& name, double value, const std::string& who);
-
+// Each params struct has one typed table (autoland/base/params.hpp): names, units, ranges and docs for
+// sites.json, overrides, tuning and --help. validate() checks the table's ranges and the ties between
+// members.
 struct CommonParams {
   double uav_radius_m = 0.26;  // R
-  double margin = 0.2;         // m: R_eff = R (1 + m) (our choice)
-  double max_sites = 10;       // K: sites per frame after greedy NMS at 2 R_eff (our choice)
+  double margin = 0.2;         // R_eff = R (1 + m) (our choice)
+  int max_sites = 10;          // K: sites per frame after greedy NMS at 2 R_eff (our choice)
   double min_range_m = 0.05;
   double max_range_m = 60.0;
+  double min_safe_score = 0.5;  // a site scoring at least this is called safe (lost link; our choice)
   double reff() const { return uav_radius_m * (1.0 + margin); }
   DepthRange range() const { return DepthRange{min_range_m, max_range_m}; }
-  void addFields(FieldList& f);
+  static const ParamTable<CommonParams>& table();
   void validate(const std::string& who) const;
 };
-
-// Best first; drops a candidate whose world point is within radius_m of one already kept; at most k.
-std::vector<Candidate> greedyNms(std::vector<Candidate> candidates, double radius_m, int k);
 
 // ---------------------------------------------------------------- Park et al. 2015
 struct ParkParams {
   CommonParams common;
-  double stride_px = 8;           // candidate centres on this grid
+  int stride_px = 8;              // candidate centres on this grid
   double max_invalid_fraction = 0.10;  // windows with more invalid pixels are rejected
   double sigma_f_m = 0.05;        // flatness normaliser (height std)
   double max_deviation_m = 0.10;  // reject when a height is this far from the window's median
@@ -49,7 +45,7 @@ struct ParkParams {
   double w_d = 1.0 / 3.0;         // weight of the depth cost
   double w_f = 1.0 / 3.0;         // weight of the flatness cost
   double w_e = 1.0 / 3.0;         // weight of the energy cost
-  FieldList fields();
+  static const ParamTable<ParkParams>& table();
   void validate() const;
 };
 
@@ -60,6 +56,7 @@ class ParkDetector final : public Detector {
   ParamList params() const override;
   DetectorOutput process(const DetectorFrame& frame) override;
   double uavRadius() const override { return params_.common.uav_radius_m; }
+  double minSafeScore() const override { return params_.common.min_safe_score; }
   // Every scored window of the last frame before NMS (for tests), best first.
   const std::vector<Candidate>& scoredWindows() const { return scored_; }
 
@@ -72,16 +69,16 @@ class ParkDetector final : public Detector {
 // ---------------------------------------------------------------- Forster et al. 2015
 struct ForsterParams {
   CommonParams common;
-  double grid_cells = 256;        // N: the map is N x N cells, centred on the UAV (our choice)
+  int grid_cells = 256;           // N: the map is N x N cells, centred on the UAV (our choice)
   double cell_m = 0.1;            // rho (our choice)
   double k_z = 1e-4;              // depth noise sigma_z = k_z z^2 (1/m): clean simulated depth
   double sigma0_m = 0.01;         // floor of a measurement's height sigma
   double q_m2 = 0.0;              // process noise added to observed cells each frame
-  double gate = 0;                // 1: outlier gate at 3 sigma (off: plain recursive fusion)
+  bool gate = false;              // outlier gate at 3 sigma (off: plain recursive fusion)
   double min_observed = 0.95;     // share of the footprint's cells that must be observed
   double tau_h_m = 0.05;          // largest height spread in the footprint
   double tau_sigma_m = 0.10;      // largest height sigma in the footprint
-  FieldList fields();
+  static const ParamTable<ForsterParams>& table();
   void validate() const;
 };
 
@@ -93,6 +90,7 @@ class ForsterDetector final : public Detector {
   DetectorOutput process(const DetectorFrame& frame) override;  // update() then query()
   void reset() override;
   double uavRadius() const override { return params_.common.uav_radius_m; }
+  double minSafeScore() const override { return params_.common.min_safe_score; }
 
   // Fuse one depth frame into the map (scrolling it to the UAV first).
   void update(const DetectorFrame& frame);
@@ -138,17 +136,17 @@ class TextureClassifier {
 
 struct HinzmannParams {
   CommonParams common;
-  double patch_px = 32;            // texture patches of this size (20 x 15 at 640 x 480)
+  int patch_px = 32;               // texture patches of this size (20 x 15 at 640 x 480)
   double p_min = 0.5;              // promising when p(landable) reaches this
-  double stride_px = 8;            // candidate centres inside promising regions
+  int stride_px = 8;               // candidate centres inside promising regions
   double theta_max_rad = 0.2617993877991494;  // 15 deg: h_s = theta / theta_max
   double r_max_m = 0.05;           // h_r = roughness / r_max
   double approach_height_m = 2.0;  // h_a: the approach point above the site
   double obstacle_above_m = 0.1;   // points this far above the site plane are obstacles
   double d_c_m = 1.0;              // clearance falloff
   double w_s = 0.4, w_r = 0.4, w_o = 0.2;  // hazard weights
-  double obstacle_stride_px = 4;   // obstacle points sampled on this pixel grid
-  FieldList fields();
+  int obstacle_stride_px = 4;      // obstacle points sampled on this pixel grid
+  static const ParamTable<HinzmannParams>& table();
   void validate() const;
 };
 
@@ -160,8 +158,8 @@ class HinzmannDetector final : public Detector {
   ParamList params() const override;
   DetectorOutput process(const DetectorFrame& frame) override;
   double uavRadius() const override { return params_.common.uav_radius_m; }
+  double minSafeScore() const override { return params_.common.min_safe_score; }
   bool degraded() const { return degraded_; }
-  const cv::Mat& patchProbabilities() const { return p_land_; }  // CV_32FC1, one per patch
   // Every centre of the last frame that passed slope, roughness and approach, before NMS.
   const std::vector<Candidate>& acceptedCentres() const { return accepted_; }
 
@@ -179,7 +177,9 @@ class HinzmannDetector final : public Detector {
 void collectTrainingPatches(const cv::Mat& rgb, const cv::Mat& semantic, int patch_px, cv::Mat& samples,
                             std::vector<int>& labels);
 
-// Adds park, forster and hinzmann (config.files["model"] names the hinzmann model) to the registry.
-void registerBaselines(DetectorRegistry& registry);
+// The registry entries (autoland/detectors/all.hpp registers them): each beside its method.
+DetectorInfo parkDetectorInfo();
+DetectorInfo forsterDetectorInfo();
+DetectorInfo hinzmannDetectorInfo();  // config.files["model"]: the texture forest (degraded without)
 
 }  // namespace autoland::baselines

@@ -1,7 +1,10 @@
 // One interface for every landing-site detector (the paper's method and the baselines), and a registry
-// that maps method names to factories, so that tools and evaluation never switch on a method name.
+// that maps method names to factories and to everything a caller needs to know about a method (its
+// presets, its emergency preset, its tuning grid, its colour, the files it needs), so that tools and
+// evaluation never switch on a method name.
 #pragma once
 
+#include <autoland/base/params.hpp>
 #include <autoland/core/camera.hpp>
 #include <autoland/core/candidate.hpp>
 #include <autoland/core/site_list.hpp>
@@ -9,6 +12,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -44,11 +48,6 @@ struct DetectorOutput {
   std::vector<std::pair<std::string, double>> stage_ms;
 };
 
-using ParamList = std::vector<std::pair<std::string, double>>;
-
-// The value of the parameter called name, or fallback when the list has none of that name.
-double paramOr(const ParamList& params, const std::string& name, double fallback);
-
 // Scored candidates out of frames; some detectors keep state over a sequence.
 // Implementations are not thread-safe: use one instance per thread.
 class Detector {
@@ -60,6 +59,9 @@ class Detector {
   virtual void reset() {}                        // forget the sequence state
   virtual SiteListParams siteListParams() const { return SiteListParams(); }
   virtual double uavRadius() const = 0;          // metres, for drawing footprints
+  // The lowest score of a site that the method calls safe: its decision threshold, or the method's own
+  // minimum safe score (the lost-link choice, precision and recall at the method's operating point).
+  virtual double minSafeScore() const = 0;
 };
 
 // How a detector is asked for: a preset name ("" = the method's default) and parameter overrides by
@@ -67,34 +69,57 @@ class Detector {
 struct DetectorConfig {
   std::string preset;
   std::map<std::string, double> overrides;
-  std::map<std::string, std::string> files;  // e.g. {"model": path} for a learned detector
+  std::map<std::string, std::string> files;  // by the keys of DetectorInfo::files, e.g. {"model": path}
 };
 
 using DetectorFactory = std::function<std::unique_ptr<Detector>(const DetectorConfig&)>;
 
+// One axis of a tuning grid: a parameter and the values to try.
+struct TuningAxis {
+  std::string name;
+  std::vector<double> values;
+};
+
+// A file a method reads (config.files[key]), e.g. hinzmann's "model".
+struct DetectorFile {
+  std::string key;
+  std::string doc;
+  bool required = false;  // without it the method refuses to run (else it runs degraded, and says so)
+};
+
+// Everything the tools, the evaluation and the tuner know of a method, kept beside its implementation.
+struct DetectorInfo {
+  std::string name;
+  std::string description;
+  std::vector<std::string> presets;    // names config.preset accepts; the first is the default
+  std::string emergency_preset;        // the preset for the low-battery situation; "" = the method has none
+  std::vector<TuningAxis> tuning_grid;  // what `autoland tune` searches
+  std::array<unsigned char, 3> colour_rgb = {200, 200, 200};  // marks on pictures (the paper's colours)
+  std::string colour_hex = "#777777";  // a darker shade of the same hue for lines on a white page
+  std::vector<DetectorFile> files;
+  std::vector<ParamDoc> params;        // the default preset's parameters
+  DetectorFactory factory;
+};
+
 // Thread-safe for concurrent create() once registration is over.
 class DetectorRegistry {
  public:
-  void add(const std::string& name, const std::string& description, DetectorFactory factory);
-  // Throws std::invalid_argument listing the known names when `name` is unknown.
+  // Throws std::invalid_argument on an empty name, no factory, or a name already taken.
+  void add(DetectorInfo info);
+  // Checks the preset against the method's presets and the files against the ones it reads, then calls
+  // its factory. Throws std::invalid_argument listing the known names when `name` is unknown.
   std::unique_ptr<Detector> create(const std::string& name, const DetectorConfig& config) const;
   bool contains(const std::string& name) const;
   std::vector<std::string> names() const;
-  std::string description(const std::string& name) const;
+  // Throws std::invalid_argument listing the known names when `name` is unknown.
+  const DetectorInfo& info(const std::string& name) const;
 
  private:
-  struct Entry {
-    std::string description;
-    DetectorFactory factory;
-  };
-  std::map<std::string, Entry> entries_;
+  std::map<std::string, DetectorInfo> entries_;
 };
 
-// The process-wide registry, with the detectors of autoland::core ("mittal") registered.
-// Other libraries add theirs with their own register function (e.g. the baselines).
-DetectorRegistry& detectorRegistry();
-
-// The paper's method behind the interface. Maps: J_DE, J_FL, J_N, J_EC, J.
+// The paper's method behind the interface (presets sim, real, emergency). Maps: J_DE, J_FL, J_N, J_EC, J.
+DetectorInfo mittalDetectorInfo();
 std::unique_ptr<Detector> makeMittalDetector(const DetectorConfig& config);
 
 }  // namespace autoland

@@ -12,6 +12,7 @@
 // Not thread-safe: a detector reuses its buffers between frames; use one detector per thread.
 #pragma once
 
+#include <autoland/base/params.hpp>
 #include <autoland/core/camera.hpp>
 #include <autoland/core/candidate.hpp>
 #include <autoland/core/depth.hpp>
@@ -56,9 +57,12 @@ struct MittalParams {
 
   void setUavRadius(double radius_m);  // also moves nms_radius_m to the new radius
 
+  // Every member by name, type, unit, range and doc (the nested site-list parameters included).
+  static const ParamTable<MittalParams>& table();
   // Every member by name, for sites.json and for overrides.
-  std::vector<std::pair<std::string, double>> list() const;
-  // Sets one member by the name list() uses; throws std::invalid_argument on an unknown name.
+  ParamList list() const;
+  // Sets one member by its table name (uav_radius_m also moves nms_radius_m); throws
+  // std::invalid_argument on an unknown name or a value of the wrong type.
   void set(const std::string& name, double value);
 
   // Throws std::invalid_argument naming the member and value (weights outside [0, 1] or not summing to

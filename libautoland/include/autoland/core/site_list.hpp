@@ -9,6 +9,7 @@
 // Not thread-safe: one SiteList per sequence, used from one thread.
 #pragma once
 
+#include <autoland/base/params.hpp>
 #include <autoland/core/candidate.hpp>
 
 #include <cstddef>
@@ -23,6 +24,7 @@ struct SiteListParams {
   double cluster_dz_m = 0.01;       // single-linkage z-difference threshold (paper: sim 0.01, real 0.05)
   std::size_t max_sites = 2'000'000;  // hard bound on memory (about 100 bytes a site)
 
+  static const ParamTable<SiteListParams>& table();
   // Throws std::invalid_argument naming the bad member.
   void validate() const;
 };

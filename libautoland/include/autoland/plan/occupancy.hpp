@@ -28,7 +28,8 @@ class OccupancyMap {
 
   double resolution() const;
   bool empty() const;
-  std::size_t occupiedCount() const;
+  // Inside the range OctoMap's keys can address at this resolution (+-2^15 cells about the origin).
+  bool representable(const Eigen::Vector3d& p_W) const;
   Eigen::AlignedBox3d bounds() const;  // metric extent of the known cells
 
   enum class Cell { kFree, kOccupied, kUnknown };

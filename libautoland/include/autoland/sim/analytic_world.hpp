@@ -5,8 +5,10 @@
 // Thread-safe for concurrent render() calls on a const world.
 #pragma once
 
+#include <autoland/base/rng.hpp>
 #include <autoland/core/camera.hpp>
 #include <autoland/core/classes.hpp>
+#include <autoland/core/frame_images.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -36,13 +38,6 @@ struct Primitive {
   double bound_radius = 0.0;
 };
 
-struct RenderedView {
-  cv::Mat depth_m;    // CV_32FC1 planar depth z_C, 0 where no surface is hit
-  cv::Mat normals_C;  // CV_32FC3 unit normals in the camera frame, 0 where no hit
-  cv::Mat semantic;   // CV_8UC1 class ids, Sky (3) where no hit
-  cv::Mat instance;   // CV_32SC1 instance ids, 0 where no hit
-};
-
 class AnalyticWorld {
  public:
   void addGround(double z_m, SemanticClass cls);
@@ -65,7 +60,8 @@ class AnalyticWorld {
   bool castRay(const Eigen::Vector3d& o_W, const Eigen::Vector3d& d_W, double* t,
                Eigen::Vector3d* n_W, const Primitive** hit) const;
 
-  RenderedView render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C) const;
+  // Depth, normals, classes and instances (no RGB: shadeView() makes a picture of them).
+  FrameImages render(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C) const;
 
   // Named worlds: "ground", "flat-roof" (a 10 m x 10 m roof 6 m high among rubble), "ramps" (10, 14, 16
   // and 25 degree ramps), "pole" (0.1 m radius, 8 m high), "mixed" (all of them). Throws
@@ -101,17 +97,6 @@ struct RampInfo {
 std::vector<RampInfo> rampsOfRampsWorld();
 
 // Shaded colour picture of a rendered view (class palette, sun shading, sky colour), RGB order.
-cv::Mat shadeView(const RenderedView& view, const Eigen::Matrix3d& R_W_C);
-
-// SplitMix64: small, fast, the same on every platform.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next();
-  double uniform(double lo, double hi);  // [lo, hi)
-
- private:
-  std::uint64_t state_;
-};
+cv::Mat shadeView(const FrameImages& view, const Eigen::Matrix3d& R_W_C);
 
 }  // namespace autoland::sim

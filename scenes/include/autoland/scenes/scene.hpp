@@ -4,6 +4,7 @@
 // Not thread-safe; a Scene is built by one thread.
 #pragma once
 
+#include <autoland/base/params.hpp>
 #include <autoland/core/classes.hpp>
 #include <autoland/scenes/trimesh.hpp>
 
@@ -40,10 +41,9 @@ struct SceneParams {
   double pole_radius_m = 0.1;     // test-pole
   double pole_height_m = 8.0;     // test-pole
 
-  // Every parameter by name, for scene.json.
-  std::vector<std::pair<std::string, double>> list() const;
-  // Sets one parameter by its list() name; throws std::invalid_argument on an unknown name.
-  void set(const std::string& name, double value);
+  // Every generation parameter (not preset and seed) by name, type, unit, range and doc: scene.json's
+  // "params", --param NAME=VALUE, --help and validate() come from it.
+  static const ParamTable<SceneParams>& table();
   // The preset's own defaults for size and densities, applied before user overrides.
   static SceneParams forPreset(const std::string& preset);
   static std::vector<std::string> presets();
@@ -91,18 +91,42 @@ Scene generateScene(const SceneParams& params);
 // scene.json (recipe, bounds, classes, objects), scene.glb (assimp: a node per object named
 // "<Class>/<kind>_<instance>", a material per class) and scene.ply (binary, per-face "semantic" and
 // "instance"), each written to a temporary name and renamed, into a directory that is created.
-// A failure leaves no partly written file. Throws io::IoError.
+// A failure leaves no partly written file. Throws IoError.
 void writeScene(const Scene& scene, const std::filesystem::path& dir);
+
+// scene.json read back (format "autoland-scene", version checked): the recipe (preset, seed, params) and
+// the objects' instance, class and kind. IoError naming the file on a foreign, newer or malformed file.
+struct SceneRecipe {
+  struct Object {
+    int instance = 0;
+    std::uint8_t class_id = 0;
+    std::string kind;
+  };
+  int version = 0;
+  SceneParams params;  // preset "import" for an imported mesh
+  std::vector<Object> objects;
+};
+SceneRecipe readSceneRecipe(const std::filesystem::path& scene_json);
 
 // Triangles with classes and instances from a scene.ply written by writeScene (CGAL's PLY reader).
 Scene readScenePly(const std::filesystem::path& ply);
 
-// A user's mesh (OBJ, FBX, glTF, PLY, ... through assimp) as a scene. Each mesh's class comes from the
-// first rule of classes_json whose regular expression matches its node name or material name:
-// {"rules": [{"pattern": "roof|wall", "class": "Houses"}, ...], "default": "Terrain"}; "default" is
-// optional. A PLY with a per-face "semantic" property keeps its classes. Throws io::IoError when the
-// file cannot be read, holds no triangles, or a mesh matches no rule and there is no default.
-Scene importMesh(const std::filesystem::path& mesh, const std::filesystem::path& classes_json);
+// Which axis of a mesh file points up. autoland is z up; assimp's (and glTF's) convention is y up, and a
+// y-up file is turned to z up on import: autoland (x, y, z) = file (x, -z, y), a rotation (winding kept).
+// kAuto: z for PLY (autoland's own format), y for glTF/glb (the specification), otherwise the
+// "UpAxis"/"UpAxisSign" of the file's metadata (as assimp's FBX importer reports them) or, without
+// them, y (assimp's convention). The CLI's --up auto|z|y.
+enum class UpAxis { kAuto, kZ, kY };
+
+// A user's mesh (OBJ, FBX, glTF, PLY, ... through assimp) as a scene, z up (see UpAxis). Each mesh's
+// class comes from the first rule of classes_json whose regular expression matches its node, mesh or
+// material name: {"rules": [{"pattern": "roof|wall", "class": "Houses"}, ...], "default": "Terrain"};
+// "default" is optional. A PLY with a per-face "semantic" property (readScenePly) keeps its classes and
+// needs no map; it is taken as z up unless up is kY. Throws IoError (one line naming the file) when
+// the file cannot be read, a face refers to a vertex that is not there, a vertex is not finite, it
+// holds no triangles, or a mesh matches no rule and there is no default.
+Scene importMesh(const std::filesystem::path& mesh, const std::filesystem::path& classes_json,
+                 UpAxis up = UpAxis::kAuto);
 
 // Two pictures: a top-down class-coloured map and a shaded oblique overview, side by side (BGR).
 cv::Mat previewScene(const Scene& scene, int tile_px = 800);

@@ -1,6 +1,4 @@
-#include <autoland/io/files.hpp>
-
-#include <openssl/evp.h>
+#include <autoland/base/files.hpp>
 
 #include <cerrno>
 #include <cstring>
@@ -10,7 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-namespace autoland::io {
+namespace autoland {
 
 namespace fs = std::filesystem;
 
@@ -31,27 +29,6 @@ void writeAll(int fd, const char* data, std::size_t size, const fs::path& shown)
 }
 
 }  // namespace
-
-std::string sha256Hex(const void* data, std::size_t size) {
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  if (EVP_Digest(data, size, digest, &len, EVP_sha256(), nullptr) != 1) {
-    throw IoError("sha256Hex: OpenSSL digest failed");
-  }
-  static const char* kHex = "0123456789abcdef";
-  std::string out;
-  out.reserve(2 * len);
-  for (unsigned int i = 0; i < len; ++i) {
-    out.push_back(kHex[digest[i] >> 4]);
-    out.push_back(kHex[digest[i] & 15]);
-  }
-  return out;
-}
-
-std::string sha256OfFile(const fs::path& path) {
-  const std::string bytes = readTextFile(path);
-  return sha256Hex(bytes.data(), bytes.size());
-}
 
 void writeFileAtomic(const fs::path& path, const void* data, std::size_t size) {
   const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
@@ -119,4 +96,4 @@ void ensureWritableDirectory(const fs::path& dir) {
   }
 }
 
-}  // namespace autoland::io
+}  // namespace autoland

@@ -1,7 +1,8 @@
-#include <autoland/datasets/plan_job.hpp>
+#include <autoland/base/files.hpp>
 #include <autoland/io/dataset.hpp>
-#include <autoland/io/files.hpp>
 #include <autoland/io/pictures.hpp>
+#include <autoland/io/sites_json.hpp>
+#include <autoland/jobs/plan.hpp>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
@@ -9,43 +10,26 @@
 #include <cmath>
 #include <cstdio>
 
-namespace autoland::datasets {
+namespace autoland::jobs {
 
 namespace fs = std::filesystem;
-using json = nlohmann::json;
 using ojson = nlohmann::ordered_json;
 
 namespace {
 
 Eigen::Vector3d siteFromSites(const fs::path& path, const std::string& mode) {
-  json j;
-  try {
-    j = json::parse(io::readTextFile(path));
-  } catch (const json::parse_error& e) {
-    throw io::IoError(path.string() + ": not valid JSON (" + e.what() + ")");
-  }
-  auto point = [&](const json& c) {
-    if (!c.is_object() || !c.contains("p_W") || !c.at("p_W").is_array() || c.at("p_W").size() != 3) {
-      throw io::IoError(path.string() + ": a site without p_W");
-    }
-    return Eigen::Vector3d(c.at("p_W")[0].get<double>(), c.at("p_W")[1].get<double>(), c.at("p_W")[2].get<double>());
-  };
+  const io::SitesFile f = io::readSitesFile(path);
   if (mode == "planned") {
-    if (!j.contains("clusters") || !j.at("clusters").is_array() || j.at("clusters").empty()) {
-      throw io::IoError(path.string() + ": no clusters to choose from");
-    }
-    return point(j.at("clusters")[0]);
+    if (f.clusters.empty()) throw IoError(path.string() + ": no clusters to choose from");
+    return f.clusters.front().p_W;
   }
-  const json sel = j.value("selection", json::object());
   if (mode == "low-battery") {
-    if (!sel.contains("low_battery") || sel.at("low_battery").is_null()) throw io::IoError(path.string() + ": no low-battery site");
-    return point(sel.at("low_battery"));
+    if (!f.low_battery) throw IoError(path.string() + ": no low-battery site");
+    return f.low_battery->p_W;
   }
   if (mode == "lost-link") {
-    if (!sel.contains("lost_link") || sel.at("lost_link").is_null() || sel.at("lost_link").at("site").is_null()) {
-      throw io::IoError(path.string() + ": no lost-link site (run autoland detect with --remote-station)");
-    }
-    return point(sel.at("lost_link").at("site"));
+    if (!f.lost_link) throw IoError(path.string() + ": no lost-link site (run autoland detect with --remote-station)");
+    return f.lost_link->p_W;
   }
   throw std::invalid_argument("unknown mode '" + mode + "' (planned, low-battery or lost-link)");
 }
@@ -126,7 +110,7 @@ PlanSummary runPlanJob(const PlanJob& job) {
   s.site = site;
   s.start = job.start_W ? *job.start_W : frames.back().T_W_C.translation();
   s.result = plan::planLanding(map, s.start, site, job.params);
-  io::ensureWritableDirectory(job.out);
+  ensureWritableDirectory(job.out);
   const auto states = plan::sample(s.result.trajectory, 0.01);
   for (std::size_t i = 1; i < states.size(); ++i) s.length_m += (states[i].p - states[i - 1].p).norm();
   ojson j;
@@ -161,7 +145,7 @@ PlanSummary runPlanJob(const PlanJob& job) {
                 {"snap_cost", s.result.trajectory.snap_cost}, {"peak_v_mps", s.result.trajectory.peak(1)},
                 {"peak_a_mps2", s.result.trajectory.peak(2)}, {"planning_s", s.result.planning_s}, {"rrt_s", s.result.rrt_s},
                 {"repairs", s.result.repairs}, {"stop_and_go", s.result.stop_and_go}, {"frames_in_map", s.frames}};
-  io::writeFileAtomic(job.out / "trajectory.json", j.dump(1) + "\n");
+  writeFileAtomic(job.out / "trajectory.json", j.dump(1) + "\n");
   std::string csv = "index,t_s,x_m,y_m,z_m,yaw_rad\n";
   double t = 0;
   for (std::size_t i = 0; i < s.result.waypoints.size(); ++i) {
@@ -171,9 +155,9 @@ PlanSummary runPlanJob(const PlanJob& job) {
     csv += line;
     if (i < s.result.trajectory.segments.size()) t += s.result.trajectory.segments[i].T;
   }
-  io::writeFileAtomic(job.out / "waypoints.csv", csv);
+  writeFileAtomic(job.out / "waypoints.csv", csv);
   io::writePng(job.out / "plan.png", picture(map, s));
   return s;
 }
 
-}  // namespace autoland::datasets
+}  // namespace autoland::jobs

@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-namespace autoland::datasets {
+namespace autoland::jobs {
 
 struct PlanJob {
   std::filesystem::path dataset;
@@ -32,7 +32,7 @@ struct PlanSummary {
   std::size_t frames = 0;
 };
 
-// Throws io::IoError, std::invalid_argument or plan::PlanningError with one line.
+// Throws IoError, std::invalid_argument or plan::PlanningError with one line.
 PlanSummary runPlanJob(const PlanJob& job);
 
-}  // namespace autoland::datasets
+}  // namespace autoland::jobs

@@ -12,11 +12,14 @@
 #include <string>
 #include <vector>
 
-namespace autoland::io {
+namespace autoland::jobs {
 
 struct DetectJob {
   std::string method = "mittal";
   DetectorConfig config;
+  // planned (a ranked list), low-battery (the method's emergency preset when it has one and no preset is
+  // given, then the best site), lost-link (needs remote_station_W).
+  std::string situation = "planned";
   std::filesystem::path dataset;
   std::filesystem::path out;
   std::vector<std::string> scenes;            // empty = every scene of the dataset
@@ -38,7 +41,11 @@ struct DetectSummary {
 // Progress callback: scene, frame index, frame count.
 using DetectProgress = std::function<void(const std::string&, int, int)>;
 
-// Throws IoError (files) or std::invalid_argument (method, parameters) with a one-line message.
+// The preset a detect run uses: the given one, or for low battery the method's emergency preset.
+std::string presetForSituation(const std::string& method, const std::string& preset, const std::string& situation);
+
+// Throws IoError (files) or std::invalid_argument (method, parameters) with a one-line message; nothing
+// is written before the detector is built.
 std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgress& progress = {});
 
-}  // namespace autoland::io
+}  // namespace autoland::jobs

@@ -1,6 +1,6 @@
-#include <autoland/datasets/render_job.hpp>
+#include <autoland/base/files.hpp>
 #include <autoland/io/dataset.hpp>
-#include <autoland/io/files.hpp>
+#include <autoland/io/hash.hpp>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -8,7 +8,7 @@
 #include <map>
 #include <set>
 
-namespace autoland::datasets {
+namespace autoland::io {
 
 namespace fs = std::filesystem;
 
@@ -41,7 +41,7 @@ std::vector<std::string> verifyDataset(const fs::path& root) {
     if (!fs::exists(dir / "scene.json")) problems.push_back(dir.string() + ": scene.json is missing");
     std::vector<io::FrameRecord> frames;
     try {
-      frames = reader->frames(scene);
+      frames = reader->frames(scene, DatasetReader::Duplicates::kList);
     } catch (const std::exception& e) {
       problems.push_back(e.what());
       continue;
@@ -63,8 +63,8 @@ std::vector<std::string> verifyDataset(const fs::path& root) {
           problems.push_back(where + ": " + std::to_string(size) + " bytes, listed " + std::to_string(e.bytes) + " (truncated?)");
           continue;
         }
-        const std::string bytes = io::readTextFile(p);
-        if (io::sha256Hex(bytes.data(), bytes.size()) != e.sha256) {
+        const std::string bytes = readTextFile(p);
+        if (sha256Hex(bytes.data(), bytes.size()) != e.sha256) {
           problems.push_back(where + ": sha256 differs from the listed one (corrupt)");
           continue;
         }
@@ -103,4 +103,4 @@ std::vector<std::string> verifyDataset(const fs::path& root) {
   return problems;
 }
 
-}  // namespace autoland::datasets
+}  // namespace autoland::io

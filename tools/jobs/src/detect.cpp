@@ -1,16 +1,26 @@
+#include <autoland/base/files.hpp>
+#include <autoland/detectors/all.hpp>
 #include <autoland/io/dataset.hpp>
-#include <autoland/io/detect_job.hpp>
 #include <autoland/io/pictures.hpp>
 #include <autoland/io/sites_json.hpp>
+#include <autoland/jobs/detect.hpp>
 
 #include <algorithm>
 
-namespace autoland::io {
+namespace autoland::jobs {
 
 namespace fs = std::filesystem;
 
+std::string presetForSituation(const std::string& method, const std::string& preset, const std::string& situation) {
+  if (situation != "planned" && situation != "low-battery" && situation != "lost-link") {
+    throw std::invalid_argument("unknown situation '" + situation + "' (planned, low-battery or lost-link)");
+  }
+  if (situation == "low-battery" && preset.empty()) return detectorRegistry().info(method).emergency_preset;
+  return preset;
+}
+
 std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgress& progress) {
-  const DatasetReader reader(job.dataset);
+  const io::DatasetReader reader(job.dataset);
   std::vector<std::string> scenes = job.scenes.empty() ? reader.info().scenes : job.scenes;
   for (const std::string& s : scenes) {
     const auto& known = reader.info().scenes;
@@ -19,15 +29,18 @@ std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgre
     }
   }
   if (job.max_frames < 0) throw std::invalid_argument("max_frames must be >= 0");
+  if (job.situation == "lost-link" && !job.remote_station_W) {
+    throw std::invalid_argument("the lost-link situation needs the remote station's position");
+  }
+  DetectorConfig config = job.config;
+  config.preset = presetForSituation(job.method, config.preset, job.situation);
   // Built before any output is written, so that a bad method or parameter leaves nothing behind.
-  std::unique_ptr<Detector> detector = detectorRegistry().create(job.method, job.config);
+  std::unique_ptr<Detector> detector = detectorRegistry().create(job.method, config);
   ensureWritableDirectory(job.out);
-
-  const double min_safe = paramOr(detector->params(), "threshold", 0.0);
 
   std::vector<DetectSummary> summaries;
   for (const std::string& scene : scenes) {
-    std::vector<FrameRecord> frames = reader.frames(scene);
+    std::vector<io::FrameRecord> frames = reader.frames(scene);
     if (job.max_frames > 0 && static_cast<int>(frames.size()) > job.max_frames) frames.resize(job.max_frames);
     const fs::path scene_out = job.out / scene;
     ensureWritableDirectory(scene_out);
@@ -35,32 +48,27 @@ std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgre
     if (job.save_costmaps) ensureWritableDirectory(pictures);
 
     detector->reset();
-    SequenceSites sequence(*detector, job.config.preset, scene);
+    io::SequenceSites sequence(*detector, config.preset, scene);
     DetectSummary summary;
     summary.scene_id = scene;
     for (std::size_t i = 0; i < frames.size(); ++i) {
       if (progress) progress(scene, static_cast<int>(i), static_cast<int>(frames.size()));
-      const FrameRecord& rec = frames[i];
-      DetectorFrame frame;
-      frame.frame_id = rec.frame_id;
-      frame.depth_m = reader.loadDepth(scene, rec);
-      frame.camera = reader.info().camera;
-      frame.T_W_C = rec.T_W_C;
-      frame.rgb = reader.loadRgb(scene, rec);  // a learned detector reads the texture (hinzmann)
+      const io::FrameRecord& rec = frames[i];
+      const DetectorFrame frame = reader.loadFrame(scene, rec);
       DetectorOutput out = detector->process(frame);
       summary.candidates += out.candidates.size();
       if (job.save_costmaps) {
         for (const NamedMap& m : out.maps) {
-          writePng(pictures / (rec.frame_id + "_" + m.name + ".png"), colourizeMap(m.map, out.valid));
+          io::writePng(pictures / (rec.frame_id + "_" + m.name + ".png"), io::colourizeMap(m.map, out.valid));
         }
-        writePng(pictures / (rec.frame_id + "_candidates.png"),
-                 drawCandidates(frame.rgb, frame.depth_m, frame.camera, out.candidates, detector->uavRadius()));
+        io::writePng(pictures / (rec.frame_id + "_candidates.png"),
+                     io::drawCandidates(frame.rgb, frame.depth_m, frame.camera, out.candidates, detector->uavRadius()));
       }
       sequence.add(rec.frame_id, std::move(out.candidates));
     }
-    const SitesDocument& doc = sequence.finish(job.remote_station_W, min_safe);
+    const io::SitesDocument& doc = sequence.finish(job.remote_station_W);
     summary.sites_json = scene_out / "sites.json";
-    writeFileAtomic(summary.sites_json, sitesToJson(doc));
+    writeFileAtomic(summary.sites_json, io::sitesToJson(doc));
     summary.frames = static_cast<int>(frames.size());
     summary.sites = sequence.sites().size();
     summary.clusters = doc.clusters.size();
@@ -70,4 +78,4 @@ std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgre
   return summaries;
 }
 
-}  // namespace autoland::io
+}  // namespace autoland::jobs

@@ -1,0 +1,20 @@
+// SplitMix64: a small, fast generator that gives the same numbers on every platform and compiler, for
+// everything that must be reproducible from a seed (scenes, analytic worlds, bootstrap resamples).
+// Not thread-safe: one generator per thread.
+#pragma once
+
+#include <cstdint>
+
+namespace autoland {
+
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next();
+  double uniform(double lo, double hi);  // [lo, hi)
+
+ private:
+  std::uint64_t state_;
+};
+
+}  // namespace autoland

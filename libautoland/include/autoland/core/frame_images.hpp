@@ -1,0 +1,17 @@
+// The images of one view as every renderer makes them and the dataset writer stores them (docs/
+// conventions.md, "Dataset on disk"). Empty images are absent modalities.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace autoland {
+
+struct FrameImages {
+  cv::Mat rgb;        // CV_8UC3, RGB order, sRGB
+  cv::Mat depth_m;    // CV_32FC1 planar depth z_C in metres, 0 = no hit
+  cv::Mat normals_C;  // CV_32FC3 unit normals in the camera frame, facing the camera; 0 = no hit
+  cv::Mat semantic;   // CV_8UC1 class ids, Sky (3) where no hit
+  cv::Mat instance;   // CV_32SC1 instance ids, 0 where no hit
+};
+
+}  // namespace autoland

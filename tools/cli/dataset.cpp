@@ -1,0 +1,57 @@
+// autoland dataset analytic | verify | merge
+#include "cli.hpp"
+
+#include <autoland/io/dataset.hpp>
+#include <autoland/jobs/analytic.hpp>
+#include <autoland/sim/analytic_world.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace autoland::cli {
+
+namespace {
+
+int runVerify(const std::string& dir, bool merge) {
+  if (merge) std::cout << "merged " << io::mergeShards(dir) << " frames from shards\n";
+  const auto problems = io::verifyDataset(dir);
+  for (const auto& p : problems) std::cout << "problem: " << p << "\n";
+  if (!problems.empty()) {
+    return fail(merge ? "dataset merge" : "dataset verify", std::to_string(problems.size()) + " problem(s) in " + dir + " (listed on stdout)");
+  }
+  std::cout << "dataset " << dir << " is whole\n";
+  return 0;
+}
+
+}  // namespace
+
+void addDataset(CLI::App& app, Commands& out) {
+  CLI::App* dataset = app.add_subcommand("dataset", "Make or check datasets");
+  dataset->require_subcommand(1);
+
+  auto a = std::make_shared<jobs::AnalyticDatasetJob>();
+  auto out_dir = std::make_shared<std::string>();
+  std::string world_names;
+  for (const auto& n : sim::AnalyticWorld::names()) world_names += (world_names.empty() ? "" : ", ") + n;
+  CLI::App* analytic =
+      dataset->add_subcommand("analytic", "Write a small depth sequence of an analytic world (exact geometry) as a dataset");
+  analytic->add_option("--world", a->world, "World: " + world_names)->check(CLI::IsMember(sim::AnalyticWorld::names()))->capture_default_str();
+  analytic->add_option("--seed", a->seed, "Seed of the world's random parts")->capture_default_str();
+  analytic->add_option("--out", *out_dir, "Output dataset directory")->required();
+  out.push_back({analytic, "dataset analytic", [a, out_dir] {
+                   a->out = *out_dir;
+                   const int n = jobs::writeAnalyticDataset(*a);
+                   std::cout << "wrote " << n << " frames of analytic world '" << a->world << "' to " << *out_dir << "\n";
+                   return 0;
+                 }});
+
+  auto verify_dir = std::make_shared<std::string>(), merge_dir = std::make_shared<std::string>();
+  CLI::App* verify = dataset->add_subcommand("verify", "Check every file of a dataset: presence, size, hash, decoding");
+  verify->add_option("dataset", *verify_dir, "Dataset directory")->required();
+  out.push_back({verify, "dataset verify", [verify_dir] { return runVerify(*verify_dir, false); }});
+  CLI::App* merge = dataset->add_subcommand("merge", "Join the shard manifests of a sharded render, then verify");
+  merge->add_option("dataset", *merge_dir, "Dataset directory")->required();
+  out.push_back({merge, "dataset merge", [merge_dir] { return runVerify(*merge_dir, true); }});
+}
+
+}  // namespace autoland::cli

@@ -1,0 +1,57 @@
+#include <autoland/base/json_file.hpp>
+#include <autoland/config.hpp>
+#include <autoland/core/pose.hpp>
+#include <autoland/io/dataset.hpp>
+#include <autoland/jobs/analytic.hpp>
+#include <autoland/sim/analytic_world.hpp>
+
+namespace autoland::jobs {
+
+namespace {
+constexpr const char* kRecipeFormat = "autoland-analytic-world";
+constexpr int kRecipeVersion = 1;
+}  // namespace
+
+int writeAnalyticDataset(const AnalyticDatasetJob& job) {
+  const sim::AnalyticWorld world = sim::AnalyticWorld::named(job.world, job.seed);  // throws on a bad name
+  const std::vector<sim::ViewSpec> views = sim::namedSequence(job.world);
+  job.camera.validate();
+  const std::string scene_id = "analytic-" + job.world;
+  nlohmann::ordered_json extra;
+  extra["seed"] = job.seed;
+  extra["renderer"] = {{"backend", "analytic"}, {"primitives", world.primitives().size()}};
+  extra["sweep"] = "analytic sequence '" + job.world + "'";
+  io::DatasetWriter writer(job.out, job.camera, std::string("autoland ") + AUTOLAND_VERSION_STRING, extra.dump());
+  nlohmann::ordered_json scene;
+  scene["format"] = kRecipeFormat;
+  scene["version"] = kRecipeVersion;
+  scene["world"] = job.world;
+  scene["seed"] = job.seed;
+  scene["primitives"] = world.primitives().size();
+  writer.beginScene(scene_id, scene.dump(2) + "\n");
+  for (const sim::ViewSpec& s : views) {
+    const io::FrameRecord rec =
+        io::viewRecord(s.position, s.x_m, s.y_m, s.height_m, s.tilt_deg, s.pan_deg,
+                       cameraPoseFromMount({s.x_m, s.y_m, s.height_m}, degToRad(s.tilt_deg), degToRad(s.pan_deg)));
+    FrameImages images = world.render(job.camera, rec.T_W_C);
+    images.instance = cv::Mat();  // an analytic world's primitives are no scene objects
+    images.rgb = sim::shadeView(images, rec.T_W_C.linear());
+    writer.writeFrame(rec, images);
+  }
+  return static_cast<int>(views.size());
+}
+
+std::optional<AnalyticRecipe> readAnalyticRecipe(const std::filesystem::path& scene_json) {
+  const std::string where = scene_json.string();
+  const nlohmann::json j = readJsonFile(scene_json);
+  if (!j.is_object() || j.value("format", std::string()) != kRecipeFormat) return std::nullopt;
+  checkFormat(j, where, kRecipeFormat, kRecipeVersion);
+  AnalyticRecipe r;
+  r.world = jsonString(j, "world", where);
+  const nlohmann::json& seed = jsonKey(j, "seed", where);
+  if (!seed.is_number_unsigned()) throw IoError(where + ": seed must be a whole number >= 0");
+  r.seed = seed.get<std::uint64_t>();
+  return r;
+}
+
+}  // namespace autoland::jobs
