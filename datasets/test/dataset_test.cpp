@@ -2,6 +2,8 @@
 #include <autoland/jobs/analytic.hpp>
 #include <autoland/io/dataset.hpp>
 #include <autoland/io/hash.hpp>
+#include <autoland/io/params_file.hpp>
+#include <autoland/io/sites_json.hpp>
 #include <autoland/jobs/detect.hpp>
 #include <autoland/base/files.hpp>
 #include <autoland/sim/analytic_world.hpp>
@@ -132,6 +134,62 @@ TEST(Dataset, MalformedManifestsNameTheFileAndTheProblem) {
   const auto frames = r.frames("s");
   ASSERT_EQ(frames.size(), 1u);
   expectIoError([&] { r.loadDepth("s", frames[0]); }, "missing");
+  // The same frame_id twice: refused, with both lines named (verify lists them instead).
+  const std::string line = "{\"frame_id\": \"a\", \"T_W_C\": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "
+                           "\"files\": {\"depth\": {\"path\": \"depth/a.exr\"}}}\n";
+  writeFileAtomic(root / "s" / "frames.jsonl", line + line);
+  expectIoError([&] { r.frames("s"); }, "frames.jsonl:2: frame_id 'a' is listed twice (first on line 1)");
+  EXPECT_EQ(r.frames("s", DatasetReader::Duplicates::kList).size(), 2u);
+  // A foreign format is named.
+  writeFileAtomic(root / "dataset.json", std::string(R"({"format": "autoland-scene", "version": 1})"));
+  expectIoError([&] { DatasetReader r2(root); }, "expected \"autoland-dataset\"");
+}
+
+TEST(SitesFile, ReadsWhatTheWriterWroteAndRefusesForeignAndNewerFiles) {
+  const fs::path root = scratch("sites_reader");
+  fs::create_directories(root);
+  // Written by hand to docs/conventions.md ("Landing sites on disk").
+  writeFileAtomic(root / "sites.json", std::string(R"({"format": "autoland-sites", "version": 1, "method": "park",
+    "scene": "s", "params": {"margin": 0.2}, "min_safe_score": 0.5, "frames": [], "sites": [],
+    "clusters": [{"p_W": [1, 2, 3], "score": 0.9, "members": [0, 1]}, {"p_W": [4, 5, 6], "score": 0.4, "members": [2]}],
+    "selection": {"planned": "clusters, best first", "low_battery": {"p_W": [1, 2, 3], "score": 0.9, "members": [0, 1]},
+                  "lost_link": null}})"));
+  const SitesFile f = readSitesFile(root / "sites.json");
+  EXPECT_EQ(f.method, "park");
+  ASSERT_EQ(f.clusters.size(), 2u);
+  EXPECT_EQ(f.clusters[0].members, 2);
+  EXPECT_EQ(f.clusters[1].p_W, Eigen::Vector3d(4, 5, 6));
+  ASSERT_TRUE(f.min_safe_score.has_value());
+  EXPECT_EQ(*f.min_safe_score, 0.5);
+  ASSERT_TRUE(f.low_battery.has_value());
+  EXPECT_FALSE(f.lost_link.has_value());
+  writeFileAtomic(root / "newer.json", std::string(R"({"format": "autoland-sites", "version": 2, "method": "m", "scene": "s", "clusters": []})"));
+  expectIoError([&] { readSitesFile(root / "newer.json"); }, "newer than this build reads");
+  writeFileAtomic(root / "foreign.json", std::string(R"({"format": "autoland-dataset", "version": 1})"));
+  expectIoError([&] { readSitesFile(root / "foreign.json"); }, "expected \"autoland-sites\"");
+  writeFileAtomic(root / "bare.json", std::string(R"({"clusters": []})"));
+  expectIoError([&] { readSitesFile(root / "bare.json"); }, "no \"format\" key");
+  writeFileAtomic(root / "bad_site.json", std::string(R"({"format": "autoland-sites", "version": 1, "method": "m", "scene": "s",
+    "clusters": [{"p_W": [1, 2], "score": 0.9}]})"));
+  expectIoError([&] { readSitesFile(root / "bad_site.json"); }, "clusters[0]: p_W must be [x, y, z]");
+}
+
+TEST(ParamsFile, RoundTripsAndAcceptsHandWrittenFiles) {
+  const fs::path root = scratch("params_file");
+  fs::create_directories(root);
+  writeParamsFile(root / "p.json", "park", {{"sigma_f_m", 0.03}}, R"({"safe_rate": 0.5})");
+  const auto j = nlohmann::json::parse(readTextFile(root / "p.json"));
+  EXPECT_EQ(j.at("format"), "autoland-params");
+  EXPECT_EQ(j.at("safe_rate"), 0.5);
+  EXPECT_EQ(readParamsFile(root / "p.json").at("sigma_f_m"), 0.03);
+  writeFileAtomic(root / "hand.json", std::string(R"({"params": {"gate": true, "tau_h_m": 0.04}})"));
+  const auto hand = readParamsFile(root / "hand.json");
+  EXPECT_EQ(hand.at("gate"), 1.0);
+  EXPECT_EQ(hand.at("tau_h_m"), 0.04);
+  writeFileAtomic(root / "newer.json", std::string(R"({"format": "autoland-params", "version": 9, "params": {}})"));
+  expectIoError([&] { readParamsFile(root / "newer.json"); }, "newer");
+  writeFileAtomic(root / "text.json", std::string(R"({"params": {"tau_h_m": "small"}})"));
+  expectIoError([&] { readParamsFile(root / "text.json"); }, "params.tau_h_m must be a number");
 }
 
 TEST(DetectJob, WritesSitesJsonWithTheConventionsKeys) {

@@ -1,4 +1,5 @@
 // Ground truth on the analytic scene presets has the exact answer.
+#include <autoland/base/files.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/datasets/renderer.hpp>
 #include <autoland/eval/truth.hpp>
@@ -6,12 +7,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 namespace autoland::eval {
 namespace {
 
 scenes::Scene preset(const std::string& name) { return scenes::generateScene(scenes::SceneParams::forPreset(name)); }
+
+bool judgeSiteLandable(const LandabilityMap& m, double x, double y) { return m.landableAt(x, y); }
 
 TEST(Truth, FlatRoofIsLandableAwayFromItsEdgesByR) {
   const scenes::Scene s = preset("test-flat");  // a 10 m roof, 6 m high, at the origin
@@ -70,6 +74,43 @@ TEST(Truth, FrameMaskFollowsTheMapAndTheSurface) {
   holes.at<float>(240, 320) = std::numeric_limits<float>::quiet_NaN();
   EXPECT_EQ(frameMask(m, holes, cam, T).at<unsigned char>(240, 320), 0);
   EXPECT_THROW(frameMask(m, cv::Mat(10, 10, CV_32FC1), cam, T), std::invalid_argument);
+}
+
+TEST(Truth, WrittenMapReadsBackAndForeignOrNewerFilesAreRefused) {
+  const LandabilityMap m = computeLandability(preset("test-flat"), TruthParams(), cv::Rect2d(-8, -8, 16, 16));
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "truth_round_trip";
+  std::filesystem::remove_all(dir);
+  writeLandability(m, dir);
+  const LandabilityMap r = readLandability(dir);
+  EXPECT_EQ(r.x0, m.x0);
+  EXPECT_EQ(r.y0, m.y0);
+  EXPECT_EQ(r.cell, m.cell);
+  EXPECT_EQ(r.border, m.border);
+  EXPECT_EQ(r.params.uav_radius_m, m.params.uav_radius_m);
+  EXPECT_EQ(cv::norm(r.landable, m.landable, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(r.mission, m.mission, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(r.semantic, m.semantic, cv::NORM_INF), 0.0);
+  cv::Mat a = m.height.clone(), b = r.height.clone();
+  cv::patchNaNs(a, -1.0);
+  cv::patchNaNs(b, -1.0);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  EXPECT_EQ(judgeSiteLandable(r, 0.0, 0.0), judgeSiteLandable(m, 0.0, 0.0));
+  // A newer version, a foreign format and a missing image are each one IoError naming the file.
+  const std::string json = readTextFile(dir / "truth.json");
+  std::string newer = json;
+  newer.replace(newer.find("\"version\": 1"), 12, "\"version\": 2");
+  writeFileAtomic(dir / "truth.json", newer);
+  EXPECT_THROW(readLandability(dir), IoError);
+  writeFileAtomic(dir / "truth.json", std::string("{\"format\": \"autoland-sites\", \"version\": 1}"));
+  EXPECT_THROW(readLandability(dir), IoError);
+  writeFileAtomic(dir / "truth.json", json);
+  std::filesystem::remove(dir / "mission.png");
+  try {
+    readLandability(dir);
+    ADD_FAILURE() << "a missing mission.png was accepted";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("mission.png"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Truth, BadParametersAreRefused) {

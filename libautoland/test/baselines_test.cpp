@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cmath>
 #include <limits>
 
@@ -340,6 +342,35 @@ TEST(Hinzmann, RoughTilesAreRejected) {
     }
   }
   RecordProperty("oblique_accepted", oblique_accepted);
+}
+
+TEST(Hinzmann, TrainingLeavesTheCallersRandomNumbersAlone) {
+  cv::theRNG().state = 12345;
+  const cv::RNG before = cv::theRNG();
+  trainedTwoTextureForest();
+  EXPECT_EQ(cv::theRNG().state, before.state);
+  // And the same data give the same forest whatever the caller's RNG held.
+  cv::theRNG().state = 777;
+  const TextureClassifier a = trainedTwoTextureForest();
+  const TextureClassifier b = trainedTwoTextureForest();
+  const std::vector<float> f = textureFeatures(twoTextureImage(6), cv::Rect(32, 0, 32, 32));
+  EXPECT_EQ(a.probability(f), b.probability(f));
+}
+
+TEST(Hinzmann, ModelFileIsWrittenWhole) {
+  const TextureClassifier forest = trainedTwoTextureForest();
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "hinzmann_atomic";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  forest.save((dir / "model.yml").string());
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    ++files;
+    EXPECT_EQ(e.path().filename(), "model.yml");  // no temporary left behind
+  }
+  EXPECT_EQ(files, 1);
+  EXPECT_THROW(forest.save((dir / "no_such_dir" / "model.yml").string()), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "no_such_dir"));
 }
 
 TEST(Hinzmann, ModelFileIsVersioned) {

@@ -243,6 +243,45 @@ TEST(Mittal, DeterministicOutput) {
   }
 }
 
+// One detector reuses its buffers from frame to frame: a sequence run twice on the same detector, and
+// once on a fresh one, gives the same candidates and the same decision map at every frame.
+TEST(Mittal, BufferReuseOverASequenceIsDeterministic) {
+  const sim::AnalyticWorld world = sim::AnalyticWorld::named("mixed", 3);
+  std::vector<cv::Mat> depths;
+  std::vector<Eigen::Isometry3d> poses;
+  for (const sim::ViewSpec& v : sim::namedSequence("mixed")) {
+    poses.push_back(cameraPoseFromMount({v.x_m, v.y_m, v.height_m}, degToRad(v.tilt_deg), degToRad(v.pan_deg)));
+    depths.push_back(world.render(kCam, poses.back()).depth_m);
+  }
+  depths[1](cv::Rect(100, 100, 200, 150)).setTo(std::numeric_limits<float>::quiet_NaN());  // a hole between frames
+  const auto run = [&](MittalDetector& d, std::vector<std::vector<Candidate>>& cands, std::vector<cv::Mat>& maps) {
+    for (std::size_t i = 0; i < depths.size(); ++i) {
+      const MittalResult r = d.detect(depths[i], kCam, poses[i]);
+      cands.push_back(r.candidates);
+      maps.push_back(r.maps->J.clone());
+    }
+  };
+  MittalDetector reused, fresh;
+  std::vector<std::vector<Candidate>> c1, c2, c3;
+  std::vector<cv::Mat> m1, m2, m3;
+  run(reused, c1, m1);
+  run(reused, c2, m2);
+  run(fresh, c3, m3);
+  ASSERT_GE(depths.size(), 3u);
+  for (std::size_t i = 0; i < depths.size(); ++i) {
+    for (const auto* other : {&c2, &c3}) {
+      ASSERT_EQ(c1[i].size(), (*other)[i].size()) << "frame " << i;
+      for (std::size_t k = 0; k < c1[i].size(); ++k) {
+        EXPECT_EQ(c1[i][k].u, (*other)[i][k].u);
+        EXPECT_EQ(c1[i][k].v, (*other)[i][k].v);
+        EXPECT_EQ(c1[i][k].score, (*other)[i][k].score);
+      }
+    }
+    EXPECT_EQ(cv::norm(m1[i], m2[i], cv::NORM_INF), 0.0) << "frame " << i;
+    EXPECT_EQ(cv::norm(m1[i], m3[i], cv::NORM_INF), 0.0) << "frame " << i;
+  }
+}
+
 TEST(Registry, CreatesMittalWithOverridesAndRefusesUnknowns) {
   DetectorRegistry& reg = detectorRegistry();
   ASSERT_TRUE(reg.contains("mittal"));

@@ -88,6 +88,38 @@ TEST(SceneGenerate, SameSeedSameBytesOtherSeedOtherWorld) {
   EXPECT_NE(io::sha256OfFile(a / "scene.ply"), io::sha256OfFile(c / "scene.ply"));
 }
 
+TEST(SceneRecipe, ReadsBackWhatWriteSceneWroteAndRefusesForeignAndNewerFiles) {
+  SceneParams p = SceneParams::forPreset("test-ramps");
+  p.seed = 7;
+  p.ramp_angles_deg = {5, 12.5};
+  p.pole_height_m = 3.5;
+  const Scene scene = generateScene(p);
+  const fs::path dir = scratch("recipe");
+  writeScene(scene, dir);
+  const SceneRecipe r = readSceneRecipe(dir / "scene.json");
+  EXPECT_EQ(r.version, kSceneFormatVersion);
+  EXPECT_EQ(r.params.preset, "test-ramps");
+  EXPECT_EQ(r.params.seed, 7u);
+  EXPECT_EQ(r.params.ramp_angles_deg, p.ramp_angles_deg);
+  EXPECT_EQ(r.params.pole_height_m, 3.5);
+  EXPECT_EQ(listParams(r.params, SceneParams::table()), listParams(p, SceneParams::table()));
+  ASSERT_EQ(r.objects.size(), scene.objects().size());
+  for (std::size_t i = 0; i < r.objects.size(); ++i) {
+    EXPECT_EQ(r.objects[i].instance, scene.objects()[i].instance);
+    EXPECT_EQ(r.objects[i].class_id, scene.objects()[i].class_id);
+    EXPECT_EQ(r.objects[i].kind, scene.objects()[i].kind);
+  }
+  std::string text = readTextFile(dir / "scene.json");
+  text.replace(text.find("\"version\": 1"), 12, "\"version\": 4");
+  writeFileAtomic(dir / "newer.json", text);
+  EXPECT_THROW(readSceneRecipe(dir / "newer.json"), IoError);
+  writeFileAtomic(dir / "foreign.json", std::string(R"({"format": "autoland-analytic-world", "version": 1})"));
+  EXPECT_THROW(readSceneRecipe(dir / "foreign.json"), IoError);
+  writeFileAtomic(dir / "bad_param.json", std::string(R"({"format": "autoland-scene", "version": 1, "preset": "city-block",
+    "seed": 1, "params": {"wings": 2}})"));
+  EXPECT_THROW(readSceneRecipe(dir / "bad_param.json"), IoError);
+}
+
 TEST(SceneGenerate, CityBlockHasEveryClassButSkyInSaneAmounts) {
   const Scene& s = defaultCityBlock();
   const auto per_class = trianglesPerClass(s);

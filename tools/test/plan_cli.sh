@@ -24,7 +24,15 @@ one_line_error "start inside the building" "$bin" plan --dataset "$work/d" --sit
 one_line_error "absurd limits" "$bin" plan --dataset "$work/d" --site 0,0,6 --v-max -2 --out "$work/x4"
 one_line_error "no site given" "$bin" plan --dataset "$work/d" --out "$work/x5"
 one_line_error "missing dataset" "$bin" plan --dataset "$work/none" --site 0,0,6 --out "$work/x6"
-echo '{"clusters": []}' >"$work/empty_sites.json"
+echo '{"format": "autoland-sites", "version": 1, "method": "mittal", "scene": "d", "clusters": []}' >"$work/empty_sites.json"
 one_line_error "no clusters to choose from" "$bin" plan --dataset "$work/d" --from-sites "$work/empty_sites.json" --out "$work/x7"
-for o in x1 x2 x3 x4 x5 x6 x7; do [[ -e "$work/$o/trajectory.json" ]] && fail "$o: a trajectory was written"; done
+echo '{"format": "autoland-sites", "version": 2, "method": "mittal", "scene": "d", "clusters": []}' >"$work/newer_sites.json"
+one_line_error "sites.json of a newer version" "$bin" plan --dataset "$work/d" --from-sites "$work/newer_sites.json" --out "$work/x8"
+grep -q "newer" "$work/err.txt" || fail "the newer version is not named: $(cat "$work/err.txt")"
+echo '{"format": "autoland-golden-sites", "version": 1, "clusters": []}' >"$work/foreign_sites.json"
+one_line_error "a foreign file as sites.json" "$bin" plan --dataset "$work/d" --from-sites "$work/foreign_sites.json" --out "$work/x9"
+# A site far outside the map: our one line, not OctoMap's own out-of-bounds lines.
+one_line_error "site out of the map's range" "$bin" plan --dataset "$work/d" --site 1e9,1e9,4 --out "$work/x10"
+grep -q "OcTree" "$work/err.txt" && fail "OctoMap's own message reached stderr"
+for o in x1 x2 x3 x4 x5 x6 x7 x8 x9 x10; do [[ -e "$work/$o/trajectory.json" ]] && fail "$o: a trajectory was written"; done
 finish

@@ -467,7 +467,7 @@ std::size_t mergeShards(const fs::path& root) {
         const std::string line = text.substr(start, end - start);
         start = end + 1;
         if (line.empty()) continue;
-        const std::string id = json::parse(line).at("frame_id").get<std::string>();
+        const std::string id = jsonString(parseJson(line, f.string()), "frame_id", f.string());
         if (!frames.emplace(id, line).second) throw IoError(f.string() + ": frame " + id + " is listed by two shards");
       }
     }

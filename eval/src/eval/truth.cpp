@@ -16,16 +16,22 @@
 
 namespace autoland::eval {
 
-void TruthParams::validate() const {
-  auto check = [](const char* n, double v, double lo, double hi) { checkRange("TruthParams", n, v, lo, hi); };
-  check("cell_m", cell_m, 0.005, 1.0);
-  check("uav_radius_m", uav_radius_m, 0.01, 10.0);
-  check("margin_m", margin_m, 0.0, 10.0);
-  check("max_slope_deg", max_slope_deg, 0.0, 89.0);
-  check("roughness_m", roughness_m, 0.0, 10.0);
-  check("ring_m", ring_m, 0.0, 10.0);
-  check("clearance_m", clearance_m, 0.0, 100.0);
+const ParamTable<TruthParams>& TruthParams::table() {
+  using P = TruthParams;
+  static const ParamTable<P> t = {
+      {"cell_m", "m", 0.005, 1, "grid spacing", [](P& p) -> ParamRef { return &p.cell_m; }},
+      {"uav_radius_m", "m", 0.01, 10, "UAV radius R", [](P& p) -> ParamRef { return &p.uav_radius_m; }},
+      {"margin_m", "m", 0, 10, "added to R for the footprint", [](P& p) -> ParamRef { return &p.margin_m; }},
+      {"max_slope_deg", "deg", 0, 89, "steepest landable plane", [](P& p) -> ParamRef { return &p.max_slope_deg; }},
+      {"roughness_m", "m", 0, 10, "largest deviation from the plane inside the footprint",
+       [](P& p) -> ParamRef { return &p.roughness_m; }},
+      {"ring_m", "m", 0, 10, "width of the obstacle ring around the footprint", [](P& p) -> ParamRef { return &p.ring_m; }},
+      {"clearance_m", "m", 0, 100, "an obstacle rises more than this above the plane", [](P& p) -> ParamRef { return &p.clearance_m; }},
+  };
+  return t;
 }
+
+void TruthParams::validate() const { checkParams(*this, table(), "TruthParams"); }
 
 bool LandabilityMap::cellOf(double x, double y, int* col, int* row) const {
   const int c = static_cast<int>(std::lround((x - x0) / cell)), r = static_cast<int>(std::lround((y - y0) / cell));

@@ -17,20 +17,30 @@ namespace autoland::plan {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-void PlannerParams::validate() const {
-  auto positive = [](const char* n, double v) {
-    if (!(v > 0 && std::isfinite(v))) throw std::invalid_argument(std::string("PlannerParams: ") + n + " must be positive");
+const ParamTable<PlannerParams>& PlannerParams::table() {
+  using P = PlannerParams;
+  static const ParamTable<P> t = {
+      {"uav_radius_m", "m", 1e-6, 50, "robot radius for the inflation", [](P& p) -> ParamRef { return &p.uav_radius_m; }},
+      {"margin_m", "m", 0, 50, "added to the radius: rho = radius + margin", [](P& p) -> ParamRef { return &p.margin_m; }},
+      {"approach_height_m", "m", 1e-6, 100, "h_a above the site", [](P& p) -> ParamRef { return &p.approach_height_m; }},
+      {"min_clearance_z_m", "m", 0, 100, "the path stays this far above the map's lowest known cell",
+       [](P& p) -> ParamRef { return &p.min_clearance_z_m; }},
+      {"v_max_mps", "m/s", 1e-6, 50, "velocity limit", [](P& p) -> ParamRef { return &p.v_max_mps; }},
+      {"a_max_mps2", "m/s^2", 1e-6, 100, "acceleration limit", [](P& p) -> ParamRef { return &p.a_max_mps2; }},
+      {"time_limit_s", "s", 1e-6, 3600, "RRT* budget", [](P& p) -> ParamRef { return &p.time_limit_s; }},
+      {"rrt_range_m", "m", 1e-6, 1e3, "longest RRT* edge", [](P& p) -> ParamRef { return &p.rrt_range_m; }},
+      {"goal_bias", "", 0, 1, "RRT*'s goal bias", [](P& p) -> ParamRef { return &p.goal_bias; }},
+      {"seed", "", 0, 2147483647, "OMPL's random seed (deterministic plans)", [](P& p) -> ParamRef { return &p.seed; }},
+      {"unknown_blocked", "", 0, 1, "unknown space blocks (landing policy)", [](P& p) -> ParamRef { return &p.unknown_blocked; }},
+      {"box_margin_m", "m", 0, 1e3, "the planning box around start and approach point", [](P& p) -> ParamRef { return &p.box_margin_m; }},
+      {"k_T", "", 0, 1e9, "time penalty of the time optimisation", [](P& p) -> ParamRef { return &p.k_T; }},
+      {"max_repairs", "", 0, 1000, "waypoints inserted before the stop-and-go fallback", [](P& p) -> ParamRef { return &p.max_repairs; }},
   };
-  positive("uav_radius_m", uav_radius_m);
-  positive("v_max_mps", v_max_mps);
-  positive("a_max_mps2", a_max_mps2);
-  positive("time_limit_s", time_limit_s);
-  positive("rrt_range_m", rrt_range_m);
-  positive("approach_height_m", approach_height_m);
-  if (!(margin_m >= 0 && box_margin_m >= 0 && k_T >= 0 && goal_bias >= 0 && goal_bias <= 1 && max_repairs >= 0)) {
-    throw std::invalid_argument("PlannerParams: margin, box margin, k_T, goal bias or repairs out of range");
-  }
-  if (v_max_mps > 50 || a_max_mps2 > 100) throw std::invalid_argument("PlannerParams: limits beyond any multirotor");
+  return t;
+}
+
+void PlannerParams::validate() const {
+  checkParams(*this, table(), "PlannerParams");
   if (!start_velocity.allFinite() || !start_acceleration.allFinite()) {
     throw std::invalid_argument("PlannerParams: the start velocity and acceleration must be finite");
   }

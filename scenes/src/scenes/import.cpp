@@ -1,5 +1,6 @@
 // Users' meshes into scenes (assimp), with classes from node or material names.
 #include <autoland/base/files.hpp>
+#include <autoland/base/json_file.hpp>
 #include <autoland/scenes/scene.hpp>
 
 #include <assimp/Importer.hpp>
@@ -41,12 +42,7 @@ struct ClassMap {
 
 ClassMap readClassMap(const fs::path& path) {
   const std::string where = path.string();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(readTextFile(path));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw IoError(where + ": not valid JSON (" + e.what() + ")");
-  }
+  const nlohmann::json j = readJsonFile(path);
   ClassMap map;
   if (!j.is_object() || !j.contains("rules") || !j.at("rules").is_array()) {
     throw IoError(where + ": expected {\"rules\": [{\"pattern\": REGEX, \"class\": NAME}, ...]}");

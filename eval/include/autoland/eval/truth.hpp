@@ -7,6 +7,7 @@
 // (a bioradar can look into the debris there).
 #pragma once
 
+#include <autoland/base/params.hpp>
 #include <autoland/core/camera.hpp>
 #include <autoland/scenes/scene.hpp>
 
@@ -28,6 +29,7 @@ struct TruthParams {
   double roughness_m = 0.05;     // largest deviation from the plane inside the footprint
   double ring_m = 0.30;          // width of the obstacle ring around the footprint
   double clearance_m = 0.50;     // an obstacle rises more than this above the plane
+  static const ParamTable<TruthParams>& table();
   void validate() const;         // throws std::invalid_argument naming the member
 };
 

@@ -3,6 +3,7 @@
 // the limits, checked against the map and repaired; then the vertical descent.
 #pragma once
 
+#include <autoland/base/params.hpp>
 #include <autoland/plan/min_snap.hpp>
 #include <autoland/plan/occupancy.hpp>
 
@@ -24,13 +25,15 @@ struct PlannerParams {
   double time_limit_s = 1.5;        // RRT* budget
   double rrt_range_m = 3.0;         // maximum edge
   double goal_bias = 0.05;
-  unsigned seed = 42;               // OMPL's random seed (deterministic plans)
+  int seed = 42;                    // OMPL's random seed (deterministic plans)
   bool unknown_blocked = true;      // unknown space blocks (landing policy)
   double box_margin_m = 5.0;        // the planning box around start and approach point
   double k_T = 500.0;               // time penalty of the time optimisation
   int max_repairs = 10;
   Eigen::Vector3d start_velocity = Eigen::Vector3d::Zero();      // measured in flight (rest: zero)
   Eigen::Vector3d start_acceleration = Eigen::Vector3d::Zero();  // measured in flight (rest: zero)
+  // The scalar members (the start state is a measurement, not a parameter).
+  static const ParamTable<PlannerParams>& table();
   void validate() const;
 };
 
