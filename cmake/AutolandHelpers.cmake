@@ -31,3 +31,16 @@ function(autoland_add_library PART)
     $<BUILD_INTERFACE:${ARG_INCLUDE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 endfunction()
+
+# autoland_install_component(<component> TARGETS <targets...>)
+# Installs the targets, the calling directory's include/autoland headers and the export set
+# autoland_<component>Targets.cmake that autolandConfig.cmake loads for find_package(autoland COMPONENTS ...).
+function(autoland_install_component COMPONENT)
+  cmake_parse_arguments(ARG "" "" "TARGETS" ${ARGN})
+  install(TARGETS ${ARG_TARGETS} EXPORT autoland_${COMPONENT}
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/autoland DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT autoland_${COMPONENT} NAMESPACE autoland:: FILE autoland_${COMPONENT}Targets.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autoland)
+endfunction()

@@ -17,13 +17,7 @@ target_link_libraries(autoland_io
   PUBLIC autoland::core opencv_imgcodecs
   PRIVATE autoland::json OpenSSL::Crypto)
 
-include(GNUInstallDirs)
-install(TARGETS autoland_io autoland_json EXPORT autoland_io
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/autoland DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT autoland_io NAMESPACE autoland:: FILE autoland_ioTargets.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autoland)
+autoland_install_component(io TARGETS autoland_io autoland_json)
 
 # The renderer needs the scenes it renders.
 if(AUTOLAND_BUILD_SCENES)

@@ -63,13 +63,7 @@ if(AUTOLAND_BUILD_PLAN)
   target_link_libraries(autoland_plan PUBLIC autoland_core PRIVATE ${OCTOMAP_LIBRARIES} ${OMPL_LIBRARIES} ${NLOPT_LIBRARIES})
 endif()
 
-include(GNUInstallDirs)
-install(TARGETS autoland_base autoland_core autoland_sim EXPORT autoland_core
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/autoland DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT autoland_core NAMESPACE autoland:: FILE autoland_coreTargets.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autoland)
+autoland_install_component(core TARGETS autoland_base autoland_core autoland_sim)
 
 if(AUTOLAND_BUILD_TESTS)
   add_subdirectory(test)

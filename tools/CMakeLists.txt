@@ -54,30 +54,29 @@ endif()
 target_precompile_headers(autoland PRIVATE <CLI/CLI.hpp>)
 install(TARGETS autoland RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# The command-line tests, each where the parts it drives are built.
 if(AUTOLAND_BUILD_TESTS)
-  add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/cli_test.sh $<TARGET_FILE:autoland>
-           ${CMAKE_CURRENT_BINARY_DIR}/cli_test_work)
-  set_tests_properties(cli.bad_input PROPERTIES TIMEOUT 300 LABELS cli)
-  if(TARGET autoland_datasets)
-    add_test(NAME cli.render_faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/render_faults.sh $<TARGET_FILE:autoland>
-             ${CMAKE_CURRENT_BINARY_DIR}/render_faults_work)
-    set_tests_properties(cli.render_faults PROPERTIES TIMEOUT 600 LABELS cli RUN_SERIAL TRUE)
-    add_test(NAME cli.baselines COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/baselines_cli.sh $<TARGET_FILE:autoland>
-             ${CMAKE_CURRENT_BINARY_DIR}/baselines_cli_work)
-    set_tests_properties(cli.baselines PROPERTIES TIMEOUT 600 LABELS cli)
-    add_test(NAME cli.plan COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/plan_cli.sh $<TARGET_FILE:autoland>
-             ${CMAKE_CURRENT_BINARY_DIR}/plan_cli_work)
-    set_tests_properties(cli.plan PROPERTIES TIMEOUT 600 LABELS cli)
-    add_test(NAME cli.eval_report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/eval_cli.sh $<TARGET_FILE:autoland>
-             ${CMAKE_CURRENT_BINARY_DIR}/eval_cli_work)
-    set_tests_properties(cli.eval_report PROPERTIES TIMEOUT 600 LABELS "cli;eval")
-    add_test(NAME eval.regress_golden_sites
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/regress_cli.sh $<TARGET_FILE:autoland>
-                     ${CMAKE_CURRENT_BINARY_DIR}/regress_cli_work ${PROJECT_SOURCE_DIR}/eval/test/golden/rubble-small-seed3.json)
-    set_tests_properties(eval.regress_golden_sites PROPERTIES TIMEOUT 600 LABELS "eval;regression")
-    add_test(NAME slurm.array_render_equals_one_process
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/slurm_test.sh $<TARGET_FILE:autoland>
-                     ${CMAKE_CURRENT_BINARY_DIR}/slurm_test_work ${PROJECT_SOURCE_DIR})
-    set_tests_properties(slurm.array_render_equals_one_process PROPERTIES TIMEOUT 900 LABELS slurm RUN_SERIAL TRUE)
+  function(autoland_cli_test NAME SCRIPT TIMEOUT LABELS)
+    add_test(NAME ${NAME} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/${SCRIPT} $<TARGET_FILE:autoland>
+             ${CMAKE_CURRENT_BINARY_DIR}/${NAME}_work ${ARGN})
+    set_tests_properties(${NAME} PROPERTIES TIMEOUT ${TIMEOUT} LABELS "${LABELS}")
+  endfunction()
+  if(AUTOLAND_BUILD_PLAN)
+    autoland_cli_test(cli.plan plan_cli.sh 600 cli)
+  endif()
+  if(AUTOLAND_BUILD_EVAL)
+    autoland_cli_test(cli.bad_input cli_test.sh 300 cli)
+    autoland_cli_test(cli.eval_report eval_cli.sh 600 "cli;eval")
+    autoland_cli_test(eval.regress_golden_sites regress_cli.sh 600 "eval;regression"
+                      ${PROJECT_SOURCE_DIR}/eval/test/golden/rubble-small-seed3.json)
+  endif()
+  if(AUTOLAND_BUILD_SCENES)
+    autoland_cli_test(cli.render_faults render_faults.sh 600 cli)
+    set_tests_properties(cli.render_faults PROPERTIES RUN_SERIAL TRUE)
+    autoland_cli_test(slurm.array_render_equals_one_process slurm_test.sh 900 slurm ${PROJECT_SOURCE_DIR})
+    set_tests_properties(slurm.array_render_equals_one_process PROPERTIES RUN_SERIAL TRUE)
+  endif()
+  if(AUTOLAND_BUILD_SCENES AND AUTOLAND_BUILD_BASELINES AND AUTOLAND_BUILD_EVAL)
+    autoland_cli_test(cli.baselines baselines_cli.sh 600 cli)
   endif()
 endif()

@@ -98,6 +98,28 @@ TEST(Evaluate, FlatRoofSceneEndToEnd) {
   for (const char* id : {"fig-safe-rate", "fig-pr", "fig-safe-vs-tilt", "fig-safe-vs-height", "fig-runtime"}) {
     EXPECT_NE(page.find(id), std::string::npos) << id;
   }
+  // metrics.json reads back to the same summaries (NaN where the run had none).
+  const EvalMetrics back = readMetrics(job.out / "metrics.json");
+  ASSERT_EQ(back.methods, r.methods);
+  const auto same = [](double a, double b) { return (std::isnan(a) && std::isnan(b)) || std::fabs(a - b) <= 1e-12 * std::max(1.0, std::fabs(a)); };
+  for (std::size_t i = 0; i < r.summaries.size(); ++i) {
+    const MethodSummary &a = r.summaries[i], &b = back.summaries[i];
+    EXPECT_EQ(a.frames, b.frames);
+    EXPECT_EQ(a.frames_without_sites, b.frames_without_sites);
+    for (const auto& [x, y] : {std::pair{a.top1, b.top1}, {a.top5, b.top5}, {a.seq_top1, b.seq_top1}, {a.ap, b.ap}, {a.debris, b.debris}}) {
+      EXPECT_TRUE(same(x.value, y.value) && same(x.lo, y.lo) && same(x.hi, y.hi)) << a.method;
+      EXPECT_EQ(x.n, y.n);
+    }
+    EXPECT_EQ(a.threshold, b.threshold);
+    EXPECT_TRUE(same(a.ms_median, b.ms_median));
+  }
+  {
+    std::string text = readTextFile(job.out / "metrics.json");
+    text.replace(text.find("\"version\": 1"), 12, "\"version\": 2");
+    writeFileAtomic(job.out / "newer.json", text);
+    EXPECT_THROW(readMetrics(job.out / "newer.json"), IoError);
+    EXPECT_THROW(readMetrics(job.out / "truth" / "flat" / "truth.json"), IoError);  // a foreign format
+  }
   // A second run into the same directory replaces the first's files.
   job.methods = {"mittal"};
   job.examples = 0;

@@ -346,11 +346,7 @@ void EglRenderer::renderOnGlThread(const PinholeCamera& cam, const Eigen::Isomet
   im.release();
   if (err != GL_NO_ERROR) throw std::runtime_error("EglRenderer: OpenGL error " + std::to_string(err));
 
-  out.depth_m.create(h, w, CV_32FC1);
-  out.normals_C.create(h, w, CV_32FC3);
-  out.semantic.create(h, w, CV_8UC1);
-  out.instance.create(h, w, CV_32SC1);
-  out.rgb.create(h, w, CV_8UC3);
+  out.create(w, h);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const cv::Vec4f g = geom.at<cv::Vec4f>(v, u);

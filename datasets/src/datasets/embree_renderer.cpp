@@ -253,11 +253,7 @@ void setupPrimary(RayPacket& p, const PinholeCamera& cam, const Eigen::Matrix3f&
 
 void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, FrameImages& out) const {
   const int w = cam.width, h = cam.height;
-  out.rgb.create(h, w, CV_8UC3);
-  out.depth_m.create(h, w, CV_32FC1);
-  out.normals_C.create(h, w, CV_32FC3);
-  out.semantic.create(h, w, CV_8UC1);
-  out.instance.create(h, w, CV_32SC1);
+  out.create(w, h);
   const Eigen::Matrix3f R = T_W_C.linear().cast<float>();
   const Eigen::Matrix3f Rt = R.transpose();
   const Eigen::Vector3f o = T_W_C.translation().cast<float>();

@@ -200,28 +200,29 @@ DetectorFrame DatasetReader::loadFrame(const std::string& scene_id, const FrameR
   return f;
 }
 
-cv::Mat DatasetReader::loadRgb(const std::string& scene_id, const FrameRecord& frame) const {
-  const auto it = frame.files.find("rgb");
+cv::Mat DatasetReader::loadImage(const std::string& scene_id, const FrameRecord& frame, const char* modality, const char* what,
+                                 int imread_flags, int type) const {
+  const auto it = frame.files.find(modality);
   if (it == frame.files.end()) return {};
-  const fs::path path = listedFile(sceneDir(scene_id), it->second, frame.frame_id, "RGB");
-  cv::Mat bgr = cv::imread(path.string(), cv::IMREAD_COLOR);
-  if (bgr.empty()) throw IoError(path.string() + ": cannot decode the RGB image");
-  if (bgr.cols != info_.camera.width || bgr.rows != info_.camera.height) {
-    throw IoError(path.string() + ": RGB image has the wrong size");
+  const fs::path path = listedFile(sceneDir(scene_id), it->second, frame.frame_id, what);
+  const cv::Mat img = cv::imread(path.string(), imread_flags);
+  if (img.empty() || img.type() != type) throw IoError(path.string() + ": cannot decode the " + what + " image");
+  if (img.cols != info_.camera.width || img.rows != info_.camera.height) {
+    throw IoError(path.string() + ": " + what + " image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                  ", the intrinsics say " + std::to_string(info_.camera.width) + "x" + std::to_string(info_.camera.height));
   }
+  return img;
+}
+
+cv::Mat DatasetReader::loadRgb(const std::string& scene_id, const FrameRecord& frame) const {
+  const cv::Mat bgr = loadImage(scene_id, frame, "rgb", "RGB", cv::IMREAD_COLOR, CV_8UC3);
   cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  if (!bgr.empty()) cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   return rgb;
 }
 
 cv::Mat DatasetReader::loadSemantic(const std::string& scene_id, const FrameRecord& frame) const {
-  const auto it = frame.files.find("semantic");
-  if (it == frame.files.end()) return {};
-  const fs::path path = listedFile(sceneDir(scene_id), it->second, frame.frame_id, "class");
-  cv::Mat sem = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
-  if (sem.empty() || sem.type() != CV_8UC1) throw IoError(path.string() + ": cannot decode the class image (uint8, one channel)");
-  if (sem.cols != info_.camera.width || sem.rows != info_.camera.height) throw IoError(path.string() + ": class image has the wrong size");
-  return sem;
+  return loadImage(scene_id, frame, "semantic", "class (uint8, one channel)", cv::IMREAD_UNCHANGED, CV_8UC1);
 }
 
 DatasetWriter::DatasetWriter(const fs::path& root, const PinholeCamera& camera, const std::string& generator,

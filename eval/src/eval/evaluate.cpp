@@ -7,7 +7,7 @@
 #include <autoland/io/sites_json.hpp>
 #include <autoland/scenes/scene.hpp>
 
-#include <nlohmann/json.hpp>
+#include <autoland/base/json_file.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -517,6 +517,72 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     fc << csvText(stages) << "\n";
   }
   writeFileAtomic(dir / "frames.csv", fc.str());
+}
+
+// ---------------------------------------------------------------- metrics.json read back
+namespace {
+
+double numOrNaN(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || j.at(key).is_null()) return kNaN;
+  return jsonNumber(j, key, where);
+}
+
+Interval intervalOf(const nlohmann::json& m, const char* key, const std::string& where) {
+  const nlohmann::json& j = jsonKey(m, key, where);
+  const std::string w = where + "." + key;
+  Interval i;
+  i.value = numOrNaN(j, "value", w);
+  i.lo = numOrNaN(j, "lo", w);
+  i.hi = numOrNaN(j, "hi", w);
+  i.n = static_cast<int>(jsonNumber(j, "n", w));
+  return i;
+}
+
+}  // namespace
+
+EvalMetrics readMetrics(const fs::path& path) {
+  const std::string where = path.string();
+  const nlohmann::json j = readJsonFile(path);
+  checkFormat(j, where, "autoland-eval", 1);
+  EvalMetrics out;
+  const nlohmann::json& methods = jsonKey(j, "methods", where);
+  if (!methods.is_array()) throw IoError(where + ": methods must be a list");
+  for (const auto& m : methods) {
+    if (!m.is_string()) throw IoError(where + ": every method must be a name");
+    out.methods.push_back(m.get<std::string>());
+  }
+  const nlohmann::json& results = jsonKey(j, "results", where);
+  for (const std::string& name : out.methods) {
+    const std::string w = where + " results." + name;
+    const nlohmann::json& m = jsonKey(results, name.c_str(), where + " results");
+    MethodSummary s;
+    s.method = name;
+    s.frames = static_cast<int>(jsonNumber(m, "frames", w));
+    s.frames_without_sites = static_cast<int>(jsonNumber(m, "frames_without_sites", w));
+    s.sequences_without_sites = static_cast<int>(jsonNumber(m, "sequences_without_sites", w));
+    s.top1 = intervalOf(m, "frame_top1", w);
+    s.top5 = intervalOf(m, "frame_top5", w);
+    s.top10 = intervalOf(m, "frame_top10", w);
+    s.seq_top1 = intervalOf(m, "sequence_top1", w);
+    s.seq_top5 = intervalOf(m, "sequence_top5", w);
+    s.seq_top10 = intervalOf(m, "sequence_top10", w);
+    s.debris = intervalOf(m, "top1_debris", w);
+    s.safe_debris = intervalOf(m, "top1_safe_debris", w);
+    s.seq_debris = intervalOf(m, "sequence_top1_debris", w);
+    s.ap = intervalOf(m, "average_precision", w);
+    const nlohmann::json& at = jsonKey(m, "at_threshold", w);
+    s.threshold = jsonNumber(at, "threshold", w + ".at_threshold");
+    s.precision_at_threshold = numOrNaN(at, "precision", w);
+    s.recall_at_threshold = numOrNaN(at, "recall", w);
+    const nlohmann::json& z = jsonKey(m, "z_error_m", w);
+    s.z_error_median_m = numOrNaN(z, "median", w);
+    s.z_error_p95_m = numOrNaN(z, "p95", w);
+    const nlohmann::json& rt = jsonKey(m, "runtime", w);
+    s.ms_median = numOrNaN(rt, "median_ms", w);
+    s.ms_p95 = numOrNaN(rt, "p95_ms", w);
+    out.summaries.push_back(std::move(s));
+  }
+  return out;
 }
 
 }  // namespace autoland::eval

@@ -288,10 +288,7 @@ FrameImages AnalyticWorld::render(const PinholeCamera& camera, const Eigen::Isom
   }
 
   FrameImages view;
-  view.depth_m.create(h, w, CV_32FC1);
-  view.normals_C.create(h, w, CV_32FC3);
-  view.semantic.create(h, w, CV_8UC1);
-  view.instance.create(h, w, CV_32SC1);
+  view.create(w, h, FrameImages::Colour::kWithout);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * w + u;

@@ -79,6 +79,10 @@ class DatasetReader {
   cv::Mat loadSemantic(const std::string& scene_id, const FrameRecord& frame) const;
 
  private:
+  // A frame's image of one modality, decoded and checked for its type and the intrinsics' size; an empty
+  // Mat when the frame has none.
+  cv::Mat loadImage(const std::string& scene_id, const FrameRecord& frame, const char* modality, const char* what,
+                    int imread_flags, int type) const;
   DatasetInfo info_;
 };
 

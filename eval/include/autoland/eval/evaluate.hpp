@@ -118,6 +118,15 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress = {});
 void writeMetrics(const EvalResult& result, const EvalJob& job, const std::filesystem::path& dir);
 void writeReport(const EvalResult& result, const EvalJob& job, const std::filesystem::path& path);
 
+// metrics.json read back (format "autoland-eval", version checked): each method's summary (its intervals,
+// operating point, z errors and run time; the per-group breakdowns and the curve stay in the file).
+// IoError naming the file on a foreign, newer or malformed file.
+struct EvalMetrics {
+  std::vector<std::string> methods;
+  std::vector<MethodSummary> summaries;  // in the order of methods
+};
+EvalMetrics readMetrics(const std::filesystem::path& path);
+
 // A method's colour from its registry entry (the paper's: cyan ours, red Park, green Forster, yellow
 // Hinzmann; grey for a name the registry does not know): RGB for marks on pictures, and a darker
 // "#rrggbb" of the same hue for lines and bars on a white page.

@@ -12,6 +12,16 @@ struct FrameImages {
   cv::Mat normals_C;  // CV_32FC3 unit normals in the camera frame, facing the camera; 0 = no hit
   cv::Mat semantic;   // CV_8UC1 class ids, Sky (3) where no hit
   cv::Mat instance;   // CV_32SC1 instance ids, 0 where no hit
+
+  enum class Colour { kWith, kWithout };
+  // Every image at width x height with its type (reusing the buffers when they fit), RGB unless without.
+  void create(int width, int height, Colour colour = Colour::kWith) {
+    if (colour == Colour::kWith) rgb.create(height, width, CV_8UC3);
+    depth_m.create(height, width, CV_32FC1);
+    normals_C.create(height, width, CV_32FC3);
+    semantic.create(height, width, CV_8UC1);
+    instance.create(height, width, CV_32SC1);
+  }
 };
 
 }  // namespace autoland
