@@ -43,6 +43,7 @@ if(AUTOLAND_BUILD_BASELINES)
     src/baselines/forster.cpp
     src/baselines/hinzmann.cpp
     src/baselines/park.cpp
+    src/baselines/px4slp.cpp
   )
   target_link_libraries(autoland_baselines PUBLIC autoland_core PRIVATE opencv_ml opencv_imgproc)
 endif()

@@ -16,7 +16,7 @@ struct DetectOptions {
   jobs::DetectJob job;
   std::string dataset, out, model, params_json;
   std::vector<double> weights, remote_station;
-  double threshold = 0.0, uav_radius_m = 0.26;
+  double threshold = 0.0, uav_radius_m = 0.26, grid_m = 10.0;
   std::vector<std::string> params;  // NAME=VALUE
 };
 
@@ -41,6 +41,7 @@ int runDetect(DetectOptions& o, const CLI::App& cmd) {
   }
   if (cmd.count("--threshold")) job.config.overrides["threshold"] = o.threshold;
   if (cmd.count("--uav-radius")) job.config.overrides["uav_radius_m"] = o.uav_radius_m;
+  if (cmd.count("--grid-m")) job.config.overrides["grid_size_m"] = o.grid_m;
   if (job.situation == "lost-link" && o.remote_station.empty()) {
     throw std::invalid_argument("--situation lost-link needs --remote-station X,Y,Z");
   }
@@ -70,6 +71,7 @@ void addDetect(CLI::App& app, Commands& out) {
       ->expected(4);
   detect->add_option("--threshold", o->threshold, "mittal's decision-map threshold in [0, 1]");
   detect->add_option("--uav-radius", o->uav_radius_m, "UAV footprint radius in metres (default 0.26)");
+  detect->add_option("--grid-m", o->grid_m, "px4slp's grid side in metres (its grid_size_m; default 10)");
   detect->add_option("--param", o->params, "Any parameter of the method as NAME=VALUE (repeatable; listed below)");
   detect->add_option("--out", o->out, "Output directory (one sub-directory per scene)")->required();
   detect->add_flag("--save-costmaps", o->job.save_costmaps, "Write every costmap and the candidates as PNG");

@@ -370,9 +370,13 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
   }
   h << "</table><figure data-figure=runtime>" << runtimeFigure(r.summaries) << "</figure>";
 
-  h << "<h2>Example frames</h2><p>Each method's best site of the frame, circled at the UAV's footprint (cyan mittal, "
-       "red park, green forster, yellow hinzmann); the ground truth (green landable, red not landable, grey not "
-       "judged); and the maps (blue low, red high).</p>";
+  // The marks' colours, each method's own (its registry entry).
+  std::string legend;
+  for (const std::string& m : r.methods) {
+    legend += std::string(legend.empty() ? "" : ", ") + "<span style=\"color:" + methodColourHex(m) + "\">&#9679;</span> " + esc(m);
+  }
+  h << "<h2>Example frames</h2><p>Each method's best site of the frame, circled at the UAV's footprint (" << legend
+    << "); the ground truth (green landable, red not landable, grey not judged); and the maps (blue low, red high).</p>";
   for (std::size_t e = 0; e < r.examples.size(); ++e) {
     const ExampleFrame& x = r.examples[e];
     h << "<h3>" << esc(x.scene) << " / " << esc(x.frame_id) << " (height " << fmt(x.height_m, 0) << " m, tilt "

@@ -17,6 +17,7 @@ DetectorRegistry& detectorRegistry() {
     registry.add(baselines::parkDetectorInfo());
     registry.add(baselines::forsterDetectorInfo());
     registry.add(baselines::hinzmannDetectorInfo());
+    registry.add(baselines::px4slpDetectorInfo());
 #endif
   });
   return registry;

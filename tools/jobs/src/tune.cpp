@@ -11,51 +11,42 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace autoland::jobs {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// The x-y area the frames of an analytic sequence can see: every camera position widened by 1.5 times its
-// height (a 90-degree field of view tilted up to 55 degrees reaches about that far), at most 60 m.
-cv::Rect2d seenArea(const std::vector<io::FrameRecord>& frames) {
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const auto& f : frames) {
-    const Eigen::Vector3d t = f.T_W_C.translation();
-    const double r = std::min(60.0, 1.5 * std::max(1.0, t.z()));
-    x0 = std::min(x0, t.x() - r);
-    y0 = std::min(y0, t.y() - r);
-    x1 = std::max(x1, t.x() + r);
-    y1 = std::max(y1, t.y() + r);
-  }
-  return frames.empty() ? cv::Rect2d() : cv::Rect2d(x0, y0, x1 - x0, y1 - y0);
-}
-
-}  // namespace
-
-eval::LandabilityMap truthOfScene(const fs::path& dataset, const std::string& scene_id, const eval::TruthParams& params) {
+SiteJudge siteJudgeOf(const fs::path& dataset, const std::string& scene_id, const eval::TruthParams& params,
+                      double surface_tolerance_m) {
+  params.validate();
   const fs::path dir = dataset / scene_id;
   if (const auto recipe = readAnalyticRecipe(dir / "scene.json")) {
-    const sim::AnalyticWorld world = sim::AnalyticWorld::named(recipe->world, recipe->seed);
-    const io::DatasetReader reader(dataset);
-    const auto probe = [&world](double x, double y, double* z, std::uint8_t* cls) {
-      constexpr double kTop = 1000.0;
-      double t = 0.0;
-      const sim::Primitive* hit = nullptr;
-      if (!world.castRay({x, y, kTop}, {0, 0, -1}, &t, nullptr, &hit)) return false;
-      *z = kTop - t;
-      *cls = hit ? hit->class_id : 255;
-      return true;
+    auto world = std::make_shared<sim::AnalyticWorld>(sim::AnalyticWorld::named(recipe->world, recipe->seed));
+    return [world, params, surface_tolerance_m](const Eigen::Vector3d& p) {
+      const auto probe = [&world](double x, double y, double* z, std::uint8_t* cls) {
+        constexpr double kTop = 1000.0;
+        double t = 0.0;
+        const sim::Primitive* hit = nullptr;
+        if (!world->castRay({x, y, kTop}, {0, 0, -1}, &t, nullptr, &hit)) return false;
+        *z = kTop - t;
+        *cls = hit ? hit->class_id : 255;
+        return true;
+      };
+      // A 2 m square around the site whose cells sit on the world's lattice (centres at (k + 1/2) cell).
+      const double cell = params.cell_m, half = 1.0 + params.uav_radius_m + params.margin_m + params.ring_m;
+      const double x0 = std::floor((p.x() - half) / cell) * cell, y0 = std::floor((p.y() - half) / cell) * cell;
+      const double side = std::ceil(2.0 * half / cell) * cell;
+      const eval::LandabilityMap map = eval::computeLandability(probe, cv::Rect2d(x0, y0, side, side), params);
+      return eval::judgeSite(map, p, surface_tolerance_m).safe;
     };
-    return eval::computeLandability(probe, seenArea(reader.frames(scene_id)), params);
   }
   const fs::path mesh = dir / "scene.ply";
   if (!fs::exists(mesh)) {
     throw IoError(mesh.string() + ": no such file (tuning needs the scene's exact geometry: an analytic world or its mesh)");
   }
-  return eval::computeLandability(scenes::readScenePly(mesh), params);
+  auto map = std::make_shared<eval::LandabilityMap>(eval::computeLandability(scenes::readScenePly(mesh), params));
+  return [map, surface_tolerance_m](const Eigen::Vector3d& p) { return eval::judgeSite(*map, p, surface_tolerance_m).safe; };
 }
 
 TuneResult tuneDetector(const std::string& method, const DetectorConfig& base, const fs::path& dataset, const fs::path& out_json,
@@ -67,7 +58,7 @@ TuneResult tuneDetector(const std::string& method, const DetectorConfig& base, c
   struct Scene {
     std::string id;
     std::vector<io::FrameRecord> frames;
-    eval::LandabilityMap truth;
+    SiteJudge safe;
   };
   std::vector<Scene> scenes;
   TuneResult result;
@@ -77,7 +68,7 @@ TuneResult tuneDetector(const std::string& method, const DetectorConfig& base, c
     for (const auto& f : reader.frames(id)) {
       if (f.position % 2 == 0) s.frames.push_back(f);  // the tuning split: even positions
     }
-    s.truth = truthOfScene(dataset, id, truth);
+    s.safe = siteJudgeOf(dataset, id, truth, surface_tolerance_m);
     result.frames += s.frames.size();
     scenes.push_back(std::move(s));
   }
@@ -94,7 +85,7 @@ TuneResult tuneDetector(const std::string& method, const DetectorConfig& base, c
       det->reset();
       for (const auto& rec : s.frames) {
         const DetectorOutput out = det->process(reader.loadFrame(s.id, rec));
-        if (!out.candidates.empty() && eval::judgeSite(s.truth, out.candidates.front().p_W, surface_tolerance_m).safe) ++safe;
+        if (!out.candidates.empty() && s.safe(out.candidates.front().p_W)) ++safe;
       }
     }
     const double rate = static_cast<double>(safe) / result.frames;

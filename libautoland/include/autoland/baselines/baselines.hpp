@@ -107,6 +107,77 @@ class ForsterDetector final : public Detector {
   cv::Mat landable_, score_;
 };
 
+// ---------------------------------------------------------------- PX4-Avoidance's safe landing planner
+// The open-source landing-site detector that PX4 users fly (PX4-Avoidance, safe_landing_planner and its
+// waypoint generator), reimplemented from its published source and parameter files (docs/baselines-impl.md
+// says where our choices differ). A square grid centred under the vehicle bins the world-frame point cloud;
+// each cell keeps the count, mean and variance of z (temporal filter alpha); a cell is landable by its
+// own spread and count, then by the landable and level cells of its neighbourhood; a per-cell hysteresis
+// runs over the grids of a hover; the landing spot is the first circular patch that is landable
+// throughout, tried at the centre and then outwards along 8 compass rays.
+struct Px4SlpParams {
+  CommonParams common;            // uav_radius_m (footprints in pictures), range, max_sites, min_safe_score
+  double grid_size_m = 10.0;      // grid_size: side of the square grid under the vehicle
+  double cell_size_m = 0.25;      // cell_size
+  double alpha = 0.9;             // temporal filter of each cell's mean and variance over grids
+  int n_points_threshold = 100;   // a cell needs at least this many points (.cfg 100; slpn.yaml 1)
+  double std_dev_threshold = 0.2; // and a height spread of at most this
+  int smoothing_size = 5;         // neighbourhood radius in cells ((2 s + 1)^2 window); <= 0: no smoothing
+  int min_n_land_cells = 70;      // more than this many landable cells in the neighbourhood
+  double mean_diff_thr = 0.1;     // a neighbour whose mean differs by more than this is not level
+  int max_n_mean_diff_cells = 70; // at most this many such neighbours
+  double beta = 0.9;              // hysteresis of each cell over the hover's grids
+  double can_land_thr = 0.4;      // a cell whose hysteresis exceeds this can be landed on
+  int smoothing_land_cell = 6;    // the landing patch: a disk of this radius in cells
+  int hover_grids = 21;           // grids of one hover the hysteresis sees (its loiter: |seq - start| <= 20)
+  static Px4SlpParams preset(const std::string& name);  // "px4-default" (.cfg), "px4-sim" (slpn.yaml)
+  static const ParamTable<Px4SlpParams>& table();
+  void validate() const;
+};
+
+// One grid of the planner, row = y, column = x (index 0 at the grid's minimum corner).
+struct Px4SlpGrid {
+  int cells = 0;                  // per side
+  double cell_m = 0.25;
+  Eigen::Vector2d min_W = Eigen::Vector2d::Zero();  // the grid's corner in the world (x, y)
+  cv::Mat count, mean, variance;  // CV_32SC1, CV_64FC1, CV_64FC1 (population variance)
+  cv::Mat land;                   // CV_8UC1, 1 = landable
+};
+
+// The planner's steps, each on its own (its unit tests drive them one by one).
+// Bins the points whose x and y lie strictly inside the grid centred on (centre_x, centre_y) (Welford
+// mean and variance of z per cell).
+Px4SlpGrid binPointCloud(const std::vector<Eigen::Vector3d>& points_W, const Eigen::Vector2d& centre_W, double grid_size_m,
+                         double cell_size_m);
+// mean and variance <- alpha * previous + (1 - alpha) * current, cell by cell.
+void combineGrids(Px4SlpGrid& current, const Px4SlpGrid& previous, double alpha);
+// The landability of every cell (fills grid.land).
+void landableCells(Px4SlpGrid& grid, const Px4SlpParams& params);
+// The landing spot: the first patch centre (column, row) whose disk of radius smoothing_land_cell is
+// landable throughout in `can_land` (CV_8UC1), in the waypoint generator's order; every such centre
+// in that order when all is set.
+std::vector<cv::Point> landingPatches(const cv::Mat& can_land, int radius_cells, bool all = false);
+
+class Px4SlpDetector final : public Detector {
+ public:
+  explicit Px4SlpDetector(const Px4SlpParams& params = Px4SlpParams());
+  std::string name() const override { return "px4slp"; }
+  ParamList params() const override;
+  // One hover over the frame's view: its cloud binned, hover_grids grids of it through the filter and
+  // the hysteresis, then the patch search. Candidates: the chosen spot first, then the other landable
+  // patches in search order (up to max_sites).
+  DetectorOutput process(const DetectorFrame& frame) override;
+  double uavRadius() const override { return params_.common.uav_radius_m; }
+  double minSafeScore() const override { return params_.common.min_safe_score; }
+  const Px4SlpGrid& lastGrid() const { return grid_; }
+  const cv::Mat& hysteresis() const { return hysteresis_; }  // CV_64FC1 over the grid
+
+ private:
+  Px4SlpParams params_;
+  Px4SlpGrid grid_;
+  cv::Mat hysteresis_, map_;
+};
+
 // ---------------------------------------------------------------- Hinzmann et al. 2018
 inline constexpr int kTextureFeatureCount = 22;
 // 22 texture features of an RGB patch: HSV mean and std (6), Sobel magnitude mean and std (2), uniform
@@ -181,5 +252,6 @@ void collectTrainingPatches(const cv::Mat& rgb, const cv::Mat& semantic, int pat
 DetectorInfo parkDetectorInfo();
 DetectorInfo forsterDetectorInfo();
 DetectorInfo hinzmannDetectorInfo();  // config.files["model"]: the texture forest (degraded without)
+DetectorInfo px4slpDetectorInfo();    // presets px4-default, px4-sim
 
 }  // namespace autoland::baselines

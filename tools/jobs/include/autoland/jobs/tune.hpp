@@ -7,6 +7,7 @@
 #include <autoland/eval/truth.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <utility>
@@ -21,10 +22,15 @@ struct TuneResult {
   std::size_t frames = 0;
 };
 
-// The ground truth of one scene of a dataset: its analytic world (autoland dataset analytic), or the mesh
-// that autoland render keeps beside its scene.json. Throws IoError when neither is there.
-eval::LandabilityMap truthOfScene(const std::filesystem::path& dataset, const std::string& scene_id,
-                                  const eval::TruthParams& params);
+// Whether a site of one scene of a dataset is safe by eval::judgeSite: against the landability map of the
+// mesh that autoland render keeps beside the scene's scene.json (computed once), or, for an analytic
+// world (autoland dataset analytic), against the landability of its exact geometry around the site (a
+// 2 m square on the world's 5 cm lattice: every cell's judgement depends only on cells within the
+// footprint and ring, so it is the one a map of the whole world would give). Throws IoError when the
+// scene has neither.
+using SiteJudge = std::function<bool(const Eigen::Vector3d& p_W)>;
+SiteJudge siteJudgeOf(const std::filesystem::path& dataset, const std::string& scene_id, const eval::TruthParams& params,
+                      double surface_tolerance_m);
 
 // Every point of the method's tuning grid on the tuning split (frames at even positions); a frame counts
 // when its top-1 candidate is safe by eval::judgeSite. Writes PARAMS.json (io/params_file.hpp) with the
