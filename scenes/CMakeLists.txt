@@ -18,7 +18,8 @@ target_link_libraries(autoland_scenes
   PRIVATE autoland::json CGAL::CGAL assimp::assimp)
 # CGAL's headers are heavy: no -Wpedantic noise from them, and less optimisation than -O3 to keep the
 # build inside CI's limits.
-set_source_files_properties(src/scenes/cgal_ops.cpp src/scenes/scene_io.cpp PROPERTIES COMPILE_OPTIONS "-O2;-w")
+set_source_files_properties(src/scenes/cgal_ops.cpp src/scenes/scene_io.cpp PROPERTIES COMPILE_OPTIONS "-O2;-w"
+                            SKIP_UNITY_BUILD_INCLUSION ON)
 
 if(AUTOLAND_BUILD_TESTS)
   autoland_add_test(NAME scenes_test SOURCES test/scene_test.cpp

@@ -50,8 +50,9 @@ target_link_libraries(autoland PRIVATE autoland::jobs autoland::detectors CLI11:
 if(AUTOLAND_BUILD_SCENES)
   target_link_libraries(autoland PRIVATE autoland::scenes autoland::datasets)
 endif()
-# CLI11 is header-only and heavy: parsed once for all the subcommands' files.
-target_precompile_headers(autoland PRIVATE <CLI/CLI.hpp>)
+# CLI11 (2.1, header-only) emits its parser into every file that uses it: the subcommands' files are
+# compiled as one unit (each stays its own source file), about 25 s instead of 10 s a file on 2 cores.
+set_target_properties(autoland PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 install(TARGETS autoland RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The command-line tests, each where the parts it drives are built.

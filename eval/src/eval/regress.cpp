@@ -44,7 +44,7 @@ std::string pt(const Eigen::Vector3d& p) {
   return b;
 }
 
-std::string num(double v, const char* f = "%.3f") {
+std::string fixed3(double v, const char* f = "%.3f") {
   char b[48];
   std::snprintf(b, sizeof b, f, v);
   return b;
@@ -155,11 +155,11 @@ RegressReport compareSites(const std::vector<SiteSet>& golden, const std::vector
       const std::string name = "#" + std::to_string(i + 1);
       if (best == c.sites.size()) {
         if (marginal(gs.score)) {
-          lines.push_back("  note        " + name + " at " + pt(gs.p_W) + " score " + num(gs.score) +
-                          " is gone (within the score tolerance of the threshold " + num(g.threshold) + ")");
+          lines.push_back("  note        " + name + " at " + pt(gs.p_W) + " score " + fixed3(gs.score) +
+                          " is gone (within the score tolerance of the threshold " + fixed3(g.threshold) + ")");
         } else {
           ++diffs;
-          lines.push_back("  disappeared " + name + " at " + pt(gs.p_W) + " score " + num(gs.score));
+          lines.push_back("  disappeared " + name + " at " + pt(gs.p_W) + " score " + fixed3(gs.score));
         }
         continue;
       }
@@ -167,23 +167,23 @@ RegressReport compareSites(const std::vector<SiteSet>& golden, const std::vector
       const ScoredSite& cs = c.sites[best];
       if (best_d > tol.position_m) {
         ++diffs;
-        lines.push_back("  moved       " + name + " " + pt(gs.p_W) + " -> " + pt(cs.p_W) + ": " + num(best_d) + " m > " +
-                        num(tol.position_m) + " m");
+        lines.push_back("  moved       " + name + " " + pt(gs.p_W) + " -> " + pt(cs.p_W) + ": " + fixed3(best_d) + " m > " +
+                        fixed3(tol.position_m) + " m");
       }
       if (std::fabs(cs.score - gs.score) > tol.score) {
         ++diffs;
-        lines.push_back("  rescored    " + name + " at " + pt(gs.p_W) + ": " + num(gs.score) + " -> " + num(cs.score) + " (" +
-                        num(cs.score - gs.score, "%+.3f") + ", tolerance " + num(tol.score) + ")");
+        lines.push_back("  rescored    " + name + " at " + pt(gs.p_W) + ": " + fixed3(gs.score) + " -> " + fixed3(cs.score) + " (" +
+                        fixed3(cs.score - gs.score, "%+.3f") + ", tolerance " + fixed3(tol.score) + ")");
       }
     }
     for (std::size_t k = 0; k < c.sites.size(); ++k) {
       if (used[k]) continue;
       if (marginal(c.sites[k].score)) {
-        lines.push_back("  note        new site at " + pt(c.sites[k].p_W) + " score " + num(c.sites[k].score) +
+        lines.push_back("  note        new site at " + pt(c.sites[k].p_W) + " score " + fixed3(c.sites[k].score) +
                         " (within the score tolerance of the threshold)");
       } else {
         ++diffs;
-        lines.push_back("  appeared    at " + pt(c.sites[k].p_W) + " score " + num(c.sites[k].score));
+        lines.push_back("  appeared    at " + pt(c.sites[k].p_W) + " score " + fixed3(c.sites[k].score));
       }
     }
     rep.lines.push_back(g.method + " / " + g.scene + ": " + (diffs ? std::to_string(diffs) + " difference(s)" : std::string("ok")) +
