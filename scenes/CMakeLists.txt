@@ -16,9 +16,10 @@ autoland_add_library(scenes SOURCES
 target_link_libraries(autoland_scenes
   PUBLIC autoland::core opencv_imgproc
   PRIVATE autoland::json CGAL::CGAL assimp::assimp)
-# CGAL's headers are heavy: no -Wpedantic noise from them, and less optimisation than -O3 to keep the
-# build inside CI's limits.
-set_source_files_properties(src/scenes/cgal_ops.cpp src/scenes/scene_io.cpp PROPERTIES COMPILE_OPTIONS "-O2;-w"
+# CGAL's headers are heavy: no -Wpedantic noise from them, and -O1 to keep the build inside CI's limits
+# (half the compile time of -O2 for these two files; generating a city block takes the same 3.9 s and
+# gives the same bytes). Compiled on their own, not in a unity batch.
+set_source_files_properties(src/scenes/cgal_ops.cpp src/scenes/scene_io.cpp PROPERTIES COMPILE_OPTIONS "-O1;-w"
                             SKIP_UNITY_BUILD_INCLUSION ON)
 
 if(AUTOLAND_BUILD_TESTS)

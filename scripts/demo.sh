@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's main job, the whole pipeline on a fresh machine: installs, builds, generates a city-block
 # and a rubble-field scene, renders a quick sweep of each (Embree), trains hinzmann's texture forest on a
-# third scene, runs all four detectors, evaluates them against the scenes' exact geometry, and prints
+# third scene, runs all five detectors, evaluates them against the scenes' exact geometry, and prints
 # where the report is. Each stage prints a progress line with the time since the start.
 # Usage: scripts/demo.sh [OUT_DIR]   (default: out/demo)
 #   DEMO_POSITIONS=N  camera positions per scene (default 6: 48 views per scene)
@@ -33,14 +33,15 @@ stage "5/7 training hinzmann's texture forest on the training scene (not on the 
 "$bin" render --scene "$out/training/scene" --out "$out/training/dataset" --sweep quick --positions 3 --scene-id training
 "$bin" train hinzmann --dataset "$out/training/dataset" --out "$out/hinzmann-model.yml"
 stage "6/7 detecting with each method on its own (sites.json and costmap pictures)"
-for m in mittal park forster hinzmann; do
-  model=()
-  [[ $m == hinzmann ]] && model=(--model "$out/hinzmann-model.yml")
-  "$bin" detect --method "$m" "${model[@]}" --dataset "$out/dataset" --max-frames 4 --save-costmaps --out "$out/detect-$m"
+for m in mittal park forster hinzmann px4slp; do
+  extra=()
+  [[ $m == hinzmann ]] && extra=(--model "$out/hinzmann-model.yml")
+  [[ $m == px4slp ]] && extra=(--preset px4-sim)  # the setting PX4's simulation loads (its .cfg finds nothing here)
+  "$bin" detect --method "$m" "${extra[@]}" --dataset "$out/dataset" --max-frames 4 --save-costmaps --out "$out/detect-$m"
 done
-stage "7/7 evaluating mittal, park, forster and hinzmann against the ground truth of the exact meshes"
-"$bin" eval --dataset "$out/dataset" --methods mittal,park,forster,hinzmann --model "$out/hinzmann-model.yml" \
-  --out "$out/eval"
+stage "7/7 evaluating mittal, park, forster, hinzmann and px4slp against the ground truth of the exact meshes"
+"$bin" eval --dataset "$out/dataset" --methods mittal,park,forster,hinzmann,px4slp --model "$out/hinzmann-model.yml" \
+  --preset px4slp=px4-sim --out "$out/eval"
 echo
 stage "done."
 echo "[demo]   report:           $out/eval/report.html (self-contained; open it in a browser)"

@@ -60,7 +60,9 @@ if(AUTOLAND_BUILD_TESTS)
   function(autoland_cli_test NAME SCRIPT TIMEOUT LABELS)
     add_test(NAME ${NAME} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/${SCRIPT} $<TARGET_FILE:autoland>
              ${CMAKE_CURRENT_BINARY_DIR}/${NAME}_work ${ARGN})
-    set_tests_properties(${NAME} PROPERTIES TIMEOUT ${TIMEOUT} LABELS "${LABELS}")
+    # The command-line tests are the longest: a high cost makes ctest start them first, so that the short
+    # ones fill the other core instead of one long test running alone at the end.
+    set_tests_properties(${NAME} PROPERTIES TIMEOUT ${TIMEOUT} LABELS "${LABELS}" COST 1000)
   endfunction()
   if(AUTOLAND_BUILD_PLAN)
     autoland_cli_test(cli.plan plan_cli.sh 600 cli)
