@@ -37,10 +37,23 @@ check() {  # NAME EXPECTED-SUBCOMMAND ABSENT-SUBCOMMAND CMAKE-ARGS...
   fi
   echo "check-options: $name: ok (subcommands: $subs)"
 }
-check everything tune "" -DAUTOLAND_BUILD_TESTS=OFF
-check plan-off "train hinzmann" plan -DAUTOLAND_BUILD_PLAN=OFF
-check baselines-off plan "train hinzmann" -DAUTOLAND_BUILD_BASELINES=OFF
-check scenes-off-plan-on plan render -DAUTOLAND_BUILD_SCENES=OFF -DAUTOLAND_BUILD_EVAL=OFF -DAUTOLAND_BUILD_PLAN=ON
+# Everything is the dev preset that scripts/test.sh builds and tests; these are the parts left out.
+# Configured two at a time (a configure is mostly waiting on find_package); built one at a time.
+if ((build)); then
+  check plan-off "train hinzmann" plan -DAUTOLAND_BUILD_PLAN=OFF
+  check baselines-off plan "train hinzmann" -DAUTOLAND_BUILD_BASELINES=OFF
+  check scenes-off-plan-on plan render -DAUTOLAND_BUILD_SCENES=OFF -DAUTOLAND_BUILD_EVAL=OFF -DAUTOLAND_BUILD_PLAN=ON
+else
+  results=$(mktemp -d)
+  check plan-off "train hinzmann" plan -DAUTOLAND_BUILD_PLAN=OFF >"$results/1" &
+  check baselines-off plan "train hinzmann" -DAUTOLAND_BUILD_BASELINES=OFF >"$results/2" &
+  wait
+  check scenes-off-plan-on plan render -DAUTOLAND_BUILD_SCENES=OFF -DAUTOLAND_BUILD_EVAL=OFF -DAUTOLAND_BUILD_PLAN=ON >"$results/3" &
+  wait
+  cat "$results"/*
+  grep -qv ": ok (" "$results"/* && fails=$((fails + 1))
+  rm -rf "$results"
+fi
 # A combination that cannot work stops at configure time with one line that says what it needs.
 if cmake --preset dev -B "$root/eval-without-scenes" -DAUTOLAND_BUILD_SCENES=OFF >"$root/eval-without-scenes.log" 2>&1; then
   echo "check-options: eval without scenes configured (it should say what it needs)"
