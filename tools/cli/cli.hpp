@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,6 +47,10 @@ std::pair<std::string, std::string> splitPair(const std::string& text, const cha
 // "a,b, c" -> {a, b, c}; empty entries dropped.
 std::vector<std::string> splitList(const std::string& text);
 inline Eigen::Vector3d vec3(const std::vector<double>& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+// --model for a method: the file goes under the key of the file the method's registry entry declares;
+// std::invalid_argument when it declares none. Returns false (and sets nothing) then if `quiet`.
+bool setModelFile(const std::string& method, const std::string& path, std::map<std::string, std::string>& files, bool quiet = false);
 
 // The help text of every registered detector: description, presets, files and parameters.
 std::string detectorHelp();

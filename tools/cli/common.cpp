@@ -61,6 +61,16 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 
+bool setModelFile(const std::string& method, const std::string& path, std::map<std::string, std::string>& files, bool quiet) {
+  const DetectorInfo& info = detectorRegistry().info(method);
+  if (info.files.empty()) {
+    if (quiet) return false;
+    throw std::invalid_argument(method + " reads no model file (--model)");
+  }
+  files[info.files.front().key] = path;
+  return true;
+}
+
 std::string detectorHelp() {
   std::string out = "Methods:\n";
   for (const std::string& name : detectorRegistry().names()) {

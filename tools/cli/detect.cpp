@@ -24,11 +24,7 @@ int runDetect(DetectOptions& o, const CLI::App& cmd) {
   jobs::DetectJob& job = o.job;
   job.dataset = o.dataset;
   job.out = o.out;
-  const DetectorInfo& info = detectorRegistry().info(job.method);
-  if (!o.model.empty()) {
-    if (info.files.empty()) throw std::invalid_argument(job.method + " reads no model file (--model)");
-    job.config.files[info.files.front().key] = o.model;
-  }
+  if (!o.model.empty()) setModelFile(job.method, o.model, job.config.files);
   if (!o.params_json.empty()) job.config.overrides = io::readParamsFile(o.params_json);
   for (const std::string& kv : o.params) {
     const auto [name, text] = splitPair(kv, "--param", "NAME=VALUE");

@@ -55,12 +55,7 @@ int runEval(EvalOptions& o) {
   if (!o.model.empty()) {
     // The model goes to every listed method that reads one.
     bool used = false;
-    for (const auto& m : job.methods) {
-      const DetectorInfo& info = detectorRegistry().info(m);
-      if (info.files.empty()) continue;
-      job.configs[m].files[info.files.front().key] = o.model;
-      used = true;
-    }
+    for (const auto& m : job.methods) used |= setModelFile(m, o.model, job.configs[m].files, true);
     if (!used) throw std::invalid_argument("--model: none of the methods reads a model file");
   }
   std::string last;

@@ -21,11 +21,7 @@ void addTune(CLI::App& app, Commands& out) {
   tune->add_option("--model", o->model, "Model file of a learned detector (hinzmann)");
   out.push_back({tune, "tune", [o] {
                    DetectorConfig base;
-                   if (!o->model.empty()) {
-                     const DetectorInfo& info = detectorRegistry().info(o->method);
-                     if (info.files.empty()) throw std::invalid_argument(o->method + " reads no model file (--model)");
-                     base.files[info.files.front().key] = o->model;
-                   }
+                   if (!o->model.empty()) setModelFile(o->method, o->model, base.files);
                    const auto r = jobs::tuneDetector(o->method, base, o->dataset, o->out);
                    std::cout << "tuned " << o->method << " on " << r.frames << " frames: best safe-site rate " << r.best_rate << " with";
                    for (const auto& [k, v] : r.best) std::cout << " " << k << "=" << v;

@@ -1,4 +1,5 @@
-// The registry factory of a baseline: its defaults, the config's overrides by the params table, validated.
+// The registry factory of a baseline: its defaults (or a preset's), the config's overrides by the params
+// table, validated.
 #pragma once
 
 #include <autoland/baselines/baselines.hpp>
@@ -6,8 +7,7 @@
 namespace autoland::baselines {
 
 template <class Params>
-Params paramsFromConfig(const DetectorConfig& config, const std::string& who) {
-  Params params;
+Params paramsFromConfig(const DetectorConfig& config, const std::string& who, Params params = Params()) {
   for (const auto& [k, v] : config.overrides) setParam(params, Params::table(), k, v, who);
   params.validate();
   return params;

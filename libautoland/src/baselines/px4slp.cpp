@@ -269,10 +269,7 @@ DetectorInfo px4slpDetectorInfo() {
   i.colour_hex = "#b0279e";
   i.params = paramDocs(Px4SlpParams(), Px4SlpParams::table());
   i.factory = [](const DetectorConfig& c) -> std::unique_ptr<Detector> {
-    Px4SlpParams p = Px4SlpParams::preset(c.preset);
-    for (const auto& [k, v] : c.overrides) setParam(p, Px4SlpParams::table(), k, v, "px4slp");
-    p.validate();
-    return std::make_unique<Px4SlpDetector>(p);
+    return std::make_unique<Px4SlpDetector>(paramsFromConfig(c, "px4slp", Px4SlpParams::preset(c.preset)));
   };
   return i;
 }
