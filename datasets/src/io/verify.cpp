@@ -2,7 +2,6 @@
 #include <autoland/io/dataset.hpp>
 #include <autoland/io/hash.hpp>
 
-#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <map>

@@ -38,14 +38,21 @@ void EvalJob::validate() const {
   checkRange("eval", "examples", examples, 0, 20);
 }
 
+namespace {
+
+// A method's registry entry, or an entry with the default (grey) colours for a name the registry lacks.
+const DetectorInfo& infoOrDefault(const std::string& m) {
+  static const DetectorInfo unknown;
+  return detectorRegistry().contains(m) ? detectorRegistry().info(m) : unknown;
+}
+
+}  // namespace
+
 cv::Scalar methodColour(const std::string& m) {
-  if (!detectorRegistry().contains(m)) return {200, 200, 200};
-  const auto& c = detectorRegistry().info(m).colour_rgb;
+  const auto& c = infoOrDefault(m).colour_rgb;
   return {static_cast<double>(c[0]), static_cast<double>(c[1]), static_cast<double>(c[2])};
 }
-std::string methodColourHex(const std::string& m) {
-  return detectorRegistry().contains(m) ? detectorRegistry().info(m).colour_hex : std::string("#777777");
-}
+std::string methodColourHex(const std::string& m) { return infoOrDefault(m).colour_hex; }
 
 namespace {
 

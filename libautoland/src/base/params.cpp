@@ -119,11 +119,8 @@ void assignParamText(const ParamRef& ref, const std::string& text, const std::st
     assignParamList(ref, values, who, name);
     return;
   }
-  if (std::holds_alternative<bool*>(ref) && (text == "true" || text == "false")) {
-    assignParam(ref, text == "true" ? 1.0 : 0.0, who, name);
-    return;
-  }
-  assignParam(ref, parseNumber(text, who, name), who, name);
+  assignParam(ref, std::holds_alternative<bool*>(ref) ? parseParamValue(text, who, name) : parseNumber(text, who, name), who,
+              name);
 }
 
 double parseParamValue(const std::string& text, const std::string& who, const std::string& name) {

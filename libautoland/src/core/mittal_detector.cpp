@@ -88,7 +88,7 @@ ParamList MittalParams::list() const { return listParams(*this, table()); }
 
 void MittalParams::set(const std::string& name, double value) {
   setParam(*this, table(), name, value, "MittalParams");
-  if (name == "uav_radius_m") nms_radius_m = uav_radius_m;  // the footprint moves the NMS radius with it
+  if (name == "uav_radius_m") setUavRadius(uav_radius_m);  // the footprint moves the NMS radius with it
 }
 
 void MittalParams::validate() const {
