@@ -31,7 +31,7 @@ if(AUTOLAND_BUILD_SCENES)
     src/datasets/render_job.cpp
   )
   target_link_libraries(autoland_datasets
-    PUBLIC autoland::io autoland::scenes
+    PUBLIC autoland::io autoland::scenes autoland::sensor
     PRIVATE embree TBB::tbb OpenGL::EGL ${AUTOLAND_GLESV2_LIBRARY} autoland::json)
   if(AUTOLAND_BUILD_TESTS)
     autoland_add_test(NAME render_test SOURCES test/render_test.cpp

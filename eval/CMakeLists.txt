@@ -3,7 +3,7 @@
 find_package(TBB REQUIRED)
 autoland_add_library(eval SOURCES src/eval/truth.cpp src/eval/metrics.cpp src/eval/evaluate.cpp src/eval/report.cpp
                      src/eval/regress.cpp)
-target_link_libraries(autoland_eval PUBLIC autoland::scenes autoland::io
+target_link_libraries(autoland_eval PUBLIC autoland::scenes autoland::io autoland::sensor
                       PRIVATE autoland::datasets autoland::detectors autoland::json TBB::tbb)
 if(AUTOLAND_BUILD_TESTS)
   autoland_add_test(NAME eval_test SOURCES test/truth_test.cpp test/metrics_test.cpp test/evaluate_test.cpp

@@ -3,6 +3,7 @@
 #   autoland::json       reading JSON files with format and version checks (nlohmann-json); not onboard
 #   autoland::core       detector, costmaps, site list, selection (OpenCV core+imgproc, Eigen, nanoflann)
 #   autoland::sim        analytic worlds ray cast exactly, for tests and small reproducible sequences
+#   autoland::sensor     the stereo camera (SGBM and its analytic model) and drifting pose estimates
 #   autoland::baselines  Park, Forster, Hinzmann behind the detector interface
 #   autoland::plan       OctoMap occupancy, RRT* (OMPL), minimum-snap trajectories (NLopt)
 #   autoland::detectors  the process-wide registry with every detector of this build
@@ -34,6 +35,13 @@ target_link_libraries(autoland_core
 
 autoland_add_library(sim SOURCES src/sim/analytic_world.cpp)
 target_link_libraries(autoland_sim PUBLIC autoland_core)
+
+# autoland::sensor: the UAV's sensors as the datasets simulate them (OpenCV calib3d, ximgproc).
+if(AUTOLAND_BUILD_DATASETS)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d ximgproc)
+  autoland_add_library(sensor SOURCES src/sensor/stereo.cpp src/sensor/stereo_error.cpp src/sensor/pose_drift.cpp)
+  target_link_libraries(autoland_sensor PUBLIC autoland_core PRIVATE opencv_calib3d opencv_ximgproc)
+endif()
 
 # autoland::baselines: Park, Forster, Hinzmann behind the detector interface (OpenCV ml for the forest).
 if(AUTOLAND_BUILD_BASELINES)

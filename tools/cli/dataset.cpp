@@ -1,8 +1,10 @@
-// autoland dataset analytic | verify | merge
+// autoland dataset analytic | verify | merge | stereo-error
 #include "cli.hpp"
 
 #include <autoland/io/dataset.hpp>
+#include <autoland/base/files.hpp>
 #include <autoland/jobs/analytic.hpp>
+#include <autoland/jobs/stereo.hpp>
 #include <autoland/sim/analytic_world.hpp>
 
 #include <iostream>
@@ -52,6 +54,24 @@ void addDataset(CLI::App& app, Commands& out) {
   CLI::App* merge = dataset->add_subcommand("merge", "Join the shard manifests of a sharded render, then verify");
   merge->add_option("dataset", *merge_dir, "Dataset directory")->required();
   out.push_back({merge, "dataset merge", [merge_dir] { return runVerify(*merge_dir, true); }});
+
+  auto se = std::make_shared<jobs::StereoErrorJob>();
+  auto se_dir = std::make_shared<std::string>(), se_json = std::make_shared<std::string>();
+  CLI::App* stereo = dataset->add_subcommand(
+      "stereo-error", "Measure a dataset's stereo depth against its exact depth: per range, class and texture level");
+  stereo->add_option("dataset", *se_dir, "Dataset directory (rendered with --stereo sgbm or model)")->required();
+  stereo->add_option("--max-frames", se->max_frames, "Only the first N frames of each scene (0 = all)")->check(CLI::Range(0, 100000000));
+  stereo->add_option("--json", *se_json, "Also write the measurement as JSON (autoland-stereo-error)");
+  out.push_back({stereo, "dataset stereo-error", [se, se_dir, se_json] {
+                   se->dataset = *se_dir;
+                   const auto r = jobs::measureStereoError(*se, [](int i, int n) { showProgress("[stereo-error] frame %d/%d", i + 1, n); });
+                   endProgress();
+                   std::cout << "stereo depth (" << r.method << ", baseline " << r.rig.baseline_m << " m, f b " << r.rig.fb(r.camera)
+                             << " px m) against exact depth, " << r.stats.frames << " frames:\n"
+                             << r.stats.table() << "sigma_d (robust, away from depth edges): " << r.stats.dd_all.robustSigma() << " px\n";
+                   if (!se_json->empty()) writeFileAtomic(*se_json, jobs::stereoErrorJson(r));
+                   return 0;
+                 }});
 }
 
 }  // namespace autoland::cli

@@ -18,12 +18,14 @@ struct DetectOptions {
   std::vector<double> weights, remote_station;
   double threshold = 0.0, uav_radius_m = 0.26, grid_m = 10.0;
   std::vector<std::string> params;  // NAME=VALUE
+  std::string depth = "truth", pose = "truth";
 };
 
 int runDetect(DetectOptions& o, const CLI::App& cmd) {
   jobs::DetectJob& job = o.job;
   job.dataset = o.dataset;
   job.out = o.out;
+  job.source = io::FrameSource::parse(o.depth, o.pose);
   if (!o.model.empty()) setModelFile(job.method, o.model, job.config.files);
   if (!o.params_json.empty()) job.config.overrides = io::readParamsFile(o.params_json);
   for (const std::string& kv : o.params) {
@@ -79,6 +81,12 @@ void addDetect(CLI::App& app, Commands& out) {
       ->delimiter(',')
       ->expected(3);
   detect->add_option("--scene", o->job.scenes, "Only these scenes (repeatable)");
+  detect->add_option("--depth", o->depth, "Depth the detector sees: truth (exact) or stereo (the dataset's depth_stereo)")
+      ->check(CLI::IsMember({"truth", "stereo"}))
+      ->capture_default_str();
+  detect->add_option("--pose", o->pose, "Pose the detector sees: truth (T_W_C) or estimated (T_W_C_est)")
+      ->check(CLI::IsMember({"truth", "estimated"}))
+      ->capture_default_str();
   detect->add_option("--max-frames", o->job.max_frames, "Only the first N frames of each scene (0 = all)")
       ->check(CLI::Range(0, 100000000));
   detect->add_option("--model", o->model, "Model file of a learned detector (hinzmann: from autoland train hinzmann)");

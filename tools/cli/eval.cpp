@@ -27,6 +27,7 @@ struct EvalOptions {
   std::vector<std::string> presets;  // METHOD=PRESET
   std::string model;
   std::vector<std::string> params;   // METHOD=PARAMS.json
+  std::string depth = "truth", pose = "truth";
 };
 
 int runEval(EvalOptions& o) {
@@ -36,7 +37,11 @@ int runEval(EvalOptions& o) {
   job.out = o.out;
   job.scenes_dir = o.scenes;
   job.methods = splitList(o.methods);
-  for (const auto& m : job.methods) detectorRegistry().info(m);  // an unknown method is named with the known ones
+  for (const auto& m : job.methods) detectorRegistry().info(m.substr(0, m.find(':')));  // an unknown method is named with the known ones
+  job.sources.clear();
+  for (const std::string& d : splitList(o.depth)) {
+    for (const std::string& p : splitList(o.pose)) job.sources.push_back(io::FrameSource::parse(d, p));
+  }
   const auto listed = [&](const std::string& m) {
     if (std::find(job.methods.begin(), job.methods.end(), m) == job.methods.end()) {
       throw std::invalid_argument("'" + m + "' is configured but not in --methods");
@@ -55,7 +60,7 @@ int runEval(EvalOptions& o) {
   if (!o.model.empty()) {
     // The model goes to every listed method that reads one.
     bool used = false;
-    for (const auto& m : job.methods) used |= setModelFile(m, o.model, job.configs[m].files, true);
+    for (const auto& m : job.methods) used |= setModelFile(m.substr(0, m.find(':')), o.model, job.configs[m].files, true);
     if (!used) throw std::invalid_argument("--model: none of the methods reads a model file");
   }
   std::string last;
@@ -67,7 +72,7 @@ int runEval(EvalOptions& o) {
   const auto r = eval::runEval(job, progress);
   endProgress();
   for (const auto& s : r.summaries) {
-    std::printf("%-9s %4d frames  top-1 safe %.3f [%.3f, %.3f]  top-5 %.3f  top-1 cluster %.3f  AP %.3f  %.2f ms/frame\n",
+    std::printf("%-22s %4d frames  top-1 safe %.3f [%.3f, %.3f]  top-5 %.3f  top-1 cluster %.3f  AP %.3f  %.2f ms/frame\n",
                 s.method.c_str(), s.frames, s.top1.value, s.top1.lo, s.top1.hi, s.top5.value, s.seq_top1.value, s.ap.value, s.ms_median);
   }
   std::cout << "report: " << r.report.string() << "\n";
@@ -140,7 +145,10 @@ void addEval(CLI::App& app, Commands& out) {
   CLI::App* eval = app.add_subcommand("eval", "Evaluate detectors against the scenes' exact geometry (metrics, report.html)");
   eval->require_subcommand(0, 1);
   eval->add_option("--dataset", eo->dataset, "Rendered dataset (scene meshes in it, or --scenes)");
-  eval->add_option("--methods", eo->methods, "Comma-separated detectors")->capture_default_str();
+  eval->add_option("--methods", eo->methods, "Comma-separated detectors; METHOD:PRESET adds one under a preset (mittal,mittal:real)")
+      ->capture_default_str();
+  eval->add_option("--depth", eo->depth, "Depth the detectors see: truth, stereo, or truth,stereo (each in turn)")->capture_default_str();
+  eval->add_option("--pose", eo->pose, "Pose the detectors see: truth, estimated, or truth,estimated")->capture_default_str();
   eval->add_option("--out", eo->out, "Output directory (metrics.json, metrics.csv, frames.csv, report.html)");
   eval->add_option("--scenes", eo->scenes, "Directory of scene directories (<DIR>/<scene_id>/scene.ply)");
   eval->add_option("--preset", eo->presets, "METHOD=PRESET, e.g. mittal=sim (repeatable)");

@@ -14,6 +14,7 @@ struct RenderOptions {
   datasets::RenderJob job;
   std::string scene_dir, out, shard = "1/1";
   std::vector<double> intrinsics;
+  std::string pose_estimates = "on";
 };
 
 int runRender(RenderOptions& o) {
@@ -33,6 +34,11 @@ int runRender(RenderOptions& o) {
   o.job.scene_dir = o.scene_dir;
   o.job.out = o.out;
   o.job.shard = datasets::ShardSpec::parse(o.shard);
+  o.job.pose_estimates = o.pose_estimates == "on";
+  o.job.warn = [](const std::string& line) {
+    endProgress();
+    std::cerr << "autoland render: warning: " << line << "\n";
+  };
   auto progress = [](std::size_t done, std::size_t total, double seconds) {
     if (total == 0) return;
     const double rate = seconds > 0 ? done / seconds : 0.0;
@@ -46,8 +52,8 @@ int runRender(RenderOptions& o) {
   endProgress();
   std::cout << "render " << s.scene_id << " (" << o.job.backend << ", shard " << o.shard << "): " << s.rendered << " views rendered, "
             << s.skipped << " already complete, " << s.planned << " in this shard, " << s.views_dropped << " dropped for clearance, "
-            << s.positions_moved << " positions moved, " << (s.seconds > 0 ? s.rendered / s.seconds : 0.0) << " views/s -> " << o.out
-            << "\n";
+            << s.positions_moved << " positions moved, stereo " << s.stereo << ", "
+            << (s.seconds > 0 ? s.rendered / s.seconds : 0.0) << " views/s -> " << o.out << "\n";
   return 0;
 }
 
@@ -70,6 +76,24 @@ void addRender(CLI::App& app, Commands& out) {
   render->add_option("--scene-id", o->job.scene_id, "Scene id in the dataset (default: the scene directory's name)");
   render->add_option("--intrinsics", o->intrinsics, "W,H,FX,FY,CX,CY (default 640,480,320,320,320,240)")->delimiter(',')->expected(6);
   render->add_option("--isa", o->job.isa, "Embree ISA: auto, avx2, sse4.2, avx512 (pinned and recorded)")->capture_default_str();
+  render->add_option("--stereo", o->job.stereo,
+                     "Stereo depth: sgbm (OpenCV's matcher on the rendered pair), model (its analytic model), none, or auto "
+                     "(sgbm on embree, none on egl)")
+      ->check(CLI::IsMember({"sgbm", "model", "none", "auto"}))
+      ->capture_default_str();
+  render->add_option("--baseline-m", o->job.rig.baseline_m, "Stereo baseline: the right camera at T_W_C * translation(b, 0, 0)")
+      ->capture_default_str();
+  render->add_option("--clearance", o->job.clearance_m, "Nearest range a camera keeps to geometry (m); sets the SGBM disparity range")
+      ->capture_default_str();
+  render->add_flag("--force", o->job.force, "Go on with a rig under 1 px of disparity at the sweep's largest height (warned)");
+  render->add_option("--pose-estimates", o->pose_estimates, "T_W_C_est per frame: VIO drift fused with GPS fixes (on or off)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  render->add_option("--gps-sigma", o->job.drift.gps_sigma_m, "Horizontal noise of the GPS fixes (m)")->capture_default_str();
+  render->add_option("--vio-drift", o->job.drift.position_rw_m_per_sqrt_m, "VIO position random walk (m per sqrt(m) flown)")
+      ->capture_default_str();
+  render->add_option("--vio-yaw-drift", o->job.drift.yaw_rw_deg_per_sqrt_m, "VIO yaw random walk (deg per sqrt(m) flown)")
+      ->capture_default_str();
   out.push_back({render, "render", [o] { return runRender(*o); }});
 }
 

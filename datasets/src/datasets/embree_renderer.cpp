@@ -15,8 +15,14 @@ Material materialFor(std::uint8_t class_id, const std::string& kind) {
     case SemanticClass::kTrees: return kind.find("tree") != std::string::npos ? Material::kFoliage : Material::kBark;
     case SemanticClass::kFlora: return Material::kGrass;
     case SemanticClass::kRoads: return kind == "sidewalk" ? Material::kConcrete : Material::kAsphalt;
-    case SemanticClass::kRocks: return Material::kRock;
-    case SemanticClass::kHouses: return Material::kConcrete;
+    case SemanticClass::kRocks: return kind.find("rubble") != std::string::npos || kind.find("debris") != std::string::npos ? Material::kRubble : Material::kRock;
+    case SemanticClass::kHouses:
+      // Intact buildings have smooth roofs; collapsed ones, slabs and piles are rubble.
+      if (kind == "house_flat" || kind == "house_pitched" || kind.rfind("roof", 0) == 0) return Material::kRoof;
+      return kind.find("collapse") != std::string::npos || kind.find("rubble") != std::string::npos || kind == "slab" ||
+                     kind.find("debris") != std::string::npos
+                 ? Material::kRubble
+                 : Material::kConcrete;
     case SemanticClass::kCars: return Material::kPaint;
     case SemanticClass::kOther: return Material::kMetal;
     default: return Material::kSoil;
@@ -71,6 +77,8 @@ const NoiseLattice& lattice() {
   return n;
 }
 
+// A material's texture: value-noise octaves from coarse_cell down to fine_cell (each half the one
+// before), their amplitude running geometrically from coarse_amp to fine_amp.
 struct MaterialLook {
   Eigen::Vector3f albedo;  // linear RGB
   float fine_cell, fine_amp, coarse_cell, coarse_amp;
@@ -78,17 +86,35 @@ struct MaterialLook {
 
 MaterialLook look(Material m) {
   switch (m) {
-    case Material::kSoil: return {{0.28f, 0.20f, 0.13f}, 0.15f, 0.30f, 3.0f, 0.20f};
-    case Material::kGrass: return {{0.13f, 0.28f, 0.07f}, 0.05f, 0.35f, 2.0f, 0.25f};
-    case Material::kAsphalt: return {{0.085f, 0.085f, 0.095f}, 0.08f, 0.25f, 2.0f, 0.10f};
-    case Material::kConcrete: return {{0.46f, 0.44f, 0.41f}, 0.05f, 0.10f, 0.7f, 0.20f};
-    case Material::kRock: return {{0.38f, 0.35f, 0.31f}, 0.10f, 0.25f, 0.8f, 0.15f};
-    case Material::kFoliage: return {{0.06f, 0.19f, 0.05f}, 0.15f, 0.40f, 1.0f, 0.20f};
-    case Material::kBark: return {{0.20f, 0.14f, 0.09f}, 0.05f, 0.30f, 0.5f, 0.10f};
-    case Material::kMetal: return {{0.55f, 0.56f, 0.58f}, 0.50f, 0.05f, 2.0f, 0.05f};
-    case Material::kPaint: return {{0.50f, 0.10f, 0.08f}, 0.30f, 0.04f, 2.0f, 0.04f};
+    case Material::kSoil: return {{0.28f, 0.20f, 0.13f}, 0.03f, 0.40f, 3.0f, 0.15f};  // grains and pebbles
+    case Material::kGrass: return {{0.13f, 0.28f, 0.07f}, 0.03f, 0.40f, 2.0f, 0.20f};
+    case Material::kAsphalt: return {{0.085f, 0.085f, 0.095f}, 0.03f, 0.01f, 3.0f, 0.03f};  // weak: its grain is below a pixel
+    case Material::kConcrete: return {{0.46f, 0.44f, 0.41f}, 0.03f, 0.15f, 0.7f, 0.20f};
+    case Material::kRock: return {{0.38f, 0.35f, 0.31f}, 0.03f, 0.35f, 0.8f, 0.15f};
+    case Material::kFoliage: return {{0.06f, 0.19f, 0.05f}, 0.05f, 0.40f, 1.0f, 0.20f};
+    case Material::kBark: return {{0.20f, 0.14f, 0.09f}, 0.03f, 0.30f, 0.5f, 0.10f};
+    case Material::kMetal: return {{0.55f, 0.56f, 0.58f}, 0.10f, 0.02f, 2.0f, 0.05f};
+    case Material::kPaint: return {{0.50f, 0.10f, 0.08f}, 0.10f, 0.02f, 2.0f, 0.04f};
+    case Material::kRoof: return {{0.46f, 0.44f, 0.41f}, 0.03f, 0.008f, 3.0f, 0.03f};  // a smooth membrane
+    case Material::kRubble: return {{0.44f, 0.41f, 0.37f}, 0.03f, 0.40f, 1.0f, 0.30f};  // broken concrete, brick
   }
   return {{0.3f, 0.3f, 0.3f}, 1.0f, 0.0f, 1.0f, 0.0f};
+}
+
+// The texture factor around 1 at x, band-limited to a pixel footprint of footprint_m: an octave fades out
+// as its cell shrinks from one footprint to half of one (a cell's noise has its energy at about two
+// cells' wavelength, the image's Nyquist limit at two pixels; finer octaves would alias).
+float textureAt(const NoiseLattice& noise, const MaterialLook& lk, int offset, const Eigen::Vector3f& x, float footprint_m) {
+  float tex = 1.0f;
+  const int octaves = std::max(1, static_cast<int>(std::floor(std::log(lk.coarse_cell / lk.fine_cell) / std::log(2.0f))) + 1);
+  const float amp_step = octaves > 1 ? std::pow(lk.fine_amp / lk.coarse_amp, 1.0f / (octaves - 1)) : 1.0f;
+  float cell = lk.coarse_cell, amp = lk.coarse_amp;
+  for (int k = 0; k < octaves; ++k, cell /= 2.0f, amp *= amp_step) {
+    const float w = std::min(1.0f, 2.0f * cell / footprint_m - 1.0f);
+    if (w <= 0.0f) break;  // the finer octaves alias too
+    tex += w * amp * (2.0f * noise(x, cell, offset + k) - 1.0f);
+  }
+  return tex;
 }
 
 // Linear [0, 1] to an 8-bit sRGB value, through a table (the transfer curve costs a pow per channel).
@@ -340,10 +366,13 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
         const MaterialLook lk = look(mat);
         const Eigen::Vector3f x = o + t * d;
         const int offset = static_cast<int>(mat) * 7;
-        const float tex = 1.0f + lk.fine_amp * (2.0f * noise(x, lk.fine_cell, offset) - 1.0f) +
-                          lk.coarse_amp * (2.0f * noise(x, lk.coarse_cell, offset + 1) - 1.0f);
+        // The pixel's footprint on the surface: the ray's length over f, stretched by the incidence.
+        const float len = d.norm();
+        const float incidence = std::max(0.25f, std::fabs(n.dot(d)) / len);
+        const float footprint = t * len / static_cast<float>(cam.fx) / incidence;
+        const float tex = textureAt(noise, lk, offset, x, footprint);
         Eigen::Vector3f albedo = lk.albedo * tex;
-        if (mat == Material::kPaint || mat == Material::kRock) {
+        if (mat == Material::kPaint || mat == Material::kRock || mat == Material::kRubble) {
           // Per-object colour: cars get a paint colour, rocks a tint.
           const std::uint32_t hh = hash3(inst, 0, 0, 99);
           const Eigen::Vector3f tint(0.6f + 0.8f * ((hh & 255) / 255.0f), 0.6f + 0.8f * (((hh >> 8) & 255) / 255.0f),
@@ -397,6 +426,61 @@ bool EmbreeRenderer::surfaceBelow(double x, double y, double* z_m, Eigen::Vector
   if (!castDown(impl_->scene, impl_->top_z, x, y, z_m, normal_W, &prim)) return false;
   if (class_id) *class_id = impl_->semantic[prim];
   return true;
+}
+
+cv::Mat EmbreeRenderer::visibleFrom(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, const cv::Mat& depth,
+                                    const Eigen::Vector3d& centre_W) const {
+  CV_Assert(depth.type() == CV_32FC1 && depth.cols == cam.width && depth.rows == cam.height);
+  cv::Mat vis(depth.size(), CV_8UC1, cv::Scalar(0));
+  const Eigen::Matrix3f R = T_W_C.linear().cast<float>();
+  const Eigen::Vector3f o = T_W_C.translation().cast<float>();
+  const Eigen::Vector3f c = centre_W.cast<float>();
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  for (int v = 0; v < cam.height; ++v) {
+    const float* z = depth.ptr<float>(v);
+    for (int u0 = 0; u0 < cam.width; u0 += 8) {
+      alignas(32) int valid[8];
+      RTCRay8 r;
+      for (int k = 0; k < 8; ++k) {
+        const int u = u0 + k;
+        // Every lane well formed (see render()).
+        r.org_x[k] = r.org_y[k] = r.org_z[k] = 0.0f;
+        r.dir_x[k] = r.dir_y[k] = 0.0f;
+        r.dir_z[k] = 1.0f;
+        r.tnear[k] = 0.0f;
+        r.tfar[k] = 0.0f;
+        r.time[k] = 0.0f;
+        r.mask[k] = 0xFFFFFFFFu;
+        r.id[k] = static_cast<unsigned>(k);
+        r.flags[k] = 0;
+        valid[k] = 0;
+        if (u >= cam.width || !(z[u] > 0.0f)) continue;
+        const Eigen::Vector3f x = o + R * Eigen::Vector3f(static_cast<float>((u - cam.cx) / cam.fx) * z[u],
+                                                          static_cast<float>((v - cam.cy) / cam.fy) * z[u], z[u]);
+        const Eigen::Vector3f to = c - x;
+        const float len = to.norm();
+        if (!(len > 0.0f)) continue;
+        // From the camera's side of the surface point toward the right camera, stopping short of both ends.
+        const Eigen::Vector3f dir = to / len;
+        const float eps = 2e-3f + 2e-4f * z[u];
+        const Eigen::Vector3f start = x + dir * eps;
+        valid[k] = -1;
+        r.org_x[k] = start.x();
+        r.org_y[k] = start.y();
+        r.org_z[k] = start.z();
+        r.dir_x[k] = dir.x();
+        r.dir_y[k] = dir.y();
+        r.dir_z[k] = dir.z();
+        r.tfar[k] = std::max(0.0f, len - 2.0f * eps);
+      }
+      rtcOccluded8(valid, impl_->scene, &ctx, &r);
+      for (int k = 0; k < 8 && u0 + k < cam.width; ++k) {
+        if (valid[k] && r.tfar[k] >= 0.0f) vis.at<unsigned char>(v, u0 + k) = 255;
+      }
+    }
+  }
+  return vis;
 }
 
 bool EmbreeRenderer::clearOfGeometry(const Eigen::Vector3d& p, double radius) const {

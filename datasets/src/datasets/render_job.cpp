@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -142,6 +144,31 @@ Placement planViews(const EmbreeRenderer& renderer, const scenes::Scene& scene, 
   return out;
 }
 
+std::string stereoMethod(const RenderJob& job) {
+  if (job.stereo == "auto") return job.backend == "egl" ? "none" : "sgbm";
+  if (job.stereo != "sgbm" && job.stereo != "model" && job.stereo != "none") {
+    throw std::invalid_argument("--stereo must be sgbm, model, none or auto, got '" + job.stereo + "'");
+  }
+  if (job.stereo != "none" && job.backend == "egl") {
+    throw std::invalid_argument("--stereo " + job.stereo + " needs --backend embree (the egl backend renders no texture to match)");
+  }
+  return job.stereo;
+}
+
+namespace {
+
+// A frame's own seed: the job's seed and its frame_id (FNV-1a), the same whichever shard renders it.
+std::uint64_t frameSeed(std::uint64_t seed, const std::string& frame_id) {
+  std::uint64_t h = 1469598103934665603ull ^ (seed * 0x9E3779B97F4A7C15ull);
+  for (unsigned char c : frame_id) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace
+
 RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress) {
   const auto t_start = std::chrono::steady_clock::now();
   const Sweep sweep = Sweep::byName(job.sweep);
@@ -153,6 +180,29 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   }
   if (job.batch < 1 || job.batch > 1024) throw std::invalid_argument("batch must be 1 to 1024");
   job.camera.validate();
+  const std::string stereo = stereoMethod(job);
+  std::vector<std::string> warnings;
+  sensor::SgbmSettings sgbm;
+  sensor::StereoModel model;
+  job.rig.validate();
+  if (stereo != "none") {
+    if (!(job.clearance_m >= 0.5 && job.clearance_m <= 100.0)) throw std::invalid_argument("--clearance must be 0.5 to 100 m");
+    const double top = *std::max_element(sweep.heights_m.begin(), sweep.heights_m.end());
+    const double d_top = job.rig.disparityPx(top, job.camera);
+    if (d_top < 1.0) {
+      char line[320];
+      std::snprintf(line, sizeof(line),
+                    "the rig's disparity at the sweep's largest height (%.0f m) is %.2f px, under 1 px: stereo depth there is "
+                    "mostly noise (a longer --baseline-m than %.3g m, or --force)",
+                    top, d_top, job.rig.baseline_m);
+      if (!job.force) throw std::invalid_argument(line);
+      warnings.emplace_back(line);
+      if (job.warn) job.warn(line);
+    }
+    sgbm = sensor::SgbmSettings::forRig(job.rig, job.camera, job.clearance_m);
+    model = sensor::StereoModel::forSettings(sgbm);
+  }
+  if (job.pose_estimates) job.drift.validate();
   const fs::path ply = job.scene_dir / "scene.ply", recipe = job.scene_dir / "scene.json";
   if (!fs::exists(ply) || !fs::exists(recipe)) {
     throw IoError(job.scene_dir.string() + " is not a scene directory (scene.ply and scene.json are needed)");
@@ -171,20 +221,77 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   if (job.backend == "egl") egl = std::make_unique<EglRenderer>(scene, light);
   const FrameRenderer& renderer = egl ? static_cast<const FrameRenderer&>(*egl) : embree;
 
-  const Placement placement = planViews(embree, scene, sweep, job.positions, job.seed);
+  const Placement placement = planViews(embree, scene, sweep, job.positions, job.seed, job.clearance_m);
   if (placement.views.empty()) throw std::invalid_argument("the sweep leaves no valid view (every camera is too close to geometry)");
 
   ojson extra;
   extra["git_revision"] = AUTOLAND_GIT_REVISION;
   extra["seed"] = job.seed;
   extra["sweep"] = {{"name", sweep.name}, {"heights_m", sweep.heights_m}, {"tilts_deg", sweep.tilts_deg},
-                    {"pans_deg", sweep.pans_deg}, {"positions", job.positions}, {"clearance_m", 2.0}};
+                    {"pans_deg", sweep.pans_deg}, {"positions", job.positions}, {"clearance_m", job.clearance_m}};
   extra["renderer"] = {{"backend", job.backend}, {"embree_isa", embree.isa()}, {"embree_build_quality", embree.buildQuality()},
                        {"embree_version", embree.embreeVersion()},
                        {"sun_azimuth_deg", light.sun_azimuth_deg}, {"sun_elevation_deg", light.sun_elevation_deg},
                        {"shadows", job.backend == "embree" && light.shadows}};
+  if (stereo != "none") {
+    extra["rig"] = {{"type", "rectified stereo"}, {"baseline_m", job.rig.baseline_m},
+                    {"right_camera", "T_W_R = T_W_C * translation(baseline_m, 0, 0), the same intrinsics"},
+                    {"fb_px_m", job.rig.fb(job.camera)}};
+  }
+  {
+    ojson st = {{"method", stereo}};
+    if (stereo != "none") {
+      st["nearest_m"] = job.clearance_m;
+      st["sgbm"] = {{"mode", "SGBM (5 paths)"}, {"num_disparities", sgbm.num_disparities}, {"block_size", sgbm.block_size},
+                    {"P1", sgbm.p1()}, {"P2", sgbm.p2()},
+                    {"uniqueness_ratio", sgbm.uniqueness_ratio}, {"speckle_window_px", sgbm.speckle_window_px},
+                    {"speckle_range_px", sgbm.speckle_range_px}, {"disp12_max_diff_px", sgbm.disp12_max_diff_px},
+                    {"image_noise_dn", sgbm.image_noise_dn}, {"wls", sgbm.wls}};
+      st["model"] = {{"sigma_d_px", model.sigma_d_px}, {"quantum_px", model.quantum_px}, {"texture_dn", model.texture_dn}, {"measured_share", model.measured_share}, {"wrong_share", model.wrong_share},
+                     {"sigma_wrong_px", model.sigma_wrong_px}, {"blob_px", model.blob_px},
+                     {"block_size", model.block_size}, {"edge_px", model.edge_px}, {"edge_step_px", model.edge_step_px}};
+      const double top = *std::max_element(sweep.heights_m.begin(), sweep.heights_m.end());
+      st["disparity_at_max_height_px"] = job.rig.disparityPx(top, job.camera);
+    }
+    extra["stereo"] = st;
+  }
+  if (job.pose_estimates) {
+    const sensor::VioDriftModel& d = job.drift;
+    extra["pose_estimates"] = {{"model", "VIO random walk per metre flown, GPS fixes fused per axis (Kalman)"},
+                               {"position_rw_m_per_sqrt_m", d.position_rw_m_per_sqrt_m}, {"yaw_rw_deg_per_sqrt_m", d.yaw_rw_deg_per_sqrt_m},
+                               {"gps", d.gps}, {"gps_sigma_m", d.gps_sigma_m}, {"gps_vertical_sigma_m", d.gps_vertical_sigma_m},
+                               {"gps_period_s", d.gps_period_s}, {"speed_m_s", d.speed_m_s}, {"dwell_s", d.dwell_s},
+                               {"path", "the views in frame_id order, from the first"}};
+  }
+  extra["warnings"] = warnings;
   extra["placement"] = {{"views", placement.views.size()}, {"positions_moved", placement.positions_moved},
                         {"views_dropped", placement.views_dropped}, {"notes", placement.notes}};
+  // A dataset keeps one sensor: resuming or adding a scene with another stereo method or rig is refused.
+  if (fs::exists(job.out / "dataset.json")) {
+    nlohmann::json old;
+    try {
+      old = nlohmann::json::parse(readTextFile(job.out / "dataset.json"));
+    } catch (const std::exception&) {
+      old = nlohmann::json::object();  // unreadable: the writer rewrites it
+    }
+    if (old.is_object() && old.contains("scenes")) {
+      const std::string old_stereo =
+          old.contains("stereo") && old["stereo"].contains("method") && old["stereo"]["method"].is_string() ? old["stereo"]["method"].get<std::string>() : "none";
+      const double old_b = old.contains("rig") && old["rig"].contains("baseline_m") && old["rig"]["baseline_m"].is_number()
+                               ? old["rig"]["baseline_m"].get<double>() : 0.0;
+      const double new_b = stereo == "none" ? 0.0 : job.rig.baseline_m;
+      if (old_stereo != stereo || std::fabs(old_b - new_b) > 1e-12) {
+        throw std::invalid_argument((job.out / "dataset.json").string() + " was rendered with --stereo " + old_stereo +
+                                    (old_b > 0 ? " --baseline-m " + std::to_string(old_b) : std::string()) +
+                                    "; render into it with the same stereo settings, or into a new directory");
+      }
+      const bool old_est = old.contains("pose_estimates");
+      if (old_est != job.pose_estimates) {
+        throw std::invalid_argument((job.out / "dataset.json").string() + (old_est ? " has" : " has no") +
+                                    " pose estimates; render into it with the same --pose-estimates, or into a new directory");
+      }
+    }
+  }
   io::DatasetWriter writer(job.out, job.camera, std::string("autoland ") + AUTOLAND_VERSION_STRING, extra.dump());
   const std::string scene_id = job.scene_id.empty() ? fs::absolute(job.scene_dir).lexically_normal().filename().string() : job.scene_id;
   const std::vector<std::string> done_ids =
@@ -195,6 +302,16 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   if (!fs::exists(mesh_copy) || fs::file_size(mesh_copy) != fs::file_size(ply)) {
     writeFileAtomic(mesh_copy, readTextFile(ply));
   }
+
+  // Estimates along the whole camera path, whichever shard renders a view.
+  std::vector<sensor::PoseEstimate> estimates;
+  if (job.pose_estimates) {
+    std::vector<Eigen::Isometry3d> path;
+    for (const ViewPlan& v : placement.views) path.push_back(v.T_W_C);
+    estimates = sensor::estimatePoses(path, job.drift, job.seed);
+  }
+  std::map<const ViewPlan*, std::size_t> index_of;
+  for (std::size_t i = 0; i < placement.views.size(); ++i) index_of[&placement.views[i]] = i;
 
   std::vector<const ViewPlan*> todo;
   RenderSummary summary;
@@ -220,7 +337,29 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
       const ViewPlan& v = *todo[i];
       FrameImages frame;
       renderer.render(job.camera, v.T_W_C, frame);
-      const io::FrameRecord rec = io::viewRecord(v.position, v.x_m, v.y_m, v.height_m, v.tilt_deg, v.pan_deg, v.T_W_C);
+      if (stereo != "none") {
+        const Eigen::Isometry3d T_W_R = job.rig.rightPose(v.T_W_C);
+        FrameImages right;
+        renderer.render(job.camera, T_W_R, right);
+        frame.rgb_right = right.rgb;
+        const std::uint64_t fseed = frameSeed(job.seed, v.frame_id);
+        cv::Mat disparity;
+        if (stereo == "sgbm") {
+          disparity = sensor::matchSgbm(frame.rgb, frame.rgb_right, sgbm, fseed);
+        } else {
+          const cv::Mat visible = embree.visibleFrom(job.camera, v.T_W_C, frame.depth_m, T_W_R.translation());
+          disparity = sensor::modelDisparity(frame.depth_m, frame.rgb, visible, job.rig, job.camera, model, fseed);
+        }
+        frame.depth_stereo_m = sensor::disparityToDepth(disparity, job.rig, job.camera);
+      }
+      io::FrameRecord rec = io::viewRecord(v.position, v.x_m, v.y_m, v.height_m, v.tilt_deg, v.pan_deg, v.T_W_C);
+      if (!estimates.empty()) {
+        const sensor::PoseEstimate& e = estimates[index_of.at(&v)];
+        rec.has_estimate = true;
+        rec.T_W_C_est = e.T_W_C_est;
+        rec.time_s = e.time_s;
+        rec.distance_m = e.distance_m;
+      }
       batch[i - start] = io::encodeFrame(rec, frame);
       writer.writeFiles(batch[i - start]);
     });
@@ -234,6 +373,8 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
     }
   }
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  summary.stereo = stereo;
+  summary.warnings = warnings;
   return summary;
 }
 

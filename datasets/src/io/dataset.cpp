@@ -66,7 +66,42 @@ fs::path listedFile(const fs::path& scene_dir, const FileEntry& e, const std::st
   return path;
 }
 
+// A row-major 4x4 rigid transform of 16 numbers.
+Eigen::Isometry3d readRigid(const json& T, const std::string& where, const char* name) {
+  const std::string what = std::string(name);
+  if (!T.is_array() || T.size() != 16) throw IoError(where + ": " + what + " must be 16 numbers (row-major 4x4)");
+  Eigen::Matrix4d M;
+  for (int i = 0; i < 16; ++i) {
+    if (!T[i].is_number()) throw IoError(where + ": " + what + " must be 16 numbers (row-major 4x4)");
+    M(i / 4, i % 4) = T[i].get<double>();
+  }
+  if (!M.allFinite()) throw IoError(where + ": " + what + " has a non-finite entry");
+  const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+  if (!(R.transpose() * R).isIdentity(1e-4) || std::fabs(R.determinant() - 1.0) > 1e-4 ||
+      !M.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1))) {
+    throw IoError(where + ": " + what + " is not a rigid transform");
+  }
+  Eigen::Isometry3d out;
+  out.matrix() = M;
+  return out;
+}
+
 }  // namespace
+
+FrameSource FrameSource::parse(const std::string& depth, const std::string& pose) {
+  FrameSource s;
+  if (depth == "stereo") {
+    s.depth = Depth::kStereo;
+  } else if (depth != "truth") {
+    throw std::invalid_argument("--depth must be truth or stereo, got '" + depth + "'");
+  }
+  if (pose == "estimated") {
+    s.pose = Pose::kEstimated;
+  } else if (pose != "truth") {
+    throw std::invalid_argument("--pose must be truth or estimated, got '" + pose + "'");
+  }
+  return s;
+}
 
 DatasetReader::DatasetReader(const fs::path& root) {
   const fs::path manifest = root / "dataset.json";
@@ -91,6 +126,22 @@ DatasetReader::DatasetReader(const fs::path& root) {
   } catch (const std::invalid_argument& e) {
     throw IoError(where + ": bad intrinsics (" + e.what() + ")");
   }
+  if (j.contains("rig") && j.at("rig").is_object()) {
+    const double b = jsonNumber(j.at("rig"), "baseline_m", where + " rig");
+    if (!std::isfinite(b) || b <= 0.0) throw IoError(where + ": rig baseline_m must be positive");
+    info_.baseline_m = b;
+  }
+  if (j.contains("stereo") && j.at("stereo").is_object()) {
+    const json& st = j.at("stereo");
+    if (st.contains("method") && st.at("method").is_string() && st.at("method").get<std::string>() != "none") {
+      info_.stereo = st.at("method").get<std::string>();
+    }
+    if (st.contains("model") && st.at("model").is_object() && st.at("model").contains("sigma_d_px") &&
+        st.at("model").at("sigma_d_px").is_number()) {
+      info_.stereo_sigma_d_px = st.at("model").at("sigma_d_px").get<double>();
+    }
+  }
+  info_.pose_estimates = j.contains("pose_estimates") && j.at("pose_estimates").is_object();
   const json& scenes = jsonKey(j, "scenes", where);
   if (!scenes.is_array() || scenes.empty()) throw IoError(where + ": 'scenes' must be a non-empty array");
   for (const json& s : scenes) {
@@ -131,20 +182,15 @@ std::vector<FrameRecord> DatasetReader::frames(const std::string& scene_id, Dupl
     opt("height_m", &f.height_m);
     opt("tilt_deg", &f.tilt_deg);
     opt("pan_deg", &f.pan_deg);
-    const json& T = jsonKey(j, "T_W_C", where);
-    if (!T.is_array() || T.size() != 16) throw IoError(where + ": T_W_C must be 16 numbers (row-major 4x4)");
-    Eigen::Matrix4d M;
-    for (int i = 0; i < 16; ++i) {
-      if (!T[i].is_number()) throw IoError(where + ": T_W_C must be 16 numbers (row-major 4x4)");
-      M(i / 4, i % 4) = T[i].get<double>();
-    }
-    if (!M.allFinite()) throw IoError(where + ": T_W_C has a non-finite entry");
-    const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
-    if (!(R.transpose() * R).isIdentity(1e-4) || std::fabs(R.determinant() - 1.0) > 1e-4 ||
-        !M.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1))) {
-      throw IoError(where + ": T_W_C is not a rigid transform");
-    }
+    const Eigen::Isometry3d T_W_C = readRigid(jsonKey(j, "T_W_C", where), where, "T_W_C");
+    const Eigen::Matrix4d M = T_W_C.matrix();
     f.T_W_C.matrix() = M;
+    if (j.contains("T_W_C_est")) {
+      f.T_W_C_est = readRigid(j.at("T_W_C_est"), where, "T_W_C_est");
+      f.has_estimate = true;
+    }
+    opt("time_s", &f.time_s);
+    opt("distance_m", &f.distance_m);
     const json& files = jsonKey(j, "files", where);
     if (!files.is_object()) throw IoError(where + ": 'files' must be an object");
     for (auto it = files.begin(); it != files.end(); ++it) {
@@ -190,13 +236,40 @@ cv::Mat DatasetReader::loadDepth(const std::string& scene_id, const FrameRecord&
   return depth;
 }
 
-DetectorFrame DatasetReader::loadFrame(const std::string& scene_id, const FrameRecord& frame) const {
+cv::Mat DatasetReader::loadStereoDepth(const std::string& scene_id, const FrameRecord& frame) const {
+  if (!frame.files.count("depth_stereo")) {
+    throw IoError((sceneDir(scene_id) / "frames.jsonl").string() + ": frame " + frame.frame_id +
+                  " has no stereo depth (render with --stereo sgbm or model)");
+  }
+  return loadImage(scene_id, frame, "depth_stereo", "stereo depth (float32, one channel)", cv::IMREAD_UNCHANGED, CV_32FC1);
+}
+
+void DatasetReader::checkSource(const FrameSource& source) const {
+  const std::string where = (info_.root / "dataset.json").string();
+  if (source.depth == FrameSource::Depth::kStereo && info_.stereo.empty()) {
+    throw IoError(where + ": --depth stereo, but the dataset has no stereo depth (version " + std::to_string(info_.version) +
+                  (info_.version < 2 ? ", before stereo" : ", rendered with --stereo none") + "; render with --stereo sgbm or model)");
+  }
+  if (source.pose == FrameSource::Pose::kEstimated && !info_.pose_estimates) {
+    throw IoError(where + ": --pose estimated, but the dataset has no pose estimates (version " + std::to_string(info_.version) +
+                  (info_.version < 2 ? ", before estimates" : ", rendered with --pose-estimates off") + ")");
+  }
+}
+
+DetectorFrame DatasetReader::loadFrame(const std::string& scene_id, const FrameRecord& frame, const FrameSource& source) const {
   DetectorFrame f;
   f.frame_id = frame.frame_id;
-  f.depth_m = loadDepth(scene_id, frame);
+  f.depth_m = source.depth == FrameSource::Depth::kStereo ? loadStereoDepth(scene_id, frame) : loadDepth(scene_id, frame);
   f.rgb = loadRgb(scene_id, frame);  // a learned detector reads the texture (hinzmann)
   f.camera = info_.camera;
-  f.T_W_C = frame.T_W_C;
+  if (source.pose == FrameSource::Pose::kEstimated) {
+    if (!frame.has_estimate) {
+      throw IoError((sceneDir(scene_id) / "frames.jsonl").string() + ": frame " + frame.frame_id + " has no T_W_C_est");
+    }
+    f.T_W_C = frame.T_W_C_est;
+  } else {
+    f.T_W_C = frame.T_W_C;
+  }
   return f;
 }
 
@@ -261,6 +334,8 @@ void DatasetWriter::writeManifest() const {
   j["scenes"] = scenes_;
   j["encoding"] = {
       {"rgb", "8-bit sRGB PNG, 3 channels"},
+      {"rgb_right", "8-bit sRGB PNG, 3 channels: the rig's right camera (see rig)"},
+      {"depth_stereo", "float32 EXR, planar depth z_C in metres measured from the stereo pair, 0 = no measurement"},
       {"depth", "float32 EXR, planar depth z_C in metres, 0 = no hit"},
       {"depth_png", "uint16 PNG, millimetres, 0 = no hit or beyond 65.535 m"},
       {"normals", "uint16 RGB PNG, (n + 1) / 2 * 65535 of the unit normal in the camera frame, 0 = no hit"},
@@ -268,7 +343,8 @@ void DatasetWriter::writeManifest() const {
       {"instance", "uint16 PNG, instance ids of scene.json's objects, 0 = none"}};
   j["frames"] = {{"world", "z up, x east, y north"},
                  {"camera", "OpenCV optical: x right, y down, z forward"},
-                 {"pose", "T_W_C maps camera points to world points"}};
+                 {"pose", "T_W_C maps camera points to world points"},
+                 {"pose_estimate", "T_W_C_est: the state estimator's T_W_C (drifting VIO fused with GPS)"}};
   if (!extra_json_.empty()) {
     const json extra = parseJson(extra_json_, "DatasetWriter extra metadata");
     for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
@@ -307,6 +383,7 @@ std::vector<std::string> DatasetWriter::beginScene(const std::string& scene_id, 
   }
   const fs::path dir = root_ / scene_id;
   for (const char* sub : {"", "rgb", "depth", "normals", "semantic", "instance"}) ensureWritableDirectory(dir / sub);
+
   writeFileAtomic(dir / "scene.json", scene_json.empty() ? std::string("{}\n") : scene_json);
   scene_ = scene_id;
   tag_ = tag;
@@ -349,14 +426,14 @@ EncodedFrame encodeFrame(const FrameRecord& meta, const FrameImages& images) {
   };
   const std::string& id = meta.frame_id;
   const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
+  const std::vector<int> exr = {cv::IMWRITE_EXR_TYPE, cv::IMWRITE_EXR_TYPE_FLOAT};
   if (!images.rgb.empty()) {
     cv::Mat bgr;
     cv::cvtColor(images.rgb, bgr, cv::COLOR_RGB2BGR);
     put("rgb", "rgb/" + id + ".png", encode(".png", bgr, png));
   }
   if (!images.depth_m.empty()) {
-    put("depth", "depth/" + id + ".exr",
-        encode(".exr", images.depth_m, {cv::IMWRITE_EXR_TYPE, cv::IMWRITE_EXR_TYPE_FLOAT}));
+    put("depth", "depth/" + id + ".exr", encode(".exr", images.depth_m, exr));
     cv::Mat mm(images.depth_m.size(), CV_16UC1);
     for (int v = 0; v < mm.rows; ++v) {
       for (int u = 0; u < mm.cols; ++u) {
@@ -367,6 +444,12 @@ EncodedFrame encodeFrame(const FrameRecord& meta, const FrameImages& images) {
     }
     put("depth_png", "depth/" + id + ".png", encode(".png", mm, png));
   }
+  if (!images.rgb_right.empty()) {
+    cv::Mat bgr;
+    cv::cvtColor(images.rgb_right, bgr, cv::COLOR_RGB2BGR);
+    put("rgb_right", "rgb_right/" + id + ".png", encode(".png", bgr, png));
+  }
+  if (!images.depth_stereo_m.empty()) put("depth_stereo", "depth_stereo/" + id + ".exr", encode(".exr", images.depth_stereo_m, exr));
   if (!images.normals_C.empty()) {
     cv::Mat n16(images.normals_C.size(), CV_16UC3);
     for (int v = 0; v < n16.rows; ++v) {
@@ -407,6 +490,14 @@ std::string frameLine(const FrameRecord& rec) {
   for (int i = 0; i < 16; ++i) T.push_back(M(i / 4, i % 4));
   line["T_W_C"] = T;
   line["q_W_C"] = {q.x(), q.y(), q.z(), q.w()};
+  if (rec.has_estimate) {
+    const Eigen::Matrix4d E = rec.T_W_C_est.matrix();
+    ojson Te = ojson::array();
+    for (int i = 0; i < 16; ++i) Te.push_back(E(i / 4, i % 4));
+    line["T_W_C_est"] = Te;
+    line["time_s"] = rec.time_s;
+    line["distance_m"] = rec.distance_m;
+  }
   ojson files = ojson::object();
   for (const auto& [modality, e] : rec.files) files[modality] = {{"path", e.path}, {"bytes", e.bytes}, {"sha256", e.sha256}};
   line["files"] = files;
@@ -425,7 +516,12 @@ std::string poseLine(const FrameRecord& rec) {
 void DatasetWriter::writeFiles(const EncodedFrame& frame) const {
   if (scene_.empty()) throw IoError("DatasetWriter::writeFiles: no scene begun");
   const fs::path dir = root_ / scene_;
-  for (const auto& [rel, bytes] : frame.payloads) writeFileAtomic(dir / rel, bytes.data(), bytes.size());
+  for (const auto& [rel, bytes] : frame.payloads) {
+    const fs::path path = dir / rel;
+    std::error_code ec;
+    if (!fs::is_directory(path.parent_path(), ec)) fs::create_directories(path.parent_path(), ec);  // rgb_right/, ...
+    writeFileAtomic(path, bytes.data(), bytes.size());
+  }
 }
 
 FrameRecord DatasetWriter::commitFrame(const EncodedFrame& frame) {

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -24,8 +25,34 @@ namespace autoland::eval {
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
 
+std::string conditionLabel(const io::FrameSource& s) {
+  const bool st = s.depth == io::FrameSource::Depth::kStereo, est = s.pose == io::FrameSource::Pose::kEstimated;
+  return st && est ? "stereo+est" : st ? "stereo" : est ? "est" : "";
+}
+
+namespace {
+
+// How far off the top surface a site may be. On exact depth and pose, the surface tolerance (a site at
+// the foot of a wall is not on the roof). On the sensor, a site's height carries the stereo or GPS error
+// (metres at 20 m); the UAV descends onto its x, y until touchdown, so it is judged by the top surface
+// under its x, y, and its z error is reported beside it.
+double surfaceTolerance(const EvalJob& job, std::size_t source) {
+  return job.sources[source].truth() ? job.surface_tolerance_m : std::numeric_limits<double>::infinity();
+}
+
+// "mittal:real@stereo" -> its registered method, "mittal".
+std::string detectorOf(const std::string& label) { return label.substr(0, label.find_first_of(":@")); }
+
+}  // namespace
+
 void EvalJob::validate() const {
   if (methods.empty()) throw std::invalid_argument("methods: give at least one method");
+  if (sources.empty()) throw std::invalid_argument("sources: give at least one depth and pose");
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    for (std::size_t k = 0; k < i; ++k) {
+      if (sources[i].depth == sources[k].depth && sources[i].pose == sources[k].pose) throw std::invalid_argument("sources: listed twice");
+    }
+  }
   std::set<std::string> seen;
   for (const auto& m : methods) {
     if (!seen.insert(m).second) throw std::invalid_argument("methods: '" + m + "' is listed twice");
@@ -43,7 +70,8 @@ namespace {
 // A method's registry entry, or an entry with the default (grey) colours for a name the registry lacks.
 const DetectorInfo& infoOrDefault(const std::string& m) {
   static const DetectorInfo unknown;
-  return detectorRegistry().contains(m) ? detectorRegistry().info(m) : unknown;
+  const std::string d = detectorOf(m);
+  return detectorRegistry().contains(d) ? detectorRegistry().info(d) : unknown;
 }
 
 }  // namespace
@@ -151,6 +179,8 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
     MethodSummary s;
     s.method = m;
     std::vector<double> top1, top5, top10, debris, safe_debris, zerr, ms;
+    double dist_sum = 0;
+    int dist_n = 0;
     std::map<std::string, std::vector<double>> stage;
     std::vector<std::string> stage_order;
     std::map<double, std::vector<double>> tilt, height;
@@ -167,6 +197,10 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
       safe_debris.push_back(f.top1_safe_debris);
       zerr.push_back(f.top1_z_error_m);
       ms.push_back(f.ms);
+      if (std::isfinite(f.top1_distance_m)) {
+        dist_sum += f.top1_distance_m;
+        ++dist_n;
+      }
       for (const auto& [name, t] : f.stage_ms) {
         if (!stage.count(name)) stage_order.push_back(name);
         stage[name].push_back(t);
@@ -204,6 +238,7 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
       for (const auto& h : hists) all += h;
       s.pr = prCurve(all);
     }
+    if (dist_n > 0) s.distance_mean_m = dist_sum / dist_n;
     s.z_error_median_m = quantile(zerr, 0.5);
     s.z_error_p95_m = quantile(zerr, 0.95);
     s.ms_median = quantile(ms, 0.5);
@@ -224,13 +259,43 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
   const PinholeCamera& camera = reader.info().camera;
 
   // Everything that can be refused is checked before anything is written.
-  std::vector<std::unique_ptr<Detector>> detectors;
-  for (const std::string& m : job.methods) {
-    const auto it = job.configs.find(m);
-    detectors.push_back(detectorRegistry().create(m, it == job.configs.end() ? DetectorConfig() : it->second));
+  for (const io::FrameSource& src : job.sources) reader.checkSource(src);
+  struct Entry {
+    std::string label, entry, detector, preset;
+    std::size_t source = 0;
+  };
+  std::vector<Entry> entries;
+  for (std::size_t si = 0; si < job.sources.size(); ++si) {
+    const std::string cond = conditionLabel(job.sources[si]);
+    for (const std::string& m : job.methods) {
+      Entry e;
+      e.entry = m;
+      e.detector = m.substr(0, m.find(':'));
+      const auto cfg = job.configs.find(m);
+      e.preset = cfg != job.configs.end() && !cfg->second.preset.empty() ? cfg->second.preset
+                 : m.find(':') != std::string::npos                     ? m.substr(m.find(':') + 1)
+                                                                        : std::string();
+      e.label = m + (cond.empty() ? "" : "@" + cond);
+      e.source = si;
+      entries.push_back(e);
+    }
   }
+  std::vector<std::unique_ptr<Detector>> detectors;
+  for (const Entry& e : entries) {
+    const auto it = job.configs.find(e.entry);
+    DetectorConfig cfg = it == job.configs.end() ? DetectorConfig() : it->second;
+    cfg.preset = e.preset;
+    detectors.push_back(detectorRegistry().create(e.detector, cfg));
+  }
+  std::vector<std::string> labels;
+  for (const Entry& e : entries) labels.push_back(e.label);
   EvalResult result;
-  result.methods = job.methods;
+  result.methods = labels;
+  result.camera = camera;
+  result.rig.baseline_m = reader.info().baseline_m;
+  bool stereo_source = false;
+  for (const io::FrameSource& src : job.sources) stereo_source |= src.depth == io::FrameSource::Depth::kStereo;
+  result.has_stereo_error = stereo_source;
   result.scenes = reader.info().scenes;
   if (result.scenes.empty()) throw IoError((job.dataset / "dataset.json").string() + ": the dataset has no scenes");
   std::vector<std::pair<std::string, std::vector<io::FrameRecord>>> scene_frames;
@@ -265,13 +330,21 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
     std::vector<io::SequenceSites> sequences;
     for (std::size_t d = 0; d < detectors.size(); ++d) {
       detectors[d]->reset();
-      const auto it = job.configs.find(job.methods[d]);
-      sequences.emplace_back(*detectors[d], it == job.configs.end() ? std::string() : it->second.preset, scene);
+      sequences.emplace_back(*detectors[d], entries[d].preset, scene);
     }
     for (std::size_t i = 0; i < frames.size(); ++i) {
       if (progress) progress("detect " + scene, static_cast<int>(i), static_cast<int>(frames.size()));
       const io::FrameRecord& rec = frames[i];
+      // The truth is judged on exact depth in the true frame, whatever the detectors see.
       const DetectorFrame frame = reader.loadFrame(scene, rec);
+      std::vector<DetectorFrame> seen(job.sources.size());
+      for (std::size_t si = 0; si < job.sources.size(); ++si) {
+        seen[si] = job.sources[si].truth() ? frame : reader.loadFrame(scene, rec, job.sources[si]);
+      }
+      if (stereo_source) {
+        result.stereo_error.add(frame.depth_m, reader.loadStereoDepth(scene, rec), reader.loadSemantic(scene, rec), frame.rgb, result.rig,
+                                camera);
+      }
       cv::Mat judged;
       const cv::Mat mask = frameMask(truth, frame.depth_m, camera, rec.T_W_C, job.surface_tolerance_m, &judged);
       const int judged_px = cv::countNonZero(judged);
@@ -288,13 +361,15 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
       }
       for (std::size_t d = 0; d < detectors.size(); ++d) {
         const auto t0 = std::chrono::steady_clock::now();
-        DetectorOutput out = detectors[d]->process(frame);
+        const DetectorFrame& input = seen[entries[d].source];
+        DetectorOutput out = detectors[d]->process(input);
         const auto t1 = std::chrono::steady_clock::now();
         FrameMetrics fm;
+        fm.condition = conditionLabel(job.sources[entries[d].source]);
         fm.scene = scene;
         fm.preset = result.scene_presets[scene];
         fm.frame_id = rec.frame_id;
-        fm.method = job.methods[d];
+        fm.method = entries[d].label;
         fm.height_m = rec.height_m;
         fm.tilt_deg = rec.tilt_deg;
         fm.pan_deg = rec.pan_deg;
@@ -303,7 +378,8 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
         fm.candidates = static_cast<int>(out.candidates.size());
         fm.truth_share = judged_px > 0 ? static_cast<double>(cv::countNonZero(mask)) / judged_px : kNaN;
         std::vector<SiteTruth> judged_sites;
-        for (const Candidate& c : out.candidates) judged_sites.push_back(judgeSite(truth, c.p_W, job.surface_tolerance_m));
+        const double tol = surfaceTolerance(job, entries[d].source);
+        for (const Candidate& c : out.candidates) judged_sites.push_back(judgeSite(truth, c.p_W, tol));
         const std::vector<bool> safe = safeFlags(judged_sites);
         fm.top1 = topKRate(safe, 1);
         fm.top5 = topKRate(safe, 5);
@@ -312,6 +388,7 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
           fm.top1_debris = judged_sites[0].debris ? 1.0 : 0.0;
           fm.top1_safe_debris = judged_sites[0].debris && judged_sites[0].safe ? 1.0 : 0.0;
           fm.top1_z_error_m = std::fabs(judged_sites[0].z_error_m);
+          fm.top1_distance_m = (out.candidates.front().p_W - rec.T_W_C.translation()).norm();
         }
         if (out.decision_map >= 0 && out.decision_map < static_cast<int>(out.maps.size())) {
           fm.has_map = true;
@@ -320,9 +397,9 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
         }
         if (is_example) {
           if (!out.candidates.empty()) {
-            markSite(marked, out.candidates.front(), rec.T_W_C, camera, detectors[d]->uavRadius(), fm.method);
+            markSite(marked, out.candidates.front(), input.T_W_C, camera, detectors[d]->uavRadius(), fm.method);
           }
-          const cv::Mat valid = out.valid.empty() ? cv::Mat(frame.depth_m > 0) : out.valid;
+          const cv::Mat valid = out.valid.empty() ? cv::Mat(input.depth_m > 0) : out.valid;
           for (const NamedMap& nm : out.maps) {
             example.maps.push_back({fm.method + " " + nm.name, encodeJpeg(io::colourizeMap(nm.map, valid))});
           }
@@ -338,10 +415,11 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
     for (std::size_t d = 0; d < detectors.size(); ++d) {
       SequenceMetrics q;
       q.scene = scene;
-      q.method = job.methods[d];
+      q.method = entries[d].label;
       const io::SitesDocument& doc = sequences[d].finish();
       std::vector<SiteTruth> judged_clusters;
-      for (const Cluster& c : doc.clusters) judged_clusters.push_back(judgeSite(truth, c.p_W, job.surface_tolerance_m));
+      const double tol = surfaceTolerance(job, entries[d].source);
+      for (const Cluster& c : doc.clusters) judged_clusters.push_back(judgeSite(truth, c.p_W, tol));
       const std::vector<bool> safe = safeFlags(judged_clusters);
       q.clusters = static_cast<int>(doc.clusters.size());
       q.top1 = topKRate(safe, 1);
@@ -354,9 +432,13 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
       result.sequences.push_back(std::move(q));
     }
   }
-  result.summaries = summarize(job.methods, result.frames, result.sequences, job.resamples, job.seed, job.level);
+  result.summaries = summarize(labels, result.frames, result.sequences, job.resamples, job.seed, job.level);
   for (std::size_t d = 0; d < detectors.size(); ++d) {
     MethodSummary& s = result.summaries[d];
+    s.detector = entries[d].detector;
+    s.preset = entries[d].preset;
+    s.depth = job.sources[entries[d].source].depthName();
+    s.pose = job.sources[entries[d].source].poseName();
     s.threshold = detectors[d]->minSafeScore();
     // The curve runs from the highest threshold down: the last point at or above the method's threshold.
     for (const PrPoint& p : s.pr) {
@@ -423,6 +505,10 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
   ojson methods = ojson::object();
   for (const MethodSummary& s : r.summaries) {
     ojson m;
+    m["detector"] = s.detector;
+    m["preset"] = s.preset;
+    m["condition"] = {{"depth", s.depth}, {"pose", s.pose}};
+    m["top1_distance_mean_m"] = num(s.distance_mean_m);
     m["frames"] = s.frames;
     m["frames_without_sites"] = s.frames_without_sites;
     m["sequences_without_sites"] = s.sequences_without_sites;
@@ -465,6 +551,18 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
                     {"sites", fs::relative(q.sites_json, dir).string()}});
   }
   j["sequences"] = seqs;
+  if (r.has_stereo_error) {
+    const sensor::StereoErrorStats& st = r.stereo_error;
+    ojson bins = ojson::array();
+    for (const sensor::RangeBin& b : st.bins) {
+      if (b.truth == 0) continue;
+      bins.push_back({{"lo_m", b.lo_m}, {"hi_m", num(b.hi_m)}, {"truth_px", b.truth}, {"measured_px", b.measured},
+                      {"median_abs_dz_m", num(b.abs_dz.quantile(0.5))}, {"p90_abs_dz_m", num(b.abs_dz.quantile(0.9))},
+                      {"sigma_d_px", num(b.dd.robustSigma())}});
+    }
+    j["stereo_error"] = {{"baseline_m", r.rig.baseline_m}, {"fb_px_m", r.rig.fb(r.camera)}, {"frames", st.frames},
+                         {"sigma_d_px", num(st.dd_all.robustSigma())}, {"range_bins", bins}};
+  }
   writeFileAtomic(dir / "metrics.json", j.dump(1) + "\n");
 
   std::ostringstream csv;
@@ -511,7 +609,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
 
   std::ostringstream fc;
   fc << "scene,preset,frame_id,height_m,tilt_deg,pan_deg,method,candidates,top1,top5,top10,top1_debris,"
-        "top1_safe_debris,top1_z_error_m,average_precision,truth_landable_share,ms,stages_ms\n";
+        "top1_safe_debris,top1_z_error_m,average_precision,truth_landable_share,ms,stages_ms,condition,top1_distance_m\n";
   for (const FrameMetrics& f : r.frames) {
     fc << csvText(f.scene) << "," << csvText(f.preset) << "," << csvText(f.frame_id) << "," << csvNum(f.height_m) << "," << csvNum(f.tilt_deg) << ","
        << csvNum(f.pan_deg) << "," << csvText(f.method) << "," << f.candidates << "," << csvNum(f.top1) << "," << csvNum(f.top5) << ","
@@ -521,7 +619,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     for (std::size_t i = 0; i < f.stage_ms.size(); ++i) {
       stages += (i ? ";" : "") + f.stage_ms[i].first + "=" + csvNum(f.stage_ms[i].second);
     }
-    fc << csvText(stages) << "\n";
+    fc << csvText(stages) << "," << csvText(f.condition) << "," << csvNum(f.top1_distance_m) << "\n";
   }
   writeFileAtomic(dir / "frames.csv", fc.str());
 }
@@ -564,6 +662,14 @@ EvalMetrics readMetrics(const fs::path& path) {
     const nlohmann::json& m = jsonKey(results, name.c_str(), where + " results");
     MethodSummary s;
     s.method = name;
+    s.detector = m.contains("detector") && m.at("detector").is_string() ? m.at("detector").get<std::string>() : detectorOf(name);
+    if (m.contains("preset") && m.at("preset").is_string()) s.preset = m.at("preset").get<std::string>();
+    if (m.contains("condition") && m.at("condition").is_object()) {
+      const nlohmann::json& c = m.at("condition");
+      if (c.contains("depth") && c.at("depth").is_string()) s.depth = c.at("depth").get<std::string>();
+      if (c.contains("pose") && c.at("pose").is_string()) s.pose = c.at("pose").get<std::string>();
+    }
+    s.distance_mean_m = numOrNaN(m, "top1_distance_mean_m", w);
     s.frames = static_cast<int>(jsonNumber(m, "frames", w));
     s.frames_without_sites = static_cast<int>(jsonNumber(m, "frames_without_sites", w));
     s.sequences_without_sites = static_cast<int>(jsonNumber(m, "sequences_without_sites", w));

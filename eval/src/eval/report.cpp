@@ -6,6 +6,8 @@
 #include <openssl/evp.h>
 
 #include <algorithm>
+#include <map>
+#include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -255,6 +257,101 @@ std::string runtimeFigure(const std::vector<MethodSummary>& ss) {
   return s.str();
 }
 
+// Top-1 safe rate per entry (method, or method under a preset), one bar per condition (truth depth,
+// stereo depth, ...): what the sensor costs each method.
+std::string conditionBars(const std::vector<MethodSummary>& ss) {
+  std::vector<std::string> groups, conditions;
+  auto groupOf = [](const MethodSummary& m) { return m.method.substr(0, m.method.find('@')); };
+  auto condOf = [](const MethodSummary& m) { return "depth " + m.depth + ", pose " + m.pose; };
+  for (const auto& m : ss) {
+    if (std::find(groups.begin(), groups.end(), groupOf(m)) == groups.end()) groups.push_back(groupOf(m));
+    if (std::find(conditions.begin(), conditions.end(), condOf(m)) == conditions.end()) conditions.push_back(condOf(m));
+  }
+  Axes a;
+  a.w = std::max(560.0, 110.0 * static_cast<double>(groups.size()) + 80);
+  std::ostringstream s;
+  s << svgOpen(a, "fig-conditions", "Top-1 safe rate per method and preset, by what the detector sees") << yAxis(a, "top-1 safe rate");
+  const double gw = (a.w - a.left - a.right) / static_cast<double>(std::max<std::size_t>(1, groups.size()));
+  const double bw = (gw - 16) / static_cast<double>(std::max<std::size_t>(1, conditions.size()));
+  static const double opacity[] = {1.0, 0.5, 0.75, 0.3};
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const double gx = a.left + gw * static_cast<double>(g) + 8;
+    s << "<text x=\"" << gx + (gw - 16) / 2 << "\" y=\"" << a.h - a.bottom + 16 << "\" text-anchor=\"middle\">" << esc(groups[g])
+      << "</text>";
+    for (const auto& m : ss) {
+      if (groupOf(m) != groups[g]) continue;
+      const std::size_t c = static_cast<std::size_t>(std::find(conditions.begin(), conditions.end(), condOf(m)) - conditions.begin());
+      const double x = gx + bw * static_cast<double>(c);
+      if (!std::isfinite(m.top1.value)) continue;
+      s << "<rect x=\"" << x + 1 << "\" y=\"" << a.py(m.top1.value) << "\" width=\"" << bw - 2 << "\" height=\""
+        << a.py(0) - a.py(m.top1.value) << "\" fill=\"" << methodColourHex(m.method) << "\" fill-opacity=\"" << opacity[c % 4]
+        << "\" stroke=\"#222\" stroke-width=\"0.5\"><title>" << esc(m.method) << " (" << esc(condOf(m)) << "): " << fmt(m.top1.value)
+        << "</title></rect>" << whisker(a, x + bw / 2, m.top1);
+    }
+  }
+  double x = a.left;
+  for (std::size_t c = 0; c < conditions.size(); ++c) {
+    s << "<rect x=\"" << x << "\" y=\"" << a.h - 14 << "\" width=\"10\" height=\"10\" fill=\"#555\" fill-opacity=\""
+      << opacity[c % 4] << "\"/><text x=\"" << x + 14 << "\" y=\"" << a.h - 5 << "\">" << esc(conditions[c]) << "</text>";
+    x += 30 + 6.5 * static_cast<double>(conditions[c].size());
+  }
+  s << "</svg>";
+  return s.str();
+}
+
+// Stereo depth error against range: median and p90 of |z_stereo - z_true| per range bin, and the theory
+// z^2 sigma_d / (f b) with the sigma_d measured over the same pixels.
+std::string depthErrorFigure(const EvalResult& r) {
+  const sensor::StereoErrorStats& st = r.stereo_error;
+  const double sigma = st.dd_all.robustSigma();
+  Axes a;
+  a.w = 560;
+  a.x0 = 0;
+  double xmax = 10, ymax = 0.5;
+  std::vector<std::tuple<double, double, double>> pts;  // mid, median, p90
+  for (const sensor::RangeBin& b : st.bins) {
+    if (b.measured < 100) continue;
+    const double mid = std::isfinite(b.hi_m) ? 0.5 * (b.lo_m + b.hi_m) : b.lo_m + 10;
+    pts.emplace_back(mid, b.abs_dz.quantile(0.5), b.abs_dz.quantile(0.9));
+    xmax = std::max(xmax, mid);
+    ymax = std::max(ymax, b.abs_dz.quantile(0.9));
+  }
+  a.x1 = xmax * 1.08;
+  a.y1 = ymax * 1.1;
+  std::ostringstream s;
+  char title[200];
+  std::snprintf(title, sizeof title, "Stereo depth error against range (f b = %.1f px m, measured sigma_d = %.3f px)", r.rig.fb(r.camera), sigma);
+  s << svgOpen(a, "fig-depth-error", title) << yAxis(a, "|z_stereo - z_true| (m)");
+  for (int i = 0; i <= 5; ++i) {
+    const double x = a.x1 * i / 5;
+    s << "<text x=\"" << a.px(x) << "\" y=\"" << a.h - a.bottom + 16 << "\" text-anchor=\"middle\">" << fmt(x, 0) << "</text>";
+  }
+  s << "<text x=\"" << (a.left + a.w - a.right) / 2 << "\" y=\"" << a.h - a.bottom + 30 << "\" text-anchor=\"middle\">range z (m)</text>";
+  if (std::isfinite(sigma) && r.rig.baseline_m > 0) {
+    std::ostringstream th;
+    for (int i = 1; i <= 60; ++i) {
+      const double z = a.x1 * i / 60;
+      const double e = std::min(a.y1, r.rig.depthSigmaM(z, sigma, r.camera));
+      th << a.px(z) << "," << a.py(e) << " ";
+    }
+    s << "<polyline fill=\"none\" stroke=\"#888\" stroke-width=\"2\" stroke-dasharray=\"6 4\" points=\"" << th.str() << "\"/>";
+  }
+  std::ostringstream med, p90;
+  for (const auto& [z, m, p] : pts) {
+    med << a.px(z) << "," << a.py(m) << " ";
+    p90 << a.px(z) << "," << a.py(p) << " ";
+  }
+  s << "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"2\" points=\"" << med.str() << "\"/>"
+    << "<polyline fill=\"none\" stroke=\"#d62728\" stroke-width=\"2\" points=\"" << p90.str() << "\"/>";
+  for (const auto& [z, m, p] : pts) {
+    s << "<circle cx=\"" << a.px(z) << "\" cy=\"" << a.py(m) << "\" r=\"3\" fill=\"#1f77b4\"><title>median " << fmt(m) << " m at "
+      << fmt(z, 1) << " m</title></circle><circle cx=\"" << a.px(z) << "\" cy=\"" << a.py(p) << "\" r=\"3\" fill=\"#d62728\"><title>p90 "
+      << fmt(p) << " m at " << fmt(z, 1) << " m</title></circle>";
+  }
+  s << legend(a, {"median", "p90", "theory z^2 sigma_d / (f b)"}, {"#1f77b4", "#d62728", "#888"}) << "</svg>";
+  return s.str();
+}
+
 const char* kStyle = R"(
 body{font:14px/1.45 'DejaVu Sans',sans-serif;margin:24px auto;max-width:1180px;color:#222}
 h1{font-size:22px}h2{font-size:18px;margin-top:32px;border-bottom:1px solid #ccc}
@@ -316,14 +413,15 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
     << fmt(job.level * 100, 0) << " % percentile bootstrap over frames (" << job.resamples << " resamples, seed " << job.seed
     << ").</p>";
 
-  h << "<h2>Safe rates</h2><table><tr><th>method</th><th>frames (without a site)</th><th>top-1</th><th>top-5</th><th>top-10</th>"
+  h << "<h2>Safe rates</h2><table><tr><th>method</th><th>condition</th><th>frames (without a site)</th><th>top-1</th><th>top-5</th><th>top-10</th>"
        "<th>sequences (without a site)</th><th>top-1 cluster</th><th>top-5 clusters</th><th>top-10 clusters</th>"
        "<th>decision-map AP</th>"
        "<th>precision / recall at the method's threshold</th>"
        "<th>top-1 on debris</th><th>top-1 safe on debris</th><th>|z error| median / p95 (m)</th></tr>";
   for (const auto& s : r.summaries) {
-    h << "<tr><td><span class=sw style=\"background:" << methodColourHex(s.method) << "\"></span>" << esc(s.method) << "</td><td>"
-      << s.frames << " (" << s.frames_without_sites << ")</td>" << cell(s.top1) << cell(s.top5) << cell(s.top10)
+    h << "<tr><td><span class=sw style=\"background:" << methodColourHex(s.method) << "\"></span>" << esc(s.method) << "</td><td>depth " << esc(s.depth)
+      << ", pose " << esc(s.pose) << (s.preset.empty() ? std::string() : "<br><span class=n>preset " + esc(s.preset) + "</span>")
+      << "</td><td>" << s.frames << " (" << s.frames_without_sites << ")</td>" << cell(s.top1) << cell(s.top5) << cell(s.top10)
       << "<td>" << s.seq_top1.n + s.sequences_without_sites << " (" << s.sequences_without_sites << ")</td>"
       << cell(s.seq_top1) << cell(s.seq_top5)
       << cell(s.seq_top10) << cell(s.ap) << "<td>" << fmt(s.precision_at_threshold) << " / " << fmt(s.recall_at_threshold)
@@ -333,6 +431,43 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
   h << "</table>";
   h << "<figure data-figure=safe-rate>" << safeRateBars(r.summaries) << "</figure>";
   h << "<figure data-figure=pr>" << prFigure(r.summaries) << "</figure>";
+  h << "<h2>What the sensor costs</h2><p>Each method (and each preset evaluated beside it) on what the detector is given: exact "
+       "depth and pose, the stereo camera's depth (<code>depth_stereo</code>), the state estimator's pose (<code>T_W_C_est</code>). "
+       "Sites are judged against the exact mesh in the true frame, where their coordinates put them.</p>";
+  h << "<figure data-figure=conditions>" << conditionBars(r.summaries) << "</figure>";
+  if (r.has_stereo_error) h << "<figure data-figure=depth-error>" << depthErrorFigure(r) << "</figure>";
+  {
+    // Closer sites under a preset (the paper's claim (b) for the emergency weights): the mean distance from
+    // the UAV to the best site under the preset, over that under the method's defaults, on the frames where
+    // both have a site.
+    std::map<std::tuple<std::string, std::string, std::string>, double> dist;  // label, scene, frame -> distance
+    for (const FrameMetrics& f : r.frames) {
+      if (std::isfinite(f.top1_distance_m)) dist[{f.method, f.scene, f.frame_id}] = f.top1_distance_m;
+    }
+    std::ostringstream rows;
+    for (const MethodSummary& p : r.summaries) {
+      if (p.preset.empty()) continue;
+      for (const MethodSummary& b : r.summaries) {
+        if (b.detector != p.detector || !b.preset.empty() || b.depth != p.depth || b.pose != p.pose) continue;
+        double sp = 0, sb = 0;
+        int n = 0;
+        for (const auto& [key, d] : dist) {
+          if (std::get<0>(key) != p.method) continue;
+          const auto it = dist.find({b.method, std::get<1>(key), std::get<2>(key)});
+          if (it == dist.end()) continue;
+          sp += d;
+          sb += it->second;
+          ++n;
+        }
+        rows << "<tr><td>" << esc(p.method) << "</td><td>" << esc(b.method) << "</td><td>" << n << "</td><td>" << fmt(n ? sp / n : kNaN, 2)
+             << "</td><td>" << fmt(n ? sb / n : kNaN, 2) << "</td><td>" << fmt(n && sb > 0 ? sp / sb : kNaN, 3) << "</td></tr>";
+      }
+    }
+    if (!rows.str().empty()) {
+      h << "<table><tr><th>preset</th><th>against</th><th>frames with both</th><th>mean distance to the best site (m)</th>"
+           "<th>with the defaults (m)</th><th>ratio</th></tr>" << rows.str() << "</table>";
+    }
+  }
   h << "<h2>By camera tilt, flight height and scene preset</h2>";
   h << "<figure data-figure=safe-vs-tilt>" << safeRateLines(r.summaries, true) << "</figure>";
   h << "<figure data-figure=safe-vs-height>" << safeRateLines(r.summaries, false) << "</figure>";

@@ -1,5 +1,7 @@
 #include <autoland/base/rng.hpp>
 
+#include <cmath>
+
 namespace autoland {
 
 std::uint64_t SplitMix64::next() {
@@ -13,6 +15,12 @@ double SplitMix64::uniform(double lo, double hi) {
   // 53 random bits into [0, 1): exact in double on every platform.
   const double u = static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0);
   return lo + (hi - lo) * u;
+}
+
+double SplitMix64::gaussian() {
+  const double u1 = 1.0 - uniform(0.0, 1.0);  // (0, 1]: log is finite
+  const double u2 = uniform(0.0, 1.0);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
 }  // namespace autoland

@@ -29,6 +29,7 @@ std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgre
     }
   }
   if (job.max_frames < 0) throw std::invalid_argument("max_frames must be >= 0");
+  reader.checkSource(job.source);
   if (job.situation == "lost-link" && !job.remote_station_W) {
     throw std::invalid_argument("the lost-link situation needs the remote station's position");
   }
@@ -54,7 +55,7 @@ std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgre
     for (std::size_t i = 0; i < frames.size(); ++i) {
       if (progress) progress(scene, static_cast<int>(i), static_cast<int>(frames.size()));
       const io::FrameRecord& rec = frames[i];
-      const DetectorFrame frame = reader.loadFrame(scene, rec);
+      const DetectorFrame frame = reader.loadFrame(scene, rec, job.source);
       DetectorOutput out = detector->process(frame);
       summary.candidates += out.candidates.size();
       if (job.save_costmaps) {

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <autoland/core/camera.hpp>
+#include <autoland/sensor/pose_drift.hpp>
+#include <autoland/sensor/stereo.hpp>
 
 #include <Eigen/Geometry>
 
@@ -75,6 +77,16 @@ struct RenderJob {
   std::string isa = "auto";
   PinholeCamera camera = PinholeCamera::defaultCamera();
   int batch = 8;                 // views rendered and encoded together (in parallel)
+  // The stereo camera (docs/stereo.md): "sgbm" (OpenCV's matcher on the rendered pair), "model" (the
+  // analytic model of it), "none" (no right camera), or "auto" (sgbm on embree, none on egl, which has
+  // no texture to match).
+  std::string stereo = "auto";
+  sensor::StereoRig rig;
+  double clearance_m = 2.0;      // nearest range a camera keeps to geometry (and the SGBM disparity range)
+  bool force = false;            // go on with a rig under 1 px of disparity at the sweep's largest height
+  bool pose_estimates = true;    // T_W_C_est along the camera path
+  sensor::VioDriftModel drift;
+  std::function<void(const std::string&)> warn;  // one line per warning (stderr in the CLI)
 };
 
 struct RenderSummary {
@@ -85,7 +97,12 @@ struct RenderSummary {
   int positions_moved = 0;
   int views_dropped = 0;
   double seconds = 0.0;
+  std::string stereo;            // the method used: sgbm, model, none
+  std::vector<std::string> warnings;
 };
+
+// The one stereo method a job uses ("auto" resolved); std::invalid_argument on a bad name or pairing.
+std::string stereoMethod(const RenderJob& job);
 
 using RenderProgress = std::function<void(std::size_t done, std::size_t total, double seconds)>;
 

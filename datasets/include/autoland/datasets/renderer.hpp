@@ -16,9 +16,10 @@
 
 namespace autoland::datasets {
 
-// Surface look per instance: the class's albedo and a procedural texture (asphalt, concrete, soil, grass,
-// foliage, metal, rock), so that texture-based detectors see a real signal.
-enum class Material : std::uint8_t { kSoil, kGrass, kAsphalt, kConcrete, kRock, kFoliage, kBark, kMetal, kPaint };
+// Surface look per instance: the class's albedo and a procedural multi-scale texture, filtered to the
+// pixel's footprint (no aliasing, so that a stereo pair matches as on a real camera). Rubble, rock and
+// soil are strongly textured; asphalt, paint, metal and intact flat or pitched roofs weakly (docs/stereo.md).
+enum class Material : std::uint8_t { kSoil, kGrass, kAsphalt, kConcrete, kRock, kFoliage, kBark, kMetal, kPaint, kRoof, kRubble };
 Material materialFor(std::uint8_t class_id, const std::string& kind);
 
 struct LightSettings {
@@ -58,6 +59,12 @@ class EmbreeRenderer final : public FrameRenderer {
   double terrainHeight(double x, double y) const;
   // The highest surface under (x, y) (any class): its height and unit normal; false where there is none.
   bool surfaceBelow(double x, double y, double* z_m, Eigen::Vector3d* normal_W, std::uint8_t* class_id = nullptr) const;
+  // Stereo occlusion, exactly: CV_8UC1, 255 where the surface point that the view's depth shows is seen
+  // from centre_W (the right camera's centre) with nothing in between, 0 where it is hidden or where
+  // there is no depth.
+  cv::Mat visibleFrom(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, const cv::Mat& depth_m,
+                      const Eigen::Vector3d& centre_W) const;
+
   // True when no geometry lies within radius_m of p (checked along 26 directions).
   bool clearOfGeometry(const Eigen::Vector3d& p_W, double radius_m) const;
 

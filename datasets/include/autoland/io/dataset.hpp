@@ -20,7 +20,9 @@
 
 namespace autoland::io {
 
-inline constexpr int kDatasetFormatVersion = 1;
+// Version 2 added the stereo rig, the rgb_right and depth_stereo modalities and T_W_C_est (docs/
+// conventions.md says what a version-1 reader sees). Version 1 datasets are read as before.
+inline constexpr int kDatasetFormatVersion = 2;
 
 struct FileEntry {
   std::string path;  // relative to the scene directory
@@ -37,7 +39,14 @@ struct FrameRecord {
   double tilt_deg = 0.0;
   double pan_deg = 0.0;
   Eigen::Isometry3d T_W_C = Eigen::Isometry3d::Identity();
-  std::map<std::string, FileEntry> files;  // modality -> file: rgb, depth, depth_png, normals, semantic
+  // The state estimator's pose (VIO fused with GPS), when the dataset has estimates; its flight time and
+  // the distance flown to the view along the render's camera path.
+  bool has_estimate = false;
+  Eigen::Isometry3d T_W_C_est = Eigen::Isometry3d::Identity();
+  double time_s = 0.0;
+  double distance_m = 0.0;
+  // modality -> file: rgb, depth, depth_png, normals, semantic, instance, rgb_right, depth_stereo
+  std::map<std::string, FileEntry> files;
 };
 
 // p<position, 5 digits>_h<height m, 2 digits>_t<tilt deg, 2 digits>_y<pan deg, 3 digits>.
@@ -53,6 +62,22 @@ struct DatasetInfo {
   std::string generator;
   PinholeCamera camera;
   std::vector<std::string> scenes;
+  double baseline_m = 0.0;     // the stereo rig's; 0 = no right camera
+  std::string stereo;          // how depth_stereo was made: sgbm, model; empty = none
+  double stereo_sigma_d_px = 0.0;  // the disparity noise the rig's depth uncertainty uses (0 = unknown)
+  bool pose_estimates = false;  // frames carry T_W_C_est
+};
+
+// What a detector is given of a frame (`--depth truth|stereo`, `--pose truth|estimated`).
+struct FrameSource {
+  enum class Depth { kTruth, kStereo } depth = Depth::kTruth;
+  enum class Pose { kTruth, kEstimated } pose = Pose::kTruth;
+  // "truth" or "stereo", "truth" or "estimated"; std::invalid_argument on anything else.
+  static FrameSource parse(const std::string& depth, const std::string& pose);
+  std::string depthName() const { return depth == Depth::kStereo ? "stereo" : "truth"; }
+  std::string poseName() const { return pose == Pose::kEstimated ? "estimated" : "truth"; }
+  std::string label() const { return "depth " + depthName() + ", pose " + poseName(); }
+  bool truth() const { return depth == Depth::kTruth && pose == Pose::kTruth; }
 };
 
 class DatasetReader {
@@ -73,8 +98,14 @@ class DatasetReader {
   cv::Mat loadDepth(const std::string& scene_id, const FrameRecord& frame) const;
   // RGB (CV_8UC3, RGB order), or an empty Mat when the frame has none.
   cv::Mat loadRgb(const std::string& scene_id, const FrameRecord& frame) const;
-  // What a detector takes of a frame: its depth, its RGB when it has one, the intrinsics and the pose.
-  DetectorFrame loadFrame(const std::string& scene_id, const FrameRecord& frame) const;
+  // The stereo camera's depth (CV_32FC1 metres, 0 = no measurement); IoError when the frame has none.
+  cv::Mat loadStereoDepth(const std::string& scene_id, const FrameRecord& frame) const;
+  // What a detector takes of a frame: the depth and pose the source selects, its RGB when it has one,
+  // the intrinsics.
+  DetectorFrame loadFrame(const std::string& scene_id, const FrameRecord& frame, const FrameSource& source = {}) const;
+  // One line (IoError) when the dataset cannot give what the source selects: `--depth stereo` on a
+  // dataset without stereo depth, `--pose estimated` on one without estimates.
+  void checkSource(const FrameSource& source) const;
   // Class ids (CV_8UC1), or an empty Mat when the frame has none.
   cv::Mat loadSemantic(const std::string& scene_id, const FrameRecord& frame) const;
 

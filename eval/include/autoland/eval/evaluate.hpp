@@ -6,6 +6,8 @@
 #include <autoland/core/detector.hpp>
 #include <autoland/eval/metrics.hpp>
 #include <autoland/eval/truth.hpp>
+#include <autoland/io/dataset.hpp>
+#include <autoland/sensor/stereo_error.hpp>
 
 #include <filesystem>
 #include <functional>
@@ -22,8 +24,14 @@ struct EvalJob {
   // Where the scenes' meshes are: <scenes_dir>/<scene_id>/scene.ply. Empty: <dataset>/<scene_id>/scene.ply
   // (autoland render keeps a copy there).
   std::filesystem::path scenes_dir;
+  // Entries: a registered method, or METHOD:PRESET (the same method under one of its presets, evaluated
+  // beside it: "mittal,mittal:real"). Every entry runs under every source below; its results are labelled
+  // ENTRY, or ENTRY@CONDITION off the truth ("mittal@stereo", "mittal:real@stereo+est").
   std::vector<std::string> methods;
-  std::map<std::string, DetectorConfig> configs;  // per method; a method not listed gets its default
+  std::map<std::string, DetectorConfig> configs;  // per entry; an entry not listed gets its default
+  // What the detectors see (--depth truth,stereo --pose truth,estimated): each combination in turn. Sites
+  // are judged against the exact mesh, in the true frame, where their coordinates put them.
+  std::vector<io::FrameSource> sources = {io::FrameSource{}};
   TruthParams truth;
   double surface_tolerance_m = 0.10;  // a site off the top surface by more than this is not safe
   int max_frames = 0;                 // per scene, 0 = all
@@ -34,9 +42,14 @@ struct EvalJob {
   void validate() const;              // throws std::invalid_argument naming the member
 };
 
+// The condition label of a source: "" for truth depth and pose, else "stereo", "est", "stereo+est".
+std::string conditionLabel(const io::FrameSource& source);
+
 // One method on one frame.
 struct FrameMetrics {
   std::string scene, preset, frame_id, method;
+  std::string condition;                          // conditionLabel of its source
+  double top1_distance_m = kNaN;                  // from the UAV (its true camera centre) to the best candidate
   double height_m = 0, tilt_deg = 0, pan_deg = 0;
   int candidates = 0;
   double top1 = kNaN, top5 = kNaN, top10 = kNaN;  // safe rates of the best-first candidates
@@ -61,7 +74,10 @@ struct SequenceMetrics {
 };
 
 struct MethodSummary {
-  std::string method;
+  std::string method;             // the label: ENTRY or ENTRY@CONDITION
+  std::string detector, preset;   // the registered method and its preset ("" = its defaults)
+  std::string depth = "truth", pose = "truth";
+  double distance_mean_m = kNaN;  // mean distance from the UAV to the best candidate, over frames with one
   int frames = 0;
   int frames_without_sites = 0;                // frames where the method proposed nothing (left out of the rates)
   Interval top1, top5, top10;                  // over frames
@@ -100,6 +116,11 @@ struct EvalResult {
   std::vector<MethodSummary> summaries;
   std::vector<ExampleFrame> examples;
   std::filesystem::path report;
+  // Stereo depth against exact depth over the evaluated frames, when a source reads stereo depth.
+  bool has_stereo_error = false;
+  sensor::StereoErrorStats stereo_error;
+  sensor::StereoRig rig;
+  PinholeCamera camera;
 };
 
 // Progress: stage text, done, total.

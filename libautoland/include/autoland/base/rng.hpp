@@ -12,6 +12,9 @@ class SplitMix64 {
   explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
   std::uint64_t next();
   double uniform(double lo, double hi);  // [lo, hi)
+  // A standard normal draw (Box-Muller on two uniforms; std::normal_distribution differs between
+  // standard libraries, this does not).
+  double gaussian();
 
  private:
   std::uint64_t state_;

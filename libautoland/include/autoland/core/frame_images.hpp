@@ -12,6 +12,9 @@ struct FrameImages {
   cv::Mat normals_C;  // CV_32FC3 unit normals in the camera frame, facing the camera; 0 = no hit
   cv::Mat semantic;   // CV_8UC1 class ids, Sky (3) where no hit
   cv::Mat instance;   // CV_32SC1 instance ids, 0 where no hit
+  // The stereo camera (docs/stereo.md), when the view has one:
+  cv::Mat rgb_right;       // CV_8UC3, the rig's right camera, RGB order
+  cv::Mat depth_stereo_m;  // CV_32FC1 planar depth measured from the pair, 0 = no measurement
 
   enum class Colour { kWith, kWithout };
   // Every image at width x height with its type (reusing the buffers when they fit), RGB unless without.

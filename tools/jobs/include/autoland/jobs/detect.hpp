@@ -3,6 +3,7 @@
 #pragma once
 
 #include <autoland/core/detector.hpp>
+#include <autoland/io/dataset.hpp>
 
 #include <Eigen/Core>
 
@@ -26,6 +27,7 @@ struct DetectJob {
   bool save_costmaps = false;
   std::optional<Eigen::Vector3d> remote_station_W;  // for the lost-link choice
   int max_frames = 0;                         // 0 = all
+  io::FrameSource source;                     // --depth truth|stereo, --pose truth|estimated
 };
 
 struct DetectSummary {

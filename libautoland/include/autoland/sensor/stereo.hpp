@@ -1,0 +1,101 @@
+// The UAV's stereo camera (docs/stereo.md): a rectified rig, OpenCV's semi-global block matcher on its
+// image pair, and a fast analytic model of what that matcher measures. Depth error grows with the
+// square of the range: dz = z^2 dd / (f b).
+// Plain functions on images; thread-safe for different images.
+#pragma once
+
+#include <autoland/core/camera.hpp>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace autoland::sensor {
+
+// A rectified rig: the right camera at T_W_R = T_W_C * translation(b, 0, 0) (x is right in the OpenCV
+// camera frame), the same intrinsics, no distortion.
+struct StereoRig {
+  double baseline_m = 0.12;  // the ZED's
+  static constexpr double kMaxBaselineM = 2.0;
+
+  Eigen::Isometry3d rightPose(const Eigen::Isometry3d& T_W_C) const {
+    return T_W_C * Eigen::Translation3d(baseline_m, 0.0, 0.0);
+  }
+  double fb(const PinholeCamera& camera) const { return camera.fx * baseline_m; }  // px m
+  double disparityPx(double z_m, const PinholeCamera& camera) const { return fb(camera) / z_m; }
+  // Depth error of a disparity error sigma_d_px at range z_m: z^2 sigma_d / (f b).
+  double depthSigmaM(double z_m, double sigma_d_px, const PinholeCamera& camera) const {
+    return z_m * z_m * sigma_d_px / fb(camera);
+  }
+  // Throws std::invalid_argument with one line: a baseline that is not finite, zero, negative or longer
+  // than kMaxBaselineM.
+  void validate() const;
+};
+
+// OpenCV's StereoSGBM on the rig (calib3d): 3-way semi-global matching on grey images, sub-pixel
+// disparity (1/16 px), a left-right consistency check and speckle filtering. forRig derives the
+// disparity range from the nearest range the sweep allows.
+struct SgbmSettings {
+  int num_disparities = 32;     // a multiple of 16, above f b / nearest range
+  int block_size = 5;           // odd, pixels
+  int uniqueness_ratio = 10;    // percent margin of the best cost over the second best
+  int speckle_window_px = 100;  // connected regions smaller than this are removed ...
+  int speckle_range_px = 2;     // ... when their disparities vary by less than this
+  int disp12_max_diff_px = 1;   // left-right consistency: largest allowed difference
+  double image_noise_dn = 2.0;  // sensor noise added to each 8-bit grey image before matching (sigma)
+  int p1() const { return 2 * block_size * block_size; }  // smoothness penalties: a quarter of OpenCV's
+  int p2() const { return 8 * block_size * block_size; }  // suggestion (8 and 32 x area), measured
+  bool wls = false;             // ximgproc's weighted-least-squares filter on the disparity (measured; off)
+  // Throws std::invalid_argument naming the bad member.
+  void validate() const;
+  // num_disparities = the multiple of 16 at or above f b / nearest_m (+1 for the sub-pixel fit).
+  static SgbmSettings forRig(const StereoRig& rig, const PinholeCamera& camera, double nearest_m);
+};
+
+// The disparity of the left image (CV_32FC1, pixels; 0 = no match) from an RGB pair (CV_8UC3, same size).
+// The sensor noise is drawn from seed, so a frame's result is reproducible.
+cv::Mat matchSgbm(const cv::Mat& left_rgb, const cv::Mat& right_rgb, const SgbmSettings& settings, std::uint64_t seed);
+
+// Depth z = f b / d in metres (CV_32FC1, 0 = no measurement) of a disparity map, and back.
+cv::Mat disparityToDepth(const cv::Mat& disparity_px, const StereoRig& rig, const PinholeCamera& camera);
+cv::Mat depthToDisparity(const cv::Mat& depth_m, const StereoRig& rig, const PinholeCamera& camera);
+
+// The analytic model of the matcher (docs/stereo.md says what each part reproduces, with numbers):
+//  - Gaussian disparity noise of sigma_d_px, correlated over the matching block;
+//  - quantisation to 1/16 px;
+//  - no measurement where the right camera cannot see the point (occlusion, exact from the ray tracer,
+//    or outside its image) and in SGBM's unmatched left band;
+//  - texture: the share of pixels SGBM measures, and the share of those it gets wrong by half a pixel or
+//    more, as functions of the left image's grey standard deviation over the block (tables measured on
+//    rendered views), drawn as spatially coherent blobs as SGBM's holes and mismatches are;
+//  - mixed depths at depth edges: the block straddling an edge takes the foreground's disparity over
+//    edge_px pixels of the background (block-matching "fattening").
+struct StereoModel {
+  double sigma_d_px = 0.20;      // measured: SGBM's robust disparity error on rendered textured views
+  double quantum_px = 1.0 / 16;  // SGBM's sub-pixel step
+  // At grey standard deviations texture_dn (ascending): the share measured, and the share of the measured
+  // ones that are off by >= 0.5 px (their error: sigma_wrong_px, coherent over blob_px).
+  std::vector<double> texture_dn = {0, 0.5, 1, 1.5, 2, 3, 4, 6, 8, 10, 12};
+  std::vector<double> measured_share = {0.53, 0.635, 0.78, 0.85, 0.85, 0.855, 0.88, 0.92, 0.943, 0.961, 0.97};
+  std::vector<double> wrong_share = {0.57, 0.52, 0.40, 0.14, 0.055, 0.024, 0.013, 0.006, 0.003, 0.002, 0.002};
+  double sigma_wrong_px = 1.0;
+  int blob_px = 15;
+  int block_size = 5;
+  int num_disparities = 32;
+  int edge_px = 2;               // half the block
+  double edge_step_px = 1.0;     // a disparity step larger than this within the block is an edge
+  void validate() const;
+  static StereoModel forSettings(const SgbmSettings& settings);
+};
+
+// visible_right: CV_8UC1, non-zero where the left pixel's surface point is seen by the right camera.
+cv::Mat modelDisparity(const cv::Mat& depth_true_m, const cv::Mat& left_rgb, const cv::Mat& visible_right,
+                       const StereoRig& rig, const PinholeCamera& camera, const StereoModel& model, std::uint64_t seed);
+
+// Grey standard deviation over block x block (CV_32FC1), of the grey image the matcher sees.
+cv::Mat localTexture(const cv::Mat& rgb, int block_size);
+
+}  // namespace autoland::sensor

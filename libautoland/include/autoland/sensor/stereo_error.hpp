@@ -1,0 +1,73 @@
+// Stereo depth measured against exact depth (docs/stereo.md): per range bin, the share of pixels with a
+// measurement and the distribution of |z_stereo - z_true| and of the disparity error; per class and per
+// texture level, the share measured. Accumulates over frames; histograms, so memory stays constant.
+#pragma once
+
+#include <autoland/core/camera.hpp>
+#include <autoland/sensor/stereo.hpp>
+
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace autoland::sensor {
+
+// A histogram of non-negative values on log-spaced bins, for quantiles.
+class LogHistogram {
+ public:
+  void add(double v);
+  double quantile(double q) const;  // NaN when empty
+  std::uint64_t count() const { return n_; }
+
+ private:
+  static constexpr int kBins = 400;  // 1e-5 .. 1e3, 50 per decade
+  std::array<std::uint64_t, kBins + 2> bins_{};
+  std::uint64_t n_ = 0;
+};
+
+// Signed disparity error on -8 .. 8 px in steps of 1/32 px.
+class ErrorHistogram {
+ public:
+  static constexpr int kBins = 512;
+  static constexpr double kStep = 1.0 / 32.0;
+  void add(double e);
+  double robustSigma() const;  // 1.4826 x the median absolute error; NaN when empty
+  double share(double lo, double hi) const;  // of the samples in [lo, hi)
+  std::uint64_t count() const { return n_; }
+  const std::array<std::uint64_t, kBins>& bins() const { return bins_; }
+
+ private:
+  std::array<std::uint64_t, kBins> bins_{};
+  std::uint64_t n_ = 0;
+};
+
+struct RangeBin {
+  double lo_m = 0, hi_m = 0;
+  std::uint64_t truth = 0;     // pixels with exact depth in the bin
+  std::uint64_t measured = 0;  // ... that the stereo depth measures
+  LogHistogram abs_dz;         // |z_stereo - z_true| (m)
+  ErrorHistogram dd;           // d_stereo - d_true away from depth edges (px)
+};
+
+struct StereoErrorStats {
+  std::vector<RangeBin> bins;  // 0-5, 5-10, ..., 35-40, 40-60, 60+ m
+  std::array<std::uint64_t, 16> class_truth{}, class_measured{};
+  std::array<ErrorHistogram, 16> class_dd;
+  // Share measured by the left image's grey standard deviation over the block (0..20 DN in 0.5 DN bins).
+  std::array<std::uint64_t, 41> texture_truth{}, texture_measured{};
+  std::array<std::uint64_t, 41> texture_off{}, texture_judged{};  // |dd| >= 0.5 px among measured, away from edges
+  ErrorHistogram dd_all;  // away from edges, every range
+  std::uint64_t frames = 0;
+
+  StereoErrorStats();
+  // semantic and rgb may be empty. Pixels within edge_px of a depth step of more than 1 px of disparity
+  // are left out of the disparity errors (they hold the mixed depths), not out of the shares.
+  void add(const cv::Mat& depth_true_m, const cv::Mat& depth_stereo_m, const cv::Mat& semantic, const cv::Mat& rgb,
+           const StereoRig& rig, const PinholeCamera& camera, int block_size = 5);
+  std::string table() const;  // a text table, one line per range bin
+};
+
+}  // namespace autoland::sensor

@@ -1,0 +1,146 @@
+#include <autoland/sensor/stereo_error.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace autoland::sensor {
+
+void LogHistogram::add(double v) {
+  if (!std::isfinite(v) || v < 0.0) return;
+  int b = 0;
+  if (v >= 1e-5) b = 1 + static_cast<int>(std::floor((std::log10(v) + 5.0) * 50.0));
+  if (b > kBins + 1) b = kBins + 1;
+  ++bins_[b];
+  ++n_;
+}
+
+double LogHistogram::quantile(double q) const {
+  if (n_ == 0) return std::numeric_limits<double>::quiet_NaN();
+  const double target = q * static_cast<double>(n_);
+  double seen = 0;
+  for (int b = 0; b < kBins + 2; ++b) {
+    seen += static_cast<double>(bins_[b]);
+    if (seen >= target) {
+      if (b == 0) return 0.0;
+      return std::pow(10.0, (b - 0.5) / 50.0 - 5.0);  // the bin's centre (log)
+    }
+  }
+  return 1e3;
+}
+
+void ErrorHistogram::add(double e) {
+  if (!std::isfinite(e)) return;
+  int b = static_cast<int>(std::floor(e / kStep)) + kBins / 2;
+  b = std::max(0, std::min(kBins - 1, b));
+  ++bins_[b];
+  ++n_;
+}
+
+double ErrorHistogram::robustSigma() const {
+  if (n_ == 0) return std::numeric_limits<double>::quiet_NaN();
+  // Median of |e|: fold the bins around zero.
+  std::array<std::uint64_t, kBins / 2> folded{};
+  for (int b = 0; b < kBins; ++b) {
+    const int f = b >= kBins / 2 ? b - kBins / 2 : kBins / 2 - 1 - b;
+    folded[f] += bins_[b];
+  }
+  const double half = 0.5 * static_cast<double>(n_);
+  double seen = 0;
+  for (int f = 0; f < kBins / 2; ++f) {
+    const double before = seen;
+    seen += static_cast<double>(folded[f]);
+    if (seen >= half) {
+      const double within = folded[f] ? (half - before) / static_cast<double>(folded[f]) : 0.5;
+      return 1.4826 * (f + within) * kStep;
+    }
+  }
+  return 1.4826 * (kBins / 2) * kStep;
+}
+
+double ErrorHistogram::share(double lo, double hi) const {
+  if (n_ == 0) return std::numeric_limits<double>::quiet_NaN();
+  std::uint64_t in = 0;
+  for (int b = 0; b < kBins; ++b) {
+    const double centre = (b - kBins / 2 + 0.5) * kStep;
+    if (centre >= lo && centre < hi) in += bins_[b];
+  }
+  return static_cast<double>(in) / static_cast<double>(n_);
+}
+
+StereoErrorStats::StereoErrorStats() {
+  const double edges[] = {0, 5, 10, 15, 20, 25, 30, 35, 40, 60, std::numeric_limits<double>::infinity()};
+  for (std::size_t i = 0; i + 1 < sizeof(edges) / sizeof(edges[0]); ++i) {
+    RangeBin b;
+    b.lo_m = edges[i];
+    b.hi_m = edges[i + 1];
+    bins.push_back(b);
+  }
+}
+
+void StereoErrorStats::add(const cv::Mat& z_true, const cv::Mat& z_st, const cv::Mat& semantic, const cv::Mat& rgb, const StereoRig& rig,
+                           const PinholeCamera& camera, int block_size) {
+  CV_Assert(z_true.type() == CV_32FC1 && z_st.type() == CV_32FC1 && z_true.size() == z_st.size());
+  ++frames;
+  const double fb = rig.fb(camera);
+  const cv::Mat d_true = depthToDisparity(z_true, rig, camera);
+  cv::Mat d_max, d_min;
+  const int r = block_size / 2;
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1));
+  cv::dilate(d_true, d_max, kernel);
+  cv::erode(d_true, d_min, kernel);
+  const cv::Mat texture = rgb.empty() ? cv::Mat() : localTexture(rgb, block_size);
+  for (int v = 0; v < z_true.rows; ++v) {
+    for (int u = 0; u < z_true.cols; ++u) {
+      const double zt = z_true.at<float>(v, u);
+      if (!(zt > 0.0) || !std::isfinite(zt)) continue;
+      const double zs = z_st.at<float>(v, u);
+      const bool measured = zs > 0.0 && std::isfinite(zs);
+      const bool edge = d_max.at<float>(v, u) - d_min.at<float>(v, u) > 1.0;
+      std::size_t bi = 0;
+      while (bi + 1 < bins.size() && zt >= bins[bi].hi_m) ++bi;
+      RangeBin& b = bins[bi];
+      ++b.truth;
+      const int cls = semantic.empty() ? 15 : std::min(15, static_cast<int>(semantic.at<unsigned char>(v, u)));
+      ++class_truth[cls];
+      int t = -1;
+      if (!texture.empty()) {
+        t = std::min(40, static_cast<int>(texture.at<float>(v, u) * 2.0f));
+        ++texture_truth[t];
+        if (measured) ++texture_measured[t];
+      }
+      if (!measured) continue;
+      ++b.measured;
+      ++class_measured[cls];
+      b.abs_dz.add(std::fabs(zs - zt));
+      if (!edge) {
+        const double dd = fb / zs - fb / zt;
+        b.dd.add(dd);
+        class_dd[cls].add(dd);
+        dd_all.add(dd);
+        if (t >= 0) {
+          ++texture_judged[t];
+          if (std::fabs(dd) >= 0.5) ++texture_off[t];
+        }
+      }
+    }
+  }
+}
+
+std::string StereoErrorStats::table() const {
+  std::string out = "range m     truth px   measured  median|dz| m  p90|dz| m  sigma_d px  |dd|<0.5px\n";
+  char line[200];
+  for (const RangeBin& b : bins) {
+    if (b.truth == 0) continue;
+    std::snprintf(line, sizeof(line), "%5.0f-%-5.0f %10llu   %6.1f %%  %11.3f  %9.3f  %10.3f  %8.1f %%\n", b.lo_m,
+                  std::isfinite(b.hi_m) ? b.hi_m : 999.0, static_cast<unsigned long long>(b.truth),
+                  100.0 * static_cast<double>(b.measured) / static_cast<double>(b.truth), b.abs_dz.quantile(0.5), b.abs_dz.quantile(0.9),
+                  b.dd.robustSigma(), 100.0 * b.dd.share(-0.5, 0.5));
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace autoland::sensor
