@@ -36,6 +36,7 @@ if(AUTOLAND_BUILD_SCENES)
   if(AUTOLAND_BUILD_TESTS)
     autoland_add_test(NAME render_test SOURCES test/render_test.cpp
       LIBS autoland::datasets autoland::json)
+    autoland_add_test(NAME stereo_test SOURCES test/stereo_test.cpp LIBS autoland::datasets autoland::sensor)
   endif()
   if(AUTOLAND_BUILD_BENCHMARKS)
     autoland_add_benchmark(NAME render_bench SOURCES bench/render_bench.cpp LIBS autoland::datasets)

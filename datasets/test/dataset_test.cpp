@@ -9,6 +9,7 @@
 #include <autoland/sim/analytic_world.hpp>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -143,6 +144,55 @@ TEST(Dataset, MalformedManifestsNameTheFileAndTheProblem) {
   // A foreign format is named.
   writeFileAtomic(root / "dataset.json", std::string(R"({"format": "autoland-scene", "version": 1})"));
   expectIoError([&] { DatasetReader r2(root); }, "expected \"autoland-dataset\"");
+}
+
+// Version 1 and version 2 manifests written by hand to docs/conventions.md: the sensor's depth and pose
+// are read where a version-2 dataset has them and refused, in one line, where it does not.
+TEST(Dataset, VersionOneAndTwoWrittenByHand) {
+  const fs::path root = scratch("v12");
+  fs::create_directories(root / "s" / "depth");
+  fs::create_directories(root / "s" / "depth_stereo");
+  const std::string intr = R"("intrinsics": {"width": 4, "height": 3, "fx": 2, "fy": 2, "cx": 2, "cy": 1.5})";
+  writeFileAtomic(root / "dataset.json", std::string(R"({"format": "autoland-dataset", "version": 1, "scenes": ["s"], )") + intr + "}");
+  const cv::Mat z(3, 4, CV_32FC1, cv::Scalar(10.0f)), zs(3, 4, CV_32FC1, cv::Scalar(10.5f));
+  ASSERT_TRUE(cv::imwrite((root / "s" / "depth" / "a.exr").string(), z));
+  ASSERT_TRUE(cv::imwrite((root / "s" / "depth_stereo" / "a.exr").string(), zs));
+  const std::string v1_line = R"({"frame_id": "a", "T_W_C": [1,0,0,0, 0,1,0,0, 0,0,1,20, 0,0,0,1], "files": {"depth": {"path": "depth/a.exr"}}})";
+  writeFileAtomic(root / "s" / "frames.jsonl", v1_line + "\n");
+  {
+    const DatasetReader r(root);
+    EXPECT_EQ(r.info().version, 1);
+    EXPECT_TRUE(r.info().stereo.empty());
+    EXPECT_EQ(r.info().baseline_m, 0.0);
+    expectIoError([&] { r.checkSource(FrameSource::parse("stereo", "truth")); }, "no stereo depth (version 1");
+    expectIoError([&] { r.checkSource(FrameSource::parse("truth", "estimated")); }, "no pose estimates (version 1");
+    EXPECT_FALSE(r.frames("s")[0].has_estimate);
+  }
+  writeFileAtomic(root / "dataset.json",
+                  std::string(R"({"format": "autoland-dataset", "version": 2, "scenes": ["s"], "rig": {"baseline_m": 0.12},
+                  "stereo": {"method": "sgbm", "model": {"sigma_d_px": 0.2}}, "pose_estimates": {"gps": true}, )") + intr + "}");
+  const std::string v2_line =
+      R"({"frame_id": "a", "T_W_C": [1,0,0,0, 0,1,0,0, 0,0,1,20, 0,0,0,1], "T_W_C_est": [1,0,0,0.5, 0,1,0,-0.25, 0,0,1,21, 0,0,0,1],
+      "time_s": 3.5, "files": {"depth": {"path": "depth/a.exr"}, "depth_stereo": {"path": "depth_stereo/a.exr"}}})";
+  writeFileAtomic(root / "s" / "frames.jsonl", v2_line + "\n");
+  const DatasetReader r(root);
+  EXPECT_EQ(r.info().version, 2);
+  EXPECT_EQ(r.info().stereo, "sgbm");
+  EXPECT_DOUBLE_EQ(r.info().baseline_m, 0.12);
+  EXPECT_DOUBLE_EQ(r.info().stereo_sigma_d_px, 0.2);
+  const auto frames = r.frames("s");
+  ASSERT_TRUE(frames[0].has_estimate);
+  EXPECT_DOUBLE_EQ(frames[0].time_s, 3.5);
+  const DetectorFrame f = r.loadFrame("s", frames[0], FrameSource::parse("stereo", "estimated"));
+  EXPECT_FLOAT_EQ(f.depth_m.at<float>(1, 2), 10.5f);
+  EXPECT_TRUE(f.T_W_C.translation().isApprox(Eigen::Vector3d(0.5, -0.25, 21.0)));
+  const DetectorFrame t = r.loadFrame("s", frames[0]);
+  EXPECT_FLOAT_EQ(t.depth_m.at<float>(1, 2), 10.0f);
+  EXPECT_TRUE(t.T_W_C.translation().isApprox(Eigen::Vector3d(0.0, 0.0, 20.0)));
+  writeFileAtomic(root / "s" / "frames.jsonl",
+                  std::string(R"({"frame_id": "a", "T_W_C": [1,0,0,0, 0,1,0,0, 0,0,1,20, 0,0,0,1], "T_W_C_est": [3,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "files": {"depth": {"path": "depth/a.exr"}}})") + "\n");
+  expectIoError([&] { r.frames("s"); }, "T_W_C_est is not a rigid transform");
+  EXPECT_THROW(FrameSource::parse("lidar", "truth"), std::invalid_argument);
 }
 
 TEST(SitesFile, ReadsWhatTheWriterWroteAndRefusesForeignAndNewerFiles) {

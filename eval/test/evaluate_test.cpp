@@ -4,6 +4,7 @@
 #include <autoland/datasets/render_job.hpp>
 #include <autoland/eval/evaluate.hpp>
 #include <autoland/io/dataset.hpp>
+#include <autoland/io/sites_json.hpp>
 #include <autoland/base/files.hpp>
 #include <autoland/scenes/scene.hpp>
 
@@ -127,6 +128,56 @@ TEST(Evaluate, FlatRoofSceneEndToEnd) {
   EXPECT_EQ(again.frames.size(), 8u);
   std::ifstream csv2(job.out / "frames.csv");
   EXPECT_EQ(std::count(std::istreambuf_iterator<char>(csv2), std::istreambuf_iterator<char>(), '\n'), 1 + 8);
+  fs::remove_all(dir);
+}
+
+// Every frame's pose estimate set to the truth moved by `drift` (what a drifted state estimator reports).
+void setDrift(const fs::path& dataset, const Eigen::Vector3d& drift) {
+  const fs::path manifest = dataset / "flat" / "frames.jsonl";
+  std::ifstream in(manifest);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(line);
+    nlohmann::ordered_json T = j["T_W_C"];
+    for (int r = 0; r < 3; ++r) T[r * 4 + 3] = T[r * 4 + 3].get<double>() + drift[r];
+    j["T_W_C_est"] = T;
+    out += j.dump() + "\n";
+  }
+  in.close();
+  writeFileAtomic(manifest, out);
+}
+
+TEST(Evaluate, DriftedPoseMovesTheSitesAndIsJudgedWhereTheyReallyAre) {
+  const fs::path dir = renderFlatRoof("drift");
+  EvalJob job;
+  job.dataset = dir / "data";
+  job.methods = {"mittal"};
+  job.resamples = 50;
+  job.examples = 0;
+  job.out = dir / "truth";
+  const EvalResult truth = runEval(job);
+  ASSERT_DOUBLE_EQ(truth.summaries[0].seq_top1.value, 1.0);
+  const io::SitesFile t = io::readSitesFile(truth.sequences[0].sites_json);
+  ASSERT_FALSE(t.clusters.empty());
+  // A drift that puts the best cluster on the roof's edge (x = 5 m of the 10 m roof at the origin), where
+  // a UAV would land half off the roof.
+  const Eigen::Vector3d best = t.clusters[0].p_W;
+  const Eigen::Vector3d drift(5.0 - best.x(), 0.0 - best.y(), 0.0);
+  setDrift(job.dataset, drift);
+  job.sources = {io::FrameSource{}, io::FrameSource::parse("truth", "estimated")};
+  job.out = dir / "both";
+  const EvalResult r = runEval(job);
+  ASSERT_EQ(r.summaries.size(), 2u);
+  EXPECT_EQ(r.summaries[1].method, "mittal@est");
+  EXPECT_EQ(r.summaries[1].pose, "estimated");
+  EXPECT_DOUBLE_EQ(r.summaries[0].seq_top1.value, 1.0) << "truth is unchanged";
+  const io::SitesFile e = io::readSitesFile(r.sequences[1].sites_json);
+  ASSERT_EQ(e.clusters.size(), t.clusters.size());
+  for (std::size_t i = 0; i < e.clusters.size(); ++i) {
+    EXPECT_LT((e.clusters[i].p_W - (t.clusters[i].p_W + drift)).norm(), 1e-6) << "cluster " << i << " moved by the drift";
+  }
+  // Judged against the exact mesh where its coordinates put it: on the roof's edge, not safe.
+  EXPECT_DOUBLE_EQ(r.summaries[1].seq_top1.value, 0.0);
   fs::remove_all(dir);
 }
 

@@ -55,9 +55,14 @@ jsonl=$(ls "$work"/torn/*/frames.jsonl)
 head -c 100 "$jsonl" >"$jsonl.tmp" && mv "$jsonl.tmp" "$jsonl"
 expect_fail "torn frames.jsonl" detect --dataset "$work/torn" --out "$work/o11"
 cp -r "$work/pole" "$work/v2"
-sed -i 's/"version": 1/"version": 2/' "$work/v2/dataset.json"
+sed -i 's/"version": [0-9]*/"version": 99/' "$work/v2/dataset.json"
 expect_fail "version mismatch" detect --dataset "$work/v2" --out "$work/o12"
 grep -q "version" "$work/err.txt" || fail "version mismatch not said"
+# The analytic dataset has exact depth and pose only: the sensor's are refused, in one line.
+expect_fail "--depth stereo without stereo depth" detect --dataset "$work/pole" --depth stereo --out "$work/o13"
+grep -q "no stereo depth" "$work/err.txt" || fail "missing stereo depth not said"
+expect_fail "--pose estimated without estimates" detect --dataset "$work/pole" --pose estimated --out "$work/o14"
+grep -q "no pose estimates" "$work/err.txt" || fail "missing estimates not said"
 
 # A depth image of the wrong size.
 cp -r "$work/pole" "$work/size"

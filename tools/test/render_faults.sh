@@ -19,9 +19,20 @@ one_line_error "no valid camera" "$bin" render --scene "$work/tower" --out "$wor
 touch "$work/afile"
 one_line_error "unwritable output" "$bin" render --scene "$work/scene" --out "$work/afile/d"
 one_line_error "bad intrinsics" "$bin" render --scene "$work/scene" --out "$work/d6" --intrinsics 640,480,-1,320,320,240
-"$bin" render --scene "$work/scene" --out "$work/small" --positions 1 --intrinsics 320,240,160,160,160,120 --scene-id s >/dev/null \
+"$bin" render --scene "$work/scene" --out "$work/small" --positions 1 --intrinsics 320,240,160,160,160,120 --stereo none --scene-id s >/dev/null \
   && "$bin" dataset verify "$work/small" >/dev/null && grep -q '"width": 320' "$work/small/dataset.json" \
   && pass "configurable intrinsics (320x240)" || fail "configurable intrinsics"
+# The stereo rig: absurd baselines, a rig too short for the sweep's height (refused, or warned with --force).
+one_line_error "zero baseline" "$bin" render --scene "$work/scene" --out "$work/b0" --baseline-m 0
+one_line_error "negative baseline" "$bin" render --scene "$work/scene" --out "$work/b1" --baseline-m -0.12
+one_line_error "absurd baseline" "$bin" render --scene "$work/scene" --out "$work/b2" --baseline-m 50
+one_line_error "non-numeric baseline" "$bin" render --scene "$work/scene" --out "$work/b3" --baseline-m nan
+one_line_error "stereo on egl" "$bin" render --scene "$work/scene" --out "$work/b4" --backend egl --stereo sgbm
+one_line_error "rig under 1 px at the top" "$bin" render --scene "$work/scene" --out "$work/b5" --baseline-m 0.03
+[[ -e "$work/b0/dataset.json" || -e "$work/b5/dataset.json" ]] && fail "a refused rig wrote a dataset"
+"$bin" render --scene "$work/scene" --out "$work/b6" --positions 1 --baseline-m 0.03 --force >/dev/null 2>"$work/err.txt" \
+  && grep -q "under 1 px" "$work/err.txt" && grep -q "under 1 px" "$work/b6/dataset.json" \
+  && pass "--force goes on, warned on stderr and in the manifest" || fail "--force with a short rig"
 one_line_error "verify of no dataset" "$bin" dataset verify "$work/none"
 
 # The reference: one uninterrupted render.

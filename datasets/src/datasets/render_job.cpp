@@ -248,7 +248,7 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
                     {"speckle_range_px", sgbm.speckle_range_px}, {"disp12_max_diff_px", sgbm.disp12_max_diff_px},
                     {"image_noise_dn", sgbm.image_noise_dn}, {"wls", sgbm.wls}};
       st["model"] = {{"sigma_d_px", model.sigma_d_px}, {"quantum_px", model.quantum_px}, {"texture_dn", model.texture_dn}, {"measured_share", model.measured_share}, {"wrong_share", model.wrong_share},
-                     {"sigma_wrong_px", model.sigma_wrong_px}, {"blob_px", model.blob_px},
+                     {"sigma_d_by_texture", model.sigma_d_by_texture}, {"pixel_locking", model.pixel_locking}, {"sigma_wrong_px", model.sigma_wrong_px}, {"blob_px", model.blob_px},
                      {"block_size", model.block_size}, {"edge_px", model.edge_px}, {"edge_step_px", model.edge_step_px}};
       const double top = *std::max_element(sweep.heights_m.begin(), sweep.heights_m.end());
       st["disparity_at_max_height_px"] = job.rig.disparityPx(top, job.camera);

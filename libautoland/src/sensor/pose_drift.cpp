@@ -25,7 +25,9 @@ void VioDriftModel::validate() const {
 
 std::vector<PoseEstimate> estimatePoses(const std::vector<Eigen::Isometry3d>& path, const VioDriftModel& m, std::uint64_t seed) {
   m.validate();
-  SplitMix64 rng(seed * 0x9E3779B97F4A7C15ull + 0x51ED);
+  // The seed is hashed first: SplitMix64's own increment would make neighbouring seeds' streams one draw apart.
+  SplitMix64 mix(seed ^ 0x5EED5EED0B5E55EDull);
+  SplitMix64 rng(mix.next());
   std::vector<PoseEstimate> out;
   out.reserve(path.size());
   // Error state and its variance per axis (x, y, z), and the heading error (rad) with its variance. The

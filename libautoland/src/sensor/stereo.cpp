@@ -129,15 +129,17 @@ cv::Mat depthToDisparity(const cv::Mat& z, const StereoRig& rig, const PinholeCa
 void StereoModel::validate() const {
   if (!(sigma_d_px >= 0.0 && sigma_d_px < 10.0)) throw std::invalid_argument("stereo model sigma_d_px must be 0 to 10");
   if (!(quantum_px >= 0.0 && quantum_px <= 1.0)) throw std::invalid_argument("stereo model quantum_px must be 0 to 1");
-  if (texture_dn.empty() || texture_dn.size() != measured_share.size() || texture_dn.size() != wrong_share.size()) {
+  if (texture_dn.empty() || texture_dn.size() != measured_share.size() || texture_dn.size() != wrong_share.size() ||
+      texture_dn.size() != sigma_d_by_texture.size()) {
     throw std::invalid_argument("stereo model texture tables must have one share per texture level");
   }
   for (std::size_t i = 0; i < texture_dn.size(); ++i) {
     if ((i > 0 && !(texture_dn[i] > texture_dn[i - 1])) || !(measured_share[i] >= 0 && measured_share[i] <= 1) ||
-        !(wrong_share[i] >= 0 && wrong_share[i] <= 1)) {
+        !(wrong_share[i] >= 0 && wrong_share[i] <= 1) || !(sigma_d_by_texture[i] >= 0 && sigma_d_by_texture[i] < 10)) {
       throw std::invalid_argument("stereo model texture levels must ascend and shares lie in [0, 1]");
     }
   }
+  if (!(pixel_locking >= 0.0 && pixel_locking <= 1.0)) throw std::invalid_argument("stereo model pixel_locking must be 0 to 1");
   if (!(sigma_wrong_px >= 0.0 && sigma_wrong_px < 32.0)) throw std::invalid_argument("stereo model sigma_wrong_px must be 0 to 32");
   if (blob_px < 1 || blob_px > 101) throw std::invalid_argument("stereo model blob_px must be 1 to 101");
   if (block_size < 1 || block_size % 2 == 0 || block_size > 11) throw std::invalid_argument("stereo model block_size must be odd, 1 to 11");
@@ -190,13 +192,14 @@ cv::Mat modelDisparity(const cv::Mat& depth_true_m, const cv::Mat& left_rgb, con
       }
     }
   }
-  // Matching noise, correlated over the block: white noise box-filtered to sigma_d.
-  if (m.sigma_d_px > 0.0) {
-    cv::Mat noise(d.size(), CV_32FC1), smooth;
+  // Matching noise, correlated over the block: white noise box-filtered to a unit field, scaled per pixel
+  // by the sigma of its texture below (or sigma_d_px without a left image).
+  cv::Mat unit_noise(d.size(), CV_32FC1);
+  {
+    cv::Mat white(d.size(), CV_32FC1);
     cv::RNG rng(seed ? seed : 1);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, m.sigma_d_px * m.block_size);
-    cv::boxFilter(noise, smooth, CV_32F, cv::Size(m.block_size, m.block_size), cv::Point(-1, -1), true, cv::BORDER_REFLECT);
-    d += smooth;
+    rng.fill(white, cv::RNG::NORMAL, 0.0, static_cast<double>(m.block_size));
+    cv::boxFilter(white, unit_noise, CV_32F, cv::Size(m.block_size, m.block_size), cv::Point(-1, -1), true, cv::BORDER_REFLECT);
   }
   // Where SGBM fails or goes wrong depends on the texture; its holes and mismatches come in blobs, so
   // the draws come from smooth random fields of blob_px.
@@ -230,6 +233,11 @@ cv::Mat modelDisparity(const cv::Mat& depth_true_m, const cv::Mat& left_rgb, con
     const float* we = wrong_error.ptr<float>(v);
     for (int u = 0; u < d.cols; ++u) {
       bool ok = dt[u] > 0.0f && vis[u] != 0 && u >= m.num_disparities && u - dt[u] >= 0.0f;
+      if (ok) {
+        const double s = std::sin(M_PI * dt[u]);
+        const double lock = 1.0 - m.pixel_locking + 2.0 * m.pixel_locking * s * s;
+        o[u] += unit_noise.at<float>(v, u) * static_cast<float>(lock * (tex ? share(m.sigma_d_by_texture, tex[u]) : m.sigma_d_px));
+      }
       if (ok && tex) {
         ok = k[u] < share(m.measured_share, tex[u]);
         if (ok && w[u] < share(m.wrong_share, tex[u])) o[u] += we[u];

@@ -122,6 +122,7 @@ void StereoErrorStats::add(const cv::Mat& z_true, const cv::Mat& z_st, const cv:
         dd_all.add(dd);
         if (t >= 0) {
           ++texture_judged[t];
+          texture_dd[t].add(dd);
           if (std::fabs(dd) >= 0.5) ++texture_off[t];
         }
       }

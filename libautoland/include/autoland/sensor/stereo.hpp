@@ -64,7 +64,9 @@ cv::Mat disparityToDepth(const cv::Mat& disparity_px, const StereoRig& rig, cons
 cv::Mat depthToDisparity(const cv::Mat& depth_m, const StereoRig& rig, const PinholeCamera& camera);
 
 // The analytic model of the matcher (docs/stereo.md says what each part reproduces, with numbers):
-//  - Gaussian disparity noise of sigma_d_px, correlated over the matching block;
+//  - Gaussian disparity noise, correlated over the matching block, of a standard deviation that falls with
+//    the texture (sigma_d_by_texture) and is smallest at whole-pixel disparities and largest half-way
+//    between them (SGBM's pixel locking: x (1 - l + 2 l sin^2(pi d)), l = pixel_locking, mean 1);
 //  - quantisation to 1/16 px;
 //  - no measurement where the right camera cannot see the point (occlusion, exact from the ray tracer,
 //    or outside its image) and in SGBM's unmatched left band;
@@ -74,14 +76,16 @@ cv::Mat depthToDisparity(const cv::Mat& depth_m, const StereoRig& rig, const Pin
 //  - mixed depths at depth edges: the block straddling an edge takes the foreground's disparity over
 //    edge_px pixels of the background (block-matching "fattening").
 struct StereoModel {
-  double sigma_d_px = 0.20;      // measured: SGBM's robust disparity error on rendered textured views
+  double sigma_d_px = 0.20;      // measured: SGBM's robust disparity error on rendered textured views (all levels)
   double quantum_px = 1.0 / 16;  // SGBM's sub-pixel step
   // At grey standard deviations texture_dn (ascending): the share measured, and the share of the measured
   // ones that are off by >= 0.5 px (their error: sigma_wrong_px, coherent over blob_px).
-  std::vector<double> texture_dn = {0, 0.5, 1, 1.5, 2, 3, 4, 6, 8, 10, 12};
-  std::vector<double> measured_share = {0.53, 0.635, 0.78, 0.85, 0.85, 0.855, 0.88, 0.92, 0.943, 0.961, 0.97};
-  std::vector<double> wrong_share = {0.57, 0.52, 0.40, 0.14, 0.055, 0.024, 0.013, 0.006, 0.003, 0.002, 0.002};
-  double sigma_wrong_px = 1.0;
+  std::vector<double> texture_dn = {0, 0.5, 1, 1.5, 2, 3, 4, 6, 8, 10, 12, 16, 20};
+  std::vector<double> measured_share = {0.53, 0.635, 0.78, 0.85, 0.85, 0.855, 0.88, 0.92, 0.943, 0.961, 0.97, 0.97, 0.96};
+  std::vector<double> wrong_share = {0.57, 0.52, 0.40, 0.14, 0.055, 0.024, 0.013, 0.006, 0.003, 0.002, 0.002, 0.002, 0.003};
+  std::vector<double> sigma_d_by_texture = {0.32, 0.32, 0.32, 0.32, 0.27, 0.24, 0.22, 0.19, 0.18, 0.17, 0.17, 0.165, 0.23};
+  double pixel_locking = 0.6;    // measured: SGBM's sigma_d at d ~ 1 and 2 px is 0.4 x its mean
+  double sigma_wrong_px = 0.7;
   int blob_px = 15;
   int block_size = 5;
   int num_disparities = 32;

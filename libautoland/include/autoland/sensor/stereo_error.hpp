@@ -59,6 +59,7 @@ struct StereoErrorStats {
   // Share measured by the left image's grey standard deviation over the block (0..20 DN in 0.5 DN bins).
   std::array<std::uint64_t, 41> texture_truth{}, texture_measured{};
   std::array<std::uint64_t, 41> texture_off{}, texture_judged{};  // |dd| >= 0.5 px among measured, away from edges
+  std::array<ErrorHistogram, 41> texture_dd;                       // disparity errors, away from edges
   ErrorHistogram dd_all;  // away from edges, every range
   std::uint64_t frames = 0;
 
