@@ -172,8 +172,8 @@ TEST(Dataset, VersionOneAndTwoWrittenByHand) {
                   std::string(R"({"format": "autoland-dataset", "version": 2, "scenes": ["s"], "rig": {"baseline_m": 0.12},
                   "stereo": {"method": "sgbm", "model": {"sigma_d_px": 0.2}}, "pose_estimates": {"gps": true}, )") + intr + "}");
   const std::string v2_line =
-      R"({"frame_id": "a", "T_W_C": [1,0,0,0, 0,1,0,0, 0,0,1,20, 0,0,0,1], "T_W_C_est": [1,0,0,0.5, 0,1,0,-0.25, 0,0,1,21, 0,0,0,1],
-      "time_s": 3.5, "files": {"depth": {"path": "depth/a.exr"}, "depth_stereo": {"path": "depth_stereo/a.exr"}}})";
+      std::string(R"({"frame_id": "a", "T_W_C": [1,0,0,0, 0,1,0,0, 0,0,1,20, 0,0,0,1], "T_W_C_est": [1,0,0,0.5, 0,1,0,-0.25, 0,0,1,21, 0,0,0,1], )") +
+      R"("time_s": 3.5, "files": {"depth": {"path": "depth/a.exr"}, "depth_stereo": {"path": "depth_stereo/a.exr"}}})";
   writeFileAtomic(root / "s" / "frames.jsonl", v2_line + "\n");
   const DatasetReader r(root);
   EXPECT_EQ(r.info().version, 2);
