@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The README's main job, the whole pipeline on a fresh machine: installs, builds, generates a city-block
-# and a rubble-field scene, renders a quick sweep of each (Embree), trains hinzmann's texture forest on a
-# third scene, runs all five detectors, evaluates them against the scenes' exact geometry, and prints
-# where the report is. Each stage prints a progress line with the time since the start.
+# and a rubble-field scene, renders a quick sweep of each (Embree, with the stereo camera: SGBM depth and
+# drifting pose estimates), trains hinzmann's texture forest on a third scene, runs all five detectors,
+# evaluates them against the scenes' exact geometry on exact depth and on the stereo camera's depth, side
+# by side, and prints where the report is. Each stage prints a progress line with the time since the start.
 # Usage: scripts/demo.sh [OUT_DIR]   (default: out/demo)
 #   DEMO_POSITIONS=N  camera positions per scene (default 6: 48 views per scene)
 set -euo pipefail
@@ -24,11 +25,12 @@ for preset in city-block rubble-field; do
   "$bin" scene preview "$out/scenes/$preset" --out "$out/scenes/$preset/preview.png"
 done
 "$bin" scene generate --preset city-block --seed 2 --size 80 --out "$out/training/scene"
-stage "4/7 rendering a quick sweep of both scenes ($positions positions each) and verifying the dataset"
+stage "4/7 rendering a quick sweep of both scenes ($positions positions each, stereo pair and SGBM depth), verifying it, measuring the stereo depth"
 for preset in city-block rubble-field; do
-  "$bin" render --scene "$out/scenes/$preset" --out "$out/dataset" --sweep quick --positions "$positions"
+  "$bin" render --scene "$out/scenes/$preset" --out "$out/dataset" --sweep quick --positions "$positions" --stereo sgbm
 done
 "$bin" dataset verify "$out/dataset"
+"$bin" dataset stereo-error "$out/dataset" --json "$out/stereo-error.json"
 stage "5/7 training hinzmann's texture forest on the training scene (not on the evaluated ones)"
 "$bin" render --scene "$out/training/scene" --out "$out/training/dataset" --sweep quick --positions 3 --scene-id training
 "$bin" train hinzmann --dataset "$out/training/dataset" --out "$out/hinzmann-model.yml"
@@ -39,15 +41,16 @@ for m in mittal park forster hinzmann px4slp; do
   [[ $m == px4slp ]] && extra=(--preset px4-sim)  # the setting PX4's simulation loads (its .cfg finds nothing here)
   "$bin" detect --method "$m" "${extra[@]}" --dataset "$out/dataset" --max-frames 4 --save-costmaps --out "$out/detect-$m"
 done
-stage "7/7 evaluating mittal, park, forster, hinzmann and px4slp against the ground truth of the exact meshes"
-"$bin" eval --dataset "$out/dataset" --methods mittal,park,forster,hinzmann,px4slp --model "$out/hinzmann-model.yml" \
-  --preset px4slp=px4-sim --out "$out/eval"
+stage "7/7 evaluating mittal (sim and real presets), park, forster, hinzmann and px4slp on exact and on stereo depth"
+"$bin" eval --dataset "$out/dataset" --methods mittal,mittal:real,park,forster,hinzmann,px4slp --model "$out/hinzmann-model.yml" \
+  --preset px4slp=px4-sim --depth truth,stereo --out "$out/eval"
 echo
 stage "done."
 echo "[demo]   report:           $out/eval/report.html (self-contained; open it in a browser)"
 echo "[demo]   metrics:          $out/eval/metrics.json, metrics.csv, frames.csv"
 echo "[demo]   scenes:           $out/scenes/{city-block,rubble-field}/ (scene.json, scene.glb, scene.ply, preview.png)"
-echo "[demo]   rendered dataset: $out/dataset/ (verified)"
+echo "[demo]   rendered dataset: $out/dataset/ (verified; rgb_right, depth_stereo, T_W_C_est)"
+echo "[demo]   stereo depth:     $out/stereo-error.json (error per range, class and texture against exact depth)"
 echo "[demo]   sites:            $out/eval/sites/<method>/<scene>/sites.json"
 echo "[demo]   ground truth:     $out/eval/truth/<scene>/landability.png (landable green, mission-relevant cyan)"
 echo "[demo]   costmap pictures: $out/detect-mittal/<scene>/pictures/ (<frame>_J_DE, _J_FL, _J_N, _J_EC, _J, _candidates .png)"

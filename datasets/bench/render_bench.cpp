@@ -5,8 +5,10 @@
 #include <autoland/datasets/renderer.hpp>
 #include <autoland/io/dataset.hpp>
 #include <autoland/scenes/scene.hpp>
+#include <autoland/sensor/stereo.hpp>
 
 #include <benchmark/benchmark.h>
+#include <map>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
@@ -90,6 +92,82 @@ void BM_Views_AllModalities_WithEncoding(benchmark::State& state) {
   state.counters["MB/view"] = bytes / vs.size() / 1e6;
 }
 BENCHMARK(BM_Views_AllModalities_WithEncoding)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The stereo camera, one 640 x 480 frame on one core: the right view, SGBM on the pair, the analytic model
+// (with its exact occlusion rays), and encoding a frame with every modality.
+struct StereoFixture {
+  sensor::StereoRig rig;
+  sensor::SgbmSettings sgbm = sensor::SgbmSettings::forRig(rig, kCam, 2.0);
+  sensor::StereoModel model = sensor::StereoModel::forSettings(sgbm);
+  std::vector<FrameImages> frames;
+  StereoFixture() {
+    for (const auto& T : views()) {
+      FrameImages f, r;
+      renderer().render(kCam, T, f);
+      renderer().render(kCam, rig.rightPose(T), r);
+      f.rgb_right = r.rgb;
+      f.depth_stereo_m = sensor::disparityToDepth(sensor::matchSgbm(f.rgb, f.rgb_right, sgbm, 1), rig, kCam);
+      frames.push_back(f);
+    }
+  }
+};
+const StereoFixture& stereo() {
+  static const StereoFixture s;
+  return s;
+}
+
+void BM_Stereo_RightView_OneCore(benchmark::State& state) {
+  const auto vs = views();
+  const StereoFixture& s = stereo();  // built before the timing
+  FrameImages r;
+  std::size_t i = 0;
+  for (auto _ : state) renderer().render(kCam, s.rig.rightPose(vs[i++ % vs.size()]), r);
+}
+BENCHMARK(BM_Stereo_RightView_OneCore)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Stereo_Sgbm_OneCore(benchmark::State& state) {
+  const StereoFixture& s = stereo();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const FrameImages& f = s.frames[i++ % s.frames.size()];
+    benchmark::DoNotOptimize(sensor::matchSgbm(f.rgb, f.rgb_right, s.sgbm, i));
+  }
+}
+BENCHMARK(BM_Stereo_Sgbm_OneCore)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Stereo_Model_OneCore(benchmark::State& state) {
+  const StereoFixture& s = stereo();
+  const auto vs = views();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % s.frames.size();
+    const FrameImages& f = s.frames[k];
+    const cv::Mat vis = renderer().visibleFrom(kCam, vs[k], f.depth_m, s.rig.rightPose(vs[k]).translation());
+    benchmark::DoNotOptimize(sensor::modelDisparity(f.depth_m, f.rgb, vis, s.rig, kCam, s.model, i));
+  }
+}
+BENCHMARK(BM_Stereo_Model_OneCore)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Encoding a stereo frame with every modality, one core; bytes per view and per modality.
+void BM_Stereo_EncodeFrame_OneCore(benchmark::State& state) {
+  const StereoFixture& s = stereo();
+  std::map<std::string, double> bytes;
+  double total = 0;
+  std::size_t i = 0, n = 0;
+  for (auto _ : state) {
+    io::FrameRecord rec;
+    rec.frame_id = "bench";
+    const io::EncodedFrame e = io::encodeFrame(rec, s.frames[i++ % s.frames.size()]);
+    for (const auto& [modality, f] : e.record.files) {
+      bytes[modality] += static_cast<double>(f.bytes);
+      total += static_cast<double>(f.bytes);
+    }
+    ++n;
+  }
+  state.counters["MB/view"] = total / static_cast<double>(n) / 1e6;
+  for (const auto& [m, b] : bytes) state.counters["kB " + m] = b / static_cast<double>(n) / 1e3;
+}
+BENCHMARK(BM_Stereo_EncodeFrame_OneCore)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace autoland::datasets

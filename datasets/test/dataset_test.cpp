@@ -58,7 +58,13 @@ TEST(Dataset, AnalyticDatasetRoundTripsExactly) {
     }
     const cv::Mat depth = reader.loadDepth(scene, f);
     const FrameImages view = world.render(reader.info().camera, f.T_W_C);
-    EXPECT_EQ(cv::norm(depth, view.depth_m, cv::NORM_INF), 0.0) << "EXR depth must be exact";
+    // PXR24 keeps 15 of float32's 23 mantissa bits: a relative error of at most 2^-16.
+    for (int v = 0; v < depth.rows; ++v) {
+      for (int u = 0; u < depth.cols; ++u) {
+        ASSERT_LE(std::fabs(depth.at<float>(v, u) - view.depth_m.at<float>(v, u)), std::ldexp(view.depth_m.at<float>(v, u), -16))
+            << "EXR depth within PXR24's rounding at " << u << "," << v;
+      }
+    }
     // The pose in the file is the mount's pose.
     const Eigen::Isometry3d T = cameraPoseFromMount({f.x_m, f.y_m, f.height_m}, degToRad(f.tilt_deg), degToRad(f.pan_deg));
     EXPECT_TRUE(T.matrix().isApprox(f.T_W_C.matrix(), 1e-12));
@@ -69,7 +75,9 @@ TEST(Dataset, AnalyticDatasetRoundTripsExactly) {
   png_only.files.erase("depth");
   const cv::Mat mm = reader.loadDepth(scene, png_only);
   const cv::Mat exact = reader.loadDepth(scene, frames[0]);
-  EXPECT_LE(cv::norm(mm, exact, cv::NORM_INF), 0.0005 + 1e-6);
+  double z_max = 0;
+  cv::minMaxLoc(exact, nullptr, &z_max);
+  EXPECT_LE(cv::norm(mm, exact, cv::NORM_INF), 0.0005 + std::ldexp(z_max, -16) + 1e-6);  // + PXR24's rounding of the EXR
   // poses.txt has one line per frame.
   std::ifstream poses(reader.sceneDir(scene) / "poses.txt");
   int lines = 0;

@@ -336,7 +336,7 @@ void DatasetWriter::writeManifest() const {
       {"rgb", "8-bit sRGB PNG, 3 channels"},
       {"rgb_right", "8-bit sRGB PNG, 3 channels: the rig's right camera (see rig)"},
       {"depth_stereo", "float32 EXR, planar depth z_C in metres measured from the stereo pair, 0 = no measurement"},
-      {"depth", "float32 EXR, planar depth z_C in metres, 0 = no hit"},
+      {"depth", "float32 EXR (PXR24: rounded to 24 bits, relative error <= 2^-16), planar depth z_C in metres, 0 = no hit"},
       {"depth_png", "uint16 PNG, millimetres, 0 = no hit or beyond 65.535 m"},
       {"normals", "uint16 RGB PNG, (n + 1) / 2 * 65535 of the unit normal in the camera frame, 0 = no hit"},
       {"semantic", "uint8 PNG, class ids"},
@@ -426,14 +426,19 @@ EncodedFrame encodeFrame(const FrameRecord& meta, const FrameImages& images) {
   };
   const std::string& id = meta.frame_id;
   const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
-  const std::vector<int> exr = {cv::IMWRITE_EXR_TYPE, cv::IMWRITE_EXR_TYPE_FLOAT};
+  const std::vector<int> exr = {cv::IMWRITE_EXR_TYPE, cv::IMWRITE_EXR_TYPE_FLOAT, cv::IMWRITE_EXR_COMPRESSION,
+                                cv::IMWRITE_EXR_COMPRESSION_ZIP};
+  const std::vector<int> exr_depth = {cv::IMWRITE_EXR_TYPE, cv::IMWRITE_EXR_TYPE_FLOAT, cv::IMWRITE_EXR_COMPRESSION,
+                                      cv::IMWRITE_EXR_COMPRESSION_PXR24};
   if (!images.rgb.empty()) {
     cv::Mat bgr;
     cv::cvtColor(images.rgb, bgr, cv::COLOR_RGB2BGR);
     put("rgb", "rgb/" + id + ".png", encode(".png", bgr, png));
   }
   if (!images.depth_m.empty()) {
-    put("depth", "depth/" + id + ".exr", encode(".exr", images.depth_m, exr));
+    // PXR24: float32 rounded to 24 bits (15 mantissa bits kept: relative error at most 2^-16, 0.5 mm at
+    // 30 m), then compressed losslessly: a tenth of ZIP's size on rendered depth (docs/performance.md).
+    put("depth", "depth/" + id + ".exr", encode(".exr", images.depth_m, exr_depth));
     cv::Mat mm(images.depth_m.size(), CV_16UC1);
     for (int v = 0; v < mm.rows; ++v) {
       for (int u = 0; u < mm.cols; ++u) {

@@ -4,7 +4,9 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/disparity_filter.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
@@ -71,9 +73,18 @@ cv::Mat smoothUniform(cv::Size size, int blob_px, std::uint64_t seed) {
   cv::RNG rng(seed ? seed : 1);
   rng.fill(white, cv::RNG::NORMAL, 0.0, static_cast<double>(blob_px));  // box mean of blob^2 draws: sigma 1
   cv::boxFilter(white, smooth, CV_32F, cv::Size(blob_px, blob_px), cv::Point(-1, -1), true, cv::BORDER_REFLECT);
+  // The normal distribution function through a table on [-6, 6] (an erfc per pixel costs more than the rest).
+  static const std::vector<float> table = [] {
+    std::vector<float> t(4097);
+    for (int i = 0; i <= 4096; ++i) t[i] = static_cast<float>(0.5 * std::erfc(-(-6.0 + 12.0 * i / 4096.0) / std::sqrt(2.0)));
+    return t;
+  }();
   for (int v = 0; v < smooth.rows; ++v) {
     float* p = smooth.ptr<float>(v);
-    for (int u = 0; u < smooth.cols; ++u) p[u] = static_cast<float>(0.5 * std::erfc(-p[u] / std::sqrt(2.0)));
+    for (int u = 0; u < smooth.cols; ++u) {
+      const float x = std::min(6.0f, std::max(-6.0f, p[u]));
+      p[u] = table[static_cast<int>((x + 6.0f) * (4096.0f / 12.0f) + 0.5f)];
+    }
   }
   return smooth;
 }
