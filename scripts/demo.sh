@@ -32,7 +32,7 @@ done
 "$bin" dataset verify "$out/dataset"
 "$bin" dataset stereo-error "$out/dataset" --json "$out/stereo-error.json"
 stage "5/7 training hinzmann's texture forest on the training scene (not on the evaluated ones)"
-"$bin" render --scene "$out/training/scene" --out "$out/training/dataset" --sweep quick --positions 3 --scene-id training
+"$bin" render --scene "$out/training/scene" --out "$out/training/dataset" --sweep quick --positions 3 --scene-id training --stereo none
 "$bin" train hinzmann --dataset "$out/training/dataset" --out "$out/hinzmann-model.yml"
 stage "6/7 detecting with each method on its own (sites.json and costmap pictures)"
 for m in mittal park forster hinzmann px4slp; do

@@ -135,6 +135,18 @@ void BM_Stereo_Sgbm_OneCore(benchmark::State& state) {
 }
 BENCHMARK(BM_Stereo_Sgbm_OneCore)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+void BM_Stereo_SgbmWls_OneCore(benchmark::State& state) {
+  const StereoFixture& s = stereo();
+  sensor::SgbmSettings wls = s.sgbm;
+  wls.wls = true;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const FrameImages& f = s.frames[i++ % s.frames.size()];
+    benchmark::DoNotOptimize(sensor::matchSgbm(f.rgb, f.rgb_right, wls, i));
+  }
+}
+BENCHMARK(BM_Stereo_SgbmWls_OneCore)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_Stereo_Model_OneCore(benchmark::State& state) {
   const StereoFixture& s = stereo();
   const auto vs = views();

@@ -85,6 +85,7 @@ void addRender(CLI::App& app, Commands& out) {
       ->capture_default_str();
   render->add_option("--clearance", o->job.clearance_m, "Nearest range a camera keeps to geometry (m); sets the SGBM disparity range")
       ->capture_default_str();
+  render->add_flag("--wls", o->job.sgbm_wls, "SGBM with ximgproc's WLS filter (confident pixels only; docs/stereo.md)");
   render->add_flag("--force", o->job.force, "Go on with a rig under 1 px of disparity at the sweep's largest height (warned)");
   render->add_option("--pose-estimates", o->pose_estimates, "T_W_C_est per frame: VIO drift fused with GPS fixes (on or off)")
       ->check(CLI::IsMember({"on", "off"}))

@@ -200,6 +200,7 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
       if (job.warn) job.warn(line);
     }
     sgbm = sensor::SgbmSettings::forRig(job.rig, job.camera, job.clearance_m);
+    sgbm.wls = job.sgbm_wls;
     model = sensor::StereoModel::forSettings(sgbm);
   }
   if (job.pose_estimates) job.drift.validate();
@@ -246,7 +247,7 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
                     {"P1", sgbm.p1()}, {"P2", sgbm.p2()},
                     {"uniqueness_ratio", sgbm.uniqueness_ratio}, {"speckle_window_px", sgbm.speckle_window_px},
                     {"speckle_range_px", sgbm.speckle_range_px}, {"disp12_max_diff_px", sgbm.disp12_max_diff_px},
-                    {"image_noise_dn", sgbm.image_noise_dn}, {"wls", sgbm.wls}};
+                    {"image_noise_dn", sgbm.image_noise_dn}, {"wls", sgbm.wls}, {"wls_min_confidence", sgbm.wls_min_confidence}};
       st["model"] = {{"sigma_d_px", model.sigma_d_px}, {"quantum_px", model.quantum_px}, {"texture_dn", model.texture_dn}, {"measured_share", model.measured_share}, {"wrong_share", model.wrong_share},
                      {"sigma_d_by_texture", model.sigma_d_by_texture}, {"pixel_locking", model.pixel_locking}, {"sigma_wrong_px", model.sigma_wrong_px}, {"blob_px", model.blob_px},
                      {"block_size", model.block_size}, {"edge_px", model.edge_px}, {"edge_step_px", model.edge_step_px}};

@@ -293,7 +293,7 @@ std::string conditionBars(const std::vector<MethodSummary>& ss) {
   for (std::size_t c = 0; c < conditions.size(); ++c) {
     s << "<rect x=\"" << x << "\" y=\"" << a.h - 14 << "\" width=\"10\" height=\"10\" fill=\"#555\" fill-opacity=\""
       << opacity[c % 4] << "\"/><text x=\"" << x + 14 << "\" y=\"" << a.h - 5 << "\">" << esc(conditions[c]) << "</text>";
-    x += 30 + 6.5 * static_cast<double>(conditions[c].size());
+    x += 34 + 7.5 * static_cast<double>(conditions[c].size());
   }
   s << "</svg>";
   return s.str();
@@ -316,8 +316,8 @@ std::string depthErrorFigure(const EvalResult& r) {
     xmax = std::max(xmax, mid);
     ymax = std::max(ymax, b.abs_dz.quantile(0.9));
   }
-  a.x1 = xmax * 1.08;
-  a.y1 = ymax * 1.1;
+  a.x1 = std::ceil(xmax * 1.05 / 10.0) * 10.0;  // round axes: ticks at whole numbers
+  a.y1 = ymax * 1.1 > 5 ? std::ceil(ymax * 1.1 / 5.0) * 5.0 : std::ceil(ymax * 11.0) / 10.0;
   std::ostringstream s;
   char title[200];
   std::snprintf(title, sizeof title, "Stereo depth error against range (f b = %.1f px m, measured sigma_d = %.3f px)", r.rig.fb(r.camera), sigma);

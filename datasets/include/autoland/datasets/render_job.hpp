@@ -83,6 +83,7 @@ struct RenderJob {
   std::string stereo = "auto";
   sensor::StereoRig rig;
   double clearance_m = 2.0;      // nearest range a camera keeps to geometry (and the SGBM disparity range)
+  bool sgbm_wls = false;         // ximgproc's WLS filter after SGBM
   bool force = false;            // go on with a rig under 1 px of disparity at the sweep's largest height
   bool pose_estimates = true;    // T_W_C_est along the camera path
   sensor::VioDriftModel drift;

@@ -48,7 +48,8 @@ struct SgbmSettings {
   double image_noise_dn = 2.0;  // sensor noise added to each 8-bit grey image before matching (sigma)
   int p1() const { return 2 * block_size * block_size; }  // smoothness penalties: a quarter of OpenCV's
   int p2() const { return 8 * block_size * block_size; }  // suggestion (8 and 32 x area), measured
-  bool wls = false;             // ximgproc's weighted-least-squares filter on the disparity (measured; off)
+  bool wls = false;             // ximgproc's weighted-least-squares filter on the disparity (measured)
+  double wls_min_confidence = 128;  // of its confidence map (0..255): pixels below are no measurement
   // Throws std::invalid_argument naming the bad member.
   void validate() const;
   // num_disparities = the multiple of 16 at or above f b / nearest_m (+1 for the sub-pixel fit).
