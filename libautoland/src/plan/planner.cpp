@@ -241,7 +241,10 @@ PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, co
     }
   }
   const double rho = p.uav_radius_m + p.margin_m, res = map.resolution();
-  const Eigen::Vector3d above_site = site + Eigen::Vector3d(0, 0, res);
+  // The site lies on a surface, whose own voxel is occupied; the voxel checked is the one above it. One and
+  // a half voxels up, not one: a surface at a voxel boundary (a roof at 6.0 m with 0.5 m voxels) has its
+  // points on either side of it, and one voxel up would land in the surface's voxel.
+  const Eigen::Vector3d above_site = site + Eigen::Vector3d(0, 0, 1.5 * res);
   if (map.cell(above_site) == OccupancyMap::Cell::kOccupied) throw PlanningError("the site is inside an obstacle");
   if (map.cell(above_site) == OccupancyMap::Cell::kUnknown && p.unknown_blocked) throw PlanningError("the site is in unknown space");
   if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError("the start is inside or too close to an obstacle (or in unknown space)");
