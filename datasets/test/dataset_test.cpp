@@ -265,6 +265,8 @@ TEST(DetectJob, WritesSitesJsonWithTheConventionsKeys) {
   const auto j = nlohmann::json::parse(readTextFile(summaries[0].sites_json));
   EXPECT_EQ(j.at("method"), "mittal");
   EXPECT_EQ(j.at("params").at("c2"), 0.4);
+  EXPECT_EQ(j.at("source").at("depth"), "truth");  // what the detector was given
+  EXPECT_EQ(j.at("source").at("pose"), "truth");
   EXPECT_EQ(j.at("frames").size(), 5u);
   ASSERT_FALSE(j.at("clusters").empty());
   double prev = 2.0;

@@ -275,6 +275,20 @@ void setupPrimary(RayPacket& p, const PinholeCamera& cam, const Eigen::Matrix3f&
   }
 }
 
+// Lane k of an occlusion packet, well formed and inert: every lane must be, active or not, because
+// Embree's narrower packet kernels (SSE4.2 splits 8 into 4 + 4) check lanes beyond the active mask.
+void inertLane(RTCRay8& r, int k) {
+  r.org_x[k] = r.org_y[k] = r.org_z[k] = 0.0f;
+  r.dir_x[k] = r.dir_y[k] = 0.0f;
+  r.dir_z[k] = 1.0f;
+  r.tnear[k] = 0.0f;
+  r.tfar[k] = 0.0f;
+  r.time[k] = 0.0f;
+  r.mask[k] = 0xFFFFFFFFu;
+  r.id[k] = static_cast<unsigned>(k);
+  r.flags[k] = 0;
+}
+
 }  // namespace
 
 void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, FrameImages& out) const {
@@ -301,17 +315,7 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
       Eigen::Vector3f n_face[8];
       for (int k = 0; k < 8; ++k) {
         svalid[k] = 0;
-        // Every lane is well formed, active or not: Embree's narrower packet kernels (SSE4.2 splits 8 into
-        // 4 + 4) check lanes beyond the active mask.
-        shadow.org_x[k] = shadow.org_y[k] = shadow.org_z[k] = 0.0f;
-        shadow.dir_x[k] = shadow.dir_y[k] = 0.0f;
-        shadow.dir_z[k] = 1.0f;
-        shadow.tnear[k] = 0.0f;
-        shadow.tfar[k] = 0.0f;
-        shadow.time[k] = 0.0f;
-        shadow.mask[k] = 0xFFFFFFFFu;
-        shadow.id[k] = static_cast<unsigned>(k);
-        shadow.flags[k] = 0;
+        inertLane(shadow, k);
         if (!p.valid[k] || p.rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
         Eigen::Vector3f n(p.rh.hit.Ng_x[k], p.rh.hit.Ng_y[k], p.rh.hit.Ng_z[k]);
         const Eigen::Vector3f d(p.rh.ray.dir_x[k], p.rh.ray.dir_y[k], p.rh.ray.dir_z[k]);
@@ -444,16 +448,7 @@ cv::Mat EmbreeRenderer::visibleFrom(const PinholeCamera& cam, const Eigen::Isome
       RTCRay8 r;
       for (int k = 0; k < 8; ++k) {
         const int u = u0 + k;
-        // Every lane well formed (see render()).
-        r.org_x[k] = r.org_y[k] = r.org_z[k] = 0.0f;
-        r.dir_x[k] = r.dir_y[k] = 0.0f;
-        r.dir_z[k] = 1.0f;
-        r.tnear[k] = 0.0f;
-        r.tfar[k] = 0.0f;
-        r.time[k] = 0.0f;
-        r.mask[k] = 0xFFFFFFFFu;
-        r.id[k] = static_cast<unsigned>(k);
-        r.flags[k] = 0;
+        inertLane(r, k);
         valid[k] = 0;
         if (u >= cam.width || !(z[u] > 0.0f)) continue;
         const Eigen::Vector3f x = o + R * Eigen::Vector3f(static_cast<float>((u - cam.cx) / cam.fx) * z[u],

@@ -25,6 +25,7 @@ std::string sitesToJson(const SitesDocument& doc) {
   j["version"] = kSitesFormatVersion;
   j["method"] = doc.method;
   j["preset"] = doc.preset;
+  j["source"] = {{"depth", doc.depth}, {"pose", doc.pose}};
   j["scene"] = doc.scene_id;
   ojson params = ojson::object();
   for (const auto& [name, value] : doc.params) params[name] = value;
@@ -68,10 +69,13 @@ std::string sitesToJson(const SitesDocument& doc) {
   return j.dump(1) + "\n";
 }
 
-SequenceSites::SequenceSites(const Detector& detector, const std::string& preset, const std::string& scene_id)
+SequenceSites::SequenceSites(const Detector& detector, const std::string& preset, const std::string& scene_id,
+                             const std::string& depth, const std::string& pose)
     : detector_(&detector), sites_(detector.siteListParams()) {
   doc_.method = detector.name();
   doc_.preset = preset;
+  doc_.depth = depth;
+  doc_.pose = pose;
   doc_.scene_id = scene_id;
 }
 
@@ -125,6 +129,11 @@ SitesFile readSitesFile(const std::filesystem::path& path) {
   f.method = jsonString(j, "method", where);
   f.scene = jsonString(j, "scene", where);
   if (j.contains("preset") && j.at("preset").is_string()) f.preset = j.at("preset").get<std::string>();
+  if (j.contains("source") && j.at("source").is_object()) {
+    const auto& src = j.at("source");
+    if (src.contains("depth") && src.at("depth").is_string()) f.depth = src.at("depth").get<std::string>();
+    if (src.contains("pose") && src.at("pose").is_string()) f.pose = src.at("pose").get<std::string>();
+  }
   if (j.contains("params")) {
     const nlohmann::json& params = j.at("params");
     if (!params.is_object()) throw IoError(where + ": params must be an object");

@@ -330,7 +330,8 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
     std::vector<io::SequenceSites> sequences;
     for (std::size_t d = 0; d < detectors.size(); ++d) {
       detectors[d]->reset();
-      sequences.emplace_back(*detectors[d], entries[d].preset, scene);
+      const io::FrameSource& src = job.sources[entries[d].source];
+      sequences.emplace_back(*detectors[d], entries[d].preset, scene, src.depthName(), src.poseName());
     }
     for (std::size_t i = 0; i < frames.size(); ++i) {
       if (progress) progress("detect " + scene, static_cast<int>(i), static_cast<int>(frames.size()));

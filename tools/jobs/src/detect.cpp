@@ -49,7 +49,7 @@ std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgre
     if (job.save_costmaps) ensureWritableDirectory(pictures);
 
     detector->reset();
-    io::SequenceSites sequence(*detector, config.preset, scene);
+    io::SequenceSites sequence(*detector, config.preset, scene, job.source.depthName(), job.source.poseName());
     DetectSummary summary;
     summary.scene_id = scene;
     for (std::size_t i = 0; i < frames.size(); ++i) {

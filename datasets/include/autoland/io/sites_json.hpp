@@ -25,6 +25,7 @@ struct SitesDocument {
   std::string method;
   std::string preset;
   std::string scene_id;
+  std::string depth = "truth", pose = "truth";  // what the detector saw (--depth, --pose)
   ParamList params;
   double min_safe_score = 0.0;  // the method's own (Detector::minSafeScore)
   std::vector<FrameCandidates> frames;
@@ -44,7 +45,8 @@ std::string sitesToJson(const SitesDocument& doc);
 // `autoland detect` and `autoland eval` both write.
 class SequenceSites {
  public:
-  SequenceSites(const Detector& detector, const std::string& preset, const std::string& scene_id);
+  SequenceSites(const Detector& detector, const std::string& preset, const std::string& scene_id,
+                const std::string& depth = "truth", const std::string& pose = "truth");
   // The next frame's candidates (best first).
   void add(const std::string& frame_id, std::vector<Candidate> candidates);
   // The detector's parameters as they stand after the sequence (a detector may report state, such as
@@ -70,6 +72,7 @@ struct SitesFile {
   };
   int version = 0;
   std::string method, preset, scene;
+  std::string depth = "truth", pose = "truth";  // absent in files before dataset version 2: truth
   ParamList params;
   std::optional<double> min_safe_score;  // absent in files written before it was added
   std::vector<Site> clusters;             // best first
