@@ -82,6 +82,8 @@ const NoiseLattice& lattice() {
 struct MaterialLook {
   Eigen::Vector3f albedo;  // linear RGB
   float fine_cell, fine_amp, coarse_cell, coarse_amp;
+  int octaves = 1;         // derived once (lookTable): a log and a pow a pixel cost a third of the shading
+  float amp_step = 1.0f;
 };
 
 MaterialLook look(Material m) {
@@ -104,12 +106,25 @@ MaterialLook look(Material m) {
 // The texture factor around 1 at x, band-limited to a pixel footprint of footprint_m: an octave fades out
 // as its cell shrinks from one footprint to half of one (a cell's noise has its energy at about two
 // cells' wavelength, the image's Nyquist limit at two pixels; finer octaves would alias).
+// Every material's look with its octave count and amplitude step, computed once.
+const MaterialLook& lookOf(Material m) {
+  static const std::vector<MaterialLook> table = [] {
+    std::vector<MaterialLook> t;
+    for (int i = 0; i <= static_cast<int>(Material::kRubble); ++i) {
+      MaterialLook lk = look(static_cast<Material>(i));
+      lk.octaves = std::max(1, static_cast<int>(std::floor(std::log(lk.coarse_cell / lk.fine_cell) / std::log(2.0f))) + 1);
+      lk.amp_step = lk.octaves > 1 ? std::pow(lk.fine_amp / lk.coarse_amp, 1.0f / (lk.octaves - 1)) : 1.0f;
+      t.push_back(lk);
+    }
+    return t;
+  }();
+  return table[static_cast<std::size_t>(m)];
+}
+
 float textureAt(const NoiseLattice& noise, const MaterialLook& lk, int offset, const Eigen::Vector3f& x, float footprint_m) {
   float tex = 1.0f;
-  const int octaves = std::max(1, static_cast<int>(std::floor(std::log(lk.coarse_cell / lk.fine_cell) / std::log(2.0f))) + 1);
-  const float amp_step = octaves > 1 ? std::pow(lk.fine_amp / lk.coarse_amp, 1.0f / (octaves - 1)) : 1.0f;
   float cell = lk.coarse_cell, amp = lk.coarse_amp;
-  for (int k = 0; k < octaves; ++k, cell /= 2.0f, amp *= amp_step) {
+  for (int k = 0; k < lk.octaves; ++k, cell /= 2.0f, amp *= lk.amp_step) {
     const float w = std::min(1.0f, 2.0f * cell / footprint_m - 1.0f);
     if (w <= 0.0f) break;  // the finer octaves alias too
     tex += w * amp * (2.0f * noise(x, cell, offset + k) - 1.0f);
@@ -367,7 +382,7 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
         out.instance.at<int>(v, u) = inst;
         // Shading: sun (with its shadow) and sky light on a textured albedo.
         const Material mat = inst >= 0 && static_cast<std::size_t>(inst) < im.materials.size() ? im.materials[inst] : Material::kSoil;
-        const MaterialLook lk = look(mat);
+        const MaterialLook& lk = lookOf(mat);
         const Eigen::Vector3f x = o + t * d;
         const int offset = static_cast<int>(mat) * 7;
         // The pixel's footprint on the surface: the ray's length over f, stretched by the incidence.
