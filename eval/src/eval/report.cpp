@@ -102,6 +102,15 @@ std::string whisker(const Axes& a, double x, const Interval& i) {
   return s.str();
 }
 
+// Entries on the sensor (ENTRY@CONDITION) are drawn lighter (bars) or dashed (lines) than the same
+// method on the truth; an entry under a preset is outlined.
+std::string sensorStyle(const std::string& label, bool bar) {
+  std::string style;
+  if (label.find('@') != std::string::npos) style += bar ? " fill-opacity=\"0.45\"" : " stroke-dasharray=\"5 3\"";
+  if (bar && label.find(':') != std::string::npos) style += " stroke=\"#222\" stroke-width=\"1\"";
+  return style;
+}
+
 // Safe rates per method: one group per metric, one bar per method, with interval whiskers.
 std::string safeRateBars(const std::vector<MethodSummary>& ss) {
   Axes a;
@@ -124,7 +133,7 @@ std::string safeRateBars(const std::vector<MethodSummary>& ss) {
       const double x = gx + bw * static_cast<double>(m);
       if (std::isfinite(i.value)) {
         s << "<rect x=\"" << x + 1 << "\" y=\"" << a.py(i.value) << "\" width=\"" << bw - 2 << "\" height=\""
-          << a.py(0) - a.py(i.value) << "\" fill=\"" << methodColourHex(ss[m].method) << "\"><title>" << esc(ss[m].method) << " "
+          << a.py(0) - a.py(i.value) << "\" fill=\"" << methodColourHex(ss[m].method) << "\"" << sensorStyle(ss[m].method, true) << "><title>" << esc(ss[m].method) << " "
           << esc(metrics[g].first) << ": " << fmt(i.value) << "</title></rect>" << whisker(a, x + bw / 2, i);
       }
     }
@@ -169,7 +178,8 @@ std::string safeRateLines(const std::vector<MethodSummary>& ss, bool tilt) {
     for (const auto& [k, v] : by) {
       if (std::isfinite(v.value)) pts << a.px(k) + dx << "," << a.py(v.value) << " ";
     }
-    s << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << methodColourHex(m.method) << "\" points=\"" << pts.str() << "\"/>";
+    s << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << methodColourHex(m.method) << "\"" << sensorStyle(m.method, false)
+      << " points=\"" << pts.str() << "\"/>";
     for (const auto& [k, v] : by) {
       if (!std::isfinite(v.value)) continue;
       s << "<circle cx=\"" << a.px(k) + dx << "\" cy=\"" << a.py(v.value) << "\" r=\"3.5\" fill=\"" << methodColourHex(m.method)
