@@ -185,8 +185,8 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   sensor::SgbmSettings sgbm;
   sensor::StereoModel model;
   job.rig.validate();
+  if (!(job.clearance_m >= 0.5 && job.clearance_m <= 100.0)) throw std::invalid_argument("--clearance must be 0.5 to 100 m");
   if (stereo != "none") {
-    if (!(job.clearance_m >= 0.5 && job.clearance_m <= 100.0)) throw std::invalid_argument("--clearance must be 0.5 to 100 m");
     const double top = *std::max_element(sweep.heights_m.begin(), sweep.heights_m.end());
     const double d_top = job.rig.disparityPx(top, job.camera);
     if (d_top < 1.0) {
@@ -267,7 +267,8 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   extra["warnings"] = warnings;
   extra["placement"] = {{"views", placement.views.size()}, {"positions_moved", placement.positions_moved},
                         {"views_dropped", placement.views_dropped}, {"notes", placement.notes}};
-  // A dataset keeps one sensor: resuming or adding a scene with another stereo method or rig is refused.
+  // A dataset keeps one sensor and one placement: resuming, sharding or adding a scene with other stereo,
+  // pose-estimate or clearance settings is refused (dataset.json would describe only the last run).
   if (fs::exists(job.out / "dataset.json")) {
     nlohmann::json old;
     try {
@@ -276,20 +277,19 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
       old = nlohmann::json::object();  // unreadable: the writer rewrites it
     }
     if (old.is_object() && old.contains("scenes")) {
-      const std::string old_stereo =
-          old.contains("stereo") && old["stereo"].contains("method") && old["stereo"]["method"].is_string() ? old["stereo"]["method"].get<std::string>() : "none";
-      const double old_b = old.contains("rig") && old["rig"].contains("baseline_m") && old["rig"]["baseline_m"].is_number()
-                               ? old["rig"]["baseline_m"].get<double>() : 0.0;
-      const double new_b = stereo == "none" ? 0.0 : job.rig.baseline_m;
-      if (old_stereo != stereo || std::fabs(old_b - new_b) > 1e-12) {
-        throw std::invalid_argument((job.out / "dataset.json").string() + " was rendered with --stereo " + old_stereo +
-                                    (old_b > 0 ? " --baseline-m " + std::to_string(old_b) : std::string()) +
-                                    "; render into it with the same stereo settings, or into a new directory");
+      const nlohmann::json now = nlohmann::json::parse(extra.dump());
+      const auto setting = [](const nlohmann::json& j, const char* key) {
+        return j.contains(key) ? j.at(key) : nlohmann::json(key == std::string("stereo") ? nlohmann::json{{"method", "none"}} : nlohmann::json());
+      };
+      for (const char* key : {"stereo", "pose_estimates", "rig"}) {
+        if (setting(old, key) != setting(now, key)) {
+          throw std::invalid_argument((job.out / "dataset.json").string() + " was rendered with other " + key + " settings (" +
+                                      setting(old, key).dump() + "); render into it with the same ones, or into a new directory");
+        }
       }
-      const bool old_est = old.contains("pose_estimates");
-      if (old_est != job.pose_estimates) {
-        throw std::invalid_argument((job.out / "dataset.json").string() + (old_est ? " has" : " has no") +
-                                    " pose estimates; render into it with the same --pose-estimates, or into a new directory");
+      if (old.contains("sweep") && old["sweep"].contains("clearance_m") && old["sweep"]["clearance_m"] != now["sweep"]["clearance_m"]) {
+        throw std::invalid_argument((job.out / "dataset.json").string() + " was rendered with --clearance " +
+                                    old["sweep"]["clearance_m"].dump() + "; render into it with the same one, or into a new directory");
       }
     }
   }

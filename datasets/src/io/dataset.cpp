@@ -382,7 +382,9 @@ std::vector<std::string> DatasetWriter::beginScene(const std::string& scene_id, 
     throw IoError("DatasetWriter::beginScene: bad scene id '" + scene_id + "'");
   }
   const fs::path dir = root_ / scene_id;
-  for (const char* sub : {"", "rgb", "depth", "normals", "semantic", "instance"}) ensureWritableDirectory(dir / sub);
+  for (const char* sub : {"", "rgb", "depth", "normals", "semantic", "instance", "rgb_right", "depth_stereo"}) {
+    ensureWritableDirectory(dir / sub);
+  }
 
   writeFileAtomic(dir / "scene.json", scene_json.empty() ? std::string("{}\n") : scene_json);
   scene_ = scene_id;
@@ -521,12 +523,7 @@ std::string poseLine(const FrameRecord& rec) {
 void DatasetWriter::writeFiles(const EncodedFrame& frame) const {
   if (scene_.empty()) throw IoError("DatasetWriter::writeFiles: no scene begun");
   const fs::path dir = root_ / scene_;
-  for (const auto& [rel, bytes] : frame.payloads) {
-    const fs::path path = dir / rel;
-    std::error_code ec;
-    if (!fs::is_directory(path.parent_path(), ec)) fs::create_directories(path.parent_path(), ec);  // rgb_right/, ...
-    writeFileAtomic(path, bytes.data(), bytes.size());
-  }
+  for (const auto& [rel, bytes] : frame.payloads) writeFileAtomic(dir / rel, bytes.data(), bytes.size());
 }
 
 FrameRecord DatasetWriter::commitFrame(const EncodedFrame& frame) {

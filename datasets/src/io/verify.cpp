@@ -15,7 +15,8 @@ namespace {
 
 // Expected OpenCV type of each modality's file.
 int expectedType(const std::string& modality) {
-  if (modality == "rgb") return CV_8UC3;
+  if (modality == "rgb" || modality == "rgb_right") return CV_8UC3;
+  if (modality == "depth_stereo") return CV_32FC1;
   if (modality == "depth") return CV_32FC1;
   if (modality == "depth_png") return CV_16UC1;
   if (modality == "normals") return CV_16UC3;
@@ -81,7 +82,7 @@ std::vector<std::string> verifyDataset(const fs::path& root) {
       }
     }
     // Files nobody lists: leftovers of a killed run, or frames whose lines were lost.
-    for (const char* sub : {"rgb", "depth", "normals", "semantic", "instance"}) {
+    for (const char* sub : {"rgb", "depth", "normals", "semantic", "instance", "rgb_right", "depth_stereo"}) {
       if (!fs::exists(dir / sub)) continue;
       for (const auto& entry : fs::directory_iterator(dir / sub)) {
         const std::string rel = (fs::path(sub) / entry.path().filename()).string();

@@ -98,17 +98,22 @@ cv::Mat truthOverlay(const cv::Mat& bgr, const cv::Mat& mask, const cv::Mat& jud
   return overlay;
 }
 
-// A method's best site circled at the UAV's footprint, projected at the site's depth.
+// A method's best site circled at the UAV's footprint, where it really is: its coordinates projected with
+// the true pose (the detector may have placed it with a drifted one), at the site's own depth.
 void markSite(cv::Mat& bgr, const Candidate& c, const Eigen::Isometry3d& T_W_C, const PinholeCamera& camera,
               double radius_m, const std::string& method) {
-  if (c.u < 0 || c.v < 0 || c.u >= bgr.cols || c.v >= bgr.rows) return;
-  const double z = std::max(0.5, (T_W_C.inverse() * c.p_W).z());  // the site's own depth, not its pixel's
+  const Eigen::Vector3d p_C = T_W_C.inverse() * c.p_W;
+  if (!(p_C.z() > 0.1)) return;
+  const Eigen::Vector2d uv = camera.project(p_C);
+  const cv::Point at(static_cast<int>(std::lround(uv.x())), static_cast<int>(std::lround(uv.y())));
+  if (at.x < 0 || at.y < 0 || at.x >= bgr.cols || at.y >= bgr.rows) return;
+  const double z = std::max(0.5, p_C.z());
   const int r = std::max(4, static_cast<int>(std::lround(camera.fx * radius_m / z)));
   const cv::Scalar rgb = methodColour(method);
   const cv::Scalar colour(rgb[2], rgb[1], rgb[0]);
-  cv::circle(bgr, {c.u, c.v}, r + 3, cv::Scalar(0, 0, 0), 5, cv::LINE_AA);
-  cv::circle(bgr, {c.u, c.v}, r + 3, colour, 3, cv::LINE_AA);
-  cv::drawMarker(bgr, {c.u, c.v}, colour, cv::MARKER_CROSS, 10, 2);
+  cv::circle(bgr, at, r + 3, cv::Scalar(0, 0, 0), 5, cv::LINE_AA);
+  cv::circle(bgr, at, r + 3, colour, 3, cv::LINE_AA);
+  cv::drawMarker(bgr, at, colour, cv::MARKER_CROSS, 10, 2);
 }
 
 std::vector<unsigned char> encodeJpeg(const cv::Mat& bgr, int width = 320) {
@@ -398,7 +403,7 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
         }
         if (is_example) {
           if (!out.candidates.empty()) {
-            markSite(marked, out.candidates.front(), input.T_W_C, camera, detectors[d]->uavRadius(), fm.method);
+            markSite(marked, out.candidates.front(), rec.T_W_C, camera, detectors[d]->uavRadius(), fm.method);
           }
           const cv::Mat valid = out.valid.empty() ? cv::Mat(input.depth_m > 0) : out.valid;
           for (const NamedMap& nm : out.maps) {

@@ -39,16 +39,17 @@ std::vector<PoseEstimate> estimatePoses(const std::vector<Eigen::Isometry3d>& pa
   const double yaw_rw = m.yaw_rw_deg_per_sqrt_m * M_PI / 180.0;
   const double q_yaw = yaw_rw * yaw_rw;
   double time = 0.0, distance = 0.0;
-  auto fix = [&](double step_m) {
+  auto fix = [&](double horizontal_step_m) {
     for (int k = 0; k < 3; ++k) {
       const double K = P[k] / (P[k] + R[k]);
       const double z = std::sqrt(R[k]) * rng.gaussian();  // the fix's error
       e[k] += K * (z - e[k]);
       P[k] *= 1.0 - K;
     }
-    // Moving, two fixes observe the heading: sigma = atan(sqrt(2) sigma_gps / step).
-    if (step_m > 0.0) {
-      const double s = std::atan(std::sqrt(2.0) * m.gps_sigma_m / step_m);
+    // Moving horizontally, two fixes observe the heading: sigma = atan(sqrt(2) sigma_gps / step). A climb
+    // says nothing about it.
+    if (horizontal_step_m > 0.0) {
+      const double s = std::atan(std::sqrt(2.0) * m.gps_sigma_m / horizontal_step_m);
       const double Ry = s * s;
       const double K = P_yaw / (P_yaw + Ry);
       e_yaw += K * (s * rng.gaussian() - e_yaw);
@@ -57,9 +58,16 @@ std::vector<PoseEstimate> estimatePoses(const std::vector<Eigen::Isometry3d>& pa
   };
   for (std::size_t i = 0; i < path.size(); ++i) {
     if (i == 0) {
-      if (m.gps) fix(0.0);
+      if (m.gps) {
+        // Aligned with the first fix: its error, and its variance.
+        for (int k = 0; k < 3; ++k) {
+          P[k] = R[k];
+          e[k] = std::sqrt(R[k]) * rng.gaussian();
+        }
+      }
     } else {
-      const double L = (path[i].translation() - path[i - 1].translation()).norm();
+      const Eigen::Vector3d step = path[i].translation() - path[i - 1].translation();
+      const double L = step.norm(), Lh = step.head<2>().norm();
       const double T = L / m.speed_m_s + m.dwell_s;
       // Sub-steps of one GPS period: drift over the distance of each, then a fix.
       const int n = m.gps ? std::max(1, static_cast<int>(std::ceil(T / m.gps_period_s))) : 1;
@@ -71,7 +79,7 @@ std::vector<PoseEstimate> estimatePoses(const std::vector<Eigen::Isometry3d>& pa
         }
         e_yaw += std::sqrt(q_yaw * l) * rng.gaussian();
         P_yaw += q_yaw * l;
-        if (m.gps) fix(l);
+        if (m.gps) fix(Lh / n);
       }
       time += T;
       distance += L;

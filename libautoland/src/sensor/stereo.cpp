@@ -35,7 +35,11 @@ SgbmSettings SgbmSettings::forRig(const StereoRig& rig, const PinholeCamera& cam
   rig.validate();
   if (!(nearest_m > 0.0)) throw std::invalid_argument("the nearest range must be positive");
   SgbmSettings s;
-  const double d_max = rig.disparityPx(nearest_m, camera) + 1.0;  // +1: room for the sub-pixel fit
+  // The nearest point's planar depth: at the image's corner a point at range r has z = r cos(theta).
+  const double tan_x = std::max(camera.cx, camera.width - 1 - camera.cx) / camera.fx;
+  const double tan_y = std::max(camera.cy, camera.height - 1 - camera.cy) / camera.fy;
+  const double cos_corner = 1.0 / std::sqrt(1.0 + tan_x * tan_x + tan_y * tan_y);
+  const double d_max = rig.disparityPx(nearest_m * cos_corner, camera) + 1.0;  // +1: room for the sub-pixel fit
   s.num_disparities = std::max(16, static_cast<int>(std::ceil(d_max / 16.0)) * 16);
   if (s.num_disparities > 1024) {
     throw std::invalid_argument("the rig needs " + std::to_string(s.num_disparities) +
@@ -255,7 +259,8 @@ cv::Mat modelDisparity(const cv::Mat& depth_true_m, const cv::Mat& left_rgb, con
       }
       if (ok && tex) {
         ok = k[u] < share(m.measured_share, tex[u]);
-        if (ok && w[u] < share(m.wrong_share, tex[u])) o[u] += we[u];
+        // A wrong one is off by half a pixel or more, as the table counts them.
+        if (ok && w[u] < share(m.wrong_share, tex[u])) o[u] += we[u] + std::copysign(0.5f, we[u]);
       }
       if (ok && m.quantum_px > 0.0) o[u] = static_cast<float>(std::round(o[u] / m.quantum_px) * m.quantum_px);
       if (!ok || !(o[u] > 0.0f)) o[u] = 0.0f;

@@ -81,7 +81,7 @@ StereoErrorStats::StereoErrorStats() {
 }
 
 void StereoErrorStats::add(const cv::Mat& z_true, const cv::Mat& z_st, const cv::Mat& semantic, const cv::Mat& rgb, const StereoRig& rig,
-                           const PinholeCamera& camera, int block_size) {
+                           const PinholeCamera& camera, int block_size, int band_px) {
   CV_Assert(z_true.type() == CV_32FC1 && z_st.type() == CV_32FC1 && z_true.size() == z_st.size());
   ++frames;
   const double fb = rig.fb(camera);
@@ -106,7 +106,8 @@ void StereoErrorStats::add(const cv::Mat& z_true, const cv::Mat& z_st, const cv:
       const int cls = semantic.empty() ? 15 : std::min(15, static_cast<int>(semantic.at<unsigned char>(v, u)));
       ++class_truth[cls];
       int t = -1;
-      if (!texture.empty()) {
+      const bool matchable = u >= band_px && u - d_true.at<float>(v, u) >= 0.0f;
+      if (!texture.empty() && matchable) {
         t = std::min(40, static_cast<int>(texture.at<float>(v, u) * 2.0f));
         ++texture_truth[t];
         if (measured) ++texture_measured[t];

@@ -72,7 +72,7 @@ std::string stereoErrorJson(const StereoErrorResult& r) {
   ojson tex = ojson::array();
   for (int t = 0; t < 41; ++t) {
     if (r.stats.texture_truth[t] == 0) continue;
-    tex.push_back({{"grey_sd_dn", t * 0.5}, {"truth_px", r.stats.texture_truth[t]},
+    tex.push_back({{"grey_sd_dn", t * 0.5 + 0.25}, {"truth_px", r.stats.texture_truth[t]},
                    {"measured_share", static_cast<double>(r.stats.texture_measured[t]) / static_cast<double>(r.stats.texture_truth[t])},
                    {"sigma_d_px", num(r.stats.texture_dd[t].robustSigma())},
                    {"off_share", r.stats.texture_judged[t] ? num(static_cast<double>(r.stats.texture_off[t]) / static_cast<double>(r.stats.texture_judged[t]))

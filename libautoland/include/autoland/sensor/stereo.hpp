@@ -35,7 +35,7 @@ struct StereoRig {
   void validate() const;
 };
 
-// OpenCV's StereoSGBM on the rig (calib3d): 3-way semi-global matching on grey images, sub-pixel
+// OpenCV's StereoSGBM on the rig (calib3d): semi-global matching on 5 paths on grey images, sub-pixel
 // disparity (1/16 px), a left-right consistency check and speckle filtering. forRig derives the
 // disparity range from the nearest range the sweep allows.
 struct SgbmSettings {
@@ -52,7 +52,8 @@ struct SgbmSettings {
   double wls_min_confidence = 128;  // of its confidence map (0..255): pixels below are no measurement
   // Throws std::invalid_argument naming the bad member.
   void validate() const;
-  // num_disparities = the multiple of 16 at or above f b / nearest_m (+1 for the sub-pixel fit).
+  // num_disparities = the multiple of 16 at or above f b / z_near + 1 (room for the sub-pixel fit), z_near
+  // the planar depth of a point nearest_m away at the image's corner.
   static SgbmSettings forRig(const StereoRig& rig, const PinholeCamera& camera, double nearest_m);
 };
 
@@ -80,13 +81,15 @@ struct StereoModel {
   double sigma_d_px = 0.20;      // measured: SGBM's robust disparity error on rendered textured views (all levels)
   double quantum_px = 1.0 / 16;  // SGBM's sub-pixel step
   // At grey standard deviations texture_dn (ascending): the share measured, and the share of the measured
-  // ones that are off by >= 0.5 px (their error: sigma_wrong_px, coherent over blob_px).
-  std::vector<double> texture_dn = {0, 0.5, 1, 1.5, 2, 3, 4, 6, 8, 10, 12, 16, 20};
-  std::vector<double> measured_share = {0.53, 0.635, 0.78, 0.85, 0.85, 0.855, 0.88, 0.92, 0.943, 0.961, 0.97, 0.97, 0.96};
-  std::vector<double> wrong_share = {0.57, 0.52, 0.40, 0.14, 0.055, 0.024, 0.013, 0.006, 0.003, 0.002, 0.002, 0.002, 0.003};
-  std::vector<double> sigma_d_by_texture = {0.32, 0.32, 0.32, 0.32, 0.27, 0.24, 0.22, 0.19, 0.18, 0.17, 0.17, 0.165, 0.23};
+  // ones that are off by >= 0.5 px (their error: 0.5 px plus sigma_wrong_px, coherent over blob_px). The
+  // shares are of the pixels SGBM could match: right of its left band, seen by the right camera.
+  // Measured on the demo's 96 views (`autoland dataset stereo-error --json`, "texture"), at bin centres.
+  std::vector<double> texture_dn = {0.25, 0.75, 1.25, 1.75, 2.25, 3.25, 4.25, 6.25, 8.25, 10.25, 12.25, 16.25, 20.25};
+  std::vector<double> measured_share = {0.588, 0.683, 0.843, 0.949, 0.976, 0.986, 0.990, 0.995, 0.998, 0.998, 0.998, 0.998, 0.991};
+  std::vector<double> wrong_share = {0.575, 0.533, 0.409, 0.170, 0.087, 0.027, 0.013, 0.005, 0.003, 0.002, 0.005, 0.006, 0.028};
+  std::vector<double> sigma_d_by_texture = {0.32, 0.32, 0.32, 0.32, 0.288, 0.238, 0.217, 0.191, 0.178, 0.174, 0.173, 0.173, 0.251};
   double pixel_locking = 0.6;    // measured: SGBM's sigma_d at d ~ 1 and 2 px is 0.4 x its mean
-  double sigma_wrong_px = 0.7;
+  double sigma_wrong_px = 0.5;
   int blob_px = 15;
   int block_size = 5;
   int num_disparities = 32;

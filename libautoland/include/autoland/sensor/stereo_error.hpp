@@ -56,7 +56,9 @@ struct StereoErrorStats {
   std::vector<RangeBin> bins;  // 0-5, 5-10, ..., 35-40, 40-60, 60+ m
   std::array<std::uint64_t, 16> class_truth{}, class_measured{};
   std::array<ErrorHistogram, 16> class_dd;
-  // Share measured by the left image's grey standard deviation over the block (0..20 DN in 0.5 DN bins).
+  // Share measured by the left image's grey standard deviation over the block (0..20 DN in 0.5 DN bins;
+  // bin t holds [t / 2, (t + 1) / 2)), of the pixels a matcher could match: right of its left band of
+  // band_px and inside the right image.
   std::array<std::uint64_t, 41> texture_truth{}, texture_measured{};
   std::array<std::uint64_t, 41> texture_off{}, texture_judged{};  // |dd| >= 0.5 px among measured, away from edges
   std::array<ErrorHistogram, 41> texture_dd;                       // disparity errors, away from edges
@@ -67,7 +69,7 @@ struct StereoErrorStats {
   // semantic and rgb may be empty. Pixels within edge_px of a depth step of more than 1 px of disparity
   // are left out of the disparity errors (they hold the mixed depths), not out of the shares.
   void add(const cv::Mat& depth_true_m, const cv::Mat& depth_stereo_m, const cv::Mat& semantic, const cv::Mat& rgb,
-           const StereoRig& rig, const PinholeCamera& camera, int block_size = 5);
+           const StereoRig& rig, const PinholeCamera& camera, int block_size = 5, int band_px = 32);
   std::string table() const;  // a text table, one line per range bin
 };
 
