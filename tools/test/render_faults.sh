@@ -33,6 +33,10 @@ one_line_error "rig under 1 px at the top" "$bin" render --scene "$work/scene" -
 "$bin" render --scene "$work/scene" --out "$work/b6" --positions 1 --baseline-m 0.03 --force >/dev/null 2>"$work/err.txt" \
   && grep -q "under 1 px" "$work/err.txt" && grep -q "under 1 px" "$work/b6/dataset.json" \
   && pass "--force goes on, warned on stderr and in the manifest" || fail "--force with a short rig"
+one_line_error "resume with another rig" "$bin" render --scene "$work/scene" --out "$work/b6" --positions 1
+"$bin" render --scene "$work/scene" --out "$work/b7" --positions 1 --stereo none >/dev/null || fail "render without stereo"
+one_line_error "resume with another clearance" "$bin" render --scene "$work/scene" --out "$work/b7" --positions 1 --stereo none --clearance 3
+one_line_error "resume adding stereo" "$bin" render --scene "$work/scene" --out "$work/b7" --positions 1
 one_line_error "verify of no dataset" "$bin" dataset verify "$work/none"
 
 # The reference: one uninterrupted render.

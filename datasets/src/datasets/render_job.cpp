@@ -282,10 +282,15 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
         return j.contains(key) ? j.at(key) : nlohmann::json(key == std::string("stereo") ? nlohmann::json{{"method", "none"}} : nlohmann::json());
       };
       for (const char* key : {"stereo", "pose_estimates", "rig"}) {
-        if (setting(old, key) != setting(now, key)) {
-          throw std::invalid_argument((job.out / "dataset.json").string() + " was rendered with other " + key + " settings (" +
-                                      setting(old, key).dump() + "); render into it with the same ones, or into a new directory");
-        }
+        const nlohmann::json a = setting(old, key), b = setting(now, key);
+        if (a == b) continue;
+        // The keys that differ, by name (at most a few), not the whole objects.
+        std::string which;
+        const nlohmann::json patch = nlohmann::json::diff(a, b);
+        for (std::size_t i = 0; i < patch.size() && i < 4; ++i) which += (i ? ", " : "") + patch[i].value("path", std::string("?"));
+        if (patch.size() > 4) which += ", ...";
+        throw std::invalid_argument((job.out / "dataset.json").string() + " was rendered with other " + key + " settings (" + which +
+                                    " differ); render into it with the same ones, or into a new directory");
       }
       if (old.contains("sweep") && old["sweep"].contains("clearance_m") && old["sweep"]["clearance_m"] != now["sweep"]["clearance_m"]) {
         throw std::invalid_argument((job.out / "dataset.json").string() + " was rendered with --clearance " +
