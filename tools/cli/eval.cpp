@@ -37,7 +37,7 @@ int runEval(EvalOptions& o) {
   job.out = o.out;
   job.scenes_dir = o.scenes;
   job.methods = splitList(o.methods);
-  for (const auto& m : job.methods) detectorRegistry().info(m.substr(0, m.find(':')));  // an unknown method is named with the known ones
+  for (const auto& m : job.methods) detectorRegistry().info(eval::entryMethod(m));  // an unknown method is named with the known ones
   job.sources.clear();
   for (const std::string& d : splitList(o.depth)) {
     for (const std::string& p : splitList(o.pose)) job.sources.push_back(io::FrameSource::parse(d, p));
@@ -60,7 +60,7 @@ int runEval(EvalOptions& o) {
   if (!o.model.empty()) {
     // The model goes to every listed method that reads one.
     bool used = false;
-    for (const auto& m : job.methods) used |= setModelFile(m.substr(0, m.find(':')), o.model, job.configs[m].files, true);
+    for (const auto& m : job.methods) used |= setModelFile(eval::entryMethod(m), o.model, job.configs[m].files, true);
     if (!used) throw std::invalid_argument("--model: none of the methods reads a model file");
   }
   std::string last;

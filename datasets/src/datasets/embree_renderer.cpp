@@ -304,6 +304,18 @@ void inertLane(RTCRay8& r, int k) {
   r.flags[k] = 0;
 }
 
+// Lane k of an occlusion packet, active: from origin along dir, up to tfar.
+void aimLane(RTCRay8& r, int k, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float tfar) {
+  inertLane(r, k);
+  r.org_x[k] = origin.x();
+  r.org_y[k] = origin.y();
+  r.org_z[k] = origin.z();
+  r.dir_x[k] = dir.x();
+  r.dir_y[k] = dir.y();
+  r.dir_z[k] = dir.z();
+  r.tfar[k] = tfar;
+}
+
 }  // namespace
 
 void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, FrameImages& out) const {
@@ -341,18 +353,7 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
         const float t = p.rh.ray.tfar[k];
         const Eigen::Vector3f x = o + t * d + n * (1e-3f + 1e-4f * t);
         svalid[k] = -1;
-        shadow.org_x[k] = x.x();
-        shadow.org_y[k] = x.y();
-        shadow.org_z[k] = x.z();
-        shadow.dir_x[k] = sun.x();
-        shadow.dir_y[k] = sun.y();
-        shadow.dir_z[k] = sun.z();
-        shadow.tnear[k] = 0.0f;
-        shadow.tfar[k] = std::numeric_limits<float>::infinity();
-        shadow.time[k] = 0.0f;
-        shadow.mask[k] = 0xFFFFFFFFu;
-        shadow.id[k] = static_cast<unsigned>(k);
-        shadow.flags[k] = 0;
+        aimLane(shadow, k, x, sun, std::numeric_limits<float>::infinity());
       }
       bool any_shadow = false;
       for (int k = 0; k < 8; ++k) any_shadow |= svalid[k] != 0;
@@ -476,13 +477,7 @@ cv::Mat EmbreeRenderer::visibleFrom(const PinholeCamera& cam, const Eigen::Isome
         const float eps = 2e-3f + 2e-4f * z[u];
         const Eigen::Vector3f start = x + dir * eps;
         valid[k] = -1;
-        r.org_x[k] = start.x();
-        r.org_y[k] = start.y();
-        r.org_z[k] = start.z();
-        r.dir_x[k] = dir.x();
-        r.dir_y[k] = dir.y();
-        r.dir_z[k] = dir.z();
-        r.tfar[k] = std::max(0.0f, len - 2.0f * eps);
+        aimLane(r, k, start, dir, std::max(0.0f, len - 2.0f * eps));
       }
       rtcOccluded8(valid, impl_->scene, &ctx, &r);
       for (int k = 0; k < 8 && u0 + k < cam.width; ++k) {

@@ -14,7 +14,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -186,8 +185,8 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   sensor::StereoModel model;
   job.rig.validate();
   if (!(job.clearance_m >= 0.5 && job.clearance_m <= 100.0)) throw std::invalid_argument("--clearance must be 0.5 to 100 m");
+  const double top = *std::max_element(sweep.heights_m.begin(), sweep.heights_m.end());
   if (stereo != "none") {
-    const double top = *std::max_element(sweep.heights_m.begin(), sweep.heights_m.end());
     const double d_top = job.rig.disparityPx(top, job.camera);
     if (d_top < 1.0) {
       char line[320];
@@ -251,7 +250,6 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
       st["model"] = {{"sigma_d_px", model.sigma_d_px}, {"quantum_px", model.quantum_px}, {"texture_dn", model.texture_dn}, {"measured_share", model.measured_share}, {"wrong_share", model.wrong_share},
                      {"sigma_d_by_texture", model.sigma_d_by_texture}, {"pixel_locking", model.pixel_locking}, {"sigma_wrong_px", model.sigma_wrong_px}, {"blob_px", model.blob_px},
                      {"block_size", model.block_size}, {"edge_px", model.edge_px}, {"edge_step_px", model.edge_step_px}};
-      const double top = *std::max_element(sweep.heights_m.begin(), sweep.heights_m.end());
       st["disparity_at_max_height_px"] = job.rig.disparityPx(top, job.camera);
     }
     extra["stereo"] = st;
@@ -316,8 +314,6 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
     for (const ViewPlan& v : placement.views) path.push_back(v.T_W_C);
     estimates = sensor::estimatePoses(path, job.drift, job.seed);
   }
-  std::map<const ViewPlan*, std::size_t> index_of;
-  for (std::size_t i = 0; i < placement.views.size(); ++i) index_of[&placement.views[i]] = i;
 
   std::vector<const ViewPlan*> todo;
   RenderSummary summary;
@@ -360,7 +356,7 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
       }
       io::FrameRecord rec = io::viewRecord(v.position, v.x_m, v.y_m, v.height_m, v.tilt_deg, v.pan_deg, v.T_W_C);
       if (!estimates.empty()) {
-        const sensor::PoseEstimate& e = estimates[index_of.at(&v)];
+        const sensor::PoseEstimate& e = estimates[static_cast<std::size_t>(&v - placement.views.data())];  // its place on the path
         rec.has_estimate = true;
         rec.T_W_C_est = e.T_W_C_est;
         rec.time_s = e.time_s;

@@ -182,9 +182,7 @@ std::vector<FrameRecord> DatasetReader::frames(const std::string& scene_id, Dupl
     opt("height_m", &f.height_m);
     opt("tilt_deg", &f.tilt_deg);
     opt("pan_deg", &f.pan_deg);
-    const Eigen::Isometry3d T_W_C = readRigid(jsonKey(j, "T_W_C", where), where, "T_W_C");
-    const Eigen::Matrix4d M = T_W_C.matrix();
-    f.T_W_C.matrix() = M;
+    f.T_W_C = readRigid(jsonKey(j, "T_W_C", where), where, "T_W_C");
     if (j.contains("T_W_C_est")) {
       f.T_W_C_est = readRigid(j.at("T_W_C_est"), where, "T_W_C_est");
       f.has_estimate = true;
@@ -262,15 +260,16 @@ DetectorFrame DatasetReader::loadFrame(const std::string& scene_id, const FrameR
   f.depth_m = source.depth == FrameSource::Depth::kStereo ? loadStereoDepth(scene_id, frame) : loadDepth(scene_id, frame);
   f.rgb = loadRgb(scene_id, frame);  // a learned detector reads the texture (hinzmann)
   f.camera = info_.camera;
-  if (source.pose == FrameSource::Pose::kEstimated) {
-    if (!frame.has_estimate) {
-      throw IoError((sceneDir(scene_id) / "frames.jsonl").string() + ": frame " + frame.frame_id + " has no T_W_C_est");
-    }
-    f.T_W_C = frame.T_W_C_est;
-  } else {
-    f.T_W_C = frame.T_W_C;
-  }
+  f.T_W_C = pose(scene_id, frame, source);
   return f;
+}
+
+Eigen::Isometry3d DatasetReader::pose(const std::string& scene_id, const FrameRecord& frame, const FrameSource& source) const {
+  if (source.pose == FrameSource::Pose::kTruth) return frame.T_W_C;
+  if (!frame.has_estimate) {
+    throw IoError((sceneDir(scene_id) / "frames.jsonl").string() + ": frame " + frame.frame_id + " has no T_W_C_est");
+  }
+  return frame.T_W_C_est;
 }
 
 cv::Mat DatasetReader::loadImage(const std::string& scene_id, const FrameRecord& frame, const char* modality, const char* what,
@@ -432,11 +431,14 @@ EncodedFrame encodeFrame(const FrameRecord& meta, const FrameImages& images) {
                                 cv::IMWRITE_EXR_COMPRESSION_ZIP};
   const std::vector<int> exr_depth = {cv::IMWRITE_EXR_TYPE, cv::IMWRITE_EXR_TYPE_FLOAT, cv::IMWRITE_EXR_COMPRESSION,
                                       cv::IMWRITE_EXR_COMPRESSION_PXR24};
-  if (!images.rgb.empty()) {
+  // RGB in, BGR to OpenCV's PNG writer.
+  auto putRgb = [&](const char* modality, const cv::Mat& rgb) {
+    if (rgb.empty()) return;
     cv::Mat bgr;
-    cv::cvtColor(images.rgb, bgr, cv::COLOR_RGB2BGR);
-    put("rgb", "rgb/" + id + ".png", encode(".png", bgr, png));
-  }
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    put(modality, std::string(modality) + "/" + id + ".png", encode(".png", bgr, png));
+  };
+  putRgb("rgb", images.rgb);
   if (!images.depth_m.empty()) {
     // PXR24: float32 rounded to 24 bits (15 mantissa bits kept: relative error at most 2^-16, 0.5 mm at
     // 30 m), then compressed losslessly: a tenth of ZIP's size on rendered depth (docs/performance.md).
@@ -451,11 +453,7 @@ EncodedFrame encodeFrame(const FrameRecord& meta, const FrameImages& images) {
     }
     put("depth_png", "depth/" + id + ".png", encode(".png", mm, png));
   }
-  if (!images.rgb_right.empty()) {
-    cv::Mat bgr;
-    cv::cvtColor(images.rgb_right, bgr, cv::COLOR_RGB2BGR);
-    put("rgb_right", "rgb_right/" + id + ".png", encode(".png", bgr, png));
-  }
+  putRgb("rgb_right", images.rgb_right);
   if (!images.depth_stereo_m.empty()) put("depth_stereo", "depth_stereo/" + id + ".exr", encode(".exr", images.depth_stereo_m, exr));
   if (!images.normals_C.empty()) {
     cv::Mat n16(images.normals_C.size(), CV_16UC3);

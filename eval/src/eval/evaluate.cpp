@@ -40,10 +40,9 @@ double surfaceTolerance(const EvalJob& job, std::size_t source) {
   return job.sources[source].truth() ? job.surface_tolerance_m : std::numeric_limits<double>::infinity();
 }
 
-// "mittal:real@stereo" -> its registered method, "mittal".
-std::string detectorOf(const std::string& label) { return label.substr(0, label.find_first_of(":@")); }
-
 }  // namespace
+
+std::string entryMethod(const std::string& label) { return label.substr(0, label.find_first_of(":@")); }
 
 void EvalJob::validate() const {
   if (methods.empty()) throw std::invalid_argument("methods: give at least one method");
@@ -70,7 +69,7 @@ namespace {
 // A method's registry entry, or an entry with the default (grey) colours for a name the registry lacks.
 const DetectorInfo& infoOrDefault(const std::string& m) {
   static const DetectorInfo unknown;
-  const std::string d = detectorOf(m);
+  const std::string d = entryMethod(m);
   return detectorRegistry().contains(d) ? detectorRegistry().info(d) : unknown;
 }
 
@@ -275,7 +274,7 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
     for (const std::string& m : job.methods) {
       Entry e;
       e.entry = m;
-      e.detector = m.substr(0, m.find(':'));
+      e.detector = entryMethod(m);
       const auto cfg = job.configs.find(m);
       e.preset = cfg != job.configs.end() && !cfg->second.preset.empty() ? cfg->second.preset
                  : m.find(':') != std::string::npos                     ? m.substr(m.find(':') + 1)
@@ -344,12 +343,18 @@ EvalResult runEval(const EvalJob& job, const EvalProgress& progress) {
       // The truth is judged on exact depth in the true frame, whatever the detectors see.
       const DetectorFrame frame = reader.loadFrame(scene, rec);
       std::vector<DetectorFrame> seen(job.sources.size());
+      cv::Mat stereo_depth;  // read once, whichever sources use it
       for (std::size_t si = 0; si < job.sources.size(); ++si) {
-        seen[si] = job.sources[si].truth() ? frame : reader.loadFrame(scene, rec, job.sources[si]);
+        const io::FrameSource& src = job.sources[si];
+        seen[si] = frame;
+        if (src.depth == io::FrameSource::Depth::kStereo) {
+          if (stereo_depth.empty()) stereo_depth = reader.loadStereoDepth(scene, rec);
+          seen[si].depth_m = stereo_depth;
+        }
+        seen[si].T_W_C = reader.pose(scene, rec, src);
       }
       if (stereo_source) {
-        result.stereo_error.add(frame.depth_m, reader.loadStereoDepth(scene, rec), reader.loadSemantic(scene, rec), frame.rgb, result.rig,
-                                camera);
+        result.stereo_error.add(frame.depth_m, stereo_depth, reader.loadSemantic(scene, rec), frame.rgb, result.rig, camera);
       }
       cv::Mat judged;
       const cv::Mat mask = frameMask(truth, frame.depth_m, camera, rec.T_W_C, job.surface_tolerance_m, &judged);
@@ -668,7 +673,7 @@ EvalMetrics readMetrics(const fs::path& path) {
     const nlohmann::json& m = jsonKey(results, name.c_str(), where + " results");
     MethodSummary s;
     s.method = name;
-    s.detector = m.contains("detector") && m.at("detector").is_string() ? m.at("detector").get<std::string>() : detectorOf(name);
+    s.detector = m.contains("detector") && m.at("detector").is_string() ? m.at("detector").get<std::string>() : entryMethod(name);
     if (m.contains("preset") && m.at("preset").is_string()) s.preset = m.at("preset").get<std::string>();
     if (m.contains("condition") && m.at("condition").is_object()) {
       const nlohmann::json& c = m.at("condition");

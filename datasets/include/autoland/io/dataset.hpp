@@ -103,6 +103,8 @@ class DatasetReader {
   // What a detector takes of a frame: the depth and pose the source selects, its RGB when it has one,
   // the intrinsics.
   DetectorFrame loadFrame(const std::string& scene_id, const FrameRecord& frame, const FrameSource& source = {}) const;
+  // The pose the source selects: T_W_C, or T_W_C_est (IoError naming the frame when it has none).
+  Eigen::Isometry3d pose(const std::string& scene_id, const FrameRecord& frame, const FrameSource& source) const;
   // One line (IoError) when the dataset cannot give what the source selects: `--depth stereo` on a
   // dataset without stereo depth, `--pose estimated` on one without estimates.
   void checkSource(const FrameSource& source) const;

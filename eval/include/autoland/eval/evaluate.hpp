@@ -42,6 +42,9 @@ struct EvalJob {
   void validate() const;              // throws std::invalid_argument naming the member
 };
 
+// The registered method of an entry or a result label: "mittal:real@stereo" -> "mittal".
+std::string entryMethod(const std::string& label);
+
 // The condition label of a source: "" for truth depth and pose, else "stereo", "est", "stereo+est".
 std::string conditionLabel(const io::FrameSource& source);
 
