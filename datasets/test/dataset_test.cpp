@@ -194,6 +194,13 @@ TEST(Dataset, VersionOneAndTwoWrittenByHand) {
   const DetectorFrame f = r.loadFrame("s", frames[0], FrameSource::parse("stereo", "estimated"));
   EXPECT_FLOAT_EQ(f.depth_m.at<float>(1, 2), 10.5f);
   EXPECT_TRUE(f.T_W_C.translation().isApprox(Eigen::Vector3d(0.5, -0.25, 21.0)));
+  // A stereo depth file cut short or of the wrong size is named, not decoded.
+  const std::string good = readTextFile(root / "s" / "depth_stereo" / "a.exr");
+  writeFileAtomic(root / "s" / "depth_stereo" / "a.exr", good.substr(0, good.size() / 2));
+  expectIoError([&] { r.loadStereoDepth("s", frames[0]); }, "depth_stereo/a.exr");
+  ASSERT_TRUE(cv::imwrite((root / "s" / "depth_stereo" / "a.exr").string(), cv::Mat(2, 4, CV_32FC1, cv::Scalar(1.0f))));
+  expectIoError([&] { r.loadStereoDepth("s", frames[0]); }, "4x2, the intrinsics say 4x3");
+  writeFileAtomic(root / "s" / "depth_stereo" / "a.exr", good);
   const DetectorFrame t = r.loadFrame("s", frames[0]);
   EXPECT_FLOAT_EQ(t.depth_m.at<float>(1, 2), 10.0f);
   EXPECT_TRUE(t.T_W_C.translation().isApprox(Eigen::Vector3d(0.0, 0.0, 20.0)));
