@@ -10,6 +10,7 @@ autoland_add_library(io SOURCES
   src/io/hash.cpp
   src/io/params_file.cpp
   src/io/pictures.cpp
+  src/io/shard.cpp
   src/io/sites_json.cpp
   src/io/verify.cpp
 )

@@ -1,11 +1,13 @@
 # eval/: ground truth from the scenes' exact geometry, metrics, the batch evaluation with its report, and
 # the regression check on scored sites (autoland::eval).
 find_package(TBB REQUIRED)
-autoland_add_library(eval SOURCES src/eval/truth.cpp src/eval/metrics.cpp src/eval/evaluate.cpp src/eval/report.cpp
+autoland_add_library(eval SOURCES src/eval/truth.cpp src/eval/truth_cache.cpp src/eval/metrics.cpp src/eval/evaluate.cpp
+                     src/eval/shard.cpp src/eval/report.cpp
                      src/eval/regress.cpp)
 target_link_libraries(autoland_eval PUBLIC autoland::scenes autoland::io autoland::sensor
                       PRIVATE autoland::datasets autoland::detectors autoland::json TBB::tbb)
 if(AUTOLAND_BUILD_TESTS)
   autoland_add_test(NAME eval_test SOURCES test/truth_test.cpp test/metrics_test.cpp test/evaluate_test.cpp
+                    test/shard_test.cpp
                     LIBS autoland::eval autoland::datasets autoland::detectors autoland::json)
 endif()

@@ -121,9 +121,18 @@ TEST(Evaluate, FlatRoofSceneEndToEnd) {
     EXPECT_THROW(readMetrics(job.out / "newer.json"), IoError);
     EXPECT_THROW(readMetrics(job.out / "truth" / "flat" / "truth.json"), IoError);  // a foreign format
   }
-  // A second run into the same directory replaces the first's files.
+  // A second run of another evaluation into the same directory is refused, naming what differs; with
+  // restart it replaces the first's files.
   job.methods = {"mittal"};
   job.examples = 0;
+  try {
+    runEval(job);
+    ADD_FAILURE() << "records of another evaluation were taken for this one's";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("differs in"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("methods"), std::string::npos) << e.what();
+  }
+  job.restart = true;
   const EvalResult again = runEval(job);
   EXPECT_EQ(again.frames.size(), 8u);
   std::ifstream csv2(job.out / "frames.csv");
@@ -251,6 +260,7 @@ TEST(Evaluate, HolesInTheDepthAndACutFile) {
   const auto first = reader.frames("flat").front();
   const fs::path depth = dir / "holes" / "flat" / first.files.at("depth").path;
   fs::resize_file(depth, fs::file_size(depth) / 2);
+  job.restart = true;  // a resume would not read the frames it has recorded
   try {
     runEval(job);
     FAIL() << "a cut depth file was read";

@@ -28,7 +28,10 @@ struct EvalOptions {
   std::string model;
   std::vector<std::string> params;   // METHOD=PARAMS.json
   std::string depth = "truth", pose = "truth";
+  std::string shard, truth_cache;
 };
+
+void printSummaries(const eval::EvalResult& r);
 
 int runEval(EvalOptions& o) {
   if (o.dataset.empty() || o.out.empty()) throw std::invalid_argument("--dataset and --out are required (see --help)");
@@ -69,14 +72,45 @@ int runEval(EvalOptions& o) {
     last = stage;
     showProgress("[eval] %s %d/%d", stage.c_str(), i + 1, n);
   };
+  job.truth_cache = o.truth_cache;
+  if (!o.shard.empty()) {
+    job.shard = io::ShardSpec::parse(o.shard);
+    const auto s = eval::runEvalShard(job, progress);
+    endProgress();
+    std::cout << "shard " << job.shard.k << "/" << job.shard.n << ": " << s.frames << " frames (" << s.skipped << " recorded before), "
+              << s.records << " records written, " << s.truth_computed << " ground truth(s) computed -> " << s.dir.string()
+              << "\nwhen every shard is done: autoland eval merge " << job.out.string() << "\n";
+    return 0;
+  }
   const auto r = eval::runEval(job, progress);
   endProgress();
+  printSummaries(r);
+  return 0;
+}
+
+struct MergeCliOptions {
+  std::string dir;
+};
+
+int runMerge(const MergeCliOptions& o) {
+  std::string last;
+  auto progress = [&](const std::string& stage, int i, int n) {
+    if (stage != last) endProgress();
+    last = stage;
+    showProgress("[eval merge] %s %d/%d", stage.c_str(), i + 1, n);
+  };
+  const auto r = eval::mergeEval(o.dir, {}, progress);
+  endProgress();
+  printSummaries(r);
+  return 0;
+}
+
+void printSummaries(const eval::EvalResult& r) {
   for (const auto& s : r.summaries) {
     std::printf("%-22s %4d frames  top-1 safe %.3f [%.3f, %.3f]  top-5 %.3f  top-1 cluster %.3f  AP %.3f  %.2f ms/frame\n",
                 s.method.c_str(), s.frames, s.top1.value, s.top1.lo, s.top1.hi, s.top5.value, s.seq_top1.value, s.ap.value, s.ms_median);
   }
   std::cout << "report: " << r.report.string() << "\n";
-  return 0;
 }
 
 struct RegressOptions {
@@ -163,7 +197,15 @@ void addEval(CLI::App& app, Commands& out) {
   eval->add_option("--uav-radius", eo->job.truth.uav_radius_m, "UAV radius R of the ground truth")->capture_default_str();
   eval->add_option("--max-slope", eo->job.truth.max_slope_deg, "Steepest landable plane of the ground truth (deg)")->capture_default_str();
   eval->add_option("--roughness", eo->job.truth.roughness_m, "Roughness limit of the ground truth (m)")->capture_default_str();
+  eval->add_option("--shard", eo->shard, "K/N: evaluate the frames i with i mod N = K-1 into OUT/shards (then: eval merge OUT)");
+  eval->add_flag("--restart", eo->job.restart, "Discard the earlier records in OUT (of this shard) and start over");
+  eval->add_option("--truth-cache", eo->truth_cache, "Ground-truth cache shared by shards and runs (default: OUT/truth-cache)");
   out.push_back({eval, "eval", [eo] { return runEval(*eo); }});
+
+  auto mo = std::make_shared<MergeCliOptions>();
+  CLI::App* merge = eval->add_subcommand("merge", "Join the shards of an evaluation (eval --shard K/N) into its metrics and report");
+  merge->add_option("dir", mo->dir, "The --out of the shards")->required();
+  out.push_back({merge, "eval merge", [mo] { return runMerge(*mo); }});
 
   auto ro = std::make_shared<RegressOptions>();
   CLI::App* regress = eval->add_subcommand("regress", "Compare sites.json files with a golden file of scored sites");

@@ -46,26 +46,6 @@ Sweep Sweep::byName(const std::string& name) {
   throw std::invalid_argument("unknown sweep '" + name + "' (expected paper or quick)");
 }
 
-ShardSpec ShardSpec::parse(const std::string& text) {
-  const auto slash = text.find('/');
-  auto bad = [&]() { return std::invalid_argument("--shard wants K/N with 1 <= K <= N, got '" + text + "'"); };
-  if (slash == std::string::npos) throw bad();
-  ShardSpec s;
-  try {
-    std::size_t used_k = 0, used_n = 0;
-    const std::string ks = text.substr(0, slash), ns = text.substr(slash + 1);
-    s.k = std::stoi(ks, &used_k);
-    s.n = std::stoi(ns, &used_n);
-    if (used_k != ks.size() || used_n != ns.size()) throw bad();
-  } catch (const std::invalid_argument&) {
-    throw bad();
-  } catch (const std::out_of_range&) {
-    throw bad();
-  }
-  if (s.n < 1 || s.n > 1000000 || s.k < 1 || s.k > s.n) throw bad();
-  return s;
-}
-
 Placement planViews(const EmbreeRenderer& renderer, const scenes::Scene& scene, const Sweep& sweep, int positions,
                     std::uint64_t seed, double clearance_m, double margin_m) {
   if (positions < 1 || positions > 100000) throw std::invalid_argument("positions must be 1 to 100000");

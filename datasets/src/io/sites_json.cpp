@@ -86,7 +86,7 @@ void SequenceSites::add(const std::string& frame_id, std::vector<Candidate> cand
 }
 
 const SitesDocument& SequenceSites::finish(const std::optional<Eigen::Vector3d>& remote_station_W) {
-  doc_.params = detector_->params();
+  doc_.params = reported_params_ ? *reported_params_ : detector_->params();
   doc_.min_safe_score = detector_->minSafeScore();
   doc_.sites = &sites_;
   doc_.clusters = sites_.clusters();

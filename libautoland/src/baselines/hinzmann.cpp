@@ -5,6 +5,7 @@
 #include <autoland/core/nms.hpp>
 
 #include "factory.hpp"
+#include "hinzmann_approach.hpp"
 #include <autoland/core/classes.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -16,6 +17,8 @@
 #include <limits>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace autoland::baselines {
 
@@ -267,7 +270,8 @@ ParamList HinzmannDetector::params() const {
   return p;
 }
 
-namespace {
+// ---------------------------------------------------------------- approach obstacles
+namespace detail {
 
 double pointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
@@ -276,7 +280,133 @@ double pointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, 
   return (a + t * ab - p).norm();
 }
 
+double obstacleHazard(double clearance, double reff, double d_c_m) {
+  return clearance < reff ? 1.0 : std::max(0.0, 1.0 - (clearance - reff) / d_c_m);
+}
+
+double obstacleCutoff(double reff, double d_c_m) {
+  // reff + d_c rounds either way, and h_o may then be a few 1e-16 above 0 there: step up to where it is 0
+  // exactly. h_o never rises with the clearance, so it is 0 from here on.
+  double cutoff = reff + d_c_m;
+  while (obstacleHazard(cutoff, reff, d_c_m) > 0.0) cutoff = std::nextafter(cutoff, std::numeric_limits<double>::infinity());
+  return cutoff;
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kLeafPoints = 8;
+
+// One sample's distance to the approach when it is an obstacle, else infinity: the brute force's tests and
+// distances, expression for expression, so that a point gives the index the double it gave the loop.
+inline double obstacleDistance(const Eigen::Vector3d& q, const ApproachQuery& a) {
+  if (std::hypot(q.x() - a.site.x(), q.y() - a.site.y()) <= a.reff) return kInf;
+  if ((q - a.mean).dot(a.n) <= a.obstacle_above_m) return kInf;
+  return std::min(pointSegmentDistance(q, a.uav, a.above), pointSegmentDistance(q, a.above, a.site));
+}
+
+// Whether the segment a + t d, t in [0, 1], meets the box [lo - r, hi + r] (slab clipping). Every point
+// within r of the segment lies in such a box around it, so a box the segment misses holds none.
+bool segmentMeetsBox(const Eigen::Vector3d& a, const Eigen::Vector3d& d, const Eigen::Vector3d& lo,
+                     const Eigen::Vector3d& hi, double r) {
+  double t0 = 0.0, t1 = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    const double from = lo[i] - r - a[i], to = hi[i] + r - a[i];
+    if (d[i] == 0.0) {
+      if (from > 0.0 || to < 0.0) return false;
+      continue;
+    }
+    double ta = from / d[i], tb = to / d[i];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+double approachClearanceBruteForce(const std::vector<Eigen::Vector3d>& samples, const ApproachQuery& a) {
+  double clearance = kInf;
+  for (const auto& q : samples) {
+    if (std::hypot(q.x() - a.site.x(), q.y() - a.site.y()) <= a.reff) continue;
+    if ((q - a.mean).dot(a.n) <= a.obstacle_above_m) continue;
+    clearance = std::min(clearance, std::min(pointSegmentDistance(q, a.uav, a.above), pointSegmentDistance(q, a.above, a.site)));
+  }
+  return clearance;
+}
+
+ApproachObstacleIndex::ApproachObstacleIndex(std::vector<Eigen::Vector3d> samples) : points_(std::move(samples)) {
+  if (points_.empty()) return;
+  nodes_.reserve(4 * points_.size() / kLeafPoints + 1);
+  nodes_.emplace_back();
+  nodes_[0].end = static_cast<int>(points_.size());
+  split(0);
+  scale_ = std::max(nodes_[0].lo.cwiseAbs().maxCoeff(), nodes_[0].hi.cwiseAbs().maxCoeff());
+}
+
+void ApproachObstacleIndex::split(int node) {
+  const int begin = nodes_[node].begin, end = nodes_[node].end;
+  Eigen::Vector3d lo = points_[begin], hi = points_[begin];
+  for (int i = begin + 1; i < end; ++i) {
+    lo = lo.cwiseMin(points_[i]);
+    hi = hi.cwiseMax(points_[i]);
+  }
+  nodes_[node].lo = lo;
+  nodes_[node].hi = hi;
+  if (end - begin <= kLeafPoints) return;
+  // Median split across the widest extent: tight boxes are what the plane and the segments prune by.
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  const int mid = begin + (end - begin) / 2;
+  std::nth_element(points_.begin() + begin, points_.begin() + mid, points_.begin() + end,
+                   [axis](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a[axis] < b[axis]; });
+  const int left = static_cast<int>(nodes_.size());
+  nodes_.resize(nodes_.size() + 2);
+  nodes_[node].left = left;
+  nodes_[left].begin = begin;
+  nodes_[left].end = mid;
+  nodes_[left + 1].begin = mid;
+  nodes_[left + 1].end = end;
+  split(left);
+  split(left + 1);
+}
+
+double ApproachObstacleIndex::clearance(const ApproachQuery& q, double cutoff) const {
+  double best = kInf;
+  if (nodes_.empty()) return best;
+  // The pruning tests round differently from obstacleDistance; a micrometre (and 1e-9 of the coordinates'
+  // size) of slack keeps every node that could hold a point computing below the cutoff or the best so far,
+  // or above the plane.
+  const double scale = std::max({scale_, q.uav.cwiseAbs().maxCoeff(), q.mean.cwiseAbs().maxCoeff()});
+  const double slack = 1e-6 + 1e-9 * (scale + cutoff);
+  const Eigen::Vector3d leg1 = q.above - q.uav, leg2 = q.site - q.above;
+  int stack[64];  // a median split keeps the depth under 32: at most depth + 1 entries wait here
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& nd = nodes_[stack[--top]];
+    // No point of the box rises more than obstacle_above_m above the plane: none is an obstacle.
+    double rise = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      rise += std::max(q.n[i] * (nd.lo[i] - q.mean[i]), q.n[i] * (nd.hi[i] - q.mean[i]));
+    }
+    if (rise + slack <= q.obstacle_above_m) continue;
+    // Points farther than this from both legs can lower neither h_o nor the minimum.
+    const double r = std::min(cutoff, best) + slack;
+    if (!segmentMeetsBox(q.uav, leg1, nd.lo, nd.hi, r) && !segmentMeetsBox(q.above, leg2, nd.lo, nd.hi, r)) continue;
+    if (nd.left < 0) {
+      for (int i = nd.begin; i < nd.end; ++i) best = std::min(best, obstacleDistance(points_[i], q));
+    } else {
+      stack[top++] = nd.left;
+      stack[top++] = nd.left + 1;
+    }
+  }
+  return best;
+}
+
+}  // namespace detail
 
 DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
   const PinholeCamera& cam = frame.camera;
@@ -323,6 +453,10 @@ DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
     }
   }
   const Eigen::Vector3d uav = frame.T_W_C.translation();
+  // Only obstacles within the cutoff of the approach can give h_o > 0: a k-d tree finds those instead of
+  // every centre trying every sample.
+  const detail::ApproachObstacleIndex obstacles(std::move(samples));
+  const double cutoff = detail::obstacleCutoff(reff, p.d_c_m);
   std::vector<Candidate> scored;
   map_ = cv::Mat::zeros(clean.size(), CV_32FC1);
   const int stride = p.stride_px;
@@ -339,7 +473,7 @@ DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
         for (int u = std::max(0, uc - win); u <= std::min(cam.width - 1, uc + win); ++u) {
           if (!valid.at<unsigned char>(v, u)) continue;
           const cv::Vec3d q = pw.at<cv::Vec3d>(v, u);
-          if (std::hypot(q[0] - centre.x(), q[1] - centre.y()) <= reff) pts.emplace_back(q[0], q[1], q[2]);
+          if (detail::hypotAtMost(q[0] - centre.x(), q[1] - centre.y(), reff)) pts.emplace_back(q[0], q[1], q[2]);
         }
       }
       if (pts.size() < 10) continue;
@@ -360,13 +494,8 @@ DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
       if (h_s >= 1.0 || h_r >= 1.0) continue;
       // 6. The approach: straight to h_a above the site, then down; obstacles are points above the plane.
       const Eigen::Vector3d site = centre, above = centre + Eigen::Vector3d(0, 0, p.approach_height_m);
-      double clearance = std::numeric_limits<double>::infinity();
-      for (const auto& q : samples) {
-        if (std::hypot(q.x() - site.x(), q.y() - site.y()) <= reff) continue;
-        if ((q - mean).dot(n) <= p.obstacle_above_m) continue;
-        clearance = std::min(clearance, std::min(pointSegmentDistance(q, uav, above), pointSegmentDistance(q, above, site)));
-      }
-      const double h_o = clearance < reff ? 1.0 : std::max(0.0, 1.0 - (clearance - reff) / p.d_c_m);
+      const detail::ApproachQuery approach{uav, above, site, mean, n, reff, p.obstacle_above_m};
+      const double h_o = detail::obstacleHazard(obstacles.clearance(approach, cutoff), reff, p.d_c_m);
       if (h_o >= 1.0) continue;
       const double J = p.w_s * h_s + p.w_r * h_r + p.w_o * h_o;
       Candidate c;

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <stdexcept>
 #include <cstdio>
 #include <limits>
 
@@ -15,6 +16,13 @@ void LogHistogram::add(double v) {
   if (b > kBins + 1) b = kBins + 1;
   ++bins_[b];
   ++n_;
+}
+
+void LogHistogram::addBins(const Bins& counts) {
+  for (std::size_t b = 0; b < counts.size(); ++b) {
+    bins_[b] += counts[b];
+    n_ += counts[b];
+  }
 }
 
 double LogHistogram::quantile(double q) const {
@@ -37,6 +45,13 @@ void ErrorHistogram::add(double e) {
   b = std::max(0, std::min(kBins - 1, b));
   ++bins_[b];
   ++n_;
+}
+
+void ErrorHistogram::addBins(const Bins& counts) {
+  for (std::size_t b = 0; b < counts.size(); ++b) {
+    bins_[b] += counts[b];
+    n_ += counts[b];
+  }
 }
 
 double ErrorHistogram::robustSigma() const {
@@ -68,6 +83,31 @@ double ErrorHistogram::share(double lo, double hi) const {
     if (centre >= lo && centre < hi) in += bins_[b];
   }
   return static_cast<double>(in) / static_cast<double>(n_);
+}
+
+StereoErrorStats& StereoErrorStats::operator+=(const StereoErrorStats& o) {
+  if (o.bins.size() != bins.size()) throw std::invalid_argument("StereoErrorStats: range bins differ");
+  for (std::size_t i = 0; i < bins.size(); ++i) {
+    if (o.bins[i].lo_m != bins[i].lo_m) throw std::invalid_argument("StereoErrorStats: range bins differ");
+    bins[i].truth += o.bins[i].truth;
+    bins[i].measured += o.bins[i].measured;
+    bins[i].abs_dz.addBins(o.bins[i].abs_dz.bins());
+    bins[i].dd.addBins(o.bins[i].dd.bins());
+  }
+  const auto sum = [](auto& a, const auto& b) {
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] += b[i];
+  };
+  sum(class_truth, o.class_truth);
+  sum(class_measured, o.class_measured);
+  sum(texture_truth, o.texture_truth);
+  sum(texture_measured, o.texture_measured);
+  sum(texture_off, o.texture_off);
+  sum(texture_judged, o.texture_judged);
+  for (std::size_t i = 0; i < class_dd.size(); ++i) class_dd[i].addBins(o.class_dd[i].bins());
+  for (std::size_t i = 0; i < texture_dd.size(); ++i) texture_dd[i].addBins(o.texture_dd[i].bins());
+  dd_all.addBins(o.dd_all.bins());
+  frames += o.frames;
+  return *this;
 }
 
 StereoErrorStats::StereoErrorStats() {

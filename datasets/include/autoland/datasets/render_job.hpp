@@ -3,6 +3,7 @@
 #pragma once
 
 #include <autoland/core/camera.hpp>
+#include <autoland/io/shard.hpp>
 #include <autoland/sensor/pose_drift.hpp>
 #include <autoland/sensor/stereo.hpp>
 
@@ -35,15 +36,7 @@ struct Sweep {
   std::size_t viewsPerPosition() const { return heights_m.size() * tilts_deg.size() * pans_deg.size(); }
 };
 
-// --shard K/N, 1 <= K <= N: the K-th of N disjoint slices (view i belongs to shard i mod N + 1).
-struct ShardSpec {
-  int k = 1;
-  int n = 1;
-  static ShardSpec parse(const std::string& text);  // throws std::invalid_argument on "5/4", "0/2", "x"
-  bool owns(std::size_t index) const { return static_cast<int>(index % static_cast<std::size_t>(n)) == k - 1; }
-  bool whole() const { return n == 1; }
-  std::string tag() const { return "shard-" + std::to_string(k) + "-of-" + std::to_string(n); }
-};
+using io::ShardSpec;  // --shard K/N (autoland/io/shard.hpp)
 
 struct ViewPlan {
   int position = 0;

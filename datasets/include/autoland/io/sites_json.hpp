@@ -55,9 +55,13 @@ class SequenceSites {
   // object's site list.
   const SitesDocument& finish(const std::optional<Eigen::Vector3d>& remote_station_W = std::nullopt);
   const SiteList& sites() const { return sites_; }
+  // The detector's parameters after the sequence as another instance reported them (a merged evaluation,
+  // whose detectors never ran): finish() writes these instead of asking the detector.
+  void setReportedParams(ParamList params) { reported_params_ = std::move(params); }
 
  private:
   const Detector* detector_;
+  std::optional<ParamList> reported_params_;
   SiteList sites_;
   SitesDocument doc_;
 };

@@ -7,6 +7,7 @@
 #include <autoland/eval/metrics.hpp>
 #include <autoland/eval/truth.hpp>
 #include <autoland/io/dataset.hpp>
+#include <autoland/io/shard.hpp>
 #include <autoland/sensor/stereo_error.hpp>
 
 #include <filesystem>
@@ -39,6 +40,12 @@ struct EvalJob {
   std::uint64_t seed = 1;             // bootstrap seed
   double level = 0.95;                // interval level
   int examples = 3;                   // example frames in the report
+  // --shard K/N: this process evaluates its part of the frames (runEvalShard) and `eval merge` joins the
+  // shards. Frame i (in scene order, then file order) is shard i mod N + 1's; a detector that keeps
+  // sequence state (Detector::keepsSequenceState) sees whole scenes, scene s going to shard s mod N + 1.
+  io::ShardSpec shard;
+  bool restart = false;               // discard the shard's earlier records and start it over
+  std::filesystem::path truth_cache;  // ground-truth cache (cachedLandability); empty: <out>/truth-cache
   void validate() const;              // throws std::invalid_argument naming the member
 };
 
@@ -134,6 +141,34 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
                                      const std::vector<SequenceMetrics>& sequences, int resamples, std::uint64_t seed,
                                      double level);
 
+// One shard's detection pass: per-frame records in <out>/shards/shard-K-of-N/records.jsonl, one line per
+// frame and entry (and one per frame of its own with the frame's share of the stereo statistics), a
+// frame's lines appended together and flushed once complete; its example pictures beside them; shard.json
+// describes the evaluation and says when the shard is complete. A re-run resumes: frames whose records
+// are complete are skipped, a torn or incomplete last group is cut off and redone. Records of another
+// evaluation (other methods, parameters, truth or dataset) are refused, naming what differs; job.restart
+// discards them. The ground truth comes from the shared cache (cachedLandability).
+struct ShardSummary {
+  std::filesystem::path dir;
+  std::size_t frames = 0;     // frames this shard has work on
+  std::size_t skipped = 0;    // of them, complete before this run
+  std::size_t records = 0;    // record lines written by this run
+  int truth_computed = 0;     // scenes whose ground truth this run computed (the others came from the cache)
+};
+ShardSummary runEvalShard(const EvalJob& job, const EvalProgress& progress = {});
+
+// `eval merge`: joins the complete shards under <out>/shards (or the ones listed) into the result and its
+// files, exactly as a one-process evaluation of the same frames writes them (the same metrics, the same
+// bootstrap from the same seed). Records are read as a stream, scene by scene: what stays in memory is
+// one row of metrics per frame and entry (EvalResult::frames), and one scene's candidates at a time. IoError with one line on a
+// missing or incomplete shard, shards of different evaluations (naming what differs), a record in two
+// shards or a record missing.
+struct MergeOptions {
+  std::vector<std::filesystem::path> shards;  // empty: every shard directory under <out>/shards
+};
+EvalResult mergeEval(const std::filesystem::path& out, const MergeOptions& options = {}, const EvalProgress& progress = {});
+
+// The one-process evaluation: runEvalShard as shard 1/1, then mergeEval of it; a killed run resumes.
 // Throws IoError (files) or std::invalid_argument (methods, parameters) with a one-line message; every
 // detector is built and every scene's mesh found before anything is written.
 EvalResult runEval(const EvalJob& job, const EvalProgress& progress = {});

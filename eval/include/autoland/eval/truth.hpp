@@ -74,4 +74,19 @@ void writeLandability(const LandabilityMap& map, const std::filesystem::path& di
 // The map writeLandability() wrote (truth.json's format and version checked; IoError naming the file).
 LandabilityMap readLandability(const std::filesystem::path& dir);
 
+// A scene's ground truth computed once and shared: kept in <cache_dir>/<key> with the key made of the mesh
+// file's SHA-256 and the parameters, so that every shard of an evaluation (and every later evaluation of
+// the same scene) reads the same map. Shards that start together take a lock on <key>.lock: one computes,
+// the others wait, then read; the map appears by one rename of a finished directory, never half written.
+// The map returned is the one read back from the cache, whoever computed it.
+struct CachedTruth {
+  LandabilityMap map;
+  std::string key;
+  std::filesystem::path dir;
+  bool computed = false;  // this call computed the map (false: it was in the cache)
+};
+std::string truthCacheKey(const std::filesystem::path& scene_ply, const TruthParams& params);
+CachedTruth cachedLandability(const std::filesystem::path& scene_ply, const TruthParams& params,
+                              const std::filesystem::path& cache_dir);
+
 }  // namespace autoland::eval

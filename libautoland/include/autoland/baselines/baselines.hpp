@@ -89,6 +89,7 @@ class ForsterDetector final : public Detector {
   ParamList params() const override;
   DetectorOutput process(const DetectorFrame& frame) override;  // update() then query()
   void reset() override;
+  bool keepsSequenceState() const override { return true; }  // the elevation map over the frames
   double uavRadius() const override { return params_.common.uav_radius_m; }
   double minSafeScore() const override { return params_.common.min_safe_score; }
 

@@ -57,6 +57,9 @@ class Detector {
   virtual ParamList params() const = 0;         // every parameter, for sites.json
   virtual DetectorOutput process(const DetectorFrame& frame) = 0;
   virtual void reset() {}                        // forget the sequence state
+  // True when a frame's output depends on the frames before it (a map built over the sequence): such a
+  // detector must see every frame of a sequence in order (a sharded evaluation keeps its sequences whole).
+  virtual bool keepsSequenceState() const { return false; }
   virtual SiteListParams siteListParams() const { return SiteListParams(); }
   virtual double uavRadius() const = 0;          // metres, for drawing footprints
   // The lowest score of a site that the method calls safe: its decision threshold, or the method's own

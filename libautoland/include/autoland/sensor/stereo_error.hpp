@@ -21,10 +21,14 @@ class LogHistogram {
   void add(double v);
   double quantile(double q) const;  // NaN when empty
   std::uint64_t count() const { return n_; }
+  static constexpr int kBins = 400;  // 1e-5 .. 1e3, 50 per decade, plus one bin below and one above
+  using Bins = std::array<std::uint64_t, kBins + 2>;
+  const Bins& bins() const { return bins_; }
+  // Adds counts bin by bin: another histogram (a merge of shards) or one read back from a file.
+  void addBins(const Bins& counts);
 
  private:
-  static constexpr int kBins = 400;  // 1e-5 .. 1e3, 50 per decade
-  std::array<std::uint64_t, kBins + 2> bins_{};
+  Bins bins_{};
   std::uint64_t n_ = 0;
 };
 
@@ -37,10 +41,12 @@ class ErrorHistogram {
   double robustSigma() const;  // 1.4826 x the median absolute error; NaN when empty
   double share(double lo, double hi) const;  // of the samples in [lo, hi)
   std::uint64_t count() const { return n_; }
-  const std::array<std::uint64_t, kBins>& bins() const { return bins_; }
+  using Bins = std::array<std::uint64_t, kBins>;
+  const Bins& bins() const { return bins_; }
+  void addBins(const Bins& counts);  // as LogHistogram::addBins
 
  private:
-  std::array<std::uint64_t, kBins> bins_{};
+  Bins bins_{};
   std::uint64_t n_ = 0;
 };
 
@@ -70,6 +76,8 @@ struct StereoErrorStats {
   // are left out of the disparity errors (they hold the mixed depths), not out of the shares.
   void add(const cv::Mat& depth_true_m, const cv::Mat& depth_stereo_m, const cv::Mat& semantic, const cv::Mat& rgb,
            const StereoRig& rig, const PinholeCamera& camera, int block_size = 5, int band_px = 32);
+  // Adds another's counts (the same bins): statistics of disjoint frame sets merge exactly.
+  StereoErrorStats& operator+=(const StereoErrorStats& other);
   std::string table() const;  // a text table, one line per range bin
 };
 
