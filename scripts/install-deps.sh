@@ -27,6 +27,7 @@ full_packages=(
 test_packages=(
   "${full_packages[@]}"
   chromium fonts-dejavu-core   # the evaluation report opened headless by its test
+  jq                           # metrics.json of sharded and one-process evaluations compared by the tests
 )
 
 packages=("${full_packages[@]}")

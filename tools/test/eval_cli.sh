@@ -60,7 +60,7 @@ fi
 
 # A killed run never leaves a report that is not its own: the earlier one is gone or the new one is whole.
 "$bin" eval --dataset "$work/data" --methods mittal,park,forster,hinzmann --model "$work/model.yml" --resamples 200 \
-  --out "$work/report" >/dev/null 2>&1 &
+  --restart --out "$work/report" >/dev/null 2>&1 &
 pid=$!
 sleep 1
 kill -9 "$pid" 2>/dev/null
@@ -70,8 +70,33 @@ if [[ ! -e "$work/report/report.html" ]] || grep -q '</html>' "$work/report/repo
 else
   fail "killed run left a partial report"
 fi
-"$bin" eval --dataset "$work/data" --methods mittal --resamples 50 --out "$work/report" >/dev/null 2>&1 \
-  && grep -q '</html>' "$work/report/report.html" && pass "a run after the killed one completes" || fail "rerun after kill"
+"$bin" eval --dataset "$work/data" --methods mittal,park,forster,hinzmann --model "$work/model.yml" --resamples 200 \
+  --out "$work/report" >"$work/resume.txt" 2>&1 && grep -q '</html>' "$work/report/report.html" \
+  && pass "the killed run resumes to a whole report" || fail "resume after kill"
+one_line_error "another evaluation into the same directory" "$bin" eval --dataset "$work/data" --methods mittal --resamples 50 --out "$work/report"
+grep -q "differs in" "$work/err.txt" || fail "the refusal does not say what differs"
+"$bin" eval --dataset "$work/data" --methods mittal --resamples 50 --restart --out "$work/report" >/dev/null 2>&1 \
+  && grep -q '</html>' "$work/report/report.html" && pass "--restart starts the directory over" || fail "--restart"
+
+# Sharded: three shards and the merge give the one-process metrics (run times aside) and sites.
+"$bin" eval --dataset "$work/data" --methods mittal,forster --resamples 100 --out "$work/one" >/dev/null 2>&1 || fail "one-process eval"
+for k in 1 2 3; do
+  "$bin" eval --dataset "$work/data" --methods mittal,forster --resamples 100 --shard "$k/3" --out "$work/sharded" >"$work/shard$k.txt" 2>&1 \
+    || { fail "shard $k/3"; cat "$work/shard$k.txt"; }
+done
+one_line_error "merge with a shard missing" "$bin" eval merge "$work/none"
+mv "$work/sharded/shards/shard-3-of-3" "$work/shard3.away"
+one_line_error "merge with a shard missing" "$bin" eval merge "$work/sharded"
+grep -q "shard 3 of 3 is missing" "$work/err.txt" || fail "the missing shard is not named"
+mv "$work/shard3.away" "$work/sharded/shards/shard-3-of-3"
+"$bin" eval merge "$work/sharded" >/dev/null 2>&1 || fail "eval merge"
+strip='del(.results[].runtime)'
+if [[ $(jq -S "$strip" "$work/one/metrics.json") == "$(jq -S "$strip" "$work/sharded/metrics.json")" ]] \
+  && diff -r "$work/one/sites" "$work/sharded/sites" >/dev/null; then
+  pass "3 shards merged equal the one-process metrics.json and sites"
+else
+  fail "sharded metrics differ"
+fi
 cp -r "$work/data" "$work/cut"
 depth=$(ls "$work/cut/rubble-small/depth/"*.exr | head -n1)
 head -c 1000 "$depth" >"$depth.part" && mv "$depth.part" "$depth"

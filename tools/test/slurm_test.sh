@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# A small dataset rendered as a 4-task Slurm array on a single-node cluster, merged and verified, must be
-# identical (files and hashes) to the same dataset rendered in one process. Every daemon started here is
-# stopped again, also on failure. Usage: slurm_test.sh AUTOLAND WORKDIR REPO
+# On a single-node Slurm cluster: a small dataset rendered as a 4-task array, merged and verified, must be
+# identical (files and hashes) to the same dataset rendered in one process; and its evaluation as a 4-task
+# array with the merge after it must give the one-process metrics.json (run times aside) and sites. Every
+# daemon started here is stopped again, also on failure. Usage: slurm_test.sh AUTOLAND WORKDIR REPO
 set -u
 bin=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 work=$2
@@ -36,4 +37,27 @@ s_merge=$(state "$merge")
 "$bin" dataset verify "$work/array" >/dev/null && pass "verify of the array's dataset" || fail "verify of the array's dataset"
 if diff -r "$work/one" "$work/array" >/dev/null; then pass "array dataset identical to the one-process dataset"; else
   fail "datasets differ"; diff -rq "$work/one" "$work/array" | head; fi
+
+# The evaluation of the one-process dataset, in one process and as a 4-task array.
+methods=mittal,park,forster
+"$bin" eval --dataset "$work/one" --methods $methods --resamples 100 --out "$work/eval-one" >/dev/null 2>&1 || fail "one-process eval"
+ids=$("$repo/scripts/slurm/submit-eval.sh" 4 "$work/one" "$work/eval-array" --methods $methods --resamples 100) || fail "sbatch eval"
+array=${ids% *}
+merge=${ids#* }
+for _ in $(seq 1 900); do
+  [[ -z $(squeue -h -j "$array,$merge" 2>/dev/null) ]] && break
+  sleep 0.2
+done
+s_array=$(state "$array")
+s_merge=$(state "$merge")
+[[ $s_array == "JobState=COMPLETED " ]] && pass "eval array job $array: 4 shards completed" || { fail "eval array job: $s_array"; cat "$work"/autoland-eval-*.log; }
+[[ $s_merge == "JobState=COMPLETED " ]] && pass "eval merge job $merge completed" || { fail "eval merge job: $s_merge"; cat "$work"/autoland-eval-merge-*.log; }
+[[ $(ls -d "$work/eval-array/shards/shard-"*-of-4 | wc -l) -eq 4 ]] || fail "the array did not write 4 shards"
+strip='del(.results[].runtime)'
+if [[ -s $work/eval-array/metrics.json && $(jq -S "$strip" "$work/eval-one/metrics.json") == "$(jq -S "$strip" "$work/eval-array/metrics.json")" ]]; then
+  pass "merged metrics.json of the array equals the one-process one"
+else
+  fail "the array's metrics.json differs from the one-process one"
+fi
+diff -r "$work/eval-one/sites" "$work/eval-array/sites" >/dev/null && pass "the array's sites equal the one-process ones" || fail "sites differ"
 finish
