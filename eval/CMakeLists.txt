@@ -11,3 +11,9 @@ if(AUTOLAND_BUILD_TESTS)
                     test/shard_test.cpp
                     LIBS autoland::eval autoland::datasets autoland::detectors autoland::json)
 endif()
+if(AUTOLAND_BUILD_BENCHMARKS)
+  # Not a Google Benchmark: it writes the input whose merge docs/performance.md times (peak memory needs
+  # a process of its own).
+  add_executable(eval_synthetic_shards bench/synthetic_shards.cpp)
+  target_link_libraries(eval_synthetic_shards PRIVATE autoland::eval autoland::json)
+endif()
