@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
                       {"ring_m", 0.3}, {"clearance_m", 0.5}, {"surface_tolerance_m", 0.1}};
   const json evaluation = {{"dataset", "/synthetic"}, {"dataset_sha256", "synthetic"}, {"methods", {"mittal"}},
                            {"configs", {{"mittal", {{"preset", ""}, {"overrides", json::object()}, {"files", json::object()}}}}},
-                           {"sources", {{"truth", "truth"}}}, {"truth", truth}, {"max_frames", 0}, {"examples", 0}, {"scenes", scenes}};
+                           {"sources", json::array({json::array({"truth", "truth"})})}, {"truth", truth}, {"max_frames", 0}, {"examples", 0}, {"scenes", scenes}};
   std::vector<std::ofstream> files;
   for (int k = 1; k <= shards; ++k) {
     const fs::path dir = out / "shards" / ("shard-" + std::to_string(k) + "-of-" + std::to_string(shards));

@@ -5,6 +5,7 @@
 #include <autoland/eval/metrics.hpp>
 #include <autoland/eval/regress.hpp>
 #include <autoland/base/files.hpp>
+#include <autoland/base/rng.hpp>
 
 #include <gtest/gtest.h>
 
@@ -137,6 +138,39 @@ TEST(Bootstrap, MeanAndInterval) {
   EXPECT_EQ(a.lo, b.lo);  // seeded
   EXPECT_EQ(bootstrapMean({NAN}, 10).n, 0);
   EXPECT_THROW(bootstrapMean(v, 0), std::invalid_argument);
+}
+
+// The AP interval summed by multiplicities equals the resampling written out draw by draw (the same
+// stream of indices, the same histograms, the same quantiles), bit for bit.
+TEST(Bootstrap, ApByMultiplicitiesIsTheDrawByDrawResampling) {
+  SplitMix64 gen(5);
+  for (const std::size_t n : {1u, 2u, 37u, 300u}) {
+    std::vector<ScoreHistogram> frames(n);
+    for (auto& h : frames) {
+      for (int b = 0; b < ScoreHistogram::kBins; ++b) {
+        h.positive[b] = gen.next() % 4 == 0 ? gen.next() % 5000 : 0;  // frames without landable pixels too
+        h.negative[b] = gen.next() % 5000;
+      }
+    }
+    const int resamples = 203;  // not a multiple of the group
+    const std::uint64_t seed = 11;
+    SplitMix64 rng(seed);
+    std::vector<double> stats;
+    std::vector<std::size_t> idx(n);
+    for (int r = 0; r < resamples; ++r) {
+      for (auto& i : idx) i = static_cast<std::size_t>(rng.next() % n);
+      ScoreHistogram sum;
+      for (auto i : idx) sum += frames[i];
+      stats.push_back(averagePrecision(sum));
+    }
+    const Interval got = bootstrapAp(frames, resamples, seed, 0.9);
+    EXPECT_EQ(got.lo, quantile(stats, 0.05)) << n;
+    EXPECT_EQ(got.hi, quantile(stats, 0.95)) << n;
+    ScoreHistogram all;
+    for (const auto& h : frames) all += h;
+    EXPECT_EQ(got.value, averagePrecision(all));
+    EXPECT_EQ(got.n, static_cast<int>(n));
+  }
 }
 
 TEST(Summarize, HandMadeFrames) {

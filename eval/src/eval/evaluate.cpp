@@ -9,6 +9,7 @@
 
 #include <autoland/base/json_file.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <tbb/parallel_for.h>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -74,8 +75,10 @@ std::string methodColourHex(const std::string& m) { return infoOrDefault(m).colo
 std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, const std::vector<FrameMetrics>& frames,
                                      const std::vector<SequenceMetrics>& sequences, int resamples, std::uint64_t seed,
                                      double level) {
-  std::vector<MethodSummary> out;
-  for (const std::string& m : methods) {
+  // Each method's summary stands on its own rows and seeds: the methods are summarised in parallel.
+  std::vector<MethodSummary> out(methods.size());
+  tbb::parallel_for(std::size_t(0), methods.size(), [&](std::size_t mi) {
+    const std::string& m = methods[mi];
     MethodSummary s;
     s.method = m;
     std::vector<double> top1, top5, top10, debris, safe_debris, zerr, ms;
@@ -148,8 +151,8 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
     for (auto& [key, v] : height) s.by_height[key] = bootstrapMean(v, resamples, ++k, level);
     for (auto& [key, v] : preset) s.by_preset[key] = bootstrapMean(v, resamples, ++k, level);
     for (auto& [key, v] : preset_debris) s.debris_by_preset[key] = bootstrapMean(v, resamples, ++k, level);
-    out.push_back(std::move(s));
-  }
+    out[mi] = std::move(s);
+  });
   return out;
 }
 

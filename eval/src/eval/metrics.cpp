@@ -2,6 +2,9 @@
 #include <autoland/eval/metrics.hpp>
 #include <autoland/sim/analytic_world.hpp>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -112,7 +115,10 @@ void checkBootstrap(int resamples, double level) {
   if (!(level > 0.0 && level < 1.0)) throw std::invalid_argument("bootstrap: level must be in (0, 1)");
 }
 
-// Percentile interval of resampled statistics; `stat` gets the drawn indices.
+// Percentile interval of resampled statistics; `stat` gets the drawn indices (and is called from several
+// threads at once). Resample b takes draws b n .. (b + 1) n - 1 of one SplitMix64 stream from `seed`:
+// each resample jumps to its part, so they run in parallel and give what one thread drawing them in
+// order gives.
 template <class Stat>
 Interval percentileBootstrap(double value, std::size_t n, int resamples, std::uint64_t seed, double level,
                              Stat stat) {
@@ -120,14 +126,16 @@ Interval percentileBootstrap(double value, std::size_t n, int resamples, std::ui
   out.value = value;
   out.n = static_cast<int>(n);
   if (n == 0) return out;
-  SplitMix64 rng(seed);
-  std::vector<std::size_t> idx(n);
-  std::vector<double> stats;
-  stats.reserve(static_cast<std::size_t>(resamples));
-  for (int b = 0; b < resamples; ++b) {
-    for (auto& i : idx) i = static_cast<std::size_t>(rng.next() % n);
-    stats.push_back(stat(idx));
-  }
+  std::vector<double> stats(static_cast<std::size_t>(resamples));
+  tbb::parallel_for(tbb::blocked_range<int>(0, resamples, 8), [&](const tbb::blocked_range<int>& range) {
+    std::vector<std::size_t> idx(n);
+    for (int b = range.begin(); b < range.end(); ++b) {
+      SplitMix64 rng(seed);
+      rng.discard(static_cast<std::uint64_t>(b) * n);
+      for (auto& i : idx) i = static_cast<std::size_t>(rng.next() % n);
+      stats[static_cast<std::size_t>(b)] = stat(idx);
+    }
+  });
   out.lo = quantile(stats, (1.0 - level) / 2.0);
   out.hi = quantile(stats, 1.0 - (1.0 - level) / 2.0);
   return out;
@@ -158,12 +166,46 @@ Interval bootstrapAp(const std::vector<ScoreHistogram>& frames, int resamples, s
   checkBootstrap(resamples, level);
   ScoreHistogram all;
   for (const auto& f : frames) all += f;
-  return percentileBootstrap(averagePrecision(all), frames.size(), resamples, seed, level,
-                             [&](const std::vector<std::size_t>& idx) {
-                               ScoreHistogram h;
-                               for (auto i : idx) h += frames[i];
-                               return averagePrecision(h);
-                             });
+  Interval out;
+  out.value = averagePrecision(all);
+  out.n = static_cast<int>(frames.size());
+  const std::size_t n = frames.size();
+  if (n == 0) return out;
+  // The draws of percentileBootstrap (resample after resample, n indices each, from one stream), summed
+  // as multiplicities: resample r's histogram is the sum over frames of count(r, i) x frame i. A group of
+  // resamples goes over the frames once, each frame's histogram staying in cache while every resample of
+  // the group takes its share, instead of one random 1.6 kB read per draw. Integer sums: the same
+  // histograms, the same AP, whatever the order.
+  constexpr int kGroup = 16;
+  std::vector<double> stats(static_cast<std::size_t>(resamples));
+  const int groups = (resamples + kGroup - 1) / kGroup;
+  tbb::parallel_for(0, groups, [&](int group) {
+    const int b0 = group * kGroup, g = std::min(kGroup, resamples - b0);
+    std::vector<std::uint32_t> counts(n * kGroup, 0u);  // [frame][resample of the group]
+    SplitMix64 rng(seed);
+    rng.discard(static_cast<std::uint64_t>(b0) * n);  // the group's part of the stream
+    for (int r = 0; r < g; ++r) {
+      for (std::size_t k = 0; k < n; ++k) ++counts[static_cast<std::size_t>(rng.next() % n) * kGroup + r];
+    }
+    std::vector<ScoreHistogram> acc(kGroup);
+    for (std::size_t i = 0; i < n; ++i) {
+      const ScoreHistogram& h = frames[i];
+      const std::uint32_t* w = &counts[i * kGroup];
+      for (int r = 0; r < g; ++r) {
+        if (w[r] == 0) continue;
+        const std::uint64_t m = w[r];
+        for (int j = 0; j < ScoreHistogram::kBins; ++j) {
+          acc[r].positive[j] += m * h.positive[j];
+          acc[r].negative[j] += m * h.negative[j];
+        }
+      }
+    }
+    for (int r = 0; r < g; ++r) stats[static_cast<std::size_t>(b0 + r)] = averagePrecision(acc[r]);
+  });
+  // A resample without any landable pixel has no AP: quantile() leaves it out.
+  out.lo = quantile(stats, (1.0 - level) / 2.0);
+  out.hi = quantile(stats, 1.0 - (1.0 - level) / 2.0);
+  return out;
 }
 
 }  // namespace autoland::eval
