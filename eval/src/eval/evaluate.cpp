@@ -88,7 +88,7 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
     std::vector<std::string> stage_order;
     std::map<double, std::vector<double>> tilt, height;
     std::map<std::string, std::vector<double>> preset, preset_debris;
-    std::vector<ScoreHistogram> hists;
+    std::vector<const ScoreHistogram*> hists;
     for (const FrameMetrics& f : frames) {
       if (f.method != m) continue;
       ++s.frames;
@@ -113,7 +113,7 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
       const std::string pk = f.preset.empty() ? std::string("(none)") : f.preset;
       preset[pk].push_back(f.top1);
       preset_debris[pk].push_back(f.top1_debris);
-      if (f.has_map) hists.push_back(f.histogram);
+      if (f.has_map) hists.push_back(&f.histogram);
     }
     // Every interval gets its own seed derived from the job's, so intervals do not share resamples.
     std::uint64_t k = seed * 1000003ULL;
@@ -138,7 +138,7 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
     if (!hists.empty()) {
       s.ap = bootstrapAp(hists, resamples, ++k, level);
       ScoreHistogram all;
-      for (const auto& h : hists) all += h;
+      for (const auto* h : hists) all += *h;
       s.pr = prCurve(all);
     }
     if (dist_n > 0) s.distance_mean_m = dist_sum / dist_n;

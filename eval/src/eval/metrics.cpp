@@ -163,9 +163,16 @@ Interval bootstrapMean(const std::vector<double>& values, int resamples, std::ui
 }
 
 Interval bootstrapAp(const std::vector<ScoreHistogram>& frames, int resamples, std::uint64_t seed, double level) {
+  std::vector<const ScoreHistogram*> p;
+  p.reserve(frames.size());
+  for (const auto& f : frames) p.push_back(&f);
+  return bootstrapAp(p, resamples, seed, level);
+}
+
+Interval bootstrapAp(const std::vector<const ScoreHistogram*>& frames, int resamples, std::uint64_t seed, double level) {
   checkBootstrap(resamples, level);
   ScoreHistogram all;
-  for (const auto& f : frames) all += f;
+  for (const auto* f : frames) all += *f;
   Interval out;
   out.value = averagePrecision(all);
   out.n = static_cast<int>(frames.size());
@@ -189,7 +196,7 @@ Interval bootstrapAp(const std::vector<ScoreHistogram>& frames, int resamples, s
     }
     std::vector<ScoreHistogram> acc(kGroup);
     for (std::size_t i = 0; i < n; ++i) {
-      const ScoreHistogram& h = frames[i];
+      const ScoreHistogram& h = *frames[i];
       const std::uint32_t* w = &counts[i * kGroup];
       for (int r = 0; r < g; ++r) {
         if (w[r] == 0) continue;

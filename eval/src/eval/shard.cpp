@@ -928,6 +928,7 @@ EvalResult mergeEval(const fs::path& out, const MergeOptions& options, const Eva
     for (const auto& s : shards) addStatsOf(result.stereo_error, s->dir / "stereo.json");
   }
   removeSummaries(out);
+  result.frames.reserve(total * entries.size());  // one row per frame and entry, held for the bootstrap
   for (auto& s : shards) {
     s->in.open(s->dir / "records.jsonl");
     if (!s->in) throw IoError((s->dir / "records.jsonl").string() + ": cannot read the shard's records");

@@ -71,5 +71,8 @@ Interval bootstrapMean(const std::vector<double>& values, int resamples = 1000, 
 // without any landable pixel has no AP and is left out of the interval (n stays the number of frames).
 Interval bootstrapAp(const std::vector<ScoreHistogram>& frames, int resamples = 1000, std::uint64_t seed = 1,
                      double level = 0.95);
+// The same over histograms held elsewhere (the evaluation's per-frame rows), without copying them.
+Interval bootstrapAp(const std::vector<const ScoreHistogram*>& frames, int resamples = 1000, std::uint64_t seed = 1,
+                     double level = 0.95);
 
 }  // namespace autoland::eval
