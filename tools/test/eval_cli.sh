@@ -84,7 +84,9 @@ for k in 1 2 3; do
   "$bin" eval --dataset "$work/data" --methods mittal,forster --resamples 100 --shard "$k/3" --out "$work/sharded" >"$work/shard$k.txt" 2>&1 \
     || { fail "shard $k/3"; cat "$work/shard$k.txt"; }
 done
-one_line_error "merge with a shard missing" "$bin" eval merge "$work/none"
+one_line_error "merge of a directory without shards" "$bin" eval merge "$work/none"
+one_line_error "an absurd --shard" "$bin" eval --dataset "$work/data" --methods mittal --shard 5/4 --out "$work/x11"
+[[ -e "$work/x11" ]] && fail "x11: output written despite the bad --shard"
 mv "$work/sharded/shards/shard-3-of-3" "$work/shard3.away"
 one_line_error "merge with a shard missing" "$bin" eval merge "$work/sharded"
 grep -q "shard 3 of 3 is missing" "$work/err.txt" || fail "the missing shard is not named"
