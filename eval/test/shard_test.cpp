@@ -240,6 +240,13 @@ TEST(ShardedEval, MergeRefusesWhatIsNotOneEvaluation) {
     EXPECT_NE(std::string(e.what()).find("truth"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(mergeEval(dir / "out"));  // nothing above changed the shards for good
+  // Records without their description (a restart killed while removing them) are not trusted.
+  job.surface_tolerance_m = 0.10;
+  fs::remove(shards / "shard-1-of-2" / "shard.json");
+  const ShardSummary fresh = runEvalShard(job);
+  EXPECT_EQ(fresh.skipped, 0u);
+  EXPECT_GT(fresh.records, 0u);
+  EXPECT_NO_THROW(mergeEval(dir / "out"));
   fs::remove_all(dir);
 }
 

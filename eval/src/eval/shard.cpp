@@ -566,11 +566,14 @@ ShardSummary runEvalShard(const EvalJob& job, const EvalProgress& progress) {
   ShardSummary summary;
   summary.dir = job.out / "shards" / job.shard.tag();
   const fs::path manifest_path = summary.dir / "shard.json";
+  // shard.json is the authority on what the records are of: a restart removes it first, so that a run
+  // killed while removing the rest leaves records without a description, and those are never trusted.
   if (job.restart) {
     std::error_code ec;
-    fs::remove_all(summary.dir, ec);
-    if (ec) throw IoError(summary.dir.string() + ": cannot remove the earlier records (" + ec.message() + ")");
-  } else if (fs::exists(manifest_path)) {
+    fs::remove(manifest_path, ec);
+    if (ec) throw IoError(manifest_path.string() + ": cannot remove the earlier shard's description (" + ec.message() + ")");
+  }
+  if (fs::exists(manifest_path)) {
     const json old = readJsonFile(manifest_path);
     checkFormat(old, manifest_path.string(), kShardFormat, kShardVersion);
     const json& was = jsonKey(old, "evaluation", manifest_path.string());
@@ -578,6 +581,10 @@ ShardSummary runEvalShard(const EvalJob& job, const EvalProgress& progress) {
       throw IoError(manifest_path.string() + ": the shard holds records of another evaluation (differs in " + differingKeys(was, evaluation) +
                     "); --restart starts it over");
     }
+  } else if (fs::exists(summary.dir)) {
+    std::error_code ec;
+    fs::remove_all(summary.dir, ec);
+    if (ec) throw IoError(summary.dir.string() + ": cannot remove the earlier records (" + ec.message() + ")");
   }
   if (job.shard.whole()) removeSummaries(job.out);  // the one-process run: its merge follows
   ensureWritableDirectory(summary.dir);
