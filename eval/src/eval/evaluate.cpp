@@ -7,6 +7,8 @@
 #include <autoland/io/sites_json.hpp>
 #include <autoland/scenes/scene.hpp>
 
+#include "eval_json.hpp"
+
 #include <autoland/base/json_file.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <tbb/parallel_for.h>
@@ -157,6 +159,12 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
 }
 
 // ---------------------------------------------------------------- metrics files
+ojson truthJson(const EvalJob& job) {
+  ojson t = paramsToJson(job.truth, TruthParams::table());
+  t["surface_tolerance_m"] = job.surface_tolerance_m;
+  return t;
+}
+
 namespace {
 
 ojson num(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
@@ -199,10 +207,7 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
   ojson scenes = ojson::array();
   for (const auto& s : r.scenes) scenes.push_back({{"scene", s}, {"preset", r.scene_presets.at(s)}});
   j["scenes"] = scenes;
-  const TruthParams& t = job.truth;
-  j["truth"] = {{"cell_m", t.cell_m}, {"uav_radius_m", t.uav_radius_m}, {"margin_m", t.margin_m},
-                {"max_slope_deg", t.max_slope_deg}, {"roughness_m", t.roughness_m}, {"ring_m", t.ring_m},
-                {"clearance_m", t.clearance_m}, {"surface_tolerance_m", job.surface_tolerance_m}};
+  j["truth"] = truthJson(job);
   j["bootstrap"] = {{"resamples", job.resamples}, {"seed", job.seed}, {"level", job.level}};
   ojson methods = ojson::object();
   for (const MethodSummary& s : r.summaries) {

@@ -21,6 +21,8 @@
 #include <autoland/io/sites_json.hpp>
 #include <autoland/scenes/scene.hpp>
 
+#include "eval_json.hpp"
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -219,13 +221,6 @@ json configJson(const DetectorConfig& c) {
   return {{"preset", c.preset}, {"overrides", o}, {"files", f}};
 }
 
-json truthJson(const EvalJob& job) {
-  const TruthParams& t = job.truth;
-  return {{"cell_m", t.cell_m},         {"uav_radius_m", t.uav_radius_m}, {"margin_m", t.margin_m},
-          {"max_slope_deg", t.max_slope_deg}, {"roughness_m", t.roughness_m},   {"ring_m", t.ring_m},
-          {"clearance_m", t.clearance_m}, {"surface_tolerance_m", job.surface_tolerance_m}};
-}
-
 // What makes two shards parts of one evaluation, and a resume the same run: every input of a record.
 json evaluationJson(const EvalJob& job, const std::string& dataset_sha256, const std::vector<SceneWork>& scenes) {
   json configs = json::object();
@@ -244,7 +239,7 @@ json evaluationJson(const EvalJob& job, const std::string& dataset_sha256, const
           {"methods", job.methods},
           {"configs", configs},
           {"sources", sources},
-          {"truth", truthJson(job)},
+          {"truth", json(truthJson(job))},
           {"max_frames", job.max_frames},
           {"examples", job.examples},
           {"scenes", sj}};
@@ -641,7 +636,7 @@ ShardSummary runEvalShard(const EvalJob& job, const EvalProgress& progress) {
     LandabilityMap truth;
     if (work) {
       if (progress) progress("truth " + w.scene, 0, 1);
-      CachedTruth ct = cachedLandability(w.mesh, job.truth, cache);
+      CachedTruth ct = cachedLandability(w.mesh, job.truth, cache, w.truth_key);
       summary.truth_computed += ct.computed ? 1 : 0;
       truth = std::move(ct.map);
     }
@@ -692,9 +687,7 @@ ShardSummary runEvalShard(const EvalJob& job, const EvalProgress& progress) {
         json fl = {{"i", i}, {"scene", w.scene}, {"frame", rec.frame_id}, {"frame_line", true}};
         if (is_example) {
           const cv::Mat base = baseBgr(frame.rgb, frame.depth_m);
-          std::vector<unsigned char> png;
-          if (!cv::imencode(".png", base, png)) throw IoError("PNG encoding failed");
-          writeBytes(ex_dir / "base.png", png);
+          io::writePng(ex_dir / "base.png", base);
           writeBytes(ex_dir / "truth.jpg", encodeJpeg(truthOverlay(base, mask, judged)));
           json pose = json::array();
           const Eigen::Matrix4d T = rec.T_W_C.matrix();
@@ -821,15 +814,13 @@ EvalJob jobOf(const json& m, const fs::path& out, const std::string& where) {
     }
     job.sources.clear();
     for (const json& s : e.at("sources")) job.sources.push_back(io::FrameSource::parse(s.at(0).get<std::string>(), s.at(1).get<std::string>()));
-    const json& t = e.at("truth");
-    job.truth.cell_m = t.at("cell_m").get<double>();
-    job.truth.uav_radius_m = t.at("uav_radius_m").get<double>();
-    job.truth.margin_m = t.at("margin_m").get<double>();
-    job.truth.max_slope_deg = t.at("max_slope_deg").get<double>();
-    job.truth.roughness_m = t.at("roughness_m").get<double>();
-    job.truth.ring_m = t.at("ring_m").get<double>();
-    job.truth.clearance_m = t.at("clearance_m").get<double>();
+    json t = e.at("truth");
     job.surface_tolerance_m = t.at("surface_tolerance_m").get<double>();
+    t.erase("surface_tolerance_m");
+    for (const auto& f : TruthParams::table()) {
+      if (!t.contains(f.name)) throw IoError(where + ": the truth parameters lack " + f.name);
+    }
+    paramsFromJson(job.truth, TruthParams::table(), t, where);
     job.max_frames = e.at("max_frames").get<int>();
     job.examples = e.at("examples").get<int>();
     const json& b = m.at("bootstrap");

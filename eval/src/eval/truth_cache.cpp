@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <locale>
 #include <sstream>
 
 #include <fcntl.h>
@@ -19,12 +20,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Every parameter that changes the map, in a fixed text form (the key must not depend on locale or order).
+// Every parameter that changes the map (the whole table, so that a new one keys the cache too), in a
+// fixed text form: NAME=VALUE;... at 17 digits, in table order and the classic locale.
 std::string paramsText(const TruthParams& p) {
+  TruthParams copy = p;
   std::ostringstream s;
+  s.imbue(std::locale::classic());
   s.precision(17);
-  s << "cell_m=" << p.cell_m << ";uav_radius_m=" << p.uav_radius_m << ";margin_m=" << p.margin_m << ";max_slope_deg=" << p.max_slope_deg
-    << ";roughness_m=" << p.roughness_m << ";ring_m=" << p.ring_m << ";clearance_m=" << p.clearance_m;
+  for (const auto& f : TruthParams::table()) s << (s.tellp() > 0 ? ";" : "") << f.name << "=" << paramNumber(f.ref(copy));
   return s.str();
 }
 
@@ -58,11 +61,12 @@ std::string truthCacheKey(const fs::path& scene_ply, const TruthParams& params) 
   return io::sha256OfFile(scene_ply).substr(0, 20) + "-" + io::sha256Hex(p.data(), p.size()).substr(0, 12);
 }
 
-CachedTruth cachedLandability(const fs::path& scene_ply, const TruthParams& params, const fs::path& cache_dir) {
+CachedTruth cachedLandability(const fs::path& scene_ply, const TruthParams& params, const fs::path& cache_dir,
+                              const std::string& key) {
   params.validate();
   if (!fs::exists(scene_ply)) throw IoError(scene_ply.string() + ": no such file (the scene's mesh is needed for its ground truth)");
   CachedTruth out;
-  out.key = truthCacheKey(scene_ply, params);
+  out.key = key.empty() ? truthCacheKey(scene_ply, params) : key;
   out.dir = cache_dir / out.key;
   ensureWritableDirectory(cache_dir);
   if (!fs::exists(out.dir / "truth.json")) {

@@ -18,12 +18,20 @@ void LogHistogram::add(double v) {
   ++n_;
 }
 
-void LogHistogram::addBins(const Bins& counts) {
-  for (std::size_t b = 0; b < counts.size(); ++b) {
-    bins_[b] += counts[b];
-    n_ += counts[b];
+namespace {
+
+// Adds counts bin by bin to a histogram's bins and its total.
+template <std::size_t N>
+void addCounts(std::array<std::uint64_t, N>& bins, std::uint64_t& total, const std::array<std::uint64_t, N>& counts) {
+  for (std::size_t b = 0; b < N; ++b) {
+    bins[b] += counts[b];
+    total += counts[b];
   }
 }
+
+}  // namespace
+
+void LogHistogram::addBins(const Bins& counts) { addCounts(bins_, n_, counts); }
 
 double LogHistogram::quantile(double q) const {
   if (n_ == 0) return std::numeric_limits<double>::quiet_NaN();
@@ -47,12 +55,7 @@ void ErrorHistogram::add(double e) {
   ++n_;
 }
 
-void ErrorHistogram::addBins(const Bins& counts) {
-  for (std::size_t b = 0; b < counts.size(); ++b) {
-    bins_[b] += counts[b];
-    n_ += counts[b];
-  }
-}
+void ErrorHistogram::addBins(const Bins& counts) { addCounts(bins_, n_, counts); }
 
 double ErrorHistogram::robustSigma() const {
   if (n_ == 0) return std::numeric_limits<double>::quiet_NaN();

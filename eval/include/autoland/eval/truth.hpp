@@ -86,7 +86,9 @@ struct CachedTruth {
   bool computed = false;  // this call computed the map (false: it was in the cache)
 };
 std::string truthCacheKey(const std::filesystem::path& scene_ply, const TruthParams& params);
+// key: truthCacheKey(scene_ply, params) when the caller has it already (it hashes the whole mesh file);
+// empty: computed here.
 CachedTruth cachedLandability(const std::filesystem::path& scene_ply, const TruthParams& params,
-                              const std::filesystem::path& cache_dir);
+                              const std::filesystem::path& cache_dir, const std::string& key = std::string());
 
 }  // namespace autoland::eval
