@@ -23,15 +23,20 @@ pass "single-node cluster up ($SLURM_CONF)"
 export AUTOLAND_BIN=$bin
 cd "$work"
 ids=$("$repo/scripts/slurm/submit.sh" 4 "$work/scene" "$work/array" --positions 2 --scene-id s) || fail "sbatch"
-array=${ids% *}
-merge=${ids#* }
 state() { scontrol -o show job "$1" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | sort -u | tr '\n' ' '; }
-for _ in $(seq 1 600); do
-  [[ -z $(squeue -h -j "$array,$merge" 2>/dev/null) ]] && break
-  sleep 0.2
-done
-s_array=$(state "$array")
-s_merge=$(state "$merge")
+# wait_jobs IDS SECONDS: the array and merge job ids that a submit script printed; waits until both have
+# left the queue (or SECONDS pass) and sets $array, $merge and their states $s_array, $s_merge.
+wait_jobs() {
+  array=${1% *}
+  merge=${1#* }
+  for _ in $(seq 1 $(($2 * 5))); do
+    [[ -z $(squeue -h -j "$array,$merge" 2>/dev/null) ]] && break
+    sleep 0.2
+  done
+  s_array=$(state "$array")
+  s_merge=$(state "$merge")
+}
+wait_jobs "$ids" 120
 [[ $s_array == "JobState=COMPLETED " ]] && pass "array job $array: 4 tasks completed" || fail "array job: $s_array"
 [[ $s_merge == "JobState=COMPLETED " ]] && pass "merge-and-verify job $merge completed" || { fail "merge job: $s_merge"; cat "$work"/autoland-merge-*.log; }
 "$bin" dataset verify "$work/array" >/dev/null && pass "verify of the array's dataset" || fail "verify of the array's dataset"
@@ -42,14 +47,7 @@ if diff -r "$work/one" "$work/array" >/dev/null; then pass "array dataset identi
 methods=mittal,park,forster
 "$bin" eval --dataset "$work/one" --methods $methods --resamples 100 --out "$work/eval-one" >/dev/null 2>&1 || fail "one-process eval"
 ids=$("$repo/scripts/slurm/submit-eval.sh" 4 "$work/one" "$work/eval-array" --methods $methods --resamples 100) || fail "sbatch eval"
-array=${ids% *}
-merge=${ids#* }
-for _ in $(seq 1 900); do
-  [[ -z $(squeue -h -j "$array,$merge" 2>/dev/null) ]] && break
-  sleep 0.2
-done
-s_array=$(state "$array")
-s_merge=$(state "$merge")
+wait_jobs "$ids" 180
 [[ $s_array == "JobState=COMPLETED " ]] && pass "eval array job $array: 4 shards completed" || { fail "eval array job: $s_array"; cat "$work"/autoland-eval-*.log; }
 [[ $s_merge == "JobState=COMPLETED " ]] && pass "eval merge job $merge completed" || { fail "eval merge job: $s_merge"; cat "$work"/autoland-eval-merge-*.log; }
 [[ $(ls -d "$work/eval-array/shards/shard-"*-of-4 | wc -l) -eq 4 ]] || fail "the array did not write 4 shards"
