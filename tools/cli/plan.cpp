@@ -44,6 +44,9 @@ void addPlan(CLI::App& app, Commands& out) {
   plan->add_option("--start", o->start, "X,Y,Z of the start (default: the last frame's camera)")->delimiter(',')->expected(3);
   plan->add_option("--scene", pj.scene, "Scene of the dataset (default: the first)");
   plan->add_option("--resolution", pj.resolution_m, "OctoMap resolution in metres")->capture_default_str();
+  plan->add_option("--clear-radius", pj.clear_radius_m,
+                   "Known free within this radius of every frame's camera (the UAV flew there), metres")
+      ->capture_default_str();
   plan->add_option("--uav-radius", pj.params.uav_radius_m, "UAV radius for the inflation")->capture_default_str();
   plan->add_option("--v-max", pj.params.v_max_mps, "Velocity limit (m/s)")->capture_default_str();
   plan->add_option("--a-max", pj.params.a_max_mps2, "Acceleration limit (m/s^2)")->capture_default_str();

@@ -40,6 +40,45 @@ void OccupancyMap::setFree(const Eigen::Vector3d& p) {
   impl_->tree.updateNode(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())), false);
 }
 
+void OccupancyMap::clearSphere(const Eigen::Vector3d& c, double radius) {
+  if (!(radius > 0) || !representable(c)) return;
+  auto& tree = impl_->tree;
+  const double res = tree.getResolution();
+  const int k = static_cast<int>(std::ceil(radius / res)) + 1;
+  const octomap::OcTreeKey key = tree.coordToKey(octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())));
+  const float free_log = tree.getClampingThresMinLog();
+  for (int dx = -k; dx <= k; ++dx) {
+    for (int dy = -k; dy <= k; ++dy) {
+      for (int dz = -k; dz <= k; ++dz) {
+        const octomap::OcTreeKey q(static_cast<octomap::key_type>(key[0] + dx), static_cast<octomap::key_type>(key[1] + dy),
+                                   static_cast<octomap::key_type>(key[2] + dz));
+        const octomap::point3d p = tree.keyToCoord(q);
+        if ((Eigen::Vector3d(p.x(), p.y(), p.z()) - c).norm() > radius) continue;
+        tree.setNodeValue(q, free_log);
+      }
+    }
+  }
+}
+
+void OccupancyMap::trackChanges(bool on) {
+  impl_->tree.enableChangeDetection(on);
+  impl_->tree.resetChangeDetection();
+}
+
+std::vector<std::pair<Eigen::Vector3d, OccupancyMap::Cell>> OccupancyMap::takeChanges() {
+  auto& tree = impl_->tree;
+  std::vector<std::pair<Eigen::Vector3d, Cell>> out;
+  out.reserve(tree.numChangesDetected());
+  for (auto it = tree.changedKeysBegin(); it != tree.changedKeysEnd(); ++it) {
+    const octomap::point3d p = tree.keyToCoord(it->first);
+    const octomap::OcTreeNode* n = tree.search(it->first);
+    const Cell c = !n ? Cell::kUnknown : tree.isNodeOccupied(n) ? Cell::kOccupied : Cell::kFree;
+    out.emplace_back(Eigen::Vector3d(p.x(), p.y(), p.z()), c);
+  }
+  tree.resetChangeDetection();
+  return out;
+}
+
 double OccupancyMap::resolution() const { return impl_->tree.getResolution(); }
 bool OccupancyMap::empty() const { return impl_->tree.size() == 0; }
 

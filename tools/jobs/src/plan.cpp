@@ -91,6 +91,7 @@ cv::Mat picture(const plan::OccupancyMap& map, const PlanSummary& s) {
 PlanSummary runPlanJob(const PlanJob& job) {
   if (!(job.resolution_m >= 0.05 && job.resolution_m <= 5.0)) throw std::invalid_argument("--resolution must be 0.05 to 5 m");
   if (!(job.max_range_m > 0 && job.max_range_m <= 500)) throw std::invalid_argument("--max-range must be in (0, 500] m");
+  if (!(job.clear_radius_m >= 0 && job.clear_radius_m <= 20)) throw std::invalid_argument("--clear-radius must be 0 to 20 m");
   job.params.validate();
   const io::DatasetReader reader(job.dataset);
   const std::string scene = job.scene.empty() ? reader.info().scenes.front() : job.scene;
@@ -105,6 +106,8 @@ PlanSummary runPlanJob(const PlanJob& job) {
   }
   plan::OccupancyMap map(job.resolution_m);
   for (const auto& f : frames) map.integrate(reader.loadDepth(scene, f), reader.info().camera, f.T_W_C, job.max_range_m);
+  // The UAV was at every frame's camera position: that volume is free (its downward camera never saw it).
+  for (const auto& f : frames) map.clearSphere(f.T_W_C.translation(), job.clear_radius_m);
   PlanSummary s;
   s.frames = frames.size();
   s.site = site;

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace autoland::plan {
@@ -25,6 +26,21 @@ class OccupancyMap {
                  double max_range_m = 40.0, int stride = 4);
   void setOccupied(const Eigen::Vector3d& p_W);  // for hand-made maps
   void setFree(const Eigen::Vector3d& p_W);
+  // Every cell whose centre lies within radius_m of c set to free at OctoMap's clamping minimum: the volume a
+  // UAV occupied is known to be empty (nbvplanner and voxblox clear it the same way). A downward camera never
+  // sees the space around the UAV itself, so without this a start at a camera's own position is "unknown".
+  void clearSphere(const Eigen::Vector3d& c_W, double radius_m);
+
+  // Change tracking (OctoMap's change detection): after trackChanges(true), forEachChange calls f with the
+  // centre and the present state of every cell created or flipped since the last call, then forgets them.
+  enum class Cell { kFree, kOccupied, kUnknown };
+  void trackChanges(bool on);
+  template <class F>
+  void forEachChange(F&& f) {
+    std::vector<std::pair<Eigen::Vector3d, Cell>> changes = takeChanges();
+    for (const auto& c : changes) f(c.first, c.second);
+  }
+  std::vector<std::pair<Eigen::Vector3d, Cell>> takeChanges();
 
   double resolution() const;
   bool empty() const;
@@ -32,7 +48,6 @@ class OccupancyMap {
   bool representable(const Eigen::Vector3d& p_W) const;
   Eigen::AlignedBox3d bounds() const;  // metric extent of the known cells
 
-  enum class Cell { kFree, kOccupied, kUnknown };
   Cell cell(const Eigen::Vector3d& p_W) const;
 
   // Invalid when an occupied voxel centre (or, with unknown_blocked, an unknown one) lies within

@@ -22,6 +22,9 @@ struct PlanJob {
   std::filesystem::path out;
   double resolution_m = 0.5;
   double max_range_m = 40.0;
+  // Known free around every frame's camera position (the volume the UAV flew through); at least the
+  // planner's inflation rho + res sqrt(3)/2 (1.33 m by default) so that a start there is valid.
+  double clear_radius_m = 2.0;
   plan::PlannerParams params;
 };
 
