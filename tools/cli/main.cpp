@@ -25,6 +25,9 @@ const autoland::cli::AddCommands kCommands[] = {
     autoland::cli::addEval,
     autoland::cli::addTune,
 #endif
+#if AUTOLAND_HAVE_MISSION
+    autoland::cli::addMission,
+#endif
 };
 
 // "eval truth" for `autoland eval truth ...`: the chain of parsed subcommands.

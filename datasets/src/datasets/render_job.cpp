@@ -123,6 +123,14 @@ Placement planViews(const EmbreeRenderer& renderer, const scenes::Scene& scene, 
   return out;
 }
 
+std::vector<Material> sceneMaterials(const scenes::Scene& scene, const scenes::SceneRecipe& recipe) {
+  std::vector<Material> materials(scene.objects().size() + 1, Material::kSoil);
+  for (const auto& o : recipe.objects) {
+    if (o.instance > 0 && static_cast<std::size_t>(o.instance) < materials.size()) materials[o.instance] = materialFor(o.class_id, o.kind);
+  }
+  return materials;
+}
+
 std::string stereoMethod(const RenderJob& job) {
   if (job.stereo == "auto") return job.backend == "egl" ? "none" : "sgbm";
   if (job.stereo != "sgbm" && job.stereo != "model" && job.stereo != "none") {
@@ -190,11 +198,7 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   const scenes::Scene scene = scenes::readScenePly(ply);
   const std::string scene_json = readTextFile(recipe);
   const scenes::SceneRecipe recipe_read = scenes::readSceneRecipe(recipe);
-  // Materials from the recipe's object kinds.
-  std::vector<Material> materials(scene.objects().size() + 1, Material::kSoil);
-  for (const auto& o : recipe_read.objects) {
-    if (o.instance > 0 && static_cast<std::size_t>(o.instance) < materials.size()) materials[o.instance] = materialFor(o.class_id, o.kind);
-  }
+  const std::vector<Material> materials = sceneMaterials(scene, recipe_read);
   LightSettings light;
   const EmbreeRenderer embree(scene, materials, light, job.isa);
   std::unique_ptr<EglRenderer> egl;

@@ -1,6 +1,7 @@
 // report.html: one self-contained page (inline CSS, inline SVG figures, pictures as data URIs, no network).
 #include <autoland/config.hpp>
 #include <autoland/eval/evaluate.hpp>
+#include <autoland/eval/page.hpp>
 #include <autoland/base/files.hpp>
 
 #include <openssl/evp.h>
@@ -394,6 +395,11 @@ const char* kScript = R"(
 )";
 
 }  // namespace
+
+const char* pageStyle() { return kStyle; }
+const char* pageSelfCheckScript() { return kScript; }
+std::string htmlEscape(const std::string& s) { return esc(s); }
+std::string jpegDataUri(const std::vector<unsigned char>& jpeg) { return dataUri(jpeg); }
 
 void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem::path& path) {
   std::ostringstream h;

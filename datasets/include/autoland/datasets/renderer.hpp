@@ -21,6 +21,8 @@ namespace autoland::datasets {
 // soil are strongly textured; asphalt, paint, metal and intact flat or pitched roofs weakly (docs/stereo.md).
 enum class Material : std::uint8_t { kSoil, kGrass, kAsphalt, kConcrete, kRock, kFoliage, kBark, kMetal, kPaint, kRoof, kRubble };
 Material materialFor(std::uint8_t class_id, const std::string& kind);
+// One material per instance id of a scene, from its recipe's object kinds (soil where none is listed).
+std::vector<Material> sceneMaterials(const scenes::Scene& scene, const scenes::SceneRecipe& recipe);
 
 struct LightSettings {
   double sun_azimuth_deg = 135.0;   // from +x toward +y

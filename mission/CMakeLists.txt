@@ -1,0 +1,11 @@
+# mission/: a whole flight over a scene (autoland::mission): exploration by next-best-view or lawn-mower,
+# the OctoMap and the TSDF mesh (Open3D), detection on the way, the landing and its judgement.
+find_package(Open3D REQUIRED)
+set_target_properties(Open3D::Open3D PROPERTIES IMPORTED_GLOBAL TRUE)  # the program links it through this static library
+find_package(CGAL REQUIRED)
+find_package(TBB REQUIRED)
+autoland_add_library(mission SOURCES src/mission.cpp src/mesh.cpp src/mesh_metrics.cpp src/page.cpp)
+target_link_libraries(autoland_mission PUBLIC autoland::plan autoland::sensor
+                      PRIVATE autoland::eval autoland::datasets autoland::scenes autoland::io autoland::detectors autoland::json
+                              Open3D::Open3D CGAL::CGAL TBB::tbb)
+target_include_directories(autoland_mission PRIVATE ${CMAKE_BINARY_DIR}/generated)
