@@ -22,6 +22,7 @@ full_packages=(
   slurmctld slurmd slurm-client munge                 # the single-node Slurm cluster of the scale-out test
   liboctomap-dev libompl-dev libnlopt-cxx-dev         # the landing planner: OctoMap, RRT*, time allocation
   libpcl-dev               # reference normals in benchmarks and tests only, never in core
+  libopen3d-dev            # the mission's TSDF mesh (ScalableTSDFVolume, marching cubes)
 )
 
 test_packages=(

@@ -181,13 +181,14 @@ class Flight {
     cam_.camera = PinholeCamera::defaultCamera();
     cam_.tilt_rad = degToRad(job.mount_tilt_deg);
     map_.trackChanges(true);
-    const cv::Mat& top = w.top;
+    const cv::Mat& top = w.top;  // NOLINT: used by the lambda below only
     const double x0 = w.box.min().x(), y0 = w.box.min().y();
     grid_.setMeasured([&](const Eigen::Vector3d& c) {
       const int col = static_cast<int>((c.x() - x0) / 0.5), row = static_cast<int>((c.y() - y0) / 0.5);
       if (col < 0 || row < 0 || col >= top.cols || row >= top.rows) return false;
+      // The air between the top surface and the flight altitude: a downward camera never sees above itself.
       const float z = top.at<float>(row, col);
-      return !std::isfinite(z) || c.z() > z;
+      return c.z() < w.fly_z && (!std::isfinite(z) || c.z() > z);
     });
     u0_ = grid_.unknownVolume();
     const auto& reg = detectorRegistry();
@@ -645,14 +646,18 @@ ojson strategyJson(const FlownStrategy& f, const Flight& flight, const World& w,
 
 MissionSummary runMission(const MissionJob& job) {
   validate(job);
+  if (!fs::exists(job.scene_dir / "scene.ply") || !fs::exists(job.scene_dir / "scene.json")) {
+    throw IoError(job.scene_dir.string() + " is not a scene directory (scene.ply and scene.json are needed)");
+  }
+  // A re-run into the same directory first removes what claimed a finished mission, before anything else.
+  std::vector<std::string> strategies = job.strategy == "both" ? std::vector<std::string>{"nbv", "lawnmower"} : std::vector<std::string>{job.strategy};
+  std::error_code ec;
+  for (const char* f : {"mission.json", "mission.html", "exploration.png"}) fs::remove(job.out / f, ec);
+  for (const std::string& s : strategies) {
+    for (const char* f : {"mission.json", "path.png"}) fs::remove(job.out / s / f, ec);
+  }
   const World w = loadWorld(job);
   ensureWritableDirectory(job.out);
-  // A re-run into the same directory first removes what claimed a finished mission.
-  for (const char* f : {"mission.json", "mission.html", "exploration.png"}) fs::remove(job.out / f);
-  std::vector<std::string> strategies = job.strategy == "both" ? std::vector<std::string>{"nbv", "lawnmower"} : std::vector<std::string>{job.strategy};
-  for (const std::string& s : strategies) {
-    for (const char* f : {"mission.json", "path.png"}) fs::remove(job.out / s / f);
-  }
   const TopView view = topView(w);
   MissionSummary summary;
   std::vector<FlownStrategy> flown;

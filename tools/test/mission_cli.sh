@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# autoland mission: both strategies on both presets end with a landing that eval's judgement calls safe; the
+# page loads in a real browser; the mesh opens in another program (assimp) the right way up; bad input is
+# one line; a killed mission leaves nothing that claims a finished one.
+# Usage: mission_cli.sh AUTOLAND WORKDIR
+set -u
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+"$bin" scene generate --preset rubble-field --seed 1 --out "$work/rubble" >/dev/null || fail "scene rubble-field"
+"$bin" scene generate --preset city-block --seed 1 --size 70 --out "$work/city" >/dev/null || fail "scene city-block"
+
+for preset in rubble city; do
+  out="$work/m-$preset"
+  if "$bin" mission --scene "$work/$preset" --strategy both --duration-s 30 --seed 1 --out "$out" >"$work/out.txt" 2>"$work/err.txt"; then
+    pass "mission on $preset: $(tr '\n' ' ' <"$work/out.txt")"
+  else
+    fail "mission on $preset: $(cat "$work/err.txt")"
+    continue
+  fi
+  for s in nbv lawnmower; do
+    m="$out/$s/mission.json"
+    [[ $(jq -r '.complete and .landing.landed' "$m") == true ]] || fail "$preset $s: no landing"
+    [[ $(jq -r '.landing.safe' "$m") == true ]] && pass "$preset $s: the touchdown is judged safe ($(jq -c '.landing.site_W' "$m"))" \
+      || fail "$preset $s: the touchdown is judged unsafe: $(jq -c '.landing' "$m")"
+    # The unmapped volume never grows, and the flight kept clear of the geometry.
+    [[ $(jq '[.series.rows | range(1; length) as $i | (.[$i][3] <= .[$i - 1][3] + 1e-12)] | all' "$m") == true ]] \
+      && pass "$preset $s: u(t) is non-increasing" || fail "$preset $s: u(t) grows somewhere"
+    [[ $(jq '.timing.collisions' "$m") == 0 ]] || fail "$preset $s: the flight touched the geometry"
+    [[ $(jq '.series.rows | length' "$m") -ge 20 ]] || fail "$preset $s: fewer than 20 frames"
+    for f in mesh.ply mesh.glb sites.json path.png; do [[ -s "$out/$s/$f" ]] || fail "$preset $s: missing $f"; done
+    a=$(jq '.mesh.accuracy["within_0.2_m"]' "$m")
+    c=$(jq '.mesh.completeness["within_0.2_m"]' "$m")
+    awk -v a="$a" -v c="$c" 'BEGIN { exit !(a > 0.8 && c > 0.8) }' && pass "$preset $s: mesh accuracy $a, completeness $c at 0.2 m" \
+      || fail "$preset $s: mesh accuracy $a, completeness $c at 0.2 m"
+  done
+  [[ $(jq -r '.format' "$out/mission.json") == autoland-mission-comparison ]] || fail "$preset: the comparison's mission.json"
+done
+
+# The mesh in another program: assimp reads the glb (+Y up, turned to z up on import) and the PLY (z up);
+# both must give the same bounds, and those of the scene's ground up to the geometry.
+m="$work/m-rubble/nbv"
+echo '{"default": "Other"}' >"$work/classes.json"
+"$bin" scene import "$m/mesh.glb" --classes "$work/classes.json" --out "$work/imp-glb" >/dev/null 2>"$work/err.txt" || fail "import mesh.glb: $(cat "$work/err.txt")"
+"$bin" scene import "$m/mesh.ply" --classes "$work/classes.json" --out "$work/imp-ply" >/dev/null 2>"$work/err.txt" || fail "import mesh.ply: $(cat "$work/err.txt")"
+if [[ -f $work/imp-glb/scene.json && -f $work/imp-ply/scene.json ]]; then
+  same=$(jq -n --slurpfile a "$work/imp-glb/scene.json" --slurpfile b "$work/imp-ply/scene.json" \
+    '[range(3) as $k | (($a[0].bounds.min[$k] - $b[0].bounds.min[$k]) | fabs) < 1e-3 and (($a[0].bounds.max[$k] - $b[0].bounds.max[$k]) | fabs) < 1e-3] | all')
+  [[ $same == true ]] && pass "assimp reads mesh.glb and mesh.ply to the same bounds" || fail "glb and ply bounds differ"
+  zspan=$(jq '.bounds.max[2] - .bounds.min[2]' "$work/imp-glb/scene.json")
+  xspan=$(jq '.bounds.max[0] - .bounds.min[0]' "$work/imp-glb/scene.json")
+  awk -v z="$zspan" -v x="$xspan" 'BEGIN { exit !(z < 15 && x > 20) }' && pass "the glb stands z up (x span $xspan m, z span $zspan m)" \
+    || fail "the glb is not z up after import (x span $xspan, z span $zspan)"
+fi
+
+# The page in a real browser: every figure drew, every picture decoded.
+chromium_bin=$(command -v chromium || command -v chromium-browser || true)
+if [[ -z $chromium_bin ]]; then
+  fail "chromium is not installed (scripts/install-deps.sh --tests installs it)"
+else
+  timeout 120 "$chromium_bin" --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run \
+    --user-data-dir="$work/chromium-profile" --virtual-time-budget=10000 --dump-dom "file://$(realpath "$work/m-rubble/mission.html")" \
+    >"$work/dom.html" 2>"$work/chromium.err"
+  status=$(grep -o 'data-status="[^"]*"' "$work/dom.html" | head -n1)
+  figures=$(grep -o 'data-figures="[0-9]*"' "$work/dom.html" | grep -o '[0-9]*')
+  [[ $status == 'data-status="ok"' && ${figures:-0} -ge 3 ]] && pass "chromium loaded the mission page: $status, $figures figures" \
+    || fail "chromium: ${status:-no status} figures=${figures:-none}"
+  grep -q '<svg id="fig-exploration"' "$work/dom.html" || fail "the exploration figure is not in the page"
+fi
+
+# Bad input: one line and a non-zero exit, nothing written.
+one_line_error "a duration of zero" "$bin" mission --scene "$work/rubble" --duration-s 0 --out "$work/x1"
+one_line_error "a negative duration" "$bin" mission --scene "$work/rubble" --duration-s -5 --out "$work/x2"
+site=$(jq -r '.landing.site_W | "\(.[0]),\(.[1]),\(.[2] - 0.6)"' "$work/m-rubble/nbv/mission.json")
+one_line_error "a start inside the geometry ($site)" "$bin" mission --scene "$work/rubble" --start "$site" --out "$work/x3"
+one_line_error "a start outside the box" "$bin" mission --scene "$work/rubble" --start 500,0,10 --out "$work/x4"
+one_line_error "no scene" "$bin" mission --scene "$work/none" --out "$work/x5"
+one_line_error "an unknown strategy" "$bin" mission --scene "$work/rubble" --strategy spiral --out "$work/x6"
+one_line_error "an unknown method" "$bin" mission --scene "$work/rubble" --methods nope --duration-s 5 --out "$work/x7"
+for o in x1 x2 x3 x4 x5 x6 x7; do [[ -e "$work/$o/mission.json" ]] && fail "$o: a mission.json was written"; done
+
+# Killed part-way (also over a finished mission's directory): no mission.json and no page remain.
+cp -r "$work/m-rubble" "$work/killed"
+"$bin" mission --scene "$work/rubble" --strategy both --duration-s 30 --out "$work/killed" >/dev/null 2>&1 &
+pid=$!
+sleep 6
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+if [[ -e $work/killed/mission.json || -e $work/killed/mission.html || -e $work/killed/nbv/mission.json ]]; then
+  fail "a killed mission left a file that claims a finished one: $(ls "$work/killed")"
+else
+  pass "a killed mission leaves no mission.json and no page"
+fi
+finish
