@@ -2,12 +2,12 @@
 # The exploration claim (docs/results.md, "Exploration"): next-best-view against lawn-mower on both
 # presets and three seeds (scene seed = mission seed), the time until the unmapped share u falls to 0.5
 # and 0.1, with a 95 % t interval over the seeds. Usage: scripts/mission-claim.sh OUT [AUTOLAND]
-# Budgets: rubble-field 120 s, city-block 240 s simulated (CLAIM_RUBBLE_S, CLAIM_CITY_S).
+# Budgets: rubble-field 120 s, city-block 180 s simulated (CLAIM_RUBBLE_S, CLAIM_CITY_S).
 set -euo pipefail
 out=${1:?usage: mission-claim.sh OUT [AUTOLAND]}
 bin=${2:-build/dev/tools/autoland}
 rubble_s=${CLAIM_RUBBLE_S:-120}
-city_s=${CLAIM_CITY_S:-240}
+city_s=${CLAIM_CITY_S:-180}
 mkdir -p "$out"
 for preset in rubble-field city-block; do
   budget=$rubble_s

@@ -208,7 +208,10 @@ class Flight {
       writer_ = std::make_unique<io::DatasetWriter>(dir / "frames", cam_.camera, "autoland mission", extra.dump());
       writer_->beginScene(w.scene_id, w.scene_json);
     }
-    battery_ = job.battery_s > 0 ? job.battery_s : (job.situation == "low-battery" ? 0.5 : 1.5) * job.duration_s;
+    // Default capacity: the budget (half of it in the low-battery situation) plus the reserve to land from
+    // the box's far corner with its margin, so that only the low-battery situation lands early.
+    const double reserve = 1.5 * (w.box.sizes().head<2>().norm() / (0.5 * job.v_max_mps) + 10.0);
+    battery_ = job.battery_s > 0 ? job.battery_s : (job.situation == "low-battery" ? 0.5 : 1.2) * job.duration_s + reserve;
     capacity_ = battery_;
     pos_ = w.start;
     map_.clearSphere(pos_, job.clear_radius_m);

@@ -60,7 +60,7 @@ void addMission(CLI::App& app, Commands& out) {
   m->add_option("--overlap", j.overlap, "Lawn-mower: overlap of neighbouring footprints")->capture_default_str();
   m->add_option("--margin-m", j.margin_m, "The box stays this far inside the scene's terrain")->capture_default_str();
   m->add_option("--max-range", j.max_range_m, "Mapping range (m)")->capture_default_str();
-  m->add_option("--battery-s", j.battery_s, "Battery in hover-seconds (0: 1.5 x duration; low-battery: 0.5 x)")->capture_default_str();
+  m->add_option("--battery-s", j.battery_s, "Battery in hover-seconds (0: 1.2 x duration, low-battery 0.5 x, plus the reserve to land from the far corner)")->capture_default_str();
   m->add_option("--methods", o->methods, "Detectors on every frame, comma-separated; the first one lands")->capture_default_str();
   m->add_option("--min-cluster-sites", j.min_cluster_sites, "A cluster is landed on only with this many sites")->capture_default_str();
   m->add_flag("!--no-mesh", j.mesh, "Skip the TSDF mesh");

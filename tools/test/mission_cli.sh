@@ -39,7 +39,7 @@ done
 # The mesh in another program: assimp reads the glb (+Y up, turned to z up on import) and the PLY (z up);
 # both must give the same bounds, and those of the scene's ground up to the geometry.
 m="$work/m-rubble/nbv"
-echo '{"default": "Other"}' >"$work/classes.json"
+echo '{"rules": [{"pattern": ".*", "class": "Other"}]}' >"$work/classes.json"
 "$bin" scene import "$m/mesh.glb" --classes "$work/classes.json" --out "$work/imp-glb" >/dev/null 2>"$work/err.txt" || fail "import mesh.glb: $(cat "$work/err.txt")"
 "$bin" scene import "$m/mesh.ply" --classes "$work/classes.json" --out "$work/imp-ply" >/dev/null 2>"$work/err.txt" || fail "import mesh.ply: $(cat "$work/err.txt")"
 if [[ -f $work/imp-glb/scene.json && -f $work/imp-ply/scene.json ]]; then
@@ -70,7 +70,7 @@ fi
 # Bad input: one line and a non-zero exit, nothing written.
 one_line_error "a duration of zero" "$bin" mission --scene "$work/rubble" --duration-s 0 --out "$work/x1"
 one_line_error "a negative duration" "$bin" mission --scene "$work/rubble" --duration-s -5 --out "$work/x2"
-site=$(jq -r '.landing.site_W | "\(.[0]),\(.[1]),\(.[2] - 0.6)"' "$work/m-rubble/nbv/mission.json")
+site=$(jq -r '"0,0,\(.box.min_W[2] + 0.3)"' "$work/m-rubble/nbv/mission.json")  # under every surface, in the ground
 one_line_error "a start inside the geometry ($site)" "$bin" mission --scene "$work/rubble" --start "$site" --out "$work/x3"
 one_line_error "a start outside the box" "$bin" mission --scene "$work/rubble" --start 500,0,10 --out "$work/x4"
 one_line_error "no scene" "$bin" mission --scene "$work/none" --out "$work/x5"

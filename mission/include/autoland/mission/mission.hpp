@@ -45,7 +45,7 @@ struct MissionJob {
   bool save_frames = false;            // the frames as a dataset in OUT/frames
   std::vector<std::string> methods = {"mittal"};  // the first lands; the others' sites are kept beside it
   int min_cluster_sites = 3;           // a cluster lands only with this many sites (seen more than once)
-  double battery_s = 0.0;              // capacity in hover-seconds; 0: 1.5 x duration (low-battery: 0.5 x)
+  double battery_s = 0.0;              // capacity in hover-seconds; 0: 1.2 x duration (low-battery: 0.5 x) + the landing reserve
   plan::NbvParams nbv;
   plan::PlannerParams planner;
   std::function<void(const std::string&)> progress;  // one line now and then
