@@ -9,3 +9,7 @@ target_link_libraries(autoland_mission PUBLIC autoland::plan autoland::sensor
                       PRIVATE autoland::eval autoland::datasets autoland::scenes autoland::io autoland::detectors autoland::json
                               Open3D::Open3D CGAL::CGAL TBB::tbb)
 target_include_directories(autoland_mission PRIVATE ${CMAKE_BINARY_DIR}/generated)
+if(AUTOLAND_BUILD_BENCHMARKS)
+  autoland_add_benchmark(NAME mission_bench SOURCES bench/mission_bench.cpp
+                         LIBS autoland::mission autoland::datasets autoland::scenes Open3D::Open3D)
+endif()

@@ -205,6 +205,19 @@ class Flight {
     if (job.save_frames) {
       ojson extra;
       extra["mission"] = {{"strategy", strategy}, {"seed", job.seed}, {"rate_hz", job.rate_hz}, {"mount_tilt_deg", job.mount_tilt_deg}};
+      extra["seed"] = job.seed;
+      // The stereo camera as `render` records it, so that detect and eval take --depth stereo on the frames.
+      ojson st = {{"method", job.depth == "stereo" ? "sgbm" : "none"}};
+      if (job.depth == "stereo") {
+        extra["rig"] = {{"type", "rectified stereo"}, {"baseline_m", rig_.baseline_m},
+                        {"right_camera", "T_W_R = T_W_C * translation(baseline_m, 0, 0), the same intrinsics"},
+                        {"fb_px_m", rig_.fb(cam_.camera)}};
+        st["nearest_m"] = 2.0;
+        st["sgbm"] = {{"mode", "SGBM (5 paths)"}, {"num_disparities", sgbm_.num_disparities}, {"block_size", sgbm_.block_size},
+                      {"P1", sgbm_.p1()}, {"P2", sgbm_.p2()}, {"image_noise_dn", sgbm_.image_noise_dn}};
+        st["model"] = {{"sigma_d_px", sensor::StereoModel::forSettings(sgbm_).sigma_d_px}};
+      }
+      extra["stereo"] = st;
       writer_ = std::make_unique<io::DatasetWriter>(dir / "frames", cam_.camera, "autoland mission", extra.dump());
       writer_->beginScene(w.scene_id, w.scene_json);
     }

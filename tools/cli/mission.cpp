@@ -54,6 +54,7 @@ void addMission(CLI::App& app, Commands& out) {
   m->add_option("--rate-hz", j.rate_hz, "Camera frames per simulated second")->capture_default_str();
   m->add_option("--v-max", j.v_max_mps, "Velocity limit (m/s)")->capture_default_str();
   m->add_option("--a-max", j.a_max_mps2, "Acceleration limit (m/s^2)")->capture_default_str();
+  m->add_option("--yaw-rate", j.yaw_rate_max_rps, "Yaw rate limit (rad/s; Bircher et al.'s 0.5)")->capture_default_str();
   m->add_option("--altitude-m", j.altitude_m, "Flight altitude above the terrain at the start (raised to clear the box)")
       ->capture_default_str();
   m->add_option("--mount-tilt-deg", j.mount_tilt_deg, "Camera tilt from nadir toward body forward")->capture_default_str();

@@ -36,6 +36,20 @@ for preset in rubble city; do
   [[ $(jq -r '.format' "$out/mission.json") == autoland-mission-comparison ]] || fail "$preset: the comparison's mission.json"
 done
 
+# On stereo depth, with the frames saved as a dataset: it verifies, and detect runs on its stereo depth.
+if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 12 --no-mesh --save-frames \
+  --out "$work/m-stereo" >"$work/out.txt" 2>"$work/err.txt"; then
+  pass "a stereo mission with its frames saved: $(cat "$work/out.txt")"
+  [[ $(jq -r '.landing.landed and .landing.safe' "$work/m-stereo/mission.json") == true ]] \
+    && pass "the stereo mission's touchdown is judged safe" || fail "stereo mission landing: $(jq -c '.landing' "$work/m-stereo/mission.json")"
+  "$bin" dataset verify "$work/m-stereo/frames" >/dev/null 2>"$work/err.txt" && pass "the saved frames verify" \
+    || fail "dataset verify on the saved frames: $(cat "$work/err.txt")"
+  "$bin" detect --dataset "$work/m-stereo/frames" --depth stereo --max-frames 3 --out "$work/m-stereo-detect" >/dev/null 2>"$work/err.txt" \
+    && pass "detect --depth stereo on the saved frames" || fail "detect on the saved frames: $(cat "$work/err.txt")"
+else
+  fail "stereo mission: $(cat "$work/err.txt")"
+fi
+
 # The mesh in another program: assimp reads the glb (+Y up, turned to z up on import) and the PLY (z up);
 # both must give the same bounds, and those of the scene's ground up to the geometry.
 m="$work/m-rubble/nbv"
