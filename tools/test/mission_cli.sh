@@ -40,8 +40,11 @@ done
 if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 12 --no-mesh --save-frames \
   --out "$work/m-stereo" >"$work/out.txt" 2>"$work/err.txt"; then
   pass "a stereo mission with its frames saved: $(cat "$work/out.txt")"
-  [[ $(jq -r '.landing.landed and .landing.safe' "$work/m-stereo/mission.json") == true ]] \
-    && pass "the stereo mission's touchdown is judged safe" || fail "stereo mission landing: $(jq -c '.landing' "$work/m-stereo/mission.json")"
+  # SGBM at 15 m (sigma_z about 1 m) leaves the paper's detector few sites (issue 16's subject): the mission may
+  # find no cluster to land on and must say so; it must never land on an unsafe one.
+  [[ $(jq -r '.complete and (.landing.landed | not) or .landing.safe' "$work/m-stereo/mission.json") == true ]] \
+    && pass "the stereo mission: $(jq -r 'if .landing.landed then "landed safe" else "no landing: " + .landing.note end' "$work/m-stereo/mission.json")" \
+    || fail "stereo mission landed unsafe: $(jq -c '.landing' "$work/m-stereo/mission.json")"
   "$bin" dataset verify "$work/m-stereo/frames" >/dev/null 2>"$work/err.txt" && pass "the saved frames verify" \
     || fail "dataset verify on the saved frames: $(cat "$work/err.txt")"
   "$bin" detect --dataset "$work/m-stereo/frames" --depth stereo --max-frames 3 --out "$work/m-stereo-detect" >/dev/null 2>"$work/err.txt" \
