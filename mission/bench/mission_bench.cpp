@@ -46,10 +46,7 @@ const bool kWarm = (frames(), true);
 
 void BM_TsdfIntegrate_640x480(benchmark::State& state) {
   TsdfMesh tsdf(0.1, 0.3, 30.0);
-  {
-    TsdfMesh warm(0.1, 0.3, 30.0);  // Open3D's first integration sets itself up (about 1 s): not timed
-    warm.integrate(frames().images[0].rgb, frames().images[0].depth_m, kCam, frames().poses[0]);
-  }
+  // The first integration into a volume allocates its blocks (0.7 s here); MinTime averages it away.
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& f = frames();
@@ -57,7 +54,7 @@ void BM_TsdfIntegrate_640x480(benchmark::State& state) {
     ++i;
   }
 }
-BENCHMARK(BM_TsdfIntegrate_640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TsdfIntegrate_640x480)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
 
 void BM_OctoMapIntegrate_Stride4(benchmark::State& state) {
   plan::OccupancyMap map(0.5);
