@@ -36,6 +36,34 @@ for preset in rubble city; do
   [[ $(jq -r '.format' "$out/mission.json") == autoland-mission-comparison ]] || fail "$preset: the comparison's mission.json"
 done
 
+# The situations: a low battery ends the exploration early, a lost link at half the budget; both still land
+# safely. A baseline runs beside the paper's detector and writes its own sites.
+"$bin" mission --scene "$work/rubble" --strategy lawnmower --situation low-battery --duration-s 60 --methods mittal,park \
+  --no-mesh --out "$work/m-low" >/dev/null 2>"$work/err.txt" || fail "low-battery mission: $(cat "$work/err.txt")"
+if [[ -f $work/m-low/mission.json ]]; then
+  jq -e '(.exploration.stopped | test("battery")) and .landing.landed and .landing.safe and .flight.flight_s < 60' \
+    "$work/m-low/mission.json" >/dev/null && pass "low battery: $(jq -r '.exploration.stopped' "$work/m-low/mission.json"), landed safe" \
+    || fail "low battery: $(jq -c '{exploration, landing: .landing.safe, flight}' "$work/m-low/mission.json")"
+  [[ -s $work/m-low/sites-park.json ]] && pass "park's sites beside mittal's" || fail "no sites-park.json"
+fi
+"$bin" mission --scene "$work/rubble" --strategy nbv --situation lost-link --duration-s 30 --no-mesh \
+  --out "$work/m-lost" >/dev/null 2>"$work/err.txt" || fail "lost-link mission: $(cat "$work/err.txt")"
+if [[ -f $work/m-lost/mission.json ]]; then
+  jq -e '(.exploration.stopped | test("link")) and .landing.landed and .landing.safe and .landing.at_s <= 15.5' \
+    "$work/m-lost/mission.json" >/dev/null && pass "lost link: landed safe ($(jq -r '.landing.why' "$work/m-lost/mission.json"))" \
+    || fail "lost link: $(jq -c '{exploration, landing}' "$work/m-lost/mission.json")"
+fi
+
+# The same seed flies the same mission: everything but the wall-clock timing is equal.
+"$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det1" >/dev/null 2>&1
+"$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det2" >/dev/null 2>&1
+if cmp -s <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det1/mission.json") <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det2/mission.json") \
+  && cmp -s "$work/m-det1/sites.json" "$work/m-det2/sites.json"; then
+  pass "the same seed gives the same mission.json (timing aside) and sites.json"
+else
+  fail "two runs with one seed differ"
+fi
+
 # On stereo depth, with the frames saved as a dataset: it verifies, and detect runs on its stereo depth.
 if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 12 --no-mesh --save-frames \
   --out "$work/m-stereo" >"$work/out.txt" 2>"$work/err.txt"; then
