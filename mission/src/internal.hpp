@@ -29,7 +29,7 @@ struct FlownStrategy {
 };
 
 // path.png: the path over the class map, start, clusters, touchdown.
-cv::Mat pathPicture(const TopView& view, const FlownStrategy& s, const Eigen::AlignedBox3d& box);
+cv::Mat pathPicture(const TopView& view, const FlownStrategy& s);
 // mission.html beside the strategies' files: a table, u(t) of every strategy in one SVG, the paths.
 void writeMissionPage(const std::vector<FlownStrategy>& flown, const TopView& view, const Eigen::AlignedBox3d& box,
                       const MissionJob& job, const std::string& scene_id, const std::filesystem::path& path);

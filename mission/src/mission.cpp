@@ -181,7 +181,7 @@ class Flight {
     cam_.camera = PinholeCamera::defaultCamera();
     cam_.tilt_rad = degToRad(job.mount_tilt_deg);
     map_.trackChanges(true);
-    const cv::Mat& top = w.top;  // NOLINT: used by the lambda below only
+    const cv::Mat& top = w.top;
     const double x0 = w.box.min().x(), y0 = w.box.min().y();
     grid_.setMeasured([&](const Eigen::Vector3d& c) {
       const int col = static_cast<int>((c.x() - x0) / 0.5), row = static_cast<int>((c.y() - y0) / 0.5);
@@ -233,7 +233,7 @@ class Flight {
 
   FlownStrategy run() {
     const auto t_wall = Clock::now();
-    capture(0.0, pos_, yaw_, 0.0);
+    capture(0.0, pos_, yaw_);
     bool done = false;
     std::vector<plan::NbvNode> carry;
     plan::LawnmowerPlan mower;
@@ -278,9 +278,6 @@ class Flight {
     return std::move(r_);
   }
 
-  // What the mission page needs beyond the result.
-  ojson json() const;
-
  private:
   // Flies a leg; frames at the camera rate (the next one due after the last).
   void fly(const plan::Leg& leg) {
@@ -299,7 +296,7 @@ class Flight {
       t_ = t_next;
       pos_ = p;
       yaw_ = yaw;
-      capture(t_, p, yaw, v);
+      capture(t_, p, yaw);
       next_frame_t_ += period;
       checkSituation();
     }
@@ -349,8 +346,7 @@ class Flight {
     return b;
   }
 
-  void capture(double t, const Eigen::Vector3d& p, double yaw, double speed) {
-    (void)speed;
+  void capture(double t, const Eigen::Vector3d& p, double yaw) {
     const Eigen::Isometry3d T_W_C = cam_.pose(p, yaw);
     FrameImages img;
     auto t_stage = Clock::now();
@@ -459,7 +455,6 @@ class Flight {
   double render_ms_ = 0, map_ms_ = 0, detect_ms_ = 0, tsdf_ms_ = 0, landing_plan_s_ = 0;
   std::vector<double> plan_ms_;
   ojson landing_json_ = ojson::object(), mesh_json_ = ojson::object();
-  std::vector<std::string> written_;
 
  public:
   ojson stats() const {
@@ -479,15 +474,12 @@ class Flight {
   std::string note() const { return note_; }
   bool explorationFinished() const { return exploration_finished_; }
   double batteryLeft() const { return battery_ / capacity_; }
-  const io::SitesDocument* sitesDoc() const { return sites_doc_; }
-  const io::SitesDocument* sites_doc_ = nullptr;
 };
 
 void Flight::land() {
   const auto t_land = Clock::now();
   io::SequenceSites& seq = *sequences_.front();
   const io::SitesDocument& doc = seq.finish(w_.start);
-  sites_doc_ = &doc;
   writeFileAtomic(dir_ / "sites.json", io::sitesToJson(doc));
   for (std::size_t m = 1; m < sequences_.size(); ++m) {
     writeFileAtomic(dir_ / ("sites-" + job_.methods[m] + ".json"), io::sitesToJson(sequences_[m]->finish(w_.start)));
@@ -683,7 +675,7 @@ MissionSummary runMission(const MissionJob& job) {
     ensureWritableDirectory(dir);
     Flight flight(w, job, s, dir);
     FlownStrategy f = flight.run();
-    io::writePng(dir / "path.png", pathPicture(view, f, w.box));
+    io::writePng(dir / "path.png", pathPicture(view, f));
     docs.push_back(strategyJson(f, flight, w, job));
     if (job.strategy == "both") writeFileAtomic(dir / "mission.json", docs.back().dump(1) + "\n");
     summary.results.push_back(f.result);

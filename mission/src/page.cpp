@@ -36,8 +36,7 @@ std::string jpegUri(const cv::Mat& bgr) {
 
 }  // namespace
 
-cv::Mat pathPicture(const TopView& view, const FlownStrategy& s, const Eigen::AlignedBox3d& box) {
-  (void)box;
+cv::Mat pathPicture(const TopView& view, const FlownStrategy& s) {
   cv::Mat img = view.bgr.clone();
   const cv::Scalar col = kStrategyBgr[strategyIndex(s.result.strategy)];
   const std::size_t flown = s.path.size() - std::min(s.path.size(), s.landing_states);
@@ -147,7 +146,7 @@ void writeMissionPage(const std::vector<FlownStrategy>& flown, const TopView& vi
   h << "</svg><figcaption>The paper's exploration figure: the unmapped share u(t) of each strategy.</figcaption></figure>";
   h << "<h2>Paths</h2><div class=ex>";
   for (const auto& f : flown) {
-    cv::Mat pic = pathPicture(view, f, box);
+    cv::Mat pic = pathPicture(view, f);
     if (pic.cols > 700) cv::resize(pic, pic, cv::Size(700, pic.rows * 700 / pic.cols), 0, 0, cv::INTER_AREA);
     h << "<figure data-figure=\"path-" << eval::htmlEscape(f.result.strategy) << "\"><img alt=\"path\" src=\"" << jpegUri(pic)
       << "\"><figcaption>" << eval::htmlEscape(f.result.strategy)

@@ -12,12 +12,15 @@ else
 fi
 # A start at a frame's own camera position (the UAV's position when it took that frame) plans: the map
 # knows the volume the UAV flew through as free, although its downward camera never saw it.
-cam=$(head -n1 "$work/d/analytic-flat-roof/frames.jsonl" | jq -r '.T_W_C | "\(.[3]),\(.[7]),\(.[11])"')
+# The highest frame's camera: no other frame sees that space, so without the cleared volume it is unknown.
+cam=$(jq -s -r 'max_by(.T_W_C[11]) | .T_W_C | "\(.[3]),\(.[7]),\(.[11])"' "$work/d/analytic-flat-roof/frames.jsonl")
 if "$bin" plan --dataset "$work/d" --site 0,0,6 --start "$cam" --out "$work/p0" >"$work/out.txt" 2>"$work/err.txt"; then
-  pass "plan from the first frame's camera position $cam"
+  pass "plan from the highest frame's camera position $cam"
 else
-  fail "plan from the first frame's camera position $cam: $(cat "$work/err.txt")"
+  fail "plan from the highest frame's camera position $cam: $(cat "$work/err.txt")"
 fi
+one_line_error "without the cleared volume, that camera position is unknown space" \
+  "$bin" plan --dataset "$work/d" --site 0,0,6 --start "$cam" --clear-radius 0 --out "$work/x0"
 for f in trajectory.json waypoints.csv plan.png; do [[ -s "$work/p1/$f" ]] || fail "missing $f"; done
 grep -q '"states_100hz"' "$work/p1/trajectory.json" && head -n1 "$work/p1/waypoints.csv" | grep -q "t_s,x_m" \
   && pass "trajectory.json and waypoints.csv" || fail "output contents"
@@ -42,5 +45,5 @@ one_line_error "a foreign file as sites.json" "$bin" plan --dataset "$work/d" --
 # A site far outside the map: our one line, not OctoMap's own out-of-bounds lines.
 one_line_error "site out of the map's range" "$bin" plan --dataset "$work/d" --site 1e9,1e9,4 --out "$work/x10"
 grep -q "OcTree" "$work/err.txt" && fail "OctoMap's own message reached stderr"
-for o in x1 x2 x3 x4 x5 x6 x7 x8 x9 x10; do [[ -e "$work/$o/trajectory.json" ]] && fail "$o: a trajectory was written"; done
+for o in x0 x1 x2 x3 x4 x5 x6 x7 x8 x9 x10; do [[ -e "$work/$o/trajectory.json" ]] && fail "$o: a trajectory was written"; done
 finish

@@ -319,7 +319,7 @@ LawnmowerPlan planLawnmower(const Eigen::AlignedBox2d& area, double z, double h,
   LawnmowerPlan out;
   const double w = 2.0 * h * std::tan(fov_h / 2.0);
   out.spacing_m = w * (1.0 - overlap);
-  const double width = area.sizes().y(), row = area.sizes().x();
+  const double width = area.sizes().y();
   out.rows = std::max(1, static_cast<int>(std::ceil(width / out.spacing_m - 1e-9)));
   for (int i = 0; i < out.rows; ++i) {
     const double y = std::min(area.max().y(), area.min().y() + out.spacing_m * (0.5 + i));
@@ -329,7 +329,6 @@ LawnmowerPlan planLawnmower(const Eigen::AlignedBox2d& area, double z, double h,
     out.waypoints.emplace_back(xb, y, z);
   }
   for (std::size_t i = 1; i < out.waypoints.size(); ++i) out.length_m += (out.waypoints[i] - out.waypoints[i - 1]).norm();
-  (void)row;
   return out;
 }
 
