@@ -52,7 +52,13 @@ endif()
 
 # Core dependencies: what flies.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+# The arm64 cross build finds core and imgproc by their files (OpenCVConfig.cmake is not installable there).
+option(AUTOLAND_OPENCV_FROM_LIBRARIES "Find OpenCV core and imgproc by their files (the arm64 cross build)" OFF)
+if(AUTOLAND_OPENCV_FROM_LIBRARIES)
+  include(OpenCVFromLibraries)
+else()
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+endif()
 find_package(nanoflann REQUIRED)
 
 if(AUTOLAND_BUILD_TESTS)
@@ -105,6 +111,7 @@ endif()
 include(AutolandPackage)
 
 if(AUTOLAND_BUILD_TESTS)
+  string(REPLACE ";" "|" _consumer_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
   # An outside project builds against the installed package (find_package(autoland COMPONENTS core)).
   add_test(NAME package.consumer_builds_against_install
            COMMAND ${CMAKE_COMMAND}
@@ -112,6 +119,7 @@ if(AUTOLAND_BUILD_TESTS)
                    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/test/package_consumer
                    -DWORK_DIR=${CMAKE_BINARY_DIR}/package_consumer_test
                    "-DCONSUMER_LINK_FLAGS=$<$<BOOL:${AUTOLAND_SANITIZE}>:-fsanitize=address,undefined>"
+                   "-DTOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE}" "-DEMULATOR=${_consumer_emulator}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/TestPackageConsumer.cmake)
   set_tests_properties(package.consumer_builds_against_install PROPERTIES TIMEOUT 600 LABELS package)
 endif()

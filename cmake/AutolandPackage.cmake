@@ -14,4 +14,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/autolandConfigVersi
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/autolandConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/autolandConfigVersion.cmake
+              ${CMAKE_CURRENT_SOURCE_DIR}/cmake/OpenCVFromLibraries.cmake
         DESTINATION ${AUTOLAND_INSTALL_CMAKEDIR})

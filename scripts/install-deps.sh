@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs every Debian package that autoland's build, tests and demo need, with apt-get only.
 # Idempotent: packages already present are left as they are. Run as root (or with sudo).
-# Usage: scripts/install-deps.sh [--onboard | --tests]
-#   --onboard: only what autoland::core needs; --tests: everything, and the browser the report test opens
+# Usage: scripts/install-deps.sh [--onboard | --tests | --arm64]
+#   --onboard: only what autoland::core needs; --tests: everything, and the browser the report test opens;
+#   --arm64: the onboard build's arm64 cross toolchain and libraries beside the amd64 ones (multiarch), and qemu
 set -euo pipefail
 
 onboard_packages=(
@@ -31,12 +32,21 @@ test_packages=(
   jq                           # metrics.json of sharded and one-process evaluations compared by the tests
 )
 
+# The arm64 cross build (docs/onboard.md): Debian multiarch. libopencv-dev:arm64 (OpenCVConfig.cmake) cannot
+# be installed beside libopencv-dev:amd64; core and imgproc are found by their files instead.
+arm64_packages=(
+  "${onboard_packages[@]}"
+  crossbuild-essential-arm64 qemu-user-static
+  libopencv-core-dev:arm64 libopencv-imgproc-dev:arm64 libgtest-dev:arm64
+)
+
 packages=("${full_packages[@]}")
 case ${1:-} in
+  --arm64) packages=("${arm64_packages[@]}") ;;
   --onboard) packages=("${onboard_packages[@]}") ;;
   --tests) packages=("${test_packages[@]}") ;;
   "") ;;
-  *) echo "install-deps: unknown option '$1' (expected --onboard or --tests)" >&2; exit 2 ;;
+  *) echo "install-deps: unknown option '$1' (expected --onboard, --tests or --arm64)" >&2; exit 2 ;;
 esac
 
 missing=()
@@ -56,5 +66,8 @@ if [[ $(id -u) -ne 0 ]]; then
 fi
 echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
+if [[ ${1:-} == --arm64 ]] && ! dpkg --print-foreign-architectures | grep -qx arm64; then
+  "${sudo[@]}" dpkg --add-architecture arm64
+fi
 "${sudo[@]}" apt-get -o DPkg::Lock::Timeout=600 update -qq
 "${sudo[@]}" apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "${missing[@]}"

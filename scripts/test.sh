@@ -1,13 +1,19 @@
 #!/usr/bin/env bash
 # The README's test command: installs what the build needs, builds everything, runs every test.
-# Usage: scripts/test.sh [PRESET]   (dev by default; onboard builds and tests the core only)
+# Usage: scripts/test.sh [PRESET]   (dev by default; onboard builds and tests the core only; arm64 cross-builds
+# the onboard preset for aarch64, runs its tests under qemu and compares the detector's outputs with x86-64)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset=${1:-dev}
-if [[ $preset == onboard ]]; then
-  scripts/install-deps.sh --onboard
-else
-  scripts/install-deps.sh --tests
-fi
+case $preset in
+  onboard) scripts/install-deps.sh --onboard ;;
+  arm64) scripts/install-deps.sh --arm64 ;;
+  *) scripts/install-deps.sh --tests ;;
+esac
 scripts/build.sh "$preset"
 ctest --preset "$preset" --output-on-failure -j "${AUTOLAND_JOBS:-$(nproc)}"
+if [[ $preset == arm64 ]]; then
+  # The detector's outputs on the analytic worlds, aarch64 (under qemu) against x86-64 (docs/onboard.md).
+  [[ -x build/onboard/libautoland/test/detector_digest ]] || scripts/build.sh onboard
+  scripts/compare-digests.sh build/onboard/libautoland/test/detector_digest build/arm64/libautoland/test/detector_digest
+fi

@@ -1,6 +1,9 @@
 autoland_add_test(NAME core_test
-  SOURCES costmaps_test.cpp detector_test.cpp params_test.cpp site_list_test.cpp camera_test.cpp
+  SOURCES costmaps_test.cpp detector_test.cpp params_test.cpp site_list_test.cpp camera_test.cpp support/opencv_threads.cpp
   LIBS autoland::core autoland::sim autoland::detectors)
+# Not a test: its output, compared between x86-64 and aarch64 by scripts/test.sh arm64.
+add_executable(detector_digest detector_digest.cpp support/opencv_threads.cpp)
+target_link_libraries(detector_digest PRIVATE autoland::core autoland::sim)
 if(AUTOLAND_HAVE_PCL)
   autoland_add_test(NAME normals_pcl_test SOURCES normals_pcl_test.cpp
     LIBS autoland::core autoland::sim PCLNormals::PCLNormals)

@@ -4,9 +4,12 @@
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/pose.hpp>
 
+#include <cstdlib>
 #include <iostream>
 
 int main() {
+  // Under qemu-user the arm64 test sets this to 0 (oneTBB, OpenCV's parallel backend, hangs there).
+  if (const char* v = std::getenv("AUTOLAND_TEST_OPENCV_THREADS")) cv::setNumThreads(std::atoi(v));
   const autoland::PinholeCamera camera = autoland::PinholeCamera::defaultCamera();
   cv::Mat depth(camera.height, camera.width, CV_32FC1, cv::Scalar(12.0f));
   const Eigen::Isometry3d T_W_C = autoland::cameraPoseFromMount({0.0, 0.0, 12.0}, 0.0, 0.0);
