@@ -1,6 +1,7 @@
 #include "internal.hpp"
 #include "mesh.hpp"
 
+#include <autoland/base/check.hpp>
 #include <autoland/base/files.hpp>
 #include <autoland/base/json_file.hpp>
 #include <autoland/core/pose.hpp>
@@ -33,15 +34,9 @@ double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock
 ojson vec(const Eigen::Vector3d& v) { return ojson::array({v.x(), v.y(), v.z()}); }
 
 void validate(const MissionJob& j) {
-  auto range = [](double v, double lo, double hi, const char* flag) {
-    if (!(v >= lo && v <= hi)) {
-      char line[200];
-      std::snprintf(line, sizeof line, "%s must be in [%g, %g], got %g", flag, lo, hi, v);
-      throw std::invalid_argument(line);
-    }
-  };
-  if (!(j.duration_s > 0)) throw std::invalid_argument("--duration-s must be positive, got " + std::to_string(j.duration_s));
-  range(j.duration_s, 1e-3, 86400, "--duration-s");
+  const std::string who = "mission";
+  checkPositive(who, "--duration-s", j.duration_s);
+  checkRange(who, "--duration-s", j.duration_s, 1e-3, 86400);
   if (j.strategy != "nbv" && j.strategy != "lawnmower" && j.strategy != "both") {
     throw std::invalid_argument("--strategy must be nbv, lawnmower or both, got '" + j.strategy + "'");
   }
@@ -49,17 +44,17 @@ void validate(const MissionJob& j) {
   if (j.situation != "planned" && j.situation != "low-battery" && j.situation != "lost-link") {
     throw std::invalid_argument("--situation must be planned, low-battery or lost-link, got '" + j.situation + "'");
   }
-  range(j.rate_hz, 0.1, 30, "--rate-hz");
-  range(j.v_max_mps, 0.1, 30, "--v-max");
-  range(j.a_max_mps2, 0.1, 30, "--a-max");
-  range(j.yaw_rate_max_rps, 0.01, 10, "the yaw rate");
-  range(j.altitude_m, 2, 200, "--altitude-m");
-  range(j.mount_tilt_deg, 0, 60, "--mount-tilt-deg");
-  range(j.overlap, 0, 0.9, "--overlap");
-  range(j.margin_m, 0, 1000, "--margin-m");
-  range(j.max_range_m, 1, 200, "--max-range");
-  range(j.clear_radius_m, 0, 20, "--clear-radius");
-  range(j.battery_s, 0, 1e6, "--battery-s");
+  checkRange(who, "--rate-hz", j.rate_hz, 0.1, 30);
+  checkRange(who, "--v-max", j.v_max_mps, 0.1, 30);
+  checkRange(who, "--a-max", j.a_max_mps2, 0.1, 30);
+  checkRange(who, "--yaw-rate", j.yaw_rate_max_rps, 0.01, 10);
+  checkRange(who, "--altitude-m", j.altitude_m, 2, 200);
+  checkRange(who, "--mount-tilt-deg", j.mount_tilt_deg, 0, 60);
+  checkRange(who, "--overlap", j.overlap, 0, 0.9);
+  checkRange(who, "--margin-m", j.margin_m, 0, 1000);
+  checkRange(who, "--max-range", j.max_range_m, 1, 200);
+  checkRange(who, "--clear-radius", j.clear_radius_m, 0, 20);
+  checkRange(who, "--battery-s", j.battery_s, 0, 1e6);
   if (j.min_cluster_sites < 1 || j.min_cluster_sites > 1000000) throw std::invalid_argument("--min-cluster-sites must be 1 to 1e6");
   if (j.map_stride < 1 || j.map_stride > 64) throw std::invalid_argument("the mapping stride must be 1 to 64");
   if (j.methods.empty()) throw std::invalid_argument("--methods needs at least one method");
@@ -80,11 +75,9 @@ struct World {
   cv::Mat top;  // CV_32FC1 top-surface height per grid column (NaN: none)
 };
 
+// The scene directory's files are known to exist (runMission checks them first).
 World loadWorld(const MissionJob& job) {
   const fs::path ply = job.scene_dir / "scene.ply", recipe = job.scene_dir / "scene.json";
-  if (!fs::exists(ply) || !fs::exists(recipe)) {
-    throw IoError(job.scene_dir.string() + " is not a scene directory (scene.ply and scene.json are needed)");
-  }
   World w;
   w.scene = scenes::readScenePly(ply);
   w.scene_json = readTextFile(recipe);
@@ -92,13 +85,7 @@ World loadWorld(const MissionJob& job) {
   w.scene_id = fs::absolute(job.scene_dir).lexically_normal().filename().string();
   if (w.scene_id.empty()) w.scene_id = "scene";
   w.renderer = std::make_unique<datasets::EmbreeRenderer>(w.scene, datasets::sceneMaterials(w.scene, w.recipe), datasets::LightSettings());
-  Eigen::AlignedBox3f ground;
-  for (const auto& o : w.scene.objects()) {
-    if (o.class_id != static_cast<std::uint8_t>(SemanticClass::kTerrain)) continue;
-    for (std::size_t t = o.first_triangle; t < o.first_triangle + o.triangle_count; ++t) {
-      for (int c = 0; c < 3; ++c) ground.extend(w.scene.vertices()[w.scene.triangles()[t][c]]);
-    }
-  }
+  const Eigen::AlignedBox3f ground = w.scene.bounds(SemanticClass::kTerrain);
   if (ground.isEmpty()) throw std::invalid_argument("the scene has no Terrain to fly over");
   const double x0 = ground.min().x() + job.margin_m, x1 = ground.max().x() - job.margin_m;
   const double y0 = ground.min().y() + job.margin_m, y1 = ground.max().y() - job.margin_m;
@@ -332,8 +319,7 @@ class Flight {
       stop_reason_ = "the link was lost at t = " + fmt(t_) + " s (half the budget): land at the safe cluster closest to the remote station";
       return;
     }
-    const std::vector<Cluster> cl = sequences_.front()->sites().clusters();
-    const Eigen::Vector3d target = cl.empty() ? w_.start : cl.front().p_W;
+    const Eigen::Vector3d target = best_cluster_ ? *best_cluster_ : w_.start;
     if (battery_ <= reserveFor(target)) {
       stop_ = true;
       stop_reason_ = "battery at " + fmt(100.0 * battery_ / capacity_) + " %, the reserve to land: land now";
@@ -367,8 +353,10 @@ class Flight {
     map_ms_ += 1e3 * seconds(t_stage);
     if (!w_.renderer->clearOfGeometry(p, job_.planner.uav_radius_m)) ++collisions_;
     t_stage = Clock::now();
+    const io::FrameRecord rec = io::viewRecord(frames_, p.x(), p.y(), std::max(0.0, p.z() - w_.ground_z), job_.mount_tilt_deg,
+                                               std::fmod(radToDeg(yaw) + 360.0, 360.0), T_W_C);
     DetectorFrame f;
-    f.frame_id = frameId(p, yaw);
+    f.frame_id = rec.frame_id;
     f.depth_m = depth;
     f.rgb = img.rgb;
     f.camera = cam_.camera;
@@ -395,11 +383,7 @@ class Flight {
         }
       }
     }
-    if (writer_) {
-      const io::FrameRecord rec = io::viewRecord(frames_, p.x(), p.y(), std::max(0.0, p.z() - w_.ground_z), job_.mount_tilt_deg,
-                                                 std::fmod(radToDeg(yaw) + 360.0, 360.0), T_W_C);
-      writer_->writeFrame(rec, img);
-    }
+    if (writer_) writer_->writeFrame(rec, img);
     path_.push_back(p);
     ++frames_;
     SeriesPoint s;
@@ -411,18 +395,16 @@ class Flight {
     s.frames = frames_;
     s.sites = static_cast<int>(sequences_.front()->sites().size());
     s.battery = battery_ / capacity_;
-    if (frames_ % 4 == 1) clusters_now_ = static_cast<int>(sequences_.front()->sites().clusters().size());
-    s.clusters = clusters_now_;
+    // The clusters once a frame: the series counts them, the battery check flies to the best.
+    const std::vector<Cluster> clusters = sequences_.front()->sites().clusters();
+    s.clusters = static_cast<int>(clusters.size());
+    if (!clusters.empty()) best_cluster_ = clusters.front().p_W;
     r_.result.series.push_back(s);
     if (job_.progress && frames_ % 20 == 0) {
       char line[200];
       std::snprintf(line, sizeof line, "%s: t %.0f s, u %.3f, %d frames, %d sites", r_.result.strategy.c_str(), t, s.u, frames_, s.sites);
       job_.progress(line);
     }
-  }
-
-  std::string frameId(const Eigen::Vector3d& p, double yaw) const {
-    return io::makeFrameId(frames_, std::max(0.0, p.z() - w_.ground_z), job_.mount_tilt_deg, std::fmod(radToDeg(yaw) + 360.0, 360.0));
   }
 
   void land();
@@ -451,7 +433,8 @@ class Flight {
   double battery_ = 0.0, capacity_ = 1.0;
   bool stop_ = false, exploration_finished_ = false;
   std::string stop_reason_, note_;
-  int frames_ = 0, collisions_ = 0, clusters_now_ = 0;
+  int frames_ = 0, collisions_ = 0;
+  std::optional<Eigen::Vector3d> best_cluster_;
   double render_ms_ = 0, map_ms_ = 0, detect_ms_ = 0, tsdf_ms_ = 0, landing_plan_s_ = 0;
   std::vector<double> plan_ms_;
   ojson landing_json_ = ojson::object(), mesh_json_ = ojson::object();

@@ -36,22 +36,7 @@ else
 fi
 
 # The report in a real browser: loads, its own check says every figure drew and every picture decoded.
-chromium_bin=$(command -v chromium || command -v chromium-browser || true)
-if [[ -z $chromium_bin ]]; then
-  fail "chromium is not installed (scripts/install-deps.sh --tests installs it)"
-else
-  timeout 120 "$chromium_bin" --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run \
-    --user-data-dir="$work/chromium-profile" --virtual-time-budget=10000 --dump-dom "file://$(realpath "$work/report/report.html")" \
-    >"$work/dom.html" 2>"$work/chromium.err"
-  status=$(grep -o 'data-status="[^"]*"' "$work/dom.html" | head -n1)
-  figures=$(grep -o 'data-figures="[0-9]*"' "$work/dom.html" | grep -o '[0-9]*')
-  if [[ $status == 'data-status="ok"' && ${figures:-0} -ge 10 ]]; then
-    pass "chromium loaded the report: $status, $figures figures"
-  else
-    fail "chromium: ${status:-no status} figures=${figures:-none}"
-    tail -n 5 "$work/chromium.err"
-  fi
-  grep -q 'Uncaught' "$work/chromium.err" && fail "script errors in the console: $(grep Uncaught "$work/chromium.err")"
+if page_in_chromium "$work/report/report.html" 10 "the report"; then
   for id in fig-safe-rate fig-pr fig-safe-vs-tilt fig-safe-vs-height fig-runtime; do
     grep -q "<svg id=\"$id\"" "$work/dom.html" || fail "figure $id is not in the rendered page"
   done

@@ -26,6 +26,33 @@ one_line_error() {
   fi
 }
 
+# page_in_chromium PAGE MIN_FIGURES WHAT: opens an HTML page of autoland's in headless Chromium; its own check
+# (<body data-status>) must say ok with at least MIN_FIGURES figures, and the console must show no script
+# error. The rendered DOM is left in $work/dom.html; returns non-zero when Chromium is missing.
+page_in_chromium() {
+  local page=$1 min_figures=$2 what=$3
+  local chromium_bin
+  chromium_bin=$(command -v chromium || command -v chromium-browser || true)
+  if [[ -z $chromium_bin ]]; then
+    fail "chromium is not installed (scripts/install-deps.sh --tests installs it)"
+    return 1
+  fi
+  timeout 120 "$chromium_bin" --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run \
+    --user-data-dir="$work/chromium-profile" --virtual-time-budget=10000 --dump-dom "file://$(realpath "$page")" \
+    >"$work/dom.html" 2>"$work/chromium.err"
+  local status figures
+  status=$(grep -o 'data-status="[^"]*"' "$work/dom.html" | head -n1)
+  figures=$(grep -o 'data-figures="[0-9]*"' "$work/dom.html" | grep -o '[0-9]*')
+  if [[ $status == 'data-status="ok"' && ${figures:-0} -ge $min_figures ]]; then
+    pass "chromium loaded $what: $status, $figures figures"
+  else
+    fail "chromium on $what: ${status:-no status} figures=${figures:-none}"
+    tail -n 5 "$work/chromium.err"
+  fi
+  grep -q 'Uncaught' "$work/chromium.err" && fail "script errors in the console: $(grep Uncaught "$work/chromium.err")"
+  return 0
+}
+
 finish() {
   echo "$passes passed, $failures failed"
   [[ $failures -eq 0 ]]

@@ -98,17 +98,7 @@ if [[ -f $work/imp-glb/scene.json && -f $work/imp-ply/scene.json ]]; then
 fi
 
 # The page in a real browser: every figure drew, every picture decoded.
-chromium_bin=$(command -v chromium || command -v chromium-browser || true)
-if [[ -z $chromium_bin ]]; then
-  fail "chromium is not installed (scripts/install-deps.sh --tests installs it)"
-else
-  timeout 120 "$chromium_bin" --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run \
-    --user-data-dir="$work/chromium-profile" --virtual-time-budget=10000 --dump-dom "file://$(realpath "$work/m-rubble/mission.html")" \
-    >"$work/dom.html" 2>"$work/chromium.err"
-  status=$(grep -o 'data-status="[^"]*"' "$work/dom.html" | head -n1)
-  figures=$(grep -o 'data-figures="[0-9]*"' "$work/dom.html" | grep -o '[0-9]*')
-  [[ $status == 'data-status="ok"' && ${figures:-0} -ge 3 ]] && pass "chromium loaded the mission page: $status, $figures figures" \
-    || fail "chromium: ${status:-no status} figures=${figures:-none}"
+if page_in_chromium "$work/m-rubble/mission.html" 3 "the mission page"; then
   grep -q '<svg id="fig-exploration"' "$work/dom.html" || fail "the exploration figure is not in the page"
 fi
 

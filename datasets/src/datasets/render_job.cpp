@@ -49,13 +49,7 @@ Sweep Sweep::byName(const std::string& name) {
 Placement planViews(const EmbreeRenderer& renderer, const scenes::Scene& scene, const Sweep& sweep, int positions,
                     std::uint64_t seed, double clearance_m, double margin_m) {
   if (positions < 1 || positions > 100000) throw std::invalid_argument("positions must be 1 to 100000");
-  Eigen::AlignedBox3f ground;
-  for (const auto& o : scene.objects()) {
-    if (o.class_id != static_cast<std::uint8_t>(SemanticClass::kTerrain)) continue;
-    for (std::size_t t = o.first_triangle; t < o.first_triangle + o.triangle_count; ++t) {
-      for (int c = 0; c < 3; ++c) ground.extend(scene.vertices()[scene.triangles()[t][c]]);
-    }
-  }
+  const Eigen::AlignedBox3f ground = scene.bounds(SemanticClass::kTerrain);
   if (ground.isEmpty()) throw std::invalid_argument("the scene has no Terrain to place cameras over");
   const double x0 = ground.min().x() + margin_m, x1 = ground.max().x() - margin_m;
   const double y0 = ground.min().y() + margin_m, y1 = ground.max().y() - margin_m;

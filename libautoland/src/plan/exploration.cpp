@@ -59,7 +59,7 @@ void ExplorationGrid::set(const Eigen::Vector3d& p, Cell c) {
 }
 
 void ExplorationGrid::update(OccupancyMap& map) {
-  map.forEachChange([&](const Eigen::Vector3d& p, Cell c) { set(p, c); });
+  for (const auto& [p, c] : map.takeChanges()) set(p, c);
 }
 
 void ExplorationGrid::setMeasured(const std::function<bool(const Eigen::Vector3d&)>& measured) {
@@ -155,8 +155,7 @@ bool rayBlocked(const ExplorationGrid& grid, const Eigen::Vector3d& a, const Eig
   const double res = grid.resolution();
   const Eigen::Vector3d o = grid.centre(0, 0, 0) - Eigen::Vector3d::Constant(0.5 * res);
   const Eigen::Vector3d d = b - a;
-  Eigen::Vector3d cell_f = ((a - o) / res).array().floor();
-  Eigen::Vector3i c = cell_f.cast<int>();
+  Eigen::Vector3i c = ((a - o) / res).array().floor().cast<int>();
   const Eigen::Vector3i end = ((b - o) / res).array().floor().cast<int>();
   Eigen::Vector3i step;
   Eigen::Vector3d t_max, t_delta;
@@ -212,6 +211,7 @@ double nbvGain(const ExplorationGrid& grid, const MountedCamera& cam, const Eige
   for (int a = 0; a < 3; ++a) lo[a] = (lo[a] / s) * s;
   double gain = 0.0;
   const double margin = std::sqrt(2.0) * res;
+  const double nx = std::sqrt(1 + tx * tx), ny = std::sqrt(1 + ty * ty);
   for (int z = lo.z(); z <= hi.z(); z += s) {
     for (int y = lo.y(); y <= hi.y(); y += s) {
       for (int x = lo.x(); x <= hi.x(); x += s) {
@@ -223,7 +223,6 @@ double nbvGain(const ExplorationGrid& grid, const MountedCamera& cam, const Eige
         if (dist > R) continue;
         const Eigen::Vector3d q = R_C_W * d;
         if (q.z() <= 0) continue;
-        const double nx = std::sqrt(1 + tx * tx), ny = std::sqrt(1 + ty * ty);
         if ((std::abs(q.x()) - tx * q.z()) / nx > margin || (std::abs(q.y()) - ty * q.z()) / ny > margin) continue;
         // The ray from the camera: blocked by an occupied cell it passes (exact cell traversal).
         const bool blocked = rayBlocked(grid, p, c, i);

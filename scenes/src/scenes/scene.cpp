@@ -107,6 +107,17 @@ Eigen::AlignedBox3f Scene::bounds() const {
   return box;
 }
 
+Eigen::AlignedBox3f Scene::bounds(SemanticClass cls) const {
+  Eigen::AlignedBox3f box;
+  for (const auto& o : objects_) {
+    if (o.class_id != static_cast<std::uint8_t>(cls)) continue;
+    for (std::size_t t = o.first_triangle; t < o.first_triangle + o.triangle_count; ++t) {
+      for (int c = 0; c < 3; ++c) box.extend(vertices_[triangles_[t][c]]);
+    }
+  }
+  return box;
+}
+
 TriMesh Scene::objectMesh(const SceneObject& object) const {
   TriMesh m;
   std::vector<int> remap(vertices_.size(), -1);

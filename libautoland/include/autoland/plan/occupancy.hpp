@@ -31,15 +31,10 @@ class OccupancyMap {
   // sees the space around the UAV itself, so without this a start at a camera's own position is "unknown".
   void clearSphere(const Eigen::Vector3d& c_W, double radius_m);
 
-  // Change tracking (OctoMap's change detection): after trackChanges(true), forEachChange calls f with the
-  // centre and the present state of every cell created or flipped since the last call, then forgets them.
+  // Change tracking (OctoMap's change detection): after trackChanges(true), takeChanges returns the centre and
+  // the present state of every cell created or flipped since the last call, and forgets them.
   enum class Cell { kFree, kOccupied, kUnknown };
   void trackChanges(bool on);
-  template <class F>
-  void forEachChange(F&& f) {
-    std::vector<std::pair<Eigen::Vector3d, Cell>> changes = takeChanges();
-    for (const auto& c : changes) f(c.first, c.second);
-  }
   std::vector<std::pair<Eigen::Vector3d, Cell>> takeChanges();
 
   double resolution() const;

@@ -72,6 +72,8 @@ class Scene {
   const std::vector<SceneObject>& objects() const { return objects_; }
   std::size_t triangleCount() const { return triangles_.size(); }
   Eigen::AlignedBox3f bounds() const;
+  // The bounds of the objects of one class (empty when there is none), e.g. the Terrain a UAV flies over.
+  Eigen::AlignedBox3f bounds(SemanticClass cls) const;
   // The triangles of one object as a TriMesh (for checks).
   TriMesh objectMesh(const SceneObject& object) const;
 
