@@ -29,6 +29,9 @@ autoland_add_library(core SOURCES
   src/core/site_list.cpp
 )
 target_include_directories(autoland_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+# sqrt without errno, and selects between floats without the assumption that arithmetic may trap, let the
+# compiler vectorise the per-pixel loops. Neither changes a value: nothing here reads errno or FP exceptions.
+target_compile_options(autoland_core PRIVATE -fno-math-errno -fno-trapping-math)
 target_link_libraries(autoland_core
   PUBLIC autoland::base Eigen3::Eigen opencv_core opencv_imgproc
   PRIVATE nanoflann::nanoflann)

@@ -2,6 +2,7 @@
 // like the paper's runtime table; the site list and clustering at 1k, 10k and 100k global sites; and
 // PCL's integral-image normals as the reference for the steepness stage (same frame, same run).
 // Run: build/dev/libautoland/bench/detector_bench  (see docs/performance.md)
+#include "../test/support/reference_costmaps.hpp"
 #include "../test/support/reference_frames.hpp"
 #if AUTOLAND_BENCH_WITH_PCL
 #include "../test/support/pcl_normals.hpp"
@@ -79,6 +80,68 @@ void BM_Stage_Flatness(benchmark::State& state) {
 }
 BENCHMARK(BM_Stage_Flatness)->Unit(benchmark::kMillisecond);
 
+// The flatness stage's parts, and the plain OpenCV implementation each replaced (reference_costmaps.cpp).
+void BM_Part_Gradient(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  cv::Mat dx, dy;
+  for (auto _ : state) {
+    depthGradient(d.maps().clean_m, dx, dy);
+    benchmark::DoNotOptimize(dx.data);
+  }
+}
+BENCHMARK(BM_Part_Gradient)->Unit(benchmark::kMillisecond);
+
+void BM_Part_Canny(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  cv::Mat dx, dy, edges;
+  depthGradient(d.maps().clean_m, dx, dy);
+  for (auto _ : state) {
+    cannyFromGradient(dx, dy, 80.0, 160.0, edges);
+    benchmark::DoNotOptimize(edges.data);
+  }
+}
+BENCHMARK(BM_Part_Canny)->Unit(benchmark::kMillisecond);
+
+void BM_Part_DistanceTransform(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  cv::Mat out;
+  for (auto _ : state) {
+    flatnessRaw(d.maps().edges, d.maps().valid, false, out);
+    benchmark::DoNotOptimize(out.data);
+  }
+}
+BENCHMARK(BM_Part_DistanceTransform)->Unit(benchmark::kMillisecond);
+
+void BM_Reference_OpenCvSobelCanny(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  cv::Mat edges;
+  for (auto _ : state) {
+    reference::depthEdges(d.maps().clean_m, 0.08, 0.16, edges);
+    benchmark::DoNotOptimize(edges.data);
+  }
+}
+BENCHMARK(BM_Reference_OpenCvSobelCanny)->Unit(benchmark::kMillisecond);
+
+void BM_Reference_OpenCvDistanceTransform(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  cv::Mat out;
+  for (auto _ : state) {
+    reference::flatnessRaw(d.maps().edges, d.maps().valid, false, out);
+    benchmark::DoNotOptimize(out.data);
+  }
+}
+BENCHMARK(BM_Reference_OpenCvDistanceTransform)->Unit(benchmark::kMillisecond);
+
+void BM_Reference_OpenCvBoxFilterNormals(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  cv::Mat n, nv;
+  for (auto _ : state) {
+    reference::surfaceNormalsWorld(d.maps().clean_m, d.maps().valid, frame().camera, frame().T_W_C.linear(), 5, n, nv);
+    benchmark::DoNotOptimize(n.data);
+  }
+}
+BENCHMARK(BM_Reference_OpenCvBoxFilterNormals)->Unit(benchmark::kMillisecond);
+
 void BM_Stage_Steepness(benchmark::State& state) {
   MittalDetector& d = warmDetector();
   const Eigen::Matrix3d R = frame().T_W_C.linear();
@@ -150,6 +213,19 @@ void BM_CostmapsPlusDense(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CostmapsPlusDense)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// The multi-threaded mode: the same detector with OpenCV's thread pool at N threads (every stage runs its
+// rows in bands on the pool). Real time, since the work is spread over threads.
+void BM_CostmapsPlusDense_Threads(benchmark::State& state) {
+  MittalDetector& d = warmDetector();
+  cv::setNumThreads(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    auto r = d.detect(frame().view.depth_m, frame().camera, frame().T_W_C);
+    benchmark::DoNotOptimize(r.candidates.data());
+  }
+  cv::setNumThreads(1);
+}
+BENCHMARK(BM_CostmapsPlusDense_Threads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 // Site list with N sites already (0.2 m grid); each iteration adds one frame of 256 candidates at
 // random places in the same area (most are repeats, the rest join and link clusters).

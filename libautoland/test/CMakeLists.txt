@@ -1,5 +1,5 @@
 autoland_add_test(NAME core_test
-  SOURCES costmaps_test.cpp detector_test.cpp params_test.cpp site_list_test.cpp camera_test.cpp support/opencv_threads.cpp
+  SOURCES costmaps_test.cpp costmaps_fast_test.cpp support/reference_costmaps.cpp detector_test.cpp params_test.cpp site_list_test.cpp camera_test.cpp support/opencv_threads.cpp
   LIBS autoland::core autoland::sim autoland::detectors)
 # Not a test: its output, compared between x86-64 and aarch64 by scripts/test.sh arm64.
 add_executable(detector_digest detector_digest.cpp support/opencv_threads.cpp)

@@ -22,6 +22,15 @@ void depthAccuracyRaw(const cv::Mat& clean_m, const cv::Mat& valid, cv::Mat& J_D
 // edges: CV_8UC1, 255 at an edge.
 void depthEdges(const cv::Mat& clean_m, double canny_low_m, double canny_high_m, cv::Mat& edges);
 
+// The two steps of depthEdges. depthGradient: the 3x3 Sobel responses with replicated borders in millimetres
+// of step, rounded to CV_16SC1 (what cv::Sobel in float and a conversion to 16 bits give, to within one unit
+// where float rounding differs). cannyFromGradient: non-maximum suppression and hysteresis with the L2
+// gradient, thresholds in the gradient's units; the same edges as cv::Canny(dx, dy, ..., true), without
+// allocating once a frame of the size has been seen.
+void depthGradient(const cv::Mat& clean_m, cv::Mat& dx, cv::Mat& dy);
+void cannyFromGradient(const cv::Mat& dx, const cv::Mat& dy, double low_threshold, double high_threshold,
+                       cv::Mat& edges);
+
 // J_FL before normalisation (eqs. 2-3): Euclidean distance in pixels from each valid pixel to the
 // nearest edge pixel or invalid pixel (holes are hazards as well), capped at the image diagonal.
 // border_is_edge also counts the pixels just outside the image as edges.
