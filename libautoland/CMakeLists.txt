@@ -27,6 +27,7 @@ autoland_add_library(core SOURCES
   src/core/pose.cpp
   src/core/selection.cpp
   src/core/site_list.cpp
+  src/core/stream.cpp
 )
 target_include_directories(autoland_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 # sqrt without errno, and selects between floats without the assumption that arithmetic may trap, let the

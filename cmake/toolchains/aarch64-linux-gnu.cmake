@@ -17,4 +17,6 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
 # ctest (and gtest_discover_tests) run every test binary under user-mode emulation, with OpenCV on one
 # thread: oneTBB (its parallel backend) hangs under qemu-user 7.2 (libautoland/test/support/opencv_threads.cpp).
-set(CMAKE_CROSSCOMPILING_EMULATOR env AUTOLAND_TEST_OPENCV_THREADS=0 qemu-aarch64-static -L /usr/aarch64-linux-gnu)
+# The stream's long-flight test runs 5,000 frames instead of 100,000 under emulation (about 20 times slower).
+set(CMAKE_CROSSCOMPILING_EMULATOR env AUTOLAND_TEST_OPENCV_THREADS=0 AUTOLAND_STREAM_TEST_FRAMES=5000
+    qemu-aarch64-static -L /usr/aarch64-linux-gnu)

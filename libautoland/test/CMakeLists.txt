@@ -1,6 +1,13 @@
 autoland_add_test(NAME core_test
-  SOURCES costmaps_test.cpp costmaps_fast_test.cpp support/reference_costmaps.cpp detector_test.cpp params_test.cpp site_list_test.cpp camera_test.cpp support/opencv_threads.cpp
+  SOURCES costmaps_test.cpp costmaps_fast_test.cpp support/reference_costmaps.cpp detector_test.cpp stream_test.cpp params_test.cpp site_list_test.cpp camera_test.cpp support/opencv_threads.cpp
   LIBS autoland::core autoland::sim autoland::detectors)
+# Every malloc of the process counted (stream_alloc_test.cpp replaces them): not with the sanitizers, whose
+# runtimes replace them as well.
+if(NOT AUTOLAND_SANITIZE)
+  autoland_add_test(NAME stream_alloc_test SOURCES stream_alloc_test.cpp support/opencv_threads.cpp LIBS autoland::core autoland::sim)
+else()
+  message(STATUS "autoland: stream_alloc_test is not built with AUTOLAND_SANITIZE (the sanitizers replace malloc)")
+endif()
 # Not a test: its output, compared between x86-64 and aarch64 by scripts/test.sh arm64.
 add_executable(detector_digest detector_digest.cpp support/opencv_threads.cpp)
 target_link_libraries(detector_digest PRIVATE autoland::core autoland::sim)

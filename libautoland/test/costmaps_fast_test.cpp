@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -64,11 +65,19 @@ int countDifferent(const cv::Mat& a, const cv::Mat& b) { return cv::countNonZero
 class FastCostmaps : public ::testing::TestWithParam<int> {  // the parameter: OpenCV's thread count
  protected:
   void SetUp() override {
+    if (std::getenv("AUTOLAND_TEST_OPENCV_THREADS")) {
+      fixed_ = true;
+      if (GetParam() != 1) GTEST_SKIP() << "OpenCV's thread count is fixed by AUTOLAND_TEST_OPENCV_THREADS (under qemu-user oneTBB hangs)";
+      return;
+    }
     threads_ = cv::getNumThreads();
     cv::setNumThreads(GetParam());
   }
-  void TearDown() override { cv::setNumThreads(threads_); }
+  void TearDown() override {
+    if (!fixed_) cv::setNumThreads(threads_);
+  }
   int threads_ = 1;
+  bool fixed_ = false;
 };
 
 // Sobel in float and a conversion to 16 bits, as reference::depthEdges computes the gradient.

@@ -387,15 +387,17 @@ void surfaceNormalsWorld(const cv::Mat& clean_m, const cv::Mat& valid, const Pin
   const Rotation R{Rf(0, 0), Rf(0, 1), Rf(0, 2), Rf(1, 0), Rf(1, 1), Rf(1, 2), Rf(2, 0), Rf(2, 1), Rf(2, 2)};
   normals_W.create(rows, cols, CV_32FC3);
   normal_valid.create(rows, cols, CV_8UC1);
-  normals_W.row(0).setTo(cv::Scalar::all(0));
-  normals_W.row(rows - 1).setTo(cv::Scalar::all(0));
-  normal_valid.row(0).setTo(cv::Scalar(0));
-  normal_valid.row(rows - 1).setTo(cv::Scalar(0));
+  // cv::Mat::setTo allocates on every call: the first and last rows are cleared by hand.
+  const auto clearRow = [&](int v) {
+    std::fill(normals_W.ptr<float>(v), normals_W.ptr<float>(v) + 3 * static_cast<std::size_t>(cols), 0.0f);
+    std::fill(normal_valid.ptr<unsigned char>(v), normal_valid.ptr<unsigned char>(v) + cols, 0);
+  };
   if (rows < 3 || cols < 3) {
-    normals_W.setTo(cv::Scalar::all(0));
-    normal_valid.setTo(cv::Scalar(0));
+    for (int v = 0; v < rows; ++v) clearRow(v);
     return;
   }
+  clearRow(0);
+  clearRow(rows - 1);
 
   forBands(rows - 2, [&, rows, cols, half, padded, window_px, R](int b0, int b1) {
     const int v0 = b0 + 1, v1 = b1 + 1;  // output rows [v0, v1) of the interior rows [1, rows - 1)
@@ -488,7 +490,8 @@ void steepnessScore(const cv::Mat& normals_W, const cv::Mat& normal_valid, doubl
 void energyRaw(const cv::Mat& clean_m, const cv::Mat& valid, const PinholeCamera& camera,
                cv::Mat& J_EC_raw) {
   const int rows = clean_m.rows, cols = clean_m.cols;
-  std::vector<float> xx(cols);
+  thread_local std::vector<float> xx_buffer;
+  float* xx = scratch(xx_buffer, static_cast<std::size_t>(cols));
   for (int u = 0; u < cols; ++u) {
     const double x = (u - camera.cx) / camera.fx;
     xx[u] = static_cast<float>(1.0 + x * x);
@@ -546,7 +549,7 @@ bool minMaxNormalize(const cv::Mat& raw, const cv::Mat& valid, bool lower_is_bet
   }
   out.create(raw.size(), CV_32FC1);
   if (count == 0) {
-    out.setTo(cv::Scalar(0));
+    for (int v = 0; v < raw.rows; ++v) std::fill(out.ptr<float>(v), out.ptr<float>(v) + cols, 0.0f);
     return false;
   }
   const float span = hi - lo;

@@ -153,11 +153,20 @@ void MittalDetector::stageFinal() {
 std::vector<Candidate> MittalDetector::stageDense(const PinholeCamera& camera,
                                                   const Eigen::Isometry3d& T_W_C,
                                                   MittalResult* counts) const {
+  std::vector<Candidate> out;
+  stageDense(camera, T_W_C, out, counts);
+  return out;
+}
+
+void MittalDetector::stageDense(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+                                std::vector<Candidate>& out, MittalResult* counts) const {
   const int rows = maps_.J.rows, cols = maps_.J.cols;
   const int cell = params_.nms_cell_px;
   const int cells_x = (cols + cell - 1) / cell, cells_y = (rows + cell - 1) / cell;
-  std::vector<int> best(static_cast<std::size_t>(cells_x) * cells_y, -1);
-  std::vector<float> best_score(best.size(), -1.0f);
+  std::vector<int>& best = best_;
+  std::vector<float>& best_score = best_score_;
+  best.assign(static_cast<std::size_t>(cells_x) * cells_y, -1);
+  best_score.assign(best.size(), -1.0f);
   const float threshold = static_cast<float>(params_.threshold);
   const float min_cos = static_cast<float>(std::cos(params_.max_slope_rad));
   // Size filter: flatness distance (px) >= f * R / D, compared as flatness * D >= f * R.
@@ -188,7 +197,8 @@ std::vector<Candidate> MittalDetector::stageDense(const PinholeCamera& camera,
     counts->passed_filters = passed;
   }
 
-  std::vector<int> winners;
+  std::vector<int>& winners = winners_;
+  winners.clear();
   for (int idx : best) {
     if (idx >= 0) winners.push_back(idx);
   }
@@ -197,8 +207,8 @@ std::vector<Candidate> MittalDetector::stageDense(const PinholeCamera& camera,
     return J[a] != J[b] ? J[a] > J[b] : a < b;  // ties broken by pixel order: deterministic
   });
 
-  std::vector<Candidate> ordered;
-  ordered.reserve(winners.size());
+  std::vector<Candidate>& ordered = ordered_;
+  ordered.clear();
   for (int idx : winners) {
     Candidate c;
     c.v = idx / cols;
@@ -207,37 +217,49 @@ std::vector<Candidate> MittalDetector::stageDense(const PinholeCamera& camera,
     c.score = std::min(1.0, std::max(0.0, static_cast<double>(J[idx])));
     ordered.push_back(c);
   }
-  return suppressNearby(ordered, params_.nms_radius_m, static_cast<std::size_t>(params_.max_candidates));
+  suppressNearbyInto(ordered, params_.nms_radius_m, static_cast<std::size_t>(params_.max_candidates), out);
 }
 
 MittalResult MittalDetector::detect(const cv::Mat& depth_m, const PinholeCamera& camera,
                                     const Eigen::Isometry3d& T_W_C) {
-  checkDepthImage(depth_m, camera, "MittalDetector::detect");
   MittalResult result;
-  result.stage_ms.reserve(7);
+  detect(depth_m, camera, T_W_C, result);
+  return result;
+}
+
+void MittalDetector::detect(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+                            MittalResult& result) {
+  static const std::string who = "MittalDetector::detect";
+  checkDepthImage(depth_m, camera, who);
+  static const char* const kStages[] = {"valid", "depth accuracy", "flatness", "steepness", "energy", "final", "dense"};
+  constexpr std::size_t kStageCount = sizeof(kStages) / sizeof(kStages[0]);
+  if (result.stage_ms.size() != kStageCount) {
+    result.stage_ms.clear();
+    for (const char* stage : kStages) result.stage_ms.emplace_back(stage, 0.0);
+  }
+  std::size_t stage = 0;
   auto t0 = std::chrono::steady_clock::now();
-  const auto lap = [&](const char* stage) {
+  const auto lap = [&] {
     const auto t1 = std::chrono::steady_clock::now();
-    result.stage_ms.emplace_back(stage, std::chrono::duration<double, std::milli>(t1 - t0).count());
+    result.stage_ms[stage++].second = std::chrono::duration<double, std::milli>(t1 - t0).count();
     t0 = t1;
   };
   stageValid(depth_m);
-  lap("valid");
+  lap();
   stageDepthAccuracy();
-  lap("depth accuracy");
+  lap();
   stageFlatness();
-  lap("flatness");
+  lap();
   stageSteepness(camera, T_W_C.linear());
-  lap("steepness");
+  lap();
   stageEnergy(camera);
-  lap("energy");
+  lap();
   stageFinal();
-  lap("final");
+  lap();
   result.valid_pixels = valid_pixels_;
-  result.candidates = stageDense(camera, T_W_C, &result);
-  lap("dense");
+  stageDense(camera, T_W_C, result.candidates, &result);
+  lap();
   result.maps = &maps_;
-  return result;
 }
 
 }  // namespace autoland

@@ -81,6 +81,11 @@ struct SiteList::Impl {
   std::vector<unsigned char> rank;
   std::size_t dropped = 0;
   std::vector<std::pair<std::size_t, double>> matches;  // scratch for radius searches
+  // Scratch of clustersInto.
+  mutable std::vector<std::size_t> cluster_of_root, cluster_count, cluster_offset, cluster_fill, flat_members,
+      cluster_order;
+  mutable std::vector<Eigen::Vector3d> cluster_centroid;
+  mutable std::vector<double> cluster_score;
 };
 
 SiteList::SiteList(const SiteListParams& params) : impl_(std::make_unique<Impl>(params)) {}
@@ -137,31 +142,137 @@ std::size_t SiteList::droppedCount() const { return impl_->dropped; }
 const SiteListParams& SiteList::params() const { return impl_->params; }
 
 std::vector<Cluster> SiteList::clusters() const {
-  const Impl& s = *impl_;
-  std::vector<std::size_t> cluster_of_root(s.sites.size(), static_cast<std::size_t>(-1));
   std::vector<Cluster> out;
-  for (std::size_t i = 0; i < s.sites.size(); ++i) {
-    const std::size_t root = s.findConst(i);
-    if (cluster_of_root[root] == static_cast<std::size_t>(-1)) {
-      cluster_of_root[root] = out.size();
-      out.emplace_back();
-    }
-    Cluster& c = out[cluster_of_root[root]];
-    c.members.push_back(i);
-    c.p_W += s.sites[i].p_W;
-    c.score += s.sites[i].score;
-  }
-  for (Cluster& c : out) {
-    const double n = static_cast<double>(c.members.size());
-    c.p_W /= n;
-    c.score /= n;
-  }
-  std::sort(out.begin(), out.end(), [](const Cluster& a, const Cluster& b) {
-    if (a.score != b.score) return a.score > b.score;
-    if (a.members.size() != b.members.size()) return a.members.size() > b.members.size();
-    return a.members.front() < b.members.front();
-  });
+  out.resize(clustersInto(out));
   return out;
+}
+
+std::size_t SiteList::clustersInto(std::vector<Cluster>& out) const {
+  const Impl& s = *impl_;
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  const std::size_t n_sites = s.sites.size();
+  // Clusters by first appearance, their members as one flat array (CSR), then the order; members are
+  // copied into the output's slots in that order, so that in steady state each slot keeps receiving the same
+  // cluster and its vector never grows again.
+  auto& id = s.cluster_of_root;
+  id.assign(n_sites, kNone);
+  auto& count = s.cluster_count;
+  count.clear();
+  for (std::size_t i = 0; i < n_sites; ++i) {
+    const std::size_t root = s.findConst(i);
+    if (id[root] == kNone) {
+      id[root] = count.size();
+      count.push_back(0);
+    }
+    ++count[id[root]];
+  }
+  const std::size_t n = count.size();
+  auto& offset = s.cluster_offset;
+  offset.assign(n + 1, 0);
+  for (std::size_t c = 0; c < n; ++c) offset[c + 1] = offset[c] + count[c];
+  auto& flat = s.flat_members;
+  flat.resize(n_sites);
+  auto& fill = s.cluster_fill;
+  fill.assign(offset.begin(), offset.end() - 1);
+  auto& centroid = s.cluster_centroid;
+  auto& score = s.cluster_score;
+  centroid.assign(n, Eigen::Vector3d::Zero());
+  score.assign(n, 0.0);
+  for (std::size_t i = 0; i < n_sites; ++i) {
+    const std::size_t c = id[s.findConst(i)];
+    flat[fill[c]++] = i;
+    centroid[c] += s.sites[i].p_W;
+    score[c] += s.sites[i].score;
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    centroid[c] /= static_cast<double>(count[c]);
+    score[c] /= static_cast<double>(count[c]);
+  }
+  auto& order = s.cluster_order;
+  order.resize(n);
+  for (std::size_t c = 0; c < n; ++c) order[c] = c;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (score[a] != score[b]) return score[a] > score[b];
+    if (count[a] != count[b]) return count[a] > count[b];
+    return flat[offset[a]] < flat[offset[b]];
+  });
+  if (out.size() < n) out.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t c = order[k];
+    Cluster& dst = out[k];
+    dst.p_W = centroid[c];
+    dst.score = score[c];
+    dst.members.assign(flat.begin() + static_cast<std::ptrdiff_t>(offset[c]),
+                       flat.begin() + static_cast<std::ptrdiff_t>(offset[c + 1]));
+  }
+  return n;
+}
+
+void SiteList::reserve(std::size_t n) {
+  Impl& s = *impl_;
+  s.sites.reserve(n);
+  s.parent.reserve(n);
+  s.rank.reserve(n);
+  for (auto* v : {&s.cluster_of_root, &s.cluster_count, &s.cluster_offset, &s.cluster_fill, &s.flat_members, &s.cluster_order}) {
+    v->reserve(n + 1);
+  }
+  s.cluster_centroid.reserve(n);
+  s.cluster_score.reserve(n);
+}
+
+double SiteList::compact(double cell_m, std::size_t keep_at_most) {
+  Impl& s = *impl_;
+  if (!(cell_m > 0.0) || !std::isfinite(cell_m)) {
+    throw std::invalid_argument("SiteList::compact: cell_m = " + std::to_string(cell_m) + " (must be positive)");
+  }
+  keep_at_most = std::max<std::size_t>(keep_at_most, 1);
+  std::vector<std::size_t> keep;
+  for (;;) {
+    // The best site of each cell: sort indices by cell, then best score, then age.
+    struct Key {
+      long long x, y, z;
+      std::size_t i;
+    };
+    std::vector<Key> keys;
+    keys.reserve(s.sites.size());
+    for (std::size_t i = 0; i < s.sites.size(); ++i) {
+      const Eigen::Vector3d c = (s.sites[i].p_W / cell_m).array().floor();
+      keys.push_back({static_cast<long long>(c.x()), static_cast<long long>(c.y()), static_cast<long long>(c.z()), i});
+    }
+    std::sort(keys.begin(), keys.end(), [&](const Key& a, const Key& b) {
+      if (a.x != b.x) return a.x < b.x;
+      if (a.y != b.y) return a.y < b.y;
+      if (a.z != b.z) return a.z < b.z;
+      const double sa = s.sites[a.i].score, sb = s.sites[b.i].score;
+      return sa != sb ? sa > sb : a.i < b.i;
+    });
+    keep.clear();
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      if (k == 0 || keys[k].x != keys[k - 1].x || keys[k].y != keys[k - 1].y || keys[k].z != keys[k - 1].z) {
+        keep.push_back(keys[k].i);
+      }
+    }
+    if (keep.size() <= keep_at_most) break;
+    cell_m *= 2.0;
+  }
+  std::sort(keep.begin(), keep.end());
+  std::vector<Site> kept;
+  kept.reserve(keep.size());
+  for (std::size_t i : keep) kept.push_back(s.sites[i]);
+  const std::size_t dropped = s.dropped;
+  const std::size_t capacity = s.sites.capacity();
+  reset();
+  s.dropped = dropped;
+  reserve(capacity);
+  std::vector<Candidate> one(1);
+  for (const Site& site : kept) {
+    one[0].p_W = site.p_W;
+    one[0].score = site.score;
+    one[0].u = site.u;
+    one[0].v = site.v;
+    add(one, site.frame_index);
+  }
+  return cell_m;
 }
 
 void SiteList::reset() {

@@ -107,6 +107,10 @@ class MittalDetector {
   // std::invalid_argument); bad pixel values are invalid pixels, never an error.
   MittalResult detect(const cv::Mat& depth_m, const PinholeCamera& camera,
                       const Eigen::Isometry3d& T_W_C);
+  // The same into result, whose vectors are reused: once a frame of the size has been seen, a call
+  // allocates nothing (with OpenCV on one thread; its pool may allocate when it runs bands on two or more).
+  void detect(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+              MittalResult& result);
 
   // The stages one by one, for benchmarks and tests; detect() calls them in this order.
   void stageValid(const cv::Mat& depth_m);
@@ -117,6 +121,9 @@ class MittalDetector {
   void stageFinal();
   std::vector<Candidate> stageDense(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
                                     MittalResult* counts = nullptr) const;
+  // The same into out (reused).
+  void stageDense(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, std::vector<Candidate>& out,
+                  MittalResult* counts = nullptr) const;
 
   const MittalMaps& maps() const { return maps_; }
 
@@ -124,6 +131,10 @@ class MittalDetector {
   MittalParams params_;
   MittalMaps maps_;
   int valid_pixels_ = 0;
+  // Scratch of stageDense, reused between frames.
+  mutable std::vector<int> best_, winners_;
+  mutable std::vector<float> best_score_;
+  mutable std::vector<Candidate> ordered_;
 };
 
 }  // namespace autoland

@@ -30,4 +30,10 @@ std::optional<Cluster> chooseLostLink(const std::vector<Cluster>& clusters,
                                       const Eigen::Vector3d& remote_station_W,
                                       double min_safe_score);
 
+// The same two choices as indices into clusters[0, n), -1 when there is none: no copy, for the streaming
+// API's per-frame selection.
+int lowBatteryIndex(const Cluster* clusters, std::size_t n);
+int lostLinkIndex(const Cluster* clusters, std::size_t n, const Eigen::Vector3d& remote_station_W,
+                  double min_safe_score);
+
 }  // namespace autoland

@@ -5,7 +5,9 @@
 // is a connected set of links, reported at its centroid with the mean score of its members. Links are
 // kept in a union-find as sites arrive, so an update costs O(k log n) for k new candidates and the
 // clustering is exactly the one a batch single-linkage run would give.
-// Memory is bounded: at most max_sites sites are kept; later candidates are counted as dropped.
+// Memory is bounded: at most max_sites sites are kept; later candidates are counted as dropped, unless the
+// owner compacts the list (compact(): the best site per spatial cell), as LandingSiteStream does on a flight of
+// any length (autoland/core/stream.hpp).
 // Not thread-safe: one SiteList per sequence, used from one thread.
 #pragma once
 
@@ -59,6 +61,19 @@ class SiteList {
 
   // The clusters, best score first (ties: more members first, then lower first member index).
   std::vector<Cluster> clusters() const;
+  // The same clusters in the first N elements of storage, N returned. Elements and their member vectors are
+  // reused and storage never shrinks, so once it has grown this allocates nothing.
+  std::size_t clustersInto(std::vector<Cluster>& storage) const;
+
+  // Room for n sites without reallocation (the tree grows on its own as sites arrive).
+  void reserve(std::size_t n);
+
+  // Eviction: keeps the best-scoring site of every cell_m x cell_m x cell_m cell of the world (ties: the
+  // earliest), doubling the cell until at most keep_at_most sites remain, then rebuilds the tree and the links
+  // from the kept sites in their original order: the clusters are those a list of only the kept sites would
+  // give. Returns the cell size used. Allocates (the tree is rebuilt): call it when the list is full, not on
+  // every frame.
+  double compact(double cell_m, std::size_t keep_at_most);
 
   void reset();
   const SiteListParams& params() const;

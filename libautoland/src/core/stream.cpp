@@ -1,0 +1,121 @@
+#include <autoland/core/depth.hpp>
+#include <autoland/core/stream.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace autoland {
+
+LandingSituation situationFromName(const std::string& name) {
+  if (name == "planned") return LandingSituation::kPlanned;
+  if (name == "low-battery") return LandingSituation::kLowBattery;
+  if (name == "lost-link") return LandingSituation::kLostLink;
+  throw std::invalid_argument("unknown situation '" + name + "' (planned, low-battery or lost-link)");
+}
+
+const char* situationName(LandingSituation situation) {
+  switch (situation) {
+    case LandingSituation::kLowBattery:
+      return "low-battery";
+    case LandingSituation::kLostLink:
+      return "lost-link";
+    case LandingSituation::kPlanned:
+      break;
+  }
+  return "planned";
+}
+
+void StreamOptions::validate(const MittalParams& params) const {
+  const std::size_t per_frame = static_cast<std::size_t>(params.max_candidates);
+  if (site_capacity < 2 * per_frame || site_capacity > 100'000'000) {
+    throw std::invalid_argument("StreamOptions: site_capacity = " + std::to_string(site_capacity) +
+                                " (must hold at least two frames of candidates, " + std::to_string(2 * per_frame) +
+                                ", and at most 100000000)");
+  }
+  if (!(eviction_cell_m > 0.0) || eviction_cell_m > 1e4) {
+    throw std::invalid_argument("StreamOptions: eviction_cell_m = " + std::to_string(eviction_cell_m) +
+                                " (must be in (0, 10000] m)");
+  }
+  if (!remote_station_W.allFinite()) throw std::invalid_argument("StreamOptions: remote_station_W is not finite");
+}
+
+namespace {
+
+SiteListParams boundedSites(const MittalParams& params, const StreamOptions& options) {
+  options.validate(params);
+  SiteListParams p = params.sites;
+  p.max_sites = options.site_capacity;
+  return p;
+}
+
+}  // namespace
+
+LandingSiteStream::LandingSiteStream(const MittalParams& params, const StreamOptions& options)
+    : detector_(params), options_(options), sites_(boundedSites(params, options)) {
+  sites_.reserve(options_.site_capacity);
+}
+
+const StreamFrameStats& LandingSiteStream::process(const cv::Mat& depth_m, const PinholeCamera& camera,
+                                                   const Eigen::Isometry3d& T_W_C, double stamp_s, const cv::Mat& rgb) {
+  static const std::string who = "LandingSiteStream::process";
+  checkDepthImage(depth_m, camera, who);
+  if (!rgb.empty() && (rgb.type() != CV_8UC3 || rgb.size() != depth_m.size())) {
+    throw std::invalid_argument(who + ": rgb must be CV_8UC3 of the depth's size");
+  }
+  if (!std::isfinite(stamp_s) || (frames_ > 0 && stamp_s < last_stamp_s_)) {
+    throw std::invalid_argument(who + ": stamp " + std::to_string(stamp_s) + " s is not finite or goes back in time (last " +
+                                std::to_string(last_stamp_s_) + " s)");
+  }
+  if (!T_W_C.matrix().allFinite()) throw std::invalid_argument(who + ": the pose is not finite");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  detector_.detect(depth_m, camera, T_W_C, result_);
+  const auto t1 = std::chrono::steady_clock::now();
+
+  stats_.compacted = false;
+  const std::size_t incoming = result_.candidates.size();
+  if (sites_.size() + incoming > options_.site_capacity) {
+    sites_.compact(options_.eviction_cell_m, options_.site_capacity / 2);
+    stats_.compacted = true;
+    ++compactions_;
+  }
+  stats_.new_sites = sites_.add(result_.candidates, static_cast<int>(frames_));
+  cluster_count_ = sites_.clustersInto(clusters_);
+  switch (options_.situation) {
+    case LandingSituation::kPlanned:
+      selected_ = cluster_count_ > 0 ? 0 : -1;
+      break;
+    case LandingSituation::kLowBattery:
+      selected_ = lowBatteryIndex(clusters_.data(), cluster_count_);
+      break;
+    case LandingSituation::kLostLink:
+      selected_ = lostLinkIndex(clusters_.data(), cluster_count_, options_.remote_station_W, detector_.params().threshold);
+      break;
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+
+  stats_.frame_index = frames_;
+  stats_.stamp_s = stamp_s;
+  stats_.valid_pixels = result_.valid_pixels;
+  stats_.candidates = incoming;
+  stats_.detect_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  stats_.update_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  ++frames_;
+  last_stamp_s_ = stamp_s;
+  return stats_;
+}
+
+void LandingSiteStream::reset() {
+  sites_.reset();
+  sites_.reserve(options_.site_capacity);
+  result_.candidates.clear();
+  result_.maps = nullptr;
+  cluster_count_ = 0;
+  selected_ = -1;
+  frames_ = 0;
+  compactions_ = 0;
+  stats_ = StreamFrameStats();
+}
+
+}  // namespace autoland
