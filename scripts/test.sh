@@ -14,6 +14,8 @@ scripts/build.sh "$preset"
 ctest --preset "$preset" --output-on-failure -j "${AUTOLAND_JOBS:-$(nproc)}"
 if [[ $preset == arm64 ]]; then
   # The detector's outputs on the analytic worlds, aarch64 (under qemu) against x86-64 (docs/onboard.md).
-  [[ -x build/onboard/libautoland/test/detector_digest ]] || scripts/build.sh onboard
+  # The x86-64 side is built from the same sources every time (an earlier build's binary would compare old code).
+  cmake --preset onboard >/dev/null
+  cmake --build --preset onboard -j "${AUTOLAND_JOBS:-$(nproc)}" --target detector_digest
   scripts/compare-digests.sh build/onboard/libautoland/test/detector_digest build/arm64/libautoland/test/detector_digest
 fi
