@@ -40,7 +40,7 @@ if(AUTOLAND_BUILD_SCENES)
     autoland_add_test(NAME stereo_test SOURCES test/stereo_test.cpp LIBS autoland::datasets autoland::sensor)
   endif()
   if(AUTOLAND_BUILD_BENCHMARKS)
-    autoland_add_benchmark(NAME render_bench SOURCES bench/render_bench.cpp LIBS autoland::datasets)
+    autoland_add_benchmark(NAME render_bench SOURCES bench/render_bench.cpp LIBS autoland::datasets TBB::tbb)
   endif()
 endif()
 

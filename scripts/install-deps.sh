@@ -2,7 +2,7 @@
 # Installs every Debian package that autoland's build, tests and demo need, with apt-get only.
 # Idempotent: packages already present are left as they are. Run as root (or with sudo).
 # Usage: scripts/install-deps.sh [--onboard | --tests | --arm64]
-#   --onboard: only what autoland::core needs; --tests: everything, and the browser the report test opens;
+#   --onboard: only what autoland::core needs; --tests: everything, ROS 1 and the browser the tests use;
 #   --arm64: the onboard build's arm64 cross toolchain and libraries beside the amd64 ones (multiarch), and qemu
 set -euo pipefail
 
@@ -26,8 +26,19 @@ full_packages=(
   libopen3d-dev            # the mission's TSDF mesh (ScalableTSDFVolume, marching cubes)
 )
 
+# ROS 1 (Debian's packages): the autoland_detector node, `autoland ros play` and `dataset import-bag`, built by
+# the dev preset when found, and the master, launcher, recorder and Python rosbag its test runs against
+# (docs/onboard.md). rosbag/bag.h includes pluginlib's headers, packaged here from ROS 2 (pluginlib-dev and
+# the headers it includes).
+ros_packages=(
+  ros-core-dev libroscpp-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libnav-msgs-dev
+  libdiagnostic-msgs-dev libtf2-ros-dev libcv-bridge-dev libmessage-filters-dev librosbag-dev
+  pluginlib-dev libclass-loader-dev librcpputils-dev librcutils-dev libament-index-cpp-dev
+  python3-catkin-pkg python3-rosbag python3-roslaunch python3-rosnode python3-rosparam python3-rostopic
+)
 test_packages=(
   "${full_packages[@]}"
+  "${ros_packages[@]}"
   chromium fonts-dejavu-core   # the evaluation report opened headless by its test
   jq                           # metrics.json of sharded and one-process evaluations compared by the tests
 )

@@ -28,6 +28,9 @@ const autoland::cli::AddCommands kCommands[] = {
 #if AUTOLAND_HAVE_MISSION
     autoland::cli::addMission,
 #endif
+#if AUTOLAND_HAVE_ROS
+    autoland::cli::addRos,  // after addDataset: it adds `dataset import-bag`
+#endif
 };
 
 // "eval truth" for `autoland eval truth ...`: the chain of parsed subcommands.
