@@ -333,6 +333,10 @@ void windowSumRow(const float* __restrict p, int n, int window, float* __restric
   }
 }
 
+void sumRows(const float* __restrict a, const float* __restrict b, int n, float* __restrict out) {
+  for (int u = 0; u < n; ++u) out[u] = a[u] + b[u];
+}
+
 void addRow(const float* __restrict in, int n, float* __restrict out) {
   for (int u = 0; u < n; ++u) out[u] += in[u];
 }
@@ -350,24 +354,37 @@ void meansRow(const float* __restrict sw, int n, float* __restrict sx, float* __
   }
 }
 
-// Normals of the interior pixels 1 .. n - 2 of a row from the planar means of the rows above, at and below.
+// Normals of the interior pixels 1 .. n - 2 of a row from the planar means of the rows above, at and below:
+// first planar (nx, ny, nz, and 1 or 0 for a usable normal) into scratch, which vectorises, then interleaved
+// into the output with the pixel's validity.
 void normalsRow(const float* __restrict up, const float* __restrict mid, const float* __restrict dn,
-                const unsigned char* __restrict valid_row, int n, float* __restrict normals,
-                unsigned char* __restrict nv) {
+                const unsigned char* __restrict valid_row, int n, float* __restrict scratch4,
+                float* __restrict normals, unsigned char* __restrict nv) {
   const float *ux = up, *uy = up + n, *uz = up + 2 * n, *dx = dn, *dy = dn + n, *dz = dn + 2 * n;
   const float *mx = mid, *my = mid + n, *mz = mid + 2 * n;
+  float* __restrict ox = scratch4;
+  float* __restrict oy = scratch4 + n;
+  float* __restrict oz = scratch4 + 2 * n;
+  float* __restrict ok = scratch4 + 3 * n;
   for (int u = 1; u < n - 1; ++u) {
     // Image x is to the right and image y down, so (down - up) x (right - left) faces the camera.
     const float ax = dx[u] - ux[u], ay = dy[u] - uy[u], az = dz[u] - uz[u];
     const float bx = mx[u + 1] - mx[u - 1], by = my[u + 1] - my[u - 1], bz = mz[u + 1] - mz[u - 1];
     const float nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
     const float len2 = nx * nx + ny * ny + nz * nz;
-    const bool ok = (valid_row[u] != 0) & (len2 > 1e-30f);  // false for NaN as well
+    const bool good = len2 > 1e-30f;  // false for NaN as well
     const float inv = 1.0f / std::sqrt(len2);
-    normals[3 * u] = ok ? nx * inv : 0.0f;
-    normals[3 * u + 1] = ok ? ny * inv : 0.0f;
-    normals[3 * u + 2] = ok ? nz * inv : 0.0f;
-    nv[u] = ok ? 255 : 0;
+    ox[u] = good ? nx * inv : 0.0f;
+    oy[u] = good ? ny * inv : 0.0f;
+    oz[u] = good ? nz * inv : 0.0f;
+    ok[u] = good ? 1.0f : 0.0f;
+  }
+  for (int u = 1; u < n - 1; ++u) {
+    const bool use = valid_row[u] != 0 && ok[u] != 0.0f;
+    normals[3 * u] = use ? ox[u] : 0.0f;
+    normals[3 * u + 1] = use ? oy[u] : 0.0f;
+    normals[3 * u + 2] = use ? oz[u] : 0.0f;
+    nv[u] = use ? 255 : 0;
   }
   normals[0] = normals[1] = normals[2] = 0.0f;
   normals[3 * (n - 1)] = normals[3 * (n - 1) + 1] = normals[3 * (n - 1) + 2] = 0.0f;
@@ -408,6 +425,7 @@ void surfaceNormalsWorld(const cv::Mat& clean_m, const cv::Mat& valid, const Pin
     float* hsum = scratch(nw.hsum, static_cast<std::size_t>(window_px) * 4 * n);
     float* means = scratch(nw.means, 3 * 4 * n);
     float* xbar = scratch(nw.xbar, n);
+    float* row_scratch = scratch(nw.weight, 4 * n);
     for (int u = 0; u < cols; ++u) xbar[u] = static_cast<float>((u - camera.cx) / camera.fx);
     std::fill(points, points + 4 * plane, 0.0f);
     const auto hrow = [&](int r) { return hsum + static_cast<std::size_t>((r + window_px) % window_px) * 4 * n; };
@@ -425,8 +443,12 @@ void surfaceNormalsWorld(const cv::Mat& clean_m, const cv::Mat& valid, const Pin
     };
     const auto vertical = [&](int r) {  // the masked means of row r from the window's rows
       float* m = mrow(r);
-      std::copy(hrow(r - half), hrow(r - half) + 4 * n, m);
-      for (int k = -half + 1; k <= half; ++k) addRow(hrow(r + k), 4 * cols, m);
+      if (half == 0) {
+        std::copy(hrow(r), hrow(r) + 4 * n, m);
+      } else {
+        sumRows(hrow(r - half), hrow(r - half + 1), 4 * cols, m);
+        for (int k = -half + 2; k <= half; ++k) addRow(hrow(r + k), 4 * cols, m);
+      }
       meansRow(m + 3 * n, cols, m, m + n, m + 2 * n);
     };
     for (int r = v0 - 1 - half; r < v0 - 1 + half; ++r) horizontal(r);
@@ -437,8 +459,8 @@ void surfaceNormalsWorld(const cv::Mat& clean_m, const cv::Mat& valid, const Pin
     for (int v = v0; v < v1; ++v) {
       horizontal(v + 1 + half);
       vertical(v + 1);
-      normalsRow(mrow(v - 1), mrow(v), mrow(v + 1), valid.ptr<unsigned char>(v), cols, normals_W.ptr<float>(v),
-                 normal_valid.ptr<unsigned char>(v));
+      normalsRow(mrow(v - 1), mrow(v), mrow(v + 1), valid.ptr<unsigned char>(v), cols, row_scratch,
+                 normals_W.ptr<float>(v), normal_valid.ptr<unsigned char>(v));
     }
   });
 }
@@ -511,42 +533,12 @@ void energyRaw(const cv::Mat& clean_m, const cv::Mat& valid, const PinholeCamera
 }
 
 bool minMaxNormalize(const cv::Mat& raw, const cv::Mat& valid, bool lower_is_better, cv::Mat& out) {
-  // Eight independent lanes of minima and maxima, so that the compiler keeps them in vector registers;
-  // invalid pixels enter as +inf and -inf. min and max are exact, so the order does not matter.
-  constexpr int kLanes = 8;
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  float lo8[kLanes], hi8[kLanes];
-  for (int k = 0; k < kLanes; ++k) {
-    lo8[k] = kInf;
-    hi8[k] = -kInf;
-  }
-  int count = 0;
+  // OpenCV's masked minimum and maximum (vectorised, no allocation).
+  double lo_d = 0.0, hi_d = 0.0;
+  const int count = cv::countNonZero(valid);
+  if (count > 0) cv::minMaxLoc(raw, &lo_d, &hi_d, nullptr, nullptr, valid);
+  const float lo = static_cast<float>(lo_d), hi = static_cast<float>(hi_d);
   const int cols = raw.cols;
-  for (int v = 0; v < raw.rows; ++v) {
-    const float* r = raw.ptr<float>(v);
-    const unsigned char* m = valid.ptr<unsigned char>(v);
-    int u = 0;
-    for (; u + kLanes <= cols; u += kLanes) {
-      for (int k = 0; k < kLanes; ++k) {
-        const float x = r[u + k];
-        const bool ok = m[u + k] != 0;
-        const float a = ok ? x : kInf, b = ok ? x : -kInf;
-        lo8[k] = a < lo8[k] ? a : lo8[k];
-        hi8[k] = b > hi8[k] ? b : hi8[k];
-      }
-    }
-    for (; u < cols; ++u) {
-      if (!m[u]) continue;
-      lo8[0] = r[u] < lo8[0] ? r[u] : lo8[0];
-      hi8[0] = r[u] > hi8[0] ? r[u] : hi8[0];
-    }
-    for (u = 0; u < cols; ++u) count += m[u] != 0;
-  }
-  float lo = lo8[0], hi = hi8[0];
-  for (int k = 1; k < kLanes; ++k) {
-    lo = lo8[k] < lo ? lo8[k] : lo;
-    hi = hi8[k] > hi ? hi8[k] : hi;
-  }
   out.create(raw.size(), CV_32FC1);
   if (count == 0) {
     for (int v = 0; v < raw.rows; ++v) std::fill(out.ptr<float>(v), out.ptr<float>(v) + cols, 0.0f);
