@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace autoland {
@@ -35,6 +36,19 @@ TEST(Camera, ValidateRejectsBadIntrinsics) {
   EXPECT_THROW(c.validate(), std::invalid_argument);
   c = PinholeCamera();
   c.width = -3;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  for (double fx : {1e308, 1e7 + 1, -1.0, std::nan("")}) {
+    c = PinholeCamera();
+    c.fx = fx;
+    EXPECT_THROW(c.validate(), std::invalid_argument) << fx;
+  }
+  c = PinholeCamera();
+  c.cx = 1e9;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = PinholeCamera();
+  c.cx = -100.0;  // a principal point just off the image is a camera (a cropped sensor)
+  EXPECT_NO_THROW(c.validate());
+  c.width = 100001;
   EXPECT_THROW(c.validate(), std::invalid_argument);
   EXPECT_NO_THROW(PinholeCamera().validate());
 }

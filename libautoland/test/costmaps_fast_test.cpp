@@ -188,6 +188,44 @@ TEST_P(FastCostmaps, NormalsAreTheBoxFilteredGradientWithinFloatRounding) {
   }
 }
 
+// Frames of 1 to 4 pixels a side, with invalid pixels: every fused stage runs, gives finite outputs, and
+// agrees with the plain OpenCV stages where those are defined.
+TEST_P(FastCostmaps, TinyFramesWork) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> depth(0.5f, 30.0f), coin(0.0f, 1.0f);
+  for (int rows = 1; rows <= 4; ++rows) {
+    for (int cols = 1; cols <= 4; ++cols) {
+      for (int trial = 0; trial < 4; ++trial) {
+        cv::Mat d(rows, cols, CV_32FC1);
+        for (auto it = d.begin<float>(); it != d.end<float>(); ++it) *it = coin(rng) < 0.3f ? std::nanf("") : depth(rng);
+        PinholeCamera cam;
+        cam.width = cols;
+        cam.height = rows;
+        cam.cx = cols / 2.0;
+        cam.cy = rows / 2.0;
+        cv::Mat clean, valid, edges, ref_edges, fl, ref_fl, n, nv;
+        sanitizeDepth(d, DepthRange(), clean, valid);
+        depthEdges(clean, 0.08, 0.16, edges);
+        reference::depthEdges(clean, 0.08, 0.16, ref_edges);
+        EXPECT_EQ(countDifferent(edges, ref_edges), 0) << rows << "x" << cols;
+        for (bool border : {false, true}) {
+          flatnessRaw(edges, valid, border, fl);
+          reference::flatnessRaw(edges, valid, border, ref_fl);
+          cv::Mat diff;
+          cv::absdiff(fl, ref_fl, diff);
+          double worst = 0;
+          cv::minMaxLoc(diff, nullptr, &worst);
+          EXPECT_LE(worst, 1e-4) << rows << "x" << cols << (border ? " border" : "");
+        }
+        surfaceNormalsWorld(clean, valid, cam, Eigen::Matrix3d::Identity(), 5, n, nv);
+        ASSERT_EQ(n.size(), d.size());
+        EXPECT_TRUE(cv::checkRange(n)) << rows << "x" << cols;
+        EXPECT_EQ(cv::countNonZero(nv), rows < 3 || cols < 3 ? 0 : cv::countNonZero(nv));
+      }
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Threads, FastCostmaps, ::testing::Values(1, 2),
                          [](const ::testing::TestParamInfo<int>& i) { return std::to_string(i.param) + "Threads"; });
 

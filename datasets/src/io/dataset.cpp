@@ -81,6 +81,12 @@ Eigen::Isometry3d readRigid(const json& T, const std::string& where, const char*
       !M.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1))) {
     throw IoError(where + ": " + what + " is not a rigid transform");
   }
+  // A world frame is local to a site: a camera 10,000 km from its origin is a broken pose, and its points would
+  // lose every centimetre to rounding.
+  constexpr double kMaxTranslation = 1e7;
+  if (M.topRightCorner<3, 1>().cwiseAbs().maxCoeff() > kMaxTranslation) {
+    throw IoError(where + ": " + what + "'s translation is more than 10^7 m from the world's origin");
+  }
   Eigen::Isometry3d out;
   out.matrix() = M;
   return out;

@@ -12,10 +12,12 @@ void PinholeCamera::validate() const {
   };
   if (width <= 0 || width > 100000) fail("width", width);
   if (height <= 0 || height > 100000) fail("height", height);
-  if (!std::isfinite(fx) || fx <= 0.0) fail("fx", fx);
-  if (!std::isfinite(fy) || fy <= 0.0) fail("fy", fy);
-  if (!std::isfinite(cx)) fail("cx", cx);
-  if (!std::isfinite(cy)) fail("cy", cy);
+  // A focal length beyond 10^7 px (a field of view below 0.006 degrees at 1,000 px) is no camera.
+  if (!std::isfinite(fx) || fx <= 0.0 || fx > 1e7) fail("fx", fx);
+  if (!std::isfinite(fy) || fy <= 0.0 || fy > 1e7) fail("fy", fy);
+  // The principal point may lie outside the image (a cropped sensor), but within ten images of it.
+  if (!std::isfinite(cx) || std::fabs(cx) > 10.0 * width) fail("cx", cx);
+  if (!std::isfinite(cy) || std::fabs(cy) > 10.0 * height) fail("cy", cy);
 }
 
 }  // namespace autoland

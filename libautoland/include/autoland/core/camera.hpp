@@ -28,7 +28,9 @@ struct PinholeCamera {
     return {fx * p_C.x() / p_C.z() + cx, fy * p_C.y() / p_C.z() + cy};
   }
 
-  // Throws std::invalid_argument naming the bad value when the intrinsics are unusable.
+  // Throws std::invalid_argument naming the bad value when the intrinsics are unusable: a size outside
+  // 1 to 100,000 px, a focal length not in (0, 10^7] px, a principal point not finite or more than ten image
+  // sizes off the image.
   void validate() const;
 
   bool operator==(const PinholeCamera& o) const {

@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# Hostile manifests and meshes (the reliability issue, item 6): absurd intrinsics, poses that are not finite or not
+# rigid, paths that leave the dataset, duplicate ids, JSON nested 100,000 deep in every JSON reader the program has,
+# PLY headers that claim billions of elements, out-of-range face indices, a truncated glb. Each must give one line on
+# stderr and a non-zero exit, never a crash (a signal), with memory bounded: every command runs under ulimit -v 4 GiB.
+# Usage: hostile_inputs.sh AUTOLAND WORKDIR
+set -u
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+py=python3
+
+# bounded NAME COMMAND...: one_line_error under a 4 GiB address-space limit; a signal (rc >= 128) is a crash.
+bounded() {
+  local name=$1
+  shift
+  (ulimit -v 4194304 && "$@") >"$work/out.txt" 2>"$work/err.txt"
+  local rc=$?
+  if [[ $rc -ne 0 && $rc -lt 124 && $(wc -l <"$work/err.txt") -eq 1 ]]; then
+    pass "$name: rc=$rc: $(cut -c1-200 "$work/err.txt")"
+  else
+    fail "$name: rc=$rc, stderr:"
+    head -n 5 "$work/err.txt"
+  fi
+}
+
+"$bin" dataset analytic --world pole --out "$work/pole" >/dev/null || fail "dataset analytic"
+scene=analytic-pole
+deep="$work/deep.json"
+$py -c "print('[' * 100000 + ']' * 100000)" >"$deep"
+deep_object="$work/deep_object.json"  # an object, so that a reader gets past the first check into the nesting
+$py -c "print('{\"format\": \"x\", \"version\": 1, \"a\": ' + '{\"a\": ' * 100000 + '1' + '}' * 100001)" >"$deep_object"
+
+# variant NAME PYTHON: a copy of the pole dataset edited by PYTHON, which sees `d` (dataset.json) and `frames`
+# (the records of frames.jsonl) and may change either.
+variant() {
+  local name=$1 edit=$2
+  rm -rf "${work:?}/$name"
+  cp -r "$work/pole" "$work/$name"
+  $py - "$work/$name" "$scene" "$edit" <<'PY'
+import json, sys
+root, scene, edit = sys.argv[1:4]
+d = json.load(open(root + '/dataset.json'))
+frames = [json.loads(l) for l in open(root + '/' + scene + '/frames.jsonl')]
+exec(edit)
+json.dump(d, open(root + '/dataset.json', 'w'))
+open(root + '/' + scene + '/frames.jsonl', 'w').write(''.join(json.dumps(f) + '\n' for f in frames))
+PY
+}
+
+variant wide "d['intrinsics']['width'] = 100000"
+bounded "width 10^5" "$bin" detect --dataset "$work/wide" --out "$work/o"
+variant fx0 "d['intrinsics']['fx'] = 0"
+bounded "fx 0" "$bin" detect --dataset "$work/fx0" --out "$work/o"
+variant fxhuge "d['intrinsics']['fx'] = 1e308"
+bounded "fx 1e308" "$bin" detect --dataset "$work/fxhuge" --out "$work/o"
+variant cxfar "d['intrinsics']['cx'] = -1e12"
+bounded "a principal point 10^12 px off" "$bin" detect --dataset "$work/cxfar" --out "$work/o"
+variant fxnan "d['intrinsics']['fx'] = float('nan')"  # Python writes NaN, which is no JSON
+bounded "fx NaN (not JSON)" "$bin" detect --dataset "$work/fxnan" --out "$work/o"
+variant poseinf "frames[0]['T_W_C'][3] = 1e308 * 10"
+bounded "a pose with inf (not JSON)" "$bin" detect --dataset "$work/poseinf" --out "$work/o"
+variant posebig "frames[0]['T_W_C'][3] = 1e308"
+bounded "a pose 1e308 m away" "$bin" detect --dataset "$work/posebig" --out "$work/o"
+variant posescaled "frames[0]['T_W_C'][0] *= 2; frames[0]['T_W_C'][5] *= 2; frames[0]['T_W_C'][10] *= 2"
+bounded "a pose that is not rigid" "$bin" detect --dataset "$work/posescaled" --out "$work/o"
+variant posenull "frames[0]['T_W_C'][4] = None"
+bounded "a pose with null" "$bin" detect --dataset "$work/posenull" --out "$work/o"
+variant escape "frames[0]['files']['depth']['path'] = '../../../../../../etc/passwd'"
+bounded "a path that leaves the dataset" "$bin" detect --dataset "$work/escape" --out "$work/o"
+variant absolute "frames[0]['files']['depth']['path'] = '/etc/passwd'"
+bounded "an absolute path" "$bin" detect --dataset "$work/absolute" --out "$work/o"
+variant dup "frames.append(frames[0])"
+bounded "a duplicate frame id" "$bin" detect --dataset "$work/dup" --out "$work/o"
+bounded "verify: a duplicate frame id" "$bin" dataset verify "$work/dup"
+
+# JSON nested 100,000 deep in every JSON reader.
+rm -rf "$work/deepds" && cp -r "$work/pole" "$work/deepds" && cp "$deep" "$work/deepds/dataset.json"
+bounded "deep dataset.json" "$bin" detect --dataset "$work/deepds" --out "$work/o"
+rm -rf "$work/deepframes" && cp -r "$work/pole" "$work/deepframes" && cp "$deep" "$work/deepframes/$scene/frames.jsonl"
+bounded "deep frames.jsonl line" "$bin" detect --dataset "$work/deepframes" --out "$work/o"
+rm -rf "$work/deepds2" && cp -r "$work/pole" "$work/deepds2" && cp "$deep_object" "$work/deepds2/dataset.json"
+bounded "deep dataset.json (an object)" "$bin" detect --dataset "$work/deepds2" --out "$work/o"
+bounded "deep params file" "$bin" detect --dataset "$work/pole" --params "$deep" --out "$work/o"
+bounded "deep params file (an object)" "$bin" detect --dataset "$work/pole" --params "$deep_object" --out "$work/o"
+bounded "deep sites.json" "$bin" eval regress --golden "$deep" --sites "$deep"
+bounded "deep sites.json (an object)" "$bin" eval regress --golden "$deep_object" --sites "$deep_object"
+printf 'o thing\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$work/tri.obj"
+bounded "deep class map" "$bin" scene import "$work/tri.obj" --classes "$deep" --out "$work/s0"
+bounded "deep class map (an object)" "$bin" scene import "$work/tri.obj" --classes "$deep_object" --out "$work/s0"
+"$bin" scene generate --preset test-pole --out "$work/scene" >/dev/null || fail "scene generate"
+rm -rf "$work/deepscene" && cp -r "$work/scene" "$work/deepscene" && cp "$deep" "$work/deepscene/scene.json"
+bounded "deep scene.json" "$bin" render --scene "$work/deepscene" --positions 1 --out "$work/r1"
+cp "$deep_object" "$work/deepscene/scene.json"
+bounded "deep scene.json (an object)" "$bin" render --scene "$work/deepscene" --positions 1 --out "$work/r2"
+bounded "deep hinzmann model" "$bin" detect --method hinzmann --model "$deep" --dataset "$work/pole" --out "$work/o"
+
+# Meshes as `autoland scene import` reads them (assimp).
+echo '{"rules": [{"pattern": ".*", "class": "Rocks"}]}' >"$work/map.json"
+printf 'ply\nformat ascii 1.0\nelement vertex 3000000000\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$work/billions.ply"
+bounded "PLY claiming 3 billion vertices (ascii)" "$bin" scene import "$work/billions.ply" --classes "$work/map.json" --out "$work/s1"
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\nproperty float z\nelement face 2000000000\nproperty list uchar int vertex_indices\nend_header\nabcd' >"$work/billions_bin.ply"
+bounded "PLY claiming 2 billion vertices and faces (binary)" "$bin" scene import "$work/billions_bin.ply" --classes "$work/map.json" --out "$work/s2"
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 99\n' >"$work/badindex.ply"
+bounded "PLY with a face index out of range" "$bin" scene import "$work/badindex.ply" --classes "$work/map.json" --out "$work/s3"
+head -c 3000 "$work/scene/scene.glb" >"$work/truncated.glb"
+bounded "a truncated glb" "$bin" scene import "$work/truncated.glb" --classes "$work/map.json" --out "$work/s4"
+printf 'v 0 0 0\nv 1 0 0\nf 1 2 3000000000\n' >"$work/badindex.obj"
+bounded "OBJ with a face index out of range" "$bin" scene import "$work/badindex.obj" --classes "$work/map.json" --out "$work/s5"
+for o in s0 s1 s2 s3 s4 s5; do [[ -e $work/$o/scene.json ]] && fail "$o: a scene was written despite the error"; done
+finish
