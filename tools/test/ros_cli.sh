@@ -25,7 +25,9 @@ $py -c 'import rosbag' 2>/dev/null || skip "Python's rosbag is not installed (py
 [[ -x $package/lib/autoland/autoland_detector ]] || skip "the node is not built at $package"
 
 port=$($py -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://127.0.0.1:$port ROS_HOME=$work/ros_home ROS_LOG_DIR=$work/ros_log
+# ROS_IP: every node advertises itself on loopback, whether or not the machine's host name resolves.
+export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOME=$work/ros_home ROS_LOG_DIR=$work/ros_log
+unset ROS_HOSTNAME
 export ROS_PACKAGE_PATH=$package/share CMAKE_PREFIX_PATH=$package${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}
 pids=()
 cleanup() {
