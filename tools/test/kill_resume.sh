@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# Kills at seeded random moments (the reliability issue, item 3):
+#  - `autoland render` killed with SIGKILL at 20 random moments and resumed after each ends byte-identical to an
+#    uninterrupted render;
+#  - the same for a render in 2 shards (each killed at random moments) followed by `dataset merge`, itself killed
+#    at random moments and run again;
+#  - `detect` and `eval` killed at random moments never leave an output that looks complete without its data:
+#    sites.json, metrics.json or report.html are either absent or whole.
+# The moments come from bash's RANDOM seeded with 2026. Usage: kill_resume.sh AUTOLAND WORKDIR
+set -u
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+RANDOM=2026
+
+"$bin" scene generate --preset city-block --size 40 --seed 3 --out "$work/scene" >/dev/null || fail "scene"
+render=("$bin" render --scene "$work/scene" --positions 6 --scene-id s --stereo none)
+start=$(date +%s%N)
+"${render[@]}" --out "$work/whole" >/dev/null || fail "the uninterrupted render"
+whole_ms=$((($(date +%s%N) - start) / 1000000))
+pass "uninterrupted render: $(wc -l <"$work/whole/s/frames.jsonl") frames in $whole_ms ms"
+
+# kill_at MS COMMAND...: runs the command, SIGKILLs it after MS ms unless it ended; prints "killed" or "finished".
+kill_at() {
+  local ms=$1
+  shift
+  "$@" >/dev/null 2>&1 &
+  local pid=$!
+  sleep "$(printf '%d.%03d' $((ms / 1000)) $((ms % 1000)))"
+  if kill -9 "$pid" 2>/dev/null; then
+    wait "$pid" 2>/dev/null
+    echo killed
+  else
+    wait "$pid" 2>/dev/null
+    echo finished
+  fi
+}
+
+# The moments: uniform in [100 ms, 100 ms + a twelfth of the whole render], so that most kills land mid-run.
+moment() { echo $((100 + RANDOM % (whole_ms / 12 + 1))); }
+
+killed=0
+for i in $(seq 20); do
+  [[ $(kill_at "$(moment)" "${render[@]}" --out "$work/killed") == killed ]] && killed=$((killed + 1))
+done
+"${render[@]}" --out "$work/killed" >/dev/null || fail "the last resume"
+if diff -r "$work/whole" "$work/killed" >/dev/null; then
+  pass "render killed $killed times of 20 at random moments and resumed: byte-identical to the uninterrupted render"
+else
+  fail "render killed and resumed differs"
+  diff -rq "$work/whole" "$work/killed" | head
+fi
+[[ $killed -ge 10 ]] || fail "only $killed of the 20 kills landed before the render finished"
+
+# Two shards, each killed at random moments, then merged; the merge killed at random moments too.
+killed=0
+for i in $(seq 8); do
+  for k in 1 2; do
+    [[ $(kill_at "$(moment)" "${render[@]}" --shard "$k/2" --out "$work/sharded") == killed ]] && killed=$((killed + 1))
+  done
+done
+for k in 1 2; do "${render[@]}" --shard "$k/2" --out "$work/sharded" >/dev/null || fail "shard $k/2"; done
+for i in $(seq 5); do kill_at $((RANDOM % 40)) "$bin" dataset merge "$work/sharded" >/dev/null; done
+"$bin" dataset merge "$work/sharded" >/dev/null || fail "dataset merge"
+if diff -r "$work/whole" "$work/sharded" >/dev/null; then
+  pass "2 shards killed $killed times of 16, resumed, merged (the merge killed 5 times): byte-identical"
+else
+  fail "sharded render differs"
+  diff -rq "$work/whole" "$work/sharded" | head
+fi
+
+# detect and eval: an output that exists is whole.
+whole_json() { python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); sys.exit(0 if sys.argv[2] in d else 1)' "$1" "$2"; }
+bad=0
+for i in $(seq 6); do
+  kill_at $((RANDOM % 3000)) "$bin" detect --dataset "$work/whole" --out "$work/det" >/dev/null
+  f=$work/det/s/sites.json
+  [[ ! -e $f ]] || whole_json "$f" clusters || { bad=$((bad + 1)); fail "a killed detect left a torn sites.json"; }
+done
+[[ $bad -eq 0 ]] && pass "detect killed 6 times: sites.json absent or whole each time"
+bad=0
+for i in $(seq 6); do
+  kill_at $((RANDOM % 8000)) "$bin" eval --dataset "$work/whole" --methods mittal --resamples 50 --examples 0 --out "$work/ev" >/dev/null
+  f=$work/ev/metrics.json
+  [[ ! -e $f ]] || whole_json "$f" methods || { bad=$((bad + 1)); fail "a killed eval left a torn metrics.json"; }
+  if [[ -e $work/ev/report.html ]] && ! grep -q '</html>' "$work/ev/report.html"; then
+    bad=$((bad + 1))
+    fail "a killed eval left a torn report.html"
+  fi
+done
+[[ $bad -eq 0 ]] && pass "eval killed 6 times: metrics.json and report.html absent or whole each time"
+finish
