@@ -97,6 +97,9 @@ if(AUTOLAND_BUILD_TESTS)
       # Kills at seeded random moments: serial, so that the moments fall where they were meant to.
       autoland_cli_test(cli.kill_resume kill_resume.sh 600 "cli;reliability")
       set_tests_properties(cli.kill_resume PROPERTIES RUN_SERIAL TRUE)
+      # A size-limited tmpfs mounted as root; skips with its reason (exit 77) where mounting is refused.
+      autoland_cli_test(cli.full_disk full_disk.sh 600 "cli;reliability")
+      set_tests_properties(cli.full_disk PROPERTIES RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
     endif()
     set_tests_properties(cli.render_faults PROPERTIES RUN_SERIAL TRUE)
     autoland_cli_test(slurm.arrays_equal_one_process slurm_test.sh 900 slurm ${PROJECT_SOURCE_DIR})
