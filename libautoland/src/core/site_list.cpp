@@ -82,8 +82,8 @@ struct SiteList::Impl {
   std::size_t dropped = 0;
   std::vector<std::pair<std::size_t, double>> matches;  // scratch for radius searches
   // Scratch of clustersInto.
-  mutable std::vector<std::size_t> cluster_of_root, cluster_count, cluster_offset, cluster_fill, flat_members,
-      cluster_order;
+  mutable std::vector<std::size_t> cluster_of_root, cluster_of_site, cluster_count, cluster_offset, cluster_fill,
+      flat_members, cluster_order;
   mutable std::vector<Eigen::Vector3d> cluster_centroid;
   mutable std::vector<double> cluster_score;
 };
@@ -158,12 +158,15 @@ std::size_t SiteList::clustersInto(std::vector<Cluster>& out) const {
   id.assign(n_sites, kNone);
   auto& count = s.cluster_count;
   count.clear();
+  auto& cluster_of_site = s.cluster_of_site;  // each site's root found once
+  cluster_of_site.resize(n_sites);
   for (std::size_t i = 0; i < n_sites; ++i) {
     const std::size_t root = s.findConst(i);
     if (id[root] == kNone) {
       id[root] = count.size();
       count.push_back(0);
     }
+    cluster_of_site[i] = id[root];
     ++count[id[root]];
   }
   const std::size_t n = count.size();
@@ -179,7 +182,7 @@ std::size_t SiteList::clustersInto(std::vector<Cluster>& out) const {
   centroid.assign(n, Eigen::Vector3d::Zero());
   score.assign(n, 0.0);
   for (std::size_t i = 0; i < n_sites; ++i) {
-    const std::size_t c = id[s.findConst(i)];
+    const std::size_t c = cluster_of_site[i];
     flat[fill[c]++] = i;
     centroid[c] += s.sites[i].p_W;
     score[c] += s.sites[i].score;
@@ -213,7 +216,7 @@ void SiteList::reserve(std::size_t n) {
   s.sites.reserve(n);
   s.parent.reserve(n);
   s.rank.reserve(n);
-  for (auto* v : {&s.cluster_of_root, &s.cluster_count, &s.cluster_offset, &s.cluster_fill, &s.flat_members, &s.cluster_order}) {
+  for (auto* v : {&s.cluster_of_root, &s.cluster_of_site, &s.cluster_count, &s.cluster_offset, &s.cluster_fill, &s.flat_members, &s.cluster_order}) {
     v->reserve(n + 1);
   }
   s.cluster_centroid.reserve(n);
