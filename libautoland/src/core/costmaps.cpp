@@ -62,11 +62,9 @@ struct RowWorkspace {  // one per thread: the row pass of the distance transform
 };
 
 struct NormalWorkspace {  // one per thread: the band of the normals
-  std::vector<float> xbar, points, hsum, means, weight;
+  std::vector<float> xbar, points, hsum, means, normals_row;
 };
 
-// cv::saturate_cast<short>(float): clamped, then rounded to nearest with ties to even. The rounding adds and
-// subtracts 1.5 * 2^23, exact for |x| <= 2^22, branch-free so that the loops vectorise.
 void magnitudeRow(const short* __restrict gx, const short* __restrict gy, int n, int* __restrict m) {
   // cv::Canny's L2 magnitude in 32-bit integers (it wraps only when both components are -32768).
   for (int u = 0; u < n; ++u) {
@@ -81,6 +79,8 @@ void sqrtCappedRow(float* __restrict x, int n, float cap) {
   }
 }
 
+// cv::saturate_cast<short>(float): clamped, then rounded to nearest with ties to even. The rounding adds and
+// subtracts 1.5 * 2^23, exact for |x| <= 2^22, branch-free so that the loops vectorise.
 inline short roundToShort(float x) {
   constexpr float kMagic = 12582912.0f;
   x = x < -32768.0f ? -32768.0f : (x > 32767.0f ? 32767.0f : x);
@@ -425,7 +425,7 @@ void surfaceNormalsWorld(const cv::Mat& clean_m, const cv::Mat& valid, const Pin
     float* hsum = scratch(nw.hsum, static_cast<std::size_t>(window_px) * 4 * n);
     float* means = scratch(nw.means, 3 * 4 * n);
     float* xbar = scratch(nw.xbar, n);
-    float* row_scratch = scratch(nw.weight, 4 * n);
+    float* row_scratch = scratch(nw.normals_row, 4 * n);
     for (int u = 0; u < cols; ++u) xbar[u] = static_cast<float>((u - camera.cx) / camera.fx);
     std::fill(points, points + 4 * plane, 0.0f);
     const auto hrow = [&](int r) { return hsum + static_cast<std::size_t>((r + window_px) % window_px) * 4 * n; };
