@@ -12,8 +12,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace autoland::io {
 namespace {
@@ -152,6 +155,51 @@ TEST(Dataset, MalformedManifestsNameTheFileAndTheProblem) {
   // A foreign format is named.
   writeFileAtomic(root / "dataset.json", std::string(R"({"format": "autoland-scene", "version": 1})"));
   expectIoError([&] { DatasetReader r2(root); }, "expected \"autoland-dataset\"");
+}
+
+// A run killed mid-write leaves ".NAME.tmp.HOST.PID" beside its target. The next run removes those of dead
+// writers and keeps a live writer's (a shard writing into the same directory at this moment).
+TEST(Dataset, TemporariesOfDeadWritersAreRemovedAndALiveWritersKept) {
+  const fs::path dir = scratch("temporaries");
+  fs::create_directories(dir);
+  writeFileAtomic(dir / "probe.txt", std::string("x"));  // the name writeFileAtomic uses, learnt from a real write
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ::waitpid(child, nullptr, 0);  // reaped: its pid names no process now
+  char host[256] = {};
+  ::gethostname(host, sizeof(host) - 1);
+  std::string h(host);
+  for (char& c : h) if (c == '.' || c == '/') c = '_';
+  const auto put = [&](const std::string& name) { std::ofstream(dir / name) << "half"; };
+  const std::string dead = ".a.png.tmp." + h + "." + std::to_string(child);
+  const std::string alive = ".b.png.tmp." + h + "." + std::to_string(::getpid());
+  const std::string old_style_dead = ".c.png.tmp." + std::to_string(child);
+  const std::string other_host = ".d.png.tmp.some-other-node." + std::to_string(::getpid());
+  const std::string other_host_old = ".e.png.tmp.some-other-node.1";
+  for (const auto& n : {dead, alive, old_style_dead, other_host, other_host_old}) put(n);
+  fs::last_write_time(dir / other_host_old, fs::file_time_type::clock::now() - std::chrono::hours(2));
+  put("not.a.tmp.file");  // no leading dot: not ours, kept
+  EXPECT_EQ(removeStaleTemporaries(dir), 3u);
+  EXPECT_FALSE(fs::exists(dir / dead));
+  EXPECT_FALSE(fs::exists(dir / old_style_dead));
+  EXPECT_FALSE(fs::exists(dir / other_host_old));
+  EXPECT_TRUE(fs::exists(dir / alive));
+  EXPECT_TRUE(fs::exists(dir / other_host));
+  EXPECT_TRUE(fs::exists(dir / "not.a.tmp.file"));
+  EXPECT_TRUE(fs::exists(dir / "probe.txt"));
+  // Through the writer: beginScene on a resume clears what a killed render left in the scene's folders.
+  const fs::path root = scratch("temporaries_writer");
+  const PinholeCamera cam = PinholeCamera::defaultCamera();
+  {
+    DatasetWriter w(root, cam, "test", "{}");
+    w.beginScene("s", "{}", true);
+  }
+  std::ofstream(root / "s" / "depth" / dead) << "half";
+  ASSERT_TRUE(fs::exists(root / "s" / "depth" / dead));
+  DatasetWriter w(root, cam, "test", "{}");
+  w.beginScene("s", "{}", true);
+  EXPECT_FALSE(fs::exists(root / "s" / "depth" / dead));
 }
 
 // Version 1 and version 2 manifests written by hand to docs/conventions.md: the sensor's depth and pose

@@ -387,8 +387,11 @@ std::vector<std::string> DatasetWriter::beginScene(const std::string& scene_id, 
     throw IoError("DatasetWriter::beginScene: bad scene id '" + scene_id + "'");
   }
   const fs::path dir = root_ / scene_id;
+  // A run killed mid-write left a temporary beside its target; this run rewrites that file whole.
+  removeStaleTemporaries(root_);
   for (const char* sub : {"", "rgb", "depth", "normals", "semantic", "instance", "rgb_right", "depth_stereo"}) {
     ensureWritableDirectory(dir / sub);
+    removeStaleTemporaries(dir / sub);
   }
 
   writeFileAtomic(dir / "scene.json", scene_json.empty() ? std::string("{}\n") : scene_json);
@@ -553,6 +556,9 @@ std::size_t mergeShards(const fs::path& root) {
   std::size_t total = 0;
   for (const std::string& scene : reader.info().scenes) {
     const fs::path dir = root / scene;
+    for (const char* sub : {"", "rgb", "depth", "normals", "semantic", "instance", "rgb_right", "depth_stereo"}) {
+      removeStaleTemporaries(dir / sub);  // a killed shard's or merge's half-written files
+    }
     std::vector<fs::path> frame_files, pose_files;
     for (const auto& e : fs::directory_iterator(dir)) {
       const std::string name = e.path().filename().string();
