@@ -1,10 +1,10 @@
 # The ROS 1 parts (built when AUTOLAND_BUILD_ROS is on and ROS 1 is found; cmake/AutolandRos1.cmake): the
 # node autoland_detector, and the library behind `autoland ros play` and `autoland dataset import-bag`.
 # Outside the onboard core: the node is a tool around autoland::core.
-add_library(autoland_ros STATIC src/convert.cpp src/node.cpp src/play.cpp src/bag_import.cpp)
+add_library(autoland_ros STATIC src/convert.cpp src/node.cpp src/play.cpp src/bag_import.cpp src/bag_check.cpp)
 add_library(autoland::ros ALIAS autoland_ros)
 target_include_directories(autoland_ros PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(autoland_ros PUBLIC autoland::core autoland::io autoland_ros1_deps PRIVATE autoland::json)
+target_link_libraries(autoland_ros PUBLIC autoland::core autoland::io autoland_ros1_deps PRIVATE autoland::json ${AUTOLAND_ROSLZ4_LIBRARY} BZip2::BZip2)
 # ROS's headers are template-heavy: no unity batches across them.
 set_target_properties(autoland_ros PROPERTIES UNITY_BUILD OFF)
 

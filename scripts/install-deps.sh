@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs every Debian package that autoland's build, tests and demo need, with apt-get only.
 # Idempotent: packages already present are left as they are. Run as root (or with sudo).
-# Usage: scripts/install-deps.sh [--onboard | --tests | --arm64]
+# Usage: scripts/install-deps.sh [--onboard | --tests | --sanitize | --arm64]
 #   --onboard: only what autoland::core needs; --tests: everything, ROS 1 and the browser the tests use;
+#   --sanitize: --tests and clang with its sanitizer and libFuzzer runtimes (the asan preset, scripts/fuzz.sh);
 #   --arm64: the onboard build's arm64 cross toolchain and libraries beside the amd64 ones (multiarch), and qemu
 set -euo pipefail
 
@@ -32,7 +33,7 @@ full_packages=(
 # the headers it includes).
 ros_packages=(
   ros-core-dev libroscpp-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libnav-msgs-dev
-  libdiagnostic-msgs-dev libtf2-ros-dev libcv-bridge-dev libmessage-filters-dev librosbag-dev
+  libdiagnostic-msgs-dev libtf2-ros-dev libcv-bridge-dev libmessage-filters-dev librosbag-dev libroslz4-dev libbz2-dev
   pluginlib-dev libclass-loader-dev librcpputils-dev librcutils-dev libament-index-cpp-dev
   python3-catkin-pkg python3-rosbag python3-roslaunch python3-rosnode python3-rosparam python3-rostopic
 )
@@ -41,6 +42,12 @@ test_packages=(
   "${ros_packages[@]}"
   chromium fonts-dejavu-core   # the evaluation report opened headless by its test
   jq                           # metrics.json of sharded and one-process evaluations compared by the tests
+)
+
+# The asan preset: the whole suite under AddressSanitizer and UBSan, and the libFuzzer targets (clang's).
+sanitize_packages=(
+  "${test_packages[@]}"
+  clang-14 libclang-rt-14-dev llvm-14   # llvm-14: llvm-symbolizer, for the reports' stack traces
 )
 
 # The arm64 cross build (docs/onboard.md): Debian multiarch. libopencv-dev:arm64 (OpenCVConfig.cmake) cannot
@@ -56,8 +63,9 @@ case ${1:-} in
   --arm64) packages=("${arm64_packages[@]}") ;;
   --onboard) packages=("${onboard_packages[@]}") ;;
   --tests) packages=("${test_packages[@]}") ;;
+  --sanitize) packages=("${sanitize_packages[@]}") ;;
   "") ;;
-  *) echo "install-deps: unknown option '$1' (expected --onboard, --tests or --arm64)" >&2; exit 2 ;;
+  *) echo "install-deps: unknown option '$1' (expected --onboard, --tests, --sanitize or --arm64)" >&2; exit 2 ;;
 esac
 
 missing=()

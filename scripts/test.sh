@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # The README's test command: installs what the build needs, builds everything, runs every test.
 # Usage: scripts/test.sh [PRESET]   (dev by default; onboard builds and tests the core only; arm64 cross-builds
-# the onboard preset for aarch64, runs its tests under qemu and compares the detector's outputs with x86-64)
+# the onboard preset for aarch64, runs its tests under qemu and compares the detector's outputs with x86-64;
+# asan builds everything with clang, AddressSanitizer and UBSan and runs the whole suite, the fuzz targets'
+# corpora among it)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset=${1:-dev}
 case $preset in
   onboard) scripts/install-deps.sh --onboard ;;
   arm64) scripts/install-deps.sh --arm64 ;;
+  asan) scripts/install-deps.sh --sanitize ;;
   *) scripts/install-deps.sh --tests ;;
 esac
 scripts/build.sh "$preset"

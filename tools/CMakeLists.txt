@@ -77,6 +77,12 @@ if(AUTOLAND_BUILD_TESTS)
     # The command-line tests are the longest: a high cost makes ctest start them first, so that the short
     # ones fill the other core instead of one long test running alone at the end.
     set_tests_properties(${NAME} PROPERTIES TIMEOUT ${TIMEOUT} LABELS "${LABELS}" COST 1000)
+    if(AUTOLAND_SANITIZE)
+      # Under ASan and UBSan (the asan preset) the program runs several times slower; the scripts are told, for
+      # what a sanitizer changes (hostile_inputs.sh: no ulimit -v beside ASan's shadow memory).
+      math(EXPR _t "${TIMEOUT} * 4")
+      set_tests_properties(${NAME} PROPERTIES TIMEOUT ${_t} ENVIRONMENT AUTOLAND_SANITIZED=1)
+    endif()
   endfunction()
   if(AUTOLAND_BUILD_PLAN)
     autoland_cli_test(cli.plan plan_cli.sh 600 cli)

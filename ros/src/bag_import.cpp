@@ -1,5 +1,6 @@
 #include <autoland/ros1/convert.hpp>
 #include <autoland/ros1/tools.hpp>
+#include "bag_check.hpp"
 
 #include <autoland/config.hpp>
 #include <autoland/io/dataset.hpp>
@@ -37,6 +38,7 @@ ImportBagSummary importBag(const ImportBagOptions& o) {
     throw std::invalid_argument("import-bag: --depth-topic, --info-topic, --pose-frame and --world-frame must not be empty");
   }
   if (!std::filesystem::is_regular_file(o.bag)) throw std::runtime_error(where + ": no such bag file");
+  checkBagStructure(o.bag);
   rosbag::Bag bag;
   try {
     bag.open(where, rosbag::bagmode::Read);

@@ -3,17 +3,25 @@
 # rigid, paths that leave the dataset, duplicate ids, JSON nested 100,000 deep in every JSON reader the program has,
 # PLY headers that claim billions of elements, out-of-range face indices, a truncated glb. Each must give one line on
 # stderr and a non-zero exit, never a crash (a signal), with memory bounded: every command runs under ulimit -v 4 GiB.
+# Then what the fuzz targets found (fuzz/regressions), each through the command a user would run.
 # Usage: hostile_inputs.sh AUTOLAND WORKDIR
 set -u
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
 py=python3
 
-# bounded NAME COMMAND...: one_line_error under a 4 GiB address-space limit; a signal (rc >= 128) is a crash.
+# bounded NAME COMMAND...: one_line_error under a 4 GiB address-space limit; a signal (rc >= 128) is a crash. Under
+# AddressSanitizer (AUTOLAND_SANITIZED, the asan preset) the limit is ASan's own (its shadow memory alone is terabytes
+# of address space): an RSS limit of 4 GiB, and allocations beyond 4 GiB refused.
 bounded() {
   local name=$1
   shift
-  (ulimit -v 4194304 && "$@") >"$work/out.txt" 2>"$work/err.txt"
+  if [[ -n ${AUTOLAND_SANITIZED:-} ]]; then
+    ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}hard_rss_limit_mb=4096:max_allocation_size_mb=4096:allocator_may_return_null=1" \
+      "$@" >"$work/out.txt" 2>"$work/err.txt"
+  else
+    (ulimit -v 4194304 && "$@") >"$work/out.txt" 2>"$work/err.txt"
+  fi
   local rc=$?
   if [[ $rc -ne 0 && $rc -lt 124 && $(wc -l <"$work/err.txt") -eq 1 ]]; then
     pass "$name: rc=$rc: $(cut -c1-200 "$work/err.txt")"
@@ -97,9 +105,15 @@ bounded "deep hinzmann model" "$bin" detect --method hinzmann --model "$deep" --
 # Meshes as `autoland scene import` reads them (assimp).
 echo '{"rules": [{"pattern": ".*", "class": "Rocks"}]}' >"$work/map.json"
 printf 'ply\nformat ascii 1.0\nelement vertex 3000000000\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$work/billions.ply"
+# assimp meets the claimed billions with new[], which throws std::bad_alloc under the limit; ASan's operator new
+# reports and aborts instead of throwing (whatever allocator_may_return_null says), so these two run unsanitized only.
+if [[ -z ${AUTOLAND_SANITIZED:-} ]]; then
 bounded "PLY claiming 3 billion vertices (ascii)" "$bin" scene import "$work/billions.ply" --classes "$work/map.json" --out "$work/s1"
 printf 'ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\nproperty float z\nelement face 2000000000\nproperty list uchar int vertex_indices\nend_header\nabcd' >"$work/billions_bin.ply"
 bounded "PLY claiming 2 billion vertices and faces (binary)" "$bin" scene import "$work/billions_bin.ply" --classes "$work/map.json" --out "$work/s2"
+else
+  echo "note: the two PLYs claiming billions are not run under ASan (its operator new aborts instead of throwing std::bad_alloc)"
+fi
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 99\n' >"$work/badindex.ply"
 bounded "PLY with a face index out of range" "$bin" scene import "$work/badindex.ply" --classes "$work/map.json" --out "$work/s3"
 head -c 3000 "$work/scene/scene.glb" >"$work/truncated.glb"
@@ -107,4 +121,34 @@ bounded "a truncated glb" "$bin" scene import "$work/truncated.glb" --classes "$
 printf 'v 0 0 0\nv 1 0 0\nf 1 2 3000000000\n' >"$work/badindex.obj"
 bounded "OBJ with a face index out of range" "$bin" scene import "$work/badindex.obj" --classes "$work/map.json" --out "$work/s5"
 for o in s0 s1 s2 s3 s4 s5; do [[ -e $work/$o/scene.json ]] && fail "$o: a scene was written despite the error"; done
+
+# What the fuzz targets found (fuzz/regressions, docs/reliability.md), through the program as a user meets it, each
+# under a 60 s limit (a hang is a failure). A regression file starts with the byte that chose its reader.
+reg=$(cd "$(dirname "$0")/../../fuzz/regressions" && pwd)
+body() { tail -c +2 "$reg/$1"; }
+body mesh_import/ply-without-end-header >"$work/noend.ply"
+bounded "PLY without end_header (assimp looped forever)" timeout 60 "$bin" scene import "$work/noend.ply" --classes "$work/map.json" --out "$work/s6"
+body mesh_import/ply-nul-first-line >"$work/nul.obj"
+bounded "a file starting \"ply\" then NULs, named .obj (assimp looped forever)" timeout 60 "$bin" scene import "$work/nul.obj" --classes "$work/map.json" --out "$work/s7"
+body mesh_import/assimp-ply-leak >"$work/leak.ply"
+bounded "PLY with a word for a number (assimp leaked)" timeout 60 "$bin" scene import "$work/leak.ply" --classes "$work/map.json" --out "$work/s8"
+rm -rf "$work/plyscene" && cp -r "$work/scene" "$work/plyscene" && body mesh_import/ply-property-before-element >"$work/plyscene/scene.ply"
+bounded "scene.ply with a property before any element (CGAL indexed an empty list)" timeout 60 "$bin" scene preview "$work/plyscene" --out "$work/prev.png"
+body json_files/model-ntrees-wrong >"$work/ntrees.yml"
+bounded "hinzmann model with a wrong tree count (OpenCV's message spans lines)" timeout 60 "$bin" detect --method hinzmann --model "$work/ntrees.yml" --dataset "$work/pole" --out "$work/o"
+body json_files/model-length-error >"$work/lenerr.yml"
+bounded "hinzmann model OpenCV's parser meets with std::length_error" timeout 60 "$bin" detect --method hinzmann --model "$work/lenerr.yml" --dataset "$work/pole" --out "$work/o"
+if "$bin" dataset import-bag --help >/dev/null 2>&1; then  # built with ROS
+  for b in header-length-2gib chunk-size-4gib index-offset-outside-chunk; do
+    bounded "bag: $b (rosbag allocated or read past its buffer)" timeout 60 "$bin" dataset import-bag "$reg/bag_import/$b" \
+      --depth-topic /depth --info-topic /camera_info --pose-frame camera --out "$work/bag_$b"
+  done
+fi
+rm -rf "$work/overflow" && cp -r "$work/pole" "$work/overflow"
+sed -i 's/"fx": 320.0/"fx": 1e7588/' "$work/overflow/dataset.json"
+bounded "dataset.json with a number beyond double's range (nlohmann's out_of_range escaped)" timeout 60 "$bin" detect --dataset "$work/overflow" --out "$work/o"
+variant hugepng "f = frames[0]['files']['rgb']; f.pop('bytes'); f.pop('sha256'); open(root + '/' + scene + '/' + f['path'], 'wb').write(open('$reg/dataset_images/png-claims-30000x30000', 'rb').read()[1:])"
+bounded "an RGB PNG claiming 30000 x 30000 (OpenCV allocated it before the size check)" timeout 60 "$bin" detect --dataset "$work/hugepng" --out "$work/o"
+variant hugeexr "f = frames[0]['files']['depth']; f.pop('bytes'); f.pop('sha256'); open(root + '/' + scene + '/' + f['path'], 'wb').write(open('$reg/dataset_images/exr-claims-30000x30000', 'rb').read()[1:])"
+bounded "a depth EXR claiming 30000 x 30000" timeout 60 "$bin" detect --dataset "$work/hugeexr" --out "$work/o"
 finish

@@ -5,7 +5,9 @@
 #  - the same for a render in 2 shards (each killed at random moments) followed by `dataset merge`, itself killed
 #    at random moments and run again;
 #  - `detect` and `eval` killed at random moments never leave an output that looks complete without its data:
-#    sites.json, metrics.json or report.html are either absent or whole.
+#    sites.json, metrics.json or report.html are either absent or whole; `plan`, `tune` and `train` likewise
+#    (trajectory.json with its own waypoints.csv and plan.png, the params file, the model file). `mission` is
+#    killed in cli.mission (mission_cli.sh).
 # The moments come from bash's RANDOM seeded with 2026. Usage: kill_resume.sh AUTOLAND WORKDIR
 set -u
 # shellcheck source=lib.sh
@@ -88,4 +90,40 @@ for i in $(seq 6); do
   fi
 done
 [[ $bad -eq 0 ]] && pass "eval killed 6 times: metrics.json and report.html absent or whole each time"
+
+# plan: the directory holds an earlier run's plan (another site); each killed run leaves either no trajectory.json
+# or one whose waypoints are those of waypoints.csv beside it (never an old trajectory beside new waypoints).
+"$bin" detect --dataset "$work/whole" --out "$work/det" >/dev/null || fail "detect"
+"$bin" plan --dataset "$work/whole" --site 2,3,0 --out "$work/plan" >/dev/null || fail "the first plan"
+plan_whole() {
+  python3 - "$1" <<'PY'
+import csv, json, sys
+d = json.load(open(sys.argv[1] + '/trajectory.json'))
+assert d['segments'] and d['states_100hz'], 'no segments or states'
+rows = [[float(r['x_m']), float(r['y_m']), float(r['z_m'])] for r in csv.DictReader(open(sys.argv[1] + '/waypoints.csv'))]
+assert len(rows) == len(d['waypoints']) and all(abs(a - b) < 1e-3 for r, w in zip(rows, d['waypoints']) for a, b in zip(r, w)), \
+    'waypoints.csv is not the trajectory\'s'
+assert open(sys.argv[1] + '/plan.png', 'rb').read()[-8:-4] == b'IEND', 'plan.png is cut short'
+PY
+}
+bad=0
+for i in $(seq 6); do
+  kill_at $((RANDOM % 4000)) "$bin" plan --dataset "$work/whole" --from-sites "$work/det/s/sites.json" --out "$work/plan" >/dev/null
+  [[ ! -e $work/plan/trajectory.json ]] || plan_whole "$work/plan" || { bad=$((bad + 1)); fail "a killed plan left a trajectory without its data"; }
+done
+[[ $bad -eq 0 ]] && pass "plan killed 6 times: trajectory.json absent or whole, with its own waypoints.csv and plan.png"
+
+# tune and train: the params file and the model file are absent or whole.
+bad=0
+for i in $(seq 6); do
+  kill_at $((RANDOM % 4000)) "$bin" tune --dataset "$work/whole" --method park --out "$work/params.json" >/dev/null
+  [[ ! -e $work/params.json ]] || whole_json "$work/params.json" params || { bad=$((bad + 1)); fail "a killed tune left a torn params file"; }
+  kill_at $((RANDOM % 3000)) "$bin" train hinzmann --dataset "$work/whole" --out "$work/model.yml" >/dev/null
+  if [[ -e $work/model.yml ]] && ! "$bin" detect --method hinzmann --model "$work/model.yml" --dataset "$work/whole" --max-frames 1 \
+    --out "$work/det_model" >/dev/null 2>&1; then
+    bad=$((bad + 1))
+    fail "a killed train left a model file that does not load"
+  fi
+done
+[[ $bad -eq 0 ]] && pass "tune and train killed 6 times each: the params file and the model absent or whole"
 finish

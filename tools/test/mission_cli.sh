@@ -113,16 +113,21 @@ one_line_error "an unknown strategy" "$bin" mission --scene "$work/rubble" --str
 one_line_error "an unknown method" "$bin" mission --scene "$work/rubble" --methods nope --duration-s 5 --out "$work/x7"
 for o in x1 x2 x3 x4 x5 x6 x7; do [[ -e "$work/$o/mission.json" ]] && fail "$o: a mission.json was written"; done
 
-# Killed part-way (also over a finished mission's directory): no mission.json and no page remain.
-cp -r "$work/m-rubble" "$work/killed"
-"$bin" mission --scene "$work/rubble" --strategy both --duration-s 30 --out "$work/killed" >/dev/null 2>&1 &
-pid=$!
-sleep 6
-kill -9 "$pid" 2>/dev/null
-wait "$pid" 2>/dev/null
-if [[ -e $work/killed/mission.json || -e $work/killed/mission.html || -e $work/killed/nbv/mission.json ]]; then
-  fail "a killed mission left a file that claims a finished one: $(ls "$work/killed")"
-else
-  pass "a killed mission leaves no mission.json and no page"
-fi
+# Killed part-way (over a finished mission's directory) at 6 s and at 3 moments drawn from bash's RANDOM seeded
+# with 2026 (1 to 12 s): no mission.json and no page remain.
+RANDOM=2026
+bad=0
+for ms in 6000 $((1000 + RANDOM % 11000)) $((1000 + RANDOM % 11000)) $((1000 + RANDOM % 11000)); do
+  rm -rf "$work/killed" && cp -r "$work/m-rubble" "$work/killed"
+  "$bin" mission --scene "$work/rubble" --strategy both --duration-s 30 --out "$work/killed" >/dev/null 2>&1 &
+  pid=$!
+  sleep "$(printf '%d.%03d' $((ms / 1000)) $((ms % 1000)))"
+  kill -9 "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  if [[ -e $work/killed/mission.json || -e $work/killed/mission.html || -e $work/killed/nbv/mission.json ]]; then
+    bad=$((bad + 1))
+    fail "a mission killed at $ms ms left a file that claims a finished one: $(ls "$work/killed")"
+  fi
+done
+[[ $bad -eq 0 ]] && pass "a mission killed at 4 moments leaves no mission.json and no page"
 finish

@@ -1,5 +1,6 @@
 #include <autoland/core/classes.hpp>
 #include <autoland/io/dataset.hpp>
+#include <autoland/io/pictures.hpp>
 
 #include <autoland/base/files.hpp>
 #include <autoland/base/json_file.hpp>
@@ -221,6 +222,7 @@ cv::Mat DatasetReader::loadDepth(const std::string& scene_id, const FrameRecord&
   const bool exr = frame.files.count("depth") > 0;
   const FileEntry& e = exr ? frame.files.at("depth") : frame.files.at("depth_png");
   const fs::path path = listedFile(sceneDir(scene_id), e, frame.frame_id, "depth");
+  checkImageHeader(path, info_.camera.width, info_.camera.height, "depth");
   cv::Mat raw = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (raw.empty()) throw IoError(path.string() + ": cannot decode the depth image (corrupt or not an image)");
   cv::Mat depth;
@@ -283,6 +285,7 @@ cv::Mat DatasetReader::loadImage(const std::string& scene_id, const FrameRecord&
   const auto it = frame.files.find(modality);
   if (it == frame.files.end()) return {};
   const fs::path path = listedFile(sceneDir(scene_id), it->second, frame.frame_id, what);
+  checkImageHeader(path, info_.camera.width, info_.camera.height, what);
   const cv::Mat img = cv::imread(path.string(), imread_flags);
   if (img.empty() || img.type() != type) throw IoError(path.string() + ": cannot decode the " + what + " image");
   if (img.cols != info_.camera.width || img.rows != info_.camera.height) {

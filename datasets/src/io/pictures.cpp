@@ -6,8 +6,84 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 
 namespace autoland::io {
+
+namespace {
+
+std::uint32_t bigEndian32(const unsigned char* p) {
+  return static_cast<std::uint32_t>(p[0]) << 24 | static_cast<std::uint32_t>(p[1]) << 16 | static_cast<std::uint32_t>(p[2]) << 8 | p[3];
+}
+std::int32_t littleEndian32(const unsigned char* p) {
+  const std::uint32_t u = static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 | static_cast<std::uint32_t>(p[2]) << 16 |
+                          static_cast<std::uint32_t>(p[3]) << 24;
+  std::int32_t s;
+  std::memcpy(&s, &u, 4);
+  return s;
+}
+
+}  // namespace
+
+cv::Size imageHeaderSize(const std::string& head, const std::string& where) {
+  const auto* b = reinterpret_cast<const unsigned char*>(head.data());
+  const std::size_t n = head.size();
+  // PNG: the 8-byte signature, then the IHDR chunk first: length, "IHDR", width and height (big-endian).
+  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (n >= 8 && std::memcmp(b, kPng, 8) == 0) {
+    if (n < 24 || std::memcmp(b + 12, "IHDR", 4) != 0) throw IoError(where + ": a PNG without its IHDR chunk (cut short or corrupt)");
+    const std::uint32_t w = bigEndian32(b + 16), h = bigEndian32(b + 20);
+    if (w == 0 || h == 0 || w > 0x7fffffffu || h > 0x7fffffffu) throw IoError(where + ": a PNG of " + std::to_string(w) + " x " + std::to_string(h) + " pixels");
+    return {static_cast<int>(w), static_cast<int>(h)};
+  }
+  // OpenEXR: magic 76 2f 31 01, a 4-byte version field (bit 12: multi-part), then the header's attributes, each
+  // a name and a type (NUL-terminated), a size and a value, up to an empty name; dataWindow is a box2i.
+  if (n >= 8 && b[0] == 0x76 && b[1] == 0x2f && b[2] == 0x31 && b[3] == 0x01) {
+    if (b[5] & 0x10) throw IoError(where + ": a multi-part OpenEXR file (autoland reads single-part ones)");
+    std::size_t at = 8;
+    const auto text = [&](std::string& out) {
+      const void* end = at < n ? std::memchr(b + at, 0, std::min<std::size_t>(n - at, 256)) : nullptr;
+      if (!end) return false;
+      out.assign(reinterpret_cast<const char*>(b + at), static_cast<const unsigned char*>(end) - (b + at));
+      at += out.size() + 1;
+      return true;
+    };
+    std::string name, type;
+    while (text(name) && !name.empty()) {
+      if (!text(type) || at + 4 > n) break;
+      const std::int32_t size = littleEndian32(b + at);
+      at += 4;
+      if (size < 0 || at + static_cast<std::size_t>(size) > n) break;
+      if (name == "dataWindow") {
+        if (type != "box2i" || size != 16) throw IoError(where + ": an OpenEXR dataWindow that is not a box2i");
+        const std::int64_t x0 = littleEndian32(b + at), y0 = littleEndian32(b + at + 4), x1 = littleEndian32(b + at + 8),
+                           y1 = littleEndian32(b + at + 12);
+        const std::int64_t w = x1 - x0 + 1, h = y1 - y0 + 1;
+        if (w <= 0 || h <= 0 || w > 0x7fffffff || h > 0x7fffffff) {
+          throw IoError(where + ": an OpenEXR dataWindow of " + std::to_string(w) + " x " + std::to_string(h) + " pixels");
+        }
+        return {static_cast<int>(w), static_cast<int>(h)};
+      }
+      at += static_cast<std::size_t>(size);
+    }
+    throw IoError(where + ": an OpenEXR header without its dataWindow (cut short or corrupt)");
+  }
+  throw IoError(where + ": neither a PNG nor an OpenEXR file");
+}
+
+void checkImageHeader(const std::filesystem::path& path, int width, int height, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  const cv::Size s = imageHeaderSize(head, path.string());
+  if (s.width != width || s.height != height) {
+    throw IoError(path.string() + ": " + what + " image is " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                  ", the intrinsics say " + std::to_string(width) + "x" + std::to_string(height));
+  }
+}
 
 cv::Mat colourizeMap(const cv::Mat& map01, const cv::Mat& valid) {
   cv::Mat grey, colour;

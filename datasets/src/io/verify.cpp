@@ -1,5 +1,6 @@
 #include <autoland/base/files.hpp>
 #include <autoland/io/dataset.hpp>
+#include <autoland/io/pictures.hpp>
 #include <autoland/io/hash.hpp>
 
 #include <opencv2/imgcodecs.hpp>
@@ -66,6 +67,17 @@ std::vector<std::string> verifyDataset(const fs::path& root) {
         const std::string bytes = readTextFile(p);
         if (sha256Hex(bytes.data(), bytes.size()) != e.sha256) {
           problems.push_back(where + ": sha256 differs from the listed one (corrupt)");
+          continue;
+        }
+        try {
+          const cv::Size declared = imageHeaderSize(bytes.substr(0, 64 * 1024), p.string());
+          if (declared.width != cam.width || declared.height != cam.height) {
+            problems.push_back(where + ": " + std::to_string(declared.width) + "x" + std::to_string(declared.height) + ", expected " +
+                               std::to_string(cam.width) + "x" + std::to_string(cam.height));
+            continue;
+          }
+        } catch (const IoError& e) {
+          problems.push_back(where + ": " + e.what());
           continue;
         }
         const cv::Mat img = cv::imdecode(std::vector<unsigned char>(bytes.begin(), bytes.end()), cv::IMREAD_UNCHANGED);

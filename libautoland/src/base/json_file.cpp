@@ -8,7 +8,8 @@ namespace autoland {
 nlohmann::json parseJson(const std::string& text, const std::string& where) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double's range (1e7588).
     throw IoError(where + ": not valid JSON (" + std::string(e.what()) + ")");
   }
 }

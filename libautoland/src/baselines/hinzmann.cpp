@@ -200,22 +200,28 @@ TextureClassifier TextureClassifier::load(const std::string& path) {
   }
   try {
     fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception&) {
+  } catch (const std::exception&) {
+    // cv::Exception on a syntax error; std::length_error and others from the parser on some corrupt files
   }
   if (!fs.isOpened()) throw std::runtime_error("cannot read model " + path);
-  if (static_cast<std::string>(fs["autoland_model"]) != "hinzmann-texture-forest") {
-    throw std::runtime_error(path + ": not a hinzmann texture model");
-  }
-  if (static_cast<int>(fs["version"]) != kModelVersion) {
-    throw std::runtime_error(path + ": model version " + std::to_string(static_cast<int>(fs["version"])) +
-                             ", this build reads version " + std::to_string(kModelVersion));
-  }
-  if (static_cast<int>(fs["feature_count"]) != kTextureFeatureCount) throw std::runtime_error(path + ": wrong feature count");
   TextureClassifier c;
   auto forest = cv::ml::RTrees::create();
   try {
+    if (static_cast<std::string>(fs["autoland_model"]) != "hinzmann-texture-forest") {
+      throw std::runtime_error(path + ": not a hinzmann texture model");
+    }
+    if (static_cast<int>(fs["version"]) != kModelVersion) {
+      throw std::runtime_error(path + ": model version " + std::to_string(static_cast<int>(fs["version"])) +
+                               ", this build reads version " + std::to_string(kModelVersion));
+    }
+    if (static_cast<int>(fs["feature_count"]) != kTextureFeatureCount) throw std::runtime_error(path + ": wrong feature count");
     forest->read(fs["forest"]);
   } catch (const cv::Exception& e) {
+    // e.err is OpenCV's one-line reason; what() spans lines (the file, the line and the function).
+    throw std::runtime_error(path + ": corrupt model (" + e.err + " in " + e.func + ")");
+  } catch (const std::runtime_error&) {
+    throw;
+  } catch (const std::exception& e) {
     throw std::runtime_error(path + ": corrupt model (" + std::string(e.what()) + ")");
   }
   if (!forest->isTrained()) throw std::runtime_error(path + ": the model holds no trained forest");

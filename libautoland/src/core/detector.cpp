@@ -35,7 +35,8 @@ std::unique_ptr<Detector> DetectorRegistry::create(const std::string& name, cons
     throw std::invalid_argument(name + ": no preset '" + config.preset + "' (" +
                                 (i.presets.size() > 1 ? "presets: " + joined(i.presets) : "this method has only its defaults") + ")");
   }
-  for (const auto& [key, path] : config.files) {
+  for (const auto& file : config.files) {
+    const std::string& key = file.first;  // a plain name: a lambda cannot capture a structured binding in C++17
     const bool known = std::any_of(i.files.begin(), i.files.end(), [&](const DetectorFile& f) { return f.key == key; });
     if (!known) throw std::invalid_argument(name + ": reads no '" + key + "' file");
   }

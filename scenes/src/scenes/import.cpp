@@ -2,6 +2,7 @@
 #include <autoland/base/files.hpp>
 #include <autoland/base/json_file.hpp>
 #include <autoland/scenes/scene.hpp>
+#include "ply_header.hpp"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -139,16 +140,6 @@ void collect(const aiScene* ai, const aiNode* node, const aiMatrix4x4& parent, c
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(ai, node->mChildren[c], T, up, map, file, scene, triangles);
 }
 
-bool plyHasSemantic(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  for (int i = 0; i < 64 && std::getline(in, line); ++i) {
-    if (line.rfind("end_header", 0) == 0) break;
-    if (line.find("property") == 0 && line.find(" semantic") != std::string::npos) return true;
-  }
-  return false;
-}
-
 // What the importer produced, checked before any post-processing step reads it (those index vertex
 // arrays with the faces' indices unchecked): every face index in range, every vertex finite. Returns
 // the first problem, or an empty string.
@@ -230,7 +221,10 @@ Scene importMesh(const fs::path& mesh, const fs::path& classes_json, UpAxis up) 
   if (!fs::exists(mesh)) throw IoError("mesh " + mesh.string() + " does not exist");
   std::string ext = mesh.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".ply" && plyHasSemantic(mesh)) {
+  // assimp reads any file that starts with "ply" as a PLY, and trusts its header.
+  const bool is_ply = ext == ".ply" || looksLikePly(mesh);
+  const PlyHeader ply = is_ply ? checkPlyHeader(mesh) : PlyHeader{};
+  if (ext == ".ply" && ply.semantic) {
     Scene s = readScenePly(mesh);  // autoland's own axes: z up
     if (s.triangleCount() == 0) throw IoError(mesh.string() + ": holds no triangles");
     if (up == UpAxis::kY) s = rotated(s, upRotation(1, 1));

@@ -3,6 +3,7 @@
 #include <autoland/base/files.hpp>
 #include <autoland/base/json_file.hpp>
 #include <autoland/scenes/scene.hpp>
+#include "ply_header.hpp"
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -222,6 +223,7 @@ std::string plySoupProblem(const std::string& bytes) {
 }  // namespace
 
 Scene readScenePly(const fs::path& ply) {
+  checkPlyHeader(ply);  // CGAL's reader trusts the header
   std::string bytes;
   {
     std::ifstream in(ply, std::ios::binary);

@@ -114,6 +114,10 @@ PlanSummary runPlanJob(const PlanJob& job) {
   s.start = job.start_W ? *job.start_W : frames.back().T_W_C.translation();
   s.result = plan::planLanding(map, s.start, site, job.params);
   ensureWritableDirectory(job.out);
+  // trajectory.json is written last and stands for the whole plan: an earlier run's goes first, so that a run
+  // killed between the files never leaves an old trajectory beside this run's waypoints and picture.
+  std::error_code gone;
+  fs::remove(job.out / "trajectory.json", gone);
   const auto states = plan::sample(s.result.trajectory, 0.01);
   for (std::size_t i = 1; i < states.size(); ++i) s.length_m += (states[i].p - states[i - 1].p).norm();
   ojson j;
@@ -148,7 +152,6 @@ PlanSummary runPlanJob(const PlanJob& job) {
                 {"snap_cost", s.result.trajectory.snap_cost}, {"peak_v_mps", s.result.trajectory.peak(1)},
                 {"peak_a_mps2", s.result.trajectory.peak(2)}, {"planning_s", s.result.planning_s}, {"rrt_s", s.result.rrt_s},
                 {"repairs", s.result.repairs}, {"stop_and_go", s.result.stop_and_go}, {"frames_in_map", s.frames}};
-  writeFileAtomic(job.out / "trajectory.json", j.dump(1) + "\n");
   std::string csv = "index,t_s,x_m,y_m,z_m,yaw_rad\n";
   double t = 0;
   for (std::size_t i = 0; i < s.result.waypoints.size(); ++i) {
@@ -160,6 +163,7 @@ PlanSummary runPlanJob(const PlanJob& job) {
   }
   writeFileAtomic(job.out / "waypoints.csv", csv);
   io::writePng(job.out / "plan.png", picture(map, s));
+  writeFileAtomic(job.out / "trajectory.json", j.dump(1) + "\n");
   return s;
 }
 

@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# Writes the fuzz targets' seed corpora (fuzz/corpus/<target>/) from files other programs wrote: the autoland
+# program's own outputs (a rendered and an analytic dataset, scene files, sites, a golden file, a params file, a
+# hinzmann model), meshes written by hand from the PLY, OBJ, STL and glTF specifications, and bags written by
+# Python's rosbag. Run once when a reader's format changes; the corpora are kept in the repository.
+# Usage: fuzz/make-seeds.sh AUTOLAND   (the dev build's program, e.g. build/dev/tools/autoland)
+# The bags need python3-rosbag, python3-sensor-msgs and python3-tf2-msgs (apt-get).
+set -euo pipefail
+bin=$(realpath "$1")
+cd "$(dirname "$0")"
+t=$(mktemp -d)
+trap 'rm -rf "$t"' EXIT
+sep=$'\n--autoland-fuzz-part--\n'  # support.hpp's kSeparator
+for d in dataset_manifest dataset_images json_files mesh_import bag_import; do rm -rf "corpus/$d" && mkdir -p "corpus/$d"; done
+
+# Small inputs fuzz fast: a 64 x 48 camera (fuzz_dataset_images.cpp's intrinsics), two frames, a small scene.
+"$bin" scene generate --preset city-block --size 30 --seed 3 --out "$t/scene" >/dev/null
+"$bin" render --scene "$t/scene" --positions 1 --scene-id s --stereo model --force --intrinsics 64,48,32,32,32,24 \
+  --out "$t/render" >/dev/null
+"$bin" dataset analytic --world pole --out "$t/pole" >/dev/null
+"$bin" detect --dataset "$t/render" --max-frames 2 --out "$t/det" >/dev/null
+"$bin" eval regress --golden "$t/golden.json" --sites "$t/det/s/sites.json" --update >/dev/null
+"$bin" tune --dataset "$t/pole" --method park --out "$t/params.json" >/dev/null
+"$bin" dataset analytic --world mixed --out "$t/mixed" >/dev/null
+"$bin" train hinzmann --dataset "$t/mixed" --max-frames 1 --out "$t/model.yml" >/dev/null
+
+# dataset_manifest: dataset.json, the separator, the first frames of frames.jsonl.
+{ cat "$t/render/dataset.json"; printf '%s' "$sep"; head -n 2 "$t/render/s/frames.jsonl"; } >corpus/dataset_manifest/rendered
+{ cat "$t/pole/dataset.json"; printf '%s' "$sep"; head -n 2 "$t/pole/analytic-pole/frames.jsonl"; } >corpus/dataset_manifest/analytic
+
+# dataset_images: one byte choosing the file (fuzz_dataset_images.cpp's slots), then the file.
+f=$(head -n 1 "$t/render/s/frames.jsonl")
+file_of() { python3 -c 'import json, sys; print(json.loads(sys.argv[1])["files"][sys.argv[2]]["path"])' "$f" "$1"; }
+slot=0
+for m in depth depth_png depth_stereo rgb semantic rgb_right; do
+  { printf "\\x$(printf %02x $slot)"; cat "$t/render/s/$(file_of $m)"; } >"corpus/dataset_images/$m"
+  slot=$((slot + 1))
+done
+
+# json_files: one byte choosing the reader (fuzz_json_files.cpp), then the file.
+put() { { printf "\\x$(printf %02x "$1")"; cat "$2"; } >"corpus/json_files/$3"; }
+put 0 "$t/scene/scene.json" scene.json
+put 1 "$t/det/s/sites.json" sites.json
+put 2 "$t/det/s/sites.json" sites-regress.json
+put 3 "$t/golden.json" golden.json
+put 4 "$t/params.json" params.json
+printf '{"rules": [{"pattern": "roof|wall", "class": "Houses"}, {"pattern": "^tree", "class": "Trees"}], "default": "Terrain"}\n' >"$t/classes.json"
+put 5 "$t/classes.json" classes.json
+put 6 "$t/model.yml" model.yml
+
+# mesh_import: one byte choosing the format (fuzz_mesh_import.cpp), then the file, written by hand.
+python3 - "$t" <<'PY'
+import json, struct, base64, sys
+t = sys.argv[1]
+out = 'corpus/mesh_import/'
+def put(slot, name, data):
+    open(out + name, 'wb').write(bytes([slot]) + data)
+verts = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 1)]
+faces = [(0, 1, 2), (0, 2, 3)]
+ply = 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n' \
+      'element face 2\nproperty list uchar int vertex_indices\nend_header\n'
+ply += ''.join('%g %g %g\n' % v for v in verts) + ''.join('3 %d %d %d\n' % f for f in faces)
+put(0, 'ascii.ply', ply.encode())
+head = b'ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n' \
+       b'element face 2\nproperty list uchar int vertex_indices\nend_header\n'
+body = b''.join(struct.pack('<3f', *v) for v in verts) + b''.join(struct.pack('<B3i', 3, *f) for f in faces)
+put(0, 'binary.ply', head + body)
+# glTF 2.0: one mesh, positions and indices in one buffer.
+pos = b''.join(struct.pack('<3f', *v) for v in verts)
+idx = b''.join(struct.pack('<3H', *f) for f in faces)
+blob = pos + idx + b'\0' * ((4 - len(idx) % 4) % 4)
+def gltf(uri):
+    g = {'asset': {'version': '2.0'}, 'scene': 0, 'scenes': [{'nodes': [0]}], 'nodes': [{'mesh': 0, 'name': 'roof'}],
+         'meshes': [{'name': 'roof', 'primitives': [{'attributes': {'POSITION': 0}, 'indices': 1}]}],
+         'buffers': [{'byteLength': len(blob)} | ({'uri': uri} if uri else {})],
+         'bufferViews': [{'buffer': 0, 'byteOffset': 0, 'byteLength': len(pos)},
+                         {'buffer': 0, 'byteOffset': len(pos), 'byteLength': len(idx)}],
+         'accessors': [{'bufferView': 0, 'componentType': 5126, 'count': 4, 'type': 'VEC3', 'min': [0, 0, 0], 'max': [1, 1, 1]},
+                       {'bufferView': 1, 'componentType': 5123, 'count': 6, 'type': 'SCALAR'}]}
+    return json.dumps(g).encode()
+put(2, 'embedded.gltf', gltf('data:application/octet-stream;base64,' + base64.b64encode(blob).decode()))
+j = gltf(None)
+j += b' ' * ((4 - len(j) % 4) % 4)
+glb = struct.pack('<I', len(j)) + b'JSON' + j + struct.pack('<I', len(blob)) + b'BIN\0' + blob
+put(1, 'triangle.glb', b'glTF' + struct.pack('<II', 2, 12 + len(glb)) + glb)
+obj = 'o roof\n' + ''.join('v %g %g %g\n' % v for v in verts) + ''.join('f %d %d %d\n' % tuple(i + 1 for i in f) for f in faces)
+put(3, 'two.obj', obj.encode())
+stl = 'solid roof\n' + ''.join('facet normal 0 0 1\nouter loop\n' + ''.join('vertex %g %g %g\n' % verts[i] for i in f) +
+                               'endloop\nendfacet\n' for f in faces) + 'endsolid roof\n'
+put(4, 'two.stl', stl.encode())
+PY
+# autoland's own scene.ply and scene.glb, of the two triangles imported.
+tail -c +2 corpus/mesh_import/two.obj >"$t/two.obj"
+"$bin" scene import "$t/two.obj" --classes "$t/classes.json" --out "$t/two" >/dev/null
+{ printf '\x05'; cat "$t/two/scene.ply"; } >corpus/mesh_import/scene.ply
+{ printf '\x01'; cat "$t/two/scene.glb"; } >corpus/mesh_import/scene.glb
+
+# bag_import: three bags of three 32 x 24 frames with TF, written by Python's rosbag: uncompressed, bz2 and lz4.
+/usr/bin/python3 - <<'PY'
+import rosbag, rospy, struct
+from sensor_msgs.msg import Image, CameraInfo
+from geometry_msgs.msg import TransformStamped
+from tf2_msgs.msg import TFMessage
+def write(path, compression):
+    with rosbag.Bag(path, 'w', compression=compression) as bag:
+        for i in range(3):
+            stamp = rospy.Time(100 + i)
+            tf = TransformStamped()
+            tf.header.stamp, tf.header.frame_id, tf.child_frame_id = stamp, 'world', 'camera'
+            tf.transform.translation.z, tf.transform.rotation.x = 10.0, 1.0
+            bag.write('/tf', TFMessage([tf]), stamp)
+            info = CameraInfo()
+            info.header.stamp, info.header.frame_id, info.width, info.height = stamp, 'camera', 32, 24
+            info.K = [16, 0, 16, 0, 16, 12, 0, 0, 1]
+            bag.write('/camera_info', info, stamp)
+            img = Image()
+            img.header = info.header
+            img.height, img.width, img.encoding, img.step = 24, 32, '32FC1', 32 * 4
+            img.data = struct.pack('<768f', *([10.0 - 0.01 * i] * 768))
+            bag.write('/depth', img, stamp)
+write('corpus/bag_import/flight.bag', 'none')
+write('corpus/bag_import/flight_bz2.bag', 'bz2')
+write('corpus/bag_import/flight_lz4.bag', 'lz4')
+PY
+ls corpus/* | head -50
+du -sh corpus/*

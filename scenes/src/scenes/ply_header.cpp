@@ -1,0 +1,88 @@
+#include "ply_header.hpp"
+
+#include <autoland/base/errors.hpp>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace autoland::scenes {
+
+namespace {
+
+const std::set<std::string>& plyTypes() {
+  static const std::set<std::string> t = {"char",  "uchar",  "short", "ushort", "int",   "uint",   "float",  "double",
+                                          "int8",  "uint8",  "int16", "uint16", "int32", "uint32", "float32", "float64"};
+  return t;
+}
+
+bool integerType(const std::string& t) { return plyTypes().count(t) && t.find("float") == std::string::npos && t != "double"; }
+
+}  // namespace
+
+bool looksLikePly(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char head[3] = {};
+  return in.read(head, 3) && head[0] == 'p' && head[1] == 'l' && head[2] == 'y';
+}
+
+PlyHeader checkPlyHeader(const std::filesystem::path& ply) {
+  std::ifstream in(ply, std::ios::binary);
+  if (!in) throw IoError("cannot read " + ply.string());
+  PlyHeader h;
+  bool format = false, element = false;
+  std::string line;
+  for (int n = 1; n <= 4096 && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto bad = [&](const std::string& what) {
+      return IoError(ply.string() + ": PLY header line " + std::to_string(n) + ": " + what);
+    };
+    if (n == 1) {
+      if (line != "ply") throw bad("the first line is not \"ply\"");
+      continue;
+    }
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "comment" || key == "obj_info") continue;
+    if (!format) {
+      std::string kind, version, extra;
+      words >> kind >> version;
+      if (key != "format" || (kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian") || version != "1.0" ||
+          (words >> extra)) {
+        throw bad("expected \"format ascii|binary_little_endian|binary_big_endian 1.0\"");
+      }
+      format = true;
+    } else if (key == "element") {
+      std::string name, count, extra;
+      words >> name >> count;
+      if (name.empty() || count.empty() || count.find_first_not_of("0123456789") != std::string::npos || count.size() > 19 || (words >> extra)) {
+        throw bad("expected \"element NAME COUNT\"");
+      }
+      element = true;
+    } else if (key == "property") {
+      if (!element) throw bad("a property before any element");
+      std::string type, a, b, extra;
+      words >> type >> a;
+      if (type == "list") {
+        words >> b;
+        if (!integerType(a) || !plyTypes().count(b)) throw bad("expected \"property list COUNT_TYPE ITEM_TYPE NAME\" of the format's types");
+        a = b;
+        words >> b;
+        if (b.empty() || (words >> extra)) throw bad("expected \"property list COUNT_TYPE ITEM_TYPE NAME\"");
+        if (b == "semantic") h.semantic = true;
+      } else {
+        if (!plyTypes().count(type) || a.empty() || (words >> extra)) throw bad("expected \"property TYPE NAME\" of the format's types");
+        if (a == "semantic") h.semantic = true;
+      }
+    } else if (key == "end_header") {
+      return h;
+    } else {
+      throw bad("\"" + key.substr(0, 40) + "\" is not a PLY header keyword");
+    }
+  }
+  throw IoError(ply.string() + ": its PLY header has no end_header line (within 4096 lines)");
+}
+
+}  // namespace autoland::scenes

@@ -1,0 +1,23 @@
+// A PLY file's header checked against the format's specification (Greg Turk's, as Paul Bourke's page gives it)
+// before CGAL or assimp read the file: both trust the header (assimp's reader loops forever without an
+// end_header line; CGAL's indexes its element list before an element exists). Found by fuzz_mesh_import.
+#pragma once
+
+#include <filesystem>
+
+namespace autoland::scenes {
+
+struct PlyHeader {
+  bool semantic = false;  // a face property named "semantic" (autoland's own scene.ply)
+};
+
+// The first line "ply", a "format ascii|binary_little_endian|binary_big_endian 1.0" line, then only comment,
+// obj_info, element NAME COUNT and property lines (each property after an element, of the specification's
+// types; a list's count of an integer type), up to end_header within 4096 lines. IoError naming the file and
+// the line at the first that is not.
+PlyHeader checkPlyHeader(const std::filesystem::path& ply);
+
+// Whether the file starts with "ply" (assimp then reads it as a PLY whatever its name).
+bool looksLikePly(const std::filesystem::path& file);
+
+}  // namespace autoland::scenes
