@@ -7,7 +7,7 @@
 using namespace autoland;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  fuzz::reset();
+  fuzz::reset();  // the dataset an earlier input imported
   const auto dir = fuzz::scratch();
   fuzz::writeBytes(dir / "flight.bag", data, size);
   ros1::ImportBagOptions options;

@@ -31,9 +31,10 @@ const char* kDatasetJson = R"({"format": "autoland-dataset", "version": 2, "scen
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  fuzz::reset();
   const Slot slot = kSlots[data[0] % kSlots.size()];
   const auto root = fuzz::scratch() / "dataset";
+  std::error_code ec;
+  for (const Slot& s : kSlots) std::filesystem::remove(root / "s" / s.path, ec);  // an earlier input's file
   fuzz::writeBytes(root / "dataset.json", std::string(kDatasetJson));
   // The depth EXR is listed only when it is the file under test, so that depth_png is read otherwise.
   const std::string modality(slot.modality);

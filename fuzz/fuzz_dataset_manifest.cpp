@@ -9,7 +9,6 @@
 using namespace autoland;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  fuzz::reset();
   const std::vector<std::string> parts = fuzz::splitParts(data, size, 2);
   const auto root = fuzz::scratch() / "dataset";
   fuzz::writeBytes(root / "dataset.json", parts[0]);

@@ -20,7 +20,6 @@ const char* kTriangleObj = "o roof\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  fuzz::reset();
   const auto dir = fuzz::scratch();
   const int which = data[0] % 7;
   static const char* const kNames[] = {"scene.json", "sites.json", "sites.json", "golden.json",

@@ -9,7 +9,6 @@ using namespace autoland;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  fuzz::reset();
   const auto dir = fuzz::scratch();
   static const char* const kNames[] = {"mesh.ply", "mesh.glb", "mesh.gltf", "mesh.obj", "mesh.stl", "scene.ply"};
   const int which = data[0] % 6;

@@ -12,7 +12,8 @@
 
 namespace autoland::fuzz {
 
-// This process's scratch directory (under $TMPDIR or /tmp), made on the first call and emptied by reset().
+// This process's scratch directory (under $TMPDIR or /tmp), made on the first call and emptied by reset() (a
+// target whose reader writes, such as the bag import, calls it; the others overwrite the same files each run).
 const std::filesystem::path& scratch();
 void reset();
 

@@ -44,10 +44,16 @@ if page_in_chromium "$work/report/report.html" 10 "the report"; then
 fi
 
 # A killed run never leaves a report that is not its own: the earlier one is gone or the new one is whole.
+touch "$work/before-restart"
 "$bin" eval --dataset "$work/data" --methods mittal,park,forster,hinzmann --model "$work/model.yml" --resamples 200 \
   --restart --out "$work/report" >/dev/null 2>&1 &
 pid=$!
-sleep 1
+# Killed once the new evaluation has begun (its first record is written: --restart has started the directory over),
+# whatever the build's speed (the asan build's is a quarter of the release build's).
+for _ in $(seq 1200); do
+  [[ $work/report/shards/shard-1-of-1/records.jsonl -nt $work/before-restart ]] && break
+  sleep 0.05
+done
 kill -9 "$pid" 2>/dev/null
 wait "$pid" 2>/dev/null
 if [[ ! -e "$work/report/report.html" ]] || grep -q '</html>' "$work/report/report.html"; then

@@ -75,7 +75,9 @@ cv::Size imageHeaderSize(const std::string& head, const std::string& where) {
 
 void checkImageHeader(const std::filesystem::path& path, int width, int height, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
-  std::string head(64 * 1024, '\0');
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  std::string head(ec ? 0 : static_cast<std::size_t>(std::min<std::uintmax_t>(size, 64 * 1024)), '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
   const cv::Size s = imageHeaderSize(head, path.string());

@@ -327,12 +327,14 @@ void addRubble(AnalyticWorld& world, SplitMix64& rng, const Eigen::Vector2d& cen
       world.addSphere(base + Eigen::Vector3d(0, 0, r * rng.uniform(-0.3, 0.4)), r,
                       SemanticClass::kRocks);
     } else {
-      const Eigen::Vector3d size(rng.uniform(0.3, 1.4), rng.uniform(0.3, 1.4), rng.uniform(0.2, 0.9));
-      const Eigen::Matrix3d R =
-          (Eigen::AngleAxisd(rng.uniform(0.0, 2.0 * kPi), Eigen::Vector3d::UnitZ()) *
-           Eigen::AngleAxisd(rng.uniform(0.3, 0.9), Eigen::Vector3d::UnitX()) *
-           Eigen::AngleAxisd(rng.uniform(-0.6, 0.6), Eigen::Vector3d::UnitY()))
-              .toRotationMatrix();
+      // Each draw in its own statement, last coordinate first: C++ leaves the order of a call's arguments and
+      // of an operator's operands unspecified, and the first builds (gcc's order) drew these so.
+      const double sz = rng.uniform(0.2, 0.9), sy = rng.uniform(0.3, 1.4), sx = rng.uniform(0.3, 1.4);
+      const Eigen::Vector3d size(sx, sy, sz);
+      const double roll = rng.uniform(-0.6, 0.6), pitch = rng.uniform(0.3, 0.9), yaw = rng.uniform(0.0, 2.0 * kPi);
+      const Eigen::Matrix3d R = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) *
+                                 Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitY()))
+                                    .toRotationMatrix();
       world.addOrientedBox(base + Eigen::Vector3d(0, 0, 0.2 * size.z()), size, R,
                            SemanticClass::kRocks);
     }

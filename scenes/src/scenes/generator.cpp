@@ -40,6 +40,29 @@ struct Terrain {
   }
 };
 
+// The order of draws is part of what a seed means. C++ leaves the order in which a call's arguments (and an
+// overloaded operator's operands) are evaluated unspecified, and the first builds drew inside argument lists:
+// gcc evaluated them last to first, clang first to last, so a clang build drew other scenes from the same seed.
+// Every draw is now sequenced, in the order gcc drew it, so that the seeds keep giving the scenes and datasets
+// they gave: draw3 and draw2 draw the last coordinate first unless told kInOrder (a braced list, which C++
+// evaluates in order).
+enum class DrawOrder { kLastFirst, kInOrder };
+struct Range {
+  double lo, hi;
+};
+Vector3d draw3(Rng& rng, Range x, Range y, Range z) {
+  const double vz = rng.uniform(z.lo, z.hi), vy = rng.uniform(y.lo, y.hi), vx = rng.uniform(x.lo, x.hi);
+  return {vx, vy, vz};
+}
+Vector2d draw2(Rng& rng, Range x, Range y, DrawOrder order = DrawOrder::kLastFirst) {
+  if (order == DrawOrder::kInOrder) {
+    const double vx = rng.uniform(x.lo, x.hi), vy = rng.uniform(y.lo, y.hi);
+    return {vx, vy};
+  }
+  const double vy = rng.uniform(y.lo, y.hi), vx = rng.uniform(x.lo, x.hi);
+  return {vx, vy};
+}
+
 // Power-law sizes between lo and hi: p(s) ~ s^-2.5, many small stones and few blocks.
 double rockSize(Rng& rng, double lo, double hi) {
   const double a = 1.0 - 2.5;
@@ -49,11 +72,11 @@ double rockSize(Rng& rng, double lo, double hi) {
 
 // An irregular convex chunk of about `size` across: the hull of points in a squashed ellipsoid.
 TriMesh rockChunk(Rng& rng, double size, int points = 18) {
-  const Vector3d axes(0.5 * size * rng.uniform(0.7, 1.0), 0.5 * size * rng.uniform(0.5, 1.0),
-                      0.5 * size * rng.uniform(0.3, 0.8));
+  const double az = rng.uniform(0.3, 0.8), ay = rng.uniform(0.5, 1.0), ax = rng.uniform(0.7, 1.0);  // as draw3
+  const Vector3d axes(0.5 * size * ax, 0.5 * size * ay, 0.5 * size * az);
   std::vector<Vector3d> pts;
   for (int i = 0; i < points; ++i) {
-    Vector3d d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    Vector3d d = draw3(rng, {-1, 1}, {-1, 1}, {-1, 1});
     if (d.norm() < 1e-3) d = Vector3d::UnitX();
     d.normalize();
     pts.push_back(d.cwiseProduct(axes) * rng.uniform(0.75, 1.0));
@@ -97,7 +120,7 @@ class CityBuilder {
         std::vector<Vector3d> holes;  // potholes: (x, y, radius) along the road
         const int n_holes = 2 + static_cast<int>(rng_.next() % 5);
         for (int i = 0; i < n_holes; ++i) {
-          holes.emplace_back(rng_.uniform(-half_, half_), rng_.uniform(-0.4 * width, 0.4 * width), rng_.uniform(0.4, 1.1));
+          holes.push_back(draw3(rng_, {-half_, half_}, {-0.4 * width, 0.4 * width}, {0.4, 1.1}));
         }
         const double crack_at = rng_.uniform(-0.3 * width, 0.3 * width);
         const double crack_phase = rng_.uniform(0, 2 * M_PI);
@@ -153,8 +176,8 @@ class CityBuilder {
       if (std::fabs(x) > half_ - 1 || std::fabs(y) > half_ - 1) continue;
       const double s = rockSize(rng_, lo, hi);
       const TriMesh chunk = rockChunk(rng_, s);
-      rocks.append(chunk.transformed(pose({x, y, ground(x, y) + 0.15 * s}, rng_.uniform(0, 2 * M_PI),
-                                          rng_.uniform(-0.4, 0.4), rng_.uniform(-0.4, 0.4))));
+      const Vector3d ypr = draw3(rng_, {0, 2 * M_PI}, {-0.4, 0.4}, {-0.4, 0.4});
+      rocks.append(chunk.transformed(pose({x, y, ground(x, y) + 0.15 * s}, ypr.x(), ypr.y(), ypr.z())));
     }
     scene_.add(SemanticClass::kRocks, kind, rocks, true);
   }
@@ -180,9 +203,9 @@ class CityBuilder {
       const double s = rockSize(rng_, 0.2, 2.0);
       const double surface = z0 + 0.85 * height * std::max(0.0, 1.0 - r / radius);
       const double z = surface + rng_.uniform(-0.4, 0.1) * s;
-      pile.append(rockChunk(rng_, s).transformed(pose({c.x() + r * std::cos(a), c.y() + r * std::sin(a), z},
-                                                      rng_.uniform(0, 2 * M_PI), rng_.uniform(-0.6, 0.6),
-                                                      rng_.uniform(-0.6, 0.6))));
+      const TriMesh chunk = rockChunk(rng_, s);
+      const Vector3d ypr = draw3(rng_, {0, 2 * M_PI}, {-0.6, 0.6}, {-0.6, 0.6});
+      pile.append(chunk.transformed(pose({c.x() + r * std::cos(a), c.y() + r * std::sin(a), z}, ypr.x(), ypr.y(), ypr.z())));
     }
     scene_.add(SemanticClass::kRocks, "rubble_pile", pile, true);
     TriMesh slab_mesh;
@@ -190,7 +213,7 @@ class CityBuilder {
       const bool flat = i >= slabs;
       const double r = radius * (flat ? rng_.uniform(0.0, 0.45) : rng_.uniform(0.2, 0.8));
       const double a = rng_.uniform(0, 2 * M_PI);
-      const Vector3d size(rng_.uniform(1.5, 3.5), rng_.uniform(1.2, 2.5), rng_.uniform(0.2, 0.35));
+      const Vector3d size = draw3(rng_, {1.5, 3.5}, {1.2, 2.5}, {0.2, 0.35});
       const double z = z0 + 0.85 * height * (1.0 - r / radius) + (flat ? 0.35 : 0.0);
       const double tilt = flat ? rng_.uniform(0.0, degToRad(6.0)) : rng_.uniform(degToRad(25.0), degToRad(65.0));
       slab_mesh.append(makeBox(size).transformed(
@@ -252,9 +275,10 @@ class CityBuilder {
       double z = 0.0;
       for (int f = 0; f < floors + 1; ++f) {
         const double t = 0.35;
-        slabs.append(makeBox({lx * rng_.uniform(0.9, 1.05), ly * rng_.uniform(0.9, 1.05), t})
-                         .transformed(pose({rng_.uniform(-0.6, 0.6), rng_.uniform(-0.6, 0.6), z + t / 2 + 0.3},
-                                           rng_.uniform(-0.08, 0.08), rng_.uniform(-0.2, 0.2), rng_.uniform(-0.2, 0.2))));
+        const TriMesh slab = makeBox({lx * rng_.uniform(0.9, 1.05), ly * rng_.uniform(0.9, 1.05), t});
+        const Vector3d ypr = draw3(rng_, {-0.08, 0.08}, {-0.2, 0.2}, {-0.2, 0.2});
+        const Vector2d shift = draw2(rng_, {-0.6, 0.6}, {-0.6, 0.6}, DrawOrder::kInOrder);
+        slabs.append(slab.transformed(pose({shift.x(), shift.y(), z + t / 2 + 0.3}, ypr.x(), ypr.y(), ypr.z())));
         z += rng_.uniform(0.45, 0.9);
       }
       scene_.add(SemanticClass::kHouses, "house_pancake_collapse", slabs.transformed(T), true);
@@ -289,7 +313,7 @@ class CityBuilder {
     TriMesh tree = makeCylinder(r, trunk_h + 0.3, 8);
     std::vector<Vector3d> pts;
     for (int i = 0; i < 24; ++i) {
-      Vector3d d(rng_.uniform(-1, 1), rng_.uniform(-1, 1), rng_.uniform(-0.8, 1));
+      Vector3d d = draw3(rng_, {-1, 1}, {-1, 1}, {-0.8, 1});
       if (d.norm() < 1e-3) d = Vector3d::UnitZ();
       pts.push_back(Vector3d(0, 0, trunk_h + 0.8 * crown) + crown * rng_.uniform(0.8, 1.0) * d.normalized());
     }
@@ -385,7 +409,9 @@ void buildCityBlock(const SceneParams& p, Scene& scene) {
       const double lx = rng.uniform(0.5, 0.8) * lot, ly = rng.uniform(0.5, 0.8) * lot;
       const int floors = 1 + static_cast<int>(rng.next() % 4);
       const bool damaged = rng.uniform(0, 1) < p.damage_ratio;
-      b.addBuilding({x + rng.uniform(-1, 1), y + rng.uniform(-1, 1)}, lx, ly, floors, rng.uniform(-0.15, 0.15), damaged);
+      const double yaw = rng.uniform(-0.15, 0.15);
+      const Vector2d jitter = draw2(rng, {-1, 1}, {-1, 1}, DrawOrder::kInOrder);
+      b.addBuilding({x + jitter.x(), y + jitter.y()}, lx, ly, floors, yaw, damaged);
       ++buildings;
     }
   }
@@ -419,19 +445,19 @@ void buildCityBlock(const SceneParams& p, Scene& scene) {
   // Vegetation in the yards; a share of the trees uprooted.
   const int trees = static_cast<int>(p.size_m * p.size_m / 250.0 * p.vegetation_density);
   for (int i = 0; i < trees; ++i) {
-    const Vector2d c(rng.uniform(-half + 3, half - 3), rng.uniform(-half + 3, half - 3));
+    const Vector2d c = draw2(rng, {-half + 3, half - 3}, {-half + 3, half - 3});
     if (b.onRoad(c.x(), c.y(), 1.0)) continue;
     b.addTree(c, rng.uniform(0, 1) < 0.3);
   }
   const int flora = static_cast<int>(p.size_m * p.size_m / 60.0 * p.vegetation_density);
   for (int i = 0; i < flora; ++i) {
-    const Vector2d c(rng.uniform(-half + 1, half - 1), rng.uniform(-half + 1, half - 1));
+    const Vector2d c = draw2(rng, {-half + 1, half - 1}, {-half + 1, half - 1});
     if (b.onRoad(c.x(), c.y(), 0.0)) continue;
     b.addFlora(c, rng.uniform(0, 1) < 0.4);
   }
   // Loose rubble fields between the lots.
   for (int i = 0; i < std::max(1, buildings / 4); ++i) {
-    const Vector2d c(rng.uniform(-half + 8, half - 8), rng.uniform(-half + 8, half - 8));
+    const Vector2d c = draw2(rng, {-half + 8, half - 8}, {-half + 8, half - 8});
     b.addRockField(c, rng.uniform(4.0, 9.0), static_cast<int>(400 * p.rubble_density), 0.1, 2.0, "rubble_field");
   }
 }
@@ -443,29 +469,36 @@ void buildRubbleField(const SceneParams& p, Scene& scene) {
   b.addGround();
   const int piles = std::max(2, static_cast<int>(p.size_m * p.size_m / 600.0));
   for (int i = 0; i < piles; ++i) {
-    const Vector2d c(rng.uniform(-half + 10, half - 10), rng.uniform(-half + 10, half - 10));
-    b.addRubblePile(c, rng.uniform(5.0, 9.0), rng.uniform(2.0, 4.5), static_cast<int>(1500 * p.rubble_density), 8, 4);
+    const Vector2d c = draw2(rng, {-half + 10, half - 10}, {-half + 10, half - 10});
+    const Vector2d rh = draw2(rng, {5.0, 9.0}, {2.0, 4.5});
+    b.addRubblePile(c, rh.x(), rh.y(), static_cast<int>(1500 * p.rubble_density), 8, 4);
   }
   for (int i = 0; i < piles * 2; ++i) {
-    const Vector2d c(rng.uniform(-half + 5, half - 5), rng.uniform(-half + 5, half - 5));
+    const Vector2d c = draw2(rng, {-half + 5, half - 5}, {-half + 5, half - 5});
     const double r = rng.uniform(4.0, 10.0);
     b.addRockField(c, r, static_cast<int>(M_PI * r * r * 5.0 * p.rubble_density), 0.1, 2.0, "rubble_field");
   }
   // Pancaked and broken buildings among the piles.
   for (int i = 0; i < std::max(1, piles / 2); ++i) {
-    const Vector2d c(rng.uniform(-half + 8, half - 8), rng.uniform(-half + 8, half - 8));
-    b.addBuilding(c, rng.uniform(8, 12), rng.uniform(8, 12), 2 + static_cast<int>(rng.next() % 3), rng.uniform(-0.3, 0.3),
-                  rng.uniform(0, 1) < p.damage_ratio);
+    const Vector2d c = draw2(rng, {-half + 8, half - 8}, {-half + 8, half - 8});
+    const bool damaged = rng.uniform(0, 1) < p.damage_ratio;
+    const double yaw = rng.uniform(-0.3, 0.3);
+    const int floors = 2 + static_cast<int>(rng.next() % 3);
+    const Vector2d size = draw2(rng, {8, 12}, {8, 12});
+    b.addBuilding(c, size.x(), size.y(), floors, yaw, damaged);
   }
   const int trees = static_cast<int>(p.size_m * p.size_m / 400.0 * p.vegetation_density);
   for (int i = 0; i < trees; ++i) {
-    b.addTree({rng.uniform(-half + 3, half - 3), rng.uniform(-half + 3, half - 3)}, rng.uniform(0, 1) < 0.6);
+    const bool fallen = rng.uniform(0, 1) < 0.6;
+    b.addTree(draw2(rng, {-half + 3, half - 3}, {-half + 3, half - 3}, DrawOrder::kInOrder), fallen);
   }
   for (int i = 0; i < trees * 3; ++i) {
-    b.addFlora({rng.uniform(-half + 1, half - 1), rng.uniform(-half + 1, half - 1)}, rng.uniform(0, 1) < 0.5);
+    const bool bush = rng.uniform(0, 1) < 0.5;
+    b.addFlora(draw2(rng, {-half + 1, half - 1}, {-half + 1, half - 1}, DrawOrder::kInOrder), bush);
   }
   for (int i = 0; i < 4; ++i) {
-    b.addOther({rng.uniform(-half + 4, half - 4), rng.uniform(-half + 4, half - 4)}, i % 3, rng.uniform(0, M_PI));
+    const double yaw = rng.uniform(0, M_PI);
+    b.addOther(draw2(rng, {-half + 4, half - 4}, {-half + 4, half - 4}, DrawOrder::kInOrder), i % 3, yaw);
   }
 }
 
