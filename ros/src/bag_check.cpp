@@ -97,12 +97,12 @@ class Checker {
     }
     const auto it = chunk.fields.find("compression");
     const std::string compression = it == chunk.fields.end() ? "" : it->second;
-    std::vector<unsigned char> out(size);
-    unsigned int got = static_cast<unsigned int>(size);
     if (compression == "none") {
       if (raw.size() != size) fail(chunk.pos, "an uncompressed chunk's size field is not its length");
       return raw;
     }
+    std::vector<unsigned char> out(size);  // only a compressed chunk needs a buffer of its own
+    unsigned int got = static_cast<unsigned int>(size);
     auto* in = reinterpret_cast<char*>(const_cast<unsigned char*>(raw.data()));
     if (compression == "bz2") {
       if (BZ2_bzBuffToBuffDecompress(reinterpret_cast<char*>(out.data()), &got, in, static_cast<unsigned int>(raw.size()), 0, 0) != BZ_OK) {

@@ -15,6 +15,11 @@
 
 namespace autoland::io {
 
+namespace {
+// A scene directory and its modalities' folders: what beginScene makes and where a killed writer leaves temporaries.
+constexpr const char* kSceneFolders[] = {"", "rgb", "depth", "normals", "semantic", "instance", "rgb_right", "depth_stereo"};
+}  // namespace
+
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 using ojson = nlohmann::ordered_json;
@@ -392,7 +397,7 @@ std::vector<std::string> DatasetWriter::beginScene(const std::string& scene_id, 
   const fs::path dir = root_ / scene_id;
   // A run killed mid-write left a temporary beside its target; this run rewrites that file whole.
   removeStaleTemporaries(root_);
-  for (const char* sub : {"", "rgb", "depth", "normals", "semantic", "instance", "rgb_right", "depth_stereo"}) {
+  for (const char* sub : kSceneFolders) {
     ensureWritableDirectory(dir / sub);
     removeStaleTemporaries(dir / sub);
   }
@@ -559,7 +564,7 @@ std::size_t mergeShards(const fs::path& root) {
   std::size_t total = 0;
   for (const std::string& scene : reader.info().scenes) {
     const fs::path dir = root / scene;
-    for (const char* sub : {"", "rgb", "depth", "normals", "semantic", "instance", "rgb_right", "depth_stereo"}) {
+    for (const char* sub : kSceneFolders) {
       removeStaleTemporaries(dir / sub);  // a killed shard's or merge's half-written files
     }
     std::vector<fs::path> frame_files, pose_files;
