@@ -30,8 +30,12 @@ include(AutolandHelpers)
 include(GNUInstallDirs)
 
 if(AUTOLAND_SANITIZE)
-  # UBSan's findings stop the test that meets them (a report alone would leave the test green).
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # UBSan's findings stop the test that meets them (a report alone would leave the test green). Its object-size
+  # check is left out: ASan's shadow memory catches every out-of-bounds access that check would, and the check
+  # stops clang from inlining (a 10-line Eigen covariance kept 115 functions out of line with it, 27 without),
+  # which made the detectors' tests 30 times slower than the release build (docs/reliability.md).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=object-size -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(AUTOLAND_BUILD_FUZZ)

@@ -8,6 +8,7 @@ autoland_add_library(scenes SOURCES
   src/scenes/generator.cpp
   src/scenes/import.cpp
   src/scenes/ply_header.cpp
+  src/scenes/glb_header.cpp
   src/scenes/preview.cpp
   src/scenes/recipe.cpp
   src/scenes/scene.cpp

@@ -1,39 +1,63 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of the asan build (fuzz/, docs/reliability.md) for SECONDS each, one after another,
-# and prints each target's executions. New inputs go to build/asan/fuzz/work/<target> (the repository's seeds in
-# fuzz/corpus are read, never written); a crash, leak, timeout or out-of-memory input is written to
-# build/asan/fuzz/findings/<target>/ and makes the exit status non-zero. Builds the asan preset first.
-# Usage: scripts/fuzz.sh [SECONDS]   (default 60; CI runs 30 for each of the five targets)
+# Runs every libFuzzer target of the asan build (fuzz/, docs/reliability.md) one after another and prints each
+# target's executions. A crash, leak, timeout or out-of-memory input is written to build/asan/fuzz/findings/<target>/
+# and makes the exit status non-zero. The repository's seeds (fuzz/corpus, fuzz/regressions) are read, never
+# written. Builds the asan preset first.
+#
+# Usage: scripts/fuzz.sh [SECONDS]      each target for SECONDS (default 60); new inputs are kept in
+#                                       build/asan/fuzz/work/<target>, so that a later run goes on from them
+#        scripts/fuzz.sh --runs N       each target for exactly N executions from the seeds alone, in a fresh
+#                                       working corpus: the same inputs in the same order on any machine, so a run
+#                                       here that finds nothing means CI's run of the same N finds nothing (CI)
+# A fixed seed (AUTOLAND_FUZZ_SEED, default 1) makes both modes repeatable. The files the targets write go to
+# TMPDIR (default /dev/shm where it exists: the targets write a file or a dataset per execution).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${1:-60}
-# A fixed seed (AUTOLAND_FUZZ_SEED, default 1): a run explores the same inputs in the same order on any machine, a
-# slower one a prefix of a faster one's, so that a CI run finds nothing a longer run here has not already met.
+mode=time
+limit=${1:-60}
+if [[ ${1:-} == --runs ]]; then
+  mode=runs
+  limit=${2:-}
+fi
+[[ $limit =~ ^[0-9]+$ && $limit -ge 1 ]] || {
+  echo "fuzz.sh: give SECONDS or --runs N, a positive whole number, not '$limit'" >&2
+  exit 2
+}
 seed=${AUTOLAND_FUZZ_SEED:-1}
-[[ $seconds =~ ^[0-9]+$ && $seconds -ge 1 ]] || { echo "fuzz.sh: SECONDS must be a positive whole number, not '$seconds'" >&2; exit 2; }
 scripts/build.sh asan >/dev/null
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/scripts/sanitizers/lsan.supp:print_suppressions=0}
+[[ -z ${TMPDIR:-} && -d /dev/shm && -w /dev/shm ]] && export TMPDIR=/dev/shm
 out=build/asan/fuzz
+mkdir -p "$out/work"
 status=0
 printf '%-18s %12s %8s %10s %8s %s\n' target executions seconds "execs/s" corpus findings
 for exe in "$out"/fuzz_*; do
   [[ -x $exe ]] || continue
   name=${exe##*/fuzz_}
-  mkdir -p "$out/work/$name" "$out/findings/$name"
+  work=$out/work/$name
+  if [[ $mode == runs ]]; then
+    work=$out/work-runs/$name
+    rm -rf "$work"
+    stop=(-runs="$limit")
+  else
+    stop=(-max_total_time="$limit")
+  fi
+  mkdir -p "$work" "$out/findings/$name"
+  touch "$out/work/.started"  # this run's findings are the files newer than this
   seeds=(fuzz/corpus/"$name")
   [[ -d fuzz/regressions/$name ]] && seeds+=(fuzz/regressions/"$name")
   log=$out/work/$name.log
   rc=0
-  "$exe" -seed="$seed" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=20 -print_final_stats=1 \
-    -artifact_prefix="$out/findings/$name/" "$out/work/$name" "${seeds[@]}" >"$log" 2>&1 || rc=$?
+  start=$SECONDS
+  "$exe" -seed="$seed" "${stop[@]}" -rss_limit_mb=2048 -timeout=20 -print_final_stats=1 \
+    -artifact_prefix="$out/findings/$name/" "$work" "${seeds[@]}" >"$log" 2>&1 || rc=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
-  secs=$(sed -n 's/^stat::total_time_in_seconds: *//p' "$log" | tail -n 1)  # absent in older libFuzzers
-  secs=${secs:-$seconds}
+  secs=$((SECONDS - start))
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -n 1)
-  findings=$(find "$out/findings/$name" -type f | wc -l)
-  printf '%-18s %12s %8s %10s %8s %s\n' "$name" "${execs:-?}" "$secs" "${rate:-?}" "$(ls "$out/work/$name" | wc -l)" "$findings"
+  findings=$(find "$out/findings/$name" -type f -newer "$out/work/.started" | wc -l)
+  printf '%-18s %12s %8s %10s %8s %s\n' "$name" "${execs:-?}" "$secs" "${rate:-?}" "$(ls "$work" | wc -l)" "$findings"
   if [[ $rc -ne 0 || $findings -ne 0 ]]; then
     status=1
     echo "fuzz.sh: $name found something (exit $rc); its report:" >&2

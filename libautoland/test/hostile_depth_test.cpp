@@ -171,6 +171,8 @@ TEST(HostileDepth, FullSizeFramesThroughEveryDetector) {
   MittalDetector det;
   std::mt19937 rng(7);
   std::map<std::string, long> candidates;
+  std::map<std::string, double> worst_ms;
+  std::map<std::string, std::string> worst_kind;
   for (int k = 0; k < kKinds; ++k) {
     std::string kind;
     DetectorFrame f = hostileFrame(k, world, rng, &kind);
@@ -184,7 +186,14 @@ TEST(HostileDepth, FullSizeFramesThroughEveryDetector) {
     }
     EXPECT_TRUE(cv::checkRange(r.maps->normals_W)) << kind;
     for (const std::string& name : reg.names()) {
-      const DetectorOutput out = reg.create(name, {})->process(f);
+      const auto detector = reg.create(name, {});
+      const auto t0 = std::chrono::steady_clock::now();
+      const DetectorOutput out = detector->process(f);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (ms > worst_ms[name]) {
+        worst_ms[name] = ms;
+        worst_kind[name] = kind;
+      }
       for (const Candidate& c : out.candidates) {
         EXPECT_TRUE(c.score >= 0.0 && c.score <= 1.0 && c.p_W.allFinite()) << name << " on " << kind;
       }
@@ -192,7 +201,10 @@ TEST(HostileDepth, FullSizeFramesThroughEveryDetector) {
       candidates[name] += static_cast<long>(out.candidates.size());
     }
   }
-  for (const auto& [name, n] : candidates) std::printf("%-9s %5ld candidates in %d frames of 640 x 480\n", name.c_str(), n, kKinds);
+  for (const auto& [name, n] : candidates) {
+    std::printf("%-9s %5ld candidates in %d frames of 640 x 480; worst frame %.1f ms (%s)\n", name.c_str(), n, kKinds,
+                worst_ms[name], worst_kind[name].c_str());
+  }
 }
 
 }  // namespace

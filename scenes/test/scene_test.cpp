@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -750,6 +752,50 @@ TEST(SceneBadInput, GlbWithIndexPastItsVerticesIsRefused) {
   writeFileAtomic(dir / "bad.glb", makeGlb(g, bin));
   writeFileAtomic(dir / "map.json", std::string(R"({"rules": [], "default": "Rocks"})"));
   EXPECT_THROW(importMesh(dir / "bad.glb", dir / "map.json"), IoError);
+}
+
+// The chunk table checked before assimp reads it (glb_header.cpp): assimp allocated whatever the JSON chunk claimed.
+TEST(SceneBadInput, GlbWithLyingChunkTableIsRefusedBeforeAssimpReadsIt) {
+  const fs::path dir = scratch("hostile_glb_chunks");
+  const fs::path good = writeHandGlb(dir);
+  const fs::path map = dir / "hand_classes.json";
+  std::string bytes;
+  {
+    std::ifstream in(good, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  ASSERT_GT(bytes.size(), 28u);
+  EXPECT_EQ(importMesh(good, map).objects().size(), 2u) << "the hand-written glb passes the check";
+  auto u32at = [](std::string b, std::size_t at, std::uint32_t v) {
+    std::memcpy(&b[at], &v, 4);
+    return b;
+  };
+  const std::uint32_t json_length = [&] {
+    std::uint32_t v;
+    std::memcpy(&v, &bytes[12], 4);
+    return v;
+  }();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"json_4gib", u32at(bytes, 12, 0xFF000024u)},
+      {"bin_past_end", u32at(bytes, 20 + json_length, 0x7FFFFFF0u)},
+      {"length_past_file", u32at(bytes, 8, static_cast<std::uint32_t>(bytes.size() + 4))},
+      {"version_1", u32at(bytes, 4, 1)},
+      {"first_chunk_bin", u32at(bytes, 16, 0x004E4942u)},
+      {"header_only", bytes.substr(0, 12)},
+      {"cut_in_chunk_header", u32at(bytes.substr(0, 16), 8, 16)},
+  };
+  for (const auto& [name, b] : cases) {
+    for (const char* ext : {".glb", ".gltf", ".obj"}) {  // assimp reads the magic whatever the name
+      const fs::path f = dir / (name + ext);
+      writeFileAtomic(f, b);
+      try {
+        importMesh(f, map);
+        ADD_FAILURE() << name << ext << " was imported";
+      } catch (const IoError& e) {
+        EXPECT_NE(std::string(e.what()).find("binary glTF"), std::string::npos) << name << ext << ": " << e.what();
+      }
+    }
+  }
 }
 
 }  // namespace

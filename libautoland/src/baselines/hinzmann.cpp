@@ -22,6 +22,11 @@
 
 namespace autoland::baselines {
 
+namespace {
+// A footprint's plane is fitted to at most this many pixels a side of its centre (HinzmannDetector::process).
+constexpr int kFootprintSamples = 64;
+}  // namespace
+
 // ---------------------------------------------------------------- features
 std::vector<float> textureFeatures(const cv::Mat& rgb, const cv::Rect& rect) {
   const cv::Mat patch = rgb(rect);
@@ -464,6 +469,7 @@ DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
   const detail::ApproachObstacleIndex obstacles(std::move(samples));
   const double cutoff = detail::obstacleCutoff(reff, p.d_c_m);
   std::vector<Candidate> scored;
+  std::vector<Eigen::Vector3d> pts;
   map_ = cv::Mat::zeros(clean.size(), CV_32FC1);
   const int stride = p.stride_px;
   for (int vc = stride / 2; vc < gh * ps; vc += stride) {
@@ -473,10 +479,17 @@ DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
       const cv::Vec3d cw = pw.at<cv::Vec3d>(vc, uc);
       const Eigen::Vector3d centre(cw[0], cw[1], cw[2]);
       // 4. Footprint points: valid pixels within R_eff horizontally (searched in a window around the pixel).
+      // Seen from close by, a footprint spans hundreds of pixels (the whole image at 0.3 m): every step-th pixel
+      // of it, at most kFootprintSamples a side of the centre, gives its plane at a bounded cost. The step is 1
+      // (every pixel) from 4.8 m up with the default camera and UAV.
       const int win = static_cast<int>(std::ceil(3.0 * cam.fx * reff / clean.at<float>(vc, uc))) + 1;
-      std::vector<Eigen::Vector3d> pts;
-      for (int v = std::max(0, vc - win); v <= std::min(cam.height - 1, vc + win); ++v) {
-        for (int u = std::max(0, uc - win); u <= std::min(cam.width - 1, uc + win); ++u) {
+      const int step = (win + kFootprintSamples - 1) / kFootprintSamples;
+      const int reach = (win / step) * step;
+      pts.clear();
+      for (int v = vc - reach; v <= std::min(cam.height - 1, vc + reach); v += step) {
+        if (v < 0) continue;
+        for (int u = uc - reach; u <= std::min(cam.width - 1, uc + reach); u += step) {
+          if (u < 0) continue;
           if (!valid.at<unsigned char>(v, u)) continue;
           const cv::Vec3d q = pw.at<cv::Vec3d>(v, u);
           if (detail::hypotAtMost(q[0] - centre.x(), q[1] - centre.y(), reff)) pts.emplace_back(q[0], q[1], q[2]);

@@ -2,6 +2,7 @@
 #include <autoland/base/files.hpp>
 #include <autoland/base/json_file.hpp>
 #include <autoland/scenes/scene.hpp>
+#include "glb_header.hpp"
 #include "ply_header.hpp"
 
 #include <assimp/Importer.hpp>
@@ -224,6 +225,8 @@ Scene importMesh(const fs::path& mesh, const fs::path& classes_json, UpAxis up) 
   // assimp reads any file that starts with "ply" as a PLY, and trusts its header.
   const bool is_ply = ext == ".ply" || looksLikePly(mesh);
   const PlyHeader ply = is_ply ? checkPlyHeader(mesh) : PlyHeader{};
+  // assimp's glTF importers read any file that starts with "glTF" as binary glTF, and trust its chunk lengths.
+  if (looksLikeGlb(mesh)) checkGlbHeader(mesh);
   if (ext == ".ply" && ply.semantic) {
     Scene s = readScenePly(mesh);  // autoland's own axes: z up
     if (s.triangleCount() == 0) throw IoError(mesh.string() + ": holds no triangles");
