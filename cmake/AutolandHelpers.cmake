@@ -6,8 +6,10 @@ function(autoland_add_test)
   cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  # Under the sanitizers (the asan preset) the tests run several times slower.
+  # Under the sanitizers (the asan preset) the tests run several times slower; a test that sweeps thousands of
+  # inputs may sweep fewer there (AUTOLAND_SANITIZED, docs/reliability.md).
   if(AUTOLAND_SANITIZE)
+    target_compile_definitions(${ARG_NAME} PRIVATE AUTOLAND_SANITIZED=1)
     gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
   else()
     gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -3,6 +3,7 @@
 #include <autoland/io/dataset.hpp>
 #include <autoland/io/hash.hpp>
 #include <autoland/io/params_file.hpp>
+#include <autoland/io/pictures.hpp>
 #include <autoland/io/sites_json.hpp>
 #include <autoland/jobs/detect.hpp>
 #include <autoland/base/files.hpp>
@@ -32,6 +33,39 @@ fs::path scratch(const std::string& name) {
 TEST(FrameId, FollowsTheConventions) {
   EXPECT_EQ(makeFrameId(12, 15, 25, 90), "p00012_h15_t25_y090");
   EXPECT_EQ(makeFrameId(0, 10, 0, 0), "p00000_h10_t00_y000");
+}
+
+// The image headers are read from the formats' specifications before a decoder sees the file: against a file
+// OpenCV's EXR writer wrote, and against headers edited by hand.
+TEST(ImageHeaders, SizesAreReadAndClaimsPastTheHeaderRefusedBeforeTheDecoder) {
+  const fs::path dir = scratch("headers");
+  fs::create_directories(dir);
+  cv::imwrite((dir / "a.exr").string(), cv::Mat(48, 64, CV_32FC1, cv::Scalar(3.0f)));
+  cv::imwrite((dir / "a.png").string(), cv::Mat(48, 64, CV_16UC1, cv::Scalar(3000)));
+  const auto bytes = [](const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string exr = bytes(dir / "a.exr");
+  EXPECT_EQ(imageHeaderSize(exr, "a.exr"), cv::Size(64, 48));
+  EXPECT_EQ(imageHeaderSize(bytes(dir / "a.png"), "a.png"), cv::Size(64, 48));
+  EXPECT_NO_THROW(checkImageHeader(dir / "a.exr", 64, 48, "depth"));
+  EXPECT_THROW(checkImageHeader(dir / "a.exr", 640, 480, "depth"), IoError);
+  // By hand: magic, version 2, a dataWindow, then an attribute claiming 2^31 - 1 bytes, then the header's end.
+  const auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };  // little-endian host
+  const std::string head = std::string("\x76\x2f\x31\x01", 4) + u32(2);
+  const std::string window = std::string("dataWindow\0box2i\0", 17) + u32(16) + u32(0) + u32(0) + u32(63) + u32(47);
+  EXPECT_EQ(imageHeaderSize(head + window + std::string(1, '\0'), "hand.exr"), cv::Size(64, 48));
+  const std::string huge = std::string("junk\0opaque\0", 12) + u32(0x7fffffff) + "abcd";
+  for (const std::string& bad : {head + window + huge + std::string(1, '\0'), head + huge + window, head + window,
+                                 head + window.substr(0, 20), head + std::string(1, '\0')}) {
+    EXPECT_THROW(imageHeaderSize(bad, "hand.exr"), IoError) << bad.size();
+  }
+  try {
+    imageHeaderSize(head + window + huge + std::string(1, '\0'), "hand.exr");
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("'junk' of 2147483647 bytes"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Sha256, KnownVector) {

@@ -106,7 +106,7 @@ bool finiteIn01(const cv::Mat& m) {
   return cv::checkRange(f, true, nullptr, 0.0, 1.0 + 1e-9);
 }
 
-TEST(HostileDepth, TenThousandFramesThroughEveryDetectorTheSiteListsAndTheStream) {
+TEST(HostileDepth, SweepThroughEveryDetectorTheSiteListsAndTheStream) {
   const DetectorRegistry& reg = detectorRegistry();
   const auto world = sim::AnalyticWorld::named("mixed", 1);
   std::vector<std::string> names = reg.names();
@@ -123,7 +123,13 @@ TEST(HostileDepth, TenThousandFramesThroughEveryDetectorTheSiteListsAndTheStream
   std::map<std::string, double> worst_ms;
   std::map<std::string, std::string> worst_kind;
   std::map<std::string, long> candidates;
+#ifdef AUTOLAND_SANITIZED
+  // Under ASan and UBSan a frame costs 15 to 20 times the release build's; 1,000 frames still take every kind
+  // 62 times. The release build runs all 10,000.
+  constexpr int kFrames = 1000;
+#else
   constexpr int kFrames = 10000;
+#endif
   for (int k = 0; k < kFrames; ++k) {
     std::string kind;
     const DetectorFrame f = hostileFrame(k, world, rng, &kind);

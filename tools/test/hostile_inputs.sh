@@ -153,4 +153,6 @@ variant hugepng "f = frames[0]['files']['rgb']; f.pop('bytes'); f.pop('sha256');
 bounded "an RGB PNG claiming 30000 x 30000 (OpenCV allocated it before the size check)" timeout 60 "$bin" detect --dataset "$work/hugepng" --out "$work/o"
 variant hugeexr "f = frames[0]['files']['depth']; f.pop('bytes'); f.pop('sha256'); open(root + '/' + scene + '/' + f['path'], 'wb').write(open('$reg/dataset_images/exr-claims-30000x30000', 'rb').read()[1:])"
 bounded "a depth EXR claiming 30000 x 30000" timeout 60 "$bin" detect --dataset "$work/hugeexr" --out "$work/o"
+variant exrattr "f = frames[0]['files']['depth']; f.pop('bytes'); f.pop('sha256'); open(root + '/' + scene + '/' + f['path'], 'wb').write(open('$reg/dataset_images/exr-attribute-claims-2gib', 'rb').read()[1:])"
+bounded "a depth EXR with an attribute claiming 2 GiB after its dataWindow (OpenEXR allocated it)" timeout 60 "$bin" detect --dataset "$work/exrattr" --out "$work/o"
 finish

@@ -39,7 +39,8 @@ cv::Size imageHeaderSize(const std::string& head, const std::string& where) {
     return {static_cast<int>(w), static_cast<int>(h)};
   }
   // OpenEXR: magic 76 2f 31 01, a 4-byte version field (bit 12: multi-part), then the header's attributes, each
-  // a name and a type (NUL-terminated), a size and a value, up to an empty name; dataWindow is a box2i.
+  // a name and a type (NUL-terminated), a size and a value, up to an empty name; dataWindow is a box2i. Every
+  // attribute is walked, not only those before dataWindow: OpenEXR allocates whatever size an attribute claims.
   if (n >= 8 && b[0] == 0x76 && b[1] == 0x2f && b[2] == 0x31 && b[3] == 0x01) {
     if (b[5] & 0x10) throw IoError(where + ": a multi-part OpenEXR file (autoland reads single-part ones)");
     std::size_t at = 8;
@@ -50,12 +51,20 @@ cv::Size imageHeaderSize(const std::string& head, const std::string& where) {
       at += out.size() + 1;
       return true;
     };
+    const auto cut = [&] {
+      return IoError(where + ": an OpenEXR header cut short, corrupt or longer than " + std::to_string(n) + " bytes");
+    };
     std::string name, type;
-    while (text(name) && !name.empty()) {
-      if (!text(type) || at + 4 > n) break;
+    cv::Size window;
+    while (true) {
+      if (!text(name)) throw cut();
+      if (name.empty()) break;
+      if (!text(type) || at + 4 > n) throw cut();
       const std::int32_t size = littleEndian32(b + at);
       at += 4;
-      if (size < 0 || at + static_cast<std::size_t>(size) > n) break;
+      if (size < 0 || static_cast<std::size_t>(size) > n - at) {
+        throw IoError(where + ": an OpenEXR attribute '" + name + "' of " + std::to_string(size) + " bytes, past its header");
+      }
       if (name == "dataWindow") {
         if (type != "box2i" || size != 16) throw IoError(where + ": an OpenEXR dataWindow that is not a box2i");
         const std::int64_t x0 = littleEndian32(b + at), y0 = littleEndian32(b + at + 4), x1 = littleEndian32(b + at + 8),
@@ -64,11 +73,12 @@ cv::Size imageHeaderSize(const std::string& head, const std::string& where) {
         if (w <= 0 || h <= 0 || w > 0x7fffffff || h > 0x7fffffff) {
           throw IoError(where + ": an OpenEXR dataWindow of " + std::to_string(w) + " x " + std::to_string(h) + " pixels");
         }
-        return {static_cast<int>(w), static_cast<int>(h)};
+        window = cv::Size(static_cast<int>(w), static_cast<int>(h));
       }
       at += static_cast<std::size_t>(size);
     }
-    throw IoError(where + ": an OpenEXR header without its dataWindow (cut short or corrupt)");
+    if (window.empty()) throw IoError(where + ": an OpenEXR header without its dataWindow");
+    return window;
   }
   throw IoError(where + ": neither a PNG nor an OpenEXR file");
 }

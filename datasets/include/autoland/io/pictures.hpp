@@ -25,7 +25,8 @@ cv::Mat drawCandidates(const cv::Mat& rgb, const cv::Mat& depth_m, const Pinhole
 // The width and height a PNG or OpenEXR file declares in its header, read from the formats' specifications before
 // any decoder sees the file: OpenCV allocates whatever size a header claims (up to 2^30 pixels) before it
 // decodes a row, so a reader checks the size first. head is the file's first bytes (64 KiB hold any header
-// autoland writes); IoError naming `where` when they are neither format, a multi-part EXR, or cut short.
+// autoland writes); IoError naming `where` when they are neither format, a multi-part EXR, cut short, or an EXR
+// attribute claims more bytes than follow it (OpenEXR allocates whatever an attribute claims).
 cv::Size imageHeaderSize(const std::string& head, const std::string& where);
 // The same for a file: IoError unless it declares width x height.
 void checkImageHeader(const std::filesystem::path& path, int width, int height, const std::string& what);
