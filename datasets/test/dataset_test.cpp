@@ -66,6 +66,13 @@ TEST(ImageHeaders, SizesAreReadAndClaimsPastTheHeaderRefusedBeforeTheDecoder) {
   } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find("'junk' of 2147483647 bytes"), std::string::npos) << e.what();
   }
+  // A name with a newline in it (found by fuzz_dataset_images) is named on one line.
+  try {
+    imageHeaderSize(head + std::string("ju\nnk\0opaque\0", 13) + u32(0x7fffffff), "hand.exr");
+    ADD_FAILURE() << "refused";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("'ju?nk'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Sha256, KnownVector) {

@@ -25,6 +25,15 @@ std::int32_t littleEndian32(const unsigned char* p) {
   return s;
 }
 
+// A name read from a file, fit for a one-line message: bytes outside printable ASCII become '?'.
+std::string printable(const std::string& name) {
+  std::string out = name;
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+  }
+  return out;
+}
+
 }  // namespace
 
 cv::Size imageHeaderSize(const std::string& head, const std::string& where) {
@@ -63,7 +72,7 @@ cv::Size imageHeaderSize(const std::string& head, const std::string& where) {
       const std::int32_t size = littleEndian32(b + at);
       at += 4;
       if (size < 0 || static_cast<std::size_t>(size) > n - at) {
-        throw IoError(where + ": an OpenEXR attribute '" + name + "' of " + std::to_string(size) + " bytes, past its header");
+        throw IoError(where + ": an OpenEXR attribute '" + printable(name) + "' of " + std::to_string(size) + " bytes, past its header");
       }
       if (name == "dataWindow") {
         if (type != "box2i" || size != 16) throw IoError(where + ": an OpenEXR dataWindow that is not a box2i");
