@@ -7,10 +7,12 @@
 # Usage: scripts/fuzz.sh [SECONDS]      each target for SECONDS (default 60); new inputs are kept in
 #                                       build/asan/fuzz/work/<target>, so that a later run goes on from them
 #        scripts/fuzz.sh --runs N       each target for exactly N executions from the seeds alone, in a fresh
-#                                       working corpus: the same inputs in the same order on any machine, so a run
-#                                       here that finds nothing means CI's run of the same N finds nothing (CI)
-# A fixed seed (AUTOLAND_FUZZ_SEED, default 1) makes both modes repeatable. The files the targets write go to
-# TMPDIR (default /dev/shm where it exists: the targets write a file or a dataset per execution).
+#                                       working corpus (CI): the same amount of work on any machine, where a
+#                                       time limit would give a slower machine less
+# A fixed seed (AUTOLAND_FUZZ_SEED, default 1) makes a run close to repeatable, not exactly: two runs of --runs 4000
+# here reached coverage within 7 % of each other (the scratch paths carry the process id, and time and threads
+# reach some readers). The files the targets write go to TMPDIR (default /dev/shm where it exists: the targets
+# write a file or a dataset per execution).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=time
