@@ -3,6 +3,7 @@
 # (-fsanitize=fuzzer-no-link), so that the fuzzer sees the project's branches. scripts/fuzz.sh runs them; ctest
 # runs each target once over its seed corpus and its regressions (fuzz.<target>.corpus).
 add_library(autoland_fuzz_support STATIC support.cpp)
+target_link_libraries(autoland_fuzz_support PUBLIC autoland::base)
 set_target_properties(autoland_fuzz_support PROPERTIES UNITY_BUILD OFF)
 
 # autoland_add_fuzzer(NAME LIBS...): fuzz_NAME, and its ctest over fuzz/corpus/NAME and fuzz/regressions/NAME.

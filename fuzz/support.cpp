@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include <autoland/base/one_line.hpp>
+
 namespace autoland::fuzz {
 
 namespace fs = std::filesystem;
@@ -56,10 +58,11 @@ std::vector<std::string> splitParts(const std::uint8_t* data, std::size_t size, 
   return parts;
 }
 
+// The program prints a refusal through oneLine (tools/cli/common.cpp), so a name with a line break that a message
+// quotes from the file stays on its line; what must hold is a message at all.
 void refused(const char* kind, const char* what) {
-  const std::string message(what);
-  if (message.empty()) finding(kind, "(an empty message)");
-  if (message.find('\n') != std::string::npos) finding(kind, what);
+  const std::string line = oneLine(what);
+  if (line.find_first_not_of(' ') == std::string::npos) finding(kind, "(an empty message)");
 }
 
 void finding(const char* kind, const char* what) {

@@ -28,7 +28,7 @@ std::vector<std::string> splitParts(const std::uint8_t* data, std::size_t size, 
 // Runs the reader; returns normally when it succeeds or refuses with one line, aborts on anything else.
 template <typename F>
 void expectOneLine(F&& reader);
-void refused(const char* kind, const char* what);  // checks the message; aborts when it is not one line
+void refused(const char* kind, const char* what);  // aborts when the line the program would print is empty
 [[noreturn]] void finding(const char* kind, const char* what);
 
 template <typename F>

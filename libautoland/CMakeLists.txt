@@ -8,7 +8,7 @@
 #   autoland::plan       OctoMap occupancy, RRT* (OMPL), minimum-snap trajectories (NLopt)
 #   autoland::detectors  the process-wide registry with every detector of this build
 
-autoland_add_library(base SOURCES src/base/files.cpp src/base/params.cpp src/base/rng.cpp)
+autoland_add_library(base SOURCES src/base/files.cpp src/base/one_line.cpp src/base/params.cpp src/base/rng.cpp)
 target_compile_features(autoland_base PUBLIC cxx_std_17)
 
 if(AUTOLAND_NEED_JSON)

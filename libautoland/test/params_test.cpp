@@ -1,4 +1,5 @@
 // The typed parameter tables: listing, setting by name with type checks, range checks, nesting.
+#include <autoland/base/one_line.hpp>
 #include <autoland/base/params.hpp>
 #include <autoland/core/mittal_detector.hpp>
 
@@ -11,6 +12,15 @@
 
 namespace autoland {
 namespace {
+
+// What the program prints: a name quoted from a file cannot split the line (nor move the terminal's cursor), and
+// UTF-8 in a path stays as it is.
+TEST(OneLine, TextQuotedFromAFileStaysOnTheLine) {
+  EXPECT_EQ(oneLine("bad pattern 'ro\n(x' (Mismatched)"), "bad pattern 'ro (x' (Mismatched)");
+  EXPECT_EQ(oneLine("a\r\tb\x1b[2Jc\x7f"), "a  b?[2Jc?");
+  EXPECT_EQ(oneLine("/data/\xc3\xa9t\xc3\xa9/scene.ply"), "/data/\xc3\xa9t\xc3\xa9/scene.ply");
+  EXPECT_EQ(oneLine(""), "");
+}
 
 struct Inner {
   double radius_m = 1.0;

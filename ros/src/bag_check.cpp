@@ -70,6 +70,14 @@ class Checker {
     return r;
   }
 
+  // A connection record's data is a header of its own (topic, type, md5sum, message_definition), which rosbag
+  // parses as it parses a record's header, trusting every field's length (found by fuzz_bag_import).
+  void connectionHeader(const Record& connection, const unsigned char* data) const {
+    Record c;
+    c.pos = connection.pos;
+    fields(c, data, connection.data_len);
+  }
+
   std::uint64_t number(const Record& r, const char* name, std::size_t bytes) const {
     const auto it = r.fields.find(name);
     if (it == r.fields.end() || it->second.size() != bytes) fail(r.pos, std::string("no ") + std::to_string(bytes) + "-byte '" + name + "' field");
@@ -83,6 +91,7 @@ class Checker {
     for (std::uint64_t pos = 0; pos < data.size();) {
       const Record r = parse(data.data(), pos, data.size(), "chunk");
       if (r.op() != 0x02 && r.op() != 0x07) fail(chunk.pos, "a chunk holds a record that is neither a message nor a connection");
+      if (r.op() == 0x07) connectionHeader(r, data.data() + r.data_pos);
       starts.insert(pos);
       pos = r.end;
     }
@@ -130,6 +139,8 @@ class Checker {
     std::map<std::uint64_t, std::set<std::uint64_t>> chunks;  // a chunk's position: its records' starts
     std::uint64_t last_chunk = 0, index_pos = 0;
     std::vector<std::pair<std::uint64_t, std::uint64_t>> chunk_infos;  // (record, chunk_pos)
+    std::vector<std::pair<std::uint64_t, int>> records;                // every top-level record: (position, op)
+    std::uint64_t conn_count = 0, chunk_count = 0;
     std::vector<unsigned char> header, data;
     for (std::uint64_t pos = magic.size(); pos < file_size;) {
       // The record's lengths from the file, then the header and data read whole (each within the file).
@@ -147,13 +158,20 @@ class Checker {
       r.pos = pos;
       fields(r, header.data() + 4, header_len);
       const int op = r.op();
-      if (op == 0x05 || op == 0x04 || op == 0x06) {
+      records.emplace_back(pos, op);
+      if (op == 0x05 || op == 0x04 || op == 0x06 || op == 0x07) {
         data.resize(data_len);
         in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data_len));
         if (!in) fail(pos, "its data cannot be read");
       }
+      if (op == 0x07) {
+        r.data_len = data_len;
+        connectionHeader(r, data.data());
+      }
       if (op == 0x03) {
         index_pos = number(r, "index_pos", 8);
+        conn_count = number(r, "conn_count", 4);
+        chunk_count = number(r, "chunk_count", 4);
         if (index_pos < magic.size() || index_pos > file_size) fail(pos, "the bag header's index position lies outside the file");
       } else if (op == 0x05) {
         chunks[pos] = chunkRecords(r, decompress(r, data));
@@ -176,6 +194,19 @@ class Checker {
     }
     for (const auto& [pos, chunk_pos] : chunk_infos) {
       if (!chunks.count(chunk_pos)) fail(pos, "a chunk info points at no chunk");
+    }
+    // rosbag reads conn_count connection records from index_pos, then chunk_count chunk infos: index_pos must be
+    // a record's start (rosbag parsed the middle of a record as a header, past its buffer; found by
+    // fuzz_bag_import), and those records must follow it.
+    std::size_t k = 0;
+    while (k < records.size() && records[k].first != index_pos) ++k;
+    if (k == records.size()) fail(index_pos, "the bag header's index position is not a record's start");
+    for (std::uint64_t n = 0; n < conn_count + chunk_count; ++n, ++k) {
+      const int expected = n < conn_count ? 0x07 : 0x06;
+      if (k >= records.size() || records[k].second != expected) {
+        fail(index_pos, "the index holds fewer than the bag header's " + std::to_string(conn_count) + " connections and " +
+                            std::to_string(chunk_count) + " chunk infos");
+      }
     }
   }
 

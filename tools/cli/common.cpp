@@ -1,5 +1,6 @@
 #include "cli.hpp"
 
+#include <autoland/base/one_line.hpp>
 #include <autoland/detectors/all.hpp>
 
 #include <cstdarg>
@@ -31,10 +32,7 @@ void endProgress() {
 
 int fail(const std::string& command, const std::string& message) {
   endProgress();
-  std::string line = message;
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
+  const std::string line = oneLine(message);
   std::cerr << "autoland " << command << (command.empty() ? "" : ": ") << "error: " << line << "\n";
   return 1;
 }

@@ -140,8 +140,10 @@ body json_files/model-ntrees-wrong >"$work/ntrees.yml"
 bounded "hinzmann model with a wrong tree count (OpenCV's message spans lines)" timeout 60 "$bin" detect --method hinzmann --model "$work/ntrees.yml" --dataset "$work/pole" --out "$work/o"
 body json_files/model-length-error >"$work/lenerr.yml"
 bounded "hinzmann model OpenCV's parser meets with std::length_error" timeout 60 "$bin" detect --method hinzmann --model "$work/lenerr.yml" --dataset "$work/pole" --out "$work/o"
+printf '{"rules": [{"pattern": "ro\\n(of", "class": "Houses"}]}' >"$work/newline_map.json"
+bounded "a class map whose bad pattern holds a line break (the message quotes it)" timeout 60 "$bin" scene import "$work/scene/scene.glb" --classes "$work/newline_map.json" --out "$work/s10"
 if "$bin" dataset import-bag --help >/dev/null 2>&1; then  # built with ROS
-  for b in header-length-2gib chunk-size-4gib index-offset-outside-chunk; do
+  for b in header-length-2gib chunk-size-4gib index-offset-outside-chunk connection-field-past-its-header; do
     bounded "bag: $b (rosbag allocated or read past its buffer)" timeout 60 "$bin" dataset import-bag "$reg/bag_import/$b" \
       --depth-topic /depth --info-topic /camera_info --pose-frame camera --out "$work/bag_$b"
   done

@@ -49,6 +49,7 @@ void checkGlbHeader(const std::filesystem::path& glb) {
   if (length > size) {
     throw bad("truncated: its header says " + std::to_string(length) + " bytes, the file has " + std::to_string(size));
   }
+  if (length < 20) throw bad("of " + std::to_string(length) + " bytes by its header, too short for a JSON chunk");
   std::uint64_t at = 12;
   for (int chunk = 0; at < length; ++chunk) {
     unsigned char head[8];
@@ -63,7 +64,6 @@ void checkGlbHeader(const std::filesystem::path& glb) {
     }
     at += 8 + chunk_length;
   }
-  if (at == 12) throw bad("without a JSON chunk");
 }
 
 }  // namespace autoland::scenes
