@@ -724,6 +724,17 @@ TEST(SceneBadInput, HostilePlyIsRefusedNotACrash) {
     const Scene ok = importMesh(write("sane", binaryPly(tri, {{0, 1, 2}}, semantic)), map);
     EXPECT_EQ(ok.triangleCount(), 1u) << kind;
   }
+  // Vertex types other than CGAL's reader takes (it took a uchar z through a null pointer; fuzz_mesh_import).
+  for (const char* decl : {"property float x\nproperty float y\nproperty uchar z\n", "property double x\nproperty double y\nproperty double z\n",
+                           "property float x\nproperty float y\nproperty float z\nproperty float red\n"}) {
+    const std::string text = std::string("ply\nformat ascii 1.0\nelement vertex 3\n") + decl +
+                             "element face 1\nproperty list uchar int vertex_indices\nproperty uchar semantic\nend_header\n" +
+                             (std::string(decl).find("red") != std::string::npos ? "0 0 0 1\n1 0 0 1\n0 1 0 1\n" : "0 0 0\n1 0 0\n0 1 0\n") +
+                             "3 0 1 2 4\n";
+    const fs::path f = dir / "vertex_types.ply";
+    writeFileAtomic(f, text);
+    EXPECT_THROW(readScenePly(f), IoError) << decl;
+  }
   // readScenePly itself (the datasets' and eval's reader) refuses too.
   EXPECT_THROW(readScenePly(dir / "semantic_index_past_end.ply"), IoError);
   EXPECT_THROW(readScenePly(dir / "semantic_nan.ply"), IoError);

@@ -136,6 +136,8 @@ rm -rf "$work/plyscene" && cp -r "$work/scene" "$work/plyscene" && body mesh_imp
 bounded "scene.ply with a property before any element (CGAL indexed an empty list)" timeout 60 "$bin" scene preview "$work/plyscene" --out "$work/prev.png"
 body mesh_import/glb-json-chunk-4gib >"$work/bigchunk.glb"
 bounded "glb whose JSON chunk claims 4 GiB (assimp allocated it)" timeout 60 "$bin" scene import "$work/bigchunk.glb" --classes "$work/map.json" --out "$work/s9"
+rm -rf "$work/plyscene2" && cp -r "$work/scene" "$work/plyscene2" && body mesh_import/scene-ply-uchar-z >"$work/plyscene2/scene.ply"
+bounded "scene.ply with a uchar z (CGAL called through a null pointer)" timeout 60 "$bin" scene preview "$work/plyscene2" --out "$work/prev2.png"
 body json_files/model-ntrees-wrong >"$work/ntrees.yml"
 bounded "hinzmann model with a wrong tree count (OpenCV's message spans lines)" timeout 60 "$bin" detect --method hinzmann --model "$work/ntrees.yml" --dataset "$work/pole" --out "$work/o"
 body json_files/model-length-error >"$work/lenerr.yml"

@@ -21,6 +21,22 @@ bool integerType(const std::string& t) { return plyTypes().count(t) && t.find("f
 
 }  // namespace
 
+void checkScenePlyVertexTypes(const PlyHeader& header, const std::filesystem::path& ply) {
+  const auto& types = header.vertex_types;
+  for (const char* axis : {"x", "y", "z"}) {
+    const auto it = types.find(axis);
+    if (it == types.end() || (it->second != "float" && it->second != "float32")) {
+      throw IoError(ply.string() + ": a scene.ply's vertex " + axis + " must be a float property");
+    }
+  }
+  for (const char* channel : {"red", "green", "blue", "alpha"}) {
+    const auto it = types.find(channel);
+    if (it != types.end() && it->second != "uchar" && it->second != "uint8") {
+      throw IoError(ply.string() + ": a scene.ply's vertex " + channel + " must be a uchar property");
+    }
+  }
+}
+
 bool looksLikePly(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   char head[3] = {};
@@ -32,6 +48,7 @@ PlyHeader checkPlyHeader(const std::filesystem::path& ply) {
   if (!in) throw IoError("cannot read " + ply.string());
   PlyHeader h;
   bool format = false, element = false;
+  std::string element_name;
   std::string line;
   for (int n = 1; n <= 4096 && std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -61,6 +78,7 @@ PlyHeader checkPlyHeader(const std::filesystem::path& ply) {
         throw bad("expected \"element NAME COUNT\"");
       }
       element = true;
+      element_name = name;
     } else if (key == "property") {
       if (!element) throw bad("a property before any element");
       std::string type, a, b, extra;
@@ -75,6 +93,7 @@ PlyHeader checkPlyHeader(const std::filesystem::path& ply) {
       } else {
         if (!plyTypes().count(type) || a.empty() || (words >> extra)) throw bad("expected \"property TYPE NAME\" of the format's types");
         if (a == "semantic") h.semantic = true;
+        if (element_name == "vertex") h.vertex_types[a] = type;
       }
     } else if (key == "end_header") {
       return h;

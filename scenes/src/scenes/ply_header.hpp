@@ -4,12 +4,20 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <string>
 
 namespace autoland::scenes {
 
 struct PlyHeader {
-  bool semantic = false;  // a face property named "semantic" (autoland's own scene.ply)
+  bool semantic = false;                            // a face property named "semantic" (autoland's own scene.ply)
+  std::map<std::string, std::string> vertex_types;  // the vertex element's scalar properties: name to type
 };
+
+// CGAL's scene.ply reader takes x, y and z as float and a colour's red, green, blue and alpha as uchar, whatever
+// the header declares (a uchar z made it call through a null pointer; found by fuzz_mesh_import): IoError naming
+// the file unless the header declares them so.
+void checkScenePlyVertexTypes(const PlyHeader& header, const std::filesystem::path& ply);
 
 // The first line "ply", a "format ascii|binary_little_endian|binary_big_endian 1.0" line, then only comment,
 // obj_info, element NAME COUNT and property lines (each property after an element, of the specification's
