@@ -765,6 +765,18 @@ TEST(SceneBadInput, GlbWithIndexPastItsVerticesIsRefused) {
   EXPECT_THROW(importMesh(dir / "bad.glb", dir / "map.json"), IoError);
 }
 
+// libstdc++'s regex compiler overflowed a long on a 19-digit repeat count (UBSan; fuzz_json_files).
+TEST(SceneBadInput, ClassMapPatternWithHugeNumbersIsRefused) {
+  const fs::path dir = scratch("huge_pattern");
+  const fs::path glb = writeHandGlb(dir);
+  for (const char* pattern : {"a{7777777777777777777}", "(a)\\\\7777777777777777777", "b{1,12345678}"}) {
+    writeFileAtomic(dir / "map.json", std::string(R"({"rules": [{"pattern": ")") + pattern + R"(", "class": "Houses"}]})");
+    EXPECT_THROW(importMesh(glb, dir / "map.json"), IoError) << pattern;
+  }
+  writeFileAtomic(dir / "map.json", std::string(R"({"rules": [{"pattern": "roof_12345678|x{1,3}", "class": "Houses"}], "default": "Terrain"})"));
+  EXPECT_NO_THROW(importMesh(glb, dir / "map.json")) << "long digit runs outside a repeat count are names";
+}
+
 // The chunk table checked before assimp reads it (glb_header.cpp): assimp allocated whatever the JSON chunk claimed.
 TEST(SceneBadInput, GlbWithLyingChunkTableIsRefusedBeforeAssimpReadsIt) {
   const fs::path dir = scratch("hostile_glb_chunks");

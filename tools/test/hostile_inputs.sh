@@ -144,6 +144,8 @@ body json_files/model-length-error >"$work/lenerr.yml"
 bounded "hinzmann model OpenCV's parser meets with std::length_error" timeout 60 "$bin" detect --method hinzmann --model "$work/lenerr.yml" --dataset "$work/pole" --out "$work/o"
 printf '{"rules": [{"pattern": "ro\\n(of", "class": "Houses"}]}' >"$work/newline_map.json"
 bounded "a class map whose bad pattern holds a line break (the message quotes it)" timeout 60 "$bin" scene import "$work/scene/scene.glb" --classes "$work/newline_map.json" --out "$work/s10"
+printf '{"rules": [{"pattern": "a{7777777777777777777}", "class": "Houses"}]}' >"$work/huge_map.json"
+bounded "a class map whose pattern repeats 7777777777777777777 times (libstdc++'s regex overflowed a long)" timeout 60 "$bin" scene import "$work/scene/scene.glb" --classes "$work/huge_map.json" --out "$work/s11"
 if "$bin" dataset import-bag --help >/dev/null 2>&1; then  # built with ROS
   for b in header-length-2gib chunk-size-4gib index-offset-outside-chunk connection-field-past-its-header; do
     bounded "bag: $b (rosbag allocated or read past its buffer)" timeout 60 "$bin" dataset import-bag "$reg/bag_import/$b" \

@@ -10,6 +10,7 @@
 #include <assimp/scene.h>
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -42,6 +43,31 @@ struct ClassMap {
   std::uint8_t default_class = 0;
 };
 
+namespace {
+
+// libstdc++'s regex compiler multiplies a back-reference's or a repeat count's digits in a long without a check
+// (signed overflow, found by fuzz_json_files): a number of more than 6 digits after '\\' or inside braces is
+// refused before std::regex sees it.
+std::string patternNumberProblem(const std::string& text) {
+  bool in_braces = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '{') in_braces = true;
+    if (c == '}') in_braces = false;
+    const bool after_backslash = c == '\\' && i + 1 < text.size();
+    if (!in_braces && !after_backslash) continue;
+    std::size_t j = after_backslash ? i + 1 : i;
+    if (!after_backslash && !std::isdigit(static_cast<unsigned char>(c))) continue;
+    std::size_t digits = 0;
+    while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j, ++digits;
+    if (digits > 6) return "a number of " + std::to_string(digits) + " digits in a back-reference or repeat count";
+    if (after_backslash) ++i;  // the escaped character is not a brace
+  }
+  return {};
+}
+
+}  // namespace
+
 ClassMap readClassMap(const fs::path& path) {
   const std::string where = path.string();
   const nlohmann::json j = readJsonFile(path);
@@ -55,6 +81,9 @@ ClassMap readClassMap(const fs::path& path) {
       throw IoError(where + ": every rule needs a string 'pattern' and a string 'class'");
     }
     const std::string text = r.at("pattern").get<std::string>();
+    if (const std::string problem = patternNumberProblem(text); !problem.empty()) {
+      throw IoError(where + ": bad pattern '" + text + "' (" + problem + ")");
+    }
     try {
       map.rules.push_back({std::regex(text, std::regex::icase | std::regex::ECMAScript), text,
                            classByName(r.at("class").get<std::string>(), where)});
