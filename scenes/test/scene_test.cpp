@@ -769,7 +769,9 @@ TEST(SceneBadInput, GlbWithIndexPastItsVerticesIsRefused) {
 TEST(SceneBadInput, ClassMapPatternWithHugeNumbersIsRefused) {
   const fs::path dir = scratch("huge_pattern");
   const fs::path glb = writeHandGlb(dir);
-  for (const char* pattern : {"a{7777777777777777777}", "(a)\\\\7777777777777777777", "b{1,12345678}"}) {
+  const std::string long_pattern(1001, 'a');  // the compiler recursed once a character (a stack overflow at 27,000)
+  for (const std::string pattern : {std::string("a{7777777777777777777}"), std::string("(a)\\\\7777777777777777777"),
+                                    std::string("b{1,12345678}"), long_pattern}) {
     writeFileAtomic(dir / "map.json", std::string(R"({"rules": [{"pattern": ")") + pattern + R"(", "class": "Houses"}]})");
     EXPECT_THROW(importMesh(glb, dir / "map.json"), IoError) << pattern;
   }

@@ -48,7 +48,10 @@ namespace {
 // libstdc++'s regex compiler multiplies a back-reference's or a repeat count's digits in a long without a check
 // (signed overflow, found by fuzz_json_files): a number of more than 6 digits after '\\' or inside braces is
 // refused before std::regex sees it.
+// Its compiler also recurses once an atom: a 27,000-character pattern overflowed the stack (fuzz_json_files), so a
+// pattern is at most 1,000 characters.
 std::string patternNumberProblem(const std::string& text) {
+  if (text.size() > 1000) return "a pattern of " + std::to_string(text.size()) + " characters; at most 1000";
   bool in_braces = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
