@@ -1,7 +1,7 @@
 # The ROS 1 parts (built when AUTOLAND_BUILD_ROS is on and ROS 1 is found; cmake/AutolandRos1.cmake): the
 # node autoland_detector, and the library behind `autoland ros play` and `autoland dataset import-bag`.
 # Outside the onboard core: the node is a tool around autoland::core.
-add_library(autoland_ros STATIC src/convert.cpp src/node.cpp src/play.cpp src/bag_import.cpp src/bag_check.cpp)
+add_library(autoland_ros STATIC src/convert.cpp src/node.cpp src/play.cpp src/bag_import.cpp src/bag_check.cpp src/message_check.cpp)
 add_library(autoland::ros ALIAS autoland_ros)
 target_include_directories(autoland_ros PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(autoland_ros PUBLIC autoland::core autoland::io autoland_ros1_deps PRIVATE autoland::json ${AUTOLAND_ROSLZ4_LIBRARY} BZip2::BZip2)
@@ -29,4 +29,6 @@ add_custom_command(TARGET autoland_detector POST_BUILD
 
 if(AUTOLAND_BUILD_TESTS)
   autoland_add_test(NAME ros_convert_test SOURCES test/convert_test.cpp LIBS autoland::ros)
+  autoland_add_test(NAME ros_message_check_test SOURCES test/message_check_test.cpp LIBS autoland::ros)
+  target_include_directories(ros_message_check_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 endif()

@@ -1,6 +1,7 @@
 #include <autoland/ros1/convert.hpp>
 #include <autoland/ros1/tools.hpp>
 #include "bag_check.hpp"
+#include "message_check.hpp"
 
 #include <autoland/config.hpp>
 #include <autoland/io/dataset.hpp>
@@ -12,6 +13,8 @@
 #include <sensor_msgs/Image.h>
 #include <tf2/buffer_core.h>
 #include <tf2_msgs/TFMessage.h>
+
+#include <boost/make_shared.hpp>
 
 #include <cmath>
 #include <set>
@@ -28,6 +31,21 @@ std::string topicsOf(rosbag::Bag& bag) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out.empty() ? "none" : out;
+}
+
+// The message, when it is of type M and whole: its lengths are checked against its size before roscpp reads
+// it (message_check.hpp). `bytes` is reused from message to message.
+template <class M>
+boost::shared_ptr<M> readWhole(const rosbag::MessageInstance& m, MessageKind kind, std::vector<std::uint8_t>& bytes) {
+  if (!m.isType<M>()) return nullptr;
+  bytes.resize(m.size());
+  ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  m.write(out);
+  if (!serializedLengthProblem(kind, bytes.data(), bytes.size()).empty()) return nullptr;
+  auto message = boost::make_shared<M>();
+  ros::serialization::IStream in(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  ros::serialization::deserialize(in, *message);
+  return message;
 }
 
 }  // namespace
@@ -51,10 +69,11 @@ ImportBagSummary importBag(const ImportBagOptions& o) {
     const ros::Duration span = tf_view.getEndTime() - tf_view.getBeginTime();
     tf2::BufferCore buffer(span + ros::Duration(10.0));
     bool have_info = false;
+    std::vector<std::uint8_t> bytes;
     PinholeCamera camera;
     for (const rosbag::MessageInstance& m : tf_view) {
       if (m.getTopic() == o.info_topic || ("/" + m.getTopic()) == o.info_topic) {
-        const auto info = m.instantiate<sensor_msgs::CameraInfo>();
+        const auto info = readWhole<sensor_msgs::CameraInfo>(m, MessageKind::CameraInfo, bytes);
         if (!info) continue;
         const PinholeCamera c = cameraFromInfo(*info);
         if (have_info && !(c == camera)) {
@@ -62,7 +81,7 @@ ImportBagSummary importBag(const ImportBagOptions& o) {
         }
         camera = c;
         have_info = true;
-      } else if (const auto tf = m.instantiate<tf2_msgs::TFMessage>()) {
+      } else if (const auto tf = readWhole<tf2_msgs::TFMessage>(m, MessageKind::TFMessage, bytes)) {
         const bool is_static = m.getTopic() == "/tf_static";
         for (const geometry_msgs::TransformStamped& t : tf->transforms) buffer.setTransform(t, "bag", is_static);
       }
@@ -90,7 +109,7 @@ ImportBagSummary importBag(const ImportBagOptions& o) {
     ImportBagSummary summary;
     ros::Time first;
     for (const rosbag::MessageInstance& m : depth_view) {
-      const auto image = m.instantiate<sensor_msgs::Image>();
+      const auto image = readWhole<sensor_msgs::Image>(m, MessageKind::Image, bytes);
       if (!image) {
         ++summary.skipped_bad_image;
         continue;

@@ -13,15 +13,18 @@ py=python3
 # bounded NAME COMMAND...: one_line_error under a 4 GiB address-space limit; a signal (rc >= 128) is a crash. Under
 # AddressSanitizer (AUTOLAND_SANITIZED, the asan preset) the limit is ASan's own (its shadow memory alone is terabytes
 # of address space): an RSS limit of 4 GiB, and allocations beyond 4 GiB refused.
-bounded() {
-  local name=$1
-  shift
+limited() {  # COMMAND... under those limits, its output in out.txt and err.txt
   if [[ -n ${AUTOLAND_SANITIZED:-} ]]; then
     ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}hard_rss_limit_mb=4096:max_allocation_size_mb=4096:allocator_may_return_null=1" \
       "$@" >"$work/out.txt" 2>"$work/err.txt"
   else
     (ulimit -v 4194304 && "$@") >"$work/out.txt" 2>"$work/err.txt"
   fi
+}
+bounded() {
+  local name=$1
+  shift
+  limited "$@"
   local rc=$?
   if [[ $rc -ne 0 && $rc -lt 124 && $(wc -l <"$work/err.txt") -eq 1 ]]; then
     pass "$name: rc=$rc: $(cut -c1-200 "$work/err.txt")"
@@ -150,6 +153,19 @@ if "$bin" dataset import-bag --help >/dev/null 2>&1; then  # built with ROS
   for b in header-length-2gib chunk-size-4gib index-offset-outside-chunk connection-field-past-its-header; do
     bounded "bag: $b (rosbag allocated or read past its buffer)" timeout 60 "$bin" dataset import-bag "$reg/bag_import/$b" \
       --depth-topic /depth --info-topic /camera_info --pose-frame camera --out "$work/bag_$b"
+  done
+  # A message whose array length exceeds the message (roscpp allocated what it claimed, up to 32 GiB): the message
+  # is skipped, the rest of the flight imported, under the same limits.
+  for b in camera-info-d-claims-2gib:3 image-data-claims-4gib:2 tf-claims-134-million-transforms:2; do
+    limited timeout 60 "$bin" dataset import-bag "$reg/bag_import/${b%:*}" --depth-topic /depth --info-topic /camera_info \
+      --pose-frame camera --out "$work/bag_${b%:*}"
+    rc=$?
+    if [[ $rc -eq 0 ]] && grep -q "^imported ${b#*:} frames" "$work/out.txt"; then
+      pass "bag: ${b%:*} (roscpp allocated the length it read): $(cut -c1-160 "$work/out.txt")"
+    else
+      fail "bag: ${b%:*}: rc=$rc, expected ${b#*:} frames imported"
+      head -n 5 "$work/out.txt" "$work/err.txt"
+    fi
   done
 fi
 rm -rf "$work/overflow" && cp -r "$work/pole" "$work/overflow"

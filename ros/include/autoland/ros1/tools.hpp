@@ -48,7 +48,8 @@ struct ImportBagSummary {
 
 // Reads the bag twice: every /tf and /tf_static message into one transform buffer, and the first
 // camera_info; then every depth image, whose pose is world_frame <- pose_frame at its stamp. Frames without
-// a pose or with an unusable image are skipped and counted; no frame at all is an error. The dataset has
+// a pose or with an unusable image are skipped and counted; no frame at all is an error. A message whose
+// lengths exceed its size is skipped before roscpp reads it (an image counts as unusable). The dataset has
 // depth and poses and no truth (docs/onboard.md says what eval does with it). Throws std::runtime_error
 // (one line) on a missing or corrupt bag, a topic without messages, or intrinsics that change.
 ImportBagSummary importBag(const ImportBagOptions& options);
