@@ -21,6 +21,7 @@ autoland_add_library(core SOURCES
   src/core/camera.cpp
   src/core/costmaps.cpp
   src/core/depth.cpp
+  src/core/depth_noise.cpp
   src/core/detector.cpp
   src/core/mittal_detector.cpp
   src/core/nms.cpp

@@ -94,7 +94,7 @@ TEST(Params, RangesComeFromTheTable) {
 TEST(Params, MittalTableCoversEveryMemberOnce) {
   const MittalParams p = MittalParams::sim();
   const ParamList l = p.list();
-  EXPECT_EQ(l.size(), 21u);
+  EXPECT_EQ(l.size(), 26u);
   std::set<std::string> names;
   for (const auto& [n, v] : l) EXPECT_TRUE(names.insert(n).second) << n;
   // Every listed value sets back to itself (round trip through the table).

@@ -39,6 +39,8 @@ void addDataset(CLI::App& app, Commands& out) {
       dataset->add_subcommand("analytic", "Write a small depth sequence of an analytic world (exact geometry) as a dataset");
   analytic->add_option("--world", a->world, "World: " + world_names)->check(CLI::IsMember(sim::AnalyticWorld::names()))->capture_default_str();
   analytic->add_option("--seed", a->seed, "Seed of the world's random parts")->capture_default_str();
+  analytic->add_option("--noise-k", a->noise_k_per_m, "Gaussian depth noise sigma_z = K z^2 (1/m; 0 = exact)")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   analytic->add_option("--out", *out_dir, "Output dataset directory")->required();
   out.push_back({analytic, "dataset analytic", [a, out_dir] {
                    a->out = *out_dir;

@@ -154,6 +154,11 @@ DatasetReader::DatasetReader(const fs::path& root) {
     }
   }
   info_.pose_estimates = j.contains("pose_estimates") && j.at("pose_estimates").is_object();
+  if (j.contains("depth_noise")) {
+    const double k = jsonNumber(jsonKey(j, "depth_noise", where), "k_per_m", where + " depth_noise");
+    if (!(k >= 0.0) || !std::isfinite(k)) throw IoError(where + ": depth_noise k_per_m must be finite and not negative");
+    info_.depth_noise_k_per_m = k;
+  }
   const json& scenes = jsonKey(j, "scenes", where);
   if (!scenes.is_array() || scenes.empty()) throw IoError(where + ": 'scenes' must be a non-empty array");
   for (const json& s : scenes) {
@@ -274,7 +279,17 @@ DetectorFrame DatasetReader::loadFrame(const std::string& scene_id, const FrameR
   f.rgb = loadRgb(scene_id, frame);  // a learned detector reads the texture (hinzmann)
   f.camera = info_.camera;
   f.T_W_C = pose(scene_id, frame, source);
+  const DepthNoise noise = depthNoise(source);
+  if (!noise.exact()) depthSigmaMap(f.depth_m, DepthRange{}, noise, f.depth_sigma_m);
   return f;
+}
+
+DepthNoise DatasetReader::depthNoise(const FrameSource& source) const {
+  if (source.depth == FrameSource::Depth::kStereo) {
+    const double sigma_d = info_.stereo_sigma_d_px > 0.0 ? info_.stereo_sigma_d_px : kMeasuredSgbmSigmaDPx;
+    return DepthNoise::fromRig(sigma_d, info_.camera.fx * info_.baseline_m);
+  }
+  return DepthNoise{info_.depth_noise_k_per_m};
 }
 
 Eigen::Isometry3d DatasetReader::pose(const std::string& scene_id, const FrameRecord& frame, const FrameSource& source) const {

@@ -4,6 +4,7 @@
 #include <autoland/base/json_file.hpp>
 
 #include <cmath>
+#include <utility>
 
 namespace autoland::io {
 
@@ -13,8 +14,18 @@ namespace {
 
 ojson point(const Eigen::Vector3d& p) { return ojson::array({p.x(), p.y(), p.z()}); }
 
+// The sigma fields, written only where the depth's noise was known (docs/conventions.md).
+void addSigma(ojson& j, double sigma_height_m, double sigma_flatness_m, bool resolved) {
+  if (!(sigma_height_m > 0.0) && !(sigma_flatness_m > 0.0)) return;
+  j["sigma_height_m"] = sigma_height_m;
+  j["sigma_flatness_m"] = sigma_flatness_m;
+  j["resolved"] = resolved;
+}
+
 ojson clusterJson(const Cluster& c) {
-  return {{"p_W", point(c.p_W)}, {"score", c.score}, {"members", c.members}};
+  ojson j = {{"p_W", point(c.p_W)}, {"score", c.score}, {"members", c.members}};
+  addSigma(j, c.sigma_height_m, c.sigma_flatness_m, c.resolved);
+  return j;
 }
 
 }  // namespace
@@ -35,7 +46,9 @@ std::string sitesToJson(const SitesDocument& doc) {
   for (const FrameCandidates& f : doc.frames) {
     ojson cands = ojson::array();
     for (const Candidate& c : f.candidates) {
-      cands.push_back({{"u", c.u}, {"v", c.v}, {"p_W", point(c.p_W)}, {"score", c.score}});
+      ojson cj = {{"u", c.u}, {"v", c.v}, {"p_W", point(c.p_W)}, {"score", c.score}};
+      addSigma(cj, c.sigma_height_m, c.sigma_flatness_m, c.resolved);
+      cands.push_back(std::move(cj));
     }
     frames.push_back({{"frame_id", f.frame_id}, {"candidates", cands}});
   }
@@ -47,7 +60,10 @@ std::string sitesToJson(const SitesDocument& doc) {
           s.frame_index >= 0 && static_cast<std::size_t>(s.frame_index) < doc.site_frame_ids.size()
               ? doc.site_frame_ids[s.frame_index]
               : std::string();
-      sites.push_back({{"frame_id", frame_id}, {"u", s.u}, {"v", s.v}, {"p_W", point(s.p_W)}, {"score", s.score}});
+      ojson sj = {{"frame_id", frame_id}, {"u", s.u}, {"v", s.v}, {"p_W", point(s.p_W)}, {"score", s.score}};
+      addSigma(sj, s.sigma_height_m, s.sigma_flatness_m, s.resolved);
+      if (sj.contains("resolved")) sj["observations"] = s.observations;
+      sites.push_back(std::move(sj));
     }
   }
   j["sites"] = sites;
@@ -116,6 +132,16 @@ SitesFile::Site siteOf(const nlohmann::json& c, const std::string& where) {
     else throw IoError(where + ": members must be a list or a count");
   }
   if (!s.p_W.allFinite()) throw IoError(where + ": p_W is not finite");
+  for (const auto& [key, value] : {std::pair<const char*, double*>{"sigma_height_m", &s.sigma_height_m},
+                                   std::pair<const char*, double*>{"sigma_flatness_m", &s.sigma_flatness_m}}) {
+    if (!c.contains(key)) continue;
+    *value = jsonNumber(c, key, where);
+    if (!(*value >= 0.0) || !std::isfinite(*value)) throw IoError(where + ": " + key + " must be finite and not negative");
+  }
+  if (c.contains("resolved")) {
+    if (!c.at("resolved").is_boolean()) throw IoError(where + ": resolved must be true or false");
+    s.resolved = c.at("resolved").get<bool>();
+  }
   return s;
 }
 

@@ -243,7 +243,7 @@ std::vector<Candidate> ForsterDetector::query(const DetectorFrame& frame) {
   return suppressNearby(ordered, 2.0 * reff, static_cast<std::size_t>(params_.common.max_sites));
 }
 
-DetectorOutput ForsterDetector::process(const DetectorFrame& frame) {
+DetectorOutput ForsterDetector::run(const DetectorFrame& frame) {
   const auto t0 = std::chrono::steady_clock::now();
   update(frame);
   const auto t1 = std::chrono::steady_clock::now();

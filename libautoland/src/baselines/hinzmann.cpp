@@ -419,7 +419,7 @@ double ApproachObstacleIndex::clearance(const ApproachQuery& q, double cutoff) c
 
 }  // namespace detail
 
-DetectorOutput HinzmannDetector::process(const DetectorFrame& frame) {
+DetectorOutput HinzmannDetector::run(const DetectorFrame& frame) {
   const PinholeCamera& cam = frame.camera;
   checkDepthImage(frame.depth_m, cam, "HinzmannDetector::process");
   const HinzmannParams& p = params_;

@@ -47,7 +47,7 @@ ParkDetector::ParkDetector(const ParkParams& params) : params_(params) { params_
 
 ParamList ParkDetector::params() const { return listParams(params_, ParkParams::table()); }
 
-DetectorOutput ParkDetector::process(const DetectorFrame& frame) {
+DetectorOutput ParkDetector::run(const DetectorFrame& frame) {
   const PinholeCamera& cam = frame.camera;
   checkDepthImage(frame.depth_m, cam, "ParkDetector::process");
   cv::Mat clean, valid;

@@ -173,7 +173,7 @@ Px4SlpDetector::Px4SlpDetector(const Px4SlpParams& params) : params_(params) { p
 
 ParamList Px4SlpDetector::params() const { return listParams(params_, Px4SlpParams::table()); }
 
-DetectorOutput Px4SlpDetector::process(const DetectorFrame& frame) {
+DetectorOutput Px4SlpDetector::run(const DetectorFrame& frame) {
   const PinholeCamera& cam = frame.camera;
   checkDepthImage(frame.depth_m, cam, "Px4SlpDetector::process");
   const Px4SlpParams& p = params_;

@@ -120,6 +120,22 @@ void depthEdges(const cv::Mat& clean_m, double canny_low_m, double canny_high_m,
   cannyFromGradient(dx, dy, canny_low_m * 1000.0, canny_high_m * 1000.0, edges);
 }
 
+void divideGradientByNoise(cv::Mat& dx, cv::Mat& dy, const cv::Mat& sigma_m, double per_sigma) {
+  const float k = static_cast<float>(per_sigma);
+  for (int v = 0; v < dx.rows; ++v) {
+    short* gx = dx.ptr<short>(v);
+    short* gy = dy.ptr<short>(v);
+    const float* s = sigma_m.ptr<float>(v);
+    for (int u = 0; u < dx.cols; ++u) {
+      const float factor = k * s[u];
+      if (factor > 1.0f) {
+        gx[u] = static_cast<short>(std::lround(gx[u] / factor));
+        gy[u] = static_cast<short>(std::lround(gy[u] / factor));
+      }
+    }
+  }
+}
+
 void cannyFromGradient(const cv::Mat& dx_m, const cv::Mat& dy_m, double low_threshold, double high_threshold,
                        cv::Mat& edges) {
   const int rows = dx_m.rows, cols = dx_m.cols, stride = cols + 2;

@@ -1,3 +1,4 @@
+#include <autoland/core/depth_noise.hpp>
 #include <autoland/core/detector.hpp>
 #include <autoland/core/mittal_detector.hpp>
 
@@ -57,6 +58,12 @@ std::vector<std::string> DetectorRegistry::names() const {
   return out;
 }
 
+DetectorOutput Detector::process(const DetectorFrame& frame) {
+  DetectorOutput out = run(frame);
+  attachDepthSigma(out.candidates, frame.depth_sigma_m, frame.camera, frame.T_W_C);
+  return out;
+}
+
 namespace {
 
 class MittalAdapter final : public Detector {
@@ -68,8 +75,9 @@ class MittalAdapter final : public Detector {
   double uavRadius() const override { return detector_.params().uav_radius_m; }
   double minSafeScore() const override { return detector_.params().threshold; }
 
-  DetectorOutput process(const DetectorFrame& frame) override {
-    MittalResult r = detector_.detect(frame.depth_m, frame.camera, frame.T_W_C);
+  DetectorOutput run(const DetectorFrame& frame) override {
+    MittalResult r;
+    detector_.detect(frame.depth_m, frame.camera, frame.T_W_C, r, frame.depth_sigma_m);
     DetectorOutput out;
     out.candidates = std::move(r.candidates);
     const MittalMaps& m = *r.maps;
@@ -103,7 +111,7 @@ DetectorInfo mittalDetectorInfo() {
   DetectorInfo i;
   i.name = "mittal";
   i.description = "the paper's costmap detector (depth accuracy, flatness, steepness, energy)";
-  i.presets = {"sim", "real", "emergency"};
+  i.presets = {"sim", "real", "emergency", "stereo"};
   i.emergency_preset = "emergency";
   i.tuning_grid = {{"threshold", {0.6, 0.72, 0.8}}, {"canny_low_m", {0.04, 0.08}}};
   i.colour_rgb = {0, 255, 255};

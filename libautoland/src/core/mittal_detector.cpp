@@ -1,8 +1,11 @@
 #include <autoland/base/check.hpp>
 #include <autoland/core/costmaps.hpp>
+#include <autoland/core/depth_noise.hpp>
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/nms.hpp>
 #include <autoland/core/pose.hpp>
+
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -35,6 +38,15 @@ const ParamTable<MittalParams>& MittalParams::table() {
          [](P& p) -> ParamRef { return &p.canny_high_m; }},
         {"border_is_edge", "", 0, 1, "count the image border as an edge in J_FL", [](P& p) -> ParamRef { return &p.border_is_edge; }},
         {"normal_window_px", "px", 1, 31, "averaging window of the normals (odd)", [](P& p) -> ParamRef { return &p.normal_window_px; }},
+        {"edge_noise_k", "", 0, 20, "Canny's thresholds at least this many sigmas of a depth step (0: fixed)",
+         [](P& p) -> ParamRef { return &p.edge_noise_k; }},
+        {"normal_slope_sigma_rad", "rad", 0, 1, "the normal window grows until the slope noise is at most this (0: fixed)",
+         [](P& p) -> ParamRef { return &p.normal_slope_sigma_rad; }},
+        {"normal_window_max_px", "px", 1, 31, "the largest normal window (odd)", [](P& p) -> ParamRef { return &p.normal_window_max_px; }},
+        {"prefilter_median_px", "px", 0, 5, "median of the depth before the costmaps (0, 3 or 5)",
+         [](P& p) -> ParamRef { return &p.prefilter_median_px; }},
+        {"steep_is_hazard", "", 0, 1, "J_FL's distance also to surfaces steeper than max_slope_rad",
+         [](P& p) -> ParamRef { return &p.steep_is_hazard; }},
         {"nms_cell_px", "px", 1, 512, "dense-candidate rule, step 1: one winner per cell", [](P& p) -> ParamRef { return &p.nms_cell_px; }},
         {"nms_radius_m", "m", 0, 1e3, "dense-candidate rule, step 2: no candidate within this of a better one",
          [](P& p) -> ParamRef { return &p.nms_radius_m; }},
@@ -71,12 +83,24 @@ MittalParams MittalParams::emergency() {
   return p;
 }
 
+MittalParams MittalParams::stereo() {
+  MittalParams p;
+  p.edge_noise_k = kResolveSigmas;
+  p.normal_slope_sigma_rad = 0.05;
+  p.normal_window_max_px = 31;
+  p.prefilter_median_px = 5;
+  p.steep_is_hazard = true;
+  p.sites.cluster_dz_m = 0.05;
+  return p;
+}
+
 MittalParams MittalParams::preset(const std::string& name) {
   if (name == "sim" || name.empty()) return sim();
   if (name == "real") return real();
   if (name == "emergency") return emergency();
+  if (name == "stereo") return stereo();
   throw std::invalid_argument("MittalParams::preset: unknown preset '" + name +
-                              "' (expected sim, real or emergency)");
+                              "' (expected sim, real, emergency or stereo)");
 }
 
 void MittalParams::setUavRadius(double radius_m) {
@@ -103,12 +127,32 @@ void MittalParams::validate() const {
   if (normal_window_px % 2 == 0) {
     throw std::invalid_argument(who + ": normal_window_px = " + std::to_string(normal_window_px) + " (must be odd, 1 to 31)");
   }
+  if (normal_window_max_px % 2 == 0 || normal_window_max_px < normal_window_px) {
+    throw std::invalid_argument(who + ": normal_window_max_px = " + std::to_string(normal_window_max_px) +
+                                " (must be odd, from normal_window_px to 31)");
+  }
+  if (prefilter_median_px != 0 && prefilter_median_px != 3 && prefilter_median_px != 5) {
+    throw std::invalid_argument(who + ": prefilter_median_px = " + std::to_string(prefilter_median_px) + " (must be 0, 3 or 5)");
+  }
 }
 
 MittalDetector::MittalDetector(const MittalParams& params) : params_(params) { params_.validate(); }
 
 void MittalDetector::stageValid(const cv::Mat& depth_m) {
   valid_pixels_ = sanitizeDepth(depth_m, params_.range, maps_.clean_m, maps_.valid);
+  if (params_.prefilter_median_px > 0) {
+    // The median of each valid pixel's neighbourhood; where it takes in a hole (0) and comes out invalid, the
+    // pixel keeps its own depth.
+    cv::medianBlur(maps_.clean_m, filtered_, params_.prefilter_median_px);
+    for (int v = 0; v < filtered_.rows; ++v) {
+      const unsigned char* m = maps_.valid.ptr<unsigned char>(v);
+      const float* f = filtered_.ptr<float>(v);
+      float* z = maps_.clean_m.ptr<float>(v);
+      for (int u = 0; u < filtered_.cols; ++u) {
+        if (m[u] && isValidDepth(f[u], params_.range)) z[u] = f[u];
+      }
+    }
+  }
 }
 
 void MittalDetector::stageDepthAccuracy() {
@@ -117,15 +161,57 @@ void MittalDetector::stageDepthAccuracy() {
 }
 
 void MittalDetector::stageFlatness() {
-  depthEdges(maps_.clean_m, params_.canny_low_m, params_.canny_high_m, maps_.edges);
+  if (params_.edge_noise_k > 0.0 && !sigma_.empty()) {
+    // Canny's thresholds times max(1, k sigma_step / canny_low_m) at each pixel, as the gradient divided by it.
+    depthGradient(maps_.clean_m, dx_, dy_);
+    divideGradientByNoise(dx_, dy_, sigma_, params_.edge_noise_k * stepSigma(1.0) / params_.canny_low_m);
+    cannyFromGradient(dx_, dy_, params_.canny_low_m * 1000.0, params_.canny_high_m * 1000.0, maps_.edges);
+  } else {
+    depthEdges(maps_.clean_m, params_.canny_low_m, params_.canny_high_m, maps_.edges);
+  }
   flatnessRaw(maps_.edges, maps_.valid, params_.border_is_edge, maps_.flatness_px);
   minMaxNormalize(maps_.flatness_px, maps_.valid, false, maps_.J_FL);
 }
 
+int MittalDetector::normalWindowPx(const PinholeCamera& camera) {
+  if (!(params_.normal_slope_sigma_rad > 0.0) || sigma_.empty()) return params_.normal_window_px;
+  ratios_.clear();  // sigma_z / z on a sparse grid of valid pixels
+  for (int v = 0; v < maps_.clean_m.rows; v += 4) {
+    const float* z = maps_.clean_m.ptr<float>(v);
+    const float* s = sigma_.ptr<float>(v);
+    for (int u = 0; u < maps_.clean_m.cols; u += 4) {
+      if (z[u] > 0.0f && s[u] > 0.0f) ratios_.push_back(s[u] / z[u]);
+    }
+  }
+  if (ratios_.empty()) return params_.normal_window_px;
+  std::nth_element(ratios_.begin(), ratios_.begin() + static_cast<std::ptrdiff_t>(ratios_.size() / 2), ratios_.end());
+  const double ratio = ratios_[ratios_.size() / 2];
+  const double f = std::max(camera.fx, camera.fy);
+  int w = params_.normal_window_px;
+  while (w < params_.normal_window_max_px && ratio * f / std::pow(w, 1.5) > params_.normal_slope_sigma_rad) w += 2;
+  return w;
+}
+
 void MittalDetector::stageSteepness(const PinholeCamera& camera, const Eigen::Matrix3d& R_W_C) {
-  surfaceNormalsWorld(maps_.clean_m, maps_.valid, camera, R_W_C, params_.normal_window_px,
+  window_px_ = normalWindowPx(camera);
+  surfaceNormalsWorld(maps_.clean_m, maps_.valid, camera, R_W_C, window_px_,
                       maps_.normals_W, maps_.normal_valid);
   steepnessScore(maps_.normals_W, maps_.normal_valid, params_.theta_th_rad, maps_.J_N);
+}
+
+void MittalDetector::stageSteepHazards() {
+  if (!params_.steep_is_hazard) return;
+  const float min_cos = static_cast<float>(std::cos(params_.max_slope_rad));
+  for (int v = 0; v < maps_.edges.rows; ++v) {
+    const unsigned char* nv = maps_.normal_valid.ptr<unsigned char>(v);
+    const cv::Vec3f* n = maps_.normals_W.ptr<cv::Vec3f>(v);
+    unsigned char* e = maps_.edges.ptr<unsigned char>(v);
+    for (int u = 0; u < maps_.edges.cols; ++u) {
+      if (nv[u] && n[u][2] < min_cos) e[u] = 255;
+    }
+  }
+  flatnessRaw(maps_.edges, maps_.valid, params_.border_is_edge, maps_.flatness_px);
+  minMaxNormalize(maps_.flatness_px, maps_.valid, false, maps_.J_FL);
 }
 
 void MittalDetector::stageEnergy(const PinholeCamera& camera) {
@@ -221,16 +307,22 @@ void MittalDetector::stageDense(const PinholeCamera& camera, const Eigen::Isomet
 }
 
 MittalResult MittalDetector::detect(const cv::Mat& depth_m, const PinholeCamera& camera,
-                                    const Eigen::Isometry3d& T_W_C) {
+                                    const Eigen::Isometry3d& T_W_C, const cv::Mat& depth_sigma_m) {
   MittalResult result;
-  detect(depth_m, camera, T_W_C, result);
+  detect(depth_m, camera, T_W_C, result, depth_sigma_m);
   return result;
 }
 
 void MittalDetector::detect(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
-                            MittalResult& result) {
+                            MittalResult& result, const cv::Mat& depth_sigma_m) {
   static const std::string who = "MittalDetector::detect";
   checkDepthImage(depth_m, camera, who);
+  if (!depth_sigma_m.empty() && (depth_sigma_m.type() != CV_32FC1 || depth_sigma_m.size() != depth_m.size())) {
+    throw std::invalid_argument(who + ": the depth sigma map is " + std::to_string(depth_sigma_m.cols) + " x " +
+                                std::to_string(depth_sigma_m.rows) + " of type " + std::to_string(depth_sigma_m.type()) +
+                                " (expected CV_32FC1 of the depth's size)");
+  }
+  setDepthSigma(depth_sigma_m);
   static const char* const kStages[] = {"valid", "depth accuracy", "flatness", "steepness", "energy", "final", "dense"};
   constexpr std::size_t kStageCount = sizeof(kStages) / sizeof(kStages[0]);
   if (result.stage_ms.size() != kStageCount) {
@@ -251,6 +343,7 @@ void MittalDetector::detect(const cv::Mat& depth_m, const PinholeCamera& camera,
   stageFlatness();
   lap();
   stageSteepness(camera, T_W_C.linear());
+  stageSteepHazards();
   lap();
   stageEnergy(camera);
   lap();
@@ -258,8 +351,11 @@ void MittalDetector::detect(const cv::Mat& depth_m, const PinholeCamera& camera,
   lap();
   result.valid_pixels = valid_pixels_;
   stageDense(camera, T_W_C, result.candidates, &result);
+  attachDepthSigma(result.candidates, sigma_, camera, T_W_C, params_.canny_low_m,
+                   params_.edge_noise_k > 0.0 ? params_.edge_noise_k : kResolveSigmas);
   lap();
   result.maps = &maps_;
+  sigma_ = cv::Mat();  // a view of the caller's map: not kept past the call
 }
 
 }  // namespace autoland

@@ -37,9 +37,9 @@ void SiteListParams::validate() const { checkParams(*this, table(), "SiteListPar
 struct SiteList::Impl {
   // nanoflann's dataset adaptor over the site vector.
   struct Cloud {
-    const std::vector<Site>* sites = nullptr;
-    std::size_t kdtree_get_point_count() const { return sites->size(); }
-    double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*sites)[i].p_W[dim]; }
+    const std::vector<Eigen::Vector3d>* anchors = nullptr;  // where each site was first seen
+    std::size_t kdtree_get_point_count() const { return anchors->size(); }
+    double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*anchors)[i][dim]; }
     template <class Box>
     bool kdtree_get_bbox(Box&) const {
       return false;
@@ -50,7 +50,7 @@ struct SiteList::Impl {
 
   explicit Impl(const SiteListParams& p) : params(p) {
     params.validate();
-    cloud.sites = &sites;
+    cloud.anchors = &anchors;
     makeTree();
   }
   void makeTree() {
@@ -79,6 +79,8 @@ struct SiteList::Impl {
 
   SiteListParams params;
   std::vector<Site> sites;
+  std::vector<Eigen::Vector3d> anchors;
+  double max_sigma_height = 0.0;  // over the sites: bounds the radius a noisy candidate searches
   Cloud cloud;
   std::unique_ptr<Tree> tree;
   std::vector<std::size_t> parent;
@@ -97,43 +99,89 @@ SiteList::~SiteList() = default;
 SiteList::SiteList(SiteList&&) noexcept = default;
 SiteList& SiteList::operator=(SiteList&&) noexcept = default;
 
+namespace {
+
+// The two sites' separation with the z difference discounted by 2 sigma of their heights (0 sigmas: the plain
+// distance); squared, and the discounted dz.
+struct Separation {
+  double d2;
+  double dz;
+};
+Separation separation(const Eigen::Vector3d& a, double sigma_a, const Eigen::Vector3d& b, double sigma_b) {
+  const Eigen::Vector3d d = a - b;
+  double dz = std::fabs(d.z());
+  if (sigma_a > 0.0 && sigma_b > 0.0) dz = std::max(0.0, dz - 2.0 * std::sqrt(sigma_a * sigma_a + sigma_b * sigma_b));
+  return {d.x() * d.x() + d.y() * d.y() + dz * dz, dz};
+}
+
+// Inverse-variance weighted mean of a (weight wa) and b (wb).
+double fuse(double a, double wa, double b, double wb) { return (wa * a + wb * b) / (wa + wb); }
+
+void fuseInto(Site& site, const Candidate& c) {
+  ++site.observations;
+  if (!(site.sigma_height_m > 0.0) || !(c.sigma_height_m > 0.0)) return;  // unknown noise: the paper's (kept)
+  const double wa = 1.0 / (site.sigma_height_m * site.sigma_height_m);
+  const double wb = 1.0 / (c.sigma_height_m * c.sigma_height_m);
+  for (int k = 0; k < 3; ++k) site.p_W[k] = fuse(site.p_W[k], wa, c.p_W[k], wb);
+  site.score = fuse(site.score, wa, c.score, wb);
+  site.sigma_height_m = 1.0 / std::sqrt(wa + wb);
+  if (site.sigma_flatness_m > 0.0 && c.sigma_flatness_m > 0.0) {
+    site.sigma_flatness_m = 1.0 / std::sqrt(1.0 / (site.sigma_flatness_m * site.sigma_flatness_m) +
+                                            1.0 / (c.sigma_flatness_m * c.sigma_flatness_m));
+  }
+  site.resolved = site.resolved || c.resolved;
+}
+
+}  // namespace
+
 std::size_t SiteList::add(const std::vector<Candidate>& candidates, int frame_index) {
   Impl& s = *impl_;
   const double dedup2 = s.params.dedup_radius_m * s.params.dedup_radius_m;
   const double link2 = s.params.cluster_distance_m * s.params.cluster_distance_m;
-  // nanoflann's radius test is strict; widen by a hair so that a link at exactly the threshold holds.
-  const double search2 = std::max(dedup2, link2) * (1.0 + 1e-9) + 1e-12;
+  const double reach = std::max(s.params.dedup_radius_m, s.params.cluster_distance_m);
   std::size_t added = 0;
   for (const Candidate& c : candidates) {
     if (!c.p_W.allFinite()) continue;
+    const double sigma = c.sigma_height_m > 0.0 && std::isfinite(c.sigma_height_m) ? c.sigma_height_m : 0.0;
+    // Every site within reach once its z difference is discounted; nanoflann's radius test is strict, so it
+    // is widened by a hair for a link at exactly the threshold.
+    const double radius = sigma > 0.0 ? reach + 2.0 * std::sqrt(sigma * sigma + s.max_sigma_height * s.max_sigma_height) : reach;
     s.matches.clear();
     if (!s.sites.empty()) {
-      nanoflann::RadiusResultSet<double, std::size_t> result(search2, s.matches);
+      nanoflann::RadiusResultSet<double, std::size_t> result(radius * radius * (1.0 + 1e-9) + 1e-12, s.matches);
       s.tree->findNeighbors(result, c.p_W.data(), nanoflann::SearchParams());
     }
-    bool repeat = false;
+    std::size_t repeat_of = static_cast<std::size_t>(-1);
+    double repeat_d2 = dedup2;
     for (const auto& m : s.matches) {
-      if (m.second < dedup2) {
-        repeat = true;
-        break;
+      const Separation sep = separation(c.p_W, sigma, s.anchors[m.first], s.sites[m.first].sigma_height_m);
+      if (sep.d2 < repeat_d2 || (sep.d2 == repeat_d2 && sep.d2 < dedup2 && m.first < repeat_of)) {
+        repeat_d2 = sep.d2;
+        repeat_of = m.first;
       }
     }
-    if (repeat) continue;
+    if (repeat_of != static_cast<std::size_t>(-1)) {
+      fuseInto(s.sites[repeat_of], c);
+      continue;
+    }
     if (s.sites.size() >= s.params.max_sites) {
       ++s.dropped;
       continue;
     }
     const std::size_t i = s.sites.size();
-    s.sites.push_back(Site{c.p_W, c.score, frame_index, c.u, c.v});
+    Site site{c.p_W, c.score, frame_index, c.u, c.v};
+    site.sigma_height_m = sigma;
+    site.sigma_flatness_m = c.sigma_flatness_m > 0.0 && std::isfinite(c.sigma_flatness_m) ? c.sigma_flatness_m : 0.0;
+    site.resolved = c.resolved;
+    s.sites.push_back(site);
+    s.anchors.push_back(c.p_W);
+    s.max_sigma_height = std::max(s.max_sigma_height, sigma);
     s.parent.push_back(i);
     s.rank.push_back(0);
     s.tree->addPoints(i, i);
     for (const auto& m : s.matches) {
-      const Site& other = s.sites[m.first];
-      if (m.second <= link2 * (1.0 + 1e-9) + 1e-12 &&
-          std::fabs(other.p_W.z() - c.p_W.z()) <= s.params.cluster_dz_m + 1e-9) {
-        s.unite(i, m.first);
-      }
+      const Separation sep = separation(c.p_W, sigma, s.anchors[m.first], s.sites[m.first].sigma_height_m);
+      if (sep.d2 <= link2 * (1.0 + 1e-9) + 1e-12 && sep.dz <= s.params.cluster_dz_m + 1e-9) s.unite(i, m.first);
     }
     ++added;
   }
@@ -211,6 +259,16 @@ std::size_t SiteList::clustersInto(std::vector<Cluster>& out) const {
     dst.score = score[c];
     dst.members.assign(flat.begin() + static_cast<std::ptrdiff_t>(offset[c]),
                        flat.begin() + static_cast<std::ptrdiff_t>(offset[c + 1]));
+    double variance = 0.0;
+    dst.sigma_flatness_m = 0.0;
+    dst.resolved = true;
+    for (const std::size_t i : dst.members) {
+      const Site& site = s.sites[i];
+      variance += site.sigma_height_m * site.sigma_height_m;
+      dst.sigma_flatness_m = std::max(dst.sigma_flatness_m, site.sigma_flatness_m);
+      dst.resolved = dst.resolved && site.resolved;
+    }
+    dst.sigma_height_m = std::sqrt(variance) / static_cast<double>(dst.members.size());
   }
   return n;
 }
@@ -218,6 +276,7 @@ std::size_t SiteList::clustersInto(std::vector<Cluster>& out) const {
 void SiteList::reserve(std::size_t n) {
   Impl& s = *impl_;
   s.sites.reserve(n);
+  s.anchors.reserve(n);
   s.parent.reserve(n);
   s.rank.reserve(n);
   for (auto* v : {&s.cluster_of_root, &s.cluster_of_site, &s.cluster_count, &s.cluster_offset, &s.cluster_fill, &s.flat_members, &s.cluster_order}) {
@@ -277,7 +336,10 @@ double SiteList::compact(double cell_m, std::size_t keep_at_most) {
     one[0].score = site.score;
     one[0].u = site.u;
     one[0].v = site.v;
-    add(one, site.frame_index);
+    one[0].sigma_height_m = site.sigma_height_m;
+    one[0].sigma_flatness_m = site.sigma_flatness_m;
+    one[0].resolved = site.resolved;
+    if (add(one, site.frame_index) == 1) s.sites.back().observations = site.observations;
   }
   return cell_m;
 }
@@ -285,6 +347,8 @@ double SiteList::compact(double cell_m, std::size_t keep_at_most) {
 void SiteList::reset() {
   Impl& s = *impl_;
   s.sites.clear();
+  s.anchors.clear();
+  s.max_sigma_height = 0.0;
   s.parent.clear();
   s.rank.clear();
   s.dropped = 0;

@@ -57,7 +57,8 @@ LandingSiteStream::LandingSiteStream(const MittalParams& params, const StreamOpt
 }
 
 const StreamFrameStats& LandingSiteStream::process(const cv::Mat& depth_m, const PinholeCamera& camera,
-                                                   const Eigen::Isometry3d& T_W_C, double stamp_s, const cv::Mat& rgb) {
+                                                   const Eigen::Isometry3d& T_W_C, double stamp_s, const cv::Mat& rgb,
+                                                   const cv::Mat& depth_sigma_m) {
   static const std::string who = "LandingSiteStream::process";
   checkDepthImage(depth_m, camera, who);
   if (!rgb.empty() && (rgb.type() != CV_8UC3 || rgb.size() != depth_m.size())) {
@@ -70,7 +71,7 @@ const StreamFrameStats& LandingSiteStream::process(const cv::Mat& depth_m, const
   if (!T_W_C.matrix().allFinite()) throw std::invalid_argument(who + ": the pose is not finite");
 
   const auto t0 = std::chrono::steady_clock::now();
-  detector_.detect(depth_m, camera, T_W_C, result_);
+  detector_.detect(depth_m, camera, T_W_C, result_, depth_sigma_m);
   const auto t1 = std::chrono::steady_clock::now();
 
   stats_.compacted = false;

@@ -1,9 +1,13 @@
 #include <autoland/base/json_file.hpp>
+#include <autoland/base/rng.hpp>
 #include <autoland/config.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/io/dataset.hpp>
 #include <autoland/jobs/analytic.hpp>
 #include <autoland/sim/analytic_world.hpp>
+
+#include <cmath>
+#include <stdexcept>
 
 namespace autoland::jobs {
 
@@ -16,11 +20,17 @@ int writeAnalyticDataset(const AnalyticDatasetJob& job) {
   const sim::AnalyticWorld world = sim::AnalyticWorld::named(job.world, job.seed);  // throws on a bad name
   const std::vector<sim::ViewSpec> views = sim::namedSequence(job.world);
   job.camera.validate();
+  if (!(job.noise_k_per_m >= 0.0) || !(job.noise_k_per_m <= 1.0)) {
+    throw std::invalid_argument("the depth noise k = " + std::to_string(job.noise_k_per_m) + " per m (must be 0 to 1)");
+  }
   const std::string scene_id = "analytic-" + job.world;
   nlohmann::ordered_json extra;
   extra["seed"] = job.seed;
   extra["renderer"] = {{"backend", "analytic"}, {"primitives", world.primitives().size()}};
   extra["sweep"] = "analytic sequence '" + job.world + "'";
+  if (job.noise_k_per_m > 0.0) {
+    extra["depth_noise"] = {{"model", "gaussian, sigma_z = k z^2, independent per pixel"}, {"k_per_m", job.noise_k_per_m}};
+  }
   io::DatasetWriter writer(job.out, job.camera, std::string("autoland ") + AUTOLAND_VERSION_STRING, extra.dump());
   nlohmann::ordered_json scene;
   scene["format"] = kRecipeFormat;
@@ -29,6 +39,7 @@ int writeAnalyticDataset(const AnalyticDatasetJob& job) {
   scene["seed"] = job.seed;
   scene["primitives"] = world.primitives().size();
   writer.beginScene(scene_id, scene.dump(2) + "\n");
+  std::uint64_t frame_number = 0;
   for (const sim::ViewSpec& s : views) {
     const io::FrameRecord rec =
         io::viewRecord(s.position, s.x_m, s.y_m, s.height_m, s.tilt_deg, s.pan_deg,
@@ -36,7 +47,15 @@ int writeAnalyticDataset(const AnalyticDatasetJob& job) {
     FrameImages images = world.render(job.camera, rec.T_W_C);
     images.instance = cv::Mat();  // an analytic world's primitives are no scene objects
     images.rgb = sim::shadeView(images, rec.T_W_C.linear());
+    if (job.noise_k_per_m > 0.0) {
+      SplitMix64 rng(job.seed * 0x9E3779B97F4A7C15ull + frame_number * 1000003ull + 17);
+      const float k = static_cast<float>(job.noise_k_per_m);
+      for (auto it = images.depth_m.begin<float>(); it != images.depth_m.end<float>(); ++it) {
+        if (std::isfinite(*it) && *it > 0.0f) *it += k * *it * *it * static_cast<float>(rng.gaussian());
+      }
+    }
     writer.writeFrame(rec, images);
+    ++frame_number;
   }
   return static_cast<int>(views.size());
 }

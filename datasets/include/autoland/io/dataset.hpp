@@ -7,6 +7,7 @@
 #include <autoland/core/camera.hpp>
 #include <autoland/core/frame_images.hpp>
 #include <autoland/base/errors.hpp>
+#include <autoland/core/depth_noise.hpp>
 #include <autoland/core/detector.hpp>
 
 #include <Eigen/Geometry>
@@ -66,6 +67,7 @@ struct DatasetInfo {
   std::string stereo;          // how depth_stereo was made: sgbm, model; empty = none
   double stereo_sigma_d_px = 0.0;  // the disparity noise the rig's depth uncertainty uses (0 = unknown)
   bool pose_estimates = false;  // frames carry T_W_C_est
+  double depth_noise_k_per_m = 0.0;  // `depth_noise` {k_per_m}: noise added to the depth (sigma_z = k z^2); 0 = none
 };
 
 // What a detector is given of a frame (`--depth truth|stereo`, `--pose truth|estimated`).
@@ -102,7 +104,12 @@ class DatasetReader {
   cv::Mat loadStereoDepth(const std::string& scene_id, const FrameRecord& frame) const;
   // What a detector takes of a frame: the depth and pose the source selects, its RGB when it has one,
   // the intrinsics.
+  // The frame's depth_sigma_m is the source's depthNoise() at each valid pixel (empty for exact depth).
   DetectorFrame loadFrame(const std::string& scene_id, const FrameRecord& frame, const FrameSource& source = {}) const;
+  // The noise of the depth the source selects: stereo depth, sigma_d / (f b) of the rig (sigma_d from
+  // dataset.json's stereo model, else kMeasuredSgbmSigmaDPx); the rendered depth, depth_noise's k (0 when
+  // exact).
+  DepthNoise depthNoise(const FrameSource& source) const;
   // The pose the source selects: T_W_C, or T_W_C_est (IoError naming the frame when it has none).
   Eigen::Isometry3d pose(const std::string& scene_id, const FrameRecord& frame, const FrameSource& source) const;
   // One line (IoError) when the dataset cannot give what the source selects: `--depth stereo` on a

@@ -73,6 +73,10 @@ struct SitesFile {
     Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
     double score = 0.0;
     int members = 0;
+    // What the sensor could tell (absent: exact depth or unknown noise): 0, 0 and resolved.
+    double sigma_height_m = 0.0;
+    double sigma_flatness_m = 0.0;
+    bool resolved = true;
   };
   int version = 0;
   std::string method, preset, scene;

@@ -54,7 +54,7 @@ class ParkDetector final : public Detector {
   explicit ParkDetector(const ParkParams& params = ParkParams());
   std::string name() const override { return "park"; }
   ParamList params() const override;
-  DetectorOutput process(const DetectorFrame& frame) override;
+  DetectorOutput run(const DetectorFrame& frame) override;
   double uavRadius() const override { return params_.common.uav_radius_m; }
   double minSafeScore() const override { return params_.common.min_safe_score; }
   // Every scored window of the last frame before NMS (for tests), best first.
@@ -87,7 +87,7 @@ class ForsterDetector final : public Detector {
   explicit ForsterDetector(const ForsterParams& params = ForsterParams());
   std::string name() const override { return "forster"; }
   ParamList params() const override;
-  DetectorOutput process(const DetectorFrame& frame) override;  // update() then query()
+  DetectorOutput run(const DetectorFrame& frame) override;  // update() then query()
   void reset() override;
   bool keepsSequenceState() const override { return true; }  // the elevation map over the frames
   double uavRadius() const override { return params_.common.uav_radius_m; }
@@ -167,7 +167,7 @@ class Px4SlpDetector final : public Detector {
   // One hover over the frame's view: its cloud binned, hover_grids grids of it through the filter and
   // the hysteresis, then the patch search. Candidates: the chosen spot first, then the other landable
   // patches in search order (up to max_sites).
-  DetectorOutput process(const DetectorFrame& frame) override;
+  DetectorOutput run(const DetectorFrame& frame) override;
   double uavRadius() const override { return params_.common.uav_radius_m; }
   double minSafeScore() const override { return params_.common.min_safe_score; }
   const Px4SlpGrid& lastGrid() const { return grid_; }
@@ -228,7 +228,7 @@ class HinzmannDetector final : public Detector {
   HinzmannDetector(const HinzmannParams& params, TextureClassifier classifier);
   std::string name() const override { return "hinzmann"; }
   ParamList params() const override;
-  DetectorOutput process(const DetectorFrame& frame) override;
+  DetectorOutput run(const DetectorFrame& frame) override;
   double uavRadius() const override { return params_.common.uav_radius_m; }
   double minSafeScore() const override { return params_.common.min_safe_score; }
   bool degraded() const { return degraded_; }

@@ -31,6 +31,11 @@ void depthGradient(const cv::Mat& clean_m, cv::Mat& dx, cv::Mat& dy);
 void cannyFromGradient(const cv::Mat& dx, const cv::Mat& dy, double low_threshold, double high_threshold,
                        cv::Mat& edges);
 
+// The noise-aware edges (MittalParams::edge_noise_k): dx and dy divided at each pixel by
+// max(1, per_sigma * sigma_m), so that Canny's thresholds on the result are the thresholds times that factor
+// on the depth's gradient: an edge is a step larger than the noise. Pixels where sigma_m is 0 are unchanged.
+void divideGradientByNoise(cv::Mat& dx, cv::Mat& dy, const cv::Mat& sigma_m, double per_sigma);
+
 // J_FL before normalisation (eqs. 2-3): Euclidean distance in pixels from each valid pixel to the
 // nearest edge pixel or invalid pixel (holes are hazards as well), capped at the image diagonal.
 // border_is_edge also counts the pixels just outside the image as edges.

@@ -29,6 +29,10 @@ struct DetectorFrame {
   cv::Mat rgb;       // CV_8UC3 in RGB order, or empty
   PinholeCamera camera;
   Eigen::Isometry3d T_W_C = Eigen::Isometry3d::Identity();
+  // CV_32FC1 sigma of each depth pixel in metres (0 = unknown), or empty: exact depth, or a sensor of unknown
+  // noise (autoland/core/depth_noise.hpp: depthSigmaMap). A method may use it; every method's candidates
+  // carry it (Detector::process).
+  cv::Mat depth_sigma_m;
 };
 
 // A picture-ready map of a detector: CV_32FC1 in [0, 1] (1 = best), invalid pixels 0.
@@ -55,7 +59,9 @@ class Detector {
   virtual ~Detector() = default;
   virtual std::string name() const = 0;
   virtual ParamList params() const = 0;         // every parameter, for sites.json
-  virtual DetectorOutput process(const DetectorFrame& frame) = 0;
+  // Runs the method (run()), then gives every candidate the method left without sigma the sigma of the frame's
+  // depth at its pixel (attachDepthSigma, with the default flatness tolerance). Throws what run() throws.
+  DetectorOutput process(const DetectorFrame& frame);
   virtual void reset() {}                        // forget the sequence state
   // True when a frame's output depends on the frames before it (a map built over the sequence): such a
   // detector must see every frame of a sequence in order (a sharded evaluation keeps its sequences whole).
@@ -65,6 +71,11 @@ class Detector {
   // The lowest score of a site that the method calls safe: its decision threshold, or the method's own
   // minimum safe score (the lost-link choice, precision and recall at the method's operating point).
   virtual double minSafeScore() const = 0;
+
+ protected:
+  // The method itself: candidates, best first, with scores in [0, 1]. A method that knows better than the
+  // default what its flatness test resolves fills the candidates' sigma fields itself.
+  virtual DetectorOutput run(const DetectorFrame& frame) = 0;
 };
 
 // How a detector is asked for: a preset name ("" = the method's default) and parameter overrides by

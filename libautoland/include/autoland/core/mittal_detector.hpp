@@ -41,6 +41,13 @@ struct MittalParams {
   double canny_high_m = 0.16;     // Canny hysteresis, upper threshold: depth step in metres
   bool border_is_edge = false;    // count the image border as an edge in J_FL (paper: no)
   int normal_window_px = 5;       // averaging window of the average-3D-gradient normals
+  // Detection that knows its sensor (docs/detector.md); each 0 = off, the paper's fixed equations (sim, real,
+  // emergency). They act only on a frame that comes with a depth sigma map.
+  double edge_noise_k = 0.0;      // Canny's thresholds raised locally to at least k sigmas of a depth step
+  double normal_slope_sigma_rad = 0.0;  // the normal window grows until the slope's noise is at most this
+  int normal_window_max_px = 31;  // ... up to this window (odd)
+  int prefilter_median_px = 0;    // median of the depth (3 or 5 px) before every costmap
+  bool steep_is_hazard = false;   // J_FL's distance also to surfaces steeper than max_slope_rad (a wall's crease)
   int nms_cell_px = 8;            // dense-candidate rule, step 1
   double nms_radius_m = 0.26;     // dense-candidate rule, step 2 (= uav_radius_m)
   int max_candidates = 256;       // dense-candidate rule, step 3
@@ -52,7 +59,10 @@ struct MittalParams {
   static MittalParams real();
   // emergency (low battery): (0.1, 0.1, 0.1, 0.7), threshold 0.7, clusters as sim.
   static MittalParams emergency();
-  // By name: "sim", "real" or "emergency"; throws std::invalid_argument on any other name.
+  // stereo: sim's weights and threshold with the noise-aware stages on (edge_noise_k 2, normal slope noise
+  // 0.05 rad up to a 31 px window, a 5 px median, steep surfaces as hazards), clusters 0.5 m / 0.05 m.
+  static MittalParams stereo();
+  // By name: "sim", "real", "emergency" or "stereo"; throws std::invalid_argument on any other name.
   static MittalParams preset(const std::string& name);
 
   void setUavRadius(double radius_m);  // also moves nms_radius_m to the new radius
@@ -104,19 +114,31 @@ class MittalDetector {
   const MittalParams& params() const { return params_; }
 
   // Runs every stage on one depth frame. depth_m must be CV_32FC1 of the camera's size (else
-  // std::invalid_argument); bad pixel values are invalid pixels, never an error.
+  // std::invalid_argument); bad pixel values are invalid pixels, never an error. depth_sigma_m, when given,
+  // is the sigma of each depth pixel (CV_32FC1 of the same size, else std::invalid_argument): the noise-aware
+  // stages use it, and the candidates carry it (attachDepthSigma with canny_low_m as the tolerance and
+  // edge_noise_k, or kResolveSigmas when it is 0, as the sigmas).
   MittalResult detect(const cv::Mat& depth_m, const PinholeCamera& camera,
-                      const Eigen::Isometry3d& T_W_C);
+                      const Eigen::Isometry3d& T_W_C, const cv::Mat& depth_sigma_m = cv::Mat());
   // The same into result, whose vectors are reused: once a frame of the size has been seen, a call
-  // allocates nothing (with OpenCV on one thread; its pool may allocate when it runs bands on two or more).
+  // allocates nothing (with OpenCV on one thread; its pool may allocate when it runs bands on two or more),
+  // with the paper's stages.
   void detect(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
-              MittalResult& result);
+              MittalResult& result, const cv::Mat& depth_sigma_m = cv::Mat());
 
   // The stages one by one, for benchmarks and tests; detect() calls them in this order.
+  // The noise-aware stages read the sigma map set here (empty: none); detect() sets it.
+  void setDepthSigma(const cv::Mat& depth_sigma_m) { sigma_ = depth_sigma_m; }
+  // The normal window of this frame: normal_window_px, or with normal_slope_sigma_rad and a sigma map the
+  // smallest odd window up to normal_window_max_px whose slope noise (sigma_z / z) f / w^1.5 at the frame's
+  // median sigma_z / z is at most normal_slope_sigma_rad.
+  int normalWindowPx(const PinholeCamera& camera);
   void stageValid(const cv::Mat& depth_m);
   void stageDepthAccuracy();
   void stageFlatness();
   void stageSteepness(const PinholeCamera& camera, const Eigen::Matrix3d& R_W_C);
+  // With steep_is_hazard: pixels steeper than max_slope_rad join the edges, and J_FL is computed again.
+  void stageSteepHazards();
   void stageEnergy(const PinholeCamera& camera);
   void stageFinal();
   std::vector<Candidate> stageDense(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
@@ -130,6 +152,10 @@ class MittalDetector {
  private:
   MittalParams params_;
   MittalMaps maps_;
+  cv::Mat sigma_;  // the frame's depth sigma (a view), or empty
+  cv::Mat dx_, dy_, filtered_;  // scratch of the noise-aware stages
+  std::vector<float> ratios_;
+  int window_px_ = 5;  // the normal window of the frame
   int valid_pixels_ = 0;
   // Scratch of stageDense, reused between frames.
   mutable std::vector<int> best_, winners_;

@@ -5,6 +5,12 @@
 // is a connected set of links, reported at its centroid with the mean score of its members. Links are
 // kept in a union-find as sites arrive, so an update costs O(k log n) for k new candidates and the
 // clustering is exactly the one a batch single-linkage run would give.
+// Sites that know their sensor (candidates with sigma_height_m > 0, autoland/core/depth_noise.hpp): a z
+// difference counts only beyond 2 sigma of the two heights (dz' = max(0, |dz| - 2 sqrt(s1^2 + s2^2))) in the
+// repeat and link tests, and a repeat is fused into its site with inverse-variance weights (position, score
+// and sigmas), so a site seen from 8 m outweighs the same site seen from 25 m. A site is found and linked
+// where it was first seen; what it reports is the fusion. Without sigmas (0) the tests and the site are the
+// paper's: a repeat is dropped.
 // Memory is bounded: at most max_sites sites are kept; later candidates are counted as dropped, unless the
 // owner compacts the list (compact(): the best site per spatial cell), as LandingSiteStream does on a flight of
 // any length (autoland/core/stream.hpp).
@@ -32,17 +38,24 @@ struct SiteListParams {
 };
 
 struct Site {
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // world position (m)
-  double score = 0.0;                              // the candidate's score when it was added
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // world position (m), fused over its observations
+  double score = 0.0;                              // the candidate's score when it was added (or fused)
   int frame_index = 0;                             // index of the frame that added it
   int u = 0;                                       // pixel in that frame
   int v = 0;
+  double sigma_height_m = 0.0;    // sigma of p_W.z, fused (0: unknown)
+  double sigma_flatness_m = 0.0;  // sigma of a depth step in its footprint, fused (0: unknown)
+  bool resolved = true;           // some observation resolved its flatness (Candidate::resolved)
+  int observations = 1;           // the candidates that found it (the first and its repeats)
 };
 
 struct Cluster {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // centroid of the members (m)
   double score = 0.0;                              // mean score of the members
   std::vector<std::size_t> members;                // indices into SiteList::sites()
+  double sigma_height_m = 0.0;    // sigma of the centroid's height: sqrt(sum of the members' variances) / n
+  double sigma_flatness_m = 0.0;  // the largest of the members'
+  bool resolved = true;           // every member resolved
 };
 
 class SiteList {

@@ -74,9 +74,10 @@ class LandingSiteStream {
   // One frame. depth_m: CV_32FC1 metres of the camera's size (else std::invalid_argument; bad pixel values
   // are invalid pixels). stamp_s must be finite and not earlier than the last frame's. rgb, when not empty,
   // must be CV_8UC3 of the same size (the paper's detector does not use it). An exception leaves the stream
-  // as it was before the call.
+  // as it was before the call. depth_sigma_m, when not empty, is the sigma of each depth pixel (CV_32FC1 of
+  // the same size; autoland/core/depth_noise.hpp): the candidates and sites carry it, and repeats are fused.
   const StreamFrameStats& process(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
-                                  double stamp_s, const cv::Mat& rgb = cv::Mat());
+                                  double stamp_s, const cv::Mat& rgb = cv::Mat(), const cv::Mat& depth_sigma_m = cv::Mat());
 
   const std::vector<Candidate>& candidates() const { return result_.candidates; }  // the last frame's
   const MittalMaps* maps() const { return result_.maps; }                          // the last frame's

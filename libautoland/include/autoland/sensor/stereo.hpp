@@ -5,6 +5,7 @@
 #pragma once
 
 #include <autoland/core/camera.hpp>
+#include <autoland/core/depth_noise.hpp>
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -78,7 +79,7 @@ cv::Mat depthToDisparity(const cv::Mat& depth_m, const StereoRig& rig, const Pin
 //  - mixed depths at depth edges: the block straddling an edge takes the foreground's disparity over
 //    edge_px pixels of the background (block-matching "fattening").
 struct StereoModel {
-  double sigma_d_px = 0.20;      // measured: SGBM's robust disparity error on rendered textured views (all levels)
+  double sigma_d_px = kMeasuredSgbmSigmaDPx;  // 0.20, measured: SGBM's robust disparity error on rendered textured views (all levels)
   double quantum_px = 1.0 / 16;  // SGBM's sub-pixel step
   // At grey standard deviations texture_dn (ascending): the share measured, and the share of the measured
   // ones that are off by >= 0.5 px (their error: 0.5 px plus sigma_wrong_px, coherent over blob_px). The

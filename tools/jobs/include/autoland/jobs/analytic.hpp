@@ -17,6 +17,9 @@ struct AnalyticDatasetJob {
   std::uint64_t seed = 1;
   std::filesystem::path out;
   PinholeCamera camera = PinholeCamera::defaultCamera();
+  // Gaussian noise on the depth, sigma_z = k z^2, independent per pixel and seeded by the seed and the frame;
+  // recorded in dataset.json as depth_noise {model, k_per_m}, so that detect knows it. 0 = exact depth.
+  double noise_k_per_m = 0.0;
 };
 
 // Writes the dataset; returns the number of frames. Throws IoError or std::invalid_argument.

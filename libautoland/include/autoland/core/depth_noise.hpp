@@ -1,0 +1,60 @@
+// The noise of a depth measurement, and what it lets a detector resolve (docs/detector.md, "Detection that
+// knows its sensor"). A rectified stereo rig measures depth with sigma_z = z^2 sigma_d / (f b): sigma_d is
+// its disparity error in pixels, f b its focal length times its baseline. That is sigma_z = k z^2 with
+// k = sigma_d / (f b), the model of the analytic worlds' noise as well (`dataset analytic --noise-k`).
+#pragma once
+
+#include <autoland/core/camera.hpp>
+#include <autoland/core/candidate.hpp>
+#include <autoland/core/depth.hpp>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace autoland {
+
+struct DepthNoise {
+  double k_per_m = 0.0;  // sigma_z = k z^2 (1/m); 0 = exact depth
+
+  // k = sigma_d / (f b); throws std::invalid_argument unless sigma_d_px >= 0 and fb_px_m > 0 (both finite).
+  static DepthNoise fromRig(double sigma_d_px, double fb_px_m);
+  double sigmaAt(double z_m) const { return k_per_m * z_m * z_m; }
+  bool exact() const { return !(k_per_m > 0.0); }
+};
+
+// The disparity error of this project's SGBM matcher on rendered textured views (docs/stereo.md), for stereo
+// depth whose dataset records no sigma_d of its own.
+inline constexpr double kMeasuredSgbmSigmaDPx = 0.20;
+
+// The flatness tolerance: the smallest depth step the UAV cannot stand on, the paper's lower Canny threshold.
+inline constexpr double kFlatnessToleranceM = 0.08;
+// How many sigmas of a step between two points the flatness test needs to tell a step from noise.
+inline constexpr double kResolveSigmas = 2.0;
+
+// sigma of a depth step between two points of a footprint, each measured with sigma_z: sqrt(2) sigma_z.
+inline double stepSigma(double sigma_z_m) { return 1.4142135623730951 * sigma_z_m; }
+
+// The footprint's flatness is resolved where sigmas * stepSigma(sigma_z) <= tolerance: a step of the
+// tolerance stands out of the noise.
+inline bool stepResolved(double sigma_z_m, double tolerance_m = kFlatnessToleranceM, double sigmas = kResolveSigmas) {
+  return sigmas * stepSigma(sigma_z_m) <= tolerance_m;
+}
+
+// The largest range at which the footprint is resolved: sigma_z(z) = tolerance / (sigmas sqrt 2). Infinity for
+// exact depth.
+double resolvedRange(const DepthNoise& noise, double tolerance_m = kFlatnessToleranceM, double sigmas = kResolveSigmas);
+
+// sigma_m (CV_32FC1, the depth's size): noise.sigmaAt(z) at every valid pixel of depth_m, 0 elsewhere.
+void depthSigmaMap(const cv::Mat& depth_m, const DepthRange& range, const DepthNoise& noise, cv::Mat& sigma_m);
+
+// Fills the sigma fields of each candidate that has none yet (sigma_flatness_m 0) from sigma_m at its pixel: sigma_height_m is sigma_z along the
+// pixel's ray projected on z_W, sigma_flatness_m is stepSigma(sigma_z), resolved is stepResolved(sigma_z,
+// tolerance_m, sigmas). A candidate outside the map, or where the map is 0, keeps 0, 0 and resolved. An empty
+// map leaves every candidate as it is.
+void attachDepthSigma(std::vector<Candidate>& candidates, const cv::Mat& sigma_m, const PinholeCamera& camera,
+                      const Eigen::Isometry3d& T_W_C, double tolerance_m = kFlatnessToleranceM,
+                      double sigmas = kResolveSigmas);
+
+}  // namespace autoland
