@@ -4,7 +4,18 @@
 
 #include <autoland/ros1/tools.hpp>
 
+#include <dlfcn.h>
+
 using namespace autoland;
+
+// rosbag::Bag loads its encryptor plugin (pluginlib) for every bag it opens, and the plugin library is unloaded
+// again when the bag closes: the dlopen, the dlclose's destructors and the leak scan libFuzzer then runs took
+// most of each execution. Loaded once here, and never unloaded, it is only looked up (the path as rosbag's
+// plugin description names it; ${LIB} is glibc's).
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  dlopen("/usr/${LIB}/ros/librosbag_default_encryption_plugins.so", RTLD_NOW | RTLD_NODELETE);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::reset();  // the dataset an earlier input imported
