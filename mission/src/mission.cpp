@@ -4,6 +4,7 @@
 #include <autoland/base/check.hpp>
 #include <autoland/base/files.hpp>
 #include <autoland/base/json_file.hpp>
+#include <autoland/core/depth_noise.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/datasets/renderer.hpp>
 #include <autoland/detectors/all.hpp>
@@ -181,6 +182,7 @@ class Flight {
     const auto& reg = detectorRegistry();
     for (const std::string& m : job.methods) {
       DetectorConfig config;
+      if (&m == &job.methods.front()) config.preset = job.preset;
       if (job.situation == "low-battery") config.preset = reg.info(m).emergency_preset;
       detectors_.push_back(reg.create(m, config));
       sequences_.push_back(std::make_unique<io::SequenceSites>(*detectors_.back(), config.preset, w.scene_id, job.depth, "truth"));
@@ -188,6 +190,7 @@ class Flight {
     if (job.mesh) tsdf_ = std::make_unique<TsdfMesh>(0.1, 0.3, job.max_range_m);
     if (job.depth == "stereo") {
       sgbm_ = sensor::SgbmSettings::forRig(rig_, cam_.camera, 2.0);
+      noise_ = DepthNoise::fromRig(sensor::StereoModel::forSettings(sgbm_).sigma_d_px, rig_.fb(cam_.camera));
     }
     if (job.save_frames) {
       ojson extra;
@@ -361,6 +364,7 @@ class Flight {
     f.rgb = img.rgb;
     f.camera = cam_.camera;
     f.T_W_C = T_W_C;
+    if (!noise_.exact()) depthSigmaMap(depth, DepthRange{}, noise_, f.depth_sigma_m);
     for (std::size_t m = 0; m < detectors_.size(); ++m) {
       DetectorOutput out = detectors_[m]->process(f);
       sequences_[m]->add(f.frame_id, std::move(out.candidates));
@@ -407,6 +411,68 @@ class Flight {
     }
   }
 
+  // The height above a site where the rig resolves its footprint (MissionJob::confirm).
+  double confirmHeight() const { return confirmationHeight(noise_, cam_.tilt_rad); }
+
+  // Flies the sampled states up to index last (the path, the battery and the clock), ending there.
+  void flyStates(const std::vector<plan::TrajectoryState>& states, std::size_t last, const Eigen::Vector3d& site) {
+    for (std::size_t i = 1; i <= last && i < states.size(); ++i) {
+      const double d = (states[i].p - states[i - 1].p).norm();
+      path_m_ += d;
+      path_.push_back(states[i].p);
+      if (!w_.renderer->clearOfGeometry(states[i].p, 0.1) && (states[i].p - site).norm() > 0.6) ++collisions_;
+      const double dt = states[i].t - states[i - 1].t;
+      drain(dt, d / std::max(dt, 1e-9));
+      t_ += dt;
+    }
+    if (last < states.size()) pos_ = states[last].p;
+  }
+
+  // One frame at the UAV's pose, detected by the landing method: the best candidate within radius_m of the site
+  // (horizontally; in z 0.5 m, or 1 m plus 2 sigma while descending), resolved if need_resolved, if any. rec gets
+  // what was seen.
+  std::optional<Eigen::Vector3d> confirmAt(const Eigen::Vector3d& site, ojson& rec, double radius_m, bool need_resolved) {
+    const Eigen::Isometry3d T_W_C = cam_.pose(pos_, yaw_);
+    FrameImages img;
+    w_.renderer->render(cam_.camera, T_W_C, img);
+    DetectorFrame f;
+    f.frame_id = "confirm-" + std::to_string(confirmations_);
+    f.depth_m = img.depth_m;
+    if (job_.depth == "stereo") {
+      FrameImages right;
+      w_.renderer->render(cam_.camera, rig_.rightPose(T_W_C), right);
+      const cv::Mat disparity = sensor::matchSgbm(img.rgb, right.rgb, sgbm_, frameSeed(job_.seed, 1000000 + confirmations_));
+      f.depth_m = sensor::disparityToDepth(disparity, rig_, cam_.camera);
+    }
+    ++confirmations_;
+    f.rgb = img.rgb;
+    f.camera = cam_.camera;
+    f.T_W_C = T_W_C;
+    if (!noise_.exact()) depthSigmaMap(f.depth_m, DepthRange{}, noise_, f.depth_sigma_m);
+    const DetectorOutput out = detectors_.front()->process(f);
+    int resolved = 0, near = 0;
+    std::optional<Eigen::Vector3d> best;
+    for (const Candidate& c : out.candidates) {  // best first
+      resolved += c.resolved;
+      const double dz = need_resolved ? 0.5 : 1.0 + 2.0 * c.sigma_height_m;
+      const bool close = (c.p_W - site).head<2>().norm() <= radius_m && std::fabs(c.p_W.z() - site.z()) <= dz;
+      if (!close || (need_resolved && !c.resolved)) continue;
+      ++near;
+      if (!best) best = c.p_W;
+    }
+    const double depth_at_site = (T_W_C.inverse() * site).z();
+    rec["from_W"] = vec(pos_);
+    rec["height_m"] = pos_.z() - site.z();
+    rec["depth_m"] = depth_at_site;
+    rec["sigma_z_m"] = noise_.sigmaAt(depth_at_site);
+    rec["candidates"] = out.candidates.size();
+    rec["resolved"] = resolved;
+    rec["near_site"] = near;
+    rec["outcome"] = best ? (need_resolved ? "confirmed" : "followed") : "not confirmed";
+    if (best) rec["confirmed_W"] = vec(*best);
+    return best;
+  }
+
   void land();
   void finishSeries();
   void buildMesh();
@@ -420,6 +486,8 @@ class Flight {
   plan::MountedCamera cam_;
   sensor::StereoRig rig_;
   sensor::SgbmSettings sgbm_;
+  DepthNoise noise_;  // the depth's: the rig's with stereo, none for the rendered depth
+  int confirmations_ = 0;
   std::vector<std::unique_ptr<Detector>> detectors_;
   std::vector<std::unique_ptr<io::SequenceSites>> sequences_;
   std::unique_ptr<TsdfMesh> tsdf_;
@@ -516,10 +584,46 @@ void Flight::land() {
   pp.a_max_mps2 = job_.a_max_mps2;
   pp.seed = static_cast<int>(job_.seed % 2147483647);
   StrategyResult& res = r_.result;
+  ojson confirmations = ojson::array();
+  const double began_s = t_;
   for (std::size_t k = 0; k < order.size() && k < 5; ++k) {
-    const Eigen::Vector3d site = order[k].first;
+    Eigen::Vector3d site = order[k].first;
     ojson tr = {{"site_W", vec(site)}, {"why", order[k].second}};
     try {
+      if (job_.confirm) {
+        // Descend over the site in stages, halving the height down to where the rig resolves its footprint; at
+        // each stage look again and follow the best site near the target (within 2 m), at the last require a
+        // resolved one within confirm_radius_m.
+        const double h_final = confirmHeight();
+        double h = std::max(h_final, pos_.z() - site.z());
+        std::optional<Eigen::Vector3d> confirmed = site;
+        while (confirmed) {
+          h = std::max(h_final, 0.5 * h);
+          double used = h;
+          const plan::PlanResult to_site = plan::planLandingWithHover(map_, pos_, site, pp, h, &used);
+          h = used;  // lower when the planner could not reach the height asked for
+          const bool last = h <= h_final + 1e-9;
+          const auto states = plan::sample(to_site.trajectory, 1.0 / job_.rate_hz);
+          const Eigen::Vector3d hover = site + Eigen::Vector3d(0, 0, h);
+          std::size_t at = 0;
+          for (std::size_t i = 0; i < states.size(); ++i) {
+            if ((states[i].p - hover).norm() < (states[at].p - hover).norm()) at = i;
+          }
+          flyStates(states, at, site);
+          ojson c = {{"site_W", vec(site)}, {"at_s", t_}, {"stage", last ? "confirm" : "descend"}};
+          confirmed = confirmAt(site, c, last ? job_.confirm_radius_m : 2.0, last);
+          confirmations.push_back(c);
+          if (!confirmed || last) break;
+          site = *confirmed;
+        }
+        if (!confirmed) {
+          tr["outcome"] = "not confirmed at " + fmt(pos_.z() - site.z()) + " m above the site";
+          tries.push_back(tr);
+          continue;
+        }
+        site = *confirmed;
+        tr["confirmed_W"] = vec(site);
+      }
       const plan::PlanResult pr = plan::planLanding(map_, pos_, site, pp);
       const auto states = plan::sample(pr.trajectory, 1.0 / job_.rate_hz);
       double len = 0;
@@ -553,9 +657,14 @@ void Flight::land() {
   if (!res.landed) {
     res.flight_s = t_;
     res.path_m = path_m_;
-    res.landing_note = order.empty() ? "no cluster was found to land on" : "no cluster could be reached";
+    res.landing_note = order.empty() ? "no cluster was found to land on"
+                       : confirmations.empty() ? "no cluster could be reached"
+                                               : "no cluster was confirmed from where the rig resolves its footprint";
   }
   landing_json_["tries"] = tries;
+  landing_json_["began_s"] = began_s;
+  landing_json_["confirm"] = job_.confirm;
+  landing_json_["confirmations"] = confirmations;
   landing_json_["battery_left"] = batteryLeft();
   landing_plan_s_ = seconds(t_land);
   r_.path = path_;

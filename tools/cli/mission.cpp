@@ -64,6 +64,10 @@ void addMission(CLI::App& app, Commands& out) {
   m->add_option("--battery-s", j.battery_s, "Battery in hover-seconds (0: 1.2 x duration, low-battery 0.5 x, plus the reserve to land from the far corner)")->capture_default_str();
   m->add_option("--methods", o->methods, "Detectors on every frame, comma-separated; the first one lands")->capture_default_str();
   m->add_option("--min-cluster-sites", j.min_cluster_sites, "A cluster is landed on only with this many sites")->capture_default_str();
+  m->add_option("--preset", j.preset, "Preset of the landing method (default: its own; e.g. mittal's stereo)");
+  m->add_flag("!--no-confirm", j.confirm, "Land on the chosen cluster without descending to confirm it first");
+  m->add_option("--confirm-radius", j.confirm_radius_m, "A confirmation must find a resolved site this close (m)")
+      ->check(CLI::Range(0.05, 10.0))->capture_default_str();
   m->add_flag("!--no-mesh", j.mesh, "Skip the TSDF mesh");
   m->add_flag("--save-frames", j.save_frames, "Write the frames as a dataset in OUT[/strategy]/frames");
   out.push_back({m, "mission", [o] { return runMission(*o); }});

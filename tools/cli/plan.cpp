@@ -51,6 +51,7 @@ void addPlan(CLI::App& app, Commands& out) {
   plan->add_option("--v-max", pj.params.v_max_mps, "Velocity limit (m/s)")->capture_default_str();
   plan->add_option("--a-max", pj.params.a_max_mps2, "Acceleration limit (m/s^2)")->capture_default_str();
   plan->add_option("--start-velocity", o->v0, "VX,VY,VZ measured at the start (default: at rest)")->delimiter(',')->expected(3);
+  plan->add_flag("!--no-confirm", pj.confirm, "No stop above the site to detect again before the descent");
   plan->add_option("--out", o->out, "Output directory (trajectory.json, waypoints.csv, plan.png)")->required();
   out.push_back({plan, "plan", [o] { return runPlan(*o); }});
 }

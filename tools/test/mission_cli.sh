@@ -49,7 +49,7 @@ fi
 "$bin" mission --scene "$work/rubble" --strategy nbv --situation lost-link --duration-s 30 --no-mesh \
   --out "$work/m-lost" >/dev/null 2>"$work/err.txt" || fail "lost-link mission: $(cat "$work/err.txt")"
 if [[ -f $work/m-lost/mission.json ]]; then
-  jq -e '(.exploration.stopped | test("link")) and .landing.landed and .landing.safe and .landing.at_s <= 15.5' \
+  jq -e '(.exploration.stopped | test("link")) and .landing.landed and .landing.safe and .landing.began_s <= 15.5' \
     "$work/m-lost/mission.json" >/dev/null && pass "lost link: landed safe ($(jq -r '.landing.why' "$work/m-lost/mission.json"))" \
     || fail "lost link: $(jq -c '{exploration, landing}' "$work/m-lost/mission.json")"
 fi

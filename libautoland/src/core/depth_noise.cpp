@@ -1,5 +1,6 @@
 #include <autoland/core/depth_noise.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -18,6 +19,12 @@ DepthNoise DepthNoise::fromRig(double sigma_d_px, double fb_px_m) {
 double resolvedRange(const DepthNoise& noise, double tolerance_m, double sigmas) {
   if (noise.exact()) return std::numeric_limits<double>::infinity();
   return std::sqrt(tolerance_m / (sigmas * stepSigma(1.0) * noise.k_per_m));
+}
+
+double confirmationHeight(const DepthNoise& noise, double tilt_rad) {
+  const double range = 0.8 * resolvedRange(noise);
+  const double h = std::isfinite(range) ? range / std::max(0.1, std::cos(tilt_rad)) : 8.0;
+  return std::clamp(h, 1.5, 8.0);
 }
 
 void depthSigmaMap(const cv::Mat& depth_m, const DepthRange& range, const DepthNoise& noise, cv::Mat& sigma_m) {

@@ -269,4 +269,21 @@ PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, co
   return r;
 }
 
+PlanResult planLandingWithHover(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& site,
+                                const PlannerParams& params, double hover_height_m, double* used_height_m) {
+  PlannerParams p = params;
+  double h = std::max(params.approach_height_m, hover_height_m);
+  for (;;) {
+    p.approach_height_m = h;
+    try {
+      PlanResult r = planLanding(map, start, site, p);
+      if (used_height_m) *used_height_m = h;
+      return r;
+    } catch (const PlanningError&) {
+      if (h <= params.approach_height_m + 1e-9) throw;
+      h = std::max(params.approach_height_m, 0.5 * h);
+    }
+  }
+}
+
 }  // namespace autoland::plan

@@ -1,4 +1,5 @@
 #include <autoland/base/files.hpp>
+#include <autoland/core/pose.hpp>
 #include <autoland/io/dataset.hpp>
 #include <autoland/io/pictures.hpp>
 #include <autoland/io/sites_json.hpp>
@@ -112,7 +113,18 @@ PlanSummary runPlanJob(const PlanJob& job) {
   s.frames = frames.size();
   s.site = site;
   s.start = job.start_W ? *job.start_W : frames.back().T_W_C.translation();
-  s.result = plan::planLanding(map, s.start, site, job.params);
+  plan::PlannerParams params = job.params;
+  DepthNoise noise;
+  if (job.confirm) {
+    // The sensor the dataset was flown with: its stereo rig, else the noise of its depth (exact: none).
+    noise = reader.info().baseline_m > 0.0 ? reader.depthNoise(io::FrameSource{io::FrameSource::Depth::kStereo})
+                                           : reader.depthNoise(io::FrameSource{});
+    s.confirm_height_m = confirmationHeight(noise, degToRad(frames.back().tilt_deg));
+    s.result = plan::planLandingWithHover(map, s.start, site, job.params, s.confirm_height_m, &s.confirm_height_m);
+    params.approach_height_m = std::max(params.approach_height_m, s.confirm_height_m);
+  } else {
+    s.result = plan::planLanding(map, s.start, site, params);
+  }
   ensureWritableDirectory(job.out);
   // trajectory.json is written last and stands for the whole plan: an earlier run's goes first, so that a run
   // killed between the files never leaves an old trajectory beside this run's waypoints and picture.
@@ -126,7 +138,7 @@ PlanSummary runPlanJob(const PlanJob& job) {
   j["start_W"] = vec(s.start);
   j["site_W"] = vec(site);
   j["params"] = {{"uav_radius_m", job.params.uav_radius_m}, {"margin_m", job.params.margin_m},
-                 {"approach_height_m", job.params.approach_height_m}, {"v_max_mps", job.params.v_max_mps},
+                 {"approach_height_m", params.approach_height_m}, {"v_max_mps", job.params.v_max_mps},
                  {"a_max_mps2", job.params.a_max_mps2}, {"k_T", job.params.k_T}, {"resolution_m", job.resolution_m},
                  {"seed", job.params.seed}};
   ojson rrt = ojson::array(), wps = ojson::array();
@@ -148,6 +160,19 @@ PlanSummary runPlanJob(const PlanJob& job) {
     st.push_back({{"t", x.t}, {"p", vec(x.p)}, {"v", vec(x.v)}, {"a", vec(x.a)}, {"j", vec(x.j)}, {"yaw", 0.0}});
   }
   j["states_100hz"] = st;
+  if (job.confirm) {
+    const Eigen::Vector3d hover = site + Eigen::Vector3d(0, 0, s.confirm_height_m);
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      if ((states[i].p - hover).norm() < (states[at].p - hover).norm()) at = i;
+    }
+    const double depth = s.confirm_height_m * std::cos(degToRad(frames.back().tilt_deg));
+    j["confirm"] = {{"hover_W", vec(hover)}, {"height_m", s.confirm_height_m}, {"at_s", states.empty() ? 0.0 : states[at].t},
+                    {"depth_m", depth}, {"sigma_z_m", noise.sigmaAt(depth)}, {"noise_k_per_m", noise.k_per_m},
+                    {"what", "the UAV stops here and detects again; it descends only onto a resolved site within 0.5 m (docs/mission.md)"}};
+  } else {
+    j["confirm"] = nullptr;
+  }
   j["stats"] = {{"duration_s", s.result.trajectory.duration()}, {"length_m", s.length_m},
                 {"snap_cost", s.result.trajectory.snap_cost}, {"peak_v_mps", s.result.trajectory.peak(1)},
                 {"peak_a_mps2", s.result.trajectory.peak(2)}, {"planning_s", s.result.planning_s}, {"rrt_s", s.result.rrt_s},

@@ -56,6 +56,13 @@ struct PlanResult {
 PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start_W, const Eigen::Vector3d& site_W,
                        const PlannerParams& params);
 
+// Descend and confirm (docs/mission.md): the landing with its approach point hover_height_m above the site,
+// where the UAV detects again before it descends; when the planner cannot reach that approach point (unknown or
+// occupied), the height is halved down to params.approach_height_m (a lower look resolves better still). Returns
+// the plan and sets *used_height_m; throws the last PlanningError.
+PlanResult planLandingWithHover(const OccupancyMap& map, const Eigen::Vector3d& start_W, const Eigen::Vector3d& site_W,
+                                const PlannerParams& params, double hover_height_m, double* used_height_m);
+
 // The RRT* search box: around start and approach point by box_margin_m, above the map's lowest known
 // cell by min_clearance_z_m.
 Eigen::AlignedBox3d planningBox(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& approach,

@@ -26,6 +26,10 @@ struct PlanJob {
   // planner's inflation rho + res sqrt(3)/2 (1.33 m by default) so that a start there is valid.
   double clear_radius_m = 2.0;
   plan::PlannerParams params;
+  // Descend and confirm (docs/mission.md): the trajectory passes the point above the site from which the
+  // dataset's sensor resolves the footprint (confirmationHeight with the rig, or the depth's noise, and the last
+  // frame's tilt), where the UAV is to detect again before it descends; trajectory.json's `confirm` says where.
+  bool confirm = true;
 };
 
 struct PlanSummary {
@@ -33,6 +37,7 @@ struct PlanSummary {
   plan::PlanResult result;
   double length_m = 0.0;
   std::size_t frames = 0;
+  double confirm_height_m = 0.0;  // 0: no confirmation planned
 };
 
 // Throws IoError, std::invalid_argument or plan::PlanningError with one line.
