@@ -735,6 +735,18 @@ TEST(SceneBadInput, HostilePlyIsRefusedNotACrash) {
     writeFileAtomic(f, text);
     EXPECT_THROW(readScenePly(f), IoError) << decl;
   }
+  // Elements other than vertex then face (an edge element made CGAL read an uninitialised flag;
+  // fuzz_mesh_import), and a face list of another name.
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  const std::string face = "element face 1\nproperty list uchar int vertex_indices\nproperty uchar semantic\n";
+  for (const std::string& elements :
+       {"element vertex 3\n" + xyz + "element edge 1\nproperty list uchar int vertex_indices\n" + face,
+        "element vertex 3\n" + xyz + "element vertex 0\n" + xyz + face, face + "element vertex 3\n" + xyz,
+        "element vertex 3\n" + xyz + "element face 1\nproperty list uchar int corners\nproperty uchar semantic\n"}) {
+    const fs::path f = dir / "elements.ply";
+    writeFileAtomic(f, "ply\nformat ascii 1.0\n" + elements + "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 4\n");
+    EXPECT_THROW(readScenePly(f), IoError) << elements;
+  }
   // readScenePly itself (the datasets' and eval's reader) refuses too.
   EXPECT_THROW(readScenePly(dir / "semantic_index_past_end.ply"), IoError);
   EXPECT_THROW(readScenePly(dir / "semantic_nan.ply"), IoError);

@@ -143,6 +143,8 @@ rm -rf "$work/plyscene2" && cp -r "$work/scene" "$work/plyscene2" && body mesh_i
 bounded "scene.ply with a uchar z (CGAL called through a null pointer)" timeout 60 "$bin" scene preview "$work/plyscene2" --out "$work/prev2.png"
 body mesh_import/obj-strtol-on-an-unterminated-buffer >"$work/unterminated.obj"
 bounded "OBJ that assimp parses with strtol past its buffer (asan.supp)" timeout 60 "$bin" scene import "$work/unterminated.obj" --classes "$work/map.json" --out "$work/s12"
+rm -rf "$work/plyscene3" && cp -r "$work/scene" "$work/plyscene3" && body mesh_import/scene-ply-edge-element >"$work/plyscene3/scene.ply"
+bounded "scene.ply with an edge element (CGAL read an uninitialised flag)" timeout 60 "$bin" scene preview "$work/plyscene3" --out "$work/prev3.png"
 body json_files/model-ntrees-wrong >"$work/ntrees.yml"
 bounded "hinzmann model with a wrong tree count (OpenCV's message spans lines)" timeout 60 "$bin" detect --method hinzmann --model "$work/ntrees.yml" --dataset "$work/pole" --out "$work/o"
 body json_files/model-length-error >"$work/lenerr.yml"

@@ -21,7 +21,16 @@ bool integerType(const std::string& t) { return plyTypes().count(t) && t.find("f
 
 }  // namespace
 
-void checkScenePlyVertexTypes(const PlyHeader& header, const std::filesystem::path& ply) {
+void checkScenePlyLayout(const PlyHeader& header, const std::filesystem::path& ply) {
+  if (header.elements != std::vector<std::string>{"vertex", "face"}) {
+    std::string found;
+    for (const std::string& e : header.elements) found += (found.empty() ? "" : ", ") + e.substr(0, 40);
+    throw IoError(ply.string() + ": a scene.ply has the elements vertex and face, in that order (found: " +
+                  (found.empty() ? "none" : found) + ")");
+  }
+  if (header.face_lists.size() != 1 || (header.face_lists[0] != "vertex_indices" && header.face_lists[0] != "vertex_index")) {
+    throw IoError(ply.string() + ": a scene.ply's face has one list property, vertex_indices");
+  }
   const auto& types = header.vertex_types;
   for (const char* axis : {"x", "y", "z"}) {
     const auto it = types.find(axis);
@@ -79,6 +88,7 @@ PlyHeader checkPlyHeader(const std::filesystem::path& ply) {
       }
       element = true;
       element_name = name;
+      h.elements.push_back(name);
     } else if (key == "property") {
       if (!element) throw bad("a property before any element");
       std::string type, a, b, extra;
@@ -90,6 +100,7 @@ PlyHeader checkPlyHeader(const std::filesystem::path& ply) {
         words >> b;
         if (b.empty() || (words >> extra)) throw bad("expected \"property list COUNT_TYPE ITEM_TYPE NAME\"");
         if (b == "semantic") h.semantic = true;
+        if (element_name == "face") h.face_lists.push_back(b);
       } else {
         if (!plyTypes().count(type) || a.empty() || (words >> extra)) throw bad("expected \"property TYPE NAME\" of the format's types");
         if (a == "semantic") h.semantic = true;

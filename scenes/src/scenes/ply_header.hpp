@@ -6,18 +6,23 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace autoland::scenes {
 
 struct PlyHeader {
   bool semantic = false;                            // a face property named "semantic" (autoland's own scene.ply)
   std::map<std::string, std::string> vertex_types;  // the vertex element's scalar properties: name to type
+  std::vector<std::string> elements;                // the elements' names, in order
+  std::vector<std::string> face_lists;              // the face element's list properties' names
 };
 
-// CGAL's scene.ply reader takes x, y and z as float and a colour's red, green, blue and alpha as uchar, whatever
-// the header declares (a uchar z made it call through a null pointer; found by fuzz_mesh_import): IoError naming
-// the file unless the header declares them so.
-void checkScenePlyVertexTypes(const PlyHeader& header, const std::filesystem::path& ply);
+// A scene.ply as autoland writes it (docs/conventions.md), before CGAL's reader sees it: the elements vertex
+// then face, nothing else (an edge element made CGAL read an uninitialised flag; found by fuzz_mesh_import); the
+// face's one list is vertex_indices (or vertex_index); x, y and z float and a colour's red, green, blue and
+// alpha uchar, since CGAL takes them so whatever the header declares (a uchar z made it call through a null
+// pointer; found by fuzz_mesh_import). IoError naming the file at the first that is not.
+void checkScenePlyLayout(const PlyHeader& header, const std::filesystem::path& ply);
 
 // The first line "ply", a "format ascii|binary_little_endian|binary_big_endian 1.0" line, then only comment,
 // obj_info, element NAME COUNT and property lines (each property after an element, of the specification's

@@ -223,7 +223,7 @@ std::string plySoupProblem(const std::string& bytes) {
 }  // namespace
 
 Scene readScenePly(const fs::path& ply) {
-  checkScenePlyVertexTypes(checkPlyHeader(ply), ply);  // CGAL's reader trusts the header
+  checkScenePlyLayout(checkPlyHeader(ply), ply);  // CGAL's reader trusts the header
   std::string bytes;
   {
     std::ifstream in(ply, std::ios::binary);
