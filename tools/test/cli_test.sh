@@ -105,4 +105,27 @@ expect_ok "detect on the pole" detect --dataset "$work/pole" --out "$work/good" 
 [[ -s "$work/good/analytic-pole/sites.json" ]] || fail "no sites.json"
 ls "$work"/good/analytic-pole/pictures/*_J.png >/dev/null 2>&1 || fail "no decision-map picture"
 
+# Depth noise in an analytic dataset (sigma_z = k z^2): recorded in dataset.json, and detect gives every candidate
+# and site its sigma; the stereo preset calls only resolvable footprints resolved.
+expect_fail "absurd noise" dataset analytic --world flat-roof --noise-k 5 --out "$work/noisy-bad"
+expect_ok "a noisy flat roof" dataset analytic --world flat-roof --noise-k 0.0026 --out "$work/noisy"
+python3 - "$work/noisy/dataset.json" <<'PY' || fail "dataset.json's depth_noise"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d['depth_noise']['k_per_m'] == 0.0026, d.get('depth_noise')
+PY
+expect_ok "detect with the stereo preset on noisy depth" detect --preset stereo --dataset "$work/noisy" --out "$work/noisy-det"
+python3 - "$work/noisy-det/analytic-flat-roof/sites.json" <<'PY' || fail "the sites' sigmas"
+import json, sys
+s = json.load(open(sys.argv[1]))
+cands = [c for f in s['frames'] for c in f['candidates']]
+assert cands, 'no candidates'
+for c in cands:
+    assert c['sigma_height_m'] > 0 and c['sigma_flatness_m'] > 0, c
+    # resolved exactly where edge_noise_k (2) sigma_flatness <= canny_low_m (0.08 m)
+    assert c['resolved'] == (2 * c['sigma_flatness_m'] <= 0.08 + 1e-12), c
+assert all('observations' in x for x in s['sites']), 'sites without observations'
+assert s['params']['edge_noise_k'] == 2 and s['preset'] == 'stereo'
+PY
+
 finish
