@@ -4,6 +4,7 @@
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/sim/analytic_world.hpp>
+#include "support/footprint.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,25 +17,7 @@ namespace {
 
 const PinholeCamera kCam = PinholeCamera::defaultCamera();
 
-// True when a UAV of radius r centred at p_W would sit on one level-ish surface: vertical rays at the
-// centre and on a ring of radius r all hit within tolerance of the centre height (no edge, no hole,
-// no obstacle).
-bool footprintSupported(const sim::AnalyticWorld& world, const Eigen::Vector3d& p_W, double r,
-                        double max_dz) {
-  double t0;
-  if (!world.castRay(p_W + Eigen::Vector3d(0, 0, 50), Eigen::Vector3d(0, 0, -1), &t0, nullptr, nullptr)) {
-    return false;
-  }
-  const double z0 = p_W.z() + 50 - t0;
-  for (int k = 0; k < 24; ++k) {
-    const double a = 2 * kPi * k / 24;
-    const Eigen::Vector3d q = p_W + r * Eigen::Vector3d(std::cos(a), std::sin(a), 0) + Eigen::Vector3d(0, 0, 50);
-    double t;
-    if (!world.castRay(q, Eigen::Vector3d(0, 0, -1), &t, nullptr, nullptr)) return false;
-    if (std::fabs((q.z() - t) - z0) > max_dz) return false;
-  }
-  return true;
-}
+using test::footprintSupported;
 
 TEST(Mittal, PresetsAreThePapers) {
   const MittalParams sim = MittalParams::sim(), real = MittalParams::real(), em = MittalParams::emergency();

@@ -9,6 +9,7 @@
 #include <autoland/core/site_list.hpp>
 #include <autoland/detectors/all.hpp>
 #include <autoland/sim/analytic_world.hpp>
+#include "support/footprint.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,21 +20,6 @@ namespace autoland {
 namespace {
 
 const PinholeCamera kCamera = PinholeCamera::defaultCamera();
-
-// The whole footprint (radius r) lies on one surface within max_dz of the centre's (rays from above).
-bool wholeFootprintOnOneSurface(const sim::AnalyticWorld& world, const Eigen::Vector3d& p_W, double r, double max_dz) {
-  double t0;
-  if (!world.castRay(p_W + Eigen::Vector3d(0, 0, 50), Eigen::Vector3d(0, 0, -1), &t0, nullptr, nullptr)) return false;
-  const double z0 = p_W.z() + 50 - t0;
-  for (int k = 0; k < 24; ++k) {
-    const double a = 2 * kPi * k / 24;
-    const Eigen::Vector3d q = p_W + r * Eigen::Vector3d(std::cos(a), std::sin(a), 0) + Eigen::Vector3d(0, 0, 50);
-    double t;
-    if (!world.castRay(q, Eigen::Vector3d(0, 0, -1), &t, nullptr, nullptr)) return false;
-    if (std::fabs((q.z() - t) - z0) > max_dz) return false;
-  }
-  return true;
-}
 
 // The exact depth with Gaussian noise k z^2 per pixel (own generator: the same on every platform).
 cv::Mat noisy(const cv::Mat& depth, double k, std::uint64_t seed) {
@@ -137,7 +123,7 @@ TEST(NoiseAware, StereoPresetResolvesNoUnsafeSiteAndFindsTheRoofLowEnough) {
           for (const Candidate& c : r.candidates) {
             EXPECT_TRUE(std::isfinite(c.sigma_height_m) && c.sigma_height_m > 0.0);
             if (!c.resolved) continue;
-            EXPECT_TRUE(wholeFootprintOnOneSurface(world, c.p_W, params.uav_radius_m, 0.05))
+            EXPECT_TRUE(test::footprintSupported(world, c.p_W, params.uav_radius_m, 0.05))
                 << "k " << k << " range " << range << " x " << x << " tilt " << tilt << ": resolved candidate at "
                 << c.p_W.transpose() << " score " << c.score << " sigma_z " << c.sigma_height_m;
             if (range <= resolves && std::max(std::fabs(c.p_W.x()), std::fabs(c.p_W.y())) < 5.0 &&
