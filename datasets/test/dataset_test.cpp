@@ -165,6 +165,18 @@ TEST(Dataset, MalformedManifestsNameTheFileAndTheProblem) {
   expectIoError([&] { DatasetReader r(root); }, "missing key 'intrinsics'");
   writeFileAtomic(root / "dataset.json", std::string(R"({"format": "autoland-dataset", "version": 3})"));
   expectIoError([&] { DatasetReader r(root); }, "version 3");
+  // A width or height no int holds, or not whole (a cast of 6.6e107 to int is undefined; fuzz_dataset_manifest).
+  for (const char* width : {"6.6e107", "-3e9", "640.5"}) {
+    writeFileAtomic(root / "dataset.json",
+                    std::string(R"({"format": "autoland-dataset", "version": 1, "scenes": ["s"], "intrinsics": {"width": )") +
+                        width + R"(, "height": 480, "fx": 320, "fy": 320, "cx": 320, "cy": 240}})");
+    expectIoError([&] { DatasetReader r(root); }, "'width' must be a whole number");
+  }
+  // depth_noise's k: a number, finite and not negative.
+  writeFileAtomic(root / "dataset.json",
+                  std::string(R"({"format": "autoland-dataset", "version": 1, "scenes": ["s"], "depth_noise": {"k_per_m": -1},
+                  "intrinsics": {"width": 640, "height": 480, "fx": 320, "fy": 320, "cx": 320, "cy": 240}})"));
+  expectIoError([&] { DatasetReader r(root); }, "depth_noise k_per_m");
   writeFileAtomic(root / "dataset.json",
                   std::string(R"({"format": "autoland-dataset", "version": 1, "scenes": ["s"],
                   "intrinsics": {"width": 640, "height": 480, "fx": 320, "fy": 320, "cx": 320, "cy": 240}})"));

@@ -60,6 +60,8 @@ PY
 
 variant wide "d['intrinsics']['width'] = 100000"
 bounded "width 10^5" "$bin" detect --dataset "$work/wide" --out "$work/o"
+variant widthint "d['intrinsics']['width'] = 6.6e107"
+bounded "a width no int holds (a cast to int was undefined)" "$bin" detect --dataset "$work/widthint" --out "$work/o"
 variant fx0 "d['intrinsics']['fx'] = 0"
 bounded "fx 0" "$bin" detect --dataset "$work/fx0" --out "$work/o"
 variant fxhuge "d['intrinsics']['fx'] = 1e308"

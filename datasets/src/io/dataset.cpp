@@ -127,8 +127,8 @@ DatasetReader::DatasetReader(const fs::path& root) {
   if (j.contains("generator") && j.at("generator").is_string()) info_.generator = j.at("generator").get<std::string>();
   const json& in = jsonKey(j, "intrinsics", where);
   const std::string wi = where + " intrinsics";
-  info_.camera.width = static_cast<int>(jsonNumber(in, "width", wi));
-  info_.camera.height = static_cast<int>(jsonNumber(in, "height", wi));
+  info_.camera.width = jsonInt(in, "width", wi);
+  info_.camera.height = jsonInt(in, "height", wi);
   info_.camera.fx = jsonNumber(in, "fx", wi);
   info_.camera.fy = jsonNumber(in, "fy", wi);
   info_.camera.cx = jsonNumber(in, "cx", wi);

@@ -346,7 +346,7 @@ Interval intervalOf(const nlohmann::json& m, const char* key, const std::string&
   i.value = numOrNaN(j, "value", w);
   i.lo = numOrNaN(j, "lo", w);
   i.hi = numOrNaN(j, "hi", w);
-  i.n = static_cast<int>(jsonNumber(j, "n", w));
+  i.n = jsonInt(j, "n", w);
   return i;
 }
 
@@ -377,9 +377,9 @@ EvalMetrics readMetrics(const fs::path& path) {
       if (c.contains("pose") && c.at("pose").is_string()) s.pose = c.at("pose").get<std::string>();
     }
     s.distance_mean_m = numOrNaN(m, "top1_distance_mean_m", w);
-    s.frames = static_cast<int>(jsonNumber(m, "frames", w));
-    s.frames_without_sites = static_cast<int>(jsonNumber(m, "frames_without_sites", w));
-    s.sequences_without_sites = static_cast<int>(jsonNumber(m, "sequences_without_sites", w));
+    s.frames = jsonInt(m, "frames", w);
+    s.frames_without_sites = jsonInt(m, "frames_without_sites", w);
+    s.sequences_without_sites = jsonInt(m, "sequences_without_sites", w);
     s.top1 = intervalOf(m, "frame_top1", w);
     s.top5 = intervalOf(m, "frame_top5", w);
     s.top10 = intervalOf(m, "frame_top10", w);

@@ -858,8 +858,8 @@ EvalResult mergeEval(const fs::path& out, const MergeOptions& options, const Eva
     s->manifest = readJsonFile(mp);
     checkFormat(s->manifest, mp.string(), kShardFormat, kShardVersion);
     const json& sh = jsonKey(s->manifest, "shard", mp.string());
-    s->k = static_cast<int>(jsonNumber(sh, "k", mp.string()));
-    s->n = static_cast<int>(jsonNumber(sh, "n", mp.string()));
+    s->k = jsonInt(sh, "k", mp.string());
+    s->n = jsonInt(sh, "n", mp.string());
     shards.push_back(std::move(s));
   }
   std::sort(shards.begin(), shards.end(), [](const auto& a, const auto& b) { return a->k < b->k; });

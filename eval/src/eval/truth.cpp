@@ -216,8 +216,8 @@ LandabilityMap readLandability(const std::filesystem::path& dir) {
   m.y0 = jsonNumber(g, "y0_m", where);
   m.cell = jsonNumber(g, "cell_m", where);
   m.params.cell_m = m.cell;
-  m.border = static_cast<int>(jsonNumber(g, "unjudged_border_cells", where));
-  const int cols = static_cast<int>(jsonNumber(g, "columns", where)), rows = static_cast<int>(jsonNumber(g, "rows", where));
+  m.border = jsonInt(g, "unjudged_border_cells", where);
+  const int cols = jsonInt(g, "columns", where), rows = jsonInt(g, "rows", where);
   const nlohmann::json& pj = jsonKey(j, "params", where);
   m.params.uav_radius_m = jsonNumber(pj, "uav_radius_m", where);
   m.params.margin_m = jsonNumber(pj, "margin_m", where);

@@ -2,6 +2,7 @@
 #include <autoland/base/json_file.hpp>
 
 #include <cmath>
+#include <limits>
 
 namespace autoland {
 
@@ -51,6 +52,16 @@ double jsonNumber(const nlohmann::json& obj, const char* key, const std::string&
   const double d = v.get<double>();
   if (!std::isfinite(d)) throw IoError(where + ": key '" + key + "' is not finite");
   return d;
+}
+
+int jsonInt(const nlohmann::json& obj, const char* key, const std::string& where) {
+  const double d = jsonNumber(obj, key, where);
+  if (!(d >= static_cast<double>(std::numeric_limits<int>::min()) && d <= static_cast<double>(std::numeric_limits<int>::max())) ||
+      d != std::floor(d)) {
+    throw IoError(where + ": key '" + key + "' must be a whole number from " + std::to_string(std::numeric_limits<int>::min()) +
+                  " to " + std::to_string(std::numeric_limits<int>::max()));
+  }
+  return static_cast<int>(d);
 }
 
 std::string jsonString(const nlohmann::json& obj, const char* key, const std::string& where) {

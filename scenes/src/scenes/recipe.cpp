@@ -24,7 +24,7 @@ SceneRecipe readSceneRecipe(const std::filesystem::path& scene_json) {
     if (!objects.is_array()) throw IoError(where + ": objects must be a list");
     for (const auto& o : objects) {
       SceneRecipe::Object obj;
-      obj.instance = static_cast<int>(jsonNumber(o, "instance", where + " objects"));
+      obj.instance = jsonInt(o, "instance", where + " objects");
       const double cls = jsonNumber(o, "class_id", where + " objects");
       if (cls < 0 || cls > 255 || cls != static_cast<int>(cls)) throw IoError(where + ": an object's class_id is not a class");
       obj.class_id = static_cast<std::uint8_t>(cls);

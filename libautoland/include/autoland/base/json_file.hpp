@@ -25,6 +25,9 @@ int checkFormat(const nlohmann::json& j, const std::string& where, const std::st
 // Members of an object with one message shape: "<where>: missing key 'k'", "... must be a number".
 const nlohmann::json& jsonKey(const nlohmann::json& obj, const char* key, const std::string& where);
 double jsonNumber(const nlohmann::json& obj, const char* key, const std::string& where);
+// A whole number that an int holds ("... must be a whole number from -2147483648 to 2147483647"): a cast of a
+// larger double to int is undefined (found by fuzz_dataset_manifest: a width of 6.6e107).
+int jsonInt(const nlohmann::json& obj, const char* key, const std::string& where);
 std::string jsonString(const nlohmann::json& obj, const char* key, const std::string& where);
 
 // A params struct as a JSON object in table order (integers as integers, booleans as booleans, lists
