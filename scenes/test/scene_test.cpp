@@ -747,6 +747,21 @@ TEST(SceneBadInput, HostilePlyIsRefusedNotACrash) {
     writeFileAtomic(f, "ply\nformat ascii 1.0\n" + elements + "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 4\n");
     EXPECT_THROW(readScenePly(f), IoError) << elements;
   }
+  // Control characters and bytes outside ASCII in the header (assimp read on forever past a vertical tab before
+  // end_header; fuzz_mesh_import); a comment may hold UTF-8.
+  for (const std::string& header : {std::string("\v\vend_header"), std::string("property float z\x01\nend_header"),
+                                    std::string("property float z\xc3\xa9\nend_header")}) {
+    const fs::path f = dir / "controls.ply";
+    writeFileAtomic(f, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n" +
+                           std::string(header.rfind("\v", 0) == 0 ? "property float z\n" : "") + header +
+                           "\n0 0 0\n1 0 0\n0 1 0\n");
+    EXPECT_THROW(readScenePly(f), IoError) << header;
+    EXPECT_THROW(importMesh(f, map), IoError) << header;
+  }
+  writeFileAtomic(dir / "utf8_comment.ply", std::string("ply\nformat ascii 1.0\ncomment cr\xc3\xa9\xc3\xa9\nelement vertex 3\n") +
+                                             "property float x\nproperty float y\nproperty float z\nelement face 1\n" +
+                                             "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(importMesh(dir / "utf8_comment.ply", map).triangleCount(), 1u);
   // readScenePly itself (the datasets' and eval's reader) refuses too.
   EXPECT_THROW(readScenePly(dir / "semantic_index_past_end.ply"), IoError);
   EXPECT_THROW(readScenePly(dir / "semantic_nan.ply"), IoError);

@@ -133,6 +133,8 @@ reg=$(cd "$(dirname "$0")/../../fuzz/regressions" && pwd)
 body() { tail -c +2 "$reg/$1"; }
 body mesh_import/ply-without-end-header >"$work/noend.ply"
 bounded "PLY without end_header (assimp looped forever)" timeout 60 "$bin" scene import "$work/noend.ply" --classes "$work/map.json" --out "$work/s6"
+body mesh_import/ply-vertical-tabs-before-end-header >"$work/vtabs.ply"
+bounded "PLY with vertical tabs before end_header (assimp read on forever)" timeout 60 "$bin" scene import "$work/vtabs.ply" --classes "$work/map.json" --out "$work/s13"
 body mesh_import/ply-nul-first-line >"$work/nul.obj"
 bounded "a file starting \"ply\" then NULs, named .obj (assimp looped forever)" timeout 60 "$bin" scene import "$work/nul.obj" --classes "$work/map.json" --out "$work/s7"
 body mesh_import/assimp-ply-leak >"$work/leak.ply"

@@ -68,10 +68,19 @@ PlyHeader checkPlyHeader(const std::filesystem::path& ply) {
       if (line != "ply") throw bad("the first line is not \"ply\"");
       continue;
     }
+    // Words are separated by spaces (and tabs); a control character is none (assimp does not skip a vertical
+    // tab before end_header, which istringstream does, and read on forever; found by fuzz_mesh_import).
+    bool outside_ascii = false;
+    for (const char ch : line) {
+      const auto c = static_cast<unsigned char>(ch);
+      if ((c < 0x20 && c != '\t') || c == 0x7f) throw bad("a control character (byte " + std::to_string(c) + ") in the header");
+      outside_ascii = outside_ascii || c >= 0x80;
+    }
     std::istringstream words(line);
     std::string key;
     words >> key;
     if (key == "comment" || key == "obj_info") continue;
+    if (outside_ascii) throw bad("a byte outside ASCII in a header line that is no comment");
     if (!format) {
       std::string kind, version, extra;
       words >> kind >> version;

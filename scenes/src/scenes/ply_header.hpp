@@ -26,7 +26,8 @@ void checkScenePlyLayout(const PlyHeader& header, const std::filesystem::path& p
 
 // The first line "ply", a "format ascii|binary_little_endian|binary_big_endian 1.0" line, then only comment,
 // obj_info, element NAME COUNT and property lines (each property after an element, of the specification's
-// types; a list's count of an integer type), up to end_header within 4096 lines. IoError naming the file and
+// types; a list's count of an integer type), up to end_header within 4096 lines; no control character but a tab
+// in any line, and nothing outside ASCII but in comments. IoError naming the file and
 // the line at the first that is not.
 PlyHeader checkPlyHeader(const std::filesystem::path& ply);
 
