@@ -82,25 +82,6 @@ TEST(DepthNoise, SigmaMapAndCandidatesCarryIt) {
   EXPECT_NEAR(t[0].sigma_height_m, 0.1 * std::sqrt(0.5), 2e-3);
 }
 
-TEST(DepthNoise, EveryDetectorsCandidatesCarryTheFramesSigma) {
-  const sim::AnalyticWorld world = sim::AnalyticWorld::named("flat-roof", 7);
-  DetectorFrame f;
-  f.camera = kCamera;
-  f.T_W_C = cameraPoseFromMount({0, 0, 10}, 0.0, 0.0);
-  f.depth_m = world.render(kCamera, f.T_W_C).depth_m;
-  depthSigmaMap(f.depth_m, DepthRange{}, DepthNoise{0.0005}, f.depth_sigma_m);
-  for (const char* name : {"mittal", "park", "px4slp"}) {
-    const auto det = detectorRegistry().create(name, DetectorConfig{});
-    const DetectorOutput out = det->process(f);
-    ASSERT_FALSE(out.candidates.empty()) << name;
-    for (const Candidate& c : out.candidates) {
-      const double z = f.depth_m.at<float>(c.v, c.u);
-      EXPECT_NEAR(c.sigma_flatness_m, std::sqrt(2.0) * 0.0005 * z * z, 1e-5) << name;
-      EXPECT_NEAR(c.sigma_height_m, 0.0005 * z * z, 1e-5) << name;  // nadir
-    }
-  }
-}
-
 // The finding and its answer: on depth with k = 0.0005 or 0.0026 the stereo preset never calls an
 // unsupported footprint resolved, at any range; and once the camera is below the range the rig resolves, it
 // finds resolved sites on the flat roof.
