@@ -7,9 +7,12 @@ function(autoland_add_test)
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   # Under the sanitizers (the asan preset) the tests run several times slower; a test that sweeps thousands of
-  # inputs may sweep fewer there (AUTOLAND_SANITIZED, docs/reliability.md).
+  # inputs may sweep fewer there (AUTOLAND_SANITIZED, docs/reliability.md). Under an emulator (the arm64
+  # preset's qemu) they run about 20 times slower and keep the same limit.
   if(AUTOLAND_SANITIZE)
     target_compile_definitions(${ARG_NAME} PRIVATE AUTOLAND_SANITIZED=1)
+    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
+  elseif(CMAKE_CROSSCOMPILING_EMULATOR)
     gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
   else()
     gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

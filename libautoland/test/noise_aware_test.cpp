@@ -15,6 +15,8 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <tuple>
 
 namespace autoland {
 namespace {
@@ -88,6 +90,7 @@ TEST(DepthNoise, SigmaMapAndCandidatesCarryIt) {
 TEST(NoiseAware, StereoPresetResolvesNoUnsafeSiteAndFindsTheRoofLowEnough) {
   const sim::AnalyticWorld world = sim::AnalyticWorld::named("flat-roof", 7);
   const MittalParams params = MittalParams::stereo();
+  std::map<std::tuple<double, double, double>, cv::Mat> rendered;  // the views both k share, rendered once
   for (const double k : {0.0005, 0.0026}) {
     const double resolves = resolvedRange(DepthNoise{k}, params.canny_low_m, params.edge_noise_k);
     MittalDetector det(params);
@@ -97,7 +100,9 @@ TEST(NoiseAware, StereoPresetResolvesNoUnsafeSiteAndFindsTheRoofLowEnough) {
       for (const double x : {0.0, 4.0, 8.0}) {  // the roof's centre, its edge, the rubble beside it
         for (const double tilt : {0.0, 30.0}) {
           const Eigen::Isometry3d T = cameraPoseFromMount({x, 0, 6.0 + range}, degToRad(tilt), 0.0);
-          const cv::Mat depth = noisy(world.render(kCamera, T).depth_m, k, seed++);
+          cv::Mat& exact = rendered[{range, x, tilt}];
+          if (exact.empty()) exact = world.render(kCamera, T).depth_m;
+          const cv::Mat depth = noisy(exact, k, seed++);
           cv::Mat sigma;
           depthSigmaMap(depth, params.range, DepthNoise{k}, sigma);
           const MittalResult r = det.detect(depth, kCamera, T, sigma);
