@@ -84,6 +84,21 @@ TEST(DepthNoise, SigmaMapAndCandidatesCarryIt) {
   EXPECT_NEAR(t[0].sigma_height_m, 0.1 * std::sqrt(0.5), 2e-3);
 }
 
+// The look of descend-and-confirm: from confirmationHeight above the site, the site on the optical axis of a
+// camera tilted 30 degrees lies at 0.8 of the range the rig resolves, so its footprint is resolved there.
+TEST(DepthNoise, TheConfirmationHeightSeesTheSiteResolvedOnTheAxis) {
+  const double tilt = degToRad(30.0);
+  const DepthNoise rig = DepthNoise::fromRig(0.2, 320.0 * 0.12);  // 0.0052 per m: resolved below 2.33 m
+  const double h = confirmationHeight(rig, tilt);
+  EXPECT_NEAR(h, 0.8 * resolvedRange(rig) * std::cos(tilt), 1e-12);
+  EXPECT_NEAR(h, 1.61, 0.01);
+  EXPECT_TRUE(stepResolved(rig.sigmaAt(h / std::cos(tilt))));
+  EXPECT_FALSE(stepResolved(rig.sigmaAt(1.3 * h / std::cos(tilt))));
+  EXPECT_DOUBLE_EQ(confirmationHeight(DepthNoise{}, tilt), 8.0);       // exact depth
+  EXPECT_DOUBLE_EQ(confirmationHeight(DepthNoise{0.05}, tilt), 1.5);   // a rig too poor: not below 1.5 m
+  EXPECT_DOUBLE_EQ(confirmationHeight(DepthNoise{1e-6}, 0.0), 8.0);    // a fine one: not above 8 m
+}
+
 // The finding and its answer: on depth with k = 0.0005 or 0.0026 the stereo preset never calls an
 // unsupported footprint resolved, at any range; and once the camera is below the range the rig resolves, it
 // finds resolved sites on the flat roof.

@@ -275,6 +275,27 @@ TEST(Planner, RepairKeepsAnLShapedCorridorFree) {
 
 // On an analytic scene: a map from rendered depth, a plan to a roof, and every sampled state of the final
 // trajectory at least the UAV's radius from every occupied voxel.
+// The confirmation's flight to its look point: around the wall, ending at rest on the goal, within the limits;
+// a goal in the wall or in unknown space is refused.
+TEST(Planner, FlightToAPointEndsThereAtRestClearOfTheWall) {
+  const OccupancyMap m = wallMap();
+  PlannerParams p;
+  p.time_limit_s = 4.0;
+  p.box_margin_m = 8.0;  // the way round the wall's end (y = 5 plus the inflation) lies inside the box
+  const Eigen::Vector3d start(0, 0, 2), goal(10, 1, 3);
+  const PlanResult r = planFlight(m, start, goal, p);
+  const double T = r.trajectory.duration();
+  EXPECT_LT((r.trajectory.state(0).p - start).norm(), 1e-6);
+  EXPECT_LT((r.trajectory.state(T).p - goal).norm(), 1e-6);
+  EXPECT_LT(r.trajectory.state(T).v.norm(), 1e-6);
+  EXPECT_LE(r.trajectory.peak(1), p.v_max_mps * 1.001);
+  EXPECT_LE(r.trajectory.peak(2), p.a_max_mps2 * 1.001);
+  for (const auto& s : sample(r.trajectory, 0.02)) EXPECT_GE(m.distanceToOccupied(s.p, 3.0), p.uav_radius_m) << s.p.transpose();
+  EXPECT_LT((r.waypoints.back() - goal).norm(), 1e-9);  // no descent after it
+  EXPECT_THROW(planFlight(m, start, {5.0, 0, 3}, p), PlanningError);   // in the wall
+  EXPECT_THROW(planFlight(m, start, {10, 0, 20}, p), PlanningError);   // unknown space
+}
+
 TEST(Planner, LandingOnARoofKeepsClearOfEveryVoxel) {
   sim::AnalyticWorld world = sim::AnalyticWorld::named("ground", 1);
   world.addBox({-3, -3, -0.5}, {3, 3, 6}, SemanticClass::kHouses);       // the roof to land on

@@ -183,6 +183,11 @@ class Flight {
     for (const std::string& m : job.methods) {
       DetectorConfig config;
       if (&m == &job.methods.front()) config.preset = job.preset;
+      // On stereo depth a method with a stereo preset uses it unless another is asked for (docs/mission.md).
+      const auto& presets = reg.info(m).presets;
+      if (config.preset.empty() && job.depth == "stereo" && std::find(presets.begin(), presets.end(), "stereo") != presets.end()) {
+        config.preset = "stereo";
+      }
       if (job.situation == "low-battery") config.preset = reg.info(m).emergency_preset;
       detectors_.push_back(reg.create(m, config));
       sequences_.push_back(std::make_unique<io::SequenceSites>(*detectors_.back(), config.preset, w.scene_id, job.depth, "truth"));
@@ -414,6 +419,39 @@ class Flight {
   // The height above a site where the rig resolves its footprint (MissionJob::confirm).
   double confirmHeight() const { return confirmationHeight(noise_, cam_.tilt_rad); }
 
+  // The point h above the site from which the camera, at yaw, sees the site on its optical axis (the tilted
+  // camera looks ahead: the UAV stands back by h tan(tilt)).
+  Eigen::Vector3d lookPoint(const Eigen::Vector3d& site, double h, double yaw) const {
+    return site + Eigen::Vector3d(0, 0, h) - h * std::tan(cam_.tilt_rad) * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0);
+  }
+
+  // Flies to a look point at the site for height h: the UAV's yaw first, then a quarter, three quarters and a
+  // half turn; the height halves (not below h_min) while no look point can be planned to. Turning costs its
+  // time at the yaw-rate limit. Returns the height reached; throws the last PlanningError.
+  double flyToLook(const Eigen::Vector3d& site, double h, double h_min, const plan::PlannerParams& pp) {
+    for (;;) {
+      std::optional<plan::PlanningError> last;
+      for (const double turn : {0.0, 0.5 * kPi, -0.5 * kPi, kPi}) {
+        const double yaw = plan::wrapAngle(yaw_ + turn);
+        try {
+          const plan::PlanResult pr = plan::planFlight(map_, pos_, lookPoint(site, h, yaw), pp);
+          const auto states = plan::sample(pr.trajectory, 1.0 / job_.rate_hz);
+          flyStates(states, states.size() - 1, site);
+          pos_ = lookPoint(site, h, yaw);
+          const double dt = std::fabs(turn) / job_.yaw_rate_max_rps;
+          drain(dt, 0.0);
+          t_ += dt;
+          yaw_ = yaw;
+          return h;
+        } catch (const plan::PlanningError& e) {
+          last = e;
+        }
+      }
+      if (h <= h_min + 1e-9) throw *last;
+      h = std::max(h_min, 0.5 * h);
+    }
+  }
+
   // Flies the sampled states up to index last (the path, the battery and the clock), ending there.
   void flyStates(const std::vector<plan::TrajectoryState>& states, std::size_t last, const Eigen::Vector3d& site) {
     for (std::size_t i = 1; i <= last && i < states.size(); ++i) {
@@ -460,7 +498,32 @@ class Flight {
       ++near;
       if (!best) best = c.p_W;
     }
-    const double depth_at_site = (T_W_C.inverse() * site).z();
+    const Eigen::Vector3d site_C = T_W_C.inverse() * site;
+    const double depth_at_site = site_C.z();
+    // What the sensor gave over the footprint around the site: the share of pixels with a depth, and the
+    // median of its error against the rendered depth there.
+    if (depth_at_site > 0.0) {
+      const Eigen::Vector2d uv = f.camera.project(site_C);
+      const double r_px = f.camera.fx * 0.5 / depth_at_site;  // a 0.5 m disk
+      int n = 0, valid = 0;
+      std::vector<float> err;
+      for (int v = static_cast<int>(uv.y() - r_px); v <= static_cast<int>(uv.y() + r_px); ++v) {
+        for (int u = static_cast<int>(uv.x() - r_px); u <= static_cast<int>(uv.x() + r_px); ++u) {
+          if (u < 0 || v < 0 || u >= f.depth_m.cols || v >= f.depth_m.rows || std::hypot(u - uv.x(), v - uv.y()) > r_px) continue;
+          ++n;
+          const float z = f.depth_m.at<float>(v, u), z_true = img.depth_m.at<float>(v, u);
+          if (!(z > 0.0f) || !std::isfinite(z)) continue;
+          ++valid;
+          if (z_true > 0.0f) err.push_back(std::fabs(z - z_true));
+        }
+      }
+      rec["site_px"] = {uv.x(), uv.y()};
+      rec["depth_valid_share_at_site"] = n > 0 ? static_cast<double>(valid) / n : 0.0;
+      if (!err.empty()) {
+        std::nth_element(err.begin(), err.begin() + static_cast<long>(err.size() / 2), err.end());
+        rec["depth_error_median_at_site_m"] = err[err.size() / 2];
+      }
+    }
     rec["from_W"] = vec(pos_);
     rec["height_m"] = pos_.z() - site.z();
     rec["depth_m"] = depth_at_site;
@@ -599,17 +662,9 @@ void Flight::land() {
         std::optional<Eigen::Vector3d> confirmed = site;
         while (confirmed) {
           h = std::max(h_final, 0.5 * h);
-          double used = h;
-          const plan::PlanResult to_site = plan::planLandingWithHover(map_, pos_, site, pp, h, &used);
-          h = used;  // lower when the planner could not reach the height asked for
+          // Lower when the planner could not reach the height asked for (not below the landing's approach).
+          h = flyToLook(site, h, std::min(h_final, pp.approach_height_m), pp);
           const bool last = h <= h_final + 1e-9;
-          const auto states = plan::sample(to_site.trajectory, 1.0 / job_.rate_hz);
-          const Eigen::Vector3d hover = site + Eigen::Vector3d(0, 0, h);
-          std::size_t at = 0;
-          for (std::size_t i = 0; i < states.size(); ++i) {
-            if ((states[i].p - hover).norm() < (states[at].p - hover).norm()) at = i;
-          }
-          flyStates(states, at, site);
           ojson c = {{"site_W", vec(site)}, {"at_s", t_}, {"stage", last ? "confirm" : "descend"}};
           confirmed = confirmAt(site, c, last ? job_.confirm_radius_m : 2.0, last);
           confirmations.push_back(c);

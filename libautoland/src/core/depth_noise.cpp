@@ -23,7 +23,7 @@ double resolvedRange(const DepthNoise& noise, double tolerance_m, double sigmas)
 
 double confirmationHeight(const DepthNoise& noise, double tilt_rad) {
   const double range = 0.8 * resolvedRange(noise);
-  const double h = std::isfinite(range) ? range / std::max(0.1, std::cos(tilt_rad)) : 8.0;
+  const double h = std::isfinite(range) ? range * std::cos(tilt_rad) : 8.0;
   return std::clamp(h, 1.5, 8.0);
 }
 

@@ -223,6 +223,26 @@ Eigen::AlignedBox3d planningBox(const OccupancyMap& map, const Eigen::Vector3d& 
   return box;
 }
 
+namespace {
+
+// RRT* from start to goal in the planning box, pruned, through a minimum-snap trajectory (the checks on start
+// and goal are the caller's).
+PlanResult flightTo(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const PlannerParams& p) {
+  const double rho = p.uav_radius_m + p.margin_m;
+  const Eigen::AlignedBox3d box = planningBox(map, start, goal, p);
+  PlanResult r;
+  const auto t_rrt = std::chrono::steady_clock::now();
+  r.rrt_path = planRrtStar(map, start, goal, p, box);
+  r.rrt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_rrt).count();
+  std::vector<Eigen::Vector3d> wps = pruneLineOfSight(r.rrt_path, map, rho, p.unknown_blocked);
+  wps.back() = goal;
+  r.trajectory = flyThrough(wps, map, p, &r.repairs, &r.stop_and_go);
+  r.waypoints = wps;
+  return r;
+}
+
+}  // namespace
+
 PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& site, const PlannerParams& p) {
   p.validate();
   const auto t0 = std::chrono::steady_clock::now();
@@ -250,40 +270,28 @@ PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, co
   if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError("the start is inside or too close to an obstacle (or in unknown space)");
   const Eigen::Vector3d approach = site + Eigen::Vector3d(0, 0, p.approach_height_m);
   if (!map.pointValid(approach, rho, p.unknown_blocked)) throw PlanningError("the approach point above the site is blocked");
-  const Eigen::AlignedBox3d box = planningBox(map, start, approach, p);
-  PlanResult r;
-  const auto t_rrt = std::chrono::steady_clock::now();
-  r.rrt_path = planRrtStar(map, start, approach, p, box);
-  r.rrt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_rrt).count();
-  std::vector<Eigen::Vector3d> wps = pruneLineOfSight(r.rrt_path, map, rho, p.unknown_blocked);
-  wps.back() = approach;
-  const Trajectory flight = flyThrough(wps, map, p, &r.repairs, &r.stop_and_go);
+  PlanResult r = flightTo(map, start, approach, p);
   // The vertical, rest-to-rest descent from the approach point to the site.
   const Trajectory descent = smooth({approach, site}, p, true, false);
-  r.trajectory = flight;
   r.trajectory.segments.insert(r.trajectory.segments.end(), descent.segments.begin(), descent.segments.end());
   r.trajectory.snap_cost += descent.snap_cost;
-  r.waypoints = wps;
   r.waypoints.push_back(site);
   r.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
-PlanResult planLandingWithHover(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& site,
-                                const PlannerParams& params, double hover_height_m, double* used_height_m) {
-  PlannerParams p = params;
-  double h = std::max(params.approach_height_m, hover_height_m);
-  for (;;) {
-    p.approach_height_m = h;
-    try {
-      PlanResult r = planLanding(map, start, site, p);
-      if (used_height_m) *used_height_m = h;
-      return r;
-    } catch (const PlanningError&) {
-      if (h <= params.approach_height_m + 1e-9) throw;
-      h = std::max(params.approach_height_m, 0.5 * h);
-    }
-  }
+PlanResult planFlight(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const PlannerParams& p) {
+  p.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  if (map.empty()) throw PlanningError("the occupancy map is empty");
+  if (!start.allFinite() || !goal.allFinite()) throw PlanningError("start and goal must be finite");
+  if (!map.representable(start) || !map.representable(goal)) throw PlanningError("the start or the goal is outside the range of the occupancy map");
+  const double rho = p.uav_radius_m + p.margin_m;
+  if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError("the start is inside or too close to an obstacle (or in unknown space)");
+  if (!map.pointValid(goal, rho, p.unknown_blocked)) throw PlanningError("the goal is inside or too close to an obstacle (or in unknown space)");
+  PlanResult r = flightTo(map, start, goal, p);
+  r.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
 }
 
 }  // namespace autoland::plan

@@ -115,13 +115,37 @@ PlanSummary runPlanJob(const PlanJob& job) {
   s.start = job.start_W ? *job.start_W : frames.back().T_W_C.translation();
   plan::PlannerParams params = job.params;
   DepthNoise noise;
+  Eigen::Vector3d hover = site;
+  double confirm_at_s = 0.0;
   if (job.confirm) {
     // The sensor the dataset was flown with: its stereo rig, else the noise of its depth (exact: none).
     noise = reader.info().baseline_m > 0.0 ? reader.depthNoise(io::FrameSource{io::FrameSource::Depth::kStereo})
                                            : reader.depthNoise(io::FrameSource{});
-    s.confirm_height_m = confirmationHeight(noise, degToRad(frames.back().tilt_deg));
-    s.result = plan::planLandingWithHover(map, s.start, site, job.params, s.confirm_height_m, &s.confirm_height_m);
-    params.approach_height_m = std::max(params.approach_height_m, s.confirm_height_m);
+    // The look point: confirm_height_m above the site, stood back along x (the trajectory's yaw is 0) so that the
+    // tilted camera sees the site on its optical axis; the height halves while no plan reaches it.
+    const double tilt = degToRad(frames.back().tilt_deg);
+    double h = std::max(params.approach_height_m, confirmationHeight(noise, tilt));
+    for (;;) {
+      hover = site + Eigen::Vector3d(-h * std::tan(tilt), 0, h);
+      try {
+        s.result = plan::planFlight(map, s.start, hover, params);
+        const plan::PlanResult down = plan::planLanding(map, hover, site, params);
+        confirm_at_s = s.result.trajectory.duration();
+        for (const auto& seg : down.trajectory.segments) s.result.trajectory.segments.push_back(seg);
+        s.result.trajectory.snap_cost += down.trajectory.snap_cost;
+        s.result.rrt_path.insert(s.result.rrt_path.end(), down.rrt_path.begin() + 1, down.rrt_path.end());
+        s.result.waypoints.insert(s.result.waypoints.end(), down.waypoints.begin() + 1, down.waypoints.end());
+        s.result.repairs += down.repairs;
+        s.result.stop_and_go = s.result.stop_and_go || down.stop_and_go;
+        s.result.planning_s += down.planning_s;
+        s.result.rrt_s += down.rrt_s;
+        break;
+      } catch (const plan::PlanningError&) {
+        if (h <= params.approach_height_m + 1e-9) throw;
+        h = std::max(params.approach_height_m, 0.5 * h);
+      }
+    }
+    s.confirm_height_m = h;
   } else {
     s.result = plan::planLanding(map, s.start, site, params);
   }
@@ -161,15 +185,11 @@ PlanSummary runPlanJob(const PlanJob& job) {
   }
   j["states_100hz"] = st;
   if (job.confirm) {
-    const Eigen::Vector3d hover = site + Eigen::Vector3d(0, 0, s.confirm_height_m);
-    std::size_t at = 0;
-    for (std::size_t i = 0; i < states.size(); ++i) {
-      if ((states[i].p - hover).norm() < (states[at].p - hover).norm()) at = i;
-    }
-    const double depth = s.confirm_height_m * std::cos(degToRad(frames.back().tilt_deg));
-    j["confirm"] = {{"hover_W", vec(hover)}, {"height_m", s.confirm_height_m}, {"at_s", states.empty() ? 0.0 : states[at].t},
+    const double depth = s.confirm_height_m / std::cos(degToRad(frames.back().tilt_deg));  // along the optical axis
+    j["confirm"] = {{"hover_W", vec(hover)}, {"height_m", s.confirm_height_m}, {"at_s", confirm_at_s},
                     {"depth_m", depth}, {"sigma_z_m", noise.sigmaAt(depth)}, {"noise_k_per_m", noise.k_per_m},
-                    {"what", "the UAV stops here and detects again; it descends only onto a resolved site within 0.5 m (docs/mission.md)"}};
+                    {"what", "the UAV stops here, the site on its camera's optical axis, and detects again; it descends only "
+                             "onto a resolved site within 0.5 m (docs/mission.md)"}};
   } else {
     j["confirm"] = nullptr;
   }

@@ -46,9 +46,9 @@ inline bool stepResolved(double sigma_z_m, double tolerance_m = kFlatnessToleran
 // exact depth.
 double resolvedRange(const DepthNoise& noise, double tolerance_m = kFlatnessToleranceM, double sigmas = kResolveSigmas);
 
-// Descend and confirm (docs/mission.md): the height above a site from which a camera tilted tilt_rad from nadir
-// sees the site's footprint resolved, with a margin: 0.8 resolvedRange along the optical axis (the site below the
-// UAV lies tilt_rad off the axis: depth = height cos(tilt)), within [1.5, 8] m; 8 m for exact depth.
+// Descend and confirm (docs/mission.md): the height above a site from which a camera tilted tilt_rad from nadir,
+// looking at the site along its optical axis, sees the site's footprint resolved, with a margin: the site at
+// 0.8 resolvedRange along the axis (height = depth cos(tilt)), within [1.5, 8] m; 8 m for exact depth.
 double confirmationHeight(const DepthNoise& noise, double tilt_rad);
 
 // sigma_m (CV_32FC1, the depth's size): noise.sigmaAt(z) at every valid pixel of depth_m, 0 elsewhere.

@@ -56,12 +56,10 @@ struct PlanResult {
 PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start_W, const Eigen::Vector3d& site_W,
                        const PlannerParams& params);
 
-// Descend and confirm (docs/mission.md): the landing with its approach point hover_height_m above the site,
-// where the UAV detects again before it descends; when the planner cannot reach that approach point (unknown or
-// occupied), the height is halved down to params.approach_height_m (a lower look resolves better still). Returns
-// the plan and sets *used_height_m; throws the last PlanningError.
-PlanResult planLandingWithHover(const OccupancyMap& map, const Eigen::Vector3d& start_W, const Eigen::Vector3d& site_W,
-                                const PlannerParams& params, double hover_height_m, double* used_height_m);
+// A flight from start to goal (RRT*, pruning, minimum snap, repairs) that ends at rest at the goal, without the
+// landing's descent: the confirmation's flight to its look point (docs/mission.md). Throws PlanningError.
+PlanResult planFlight(const OccupancyMap& map, const Eigen::Vector3d& start_W, const Eigen::Vector3d& goal_W,
+                      const PlannerParams& params);
 
 // The RRT* search box: around start and approach point by box_margin_m, above the map's lowest known
 // cell by min_clearance_z_m.
