@@ -425,14 +425,19 @@ class Flight {
     return site + Eigen::Vector3d(0, 0, h) - h * std::tan(cam_.tilt_rad) * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0);
   }
 
-  // Flies to a look point at the site for height h: the UAV's yaw first, then a quarter, three quarters and a
-  // half turn; the height halves (not below h_min) while no look point can be planned to. Turning costs its
-  // time at the yaw-rate limit. Returns the height reached; throws the last PlanningError.
+  // Flies to a look point at the site for height h. First heading toward the site from where the UAV is: the
+  // look point then lies near the line of sight along which the UAV's tilted camera saw the site, space the map
+  // knows to be free; then its own heading, then the first's quarter, three-quarter and half turns. The height
+  // halves (not below h_min) while no look point can be planned to. Turning costs its time at the yaw-rate
+  // limit. Returns the height reached; throws the last PlanningError.
   double flyToLook(const Eigen::Vector3d& site, double h, double h_min, const plan::PlannerParams& pp) {
+    const Eigen::Vector2d to_site = (site - pos_).head<2>();
+    const double toward = to_site.norm() > 0.1 ? std::atan2(to_site.y(), to_site.x()) : yaw_;
     for (;;) {
       std::optional<plan::PlanningError> last;
-      for (const double turn : {0.0, 0.5 * kPi, -0.5 * kPi, kPi}) {
-        const double yaw = plan::wrapAngle(yaw_ + turn);
+      for (const double heading : {toward, yaw_, toward + 0.5 * kPi, toward - 0.5 * kPi, toward + kPi}) {
+        const double yaw = plan::wrapAngle(heading);
+        const double turn = plan::wrapAngle(yaw - yaw_);
         try {
           const plan::PlanResult pr = plan::planFlight(map_, pos_, lookPoint(site, h, yaw), pp);
           const auto states = plan::sample(pr.trajectory, 1.0 / job_.rate_hz);

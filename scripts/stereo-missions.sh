@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Missions on stereo depth (docs/results.md, "Detection that knows its sensor"): both scene presets, three seeds
+# (scene seed = mission seed), descend-and-confirm against landing straight on the best cluster, the lawn-mower
+# for a short budget. Writes OUT/stereo-missions.csv: one row per run (landed, safe in the truth, the landing's
+# time from its start to touchdown, confirmations and how many confirmed, the clusters among the 20 best that
+# are safe in the truth). Usage: scripts/stereo-missions.sh OUT [AUTOLAND]
+# Budget: STEREO_MISSION_S simulated seconds (30); city-block scenes are STEREO_CITY_SIZE m (70).
+set -euo pipefail
+out=${1:?usage: stereo-missions.sh OUT [AUTOLAND]}
+bin=${2:-build/dev/tools/autoland}
+budget=${STEREO_MISSION_S:-30}
+city_size=${STEREO_CITY_SIZE:-70}
+mkdir -p "$out"
+echo "preset,seed,confirm,landed,safe,landing_s,confirmations,confirmed,safe_clusters_of_20,note" >"$out/stereo-missions.csv"
+for preset in rubble-field city-block; do
+  for seed in 1 2 3; do
+    scene="$out/scenes/$preset-$seed"
+    size=()
+    [[ $preset == city-block ]] && size=(--size "$city_size")
+    [[ -f $scene/scene.ply ]] || "$bin" scene generate --preset "$preset" --seed "$seed" "${size[@]}" --out "$scene" >/dev/null
+    for confirm in on off; do
+      run="$out/$preset-$seed-confirm-$confirm"
+      flag=()
+      [[ $confirm == off ]] && flag=(--no-confirm)
+      [[ -f $run/mission.json ]] || "$bin" mission --scene "$scene" --strategy lawnmower --depth stereo --duration-s "$budget" \
+        --seed "$seed" --no-mesh "${flag[@]}" --out "$run" >/dev/null
+      jq -r --arg p "$preset" --arg s "$seed" --arg c "$confirm" '[$p, $s, $c, .landing.landed, .landing.safe,
+          (if .landing.landed then (.flight.flight_s - .landing.began_s) else "none" end),
+          (.landing.confirmations | length), ([.landing.confirmations[] | select(.outcome == "confirmed")] | length),
+          ([.clusters_best_first[] | select(.safe_in_truth)] | length), .landing.note] | @csv' "$run/mission.json" \
+        >>"$out/stereo-missions.csv"
+    done
+  done
+done
+cat "$out/stereo-missions.csv"
