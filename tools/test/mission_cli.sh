@@ -41,7 +41,8 @@ done
 "$bin" mission --scene "$work/rubble" --strategy lawnmower --situation low-battery --duration-s 60 --methods mittal,park \
   --no-mesh --out "$work/m-low" >/dev/null 2>"$work/err.txt" || fail "low-battery mission: $(cat "$work/err.txt")"
 if [[ -f $work/m-low/mission.json ]]; then
-  jq -e '(.exploration.stopped | test("battery")) and .landing.landed and .landing.safe and .flight.flight_s < 60' \
+  # The exploration ends before its budget, and the landing (with its confirmation) ends with charge left.
+  jq -e '(.exploration.stopped | test("battery")) and .landing.landed and .landing.safe and .landing.began_s < 60 and .landing.battery_left > 0' \
     "$work/m-low/mission.json" >/dev/null && pass "low battery: $(jq -r '.exploration.stopped' "$work/m-low/mission.json"), landed safe" \
     || fail "low battery: $(jq -c '{exploration, landing: .landing.safe, flight}' "$work/m-low/mission.json")"
   [[ -s $work/m-low/sites-park.json ]] && pass "park's sites beside mittal's" || fail "no sites-park.json"
