@@ -8,6 +8,8 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <cmath>
 #include <random>
 
@@ -292,8 +294,17 @@ TEST(Planner, FlightToAPointEndsThereAtRestClearOfTheWall) {
   EXPECT_LE(r.trajectory.peak(2), p.a_max_mps2 * 1.001);
   for (const auto& s : sample(r.trajectory, 0.02)) EXPECT_GE(m.distanceToOccupied(s.p, 3.0), p.uav_radius_m) << s.p.transpose();
   EXPECT_LT((r.waypoints.back() - goal).norm(), 1e-9);  // no descent after it
-  EXPECT_THROW(planFlight(m, start, {5.0, 0, 3}, p), PlanningError);   // in the wall
-  EXPECT_THROW(planFlight(m, start, {10, 0, 20}, p), PlanningError);   // unknown space
+  const auto why = [&](const Eigen::Vector3d& goal) {
+    try {
+      planFlight(m, start, goal, p);
+    } catch (const PlanningError& e) {
+      return std::string(e.what());
+    }
+    return std::string("planned");
+  };
+  EXPECT_NE(why({5.0, 0, 3}).find("from an obstacle"), std::string::npos) << why({5.0, 0, 3});  // in the wall
+  EXPECT_NE(why({10, 0, 6.9}).find("unknown space"), std::string::npos) << why({10, 0, 6.9});  // at the known air's top
+  EXPECT_THROW(planFlight(m, start, {10, 0, 40}, p), PlanningError);  // beyond the map
 }
 
 TEST(Planner, LandingOnARoofKeepsClearOfEveryVoxel) {

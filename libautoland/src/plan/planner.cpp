@@ -288,7 +288,18 @@ PlanResult planFlight(const OccupancyMap& map, const Eigen::Vector3d& start, con
   if (!map.representable(start) || !map.representable(goal)) throw PlanningError("the start or the goal is outside the range of the occupancy map");
   const double rho = p.uav_radius_m + p.margin_m;
   if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError("the start is inside or too close to an obstacle (or in unknown space)");
-  if (!map.pointValid(goal, rho, p.unknown_blocked)) throw PlanningError("the goal is inside or too close to an obstacle (or in unknown space)");
+  if (!map.pointValid(goal, rho, p.unknown_blocked)) {
+    // Which of the two: an obstacle within the inflation, or (when unknown space blocks) unknown space.
+    const double reach = rho + map.resolution() * std::sqrt(3.0) / 2.0;
+    const double d = map.distanceToOccupied(goal, reach + map.resolution());
+    char b[160];
+    if (d <= reach) {
+      std::snprintf(b, sizeof b, "the goal is %.2f m from an obstacle (the UAV needs %.2f m)", d, reach);
+    } else {
+      std::snprintf(b, sizeof b, "the goal is in or within %.2f m of unknown space", reach);
+    }
+    throw PlanningError(b);
+  }
   PlanResult r = flightTo(map, start, goal, p);
   r.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
