@@ -69,8 +69,8 @@ fi
 if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 12 --no-mesh --save-frames \
   --out "$work/m-stereo" >"$work/out.txt" 2>"$work/err.txt"; then
   pass "a stereo mission with its frames saved: $(cat "$work/out.txt")"
-  # SGBM at 15 m (sigma_z about 1 m) leaves the paper's detector few sites (issue 16's subject): the mission may
-  # find no cluster to land on and must say so; it must never land on an unsafe one.
+  # SGBM at 15 m (sigma_z about 1 m) leaves no site resolved: the mission may find no cluster it can confirm and
+  # must say so; it must never land on an unsafe one.
   [[ $(jq -r '.complete and (.landing.landed | not) or .landing.safe' "$work/m-stereo/mission.json") == true ]] \
     && pass "the stereo mission: $(jq -r 'if .landing.landed then "landed safe" else "no landing: " + .landing.note end' "$work/m-stereo/mission.json")" \
     || fail "stereo mission landed unsafe: $(jq -c '.landing' "$work/m-stereo/mission.json")"
@@ -80,6 +80,19 @@ if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --d
     && pass "detect --depth stereo on the saved frames" || fail "detect on the saved frames: $(cat "$work/err.txt")"
 else
   fail "stereo mission: $(cat "$work/err.txt")"
+fi
+
+# On stereo depth from a 6 m survey (9.8 m over this rubble field): descend-and-confirm looks at each proposal on
+# the camera's axis from 1.6 m; it lands only on a confirmed site, and never unsafely (docs/results.md: here it
+# lands safely on the fifth cluster tried; what it does elsewhere is recorded, not asserted).
+if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --no-mesh \
+  --out "$work/m-stereo-low" >"$work/out.txt" 2>"$work/err.txt"; then
+  jq -e '.complete and ((.landing.landed | not) or (.landing.safe and ([.landing.confirmations[] | select(.outcome == "confirmed")] | length) == 1))' \
+    "$work/m-stereo-low/mission.json" >/dev/null \
+    && pass "the low stereo mission: $(jq -r 'if .landing.landed then "landed safe on a site confirmed from " + (.landing.confirmations[-1].height_m * 10 | floor / 10 | tostring) + " m" else "no landing: " + .landing.note end' "$work/m-stereo-low/mission.json")" \
+    || fail "low stereo mission landed unsafe or unconfirmed: $(jq -c '.landing' "$work/m-stereo-low/mission.json")"
+else
+  fail "low stereo mission: $(cat "$work/err.txt")"
 fi
 
 # The mesh in another program: assimp reads the glb (+Y up, turned to z up on import) and the PLY (z up);
