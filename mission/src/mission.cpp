@@ -667,7 +667,8 @@ void Flight::land() {
         std::optional<Eigen::Vector3d> confirmed = site;
         while (confirmed) {
           h = std::max(h_final, 0.5 * h);
-          // Lower when the planner could not reach the height asked for (not below the landing's approach).
+          // Lower when no look point at the height asked for can be planned to (not below the lower of the
+          // confirmation height and the landing's approach height).
           h = flyToLook(site, h, std::min(h_final, pp.approach_height_m), pp);
           const bool last = h <= h_final + 1e-9;
           ojson c = {{"site_W", vec(site)}, {"at_s", t_}, {"stage", last ? "confirm" : "descend"}};

@@ -24,6 +24,14 @@ one_line_error "without the cleared volume, that camera position is unknown spac
 for f in trajectory.json waypoints.csv plan.png; do [[ -s "$work/p1/$f" ]] || fail "missing $f"; done
 grep -q '"states_100hz"' "$work/p1/trajectory.json" && head -n1 "$work/p1/waypoints.csv" | grep -q "t_s,x_m" \
   && pass "trajectory.json and waypoints.csv" || fail "output contents"
+# Descend and confirm: the trajectory stops at the look point (height_m above the site, stood back along -x so
+# that the tilted camera sees the site on its axis) at at_s, then ends on the site.
+jq -e '.confirm as $c | .site_W as $s | (.states_100hz | min_by((.t - $c.at_s) | fabs)) as $at | .states_100hz[-1] as $last
+  | ([range(3)] | all(($at.p[.] - $c.hover_W[.]) | fabs < 0.02)) and (($at.v | map(. * .) | add | sqrt) < 0.02)
+  and ((($c.hover_W[2] - $s[2]) - $c.height_m) | fabs < 1e-6) and ($c.hover_W[0] <= $s[0]) and ($c.depth_m >= $c.height_m)
+  and ([range(3)] | all(($last.p[.] - $s[.]) | fabs < 0.02))' "$work/p1/trajectory.json" >/dev/null \
+  && pass "the trajectory stops at the look point $(jq -c '.confirm.hover_W | map(. * 100 | round / 100)' "$work/p1/trajectory.json") and ends on the site" \
+  || fail "the look point: $(jq -c '.confirm' "$work/p1/trajectory.json")"
 "$bin" detect --dataset "$work/d" --out "$work/det" --remote-station 0,0,0 >/dev/null || fail "detect"
 for mode in planned low-battery lost-link; do
   "$bin" plan --dataset "$work/d" --from-sites "$work/det/analytic-flat-roof/sites.json" --mode "$mode" --start -8,0,15 \

@@ -285,7 +285,17 @@ PlanResult planFlight(const OccupancyMap& map, const Eigen::Vector3d& start, con
   const auto t0 = std::chrono::steady_clock::now();
   if (map.empty()) throw PlanningError("the occupancy map is empty");
   if (!start.allFinite() || !goal.allFinite()) throw PlanningError("start and goal must be finite");
-  if (!map.representable(start) || !map.representable(goal)) throw PlanningError("the start or the goal is outside the range of the occupancy map");
+  const auto text = [](const Eigen::Vector3d& v) {
+    char b[128];
+    std::snprintf(b, sizeof b, "(%g, %g, %g)", v.x(), v.y(), v.z());
+    return std::string(b);
+  };
+  for (const auto& [what, q] : {std::pair<const char*, Eigen::Vector3d>{"start", start}, {"goal", goal}}) {
+    if (!map.representable(q)) {
+      throw PlanningError(std::string("the ") + what + " " + text(q) + " is outside the range of the occupancy map (mapped: " +
+                          text(map.bounds().min()) + " to " + text(map.bounds().max()) + ")");
+    }
+  }
   const double rho = p.uav_radius_m + p.margin_m;
   if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError("the start is inside or too close to an obstacle (or in unknown space)");
   if (!map.pointValid(goal, rho, p.unknown_blocked)) {

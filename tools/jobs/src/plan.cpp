@@ -124,6 +124,11 @@ PlanSummary runPlanJob(const PlanJob& job) {
     // The look point: confirm_height_m above the site, stood back along x (the trajectory's yaw is 0) so that the
     // tilted camera sees the site on its optical axis; the height halves while no plan reaches it.
     const double tilt = degToRad(frames.back().tilt_deg);
+    if (!map.representable(site)) {
+      char b[200];
+      std::snprintf(b, sizeof b, "the site (%g, %g, %g) is outside the range of the occupancy map", site.x(), site.y(), site.z());
+      throw plan::PlanningError(b);
+    }
     double h = std::max(params.approach_height_m, confirmationHeight(noise, tilt));
     for (;;) {
       hover = site + Eigen::Vector3d(-h * std::tan(tilt), 0, h);
@@ -140,8 +145,13 @@ PlanSummary runPlanJob(const PlanJob& job) {
         s.result.planning_s += down.planning_s;
         s.result.rrt_s += down.rrt_s;
         break;
-      } catch (const plan::PlanningError&) {
-        if (h <= params.approach_height_m + 1e-9) throw;
+      } catch (const plan::PlanningError& e) {
+        if (h <= params.approach_height_m + 1e-9) {
+          char b[120];
+          std::snprintf(b, sizeof b, "no plan reaches the look point above the site (%g, %g, %g) and lands from it: ", site.x(),
+                        site.y(), site.z());
+          throw plan::PlanningError(b + std::string(e.what()));
+        }
         h = std::max(params.approach_height_m, 0.5 * h);
       }
     }
