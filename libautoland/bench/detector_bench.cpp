@@ -14,6 +14,7 @@
 #include <autoland/core/site_list.hpp>
 #if AUTOLAND_BENCH_WITH_BASELINES
 #include <autoland/baselines/baselines.hpp>
+#include <autoland/core/depth_noise.hpp>
 #include <autoland/core/detector.hpp>
 #endif
 
@@ -298,6 +299,17 @@ void BM_Method_Mittal(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(det->process(f).candidates.data());
 }
 BENCHMARK(BM_Method_Mittal)->Unit(benchmark::kMillisecond);
+
+// The stereo preset (docs/detector.md) on the same frame with the sigma map of this project's SGBM rig
+// (sigma_d 0.2 px, f b = 38.4 px m: k = 0.0052 per m), against BM_Method_Mittal.
+void BM_Method_MittalStereo(benchmark::State& state) {
+  cv::setNumThreads(1);
+  auto det = makeMittalDetector({"stereo", {}, {}});
+  DetectorFrame f = benchFrame();
+  depthSigmaMap(f.depth_m, DepthRange{}, DepthNoise::fromRig(0.2, 38.4), f.depth_sigma_m);
+  for (auto _ : state) benchmark::DoNotOptimize(det->process(f).candidates.data());
+}
+BENCHMARK(BM_Method_MittalStereo)->Unit(benchmark::kMillisecond);
 
 void BM_Method_Park(benchmark::State& state) {
   cv::setNumThreads(1);
