@@ -84,8 +84,12 @@ fi
 
 # On stereo depth from a 6 m survey (9.8 m over this rubble field): descend-and-confirm looks at each proposal on
 # the camera's axis from 1.6 m; it lands only on a confirmed site, and never unsafely (docs/results.md: here it
-# lands safely on the fifth cluster tried; what it does elsewhere is recorded, not asserted).
-if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --no-mesh \
+# lands safely on the fifth cluster tried; what it does elsewhere is recorded, not asserted). Not under the
+# sanitizers: this run is about where it lands, and its code (the stereo confirmation, the confirmed landing) runs
+# there in the 12 s stereo mission above and the exact-depth missions; under ASan it would add about 8 minutes.
+if [[ -n ${AUTOLAND_SANITIZED:-} ]]; then
+  echo "note: the low stereo mission is not run under the sanitizers (it measures an outcome; its code runs above)"
+elif "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --no-mesh \
   --out "$work/m-stereo-low" >"$work/out.txt" 2>"$work/err.txt"; then
   jq -e '.complete and ((.landing.landed | not) or (.landing.safe and ([.landing.confirmations[] | select(.outcome == "confirmed")] | length) == 1))' \
     "$work/m-stereo-low/mission.json" >/dev/null \
