@@ -225,6 +225,20 @@ Eigen::AlignedBox3d planningBox(const OccupancyMap& map, const Eigen::Vector3d& 
 
 namespace {
 
+// "(x, y, z)" for the messages.
+std::string pointText(const Eigen::Vector3d& v) {
+  char b[128];
+  std::snprintf(b, sizeof b, "(%g, %g, %g)", v.x(), v.y(), v.z());
+  return std::string(b);
+}
+
+// Throws when the map's keys cannot hold the point (above: the point that much higher as well).
+void requireRepresentable(const OccupancyMap& map, const char* what, const Eigen::Vector3d& q, double above_m) {
+  if (map.representable(q) && map.representable(q + Eigen::Vector3d(0, 0, above_m))) return;
+  throw PlanningError(std::string("the ") + what + " " + pointText(q) + " is outside the range of the occupancy map (mapped: " +
+                      pointText(map.bounds().min()) + " to " + pointText(map.bounds().max()) + ")");
+}
+
 // RRT* from start to goal in the planning box, pruned, through a minimum-snap trajectory (the checks on start
 // and goal are the caller's).
 PlanResult flightTo(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const PlannerParams& p) {
@@ -248,18 +262,8 @@ PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, co
   const auto t0 = std::chrono::steady_clock::now();
   if (map.empty()) throw PlanningError("the occupancy map is empty");
   if (!start.allFinite() || !site.allFinite()) throw PlanningError("start and site must be finite");
-  const auto text = [](const Eigen::Vector3d& v) {
-    char b[128];
-    std::snprintf(b, sizeof b, "(%g, %g, %g)", v.x(), v.y(), v.z());
-    return std::string(b);
-  };
-  const Eigen::AlignedBox3d known = map.bounds();
-  for (const auto& [what, q] : {std::pair<const char*, Eigen::Vector3d>{"start", start}, {"site", site}}) {
-    if (!map.representable(q) || !map.representable(q + Eigen::Vector3d(0, 0, p.approach_height_m))) {
-      throw PlanningError(std::string("the ") + what + " " + text(q) + " is outside the range of the occupancy map (mapped: " +
-                          text(known.min()) + " to " + text(known.max()) + ")");
-    }
-  }
+  requireRepresentable(map, "start", start, p.approach_height_m);
+  requireRepresentable(map, "site", site, p.approach_height_m);
   const double rho = p.uav_radius_m + p.margin_m, res = map.resolution();
   // The site lies on a surface, whose own voxel is occupied; the voxel checked is the one above it. One and
   // a half voxels up, not one: a surface at a voxel boundary (a roof at 6.0 m with 0.5 m voxels) has its
@@ -285,17 +289,8 @@ PlanResult planFlight(const OccupancyMap& map, const Eigen::Vector3d& start, con
   const auto t0 = std::chrono::steady_clock::now();
   if (map.empty()) throw PlanningError("the occupancy map is empty");
   if (!start.allFinite() || !goal.allFinite()) throw PlanningError("start and goal must be finite");
-  const auto text = [](const Eigen::Vector3d& v) {
-    char b[128];
-    std::snprintf(b, sizeof b, "(%g, %g, %g)", v.x(), v.y(), v.z());
-    return std::string(b);
-  };
-  for (const auto& [what, q] : {std::pair<const char*, Eigen::Vector3d>{"start", start}, {"goal", goal}}) {
-    if (!map.representable(q)) {
-      throw PlanningError(std::string("the ") + what + " " + text(q) + " is outside the range of the occupancy map (mapped: " +
-                          text(map.bounds().min()) + " to " + text(map.bounds().max()) + ")");
-    }
-  }
+  requireRepresentable(map, "start", start, 0.0);
+  requireRepresentable(map, "goal", goal, 0.0);
   const double rho = p.uav_radius_m + p.margin_m;
   if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError("the start is inside or too close to an obstacle (or in unknown space)");
   if (!map.pointValid(goal, rho, p.unknown_blocked)) {
