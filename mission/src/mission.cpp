@@ -340,20 +340,36 @@ class Flight {
     return b;
   }
 
+  // Renders the view at T_W_C into img; with stereo depth also the right image and SGBM's depth, its sensor noise
+  // drawn from noise_seed. Returns the depth the detectors and the maps see (img's rendered or stereo depth).
+  const cv::Mat& sense(const Eigen::Isometry3d& T_W_C, FrameImages& img, std::uint64_t noise_seed) {
+    w_.renderer->render(cam_.camera, T_W_C, img);
+    if (job_.depth != "stereo") return img.depth_m;
+    FrameImages right;
+    w_.renderer->render(cam_.camera, rig_.rightPose(T_W_C), right);
+    img.rgb_right = right.rgb;
+    img.depth_stereo_m = sensor::disparityToDepth(sensor::matchSgbm(img.rgb, img.rgb_right, sgbm_, noise_seed), rig_, cam_.camera);
+    return img.depth_stereo_m;
+  }
+
+  // The detectors' frame of a sensed view, with the depth's sigma unless the depth is exact.
+  DetectorFrame detectorFrame(const std::string& id, const cv::Mat& depth, const FrameImages& img, const Eigen::Isometry3d& T_W_C) const {
+    DetectorFrame f;
+    f.frame_id = id;
+    f.depth_m = depth;
+    f.rgb = img.rgb;
+    f.camera = cam_.camera;
+    f.T_W_C = T_W_C;
+    if (!noise_.exact()) depthSigmaMap(depth, DepthRange{}, noise_, f.depth_sigma_m);
+    return f;
+  }
+
   void capture(double t, const Eigen::Vector3d& p, double yaw) {
     const Eigen::Isometry3d T_W_C = cam_.pose(p, yaw);
     FrameImages img;
     auto t_stage = Clock::now();
-    w_.renderer->render(cam_.camera, T_W_C, img);
-    if (job_.depth == "stereo") {
-      FrameImages right;
-      w_.renderer->render(cam_.camera, rig_.rightPose(T_W_C), right);
-      img.rgb_right = right.rgb;
-      const cv::Mat disparity = sensor::matchSgbm(img.rgb, img.rgb_right, sgbm_, frameSeed(job_.seed, frames_));
-      img.depth_stereo_m = sensor::disparityToDepth(disparity, rig_, cam_.camera);
-    }
+    const cv::Mat& depth = sense(T_W_C, img, frameSeed(job_.seed, frames_));
     render_ms_ += 1e3 * seconds(t_stage);
-    const cv::Mat& depth = job_.depth == "stereo" ? img.depth_stereo_m : img.depth_m;
     t_stage = Clock::now();
     map_.integrate(depth, cam_.camera, T_W_C, job_.max_range_m, job_.map_stride);
     map_.clearSphere(p, job_.clear_radius_m);
@@ -363,13 +379,7 @@ class Flight {
     t_stage = Clock::now();
     const io::FrameRecord rec = io::viewRecord(frames_, p.x(), p.y(), std::max(0.0, p.z() - w_.ground_z), job_.mount_tilt_deg,
                                                std::fmod(radToDeg(yaw) + 360.0, 360.0), T_W_C);
-    DetectorFrame f;
-    f.frame_id = rec.frame_id;
-    f.depth_m = depth;
-    f.rgb = img.rgb;
-    f.camera = cam_.camera;
-    f.T_W_C = T_W_C;
-    if (!noise_.exact()) depthSigmaMap(depth, DepthRange{}, noise_, f.depth_sigma_m);
+    const DetectorFrame f = detectorFrame(rec.frame_id, depth, img, T_W_C);
     for (std::size_t m = 0; m < detectors_.size(); ++m) {
       DetectorOutput out = detectors_[m]->process(f);
       sequences_[m]->add(f.frame_id, std::move(out.candidates));
@@ -477,21 +487,9 @@ class Flight {
   std::optional<Eigen::Vector3d> confirmAt(const Eigen::Vector3d& site, ojson& rec, double radius_m, bool need_resolved) {
     const Eigen::Isometry3d T_W_C = cam_.pose(pos_, yaw_);
     FrameImages img;
-    w_.renderer->render(cam_.camera, T_W_C, img);
-    DetectorFrame f;
-    f.frame_id = "confirm-" + std::to_string(confirmations_);
-    f.depth_m = img.depth_m;
-    if (job_.depth == "stereo") {
-      FrameImages right;
-      w_.renderer->render(cam_.camera, rig_.rightPose(T_W_C), right);
-      const cv::Mat disparity = sensor::matchSgbm(img.rgb, right.rgb, sgbm_, frameSeed(job_.seed, 1000000 + confirmations_));
-      f.depth_m = sensor::disparityToDepth(disparity, rig_, cam_.camera);
-    }
+    const cv::Mat& depth = sense(T_W_C, img, frameSeed(job_.seed, 1000000 + confirmations_));
+    const DetectorFrame f = detectorFrame("confirm-" + std::to_string(confirmations_), depth, img, T_W_C);
     ++confirmations_;
-    f.rgb = img.rgb;
-    f.camera = cam_.camera;
-    f.T_W_C = T_W_C;
-    if (!noise_.exact()) depthSigmaMap(f.depth_m, DepthRange{}, noise_, f.depth_sigma_m);
     const DetectorOutput out = detectors_.front()->process(f);
     int resolved = 0, near = 0;
     std::optional<Eigen::Vector3d> best;

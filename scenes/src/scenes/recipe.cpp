@@ -25,8 +25,8 @@ SceneRecipe readSceneRecipe(const std::filesystem::path& scene_json) {
     for (const auto& o : objects) {
       SceneRecipe::Object obj;
       obj.instance = jsonInt(o, "instance", where + " objects");
-      const double cls = jsonNumber(o, "class_id", where + " objects");
-      if (cls < 0 || cls > 255 || cls != static_cast<int>(cls)) throw IoError(where + ": an object's class_id is not a class");
+      const int cls = jsonInt(o, "class_id", where + " objects");
+      if (cls < 0 || cls > 255) throw IoError(where + ": an object's class_id is not a class");
       obj.class_id = static_cast<std::uint8_t>(cls);
       obj.kind = jsonString(o, "kind", where + " objects");
       r.objects.push_back(std::move(obj));
