@@ -166,6 +166,36 @@ TEST(Stereo, ModelErrorsAgreeWithSgbmPerRangeBin) {
   EXPECT_GE(bins, 3);
 }
 
+// SigmaCalibration scores a sigma as calibrated where the error is Gaussian of that sigma, and tells a sigma
+// that follows the texture from one that does not.
+TEST(Stereo, SigmaCalibrationScoresACalibratedSigmaAsAGaussians) {
+  const PinholeCamera camera = PinholeCamera::defaultCamera();
+  sensor::StereoRig rig;
+  const sensor::StereoModel model;
+  // At 4 m sigma_z is 3 % of the range, so that the sigma of the measured depth (as a detector has it, z_stereo^2)
+  // is nearly the sigma of the exact one (at 10 m, 8 %, it holds 93.7 % within 2 sigma, not 95.4).
+  const double z = 4.0, fb = rig.fb(camera);
+  const cv::Mat truth(200, 200, CV_32FC1, cv::Scalar(z));
+  const cv::Mat grey(200, 200, CV_8UC3, cv::Scalar(128, 128, 128));  // no texture: sigma_d_by_texture's first, 0.32 px
+  const double sigma_d_textureless = model.sigma_d_by_texture.front();
+  cv::Mat stereo = truth.clone(), noise(truth.size(), CV_32FC1);
+  cv::RNG rng(3);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, z * z * sigma_d_textureless / fb);
+  stereo += noise;
+  sensor::SigmaCalibration c;
+  c.add(truth, stereo, grey, rig, camera, 0.20);
+  ASSERT_EQ(c.texture.judged, 40000u);
+  EXPECT_NEAR(c.texture.share(1), 0.683, 0.015);
+  EXPECT_NEAR(c.texture.share(2), 0.954, 0.01);
+  EXPECT_NEAR(c.texture.ratio.quantile(0.5), 0.674, 0.04);
+  // The rig's 0.20 px is too small here: 0.2 / 0.32 sigma holds 47 % of a Gaussian.
+  EXPECT_NEAR(c.rig.share(1), 0.47, 0.02);
+  sensor::SigmaCalibration no_rgb;
+  no_rgb.add(truth, stereo, cv::Mat(), rig, camera, sigma_d_textureless);
+  EXPECT_EQ(no_rgb.texture.judged, 0u);
+  EXPECT_NEAR(no_rgb.rig.share(2), 0.954, 0.01);
+}
+
 TEST(Stereo, BadRigsAreRefused) {
   for (double b : {0.0, -0.12, 50.0, std::nan(""), HUGE_VAL}) {
     sensor::StereoRig rig;

@@ -10,11 +10,11 @@
 
 #include <autoland/core/costmaps.hpp>
 #include <autoland/core/depth.hpp>
+#include <autoland/core/depth_noise.hpp>
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/site_list.hpp>
 #if AUTOLAND_BENCH_WITH_BASELINES
 #include <autoland/baselines/baselines.hpp>
-#include <autoland/core/depth_noise.hpp>
 #include <autoland/core/detector.hpp>
 #endif
 
@@ -71,6 +71,22 @@ void BM_Stage_DepthAccuracy(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Stage_DepthAccuracy)->Unit(benchmark::kMillisecond);
+
+// The depth pre-filters (prefilterDepth) on the reference frame with this project's rig's k, against
+// BM_Stage_DepthAccuracy: arg 1 median3, 2 median5, 3 bilateral.
+void BM_Part_Prefilter(benchmark::State& state) {
+  cv::setNumThreads(1);
+  cv::Mat clean, valid, scratch;
+  sanitizeDepth(frame().view.depth_m, DepthRange(), clean, valid);
+  const auto filter = static_cast<DepthPrefilter>(state.range(0));
+  state.SetLabel(depthPrefilterName(filter));
+  for (auto _ : state) {
+    cv::Mat z = clean.clone();
+    prefilterDepth(z, valid, DepthRange(), filter, DepthNoise{0.2 / 38.4}, scratch);
+    benchmark::DoNotOptimize(z.data);
+  }
+}
+BENCHMARK(BM_Part_Prefilter)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 void BM_Stage_Flatness(benchmark::State& state) {
   MittalDetector& d = warmDetector();

@@ -102,6 +102,55 @@ TEST(DepthNoise, TheConfirmationHeightSeesTheSiteResolvedOnTheAxis) {
 // The finding and its answer: on depth with k = 0.0005 or 0.0026 the stereo preset never calls an
 // unsupported footprint resolved, at any range; and once the camera is below the range the rig resolves, it
 // finds resolved sites on the flat roof.
+// The pre-filters of prefilterDepth on a plane with the rig's noise, a step of many sigmas and holes.
+TEST(DepthPrefilter, EachLowersTheNoiseKeepsHolesAndABigStep) {
+  const double k = 0.0052;  // this project's rig (sigma_d 0.2 px, f b 38.4 px m)
+  cv::Mat truth(120, 160, CV_32FC1);
+  for (int v = 0; v < truth.rows; ++v) {
+    for (int u = 0; u < truth.cols; ++u) truth.at<float>(v, u) = u < 80 ? 5.0f : 8.0f;  // 14 k in inverse depth
+  }
+  cv::Mat depth = noisy(truth, k, 7);
+  for (int v = 40; v < 50; ++v) {
+    for (int u = 20; u < 30; ++u) depth.at<float>(v, u) = 0.0f;  // a hole
+  }
+  depth.at<float>(100, 40) = std::numeric_limits<float>::quiet_NaN();
+  const auto rms = [&](const cv::Mat& z, bool near_step) {
+    double sum = 0;
+    int n = 0;
+    for (int v = 0; v < z.rows; ++v) {
+      for (int u = 0; u < z.cols; ++u) {
+        const bool at_step = std::abs(u - 80) <= 2;
+        if (at_step != near_step || !(z.at<float>(v, u) > 0)) continue;
+        const double e = z.at<float>(v, u) - truth.at<float>(v, u);
+        sum += e * e;
+        ++n;
+      }
+    }
+    return std::sqrt(sum / n);
+  };
+  cv::Mat clean, valid, scratch;
+  sanitizeDepth(depth, DepthRange{}, clean, valid);
+  const double raw = rms(clean, false), raw_step = rms(clean, true);
+  for (const DepthPrefilter f : {DepthPrefilter::kMedian3, DepthPrefilter::kMedian5, DepthPrefilter::kBilateral}) {
+    cv::Mat z = clean.clone();
+    prefilterDepth(z, valid, DepthRange{}, f, DepthNoise{k}, scratch);
+    const std::string name = depthPrefilterName(f);
+    EXPECT_LT(rms(z, false), 0.8 * raw) << name << ": the noise away from the step";
+    EXPECT_LT(rms(z, true), 1.5 * raw_step) << name << ": the step is no ramp";
+    for (int v = 40; v < 50; ++v) {
+      for (int u = 20; u < 30; ++u) EXPECT_EQ(z.at<float>(v, u), 0.0f) << name << ": a hole stays one";
+    }
+    EXPECT_EQ(z.at<float>(100, 40), 0.0f) << name;
+    // The pixels beside the hole are not pulled towards 0 (the median's 0s and the bilateral's -1s).
+    for (int v = 40; v < 50; ++v) EXPECT_GT(z.at<float>(v, 30), 4.0f) << name;
+    EXPECT_EQ(depthPrefilterFromName(name), f);
+  }
+  cv::Mat z = clean.clone();
+  prefilterDepth(z, valid, DepthRange{}, DepthPrefilter::kBilateral, DepthNoise{}, scratch);
+  EXPECT_EQ(cv::norm(z, clean, cv::NORM_INF), 0.0) << "the bilateral filter is a no-op for exact depth";
+  EXPECT_THROW(depthPrefilterFromName("gaussian"), std::invalid_argument);
+}
+
 TEST(NoiseAware, StereoPresetResolvesNoUnsafeSiteAndFindsTheRoofLowEnough) {
   const sim::AnalyticWorld world = sim::AnalyticWorld::named("flat-roof", 7);
   const MittalParams params = MittalParams::stereo();

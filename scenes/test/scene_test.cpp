@@ -767,6 +767,118 @@ TEST(SceneBadInput, HostilePlyIsRefusedNotACrash) {
   EXPECT_THROW(readScenePly(dir / "semantic_nan.ply"), IoError);
 }
 
+// The body is checked against the header before assimp or CGAL read it: assimp's ascii reader took a list's
+// count from whatever number a line held, and a 269-byte file asked for 2 GiB (fuzz_mesh_import).
+TEST(SceneBadInput, PlyBodyMustHoldWhatItsHeaderDeclares) {
+  const fs::path dir = scratch("ply_body");
+  fs::create_directories(dir);
+  writeFileAtomic(dir / "map.json", std::string(R"({"rules": [], "default": "Rocks"})"));
+  const fs::path map = dir / "map.json";
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                           "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string verts = "0 0 0\n1 0 0\n0 1 0\n";
+  struct Case {
+    std::string what, bytes, says;
+  };
+  const std::string le = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                         "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n";
+  std::string vertex_bytes(36, '\0');
+  const auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  const std::vector<Case> cases = {
+      {"a count far past its type (the finding)", head + verts + "77777777 0 1 2\n",
+       "line 13, element face 0 (of 1): '77777777' of vertex_indices is no uchar in the type's range"},
+      {"a count past the line", head + verts + "4 0 1 2\n", "list vertex_indices claims 4 items, the line holds 3"},
+      {"a word that is no number", head + verts + "3 0 $clr.diffuse 2\n", "'$clr.diffuse' of vertex_indices is no int"},
+      {"a NUL in the body", head + verts + std::string("3 0 1\0 2\n", 9), "a byte 0"},
+      {"a face on two lines", head + verts + "3 0 1\n2\n", "claims 3 items, the line holds 2"},
+      {"a vertex on two lines", head + "0 0\n0\n1 0 0\n0 1 0\n3 0 1 2\n", "fewer numbers than its properties"},
+      {"two vertices on one line", head + "0 0 0 1 0 0\n0 1 0\n" + "3 0 1 2\n", "more numbers than its properties"},
+      {"a NaN coordinate", head + "0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "is no float (a finite number)"},
+      {"an index past the vertices", head + verts + "3 0 1 3\n", "refers to vertex 3 but the file declares 3"},
+      {"a file that ends early", head + verts, "line 13, element face 0 (of 1): the file ends before it"},
+      {"an element without properties that claims instances",
+       "ply\nformat ascii 1.0\nelement nothing 1000000000000\nelement vertex 3\nproperty float x\nproperty float y\n"
+       "property float z\nend_header\n" + verts,
+       "element nothing claims instances but has no property"},
+      {"a binary list claiming 2^31 items", le + vertex_bytes + u32(1u << 31) + u32(0) + u32(1) + u32(2),
+       "list vertex_indices claims 2147483648 items, more than the file's 12 bytes left"},
+      {"a binary vertex table past the file",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
+       "property float z\nend_header\n" + vertex_bytes,
+       "element vertex declares 4000000000 instances of 12 bytes, more than the file's 36 bytes left"},
+      {"a binary index past the vertices", le + vertex_bytes + u32(3) + u32(0) + u32(1) + u32(7), "refers to vertex 7"},
+  };
+  for (const Case& c : cases) {
+    const fs::path f = dir / "body.ply";
+    writeFileAtomic(f, c.bytes);
+    for (const bool scene_reader : {false, true}) {
+      try {
+        scene_reader ? (void)readScenePly(f) : (void)importMesh(f, map);
+        ADD_FAILURE() << c.what << ": accepted";
+      } catch (const IoError& e) {
+        const std::string msg = e.what();
+        EXPECT_EQ(msg.find('\n'), std::string::npos) << c.what << ": " << msg;
+        // readScenePly may refuse the layout first (no semantic property); the body's message is importMesh's.
+        if (!scene_reader) {
+          EXPECT_NE(msg.find(c.says), std::string::npos) << c.what << ": " << msg;
+        }
+      }
+    }
+  }
+  // What real writers emit still reads: CRLF, spaces at a line's end, "+1" and "1e0", a tab, a big-endian file,
+  // and something after the last element.
+  writeFileAtomic(dir / "crlf.ply", "ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty float x\r\nproperty float y\r\n"
+                                    "property float z\r\nelement face 1\r\nproperty list uchar int vertex_indices\r\n"
+                                    "end_header\r\n0 0 0 \r\n+1 0 0\r\n0 1e0\t0\r\n3 0 1 2\r\n\r\n");
+  EXPECT_EQ(importMesh(dir / "crlf.ply", map).triangleCount(), 1u);
+  std::string be = "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const auto be_float = [](float v) {
+    std::uint32_t u;
+    std::memcpy(&u, &v, 4);
+    std::string out(4, '\0');
+    for (int k = 0; k < 4; ++k) out[k] = static_cast<char>(u >> (24 - 8 * k));
+    return out;
+  };
+  for (const float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) be += be_float(v);
+  be += std::string("\x03\0\0\0\0\0\0\0\x01\0\0\0\x02", 13);
+  writeFileAtomic(dir / "be.ply", be);
+  EXPECT_EQ(importMesh(dir / "be.ply", map).triangleCount(), 1u);
+}
+
+// A file goes to assimp only when an importer of its extension recognises it: otherwise assimp offered it to every
+// importer, and a mesh.glb holding "GeometryNode" went to the OpenGEX importer, which read past its buffer
+// (fuzz_mesh_import).
+TEST(SceneBadInput, AFileIsReadOnlyByAnImporterOfItsExtension) {
+  const fs::path dir = scratch("importer_of_extension");
+  fs::create_directories(dir);
+  writeFileAtomic(dir / "map.json", std::string(R"({"rules": [], "default": "Rocks"})"));
+  const std::string opengex = std::string("Source\x98\x93\xab\xa8", 10) + std::string(1, '\0') + "geometrynode ";
+  for (const char* name : {"mesh.glb", "mesh.gltf", "mesh.stl"}) {
+    writeFileAtomic(dir / name, opengex);
+    try {
+      importMesh(dir / name, dir / "map.json");
+      ADD_FAILURE() << name << ": accepted";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("no assimp importer of ." + fs::path(name).extension().string().substr(1)), std::string::npos)
+          << e.what();
+    }
+  }
+  // The same words in a file of an extension assimp does not read, or of none.
+  for (const char* name : {"mesh.xyz", "mesh"}) {
+    writeFileAtomic(dir / name, opengex);
+    try {
+      importMesh(dir / name, dir / "map.json");
+      ADD_FAILURE() << name << ": accepted";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("assimp reads no"), std::string::npos) << e.what();
+    }
+  }
+  // An OBJ is still an OBJ.
+  writeFileAtomic(dir / "tri.obj", std::string("o thing\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_EQ(importMesh(dir / "tri.obj", dir / "map.json").triangleCount(), 1u);
+}
+
 TEST(SceneBadInput, GlbWithIndexPastItsVerticesIsRefused) {
   std::vector<float> pos = {0, 0, 0, 1, 0, 0, 0, 0, 1};
   std::vector<std::uint16_t> idx = {0, 2, 99, 0};
@@ -797,7 +909,7 @@ TEST(SceneBadInput, ClassMapPatternWithHugeNumbersIsRefused) {
   const fs::path dir = scratch("huge_pattern");
   const fs::path glb = writeHandGlb(dir);
   const std::string long_pattern(1001, 'a');  // the compiler recursed once a character (a stack overflow at 27,000)
-  for (const std::string pattern : {std::string("a{7777777777777777777}"), std::string("(a)\\\\7777777777777777777"),
+  for (const std::string& pattern : {std::string("a{7777777777777777777}"), std::string("(a)\\\\7777777777777777777"),
                                     std::string("b{1,12345678}"), long_pattern}) {
     writeFileAtomic(dir / "map.json", std::string(R"({"rules": [{"pattern": ")") + pattern + R"(", "class": "Houses"}]})");
     EXPECT_THROW(importMesh(glb, dir / "map.json"), IoError) << pattern;

@@ -7,6 +7,7 @@
 #include <autoland/jobs/stereo.hpp>
 #include <autoland/sim/analytic_world.hpp>
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -64,13 +65,24 @@ void addDataset(CLI::App& app, Commands& out) {
   stereo->add_option("dataset", *se_dir, "Dataset directory (rendered with --stereo sgbm or model)")->required();
   stereo->add_option("--max-frames", se->max_frames, "Only the first N frames of each scene (0 = all)")->check(CLI::Range(0, 100000000));
   stereo->add_option("--json", *se_json, "Also write the measurement as JSON (autoland-stereo-error)");
-  out.push_back({stereo, "dataset stereo-error", [se, se_dir, se_json] {
+  auto se_prefilter = std::make_shared<std::string>("none");
+  stereo->add_option("--prefilter", *se_prefilter, "Measure the stereo depth after this pre-filter (a detector's): none, median3, median5 or bilateral")
+      ->check(CLI::IsMember({"none", "median3", "median5", "bilateral"}));
+  out.push_back({stereo, "dataset stereo-error", [se, se_dir, se_json, se_prefilter] {
                    se->dataset = *se_dir;
+                   se->prefilter = depthPrefilterFromName(*se_prefilter);
                    const auto r = jobs::measureStereoError(*se, [](int i, int n) { showProgress("[stereo-error] frame %d/%d", i + 1, n); });
                    endProgress();
                    std::cout << "stereo depth (" << r.method << ", baseline " << r.rig.baseline_m << " m, f b " << r.rig.fb(r.camera)
                              << " px m) against exact depth, " << r.stats.frames << " frames:\n"
                              << r.stats.table() << "sigma_d (robust, away from depth edges): " << r.stats.dd_all.robustSigma() << " px\n";
+                   for (const auto& [name, score] : {std::pair{"the rig's one sigma_d", &r.calibration.rig},
+                                                     std::pair{"sigma_d by texture", &r.calibration.texture}}) {
+                     if (score->judged == 0) continue;
+                     std::printf("sigma_z with %s: %.1f / %.1f / %.1f %% within 1 / 2 / 3 sigma (a Gaussian's 68.3 / 95.4 / 99.7), "
+                                 "median |dz| / sigma %.2f (0.67)\n",
+                                 name, 100 * score->share(1), 100 * score->share(2), 100 * score->share(3), score->ratio.quantile(0.5));
+                   }
                    if (!se_json->empty()) writeFileAtomic(*se_json, jobs::stereoErrorJson(r));
                    return 0;
                  }});

@@ -110,15 +110,11 @@ bounded "deep hinzmann model" "$bin" detect --method hinzmann --model "$deep" --
 # Meshes as `autoland scene import` reads them (assimp).
 echo '{"rules": [{"pattern": ".*", "class": "Rocks"}]}' >"$work/map.json"
 printf 'ply\nformat ascii 1.0\nelement vertex 3000000000\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$work/billions.ply"
-# assimp meets the claimed billions with new[], which throws std::bad_alloc under the limit; ASan's operator new
-# reports and aborts instead of throwing (whatever allocator_may_return_null says), so these two run unsanitized only.
-if [[ -z ${AUTOLAND_SANITIZED:-} ]]; then
+# The body is checked against the header before assimp reads it (scenes/src/scenes/ply_header.hpp), so the claimed
+# billions are refused before assimp's new[] meets them (under ASan too, whose operator new would abort).
 bounded "PLY claiming 3 billion vertices (ascii)" "$bin" scene import "$work/billions.ply" --classes "$work/map.json" --out "$work/s1"
 printf 'ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\nproperty float z\nelement face 2000000000\nproperty list uchar int vertex_indices\nend_header\nabcd' >"$work/billions_bin.ply"
 bounded "PLY claiming 2 billion vertices and faces (binary)" "$bin" scene import "$work/billions_bin.ply" --classes "$work/map.json" --out "$work/s2"
-else
-  echo "note: the two PLYs claiming billions are not run under ASan (its operator new aborts instead of throwing std::bad_alloc)"
-fi
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 99\n' >"$work/badindex.ply"
 bounded "PLY with a face index out of range" "$bin" scene import "$work/badindex.ply" --classes "$work/map.json" --out "$work/s3"
 head -c 3000 "$work/scene/scene.glb" >"$work/truncated.glb"
@@ -137,6 +133,11 @@ body mesh_import/ply-vertical-tabs-before-end-header >"$work/vtabs.ply"
 bounded "PLY with vertical tabs before end_header (assimp read on forever)" timeout 60 "$bin" scene import "$work/vtabs.ply" --classes "$work/map.json" --out "$work/s13"
 body mesh_import/ply-nul-first-line >"$work/nul.obj"
 bounded "a file starting \"ply\" then NULs, named .obj (assimp looped forever)" timeout 60 "$bin" scene import "$work/nul.obj" --classes "$work/map.json" --out "$work/s7"
+body mesh_import/ply-ascii-list-count-past-its-type >"$work/bigcount.ply"
+bounded "PLY whose face line's list count is 77777777 (assimp allocated 2 GiB)" timeout 60 "$bin" scene import "$work/bigcount.ply" --classes "$work/map.json" --out "$work/s14"
+[[ -e $work/s14/scene.json ]] && fail "s14: a scene was written despite the error"
+body mesh_import/glb-named-opengex-keywords >"$work/opengex.glb"
+bounded "a .glb holding OpenGEX's keyword (assimp's OpenGEX parser read past its buffer)" timeout 60 "$bin" scene import "$work/opengex.glb" --classes "$work/map.json" --out "$work/s15"
 body mesh_import/assimp-ply-leak >"$work/leak.ply"
 bounded "PLY with a word for a number (assimp leaked)" timeout 60 "$bin" scene import "$work/leak.ply" --classes "$work/map.json" --out "$work/s8"
 rm -rf "$work/plyscene" && cp -r "$work/scene" "$work/plyscene" && body mesh_import/ply-property-before-element >"$work/plyscene/scene.ply"

@@ -1,5 +1,7 @@
 #include <autoland/core/depth_noise.hpp>
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -49,6 +51,62 @@ void attachDepthSigma(std::vector<Candidate>& candidates, const cv::Mat& sigma_m
     c.sigma_height_m = std::fabs((T_W_C.linear() * ray_C).z()) * sigma_z;
     c.sigma_flatness_m = stepSigma(sigma_z);
     c.resolved = stepResolved(sigma_z, tolerance_m, sigmas);
+  }
+}
+
+DepthPrefilter depthPrefilterFromName(const std::string& name) {
+  if (name == "none") return DepthPrefilter::kNone;
+  if (name == "median3") return DepthPrefilter::kMedian3;
+  if (name == "median5") return DepthPrefilter::kMedian5;
+  if (name == "bilateral") return DepthPrefilter::kBilateral;
+  throw std::invalid_argument("unknown depth pre-filter '" + name.substr(0, 40) + "' (expected none, median3, median5 or bilateral)");
+}
+
+std::string depthPrefilterName(DepthPrefilter filter) {
+  switch (filter) {
+    case DepthPrefilter::kMedian3: return "median3";
+    case DepthPrefilter::kMedian5: return "median5";
+    case DepthPrefilter::kBilateral: return "bilateral";
+    case DepthPrefilter::kNone: break;
+  }
+  return "none";
+}
+
+void prefilterDepth(cv::Mat& clean_m, const cv::Mat& valid, const DepthRange& range, DepthPrefilter filter,
+                    const DepthNoise& noise, cv::Mat& scratch) {
+  CV_Assert(clean_m.type() == CV_32FC1 && valid.type() == CV_8UC1 && valid.size() == clean_m.size());
+  if (filter == DepthPrefilter::kNone) return;
+  if (filter == DepthPrefilter::kMedian3 || filter == DepthPrefilter::kMedian5) {
+    cv::medianBlur(clean_m, scratch, filter == DepthPrefilter::kMedian3 ? 3 : 5);
+    for (int v = 0; v < scratch.rows; ++v) {
+      const unsigned char* m = valid.ptr<unsigned char>(v);
+      const float* f = scratch.ptr<float>(v);
+      float* z = clean_m.ptr<float>(v);
+      for (int u = 0; u < scratch.cols; ++u) {
+        if (m[u] && isValidDepth(f[u], range)) z[u] = f[u];
+      }
+    }
+    return;
+  }
+  if (noise.exact()) return;
+  // Inverse depth, holes at -1: a range sigma of 2 k (k at most about 0.01 / m) gives them no weight.
+  cv::Mat inv(clean_m.size(), CV_32FC1);
+  for (int v = 0; v < inv.rows; ++v) {
+    const unsigned char* m = valid.ptr<unsigned char>(v);
+    const float* z = clean_m.ptr<float>(v);
+    float* w = inv.ptr<float>(v);
+    for (int u = 0; u < inv.cols; ++u) w[u] = m[u] ? 1.0f / z[u] : -1.0f;
+  }
+  cv::bilateralFilter(inv, scratch, 5, 2.0 * noise.k_per_m, 1.5, cv::BORDER_REPLICATE);
+  for (int v = 0; v < scratch.rows; ++v) {
+    const unsigned char* m = valid.ptr<unsigned char>(v);
+    const float* w = scratch.ptr<float>(v);
+    float* z = clean_m.ptr<float>(v);
+    for (int u = 0; u < scratch.cols; ++u) {
+      if (!m[u] || !(w[u] > 0.0f)) continue;
+      const float f = 1.0f / w[u];
+      if (isValidDepth(f, range)) z[u] = f;
+    }
   }
 }
 

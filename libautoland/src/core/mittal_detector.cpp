@@ -141,17 +141,8 @@ MittalDetector::MittalDetector(const MittalParams& params) : params_(params) { p
 void MittalDetector::stageValid(const cv::Mat& depth_m) {
   valid_pixels_ = sanitizeDepth(depth_m, params_.range, maps_.clean_m, maps_.valid);
   if (params_.prefilter_median_px > 0) {
-    // The median of each valid pixel's neighbourhood; where it takes in a hole (0) and comes out invalid, the
-    // pixel keeps its own depth.
-    cv::medianBlur(maps_.clean_m, filtered_, params_.prefilter_median_px);
-    for (int v = 0; v < filtered_.rows; ++v) {
-      const unsigned char* m = maps_.valid.ptr<unsigned char>(v);
-      const float* f = filtered_.ptr<float>(v);
-      float* z = maps_.clean_m.ptr<float>(v);
-      for (int u = 0; u < filtered_.cols; ++u) {
-        if (m[u] && isValidDepth(f[u], params_.range)) z[u] = f[u];
-      }
-    }
+    prefilterDepth(maps_.clean_m, maps_.valid, params_.range,
+                   params_.prefilter_median_px == 3 ? DepthPrefilter::kMedian3 : DepthPrefilter::kMedian5, DepthNoise{}, filtered_);
   }
 }
 

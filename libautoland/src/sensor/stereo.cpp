@@ -165,6 +165,17 @@ void StereoModel::validate() const {
   if (edge_px < 0 || edge_px > 10) throw std::invalid_argument("stereo model edge_px must be 0 to 10");
 }
 
+double StereoModel::atTexture(const std::vector<double>& table, double t) const {
+  if (t <= texture_dn.front()) return table.front();
+  for (std::size_t i = 1; i < texture_dn.size(); ++i) {
+    if (t < texture_dn[i]) {
+      const double a = (t - texture_dn[i - 1]) / (texture_dn[i] - texture_dn[i - 1]);
+      return table[i - 1] + a * (table[i] - table[i - 1]);
+    }
+  }
+  return table.back();
+}
+
 StereoModel StereoModel::forSettings(const SgbmSettings& s) {
   StereoModel m;
   m.block_size = s.block_size;
@@ -232,16 +243,7 @@ cv::Mat modelDisparity(const cv::Mat& depth_true_m, const cv::Mat& left_rgb, con
     rng.fill(white, cv::RNG::NORMAL, 0.0, m.sigma_wrong_px * m.blob_px);
     cv::boxFilter(white, wrong_error, CV_32F, cv::Size(m.blob_px, m.blob_px), cv::Point(-1, -1), true, cv::BORDER_REFLECT);
   }
-  auto share = [&](const std::vector<double>& table, double t) {
-    if (t <= m.texture_dn.front()) return table.front();
-    for (std::size_t i = 1; i < m.texture_dn.size(); ++i) {
-      if (t < m.texture_dn[i]) {
-        const double a = (t - m.texture_dn[i - 1]) / (m.texture_dn[i] - m.texture_dn[i - 1]);
-        return table[i - 1] + a * (table[i] - table[i - 1]);
-      }
-    }
-    return table.back();
-  };
+  auto share = [&](const std::vector<double>& table, double t) { return m.atTexture(table, t); };
   for (int v = 0; v < d.rows; ++v) {
     float* o = d.ptr<float>(v);
     const float* dt = d_true.ptr<float>(v);

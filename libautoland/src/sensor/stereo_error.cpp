@@ -188,4 +188,32 @@ std::string StereoErrorStats::table() const {
   return out;
 }
 
+void SigmaCalibration::add(const cv::Mat& z_true, const cv::Mat& z_st, const cv::Mat& rgb, const StereoRig& rig_geometry,
+                           const PinholeCamera& camera, double sigma_d_px, const StereoModel& model) {
+  CV_Assert(z_true.type() == CV_32FC1 && z_st.type() == CV_32FC1 && z_true.size() == z_st.size());
+  const double fb = rig_geometry.fb(camera);
+  const cv::Mat d_true = depthToDisparity(z_true, rig_geometry, camera);
+  cv::Mat d_max, d_min;
+  const int r = model.block_size / 2;
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1));
+  cv::dilate(d_true, d_max, kernel);
+  cv::erode(d_true, d_min, kernel);
+  const cv::Mat tex = rgb.empty() ? cv::Mat() : localTexture(rgb, model.block_size);
+  const auto score = [](Score& s, double err, double sigma) {
+    ++s.judged;
+    for (int k = 0; k < 3; ++k) s.within[k] += err <= (k + 1) * sigma;
+    s.ratio.add(err / sigma);
+  };
+  for (int v = 0; v < z_true.rows; ++v) {
+    for (int u = 0; u < z_true.cols; ++u) {
+      const double zt = z_true.at<float>(v, u), zs = z_st.at<float>(v, u);
+      if (!(zt > 0.0) || !std::isfinite(zt) || !(zs > 0.0) || !std::isfinite(zs)) continue;
+      if (d_max.at<float>(v, u) - d_min.at<float>(v, u) > 1.0) continue;  // the mixed depths of an edge
+      const double err = std::fabs(zs - zt), z2 = zs * zs / fb;           // sigma from the measured depth, as a detector has it
+      score(rig, err, z2 * sigma_d_px);
+      if (!tex.empty()) score(texture, err, z2 * model.atTexture(model.sigma_d_by_texture, tex.at<float>(v, u)));
+    }
+  }
+}
+
 }  // namespace autoland::sensor

@@ -5,7 +5,9 @@
 #include "glb_header.hpp"
 #include "ply_header.hpp"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
+#include <assimp/importerdesc.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <nlohmann/json.hpp>
@@ -15,6 +17,7 @@
 #include <cstdint>
 #include <fstream>
 #include <regex>
+#include <sstream>
 
 namespace autoland::scenes {
 
@@ -236,6 +239,28 @@ std::pair<int, int> autoUpAxis(const std::string& ext, const aiScene* ai) {
   return {1, 1};
 }
 
+// assimp's ReadFile asks the importers of the file's extension whether the file is theirs, and when none says yes
+// it offers the file to every importer it has, each of which looks for its own keywords in the content: a
+// 24-byte mesh.glb holding the word "GeometryNode" went to the OpenGEX importer, whose parser ran strlen past
+// its unterminated copy of the file (ASan; found by fuzz_mesh_import). So a file is read only when an importer
+// of its extension recognises it, and assimp never goes fishing; IoError in one line otherwise.
+void checkAnImporterOfTheExtensionClaims(const Assimp::Importer& importer, const fs::path& mesh, const std::string& ext) {
+  const std::string bare = ext.size() > 1 ? ext.substr(1) : "";
+  bool known = false;
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    const aiImporterDesc* desc = importer.GetImporterInfo(i);
+    if (!desc || !desc->mFileExtensions) continue;
+    std::istringstream words(desc->mFileExtensions);
+    for (std::string w; words >> w;) {
+      if (w != bare || bare.empty()) continue;
+      known = true;
+      if (importer.GetImporter(i)->CanRead(mesh.string(), importer.GetIOHandler(), false)) return;
+    }
+  }
+  if (!known) throw IoError("cannot read mesh " + mesh.string() + ": assimp reads no '" + ext.substr(0, 20) + "' files (name it by its format)");
+  throw IoError("cannot read mesh " + mesh.string() + ": not a " + ext + " file (no assimp importer of " + ext + " recognises it)");
+}
+
 // A copy of a scene with every vertex rotated (classes, kinds and object order kept).
 Scene rotated(const Scene& s, const Eigen::Matrix3d& R) {
   Scene out;
@@ -254,9 +279,9 @@ Scene importMesh(const fs::path& mesh, const fs::path& classes_json, UpAxis up) 
   if (!fs::exists(mesh)) throw IoError("mesh " + mesh.string() + " does not exist");
   std::string ext = mesh.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  // assimp reads any file that starts with "ply" as a PLY, and trusts its header.
+  // assimp reads any file that starts with "ply" as a PLY, and trusts its header and its lists' counts.
   const bool is_ply = ext == ".ply" || looksLikePly(mesh);
-  const PlyHeader ply = is_ply ? checkPlyHeader(mesh) : PlyHeader{};
+  const PlyHeader ply = is_ply ? checkPlyFile(mesh) : PlyHeader{};
   // assimp's glTF importers read any file that starts with "glTF" as binary glTF, and trust its chunk lengths.
   if (looksLikeGlb(mesh)) checkGlbHeader(mesh);
   if (ext == ".ply" && ply.semantic) {
@@ -268,6 +293,7 @@ Scene importMesh(const fs::path& mesh, const fs::path& classes_json, UpAxis up) 
   if (classes_json.empty()) throw IoError("importing " + mesh.string() + " needs a class map (--classes MAP.json)");
   const ClassMap map = readClassMap(classes_json);
   Assimp::Importer importer;
+  checkAnImporterOfTheExtensionClaims(importer, mesh, ext);
   const aiScene* ai = importer.ReadFile(mesh.string(), 0);
   if (!ai || !ai->mRootNode) {
     throw IoError("cannot read mesh " + mesh.string() + ": " + importer.GetErrorString());

@@ -186,8 +186,8 @@ void writeScene(const Scene& scene, const fs::path& dir) {
 namespace {
 
 // CGAL's Surface_mesh PLY reader indexes its vertex table with the file's face indices unchecked (an
-// index past the vertex list is a wild read). So the file is first read as a polygon soup, which only
-// stores the indices, and checked here: every face has 3 or more vertices, every index is in range and
+// index past the vertex list is a wild read; checkPlyFile has checked them). The file is first read as a
+// polygon soup, which only stores the indices, and checked here: every face has 3 or more vertices and
 // every vertex is finite. Returns the first problem, or an empty string.
 std::string plySoupProblem(const std::string& bytes) {
   std::istringstream in(bytes, std::ios::binary);
@@ -210,12 +210,6 @@ std::string plySoupProblem(const std::string& bytes) {
     if (polygons[f].size() < 3) {
       return "face " + std::to_string(f) + " has " + std::to_string(polygons[f].size()) + " vertices (at least 3 needed)";
     }
-    for (std::size_t v : polygons[f]) {
-      if (v >= points.size()) {
-        return "face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " but there are only " +
-               std::to_string(points.size());
-      }
-    }
   }
   return {};
 }
@@ -223,7 +217,7 @@ std::string plySoupProblem(const std::string& bytes) {
 }  // namespace
 
 Scene readScenePly(const fs::path& ply) {
-  checkScenePlyLayout(checkPlyHeader(ply), ply);  // CGAL's reader trusts the header
+  checkScenePlyLayout(checkPlyFile(ply), ply);  // CGAL's reader trusts the header and the face indices
   std::string bytes;
   {
     std::ifstream in(ply, std::ios::binary);

@@ -1,11 +1,13 @@
 #include <autoland/base/json_file.hpp>
 #include <autoland/core/classes.hpp>
+#include <autoland/core/depth.hpp>
 #include <autoland/io/dataset.hpp>
 #include <autoland/jobs/stereo.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <tuple>
 
 namespace autoland::jobs {
 
@@ -19,6 +21,9 @@ StereoErrorResult measureStereoError(const StereoErrorJob& job, const std::funct
   r.camera = reader.info().camera;
   r.method = reader.info().stereo;
   r.model_sigma_d_px = reader.info().stereo_sigma_d_px;
+  r.prefilter = job.prefilter;
+  const DepthNoise noise = reader.depthNoise(source);
+  r.sigma_d_px = noise.k_per_m * r.rig.fb(r.camera);
   std::vector<std::pair<std::string, io::FrameRecord>> todo;
   for (const std::string& scene : reader.info().scenes) {
     std::vector<io::FrameRecord> frames = reader.frames(scene);
@@ -28,8 +33,16 @@ StereoErrorResult measureStereoError(const StereoErrorJob& job, const std::funct
   for (std::size_t i = 0; i < todo.size(); ++i) {
     if (progress) progress(static_cast<int>(i), static_cast<int>(todo.size()));
     const auto& [scene, rec] = todo[i];
-    r.stats.add(reader.loadDepth(scene, rec), reader.loadStereoDepth(scene, rec), reader.loadSemantic(scene, rec),
-                reader.loadRgb(scene, rec), r.rig, r.camera);
+    const cv::Mat truth = reader.loadDepth(scene, rec), rgb = reader.loadRgb(scene, rec);
+    cv::Mat stereo = reader.loadStereoDepth(scene, rec);
+    if (job.prefilter != DepthPrefilter::kNone) {
+      cv::Mat clean, valid, scratch;
+      sanitizeDepth(stereo, DepthRange{}, clean, valid);
+      prefilterDepth(clean, valid, DepthRange{}, job.prefilter, noise, scratch);
+      stereo = clean;
+    }
+    r.stats.add(truth, stereo, reader.loadSemantic(scene, rec), rgb, r.rig, r.camera);
+    r.calibration.add(truth, stereo, rgb, r.rig, r.camera, r.sigma_d_px);
   }
   return r;
 }
@@ -46,6 +59,16 @@ std::string stereoErrorJson(const StereoErrorResult& r) {
   j["frames"] = r.stats.frames;
   j["sigma_d_px"] = num(r.stats.dd_all.robustSigma());
   j["model_sigma_d_px"] = r.model_sigma_d_px;
+  j["prefilter"] = depthPrefilterName(r.prefilter);
+  ojson cal;
+  for (const auto& [name, score, sd] : {std::tuple{"rig", &r.calibration.rig, r.sigma_d_px},
+                                        std::tuple{"texture", &r.calibration.texture, -1.0}}) {
+    if (score->judged == 0) continue;
+    cal[name] = {{"judged_px", score->judged}, {"within_1_sigma", score->share(1)}, {"within_2_sigma", score->share(2)},
+                 {"within_3_sigma", score->share(3)}, {"median_abs_dz_over_sigma", num(score->ratio.quantile(0.5))}};
+    if (sd >= 0) cal[name]["sigma_d_px"] = sd;
+  }
+  j["sigma_calibration"] = cal;
   ojson bins = ojson::array();
   for (const sensor::RangeBin& b : r.stats.bins) {
     if (b.truth == 0) continue;

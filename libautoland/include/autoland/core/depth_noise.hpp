@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include <string>
 #include <vector>
 
 namespace autoland {
@@ -53,6 +54,22 @@ double confirmationHeight(const DepthNoise& noise, double tilt_rad);
 
 // sigma_m (CV_32FC1, the depth's size): noise.sigmaAt(z) at every valid pixel of depth_m, 0 elsewhere.
 void depthSigmaMap(const cv::Mat& depth_m, const DepthRange& range, const DepthNoise& noise, cv::Mat& sigma_m);
+
+// A pre-filter of the depth before the costmaps (docs/detector.md; each measured against the exact geometry in
+// docs/stereo.md, `dataset stereo-error --prefilter`):
+//  - median3 / median5: OpenCV's median over 3 x 3 / 5 x 5 (a hole counts as 0 in the median; a pixel whose
+//    median comes out invalid keeps its own depth);
+//  - bilateral: OpenCV's bilateral filter over 5 x 5 on the inverse depth, where a rig's noise is the same
+//    everywhere (sigma_z / z^2 = k), with a range sigma of 2 k: depth steps of several sigmas stay steps; holes
+//    take no weight. A no-op for exact depth (k = 0).
+enum class DepthPrefilter { kNone, kMedian3, kMedian5, kBilateral };
+// "none", "median3", "median5" or "bilateral"; std::invalid_argument naming the choices otherwise.
+DepthPrefilter depthPrefilterFromName(const std::string& name);
+std::string depthPrefilterName(DepthPrefilter filter);
+// clean_m (CV_32FC1, 0 where valid is 0, as sanitizeDepth writes it) filtered in place; invalid pixels stay 0.
+// scratch is reused between calls.
+void prefilterDepth(cv::Mat& clean_m, const cv::Mat& valid, const DepthRange& range, DepthPrefilter filter,
+                    const DepthNoise& noise, cv::Mat& scratch);
 
 // Fills the sigma fields of each candidate that has none yet (sigma_flatness_m 0) from sigma_m at its pixel: sigma_height_m is sigma_z along the
 // pixel's ray projected on z_W, sigma_flatness_m is stepSigma(sigma_z), resolved is stepResolved(sigma_z,

@@ -98,6 +98,9 @@ struct StereoModel {
   double edge_step_px = 1.0;     // a disparity step larger than this within the block is an edge
   void validate() const;
   static StereoModel forSettings(const SgbmSettings& settings);
+  // A table of texture_dn's length (measured_share, wrong_share, sigma_d_by_texture) at grey standard deviation
+  // t: linear between the bin centres, the end values beyond them.
+  double atTexture(const std::vector<double>& table, double t) const;
 };
 
 // visible_right: CV_8UC1, non-zero where the left pixel's surface point is seen by the right camera.

@@ -81,4 +81,24 @@ struct StereoErrorStats {
   std::string table() const;  // a text table, one line per range bin
 };
 
+// How well a per-pixel sigma_z predicts the stereo depth's error (docs/stereo.md, "Which sigma"): over the measured
+// pixels away from depth edges, the share within 1, 2 and 3 sigma of the exact depth (a Gaussian's 68.3, 95.4
+// and 99.7 %) and the median of |dz| / sigma (0.674), for two sigmas of the same form z^2 sigma_d / (f b):
+//  - rig: one sigma_d for the whole image, as detect and the mission derive it from dataset.json;
+//  - texture: sigma_d from the left image's grey standard deviation over the block (StereoModel's
+//    sigma_d_by_texture), the quantity SGBM's matching cost follows (OpenCV's matcher does not give its costs).
+class SigmaCalibration {
+ public:
+  struct Score {
+    std::uint64_t judged = 0;
+    std::array<std::uint64_t, 3> within{};  // |dz| <= 1, 2, 3 sigma
+    LogHistogram ratio;                      // |dz| / sigma
+    double share(int sigmas) const { return judged ? static_cast<double>(within[sigmas - 1]) / static_cast<double>(judged) : 0.0; }
+  };
+  Score rig, texture;
+  // rgb may be empty (then texture stays empty).
+  void add(const cv::Mat& depth_true_m, const cv::Mat& depth_stereo_m, const cv::Mat& rgb, const StereoRig& rig_geometry,
+           const PinholeCamera& camera, double sigma_d_px, const StereoModel& model = {});
+};
+
 }  // namespace autoland::sensor

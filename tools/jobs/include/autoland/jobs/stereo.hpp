@@ -2,6 +2,7 @@
 // bin, class and texture level (docs/stereo.md), as a table and as JSON (format "autoland-stereo-error").
 #pragma once
 
+#include <autoland/core/depth_noise.hpp>
 #include <autoland/sensor/stereo_error.hpp>
 
 #include <filesystem>
@@ -13,6 +14,9 @@ namespace autoland::jobs {
 struct StereoErrorJob {
   std::filesystem::path dataset;
   int max_frames = 0;  // per scene, 0 = all
+  // Applied to the stereo depth before it is measured (prefilterDepth, with the rig's noise): what a detector's
+  // pre-filter makes of it, against the exact geometry.
+  DepthPrefilter prefilter = DepthPrefilter::kNone;
 };
 
 struct StereoErrorResult {
@@ -21,6 +25,9 @@ struct StereoErrorResult {
   PinholeCamera camera;
   std::string method;        // the dataset's stereo method
   double model_sigma_d_px = 0;
+  double sigma_d_px = 0;     // the rig's sigma_d the calibration scores (the dataset's, else the measured default)
+  DepthPrefilter prefilter = DepthPrefilter::kNone;
+  sensor::SigmaCalibration calibration;
 };
 
 // IoError when the dataset has no stereo depth.
