@@ -11,6 +11,19 @@ source "$(dirname "$0")/lib.sh"
 [[ -f "$work/data/rubble-small/scene.ply" ]] && pass "render keeps the mesh beside the frames" || fail "no scene.ply in the dataset"
 "$bin" train hinzmann --dataset "$work/data" --out "$work/model.yml" >/dev/null || fail "train hinzmann"
 
+# The stereo depth measured against the exact depth after the stereo preset's pre-filter, read by jq.
+if "$bin" dataset stereo-error "$work/data" --prefilter median5 --json "$work/stereo-error.json" >"$work/se.txt" 2>"$work/err.txt" &&
+  jq -e '.format == "autoland-stereo-error" and .prefilter == "median5" and .sigma_calibration.rig.sigma_d_px == 0.2
+         and (.sigma_calibration | [.rig, .texture][] | .judged_px > 1000 and .within_1_sigma < .within_2_sigma
+              and .within_2_sigma <= .within_3_sigma and .within_3_sigma <= 1)' "$work/stereo-error.json" >/dev/null; then
+  pass "stereo-error --prefilter median5: $(grep -m1 'sigma_z with the rig' "$work/se.txt" | cut -c1-90)"
+else
+  fail "stereo-error --prefilter"; cat "$work/err.txt"
+fi
+"$bin" dataset stereo-error "$work/data" --prefilter gaussian >/dev/null 2>"$work/err.txt" && fail "an unknown pre-filter was taken"
+[[ $(wc -l <"$work/err.txt") -eq 1 ]] && grep -q 'prefilter' "$work/err.txt" && pass "an unknown pre-filter: one line" \
+  || { fail "an unknown pre-filter's error"; cat "$work/err.txt"; }
+
 if "$bin" eval --dataset "$work/data" --methods mittal,park,forster,hinzmann --model "$work/model.yml" \
   --preset mittal=sim --resamples 200 --out "$work/report" >"$work/out.txt" 2>"$work/err.txt"; then
   pass "eval: $(grep -c 'frames  top-1' "$work/out.txt") methods summarised"
