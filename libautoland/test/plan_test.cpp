@@ -307,6 +307,29 @@ TEST(Planner, FlightToAPointEndsThereAtRestClearOfTheWall) {
   EXPECT_THROW(planFlight(m, start, {10, 0, 40}, p), PlanningError);  // beyond the map
 }
 
+// appendPlan joins a flight to a look point and the landing from it into one plan (`plan --confirm`).
+TEST(Planner, AFlightThenALandingAreOnePlan) {
+  const OccupancyMap m = wallMap();
+  PlannerParams p;
+  p.time_limit_s = 2.0;
+  p.box_margin_m = 8.0;
+  const Eigen::Vector3d start(0, 0, 2), look(10, 1, 3), site(11, 1, 0.5);
+  PlanResult r = planFlight(m, start, look, p);
+  const PlanResult down = planLanding(m, look, site, p);
+  const double t1 = r.trajectory.duration();
+  const std::size_t waypoints = r.waypoints.size(), rrt = r.rrt_path.size();
+  const int repairs = r.repairs;
+  appendPlan(r, down);
+  EXPECT_NEAR(r.trajectory.duration(), t1 + down.trajectory.duration(), 1e-9);
+  EXPECT_LT((r.trajectory.state(t1).p - look).norm(), 1e-6);  // at rest at the look point, then down
+  EXPECT_LT(r.trajectory.state(t1).v.norm(), 1e-6);
+  EXPECT_LT((r.trajectory.state(r.trajectory.duration()).p - site).norm(), 1e-6);
+  EXPECT_EQ(r.waypoints.size(), waypoints + down.waypoints.size() - 1);  // the look point once
+  EXPECT_EQ(r.rrt_path.size(), rrt + down.rrt_path.size() - 1);
+  EXPECT_EQ(r.repairs, repairs + down.repairs);
+  for (std::size_t i = 1; i < r.waypoints.size(); ++i) EXPECT_GT((r.waypoints[i] - r.waypoints[i - 1]).norm(), 1e-9);
+}
+
 TEST(Planner, LandingOnARoofKeepsClearOfEveryVoxel) {
   sim::AnalyticWorld world = sim::AnalyticWorld::named("ground", 1);
   world.addBox({-3, -3, -0.5}, {3, 3, 6}, SemanticClass::kHouses);       // the roof to land on

@@ -284,6 +284,18 @@ PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, co
   return r;
 }
 
+void appendPlan(PlanResult& first, const PlanResult& then) {
+  for (const auto& seg : then.trajectory.segments) first.trajectory.segments.push_back(seg);
+  first.trajectory.snap_cost += then.trajectory.snap_cost;
+  // then's first states are first's last (the same point): not twice.
+  if (!then.rrt_path.empty()) first.rrt_path.insert(first.rrt_path.end(), then.rrt_path.begin() + 1, then.rrt_path.end());
+  if (!then.waypoints.empty()) first.waypoints.insert(first.waypoints.end(), then.waypoints.begin() + 1, then.waypoints.end());
+  first.repairs += then.repairs;
+  first.stop_and_go = first.stop_and_go || then.stop_and_go;
+  first.planning_s += then.planning_s;
+  first.rrt_s += then.rrt_s;
+}
+
 PlanResult planFlight(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const PlannerParams& p) {
   p.validate();
   const auto t0 = std::chrono::steady_clock::now();

@@ -136,14 +136,7 @@ PlanSummary runPlanJob(const PlanJob& job) {
         s.result = plan::planFlight(map, s.start, hover, params);
         const plan::PlanResult down = plan::planLanding(map, hover, site, params);
         confirm_at_s = s.result.trajectory.duration();
-        for (const auto& seg : down.trajectory.segments) s.result.trajectory.segments.push_back(seg);
-        s.result.trajectory.snap_cost += down.trajectory.snap_cost;
-        s.result.rrt_path.insert(s.result.rrt_path.end(), down.rrt_path.begin() + 1, down.rrt_path.end());
-        s.result.waypoints.insert(s.result.waypoints.end(), down.waypoints.begin() + 1, down.waypoints.end());
-        s.result.repairs += down.repairs;
-        s.result.stop_and_go = s.result.stop_and_go || down.stop_and_go;
-        s.result.planning_s += down.planning_s;
-        s.result.rrt_s += down.rrt_s;
+        plan::appendPlan(s.result, down);
         break;
       } catch (const plan::PlanningError& e) {
         if (h <= params.approach_height_m + 1e-9) {

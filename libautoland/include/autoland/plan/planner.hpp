@@ -61,6 +61,10 @@ PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start_W, 
 PlanResult planFlight(const OccupancyMap& map, const Eigen::Vector3d& start_W, const Eigen::Vector3d& goal_W,
                       const PlannerParams& params);
 
+// The plan that flies first, then then (which starts where first ends, at rest: planFlight's end): its segments,
+// paths and counters appended to first's. The landing with a stop at a look point (`plan --confirm`).
+void appendPlan(PlanResult& first, const PlanResult& then);
+
 // The RRT* search box: around start and approach point by box_margin_m, above the map's lowest known
 // cell by min_clearance_z_m.
 Eigen::AlignedBox3d planningBox(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& approach,
