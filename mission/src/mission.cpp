@@ -467,7 +467,9 @@ class Flight {
     }
   }
 
-  // Flies the sampled states up to index last (the path, the battery and the clock), ending there.
+  // Flies the sampled states (at the camera rate) up to index last (the path, the battery and the clock), ending
+  // there. The camera keeps running: each state's view goes into the map (not to the detectors), so that the
+  // air the UAV descends into is known by the time it plans the next, lower look point.
   void flyStates(const std::vector<plan::TrajectoryState>& states, std::size_t last, const Eigen::Vector3d& site) {
     for (std::size_t i = 1; i <= last && i < states.size(); ++i) {
       const double d = (states[i].p - states[i - 1].p).norm();
@@ -477,8 +479,19 @@ class Flight {
       const double dt = states[i].t - states[i - 1].t;
       drain(dt, d / std::max(dt, 1e-9));
       t_ += dt;
+      mapView(states[i].p);
     }
     if (last < states.size()) pos_ = states[last].p;
+  }
+
+  // The view from p at the UAV's yaw, into the map only.
+  void mapView(const Eigen::Vector3d& p) {
+    const Eigen::Isometry3d T_W_C = cam_.pose(p, yaw_);
+    FrameImages img;
+    const cv::Mat& depth = sense(T_W_C, img, frameSeed(job_.seed, 2000000 + mapped_views_++));
+    map_.integrate(depth, cam_.camera, T_W_C, job_.max_range_m, job_.map_stride);
+    map_.clearSphere(p, job_.clear_radius_m);
+    grid_.update(map_);
   }
 
   // One frame at the UAV's pose, detected by the landing method: the best candidate within radius_m of the site
@@ -488,6 +501,12 @@ class Flight {
     const Eigen::Isometry3d T_W_C = cam_.pose(pos_, yaw_);
     FrameImages img;
     const cv::Mat& depth = sense(T_W_C, img, frameSeed(job_.seed, 1000000 + confirmations_));
+    // The map learns what the low view sees, as it does from every exploration frame: the air around the site,
+    // which the survey from high up saw past buildings or not at all, so that the next, lower look point can
+    // be planned to.
+    map_.integrate(depth, cam_.camera, T_W_C, job_.max_range_m, job_.map_stride);
+    map_.clearSphere(pos_, job_.clear_radius_m);
+    grid_.update(map_);
     const DetectorFrame f = detectorFrame("confirm-" + std::to_string(confirmations_), depth, img, T_W_C);
     ++confirmations_;
     const DetectorOutput out = detectors_.front()->process(f);
@@ -553,7 +572,7 @@ class Flight {
   sensor::StereoRig rig_;
   sensor::SgbmSettings sgbm_;
   DepthNoise noise_;  // the depth's: the rig's with stereo, none for the rendered depth
-  int confirmations_ = 0;
+  int confirmations_ = 0, mapped_views_ = 0;
   std::vector<std::unique_ptr<Detector>> detectors_;
   std::vector<std::unique_ptr<io::SequenceSites>> sequences_;
   std::unique_ptr<TsdfMesh> tsdf_;
