@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <unordered_set>
 
 namespace autoland::mission {
@@ -469,7 +470,10 @@ class Flight {
 
   // Flies the sampled states (at the camera rate) up to index last (the path, the battery and the clock), ending
   // there. The camera keeps running: each state's view goes into the map (not to the detectors), so that the
-  // air the UAV descends into is known by the time it plans the next, lower look point.
+  // air the UAV descends into is known by the time it plans the next, lower look point. (With stereo depth each
+  // view is a stereo render and SGBM: in cli.mission's low stereo mission 156 views, 52 s of its 103 s wall. A
+  // view every 1.5 m instead, 38 views, landed 1 of the 3 rubble-field missions of scripts/stereo-missions.sh
+  // that every view landed; docs/results.md.)
   void flyStates(const std::vector<plan::TrajectoryState>& states, std::size_t last, const Eigen::Vector3d& site) {
     for (std::size_t i = 1; i <= last && i < states.size(); ++i) {
       const double d = (states[i].p - states[i - 1].p).norm();
@@ -486,12 +490,14 @@ class Flight {
 
   // The view from p at the UAV's yaw, into the map only.
   void mapView(const Eigen::Vector3d& p) {
+    const auto t0 = Clock::now();
     const Eigen::Isometry3d T_W_C = cam_.pose(p, yaw_);
     FrameImages img;
     const cv::Mat& depth = sense(T_W_C, img, frameSeed(job_.seed, 2000000 + mapped_views_++));
     map_.integrate(depth, cam_.camera, T_W_C, job_.max_range_m, job_.map_stride);
     map_.clearSphere(p, job_.clear_radius_m);
     grid_.update(map_);
+    descent_views_ms_ += 1e3 * seconds(t0);
   }
 
   // One frame at the UAV's pose, detected by the landing method: the best candidate within radius_m of the site
@@ -588,7 +594,7 @@ class Flight {
   std::string stop_reason_, note_;
   int frames_ = 0, collisions_ = 0;
   std::optional<Eigen::Vector3d> best_cluster_;
-  double render_ms_ = 0, map_ms_ = 0, detect_ms_ = 0, tsdf_ms_ = 0, landing_plan_s_ = 0;
+  double render_ms_ = 0, map_ms_ = 0, detect_ms_ = 0, tsdf_ms_ = 0, landing_plan_s_ = 0, descent_views_ms_ = 0;
   std::vector<double> plan_ms_;
   ojson landing_json_ = ojson::object(), mesh_json_ = ojson::object();
 
@@ -602,7 +608,8 @@ class Flight {
     const double n = std::max(1, frames_);
     return {{"render_ms_per_frame", render_ms_ / n}, {"map_ms_per_frame", map_ms_ / n}, {"detect_ms_per_frame", detect_ms_ / n},
             {"tsdf_ms_per_frame", tsdf_ms_ / n}, {"nbv_replans", plan_ms_.size()}, {"nbv_ms_per_replan_median", median(plan_ms_)},
-            {"landing_planning_s", landing_plan_s_}, {"collisions", collisions_}};
+            {"landing_planning_s", landing_plan_s_}, {"descent_views", mapped_views_}, {"descent_views_s", 1e-3 * descent_views_ms_},
+            {"collisions", collisions_}};
   }
   const ojson& landingJson() const { return landing_json_; }
   const ojson& meshJson() const { return mesh_json_; }
