@@ -372,9 +372,7 @@ class Flight {
     const cv::Mat& depth = sense(T_W_C, img, frameSeed(job_.seed, frames_));
     render_ms_ += 1e3 * seconds(t_stage);
     t_stage = Clock::now();
-    map_.integrate(depth, cam_.camera, T_W_C, job_.max_range_m, job_.map_stride);
-    map_.clearSphere(p, job_.clear_radius_m);
-    grid_.update(map_);
+    integrateView(depth, T_W_C, p);
     map_ms_ += 1e3 * seconds(t_stage);
     if (!w_.renderer->clearOfGeometry(p, job_.planner.uav_radius_m)) ++collisions_;
     t_stage = Clock::now();
@@ -488,15 +486,20 @@ class Flight {
     if (last < states.size()) pos_ = states[last].p;
   }
 
+  // A view's depth into the OctoMap and the exploration grid; the air around the UAV at p is free.
+  void integrateView(const cv::Mat& depth, const Eigen::Isometry3d& T_W_C, const Eigen::Vector3d& p) {
+    map_.integrate(depth, cam_.camera, T_W_C, job_.max_range_m, job_.map_stride);
+    map_.clearSphere(p, job_.clear_radius_m);
+    grid_.update(map_);
+  }
+
   // The view from p at the UAV's yaw, into the map only.
   void mapView(const Eigen::Vector3d& p) {
     const auto t0 = Clock::now();
     const Eigen::Isometry3d T_W_C = cam_.pose(p, yaw_);
     FrameImages img;
     const cv::Mat& depth = sense(T_W_C, img, frameSeed(job_.seed, 2000000 + mapped_views_++));
-    map_.integrate(depth, cam_.camera, T_W_C, job_.max_range_m, job_.map_stride);
-    map_.clearSphere(p, job_.clear_radius_m);
-    grid_.update(map_);
+    integrateView(depth, T_W_C, p);
     descent_views_ms_ += 1e3 * seconds(t0);
   }
 
@@ -510,9 +513,7 @@ class Flight {
     // The map learns what the low view sees, as it does from every exploration frame: the air around the site,
     // which the survey from high up saw past buildings or not at all, so that the next, lower look point can
     // be planned to.
-    map_.integrate(depth, cam_.camera, T_W_C, job_.max_range_m, job_.map_stride);
-    map_.clearSphere(pos_, job_.clear_radius_m);
-    grid_.update(map_);
+    integrateView(depth, T_W_C, pos_);
     const DetectorFrame f = detectorFrame("confirm-" + std::to_string(confirmations_), depth, img, T_W_C);
     ++confirmations_;
     const DetectorOutput out = detectors_.front()->process(f);
