@@ -76,19 +76,23 @@ if(AUTOLAND_BUILD_TESTS)
              ${CMAKE_CURRENT_BINARY_DIR}/${NAME}_work ${ARGN})
     # The command-line tests are the longest: a high cost makes ctest start them first, so that the short
     # ones fill the other core instead of one long test running alone at the end.
-    set_tests_properties(${NAME} PROPERTIES TIMEOUT ${TIMEOUT} LABELS "${LABELS}" COST 1000)
+    # Two tests share the cores: OpenMP's threads (Open3D's TSDF in the mission) sleep when they wait instead of
+    # spinning against the other test's.
+    set_tests_properties(${NAME} PROPERTIES TIMEOUT ${TIMEOUT} LABELS "${LABELS}" COST 1000 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
     if(AUTOLAND_SANITIZE)
       # Under ASan and UBSan (the asan preset) the program runs several times slower; the scripts are told, for
       # what a sanitizer changes (hostile_inputs.sh: no ulimit -v beside ASan's shadow memory).
       math(EXPR _t "${TIMEOUT} * 4")
-      set_tests_properties(${NAME} PROPERTIES TIMEOUT ${_t} ENVIRONMENT AUTOLAND_SANITIZED=1)
+      set_tests_properties(${NAME} PROPERTIES TIMEOUT ${_t} ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;AUTOLAND_SANITIZED=1")
     endif()
   endfunction()
   if(AUTOLAND_BUILD_PLAN)
     autoland_cli_test(cli.plan plan_cli.sh 600 cli)
   endif()
   if(AUTOLAND_HAVE_MISSION)
-    autoland_cli_test(cli.mission mission_cli.sh 1200 "cli;mission")
+    # Two parts (mission_cli.sh says which checks each holds), so that the two cores fly them side by side.
+    autoland_cli_test(cli.mission.rubble mission_cli.sh 900 "cli;mission" rubble)
+    autoland_cli_test(cli.mission.city_stereo mission_cli.sh 900 "cli;mission" city-stereo)
   endif()
   if(AUTOLAND_BUILD_EVAL)
     autoland_cli_test(cli.bad_input cli_test.sh 300 cli)
@@ -100,14 +104,14 @@ if(AUTOLAND_BUILD_TESTS)
     autoland_cli_test(cli.render_faults render_faults.sh 600 cli)
     autoland_cli_test(cli.hostile_inputs hostile_inputs.sh 600 "cli;reliability")
     if(AUTOLAND_BUILD_EVAL)
-      # Kills at seeded random moments: serial, so that the moments fall where they were meant to.
+      # Kills at seeded random moments, scaled by the uninterrupted run's time measured in the same test beside
+      # whatever else runs (kill_resume.sh requires that most kills land mid-run), so not serial.
       autoland_cli_test(cli.kill_resume kill_resume.sh 600 "cli;reliability")
-      set_tests_properties(cli.kill_resume PROPERTIES RUN_SERIAL TRUE)
       # A size-limited tmpfs mounted as root; skips with its reason (exit 77) where mounting is refused.
       autoland_cli_test(cli.full_disk full_disk.sh 600 "cli;reliability")
-      set_tests_properties(cli.full_disk PROPERTIES RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+      set_tests_properties(cli.full_disk PROPERTIES SKIP_RETURN_CODE 77)
     endif()
-    set_tests_properties(cli.render_faults PROPERTIES RUN_SERIAL TRUE)
+    # A Slurm cluster on this machine runs its own jobs on both cores: alone.
     autoland_cli_test(slurm.arrays_equal_one_process slurm_test.sh 900 slurm ${PROJECT_SOURCE_DIR})
     set_tests_properties(slurm.arrays_equal_one_process PROPERTIES RUN_SERIAL TRUE)
   endif()

@@ -64,6 +64,34 @@ TEST(Embree, BoxOfAKnownClassGivesExactClassesAndDepth) {
   }
 }
 
+// The mission maps its descent views from renderDepth at the map's rays: each depth is render()'s at the same
+// pixel of the full image, to the bit (a tilted view over the ramps: several surfaces, sky at the top).
+TEST(Embree, DepthAloneAtASubsampledCameraIsTheFullRendersDepthAtThosePixels) {
+  const scenes::Scene s = analytic("test-ramps");
+  const EmbreeRenderer r(s, {}, LightSettings());
+  const Eigen::Isometry3d T = cameraPoseFromMount({-12.0, 3.0, 9.0}, degToRad(60.0), degToRad(20.0));
+  FrameImages f;
+  r.render(kCam, T, f);
+  for (const int stride : {1, 4, 8}) {
+    const PinholeCamera rays = kCam.subsampled(stride);
+    cv::Mat depth;
+    r.renderDepth(rays, T, depth);
+    ASSERT_EQ(depth.cols, (kCam.width + stride - 1) / stride);
+    ASSERT_EQ(depth.rows, (kCam.height + stride - 1) / stride);
+    int sky = 0, differ = 0;
+    for (int j = 0; j < depth.rows; ++j) {
+      for (int i = 0; i < depth.cols; ++i) {
+        const float z = depth.at<float>(j, i);
+        sky += z == 0.0f;
+        differ += z != f.depth_m.at<float>(stride * j, stride * i);
+      }
+    }
+    EXPECT_EQ(differ, 0) << "stride " << stride;
+    EXPECT_GT(sky, 0) << "the view should hold sky";
+    EXPECT_LT(sky, depth.rows * depth.cols / 2) << "the view should hold mostly surfaces";
+  }
+}
+
 TEST(Embree, RampNormalAngleWithinATenthOfADegree) {
   const scenes::SceneParams p = scenes::SceneParams::forPreset("test-ramps");
   const scenes::Scene s = scenes::generateScene(p);

@@ -486,20 +486,34 @@ class Flight {
     if (last < states.size()) pos_ = states[last].p;
   }
 
-  // A view's depth into the OctoMap and the exploration grid; the air around the UAV at p is free.
-  void integrateView(const cv::Mat& depth, const Eigen::Isometry3d& T_W_C, const Eigen::Vector3d& p) {
-    map_.integrate(depth, cam_.camera, T_W_C, job_.max_range_m, job_.map_stride);
+  // A view's depth into the OctoMap and the exploration grid, every map_stride-th pixel per axis (camera: the
+  // depth's, already subsampled, then each pixel); the air around the UAV at p is free.
+  void integrateView(const cv::Mat& depth, const Eigen::Isometry3d& T_W_C, const Eigen::Vector3d& p,
+                     const PinholeCamera* subsampled = nullptr) {
+    if (subsampled) {
+      map_.integrate(depth, *subsampled, T_W_C, job_.max_range_m, 1);
+    } else {
+      map_.integrate(depth, cam_.camera, T_W_C, job_.max_range_m, job_.map_stride);
+    }
     map_.clearSphere(p, job_.clear_radius_m);
     grid_.update(map_);
   }
 
-  // The view from p at the UAV's yaw, into the map only.
+  // The view from p at the UAV's yaw, into the map only. Exact depth is rendered at the map's rays alone (the
+  // pixels integrateView would take of a full render, and their depths, the same); stereo needs both full images.
   void mapView(const Eigen::Vector3d& p) {
     const auto t0 = Clock::now();
     const Eigen::Isometry3d T_W_C = cam_.pose(p, yaw_);
-    FrameImages img;
-    const cv::Mat& depth = sense(T_W_C, img, frameSeed(job_.seed, 2000000 + mapped_views_++));
-    integrateView(depth, T_W_C, p);
+    const std::uint64_t noise_seed = frameSeed(job_.seed, 2000000 + mapped_views_++);
+    if (job_.depth != "stereo") {
+      const PinholeCamera rays = cam_.camera.subsampled(job_.map_stride);
+      cv::Mat depth;
+      w_.renderer->renderDepth(rays, T_W_C, depth);
+      integrateView(depth, T_W_C, p, &rays);
+    } else {
+      FrameImages img;
+      integrateView(sense(T_W_C, img, noise_seed), T_W_C, p);
+    }
     descent_views_ms_ += 1e3 * seconds(t0);
   }
 

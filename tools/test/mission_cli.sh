@@ -1,15 +1,26 @@
 #!/usr/bin/env bash
-# autoland mission: both strategies on both presets end with a landing that eval's judgement calls safe; the
-# page loads in a real browser; the mesh opens in another program (assimp) the right way up; bad input is
-# one line; a killed mission leaves nothing that claims a finished one.
-# Usage: mission_cli.sh AUTOLAND WORKDIR
+# autoland mission, in two parts that ctest runs side by side (each several minutes, under ASan the longest tests):
+# - rubble: both strategies on the rubble field end with a landing that eval's judgement calls safe; the page loads
+#   in a real browser; the mesh opens in another program (assimp) the right way up; the same seed flies the same
+#   mission; bad input is one line; a killed mission leaves nothing that claims a finished one.
+# - city-stereo: both strategies on the city block land safely; a low battery and a lost link still land safely; on
+#   stereo depth the frames saved verify, and descend-and-confirm lands only on a confirmed site.
+# Usage: mission_cli.sh AUTOLAND WORKDIR rubble|city-stereo
 set -u
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
+part=${3:-}
+case $part in
+  rubble) presets=rubble ;;
+  city-stereo) presets=city ;;
+  *) echo "usage: mission_cli.sh AUTOLAND WORKDIR rubble|city-stereo" >&2; exit 2 ;;
+esac
 "$bin" scene generate --preset rubble-field --seed 1 --out "$work/rubble" >/dev/null || fail "scene rubble-field"
-"$bin" scene generate --preset city-block --seed 1 --size 70 --out "$work/city" >/dev/null || fail "scene city-block"
+if [[ $part == city-stereo ]]; then
+  "$bin" scene generate --preset city-block --seed 1 --size 70 --out "$work/city" >/dev/null || fail "scene city-block"
+fi
 
-for preset in rubble city; do
+for preset in $presets; do
   out="$work/m-$preset"
   if "$bin" mission --scene "$work/$preset" --strategy both --duration-s 30 --seed 1 --out "$out" >"$work/out.txt" 2>"$work/err.txt"; then
     pass "mission on $preset: $(tr '\n' ' ' <"$work/out.txt")"
@@ -36,116 +47,121 @@ for preset in rubble city; do
   [[ $(jq -r '.format' "$out/mission.json") == autoland-mission-comparison ]] || fail "$preset: the comparison's mission.json"
 done
 
-# The situations: a low battery ends the exploration early, a lost link at half the budget; both still land
-# safely. A baseline runs beside the paper's detector and writes its own sites.
-"$bin" mission --scene "$work/rubble" --strategy lawnmower --situation low-battery --duration-s 60 --methods mittal,park \
-  --no-mesh --out "$work/m-low" >/dev/null 2>"$work/err.txt" || fail "low-battery mission: $(cat "$work/err.txt")"
-if [[ -f $work/m-low/mission.json ]]; then
-  # The exploration ends before its budget, and the landing (with its confirmation) ends with charge left.
-  jq -e '(.exploration.stopped | test("battery")) and .landing.landed and .landing.safe and .landing.began_s < 60 and .landing.battery_left > 0' \
-    "$work/m-low/mission.json" >/dev/null && pass "low battery: $(jq -r '.exploration.stopped' "$work/m-low/mission.json"), landed safe" \
-    || fail "low battery: $(jq -c '{exploration, landing: .landing.safe, flight}' "$work/m-low/mission.json")"
-  [[ -s $work/m-low/sites-park.json ]] && pass "park's sites beside mittal's" || fail "no sites-park.json"
-fi
-"$bin" mission --scene "$work/rubble" --strategy nbv --situation lost-link --duration-s 30 --no-mesh \
-  --out "$work/m-lost" >/dev/null 2>"$work/err.txt" || fail "lost-link mission: $(cat "$work/err.txt")"
-if [[ -f $work/m-lost/mission.json ]]; then
-  jq -e '(.exploration.stopped | test("link")) and .landing.landed and .landing.safe and .landing.began_s <= 15.5' \
-    "$work/m-lost/mission.json" >/dev/null && pass "lost link: landed safe ($(jq -r '.landing.why' "$work/m-lost/mission.json"))" \
-    || fail "lost link: $(jq -c '{exploration, landing}' "$work/m-lost/mission.json")"
-fi
-
-# The same seed flies the same mission: everything but the wall-clock timing is equal.
-"$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det1" >/dev/null 2>&1
-"$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det2" >/dev/null 2>&1
-if cmp -s <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det1/mission.json") <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det2/mission.json") \
-  && cmp -s "$work/m-det1/sites.json" "$work/m-det2/sites.json"; then
-  pass "the same seed gives the same mission.json (timing aside) and sites.json"
-else
-  fail "two runs with one seed differ"
-fi
-
-# On stereo depth, with the frames saved as a dataset: it verifies, and detect runs on its stereo depth.
-if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 12 --no-mesh --save-frames \
-  --out "$work/m-stereo" >"$work/out.txt" 2>"$work/err.txt"; then
-  pass "a stereo mission with its frames saved: $(cat "$work/out.txt")"
-  # SGBM at 15 m (sigma_z about 1 m) leaves no site resolved: the mission may find no cluster it can confirm and
-  # must say so; it must never land on an unsafe one.
-  [[ $(jq -r '.complete and (.landing.landed | not) or .landing.safe' "$work/m-stereo/mission.json") == true ]] \
-    && pass "the stereo mission: $(jq -r 'if .landing.landed then "landed safe" else "no landing: " + .landing.note end' "$work/m-stereo/mission.json")" \
-    || fail "stereo mission landed unsafe: $(jq -c '.landing' "$work/m-stereo/mission.json")"
-  "$bin" dataset verify "$work/m-stereo/frames" >/dev/null 2>"$work/err.txt" && pass "the saved frames verify" \
-    || fail "dataset verify on the saved frames: $(cat "$work/err.txt")"
-  "$bin" detect --dataset "$work/m-stereo/frames" --depth stereo --max-frames 3 --out "$work/m-stereo-detect" >/dev/null 2>"$work/err.txt" \
-    && pass "detect --depth stereo on the saved frames" || fail "detect on the saved frames: $(cat "$work/err.txt")"
-else
-  fail "stereo mission: $(cat "$work/err.txt")"
-fi
-
-# On stereo depth from a 6 m survey (9.8 m over this rubble field): descend-and-confirm looks at each proposal on
-# the camera's axis from 1.6 m; it lands only on a confirmed site, and never unsafely (docs/results.md: here it
-# lands safely on the fifth cluster tried; what it does elsewhere is recorded, not asserted). Not under the
-# sanitizers: this run is about where it lands, and its code (the stereo confirmation, the confirmed landing) runs
-# there in the 12 s stereo mission above and the exact-depth missions; under ASan it would add about 8 minutes.
-if [[ -n ${AUTOLAND_SANITIZED:-} ]]; then
-  echo "note: the low stereo mission is not run under the sanitizers (it measures an outcome; its code runs above)"
-elif "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --no-mesh \
-  --out "$work/m-stereo-low" >"$work/out.txt" 2>"$work/err.txt"; then
-  jq -e '.complete and ((.landing.landed | not) or (.landing.safe and ([.landing.confirmations[] | select(.outcome == "confirmed")] | length) == 1))' \
-    "$work/m-stereo-low/mission.json" >/dev/null \
-    && pass "the low stereo mission: $(jq -r 'if .landing.landed then "landed safe on a site confirmed from " + (.landing.confirmations[-1].height_m * 10 | floor / 10 | tostring) + " m" else "no landing: " + .landing.note end' "$work/m-stereo-low/mission.json")" \
-    || fail "low stereo mission landed unsafe or unconfirmed: $(jq -c '.landing' "$work/m-stereo-low/mission.json")"
-else
-  fail "low stereo mission: $(cat "$work/err.txt")"
-fi
-
-# The mesh in another program: assimp reads the glb (+Y up, turned to z up on import) and the PLY (z up);
-# both must give the same bounds, and those of the scene's ground up to the geometry.
-m="$work/m-rubble/nbv"
-echo '{"rules": [{"pattern": ".*", "class": "Other"}]}' >"$work/classes.json"
-"$bin" scene import "$m/mesh.glb" --classes "$work/classes.json" --out "$work/imp-glb" >/dev/null 2>"$work/err.txt" || fail "import mesh.glb: $(cat "$work/err.txt")"
-"$bin" scene import "$m/mesh.ply" --classes "$work/classes.json" --out "$work/imp-ply" >/dev/null 2>"$work/err.txt" || fail "import mesh.ply: $(cat "$work/err.txt")"
-if [[ -f $work/imp-glb/scene.json && -f $work/imp-ply/scene.json ]]; then
-  same=$(jq -n --slurpfile a "$work/imp-glb/scene.json" --slurpfile b "$work/imp-ply/scene.json" \
-    '[range(3) as $k | (($a[0].bounds.min[$k] - $b[0].bounds.min[$k]) | fabs) < 1e-3 and (($a[0].bounds.max[$k] - $b[0].bounds.max[$k]) | fabs) < 1e-3] | all')
-  [[ $same == true ]] && pass "assimp reads mesh.glb and mesh.ply to the same bounds" || fail "glb and ply bounds differ"
-  zspan=$(jq '.bounds.max[2] - .bounds.min[2]' "$work/imp-glb/scene.json")
-  xspan=$(jq '.bounds.max[0] - .bounds.min[0]' "$work/imp-glb/scene.json")
-  awk -v z="$zspan" -v x="$xspan" 'BEGIN { exit !(z < 15 && x > 20) }' && pass "the glb stands z up (x span $xspan m, z span $zspan m)" \
-    || fail "the glb is not z up after import (x span $xspan, z span $zspan)"
-fi
-
-# The page in a real browser: every figure drew, every picture decoded.
-if page_in_chromium "$work/m-rubble/mission.html" 3 "the mission page"; then
-  grep -q '<svg id="fig-exploration"' "$work/dom.html" || fail "the exploration figure is not in the page"
-fi
-
-# Bad input: one line and a non-zero exit, nothing written.
-one_line_error "a duration of zero" "$bin" mission --scene "$work/rubble" --duration-s 0 --out "$work/x1"
-one_line_error "a negative duration" "$bin" mission --scene "$work/rubble" --duration-s -5 --out "$work/x2"
-site=$(jq -r '"0,0,\(.box.min_W[2] + 0.3)"' "$work/m-rubble/nbv/mission.json")  # under every surface, in the ground
-one_line_error "a start inside the geometry ($site)" "$bin" mission --scene "$work/rubble" --start "$site" --out "$work/x3"
-one_line_error "a start outside the box" "$bin" mission --scene "$work/rubble" --start 500,0,10 --out "$work/x4"
-one_line_error "no scene" "$bin" mission --scene "$work/none" --out "$work/x5"
-one_line_error "an unknown strategy" "$bin" mission --scene "$work/rubble" --strategy spiral --out "$work/x6"
-one_line_error "an unknown method" "$bin" mission --scene "$work/rubble" --methods nope --duration-s 5 --out "$work/x7"
-for o in x1 x2 x3 x4 x5 x6 x7; do [[ -e "$work/$o/mission.json" ]] && fail "$o: a mission.json was written"; done
-
-# Killed part-way (over a finished mission's directory) at 6 s and at 3 moments drawn from bash's RANDOM seeded
-# with 2026 (1 to 12 s): no mission.json and no page remain.
-RANDOM=2026
-bad=0
-for ms in 6000 $((1000 + RANDOM % 11000)) $((1000 + RANDOM % 11000)) $((1000 + RANDOM % 11000)); do
-  rm -rf "$work/killed" && cp -r "$work/m-rubble" "$work/killed"
-  "$bin" mission --scene "$work/rubble" --strategy both --duration-s 30 --out "$work/killed" >/dev/null 2>&1 &
-  pid=$!
-  sleep "$(printf '%d.%03d' $((ms / 1000)) $((ms % 1000)))"
-  kill -9 "$pid" 2>/dev/null
-  wait "$pid" 2>/dev/null
-  if [[ -e $work/killed/mission.json || -e $work/killed/mission.html || -e $work/killed/nbv/mission.json ]]; then
-    bad=$((bad + 1))
-    fail "a mission killed at $ms ms left a file that claims a finished one: $(ls "$work/killed")"
+if [[ $part == rubble ]]; then
+  # The same seed flies the same mission: everything but the wall-clock timing is equal.
+  "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det1" >/dev/null 2>&1
+  "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det2" >/dev/null 2>&1
+  if cmp -s <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det1/mission.json") <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det2/mission.json") \
+    && cmp -s "$work/m-det1/sites.json" "$work/m-det2/sites.json"; then
+    pass "the same seed gives the same mission.json (timing aside) and sites.json"
+  else
+    fail "two runs with one seed differ"
   fi
-done
-[[ $bad -eq 0 ]] && pass "a mission killed at 4 moments leaves no mission.json and no page"
+
+  # The mesh in another program: assimp reads the glb (+Y up, turned to z up on import) and the PLY (z up);
+  # both must give the same bounds, and those of the scene's ground up to the geometry.
+  m="$work/m-rubble/nbv"
+  echo '{"rules": [{"pattern": ".*", "class": "Other"}]}' >"$work/classes.json"
+  "$bin" scene import "$m/mesh.glb" --classes "$work/classes.json" --out "$work/imp-glb" >/dev/null 2>"$work/err.txt" || fail "import mesh.glb: $(cat "$work/err.txt")"
+  "$bin" scene import "$m/mesh.ply" --classes "$work/classes.json" --out "$work/imp-ply" >/dev/null 2>"$work/err.txt" || fail "import mesh.ply: $(cat "$work/err.txt")"
+  if [[ -f $work/imp-glb/scene.json && -f $work/imp-ply/scene.json ]]; then
+    same=$(jq -n --slurpfile a "$work/imp-glb/scene.json" --slurpfile b "$work/imp-ply/scene.json" \
+      '[range(3) as $k | (($a[0].bounds.min[$k] - $b[0].bounds.min[$k]) | fabs) < 1e-3 and (($a[0].bounds.max[$k] - $b[0].bounds.max[$k]) | fabs) < 1e-3] | all')
+    [[ $same == true ]] && pass "assimp reads mesh.glb and mesh.ply to the same bounds" || fail "glb and ply bounds differ"
+    zspan=$(jq '.bounds.max[2] - .bounds.min[2]' "$work/imp-glb/scene.json")
+    xspan=$(jq '.bounds.max[0] - .bounds.min[0]' "$work/imp-glb/scene.json")
+    awk -v z="$zspan" -v x="$xspan" 'BEGIN { exit !(z < 15 && x > 20) }' && pass "the glb stands z up (x span $xspan m, z span $zspan m)" \
+      || fail "the glb is not z up after import (x span $xspan, z span $zspan)"
+  fi
+
+  # The page in a real browser: every figure drew, every picture decoded.
+  if page_in_chromium "$work/m-rubble/mission.html" 3 "the mission page"; then
+    grep -q '<svg id="fig-exploration"' "$work/dom.html" || fail "the exploration figure is not in the page"
+  fi
+
+  # Bad input: one line and a non-zero exit, nothing written.
+  one_line_error "a duration of zero" "$bin" mission --scene "$work/rubble" --duration-s 0 --out "$work/x1"
+  one_line_error "a negative duration" "$bin" mission --scene "$work/rubble" --duration-s -5 --out "$work/x2"
+  site=$(jq -r '"0,0,\(.box.min_W[2] + 0.3)"' "$work/m-rubble/nbv/mission.json")  # under every surface, in the ground
+  one_line_error "a start inside the geometry ($site)" "$bin" mission --scene "$work/rubble" --start "$site" --out "$work/x3"
+  one_line_error "a start outside the box" "$bin" mission --scene "$work/rubble" --start 500,0,10 --out "$work/x4"
+  one_line_error "no scene" "$bin" mission --scene "$work/none" --out "$work/x5"
+  one_line_error "an unknown strategy" "$bin" mission --scene "$work/rubble" --strategy spiral --out "$work/x6"
+  one_line_error "an unknown method" "$bin" mission --scene "$work/rubble" --methods nope --duration-s 5 --out "$work/x7"
+  for o in x1 x2 x3 x4 x5 x6 x7; do [[ -e "$work/$o/mission.json" ]] && fail "$o: a mission.json was written"; done
+
+  # Killed part-way (over a finished mission's directory) at 6 s and at 3 moments drawn from bash's RANDOM seeded
+  # with 2026 (1 to 12 s): no mission.json and no page remain.
+  RANDOM=2026
+  bad=0
+  for ms in 6000 $((1000 + RANDOM % 11000)) $((1000 + RANDOM % 11000)) $((1000 + RANDOM % 11000)); do
+    rm -rf "$work/killed" && cp -r "$work/m-rubble" "$work/killed"
+    "$bin" mission --scene "$work/rubble" --strategy both --duration-s 30 --out "$work/killed" >/dev/null 2>&1 &
+    pid=$!
+    sleep "$(printf '%d.%03d' $((ms / 1000)) $((ms % 1000)))"
+    kill -9 "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+    if [[ -e $work/killed/mission.json || -e $work/killed/mission.html || -e $work/killed/nbv/mission.json ]]; then
+      bad=$((bad + 1))
+      fail "a mission killed at $ms ms left a file that claims a finished one: $(ls "$work/killed")"
+    fi
+  done
+  [[ $bad -eq 0 ]] && pass "a mission killed at 4 moments leaves no mission.json and no page"
+fi
+
+if [[ $part == city-stereo ]]; then
+  # The situations: a low battery ends the exploration early, a lost link at half the budget; both still land
+  # safely. A baseline runs beside the paper's detector and writes its own sites.
+  "$bin" mission --scene "$work/rubble" --strategy lawnmower --situation low-battery --duration-s 60 --methods mittal,park \
+    --no-mesh --out "$work/m-low" >/dev/null 2>"$work/err.txt" || fail "low-battery mission: $(cat "$work/err.txt")"
+  if [[ -f $work/m-low/mission.json ]]; then
+    # The exploration ends before its budget, and the landing (with its confirmation) ends with charge left.
+    jq -e '(.exploration.stopped | test("battery")) and .landing.landed and .landing.safe and .landing.began_s < 60 and .landing.battery_left > 0' \
+      "$work/m-low/mission.json" >/dev/null && pass "low battery: $(jq -r '.exploration.stopped' "$work/m-low/mission.json"), landed safe" \
+      || fail "low battery: $(jq -c '{exploration, landing: .landing.safe, flight}' "$work/m-low/mission.json")"
+    [[ -s $work/m-low/sites-park.json ]] && pass "park's sites beside mittal's" || fail "no sites-park.json"
+  fi
+  "$bin" mission --scene "$work/rubble" --strategy nbv --situation lost-link --duration-s 30 --no-mesh \
+    --out "$work/m-lost" >/dev/null 2>"$work/err.txt" || fail "lost-link mission: $(cat "$work/err.txt")"
+  if [[ -f $work/m-lost/mission.json ]]; then
+    jq -e '(.exploration.stopped | test("link")) and .landing.landed and .landing.safe and .landing.began_s <= 15.5' \
+      "$work/m-lost/mission.json" >/dev/null && pass "lost link: landed safe ($(jq -r '.landing.why' "$work/m-lost/mission.json"))" \
+      || fail "lost link: $(jq -c '{exploration, landing}' "$work/m-lost/mission.json")"
+  fi
+
+  # On stereo depth, with the frames saved as a dataset: it verifies, and detect runs on its stereo depth.
+  if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 12 --no-mesh --save-frames \
+    --out "$work/m-stereo" >"$work/out.txt" 2>"$work/err.txt"; then
+    pass "a stereo mission with its frames saved: $(cat "$work/out.txt")"
+    # SGBM at 15 m (sigma_z about 1 m) leaves no site resolved: the mission may find no cluster it can confirm and
+    # must say so; it must never land on an unsafe one.
+    [[ $(jq -r '.complete and (.landing.landed | not) or .landing.safe' "$work/m-stereo/mission.json") == true ]] \
+      && pass "the stereo mission: $(jq -r 'if .landing.landed then "landed safe" else "no landing: " + .landing.note end' "$work/m-stereo/mission.json")" \
+      || fail "stereo mission landed unsafe: $(jq -c '.landing' "$work/m-stereo/mission.json")"
+    "$bin" dataset verify "$work/m-stereo/frames" >/dev/null 2>"$work/err.txt" && pass "the saved frames verify" \
+      || fail "dataset verify on the saved frames: $(cat "$work/err.txt")"
+    "$bin" detect --dataset "$work/m-stereo/frames" --depth stereo --max-frames 3 --out "$work/m-stereo-detect" >/dev/null 2>"$work/err.txt" \
+      && pass "detect --depth stereo on the saved frames" || fail "detect on the saved frames: $(cat "$work/err.txt")"
+  else
+    fail "stereo mission: $(cat "$work/err.txt")"
+  fi
+
+  # On stereo depth from a 6 m survey (9.8 m over this rubble field): descend-and-confirm looks at each proposal on
+  # the camera's axis from 1.6 m; it lands only on a confirmed site, and never unsafely (docs/results.md: here it
+  # lands safely on the fifth cluster tried; what it does elsewhere is recorded, not asserted). Not under the
+  # sanitizers: this run is about where it lands, and its code (the stereo confirmation, the confirmed landing) runs
+  # there in the 12 s stereo mission above and the exact-depth missions; under ASan it would add about 8 minutes.
+  if [[ -n ${AUTOLAND_SANITIZED:-} ]]; then
+    echo "note: the low stereo mission is not run under the sanitizers (it measures an outcome; its code runs above)"
+  elif "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --no-mesh \
+    --out "$work/m-stereo-low" >"$work/out.txt" 2>"$work/err.txt"; then
+    jq -e '.complete and ((.landing.landed | not) or (.landing.safe and ([.landing.confirmations[] | select(.outcome == "confirmed")] | length) == 1))' \
+      "$work/m-stereo-low/mission.json" >/dev/null \
+      && pass "the low stereo mission: $(jq -r 'if .landing.landed then "landed safe on a site confirmed from " + (.landing.confirmations[-1].height_m * 10 | floor / 10 | tostring) + " m" else "no landing: " + .landing.note end' "$work/m-stereo-low/mission.json")" \
+      || fail "low stereo mission landed unsafe or unconfirmed: $(jq -c '.landing' "$work/m-stereo-low/mission.json")"
+  else
+    fail "low stereo mission: $(cat "$work/err.txt")"
+  fi
+
+fi
 finish

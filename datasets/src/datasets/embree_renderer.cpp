@@ -526,6 +526,11 @@ bool EmbreeRenderer::clearOfGeometry(const Eigen::Vector3d& p, double radius) co
 }
 
 std::size_t EmbreeRenderer::castPrimaryPackets(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, cv::Mat& depth) const {
+  renderDepth(cam, T_W_C, depth);
+  return static_cast<std::size_t>(cam.width) * cam.height;
+}
+
+void EmbreeRenderer::renderDepth(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, cv::Mat& depth) const {
   depth.create(cam.height, cam.width, CV_32FC1);
   const Eigen::Matrix3f R = T_W_C.linear().cast<float>();
   const Eigen::Vector3f o = T_W_C.translation().cast<float>();
@@ -542,7 +547,6 @@ std::size_t EmbreeRenderer::castPrimaryPackets(const PinholeCamera& cam, const E
       }
     }
   }
-  return static_cast<std::size_t>(cam.width) * cam.height;
 }
 
 std::size_t EmbreeRenderer::castPrimarySingle(const PinholeCamera& cam, const Eigen::Isometry3d& T_W_C, cv::Mat& depth) const {

@@ -70,7 +70,11 @@ class EmbreeRenderer final : public FrameRenderer {
   // True when no geometry lies within radius_m of p (checked along 26 directions).
   bool clearOfGeometry(const Eigen::Vector3d& p_W, double radius_m) const;
 
-  // Primary-ray kernels for the benchmark: depth only, packets of 8 or one ray at a time.
+  // The planar depth that render() gives (the same rays, the same hits), alone: no shading, shadows, normals or
+  // classes. For views that only a map sees (the mission's descent), at a fraction of render()'s cost.
+  void renderDepth(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, cv::Mat& depth) const;
+
+  // Primary-ray kernels for the benchmark: depth only, packets of 8 (renderDepth) or one ray at a time.
   std::size_t castPrimaryPackets(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, cv::Mat& depth) const;
   std::size_t castPrimarySingle(const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, cv::Mat& depth) const;
 

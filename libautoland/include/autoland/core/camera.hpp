@@ -28,6 +28,19 @@ struct PinholeCamera {
     return {fx * p_C.x() / p_C.z() + cx, fy * p_C.y() / p_C.z() + cy};
   }
 
+  // The camera whose pixel (i, j) is this one's pixel (stride i, stride j): the same rays, every stride-th
+  // pixel per axis (exactly the same for a power-of-two stride). stride >= 1.
+  PinholeCamera subsampled(int stride) const {
+    PinholeCamera c = *this;
+    c.width = (width + stride - 1) / stride;
+    c.height = (height + stride - 1) / stride;
+    c.fx = fx / stride;
+    c.fy = fy / stride;
+    c.cx = cx / stride;
+    c.cy = cy / stride;
+    return c;
+  }
+
   // Throws std::invalid_argument naming the bad value when the intrinsics are unusable: a size outside
   // 1 to 100,000 px, a focal length not in (0, 10^7] px, a principal point not finite or more than ten image
   // sizes off the image.
