@@ -15,8 +15,6 @@
 
 #include <cmath>
 #include <limits>
-#include <map>
-#include <tuple>
 
 namespace autoland {
 namespace {
@@ -151,45 +149,49 @@ TEST(DepthPrefilter, EachLowersTheNoiseKeepsHolesAndABigStep) {
   EXPECT_THROW(depthPrefilterFromName("gaussian"), std::invalid_argument);
 }
 
-TEST(NoiseAware, StereoPresetResolvesNoUnsafeSiteAndFindsTheRoofLowEnough) {
+// One test per noise level (ctest runs them side by side: under qemu each is minutes).
+class NoiseAwareAtK : public ::testing::TestWithParam<double> {};
+
+TEST_P(NoiseAwareAtK, StereoPresetResolvesNoUnsafeSiteAndFindsTheRoofLowEnough) {
   const sim::AnalyticWorld world = sim::AnalyticWorld::named("flat-roof", 7);
   const MittalParams params = MittalParams::stereo();
-  std::map<std::tuple<double, double, double>, cv::Mat> rendered;  // the views both k share, rendered once
-  for (const double k : {0.0005, 0.0026}) {
-    const double resolves = resolvedRange(DepthNoise{k}, params.canny_low_m, params.edge_noise_k);
-    MittalDetector det(params);
-    int resolved_on_roof_low = 0, proposals_high = 0;
-    std::uint64_t seed = 1;
-    for (const double range : {2.5, 0.8 * resolves, 1.5 * resolves, 10.0, 15.0, 20.0}) {
-      for (const double x : {0.0, 4.0, 8.0}) {  // the roof's centre, its edge, the rubble beside it
-        for (const double tilt : {0.0, 30.0}) {
-          const Eigen::Isometry3d T = cameraPoseFromMount({x, 0, 6.0 + range}, degToRad(tilt), 0.0);
-          cv::Mat& exact = rendered[{range, x, tilt}];
-          if (exact.empty()) exact = world.render(kCamera, T).depth_m;
-          const cv::Mat depth = noisy(exact, k, seed++);
-          cv::Mat sigma;
-          depthSigmaMap(depth, params.range, DepthNoise{k}, sigma);
-          const MittalResult r = det.detect(depth, kCamera, T, sigma);
-          for (const Candidate& c : r.candidates) {
-            EXPECT_TRUE(std::isfinite(c.sigma_height_m) && c.sigma_height_m > 0.0);
-            if (!c.resolved) continue;
-            EXPECT_TRUE(test::footprintSupported(world, c.p_W, params.uav_radius_m, 0.05))
-                << "k " << k << " range " << range << " x " << x << " tilt " << tilt << ": resolved candidate at "
-                << c.p_W.transpose() << " score " << c.score << " sigma_z " << c.sigma_height_m;
-            if (range <= resolves && std::max(std::fabs(c.p_W.x()), std::fabs(c.p_W.y())) < 5.0 &&
-                std::fabs(c.p_W.z() - 6.0) < 0.2) {
-              ++resolved_on_roof_low;
-            }
+  const double k = GetParam();
+  const double resolves = resolvedRange(DepthNoise{k}, params.canny_low_m, params.edge_noise_k);
+  MittalDetector det(params);
+  int resolved_on_roof_low = 0, proposals_high = 0;
+  std::uint64_t seed = k < 0.001 ? 1 : 37;  // the noise of each k's 36 views as when one test ran both
+  for (const double range : {2.5, 0.8 * resolves, 1.5 * resolves, 10.0, 15.0, 20.0}) {
+    for (const double x : {0.0, 4.0, 8.0}) {  // the roof's centre, its edge, the rubble beside it
+      for (const double tilt : {0.0, 30.0}) {
+        const Eigen::Isometry3d T = cameraPoseFromMount({x, 0, 6.0 + range}, degToRad(tilt), 0.0);
+        const cv::Mat exact = world.render(kCamera, T).depth_m;
+        const cv::Mat depth = noisy(exact, k, seed++);
+        cv::Mat sigma;
+        depthSigmaMap(depth, params.range, DepthNoise{k}, sigma);
+        const MittalResult r = det.detect(depth, kCamera, T, sigma);
+        for (const Candidate& c : r.candidates) {
+          EXPECT_TRUE(std::isfinite(c.sigma_height_m) && c.sigma_height_m > 0.0);
+          if (!c.resolved) continue;
+          EXPECT_TRUE(test::footprintSupported(world, c.p_W, params.uav_radius_m, 0.05))
+              << "k " << k << " range " << range << " x " << x << " tilt " << tilt << ": resolved candidate at "
+              << c.p_W.transpose() << " score " << c.score << " sigma_z " << c.sigma_height_m;
+          if (range <= resolves && std::max(std::fabs(c.p_W.x()), std::fabs(c.p_W.y())) < 5.0 &&
+              std::fabs(c.p_W.z() - 6.0) < 0.2) {
+            ++resolved_on_roof_low;
           }
-          if (range > resolves) proposals_high += static_cast<int>(r.candidates.size());
         }
+        if (range > resolves) proposals_high += static_cast<int>(r.candidates.size());
       }
     }
-    EXPECT_GT(resolved_on_roof_low, 0) << "k " << k << ": no resolved site on the roof below " << resolves << " m";
-    std::printf("k %.4f: resolves below %.2f m; %d resolved on the roof below it, %d proposals above it\n", k, resolves,
-                resolved_on_roof_low, proposals_high);
   }
+  EXPECT_GT(resolved_on_roof_low, 0) << "k " << k << ": no resolved site on the roof below " << resolves << " m";
+  std::printf("k %.4f: resolves below %.2f m; %d resolved on the roof below it, %d proposals above it\n", k, resolves,
+              resolved_on_roof_low, proposals_high);
 }
+
+// The two noise levels: 20 cm at 20 m, and 1 m at 20 m (its rig's 0.1 px disparity error).
+INSTANTIATE_TEST_SUITE_P(NoiseAware, NoiseAwareAtK, ::testing::Values(0.0005, 0.0026),
+                         [](const ::testing::TestParamInfo<double>& i) { return i.param < 0.001 ? "k0_0005" : "k0_0026"; });
 
 Candidate at(double x, double y, double z, double score, double sigma_z) {
   Candidate c;

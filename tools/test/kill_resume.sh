@@ -7,7 +7,7 @@
 #  - `detect` and `eval` killed at random moments never leave an output that looks complete without its data:
 #    sites.json, metrics.json or report.html are either absent or whole; `plan`, `tune` and `train` likewise
 #    (trajectory.json with its own waypoints.csv and plan.png, the params file, the model file). `mission` is
-#    killed in cli.mission (mission_cli.sh).
+#    killed in cli.mission.rubble (mission_cli.sh).
 # The moments come from bash's RANDOM seeded with 2026. Usage: kill_resume.sh AUTOLAND WORKDIR
 set -u
 # shellcheck source=lib.sh

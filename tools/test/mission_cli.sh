@@ -15,8 +15,18 @@ case $part in
   city-stereo) presets=city ;;
   *) echo "usage: mission_cli.sh AUTOLAND WORKDIR rubble|city-stereo" >&2; exit 2 ;;
 esac
+# Under the sanitizers (the asan preset, about 4 times slower) the missions that fly the code of another one here
+# again with other numbers are left to the unsanitized run, each with a note: the city block's two strategies
+# (the rubble field's run the same code), the same-seed pair and the low stereo mission (outcomes). What a
+# sanitizer looks for is reached by the rest: both strategies with the mesh, the situations with a baseline beside
+# the landing method, stereo depth with its frames saved and its confirmation, the kills and the bad input.
+sanitized=${AUTOLAND_SANITIZED:-}
+if [[ -n $sanitized && $part == city-stereo ]]; then
+  presets=
+  echo "note: under the sanitizers the city block's two strategies are not flown (the rubble field's run the same code)"
+fi
 "$bin" scene generate --preset rubble-field --seed 1 --out "$work/rubble" >/dev/null || fail "scene rubble-field"
-if [[ $part == city-stereo ]]; then
+if [[ $presets == city ]]; then
   "$bin" scene generate --preset city-block --seed 1 --size 70 --out "$work/city" >/dev/null || fail "scene city-block"
 fi
 
@@ -48,14 +58,18 @@ for preset in $presets; do
 done
 
 if [[ $part == rubble ]]; then
-  # The same seed flies the same mission: everything but the wall-clock timing is equal.
-  "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det1" >/dev/null 2>&1
-  "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det2" >/dev/null 2>&1
-  if cmp -s <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det1/mission.json") <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det2/mission.json") \
-    && cmp -s "$work/m-det1/sites.json" "$work/m-det2/sites.json"; then
-    pass "the same seed gives the same mission.json (timing aside) and sites.json"
+  if [[ -n $sanitized ]]; then
+    echo "note: under the sanitizers the same-seed pair is not flown (determinism is the unsanitized run's check)"
   else
-    fail "two runs with one seed differ"
+    # The same seed flies the same mission: everything but the wall-clock timing is equal.
+    "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det1" >/dev/null 2>&1
+    "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det2" >/dev/null 2>&1
+    if cmp -s <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det1/mission.json") <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det2/mission.json") \
+      && cmp -s "$work/m-det1/sites.json" "$work/m-det2/sites.json"; then
+      pass "the same seed gives the same mission.json (timing aside) and sites.json"
+    else
+      fail "two runs with one seed differ"
+    fi
   fi
 
   # The mesh in another program: assimp reads the glb (+Y up, turned to z up on import) and the PLY (z up);
@@ -129,15 +143,27 @@ if [[ $part == city-stereo ]]; then
       || fail "lost link: $(jq -c '{exploration, landing}' "$work/m-lost/mission.json")"
   fi
 
-  # On stereo depth, with the frames saved as a dataset: it verifies, and detect runs on its stereo depth.
-  if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 12 --no-mesh --save-frames \
+  # On stereo depth, with the frames saved as a dataset: it verifies, and detect runs on its stereo depth. Under the
+  # sanitizers it lands without confirming (each descent view is a stereo pair and SGBM: 183 of them, most of this
+  # test's time under ASan); the confirmation's code runs in the exact-depth missions, the stereo frames here.
+  confirm=()
+  if [[ -n $sanitized ]]; then
+    confirm=(--no-confirm)
+    echo "note: under the sanitizers the 12 s stereo mission lands without descend-and-confirm"
+  fi
+  if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 12 --no-mesh --save-frames "${confirm[@]}" \
     --out "$work/m-stereo" >"$work/out.txt" 2>"$work/err.txt"; then
     pass "a stereo mission with its frames saved: $(cat "$work/out.txt")"
     # SGBM at 15 m (sigma_z about 1 m) leaves no site resolved: the mission may find no cluster it can confirm and
-    # must say so; it must never land on an unsafe one.
-    [[ $(jq -r '.complete and (.landing.landed | not) or .landing.safe' "$work/m-stereo/mission.json") == true ]] \
-      && pass "the stereo mission: $(jq -r 'if .landing.landed then "landed safe" else "no landing: " + .landing.note end' "$work/m-stereo/mission.json")" \
-      || fail "stereo mission landed unsafe: $(jq -c '.landing' "$work/m-stereo/mission.json")"
+    # must say so; it must never land on an unsafe one (unconfirmed, under the sanitizers, it may: complete is all).
+    if [[ -n $sanitized ]]; then
+      [[ $(jq -r '.complete and (.landing.confirm | not)' "$work/m-stereo/mission.json") == true ]] \
+        && pass "the stereo mission without confirmation completes" || fail "the stereo mission: $(jq -c '.landing' "$work/m-stereo/mission.json")"
+    else
+      [[ $(jq -r '.complete and (.landing.landed | not) or .landing.safe' "$work/m-stereo/mission.json") == true ]] \
+        && pass "the stereo mission: $(jq -r 'if .landing.landed then "landed safe" else "no landing: " + .landing.note end' "$work/m-stereo/mission.json")" \
+        || fail "stereo mission landed unsafe: $(jq -c '.landing' "$work/m-stereo/mission.json")"
+    fi
     "$bin" dataset verify "$work/m-stereo/frames" >/dev/null 2>"$work/err.txt" && pass "the saved frames verify" \
       || fail "dataset verify on the saved frames: $(cat "$work/err.txt")"
     "$bin" detect --dataset "$work/m-stereo/frames" --depth stereo --max-frames 3 --out "$work/m-stereo-detect" >/dev/null 2>"$work/err.txt" \
@@ -151,7 +177,7 @@ if [[ $part == city-stereo ]]; then
   # lands safely on the fifth cluster tried; what it does elsewhere is recorded, not asserted). Not under the
   # sanitizers: this run is about where it lands, and its code (the stereo confirmation, the confirmed landing) runs
   # there in the 12 s stereo mission above and the exact-depth missions; under ASan it would add about 8 minutes.
-  if [[ -n ${AUTOLAND_SANITIZED:-} ]]; then
+  if [[ -n $sanitized ]]; then
     echo "note: the low stereo mission is not run under the sanitizers (it measures an outcome; its code runs above)"
   elif "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --no-mesh \
     --out "$work/m-stereo-low" >"$work/out.txt" 2>"$work/err.txt"; then
