@@ -78,13 +78,15 @@ if(AUTOLAND_BUILD_TESTS)
     # ones fill the other core instead of one long test running alone at the end.
     # Two tests share the cores: OpenMP's threads (Open3D's TSDF in the mission) sleep when they wait instead of
     # spinning against the other test's.
-    set_tests_properties(${NAME} PROPERTIES TIMEOUT ${TIMEOUT} LABELS "${LABELS}" COST 1000 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+    set(_env OMP_WAIT_POLICY=PASSIVE)
+    set(_t ${TIMEOUT})
     if(AUTOLAND_SANITIZE)
       # Under ASan and UBSan (the asan preset) the program runs several times slower; the scripts are told, for
       # what a sanitizer changes (hostile_inputs.sh: no ulimit -v beside ASan's shadow memory).
       math(EXPR _t "${TIMEOUT} * 4")
-      set_tests_properties(${NAME} PROPERTIES TIMEOUT ${_t} ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;AUTOLAND_SANITIZED=1")
+      list(APPEND _env AUTOLAND_SANITIZED=1)
     endif()
+    set_tests_properties(${NAME} PROPERTIES TIMEOUT ${_t} LABELS "${LABELS}" COST 1000 ENVIRONMENT "${_env}")
   endfunction()
   if(AUTOLAND_BUILD_PLAN)
     autoland_cli_test(cli.plan plan_cli.sh 600 cli)

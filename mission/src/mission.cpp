@@ -372,7 +372,7 @@ class Flight {
     const cv::Mat& depth = sense(T_W_C, img, frameSeed(job_.seed, frames_));
     render_ms_ += 1e3 * seconds(t_stage);
     t_stage = Clock::now();
-    integrateView(depth, T_W_C, p);
+    integrateView(depth, cam_.camera, job_.map_stride, T_W_C, p);
     map_ms_ += 1e3 * seconds(t_stage);
     if (!w_.renderer->clearOfGeometry(p, job_.planner.uav_radius_m)) ++collisions_;
     t_stage = Clock::now();
@@ -486,15 +486,11 @@ class Flight {
     if (last < states.size()) pos_ = states[last].p;
   }
 
-  // A view's depth into the OctoMap and the exploration grid, every map_stride-th pixel per axis (camera: the
-  // depth's, already subsampled, then each pixel); the air around the UAV at p is free.
-  void integrateView(const cv::Mat& depth, const Eigen::Isometry3d& T_W_C, const Eigen::Vector3d& p,
-                     const PinholeCamera* subsampled = nullptr) {
-    if (subsampled) {
-      map_.integrate(depth, *subsampled, T_W_C, job_.max_range_m, 1);
-    } else {
-      map_.integrate(depth, cam_.camera, T_W_C, job_.max_range_m, job_.map_stride);
-    }
+  // A view's depth into the OctoMap and the exploration grid, every stride-th pixel per axis of camera's image
+  // (the full camera and map_stride, or the map's rays already subsampled and 1); the air around the UAV at p is free.
+  void integrateView(const cv::Mat& depth, const PinholeCamera& camera, int stride, const Eigen::Isometry3d& T_W_C,
+                     const Eigen::Vector3d& p) {
+    map_.integrate(depth, camera, T_W_C, job_.max_range_m, stride);
     map_.clearSphere(p, job_.clear_radius_m);
     grid_.update(map_);
   }
@@ -509,10 +505,10 @@ class Flight {
       const PinholeCamera rays = cam_.camera.subsampled(job_.map_stride);
       cv::Mat depth;
       w_.renderer->renderDepth(rays, T_W_C, depth);
-      integrateView(depth, T_W_C, p, &rays);
+      integrateView(depth, rays, 1, T_W_C, p);
     } else {
       FrameImages img;
-      integrateView(sense(T_W_C, img, noise_seed), T_W_C, p);
+      integrateView(sense(T_W_C, img, noise_seed), cam_.camera, job_.map_stride, T_W_C, p);
     }
     descent_views_ms_ += 1e3 * seconds(t0);
   }
@@ -527,7 +523,7 @@ class Flight {
     // The map learns what the low view sees, as it does from every exploration frame: the air around the site,
     // which the survey from high up saw past buildings or not at all, so that the next, lower look point can
     // be planned to.
-    integrateView(depth, T_W_C, pos_);
+    integrateView(depth, cam_.camera, job_.map_stride, T_W_C, pos_);
     const DetectorFrame f = detectorFrame("confirm-" + std::to_string(confirmations_), depth, img, T_W_C);
     ++confirmations_;
     const DetectorOutput out = detectors_.front()->process(f);

@@ -17,9 +17,10 @@ case $part in
 esac
 # Under the sanitizers (the asan preset, about 4 times slower) the missions that fly the code of another one here
 # again with other numbers are left to the unsanitized run, each with a note: the city block's two strategies
-# (the rubble field's run the same code), the same-seed pair and the low stereo mission (outcomes). What a
-# sanitizer looks for is reached by the rest: both strategies with the mesh, the situations with a baseline beside
-# the landing method, stereo depth with its frames saved and its confirmation, the kills and the bad input.
+# (the rubble field's run the same code), the same-seed pair, the 12 s stereo mission's confirmation and the low
+# stereo mission (outcomes). What a sanitizer looks for is reached by the rest: both strategies with the mesh and
+# the confirmation on exact depth, the situations with a baseline beside the landing method, stereo depth with its
+# frames saved, the kills and the bad input.
 sanitized=${AUTOLAND_SANITIZED:-}
 if [[ -n $sanitized && $part == city-stereo ]]; then
   presets=
