@@ -33,17 +33,21 @@ if(AUTOLAND_SANITIZE)
   # UBSan's findings stop the test that meets them (a report alone would leave the test green). Its object-size
   # check is left out: ASan's shadow memory catches every out-of-bounds access that check would, and the check
   # stops clang from inlining (a 10-line Eigen covariance kept 115 functions out of line with it, 27 without),
-  # which made the detectors' tests 30 times slower than the release build (docs/reliability.md).
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize=object-size -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
+  # which made the detectors' tests 30 times slower than the release build (docs/reliability.md). The null,
+  # alignment and pointer-overflow checks keep Eigen's small functions out of line as well (the renderer's unity
+  # file: 55 out of line with them, none without): they are left to the libraries that read outside files
+  # (autoland_reader_checks), where speed does not matter and the fuzz targets run; a null dereference elsewhere is
+  # still ASan's SEGV report.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=object-size,null,alignment,pointer-overflow
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(AUTOLAND_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "AUTOLAND_BUILD_FUZZ needs clang (libFuzzer); configure with the asan preset")
   endif()
-  # Coverage for libFuzzer in every library the targets call; the targets link the fuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Coverage for libFuzzer in the libraries that read outside files (autoland_reader_checks); the targets link the
+  # fuzzer's main.
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 

@@ -1,9 +1,15 @@
 # Small helpers shared by the parts of the build.
 
-# autoland_add_test(NAME <name> SOURCES <files...> LIBS <targets...>)
-# One Google Test executable; every TEST in it becomes its own ctest test.
+# autoland_add_test(NAME <name> SOURCES <files...> LIBS <targets...> [COST <n>])
+# One Google Test executable; every TEST in it becomes its own ctest test. COST marks an executable of long tests:
+# ctest starts the costliest first (on a fresh build it has no timings of its own), so that a long test does not
+# run alone at the end while the other core idles.
 function(autoland_add_test)
-  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;COST" "SOURCES;LIBS" ${ARGN})
+  set(_cost)
+  if(ARG_COST)
+    set(_cost COST ${ARG_COST})
+  endif()
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   # Under the sanitizers (the asan preset) the tests run several times slower; a test that sweeps thousands of
@@ -11,11 +17,11 @@ function(autoland_add_test)
   # preset's qemu) they run about 20 times slower and keep the same limit.
   if(AUTOLAND_SANITIZE)
     target_compile_definitions(${ARG_NAME} PRIVATE AUTOLAND_SANITIZED=1)
-    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
+    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200 ${_cost})
   elseif(CMAKE_CROSSCOMPILING_EMULATOR)
-    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
+    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200 ${_cost})
   else()
-    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${_cost})
   endif()
 endfunction()
 
@@ -26,11 +32,42 @@ function(autoland_add_benchmark)
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} benchmark::benchmark)
 endfunction()
 
-# autoland_add_library(<part> SOURCES <files...> [INCLUDE_DIR <dir>])
+# autoland_reader_checks(<target>): a library that reads files from outside (manifests, images, meshes, JSON,
+# bags; the fuzz targets call it). Under the sanitizers it keeps UBSan's null, alignment and pointer-overflow
+# checks, which the rest of the build leaves out for speed (CMakeLists.txt); with the fuzz targets it carries
+# libFuzzer's coverage instrumentation, so that the fuzzer sees its branches.
+function(autoland_reader_checks TARGET)
+  if(AUTOLAND_SANITIZE)
+    target_compile_options(${TARGET} PRIVATE -fsanitize=null,alignment,pointer-overflow)
+  endif()
+  if(AUTOLAND_BUILD_FUZZ)
+    target_compile_options(${TARGET} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
+
+# autoland_reader_sources(<files...>): the same for the reading files of a library that mostly computes (the
+# scenes' importers beside their generator, the regression check's readers beside the evaluation). Each is then
+# compiled on its own, out of the unity batches, in those builds.
+function(autoland_reader_sources)
+  set(_opts)
+  if(AUTOLAND_SANITIZE)
+    list(APPEND _opts -fsanitize=null,alignment,pointer-overflow)
+  endif()
+  if(AUTOLAND_BUILD_FUZZ)
+    list(APPEND _opts -fsanitize=fuzzer-no-link)
+  endif()
+  if(_opts)
+    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS ${_opts})
+    set_property(SOURCE ${ARGN} PROPERTY SKIP_UNITY_BUILD_INCLUSION ON)
+  endif()
+endfunction()
+
+# autoland_add_library(<part> SOURCES <files...> [INCLUDE_DIR <dir>] [READER])
 # The library autoland_<part> with its namespaced alias autoland::<part> and export name <part>; the
 # include directory (default: ./include of the calling directory) is public in the build and installed.
+# READER: it reads files from outside (autoland_reader_checks).
 function(autoland_add_library PART)
-  cmake_parse_arguments(ARG "" "INCLUDE_DIR" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "READER" "INCLUDE_DIR" "SOURCES" ${ARGN})
   if(NOT ARG_INCLUDE_DIR)
     set(ARG_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
   endif()
@@ -40,6 +77,9 @@ function(autoland_add_library PART)
   target_include_directories(autoland_${PART} PUBLIC
     $<BUILD_INTERFACE:${ARG_INCLUDE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  if(ARG_READER)
+    autoland_reader_checks(autoland_${PART})
+  endif()
 endfunction()
 
 # autoland_install_component(<component> TARGETS <targets...>)

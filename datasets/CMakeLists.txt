@@ -5,7 +5,7 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(OpenSSL REQUIRED)
 
-autoland_add_library(io SOURCES
+autoland_add_library(io READER SOURCES
   src/io/dataset.cpp
   src/io/hash.cpp
   src/io/params_file.cpp

@@ -8,12 +8,12 @@
 #   autoland::plan       OctoMap occupancy, RRT* (OMPL), minimum-snap trajectories (NLopt)
 #   autoland::detectors  the process-wide registry with every detector of this build
 
-autoland_add_library(base SOURCES src/base/files.cpp src/base/one_line.cpp src/base/params.cpp src/base/rng.cpp)
+autoland_add_library(base READER SOURCES src/base/files.cpp src/base/one_line.cpp src/base/params.cpp src/base/rng.cpp)
 target_compile_features(autoland_base PUBLIC cxx_std_17)
 
 if(AUTOLAND_NEED_JSON)
   find_package(nlohmann_json 3 REQUIRED)
-  autoland_add_library(json SOURCES src/base/json_file.cpp)
+  autoland_add_library(json READER SOURCES src/base/json_file.cpp)
   target_link_libraries(autoland_json PUBLIC autoland::base nlohmann_json::nlohmann_json)
 endif()
 
@@ -55,10 +55,12 @@ if(AUTOLAND_BUILD_BASELINES)
     src/baselines/common.cpp
     src/baselines/forster.cpp
     src/baselines/hinzmann.cpp
+    src/baselines/hinzmann_classifier.cpp
     src/baselines/park.cpp
     src/baselines/px4slp.cpp
   )
   target_link_libraries(autoland_baselines PUBLIC autoland_core PRIVATE opencv_ml opencv_imgproc)
+  autoland_reader_sources(src/baselines/hinzmann_classifier.cpp)  # hinzmann's model file
 endif()
 
 autoland_add_library(detectors SOURCES src/detectors/all.cpp)

@@ -3,6 +3,7 @@
 # Outside the onboard core: the node is a tool around autoland::core.
 add_library(autoland_ros STATIC src/convert.cpp src/node.cpp src/play.cpp src/bag_import.cpp src/bag_check.cpp src/message_check.cpp)
 add_library(autoland::ros ALIAS autoland_ros)
+autoland_reader_checks(autoland_ros)  # bags and ROS messages from outside
 target_include_directories(autoland_ros PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(autoland_ros PUBLIC autoland::core autoland::io autoland_ros1_deps PRIVATE autoland::json ${AUTOLAND_ROSLZ4_LIBRARY} BZip2::BZip2)
 # ROS's headers are template-heavy: no unity batches across them.

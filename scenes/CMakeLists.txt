@@ -23,6 +23,9 @@ target_link_libraries(autoland_scenes
 # gives the same bytes). Compiled on their own, not in a unity batch.
 set_source_files_properties(src/scenes/cgal_ops.cpp src/scenes/scene_io.cpp PROPERTIES COMPILE_OPTIONS "-O1;-w"
                             SKIP_UNITY_BUILD_INCLUSION ON)
+# The readers: users' meshes through assimp with the PLY and glb checks before it, scene.json, the recipe.
+autoland_reader_sources(src/scenes/import.cpp src/scenes/ply_header.cpp src/scenes/glb_header.cpp src/scenes/recipe.cpp
+                        src/scenes/scene_io.cpp)
 
 if(AUTOLAND_BUILD_TESTS)
   autoland_add_test(NAME scenes_test SOURCES test/scene_test.cpp

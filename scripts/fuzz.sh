@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of the asan build (fuzz/, docs/reliability.md) one after another and prints each
+# Runs every libFuzzer target of the asan build (fuzz/, docs/reliability.md), one per core side by side, and prints each
 # target's executions. A crash, leak, timeout or out-of-memory input is written to build/asan/fuzz/findings/<target>/
 # and makes the exit status non-zero. The repository's seeds (fuzz/corpus, fuzz/regressions) are read, never
 # written. Builds the asan preset first.
@@ -33,12 +33,10 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/scripts/sanitizers/lsan.su
 [[ -z ${TMPDIR:-} && -d /dev/shm && -w /dev/shm ]] && export TMPDIR=/dev/shm
 out=build/asan/fuzz
 mkdir -p "$out/work"
-status=0
-printf '%-18s %12s %8s %10s %8s %s\n' target executions seconds "execs/s" corpus findings
-for exe in "$out"/fuzz_*; do
-  [[ -x $exe ]] || continue
-  name=${exe##*/fuzz_}
-  work=$out/work/$name
+# One target: its line of the table in $out/work/<target>.row; a finding, with its report, in <target>.report.
+run_target() {
+  local exe=$1 name=${1##*/fuzz_}
+  local work=$out/work/$name stop
   if [[ $mode == runs ]]; then
     work=$out/work-runs/$name
     rm -rf "$work"
@@ -47,23 +45,45 @@ for exe in "$out"/fuzz_*; do
     stop=(-max_total_time="$limit")
   fi
   mkdir -p "$work" "$out/findings/$name"
-  touch "$out/work/.started"  # this run's findings are the files newer than this
-  seeds=(fuzz/corpus/"$name")
+  touch "$out/work/$name.started"  # this run's findings are the files newer than this
+  local seeds=(fuzz/corpus/"$name")
   [[ -d fuzz/regressions/$name ]] && seeds+=(fuzz/regressions/"$name")
-  log=$out/work/$name.log
-  rc=0
-  start=$SECONDS
+  local log=$out/work/$name.log rc=0 start=$SECONDS
+  rm -f "$out/work/$name.report"
   "$exe" -seed="$seed" "${stop[@]}" -rss_limit_mb=2048 -timeout=20 -print_final_stats=1 \
     -artifact_prefix="$out/findings/$name/" "$work" "${seeds[@]}" >"$log" 2>&1 || rc=$?
+  local execs rate findings secs=$((SECONDS - start))
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
-  secs=$((SECONDS - start))
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -n 1)
-  findings=$(find "$out/findings/$name" -type f -newer "$out/work/.started" | wc -l)
-  printf '%-18s %12s %8s %10s %8s %s\n' "$name" "${execs:-?}" "$secs" "${rate:-?}" "$(ls "$work" | wc -l)" "$findings"
+  findings=$(find "$out/findings/$name" -type f -newer "$out/work/$name.started" | wc -l)
+  printf '%-18s %12s %8s %10s %8s %s\n' "$name" "${execs:-?}" "$secs" "${rate:-?}" "$(ls "$work" | wc -l)" "$findings" \
+    >"$out/work/$name.row"
   if [[ $rc -ne 0 || $findings -ne 0 ]]; then
+    {
+      echo "fuzz.sh: $name found something (exit $rc); its report:"
+      grep -m 1 -A 25 -E "ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error|fuzz finding|==ERROR" "$log" || tail -n 30 "$log"
+    } >"$out/work/$name.report"
+  fi
+}
+# The targets run side by side, as many at once as there are cores (AUTOLAND_JOBS), each on one; the table and
+# any report are printed in the targets' order once all have ended.
+jobs_max=${AUTOLAND_JOBS:-$(nproc)}
+targets=()
+for exe in "$out"/fuzz_*; do
+  [[ -x $exe ]] || continue
+  targets+=("$exe")
+  while [[ $(jobs -rp | wc -l) -ge $jobs_max ]]; do wait -n || true; done
+  run_target "$exe" &
+done
+wait
+status=0
+printf '%-18s %12s %8s %10s %8s %s\n' target executions seconds "execs/s" corpus findings
+for exe in "${targets[@]}"; do
+  name=${exe##*/fuzz_}
+  cat "$out/work/$name.row" 2>/dev/null || echo "$name: no result" >&2
+  if [[ -s $out/work/$name.report || ! -s $out/work/$name.row ]]; then
     status=1
-    echo "fuzz.sh: $name found something (exit $rc); its report:" >&2
-    grep -m 1 -A 25 -E "ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error|fuzz finding|==ERROR" "$log" >&2 || tail -n 30 "$log" >&2
+    cat "$out/work/$name.report" >&2 2>/dev/null || true
   fi
 done
 exit $status

@@ -1,10 +1,14 @@
 autoland_add_test(NAME core_test
-  SOURCES costmaps_test.cpp costmaps_fast_test.cpp support/reference_costmaps.cpp detector_test.cpp stream_test.cpp params_test.cpp site_list_test.cpp noise_aware_test.cpp camera_test.cpp support/opencv_threads.cpp
+  SOURCES costmaps_test.cpp costmaps_fast_test.cpp support/reference_costmaps.cpp detector_test.cpp stream_test.cpp params_test.cpp site_list_test.cpp camera_test.cpp support/opencv_threads.cpp
   LIBS autoland::core autoland::sim autoland::detectors)
+# The noise-aware flat-roof tests are the longest of the core (minutes under qemu): started first.
+autoland_add_test(NAME noise_aware_test SOURCES noise_aware_test.cpp support/opencv_threads.cpp
+  LIBS autoland::core autoland::sim autoland::detectors COST 500)
 # Every malloc of the process counted (stream_alloc_test.cpp replaces them): not with the sanitizers, whose
 # runtimes replace them as well.
 if(NOT AUTOLAND_SANITIZE)
-  autoland_add_test(NAME stream_alloc_test SOURCES stream_alloc_test.cpp support/opencv_threads.cpp LIBS autoland::core autoland::sim)
+  autoland_add_test(NAME stream_alloc_test SOURCES stream_alloc_test.cpp support/opencv_threads.cpp LIBS autoland::core autoland::sim
+    COST 400)
 else()
   message(STATUS "autoland: stream_alloc_test is not built with AUTOLAND_SANITIZE (the sanitizers replace malloc)")
 endif()

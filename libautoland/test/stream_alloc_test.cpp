@@ -101,7 +101,10 @@ TEST(StreamAllocations, NonePerFrameOverMappedGround) {
   }
   ASSERT_GT(stream.clusters().size(), 0u);
   long allocating_frames = 0, worst = 0;
-  for (int lap = 0; lap < 20; ++lap) {
+  // 20 laps; AUTOLAND_STREAM_TEST_LAPS makes it fewer where the machine is emulated (the arm64 toolchain file).
+  const char* env = std::getenv("AUTOLAND_STREAM_TEST_LAPS");
+  const int laps = env ? std::max(2, std::atoi(env)) : 20;
+  for (int lap = 0; lap < laps; ++lap) {
     for (const Frame& f : frames) {
       const long before = g_allocations.load();
       const StreamFrameStats& s = stream.process(f.depth, cam, f.T_W_C, stamp += 0.1);
@@ -112,7 +115,7 @@ TEST(StreamAllocations, NonePerFrameOverMappedGround) {
     }
   }
   EXPECT_EQ(allocating_frames, 0) << "worst frame: " << worst << " allocations";
-  std::printf("%zu frames of 640 x 480 over mapped ground: %ld allocating frames\n", 20 * frames.size(), allocating_frames);
+  std::printf("%zu frames of 640 x 480 over mapped ground: %ld allocating frames\n", laps * frames.size(), allocating_frames);
 }
 
 TEST(StreamAllocations, HundredThousandFramesStayWithinCapacityAndFlatResidentSize) {

@@ -14,7 +14,14 @@ trap 'umount "$disk" 2>/dev/null' EXIT
 pass "tmpfs of 8 MiB mounted at $disk"
 
 "$bin" scene generate --preset city-block --size 40 --seed 3 --out "$work/scene" >/dev/null || fail "scene"
-render=("$bin" render --scene "$work/scene" --positions 6 --scene-id s --stereo none)
+# 6 positions (48 frames; the 8 MiB fill after a few of them); 3 under the sanitizers (AUTOLAND_SANITIZED, the
+# asan preset), where each render and evaluation costs several times more and 24 frames still overfill 8 MiB.
+positions=6
+if [[ -n ${AUTOLAND_SANITIZED:-} ]]; then
+  positions=3
+  echo "note: under the sanitizers the renders and evaluations have 3 positions, not 6"
+fi
+render=("$bin" render --scene "$work/scene" --positions $positions --scene-id s --stereo none)
 "${render[@]}" --out "$work/whole" >/dev/null || fail "the render elsewhere"
 pass "the render elsewhere: $(du -sk "$work/whole" | cut -f1) KiB"
 
@@ -28,7 +35,7 @@ no_torn_frames() {
 rc=$?
 listed=$( [[ -f $disk/d/s/frames.jsonl ]] && wc -l <"$disk/d/s/frames.jsonl" || echo 0)
 if [[ $rc -ne 0 && $(wc -l <"$work/err.txt") -eq 1 ]]; then
-  pass "the render into the full disk stopped after $listed of 48 frames: $(cat "$work/err.txt")"
+  pass "the render into the full disk stopped after $listed of $((positions * 8)) frames: $(cat "$work/err.txt")"
 else
   fail "render into the full disk: rc=$rc"
   cat "$work/err.txt"

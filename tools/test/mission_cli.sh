@@ -15,16 +15,24 @@ case $part in
   city-stereo) presets=city ;;
   *) echo "usage: mission_cli.sh AUTOLAND WORKDIR rubble|city-stereo" >&2; exit 2 ;;
 esac
-# Under the sanitizers (the asan preset, about 4 times slower) the missions that fly the code of another one here
+# Under the sanitizers (the asan preset, 4 to 7 times slower) the missions that fly the code of another one here
 # again with other numbers are left to the unsanitized run, each with a note: the city block's two strategies
-# (the rubble field's run the same code), the same-seed pair, the 12 s stereo mission's confirmation and the low
-# stereo mission (outcomes). What a sanitizer looks for is reached by the rest: both strategies with the mesh and
-# the confirmation on exact depth, the situations with a baseline beside the landing method, stereo depth with its
-# frames saved, the kills and the bad input.
+# (the rubble field's run the same code), the rubble field's lawn-mower (the city-stereo part flies it twice),
+# the same-seed pair, the 12 s stereo mission's confirmation and the low stereo mission (outcomes). What a
+# sanitizer looks for is reached by the rest: both strategies, the mesh and the confirmation on exact depth, the
+# situations with a baseline beside the landing method, stereo depth with its frames saved, the kills and the bad
+# input.
 sanitized=${AUTOLAND_SANITIZED:-}
 if [[ -n $sanitized && $part == city-stereo ]]; then
   presets=
   echo "note: under the sanitizers the city block's two strategies are not flown (the rubble field's run the same code)"
+fi
+# The rubble field's strategies: both (one comparison, each strategy in its own directory), or under the sanitizers
+# next-best-view alone, in the directory both would give it.
+strategies="nbv lawnmower"
+if [[ -n $sanitized && $part == rubble ]]; then
+  strategies=nbv
+  echo "note: under the sanitizers the rubble field is flown by next-best-view alone (the city-stereo part flies the lawn-mower)"
 fi
 "$bin" scene generate --preset rubble-field --seed 1 --out "$work/rubble" >/dev/null || fail "scene rubble-field"
 if [[ $presets == city ]]; then
@@ -33,13 +41,15 @@ fi
 
 for preset in $presets; do
   out="$work/m-$preset"
-  if "$bin" mission --scene "$work/$preset" --strategy both --duration-s 30 --seed 1 --out "$out" >"$work/out.txt" 2>"$work/err.txt"; then
+  run=(--strategy both --out "$out")
+  [[ $strategies == nbv ]] && run=(--strategy nbv --out "$out/nbv")
+  if "$bin" mission --scene "$work/$preset" "${run[@]}" --duration-s 30 --seed 1 >"$work/out.txt" 2>"$work/err.txt"; then
     pass "mission on $preset: $(tr '\n' ' ' <"$work/out.txt")"
   else
     fail "mission on $preset: $(cat "$work/err.txt")"
     continue
   fi
-  for s in nbv lawnmower; do
+  for s in $strategies; do
     m="$out/$s/mission.json"
     [[ $(jq -r '.complete and .landing.landed' "$m") == true ]] || fail "$preset $s: no landing"
     [[ $(jq -r '.landing.safe' "$m") == true ]] && pass "$preset $s: the touchdown is judged safe ($(jq -c '.landing.site_W' "$m"))" \
@@ -55,7 +65,8 @@ for preset in $presets; do
     awk -v a="$a" -v c="$c" 'BEGIN { exit !(a > 0.8 && c > 0.8) }' && pass "$preset $s: mesh accuracy $a, completeness $c at 0.2 m" \
       || fail "$preset $s: mesh accuracy $a, completeness $c at 0.2 m"
   done
-  [[ $(jq -r '.format' "$out/mission.json") == autoland-mission-comparison ]] || fail "$preset: the comparison's mission.json"
+  [[ $strategies == nbv ]] || [[ $(jq -r '.format' "$out/mission.json") == autoland-mission-comparison ]] \
+    || fail "$preset: the comparison's mission.json"
 done
 
 if [[ $part == rubble ]]; then
@@ -90,7 +101,10 @@ if [[ $part == rubble ]]; then
   fi
 
   # The page in a real browser: every figure drew, every picture decoded.
-  if page_in_chromium "$work/m-rubble/mission.html" 3 "the mission page"; then
+  # Both strategies' page draws 3 figures; one strategy's, 2.
+  page="$work/m-rubble/mission.html" figures=3
+  [[ $strategies == nbv ]] && page="$work/m-rubble/nbv/mission.html" figures=2
+  if page_in_chromium "$page" $figures "the mission page"; then
     grep -q '<svg id="fig-exploration"' "$work/dom.html" || fail "the exploration figure is not in the page"
   fi
 
@@ -111,12 +125,17 @@ if [[ $part == rubble ]]; then
   bad=0
   for ms in 6000 $((1000 + RANDOM % 11000)) $((1000 + RANDOM % 11000)) $((1000 + RANDOM % 11000)); do
     rm -rf "$work/killed" && cp -r "$work/m-rubble" "$work/killed"
-    "$bin" mission --scene "$work/rubble" --strategy both --duration-s 30 --out "$work/killed" >/dev/null 2>&1 &
+    if [[ $strategies == nbv ]]; then
+      "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 30 --out "$work/killed/nbv" >/dev/null 2>&1 &
+    else
+      "$bin" mission --scene "$work/rubble" --strategy both --duration-s 30 --out "$work/killed" >/dev/null 2>&1 &
+    fi
     pid=$!
     sleep "$(printf '%d.%03d' $((ms / 1000)) $((ms % 1000)))"
     kill -9 "$pid" 2>/dev/null
     wait "$pid" 2>/dev/null
-    if [[ -e $work/killed/mission.json || -e $work/killed/mission.html || -e $work/killed/nbv/mission.json ]]; then
+    if [[ -e $work/killed/mission.json || -e $work/killed/mission.html || -e $work/killed/nbv/mission.json ||
+          -e $work/killed/nbv/mission.html ]]; then
       bad=$((bad + 1))
       fail "a mission killed at $ms ms left a file that claims a finished one: $(ls "$work/killed")"
     fi

@@ -39,13 +39,20 @@ one_line_error "resume with another clearance" "$bin" render --scene "$work/scen
 one_line_error "resume adding stereo" "$bin" render --scene "$work/scene" --out "$work/b7" --positions 1
 one_line_error "verify of no dataset" "$bin" dataset verify "$work/none"
 
-# The reference: one uninterrupted render.
-"$bin" render --scene "$work/scene" --out "$work/whole" --positions 6 --scene-id s >/dev/null || fail "whole render"
+# The reference: one uninterrupted render, of 6 positions (48 frames, each with its stereo pair and SGBM); 2 under
+# the sanitizers (AUTOLAND_SANITIZED, the asan preset), where each frame costs several times more and the kill, the
+# resume and the write failure below are the same with 16.
+positions=6
+if [[ -n ${AUTOLAND_SANITIZED:-} ]]; then
+  positions=2
+  echo "note: under the sanitizers the kill, resume and write-failure renders have 2 positions, not 6"
+fi
+"$bin" render --scene "$work/scene" --out "$work/whole" --positions $positions --scene-id s >/dev/null || fail "whole render"
 total=$(wc -l <"$work/whole/s/frames.jsonl")
-[[ $total -eq 48 ]] && pass "whole render: 48 frames" || fail "whole render has $total frames"
+[[ $total -eq $((positions * 8)) ]] && pass "whole render: $total frames" || fail "whole render has $total frames"
 
 # Killed with SIGKILL part-way, then resumed.
-"$bin" render --scene "$work/scene" --out "$work/killed" --positions 6 --scene-id s >/dev/null 2>&1 &
+"$bin" render --scene "$work/scene" --out "$work/killed" --positions $positions --scene-id s >/dev/null 2>&1 &
 pid=$!
 for _ in $(seq 1 400); do
   n=$( [[ -f "$work/killed/s/frames.jsonl" ]] && wc -l <"$work/killed/s/frames.jsonl" || echo 0)
@@ -56,7 +63,7 @@ kill -9 "$pid" 2>/dev/null
 wait "$pid" 2>/dev/null
 n=$(wc -l <"$work/killed/s/frames.jsonl")
 if [[ $n -lt $total ]]; then pass "killed after $n of $total frames"; else fail "the render finished before the kill ($n)"; fi
-"$bin" render --scene "$work/scene" --out "$work/killed" --positions 6 --scene-id s >"$work/out.txt" || fail "resume"
+"$bin" render --scene "$work/scene" --out "$work/killed" --positions $positions --scene-id s >"$work/out.txt" || fail "resume"
 grep -q "$n already complete" "$work/out.txt" && pass "resume skipped the $n complete frames" || { fail "resume count"; cat "$work/out.txt"; }
 "$bin" dataset verify "$work/killed" >/dev/null && pass "verify after resume" || fail "verify after resume"
 if diff -r "$work/whole" "$work/killed" >/dev/null; then pass "resumed dataset equals the uninterrupted one, file for file"; else
@@ -66,7 +73,7 @@ if diff -r "$work/whole" "$work/killed" >/dev/null; then pass "resumed dataset e
 (
   trap '' XFSZ
   ulimit -f 150
-  exec "$bin" render --scene "$work/scene" --out "$work/full" --positions 6 --scene-id s
+  exec "$bin" render --scene "$work/scene" --out "$work/full" --positions $positions --scene-id s
 ) >"$work/out.txt" 2>"$work/err.txt"
 rc=$?
 if [[ $rc -ne 0 && $(wc -l <"$work/err.txt") -eq 1 ]]; then pass "write failure: $(cat "$work/err.txt")"; else
@@ -78,7 +85,7 @@ if grep "^problem:" "$work/verify.txt" | grep -v "extra file" | grep -v "no fram
 else
   pass "no listed frame is incomplete after the write failure"
 fi
-"$bin" render --scene "$work/scene" --out "$work/full" --positions 6 --scene-id s >/dev/null || fail "render after the failure"
+"$bin" render --scene "$work/scene" --out "$work/full" --positions $positions --scene-id s >/dev/null || fail "render after the failure"
 "$bin" dataset verify "$work/full" >/dev/null && pass "verify once the space is back" || fail "verify once the space is back"
 
 # The EGL backend writes a dataset that verifies, from the job's worker threads.
