@@ -36,19 +36,7 @@ endfunction()
 # bags; the fuzz targets call it). Under the sanitizers it keeps UBSan's null, alignment and pointer-overflow
 # checks, which the rest of the build leaves out for speed (CMakeLists.txt); with the fuzz targets it carries
 # libFuzzer's coverage instrumentation, so that the fuzzer sees its branches.
-function(autoland_reader_checks TARGET)
-  if(AUTOLAND_SANITIZE)
-    target_compile_options(${TARGET} PRIVATE -fsanitize=null,alignment,pointer-overflow)
-  endif()
-  if(AUTOLAND_BUILD_FUZZ)
-    target_compile_options(${TARGET} PRIVATE -fsanitize=fuzzer-no-link)
-  endif()
-endfunction()
-
-# autoland_reader_sources(<files...>): the same for the reading files of a library that mostly computes (the
-# scenes' importers beside their generator, the regression check's readers beside the evaluation). Each is then
-# compiled on its own, out of the unity batches, in those builds.
-function(autoland_reader_sources)
+function(_autoland_reader_options OUT)
   set(_opts)
   if(AUTOLAND_SANITIZE)
     list(APPEND _opts -fsanitize=null,alignment,pointer-overflow)
@@ -56,6 +44,20 @@ function(autoland_reader_sources)
   if(AUTOLAND_BUILD_FUZZ)
     list(APPEND _opts -fsanitize=fuzzer-no-link)
   endif()
+  set(${OUT} ${_opts} PARENT_SCOPE)
+endfunction()
+function(autoland_reader_checks TARGET)
+  _autoland_reader_options(_opts)
+  if(_opts)
+    target_compile_options(${TARGET} PRIVATE ${_opts})
+  endif()
+endfunction()
+
+# autoland_reader_sources(<files...>): the same for the reading files of a library that mostly computes (the
+# scenes' importers beside their generator, the regression check's readers beside the evaluation). Each is then
+# compiled on its own, out of the unity batches, in those builds.
+function(autoland_reader_sources)
+  _autoland_reader_options(_opts)
   if(_opts)
     set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS ${_opts})
     set_property(SOURCE ${ARGN} PROPERTY SKIP_UNITY_BUILD_INCLUSION ON)
