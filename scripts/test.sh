@@ -4,6 +4,9 @@
 # the onboard preset for aarch64, runs its tests under qemu and compares the detector's outputs with x86-64;
 # asan builds everything with clang, AddressSanitizer and UBSan and runs the whole suite, the fuzz targets'
 # corpora among it)
+# With AUTOLAND_TEST_BRIEF=1 (CI sets it) ctest's whole output goes to build/PRESET/ctest.log and the terminal shows
+# only what matters in a long log's tail: every failure with its output, each test that took 60 s or more, every
+# 25th result and the summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset=${1:-dev}
@@ -14,11 +17,24 @@ case $preset in
   *) scripts/install-deps.sh --tests ;;
 esac
 scripts/build.sh "$preset"
-ctest --preset "$preset" --output-on-failure -j "${AUTOLAND_JOBS:-$(nproc)}"
+jobs=${AUTOLAND_JOBS:-$(nproc)}
+if [[ ${AUTOLAND_TEST_BRIEF:-0} == 1 ]]; then
+  log=build/$preset/ctest.log
+  echo "test.sh: ctest's whole output in $log"
+  ctest --preset "$preset" --output-on-failure -j "$jobs" 2>&1 | tee "$log" | awk '
+    /^ *Start +[0-9]+: / { next }
+    / Passed +[0-9.]+ sec$/ {
+      split($1, n, "/")
+      if ($(NF-1) + 0 < 60 && n[1] % 25 != 0) next
+    }
+    { print; fflush() }'
+else
+  ctest --preset "$preset" --output-on-failure -j "$jobs"
+fi
 if [[ $preset == arm64 ]]; then
   # The detector's outputs on the analytic worlds, aarch64 (under qemu) against x86-64 (docs/onboard.md).
   # The x86-64 side is built from the same sources every time (an earlier build's binary would compare old code).
   cmake --preset onboard >/dev/null
-  cmake --build --preset onboard -j "${AUTOLAND_JOBS:-$(nproc)}" --target detector_digest
+  cmake --build --preset onboard -j "$jobs" --target detector_digest
   scripts/compare-digests.sh build/onboard/libautoland/test/detector_digest build/arm64/libautoland/test/detector_digest
 fi
