@@ -21,13 +21,15 @@ jobs=${AUTOLAND_JOBS:-$(nproc)}
 if [[ ${AUTOLAND_TEST_BRIEF:-0} == 1 ]]; then
   log=build/$preset/ctest.log
   echo "test.sh: ctest's whole output in $log"
-  ctest --preset "$preset" --output-on-failure -j "$jobs" 2>&1 | tee "$log" | awk '
-    /^ *Start +[0-9]+: / { next }
-    / Passed +[0-9.]+ sec$/ {
-      split($1, n, "/")
-      if ($(NF-1) + 0 < 60 && n[1] % 25 != 0) next
-    }
-    { print; fflush() }'
+  # A shell loop, not awk: Debian's mawk reads a pipe in blocks and would hold the lines back.
+  ctest --preset "$preset" --output-on-failure -j "$jobs" 2>&1 | tee "$log" | while IFS= read -r line; do
+    [[ $line =~ ^\ *Start\ +[0-9]+: ]] && continue
+    if [[ $line =~ ^\ *([0-9]+)/[0-9]+\ Test.*\ Passed\ +([0-9]+)\.[0-9]+\ sec$ ]] &&
+      ((BASH_REMATCH[2] < 60 && BASH_REMATCH[1] % 25 != 0)); then
+      continue
+    fi
+    printf '%s\n' "$line"
+  done
 else
   ctest --preset "$preset" --output-on-failure -j "$jobs"
 fi
