@@ -40,7 +40,10 @@ if(AUTOLAND_SANITIZE)
   # still ASan's SEGV report.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=object-size,null,alignment,pointer-overflow
                       -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Only the libraries a binary uses, as Debian's gcc links everywhere but under -fsanitize (clang's runtime is
+  # static here): without it every sanitized program loaded every OpenCV module that ROS's cv_bridge names, and Qt
+  # and FFmpeg behind them (438 libraries for autoland, 241 with it), and spent most of its start in the loader.
+  add_link_options(-fsanitize=address,undefined LINKER:--as-needed)
 endif()
 if(AUTOLAND_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

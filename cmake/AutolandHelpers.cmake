@@ -1,11 +1,15 @@
 # Small helpers shared by the parts of the build.
 
-# autoland_add_test(NAME <name> SOURCES <files...> LIBS <targets...> [COST <n>])
+# autoland_add_test(NAME <name> SOURCES <files...> LIBS <targets...> [COST <n>] [TIMEOUT <s>])
 # One Google Test executable; every TEST in it becomes its own ctest test. COST marks an executable of long tests:
 # ctest starts the costliest first (on a fresh build it has no timings of its own), so that a long test does not
-# run alone at the end while the other core idles.
+# run alone at the end while the other core idles. TIMEOUT is each test's limit in a native build (300 s unless
+# given).
 function(autoland_add_test)
-  cmake_parse_arguments(ARG "" "NAME;COST" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;COST;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
   set(_cost)
   if(ARG_COST)
     set(_cost COST ${ARG_COST})
@@ -21,7 +25,7 @@ function(autoland_add_test)
   elseif(CMAKE_CROSSCOMPILING_EMULATOR)
     gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200 ${_cost})
   else()
-    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${_cost})
+    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT} ${_cost})
   endif()
 endfunction()
 

@@ -35,8 +35,9 @@ else
 fi
 if [[ $preset == arm64 ]]; then
   # The detector's outputs on the analytic worlds, aarch64 (under qemu) against x86-64 (docs/onboard.md).
-  # The x86-64 side is built from the same sources every time (an earlier build's binary would compare old code).
+  # The x86-64 side is built from the same sources every time (an earlier build's binary would compare old code):
+  # the whole onboard preset, so that this stage also shows the UAV's x86-64 build builds.
   cmake --preset onboard >/dev/null
-  cmake --build --preset onboard -j "$jobs" --target detector_digest
+  cmake --build --preset onboard -j "$jobs"
   scripts/compare-digests.sh build/onboard/libautoland/test/detector_digest build/arm64/libautoland/test/detector_digest
 fi

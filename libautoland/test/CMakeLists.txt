@@ -5,10 +5,11 @@ autoland_add_test(NAME core_test
 autoland_add_test(NAME noise_aware_test SOURCES noise_aware_test.cpp support/opencv_threads.cpp
   LIBS autoland::core autoland::sim autoland::detectors COST 500)
 # Every malloc of the process counted (stream_alloc_test.cpp replaces them): not with the sanitizers, whose
-# runtimes replace them as well.
+# runtimes replace them as well. The 100,000 frames take about 180 s on one free core here, and over 300 s beside a
+# loaded other core (the onboard stage's run of 2026-12-18 timed out at 300 s): 900 s.
 if(NOT AUTOLAND_SANITIZE)
   autoland_add_test(NAME stream_alloc_test SOURCES stream_alloc_test.cpp support/opencv_threads.cpp LIBS autoland::core autoland::sim
-    COST 400)
+    COST 400 TIMEOUT 900)
 else()
   message(STATUS "autoland: stream_alloc_test is not built with AUTOLAND_SANITIZE (the sanitizers replace malloc)")
 endif()

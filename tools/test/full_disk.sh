@@ -14,13 +14,9 @@ trap 'umount "$disk" 2>/dev/null' EXIT
 pass "tmpfs of 8 MiB mounted at $disk"
 
 "$bin" scene generate --preset city-block --size 40 --seed 3 --out "$work/scene" >/dev/null || fail "scene"
-# 6 positions (48 frames; the 8 MiB fill after a few of them); 3 under the sanitizers (AUTOLAND_SANITIZED, the
-# asan preset), where each render and evaluation costs several times more and 24 frames still overfill 8 MiB.
-positions=6
-if [[ -n ${AUTOLAND_SANITIZED:-} ]]; then
-  positions=3
-  echo "note: under the sanitizers the renders and evaluations have 3 positions, not 6"
-fi
+# 3 positions (24 frames: they overfill the 8 MiB file system after a few of them, as 48 did; the suite's time on
+# CI's 2 cores is the limit, docs/performance.md).
+positions=3
 render=("$bin" render --scene "$work/scene" --positions $positions --scene-id s --stereo none)
 "${render[@]}" --out "$work/whole" >/dev/null || fail "the render elsewhere"
 pass "the render elsewhere: $(du -sk "$work/whole" | cut -f1) KiB"

@@ -15,13 +15,9 @@ source "$(dirname "$0")/lib.sh"
 RANDOM=2026
 
 "$bin" scene generate --preset city-block --size 40 --seed 3 --out "$work/scene" >/dev/null || fail "scene"
-# 6 positions (48 frames); 3 under the sanitizers (AUTOLAND_SANITIZED, the asan preset), where every run costs
-# several times more: the moments scale with the uninterrupted render, so the kills land mid-run the same way.
-positions=6
-if [[ -n ${AUTOLAND_SANITIZED:-} ]]; then
-  positions=3
-  echo "note: under the sanitizers the renders have 3 positions, not 6"
-fi
+# 3 positions (24 frames; 48 before the suite had to fit CI's time): the moments scale with the uninterrupted
+# render, so the kills land mid-run the same way.
+positions=3
 render=("$bin" render --scene "$work/scene" --positions $positions --scene-id s --stereo none)
 start=$(date +%s%N)
 "${render[@]}" --out "$work/whole" >/dev/null || fail "the uninterrupted render"

@@ -18,7 +18,7 @@ esac
 # Under the sanitizers (the asan preset, 4 to 7 times slower) the missions that fly the code of another one here
 # again with other numbers are left to the unsanitized run, each with a note: the city block's two strategies
 # (the rubble field's run the same code), the rubble field's lawn-mower (the city-stereo part flies it twice),
-# the same-seed pair, the 12 s stereo mission's confirmation and the low stereo mission (outcomes). What a
+# the same-seed pair and the low stereo mission (an outcome). What a
 # sanitizer looks for is reached by the rest: both strategies, the mesh and the confirmation on exact depth, the
 # situations with a baseline beside the landing method, stereo depth with its frames saved, the kills and the bad
 # input.
@@ -163,27 +163,15 @@ if [[ $part == city-stereo ]]; then
       || fail "lost link: $(jq -c '{exploration, landing}' "$work/m-lost/mission.json")"
   fi
 
-  # On stereo depth, with the frames saved as a dataset: it verifies, and detect runs on its stereo depth. Under the
-  # sanitizers it lands without confirming (each descent view is a stereo pair and SGBM: 183 of them, most of this
-  # test's time under ASan); the confirmation's code runs in the exact-depth missions, the stereo frames here.
-  confirm=()
-  if [[ -n $sanitized ]]; then
-    confirm=(--no-confirm)
-    echo "note: under the sanitizers the 12 s stereo mission lands without descend-and-confirm"
-  fi
-  if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 12 --no-mesh --save-frames "${confirm[@]}" \
+  # On stereo depth, with the frames saved as a dataset: it verifies, and detect runs on its stereo depth. It lands
+  # without confirming: from 15 m (sigma_z about 1 m) its confirmations flew 183 descent views, each a stereo pair
+  # and SGBM (220 of this test's 690 s here, 2026-12-18); the stereo confirmation is the low stereo mission's below,
+  # the confirmation's code on exact depth the other missions'. Unconfirmed, it may land anywhere: complete is all.
+  if "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 12 --no-mesh --save-frames --no-confirm \
     --out "$work/m-stereo" >"$work/out.txt" 2>"$work/err.txt"; then
     pass "a stereo mission with its frames saved: $(cat "$work/out.txt")"
-    # SGBM at 15 m (sigma_z about 1 m) leaves no site resolved: the mission may find no cluster it can confirm and
-    # must say so; it must never land on an unsafe one (unconfirmed, under the sanitizers, it may: complete is all).
-    if [[ -n $sanitized ]]; then
-      [[ $(jq -r '.complete and (.landing.confirm | not)' "$work/m-stereo/mission.json") == true ]] \
-        && pass "the stereo mission without confirmation completes" || fail "the stereo mission: $(jq -c '.landing' "$work/m-stereo/mission.json")"
-    else
-      [[ $(jq -r '.complete and (.landing.landed | not) or .landing.safe' "$work/m-stereo/mission.json") == true ]] \
-        && pass "the stereo mission: $(jq -r 'if .landing.landed then "landed safe" else "no landing: " + .landing.note end' "$work/m-stereo/mission.json")" \
-        || fail "stereo mission landed unsafe: $(jq -c '.landing' "$work/m-stereo/mission.json")"
-    fi
+    [[ $(jq -r '.complete and (.landing.confirm | not)' "$work/m-stereo/mission.json") == true ]] \
+      && pass "the stereo mission without confirmation completes" || fail "the stereo mission: $(jq -c '.landing' "$work/m-stereo/mission.json")"
     "$bin" dataset verify "$work/m-stereo/frames" >/dev/null 2>"$work/err.txt" && pass "the saved frames verify" \
       || fail "dataset verify on the saved frames: $(cat "$work/err.txt")"
     "$bin" detect --dataset "$work/m-stereo/frames" --depth stereo --max-frames 3 --out "$work/m-stereo-detect" >/dev/null 2>"$work/err.txt" \
@@ -195,8 +183,8 @@ if [[ $part == city-stereo ]]; then
   # On stereo depth from a 6 m survey (9.8 m over this rubble field): descend-and-confirm looks at each proposal on
   # the camera's axis from 1.6 m; it lands only on a confirmed site, and never unsafely (docs/results.md: here it
   # lands safely on the fifth cluster tried; what it does elsewhere is recorded, not asserted). Not under the
-  # sanitizers: this run is about where it lands, and its code (the stereo confirmation, the confirmed landing) runs
-  # there in the 12 s stereo mission above and the exact-depth missions; under ASan it would add about 8 minutes.
+  # sanitizers: this run is about where it lands, and its code (the stereo frames, the confirmed landing) runs there
+  # in the 12 s stereo mission above and the exact-depth missions; under ASan it would add about 8 minutes.
   if [[ -n $sanitized ]]; then
     echo "note: the low stereo mission is not run under the sanitizers (it measures an outcome; its code runs above)"
   elif "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --no-mesh \

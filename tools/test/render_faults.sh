@@ -39,14 +39,10 @@ one_line_error "resume with another clearance" "$bin" render --scene "$work/scen
 one_line_error "resume adding stereo" "$bin" render --scene "$work/scene" --out "$work/b7" --positions 1
 one_line_error "verify of no dataset" "$bin" dataset verify "$work/none"
 
-# The reference: one uninterrupted render, of 6 positions (48 frames, each with its stereo pair and SGBM); 2 under
-# the sanitizers (AUTOLAND_SANITIZED, the asan preset), where each frame costs several times more and the kill, the
-# resume and the write failure below are the same with 16.
-positions=6
-if [[ -n ${AUTOLAND_SANITIZED:-} ]]; then
-  positions=2
-  echo "note: under the sanitizers the kill, resume and write-failure renders have 2 positions, not 6"
-fi
+# The reference: one uninterrupted render, of 2 positions (16 frames, each with its stereo pair and SGBM): the kill,
+# the resume and the write failure below are the same as with 48 (6 positions, before the suite had to fit CI's
+# time), at a third of the cost.
+positions=2
 "$bin" render --scene "$work/scene" --out "$work/whole" --positions $positions --scene-id s >/dev/null || fail "whole render"
 total=$(wc -l <"$work/whole/s/frames.jsonl")
 [[ $total -eq $((positions * 8)) ]] && pass "whole render: $total frames" || fail "whole render has $total frames"

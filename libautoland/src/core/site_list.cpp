@@ -92,6 +92,13 @@ struct SiteList::Impl {
       flat_members, cluster_order;
   mutable std::vector<Eigen::Vector3d> cluster_centroid;
   mutable std::vector<double> cluster_score;
+  // The order's keys side by side (the sort compared through three arrays before: a third of a streamed frame's
+  // time with 4,000 sites).
+  struct OrderKey {
+    double score;
+    std::size_t count, first, cluster;
+  };
+  mutable std::vector<OrderKey> cluster_keys;
 };
 
 SiteList::SiteList(const SiteListParams& params) : impl_(std::make_unique<Impl>(params)) {}
@@ -243,14 +250,17 @@ std::size_t SiteList::clustersInto(std::vector<Cluster>& out) const {
     centroid[c] /= static_cast<double>(count[c]);
     score[c] /= static_cast<double>(count[c]);
   }
+  auto& keys = s.cluster_keys;
+  keys.resize(n);
+  for (std::size_t c = 0; c < n; ++c) keys[c] = {score[c], count[c], flat[offset[c]], c};
+  std::sort(keys.begin(), keys.end(), [](const Impl::OrderKey& a, const Impl::OrderKey& b) {
+    if (a.score != b.score) return a.score > b.score;
+    if (a.count != b.count) return a.count > b.count;
+    return a.first < b.first;
+  });
   auto& order = s.cluster_order;
   order.resize(n);
-  for (std::size_t c = 0; c < n; ++c) order[c] = c;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (score[a] != score[b]) return score[a] > score[b];
-    if (count[a] != count[b]) return count[a] > count[b];
-    return flat[offset[a]] < flat[offset[b]];
-  });
+  for (std::size_t k = 0; k < n; ++k) order[k] = keys[k].cluster;
   if (out.size() < n) out.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t c = order[k];
@@ -284,6 +294,7 @@ void SiteList::reserve(std::size_t n) {
   }
   s.cluster_centroid.reserve(n);
   s.cluster_score.reserve(n);
+  s.cluster_keys.reserve(n);
 }
 
 double SiteList::compact(double cell_m, std::size_t keep_at_most) {
