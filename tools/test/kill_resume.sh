@@ -18,6 +18,14 @@ RANDOM=2026
 # 3 positions (24 frames; 48 before the suite had to fit CI's time): the moments scale with the uninterrupted
 # render, so the kills land mid-run the same way.
 positions=3
+# The kills: 20 of the render, 8 rounds of the two shards, 5 of the merge, 6 of each other command. Under the
+# sanitizers (AUTOLAND_SANITIZED, the asan preset) 5, 2, 2 and 2: a SIGKILLed process reports nothing to a sanitizer,
+# so what runs under them here is the resumes' code and the outputs' checks, which a few kills reach as well.
+kills=20 shard_rounds=8 merge_kills=5 each=6
+if [[ -n ${AUTOLAND_SANITIZED:-} ]]; then
+  kills=5 shard_rounds=2 merge_kills=2 each=2
+  echo "note: under the sanitizers $kills render kills, $shard_rounds shard rounds, $merge_kills merge kills, $each of each other command"
+fi
 render=("$bin" render --scene "$work/scene" --positions $positions --scene-id s --stereo none)
 start=$(date +%s%N)
 "${render[@]}" --out "$work/whole" >/dev/null || fail "the uninterrupted render"
@@ -44,30 +52,30 @@ kill_at() {
 moment() { echo $((100 + RANDOM % (whole_ms / 12 + 1))); }
 
 killed=0
-for i in $(seq 20); do
+for i in $(seq $kills); do
   [[ $(kill_at "$(moment)" "${render[@]}" --out "$work/killed") == killed ]] && killed=$((killed + 1))
 done
 "${render[@]}" --out "$work/killed" >/dev/null || fail "the last resume"
 if diff -r "$work/whole" "$work/killed" >/dev/null; then
-  pass "render killed $killed times of 20 at random moments and resumed: byte-identical to the uninterrupted render"
+  pass "render killed $killed times of $kills at random moments and resumed: byte-identical to the uninterrupted render"
 else
   fail "render killed and resumed differs"
   diff -rq "$work/whole" "$work/killed" | head
 fi
-[[ $killed -ge 10 ]] || fail "only $killed of the 20 kills landed before the render finished"
+[[ $killed -ge $((kills / 2)) ]] || fail "only $killed of the $kills kills landed before the render finished"
 
 # Two shards, each killed at random moments, then merged; the merge killed at random moments too.
 killed=0
-for i in $(seq 8); do
+for i in $(seq $shard_rounds); do
   for k in 1 2; do
     [[ $(kill_at "$(moment)" "${render[@]}" --shard "$k/2" --out "$work/sharded") == killed ]] && killed=$((killed + 1))
   done
 done
 for k in 1 2; do "${render[@]}" --shard "$k/2" --out "$work/sharded" >/dev/null || fail "shard $k/2"; done
-for i in $(seq 5); do kill_at $((RANDOM % 40)) "$bin" dataset merge "$work/sharded" >/dev/null; done
+for i in $(seq $merge_kills); do kill_at $((RANDOM % 40)) "$bin" dataset merge "$work/sharded" >/dev/null; done
 "$bin" dataset merge "$work/sharded" >/dev/null || fail "dataset merge"
 if diff -r "$work/whole" "$work/sharded" >/dev/null; then
-  pass "2 shards killed $killed times of 16, resumed, merged (the merge killed 5 times): byte-identical"
+  pass "2 shards killed $killed times of $((2 * shard_rounds)), resumed, merged (the merge killed $merge_kills times): byte-identical"
 else
   fail "sharded render differs"
   diff -rq "$work/whole" "$work/sharded" | head
@@ -76,14 +84,14 @@ fi
 # detect and eval: an output that exists is whole.
 whole_json() { python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); sys.exit(0 if sys.argv[2] in d else 1)' "$1" "$2"; }
 bad=0
-for i in $(seq 6); do
+for i in $(seq $each); do
   kill_at $((RANDOM % 3000)) "$bin" detect --dataset "$work/whole" --out "$work/det" >/dev/null
   f=$work/det/s/sites.json
   [[ ! -e $f ]] || whole_json "$f" clusters || { bad=$((bad + 1)); fail "a killed detect left a torn sites.json"; }
 done
-[[ $bad -eq 0 ]] && pass "detect killed 6 times: sites.json absent or whole each time"
+[[ $bad -eq 0 ]] && pass "detect killed $each times: sites.json absent or whole each time"
 bad=0
-for i in $(seq 6); do
+for i in $(seq $each); do
   kill_at $((RANDOM % 8000)) "$bin" eval --dataset "$work/whole" --methods mittal --resamples 50 --examples 0 --out "$work/ev" >/dev/null
   f=$work/ev/metrics.json
   [[ ! -e $f ]] || whole_json "$f" methods || { bad=$((bad + 1)); fail "a killed eval left a torn metrics.json"; }
@@ -92,7 +100,7 @@ for i in $(seq 6); do
     fail "a killed eval left a torn report.html"
   fi
 done
-[[ $bad -eq 0 ]] && pass "eval killed 6 times: metrics.json and report.html absent or whole each time"
+[[ $bad -eq 0 ]] && pass "eval killed $each times: metrics.json and report.html absent or whole each time"
 
 # plan: the directory holds an earlier run's plan (another site); each killed run leaves either no trajectory.json
 # or one whose waypoints are those of waypoints.csv beside it (never an old trajectory beside new waypoints).
@@ -110,15 +118,15 @@ assert open(sys.argv[1] + '/plan.png', 'rb').read()[-8:-4] == b'IEND', 'plan.png
 PY
 }
 bad=0
-for i in $(seq 6); do
+for i in $(seq $each); do
   kill_at $((RANDOM % 4000)) "$bin" plan --dataset "$work/whole" --from-sites "$work/det/s/sites.json" --out "$work/plan" >/dev/null
   [[ ! -e $work/plan/trajectory.json ]] || plan_whole "$work/plan" || { bad=$((bad + 1)); fail "a killed plan left a trajectory without its data"; }
 done
-[[ $bad -eq 0 ]] && pass "plan killed 6 times: trajectory.json absent or whole, with its own waypoints.csv and plan.png"
+[[ $bad -eq 0 ]] && pass "plan killed $each times: trajectory.json absent or whole, with its own waypoints.csv and plan.png"
 
 # tune and train: the params file and the model file are absent or whole.
 bad=0
-for i in $(seq 6); do
+for i in $(seq $each); do
   kill_at $((RANDOM % 4000)) "$bin" tune --dataset "$work/whole" --method park --out "$work/params.json" >/dev/null
   [[ ! -e $work/params.json ]] || whole_json "$work/params.json" params || { bad=$((bad + 1)); fail "a killed tune left a torn params file"; }
   kill_at $((RANDOM % 3000)) "$bin" train hinzmann --dataset "$work/whole" --out "$work/model.yml" >/dev/null
@@ -128,5 +136,5 @@ for i in $(seq 6); do
     fail "a killed train left a model file that does not load"
   fi
 done
-[[ $bad -eq 0 ]] && pass "tune and train killed 6 times each: the params file and the model absent or whole"
+[[ $bad -eq 0 ]] && pass "tune and train killed $each times each: the params file and the model absent or whole"
 finish

@@ -120,10 +120,16 @@ if [[ $part == rubble ]]; then
   for o in x1 x2 x3 x4 x5 x6 x7; do [[ -e "$work/$o/mission.json" ]] && fail "$o: a mission.json was written"; done
 
   # Killed part-way (over a finished mission's directory) at 6 s and at 3 moments drawn from bash's RANDOM seeded
-  # with 2026 (1 to 12 s): no mission.json and no page remain.
+  # with 2026 (1 to 12 s): no mission.json and no page remain. Under the sanitizers at 6 s and the first drawn
+  # moment: a SIGKILLed process reports nothing to a sanitizer.
   RANDOM=2026
   bad=0
-  for ms in 6000 $((1000 + RANDOM % 11000)) $((1000 + RANDOM % 11000)) $((1000 + RANDOM % 11000)); do
+  moments="6000 $((1000 + RANDOM % 11000)) $((1000 + RANDOM % 11000)) $((1000 + RANDOM % 11000))"
+  if [[ -n $sanitized ]]; then
+    moments=${moments% * *}
+    echo "note: under the sanitizers the mission is killed at 2 moments, not 4"
+  fi
+  for ms in $moments; do
     rm -rf "$work/killed" && cp -r "$work/m-rubble" "$work/killed"
     if [[ $strategies == nbv ]]; then
       "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 30 --out "$work/killed/nbv" >/dev/null 2>&1 &
@@ -140,7 +146,7 @@ if [[ $part == rubble ]]; then
       fail "a mission killed at $ms ms left a file that claims a finished one: $(ls "$work/killed")"
     fi
   done
-  [[ $bad -eq 0 ]] && pass "a mission killed at 4 moments leaves no mission.json and no page"
+  [[ $bad -eq 0 ]] && pass "a mission killed at $(wc -w <<<"$moments") moments leaves no mission.json and no page"
 fi
 
 if [[ $part == city-stereo ]]; then
