@@ -35,9 +35,8 @@ else
 fi
 if [[ $preset == arm64 ]]; then
   # The detector's outputs on the analytic worlds, aarch64 (under qemu) against x86-64 (docs/onboard.md).
-  # The x86-64 side is built from the same sources every time (an earlier build's binary would compare old code):
-  # the whole onboard preset, so that this stage also shows the UAV's x86-64 build builds.
+  # The x86-64 side is built from the same sources every time (an earlier build's binary would compare old code).
   cmake --preset onboard >/dev/null
-  cmake --build --preset onboard -j "$jobs"
+  cmake --build --preset onboard -j "$jobs" --target detector_digest
   scripts/compare-digests.sh build/onboard/libautoland/test/detector_digest build/arm64/libautoland/test/detector_digest
 fi

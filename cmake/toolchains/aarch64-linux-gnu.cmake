@@ -19,7 +19,8 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
 # thread: oneTBB (its parallel backend) hangs under qemu-user 7.2 (libautoland/test/support/opencv_threads.cpp).
 # The stream's long-flight test runs 5,000 frames instead of 100,000 under emulation (about 20 times slower),
 # and its steady-state test 4 laps of its flight instead of 20; AUTOLAND_TEST_EMULATED tells the tests with a sweep of
-# views which they may thin (the noise-aware roof test: its nadir views alone, 12 minutes each k before).
+# views which they may thin (the noise-aware roof test: its nadir views alone, 12 minutes each k before; the fast
+# costmaps tests: every second view).
 set(CMAKE_CROSSCOMPILING_EMULATOR env AUTOLAND_TEST_OPENCV_THREADS=0 AUTOLAND_STREAM_TEST_FRAMES=5000
     AUTOLAND_STREAM_TEST_LAPS=4 AUTOLAND_TEST_EMULATED=1
     qemu-aarch64-static -L /usr/aarch64-linux-gnu)

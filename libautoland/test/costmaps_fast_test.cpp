@@ -30,9 +30,12 @@ struct View {
   Eigen::Isometry3d T_W_C;
 };
 
-// Every analytic view, then a noisy copy of every third (sigma_z = 0.0005 z^2, 2 % holes).
+// Every analytic view, then a noisy copy of every third (sigma_z = 0.0005 z^2, 2 % holes). Under an emulator
+// (AUTOLAND_TEST_EMULATED, the arm64 toolchain file) every second view of each sequence, with its noisy copy where it
+// has one: each view costs about 50 times more there, and scripts/compare-digests.sh compares every view's maps.
 const std::vector<View>& views() {
   static const std::vector<View> all = [] {
+    const bool every_second = std::getenv("AUTOLAND_TEST_EMULATED") != nullptr;
     std::vector<View> out;
     const PinholeCamera cam = PinholeCamera::defaultCamera();
     std::mt19937 rng(7);
@@ -42,6 +45,10 @@ const std::vector<View>& views() {
       const sim::AnalyticWorld world = sim::AnalyticWorld::named(name, 1);
       int k = 0;
       for (const sim::ViewSpec& v : sim::namedSequence(name)) {
+        if (every_second && k % 2 == 1) {
+          ++k;
+          continue;
+        }
         const Eigen::Isometry3d T = cameraPoseFromMount({v.x_m, v.y_m, v.height_m}, degToRad(v.tilt_deg), degToRad(v.pan_deg));
         View view{name + "-" + std::to_string(k), world.render(cam, T).depth_m, T};
         if (k % 3 == 0) {
