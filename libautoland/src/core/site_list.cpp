@@ -89,7 +89,7 @@ struct SiteList::Impl {
   std::vector<std::pair<std::size_t, double>> matches;  // scratch for radius searches
   // Scratch of clustersInto.
   mutable std::vector<std::size_t> cluster_of_root, cluster_of_site, cluster_count, cluster_offset, cluster_fill,
-      flat_members, cluster_order;
+      flat_members;
   mutable std::vector<Eigen::Vector3d> cluster_centroid;
   mutable std::vector<double> cluster_score;
   // The order's keys side by side (the sort compared through three arrays before: a third of a streamed frame's
@@ -258,12 +258,9 @@ std::size_t SiteList::clustersInto(std::vector<Cluster>& out) const {
     if (a.count != b.count) return a.count > b.count;
     return a.first < b.first;
   });
-  auto& order = s.cluster_order;
-  order.resize(n);
-  for (std::size_t k = 0; k < n; ++k) order[k] = keys[k].cluster;
   if (out.size() < n) out.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t c = order[k];
+    const std::size_t c = keys[k].cluster;
     Cluster& dst = out[k];
     dst.p_W = centroid[c];
     dst.score = score[c];
@@ -289,7 +286,7 @@ void SiteList::reserve(std::size_t n) {
   s.anchors.reserve(n);
   s.parent.reserve(n);
   s.rank.reserve(n);
-  for (auto* v : {&s.cluster_of_root, &s.cluster_of_site, &s.cluster_count, &s.cluster_offset, &s.cluster_fill, &s.flat_members, &s.cluster_order}) {
+  for (auto* v : {&s.cluster_of_root, &s.cluster_of_site, &s.cluster_count, &s.cluster_offset, &s.cluster_fill, &s.flat_members}) {
     v->reserve(n + 1);
   }
   s.cluster_centroid.reserve(n);
