@@ -163,10 +163,10 @@ void cannyFromGradient(const cv::Mat& dx_m, const cv::Mat& dy_m, double low_thre
   const int low = static_cast<int>(std::floor(lo_t > 0 ? lo_t * lo_t : lo_t));
   const int high = static_cast<int>(std::floor(hi_t > 0 ? hi_t * hi_t : hi_t));
   constexpr int kShift = 15;
-  const int tg22 = static_cast<int>(0.4142135623730950488016887242097 * (1 << kShift) + 0.5);
+  constexpr int tg22 = static_cast<int>(0.4142135623730950488016887242097 * (1 << kShift) + 0.5);
 
   // Non-maximum suppression along the gradient's direction (quantised to 0, 45, 90 and 135 degrees).
-  forBands(rows, [&dx_m, &dy_m, mag, map, stride, cols, low, high, tg22](int v0, int v1) {
+  forBands(rows, [&dx_m, &dy_m, mag, map, stride, cols, low, high](int v0, int v1) {
     for (int v = v0; v < v1; ++v) {
       const int* mp = mag + static_cast<std::size_t>(v) * stride + 1;
       const int* ma = mp + stride;

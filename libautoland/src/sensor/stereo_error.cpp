@@ -29,6 +29,18 @@ void addCounts(std::array<std::uint64_t, N>& bins, std::uint64_t& total, const s
   }
 }
 
+// The pixels whose matching block spans true disparities more than 1 px apart (CV_8UC1, 255): the mixed
+// depths of an edge, left out of the disparity error's statistics.
+cv::Mat disparityEdges(const cv::Mat& d_true, int block_size) {
+  const int r = block_size / 2;
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1));
+  cv::Mat d_max, d_min, edges;
+  cv::dilate(d_true, d_max, kernel);
+  cv::erode(d_true, d_min, kernel);
+  cv::compare(d_max - d_min, 1.0, edges, cv::CMP_GT);
+  return edges;
+}
+
 }  // namespace
 
 void LogHistogram::addBins(const Bins& counts) { addCounts(bins_, n_, counts); }
@@ -129,11 +141,7 @@ void StereoErrorStats::add(const cv::Mat& z_true, const cv::Mat& z_st, const cv:
   ++frames;
   const double fb = rig.fb(camera);
   const cv::Mat d_true = depthToDisparity(z_true, rig, camera);
-  cv::Mat d_max, d_min;
-  const int r = block_size / 2;
-  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1));
-  cv::dilate(d_true, d_max, kernel);
-  cv::erode(d_true, d_min, kernel);
+  const cv::Mat edges = disparityEdges(d_true, block_size);
   const cv::Mat texture = rgb.empty() ? cv::Mat() : localTexture(rgb, block_size);
   for (int v = 0; v < z_true.rows; ++v) {
     for (int u = 0; u < z_true.cols; ++u) {
@@ -141,7 +149,7 @@ void StereoErrorStats::add(const cv::Mat& z_true, const cv::Mat& z_st, const cv:
       if (!(zt > 0.0) || !std::isfinite(zt)) continue;
       const double zs = z_st.at<float>(v, u);
       const bool measured = zs > 0.0 && std::isfinite(zs);
-      const bool edge = d_max.at<float>(v, u) - d_min.at<float>(v, u) > 1.0;
+      const bool edge = edges.at<unsigned char>(v, u) != 0;
       std::size_t bi = 0;
       while (bi + 1 < bins.size() && zt >= bins[bi].hi_m) ++bi;
       RangeBin& b = bins[bi];
@@ -193,11 +201,7 @@ void SigmaCalibration::add(const cv::Mat& z_true, const cv::Mat& z_st, const cv:
   CV_Assert(z_true.type() == CV_32FC1 && z_st.type() == CV_32FC1 && z_true.size() == z_st.size());
   const double fb = rig_geometry.fb(camera);
   const cv::Mat d_true = depthToDisparity(z_true, rig_geometry, camera);
-  cv::Mat d_max, d_min;
-  const int r = model.block_size / 2;
-  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1));
-  cv::dilate(d_true, d_max, kernel);
-  cv::erode(d_true, d_min, kernel);
+  const cv::Mat edges = disparityEdges(d_true, model.block_size);
   const cv::Mat tex = rgb.empty() ? cv::Mat() : localTexture(rgb, model.block_size);
   const auto score = [](Score& s, double err, double sigma) {
     ++s.judged;
@@ -208,7 +212,7 @@ void SigmaCalibration::add(const cv::Mat& z_true, const cv::Mat& z_st, const cv:
     for (int u = 0; u < z_true.cols; ++u) {
       const double zt = z_true.at<float>(v, u), zs = z_st.at<float>(v, u);
       if (!(zt > 0.0) || !std::isfinite(zt) || !(zs > 0.0) || !std::isfinite(zs)) continue;
-      if (d_max.at<float>(v, u) - d_min.at<float>(v, u) > 1.0) continue;  // the mixed depths of an edge
+      if (edges.at<unsigned char>(v, u)) continue;  // the mixed depths of an edge
       const double err = std::fabs(zs - zt), z2 = zs * zs / fb;           // sigma from the measured depth, as a detector has it
       score(rig, err, z2 * sigma_d_px);
       if (!tex.empty()) score(texture, err, z2 * model.atTexture(model.sigma_d_by_texture, tex.at<float>(v, u)));
