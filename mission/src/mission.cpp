@@ -14,6 +14,7 @@
 #include <autoland/io/sites_json.hpp>
 #include <autoland/scenes/scene.hpp>
 
+#include <Eigen/QR>
 #include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
 
@@ -513,6 +514,57 @@ class Flight {
     descent_views_ms_ += 1e3 * seconds(t0);
   }
 
+  // The footprint as a plane, recorded with each confirmation and not decided on (docs/mission.md): the
+  // depth's points within the UAV's radius (the planner's) of the site horizontally, the median height of each
+  // 5 cm cell of them (3 points at least), a least-squares plane z = a x + b y + c through the cells' medians;
+  // its slope and the largest and the RMS distance of a cell's median from it.
+  ojson footprintPlane(const cv::Mat& depth, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, const Eigen::Vector3d& site,
+                       const Eigen::Vector2d& uv) const {
+    const double r = job_.planner.uav_radius_m, cell = 0.05, z_c = (T_W_C.inverse() * site).z();
+    const int n = static_cast<int>(std::ceil(2.0 * r / cell));
+    std::vector<std::vector<float>> heights(static_cast<std::size_t>(n) * n);
+    const double r_px = 2.0 * camera.fx * r / z_c;  // the box searched: a tilted view stretches the disk
+    for (int v = std::max(0, static_cast<int>(uv.y() - r_px)); v <= std::min(depth.rows - 1, static_cast<int>(uv.y() + r_px)); ++v) {
+      for (int u = std::max(0, static_cast<int>(uv.x() - r_px)); u <= std::min(depth.cols - 1, static_cast<int>(uv.x() + r_px)); ++u) {
+        const float z = depth.at<float>(v, u);
+        if (!(z > 0.0f) || !std::isfinite(z)) continue;
+        const Eigen::Vector3d p = T_W_C * camera.backProject(u, v, z);
+        const Eigen::Vector2d d = (p - site).head<2>();
+        if (d.norm() > r) continue;
+        const int cx = std::min(n - 1, static_cast<int>((d.x() + r) / cell)), cy = std::min(n - 1, static_cast<int>((d.y() + r) / cell));
+        heights[static_cast<std::size_t>(cy) * n + cx].push_back(static_cast<float>(p.z()));
+      }
+    }
+    std::vector<Eigen::Vector3d> medians;
+    int cells = 0;
+    for (int cy = 0; cy < n; ++cy) {
+      for (int cx = 0; cx < n; ++cx) {
+        const Eigen::Vector2d c(-r + (cx + 0.5) * cell, -r + (cy + 0.5) * cell);
+        if (c.norm() > r) continue;
+        ++cells;
+        auto& h = heights[static_cast<std::size_t>(cy) * n + cx];
+        if (h.size() < 3) continue;
+        std::nth_element(h.begin(), h.begin() + static_cast<long>(h.size() / 2), h.end());
+        medians.emplace_back(c.x(), c.y(), h[h.size() / 2] - site.z());
+      }
+    }
+    ojson j = {{"radius_m", r}, {"cell_m", cell}, {"cells", cells}, {"cells_measured", medians.size()}};
+    if (medians.size() < 3) return j;
+    Eigen::MatrixXd A(static_cast<Eigen::Index>(medians.size()), 3);
+    Eigen::VectorXd b(A.rows());
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
+      const Eigen::Vector3d& m = medians[static_cast<std::size_t>(i)];
+      A.row(i) << m.x(), m.y(), 1.0;
+      b(i) = m.z();
+    }
+    const Eigen::Vector3d abc = A.colPivHouseholderQr().solve(b);
+    const Eigen::VectorXd res = A * abc - b;
+    j["slope_deg"] = radToDeg(std::atan(std::hypot(abc.x(), abc.y())));
+    j["max_residual_m"] = res.cwiseAbs().maxCoeff();
+    j["rms_residual_m"] = std::sqrt(res.squaredNorm() / static_cast<double>(res.size()));
+    return j;
+  }
+
   // One frame at the UAV's pose, detected by the landing method: the best candidate within radius_m of the site
   // (horizontally; in z 0.5 m, or 1 m plus 2 sigma while descending), resolved if need_resolved, if any. rec gets
   // what was seen.
@@ -562,6 +614,8 @@ class Flight {
         std::nth_element(err.begin(), err.begin() + static_cast<long>(err.size() / 2), err.end());
         rec["depth_error_median_at_site_m"] = err[err.size() / 2];
       }
+      rec["footprint_plane"] = footprintPlane(f.depth_m, f.camera, T_W_C, site, uv);
+      rec["footprint_plane_truth"] = footprintPlane(img.depth_m, f.camera, T_W_C, site, uv);
     }
     rec["from_W"] = vec(pos_);
     rec["height_m"] = pos_.z() - site.z();
@@ -707,6 +761,7 @@ void Flight::land() {
           h = flyToLook(site, h, std::min(h_final, pp.approach_height_m), pp);
           const bool last = h <= h_final + 1e-9;
           ojson c = {{"site_W", vec(site)}, {"at_s", t_}, {"stage", last ? "confirm" : "descend"}};
+          c["target_safe_in_truth"] = judge(site).safe;  // for judging a confirmation rule; no decision reads it
           confirmed = confirmAt(site, c, last ? job_.confirm_radius_m : 2.0, last);
           confirmations.push_back(c);
           if (!confirmed || last) break;

@@ -58,6 +58,11 @@ for preset in $presets; do
     [[ $(jq '[.series.rows | range(1; length) as $i | (.[$i][3] <= .[$i - 1][3] + 1e-12)] | all' "$m") == true ]] \
       && pass "$preset $s: u(t) is non-increasing" || fail "$preset $s: u(t) grows somewhere"
     [[ $(jq '.timing.collisions' "$m") == 0 ]] || fail "$preset $s: the flight touched the geometry"
+    # Each confirmation that saw its target records the footprint as a plane; on exact depth the sensed depth is
+    # the rendered one, so the two fits are the same.
+    [[ $(jq '[.landing.confirmations[] | select(.site_px) | (.footprint_plane.cells_measured > 0) and (.footprint_plane == .footprint_plane_truth)] | all' "$m") == true ]] \
+      && pass "$preset $s: the confirmations' footprint planes, largest residuals $(jq -c '[.landing.confirmations[] | .footprint_plane.max_residual_m // null]' "$m") m" \
+      || fail "$preset $s: a confirmation's footprint plane: $(jq -c '[.landing.confirmations[] | {footprint_plane, footprint_plane_truth}]' "$m")"
     [[ $(jq '.series.rows | length' "$m") -ge 20 ]] || fail "$preset $s: fewer than 20 frames"
     for f in mesh.ply mesh.glb sites.json path.png; do [[ -s "$out/$s/$f" ]] || fail "$preset $s: missing $f"; done
     a=$(jq '.mesh.accuracy["within_0.2_m"]' "$m")
@@ -195,7 +200,8 @@ if [[ $part == city-stereo ]]; then
     echo "note: the low stereo mission is not run under the sanitizers (it measures an outcome; its code runs above)"
   elif "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --no-mesh \
     --out "$work/m-stereo-low" >"$work/out.txt" 2>"$work/err.txt"; then
-    jq -e '.complete and ((.landing.landed | not) or (.landing.safe and ([.landing.confirmations[] | select(.outcome == "confirmed")] | length) == 1))' \
+    jq -e '.complete and ((.landing.landed | not) or (.landing.safe and ([.landing.confirmations[] | select(.outcome == "confirmed")] | length) == 1))
+        and ([.landing.confirmations[] | select(.site_px) | (.footprint_plane | has("cells_measured")) and (.footprint_plane_truth.cells_measured > 0)] | all)' \
       "$work/m-stereo-low/mission.json" >/dev/null \
       && pass "the low stereo mission: $(jq -r 'if .landing.landed then "landed safe on a site confirmed from " + (.landing.confirmations[-1].height_m * 10 | floor / 10 | tostring) + " m" else "no landing: " + .landing.note end' "$work/m-stereo-low/mission.json")" \
       || fail "low stereo mission landed unsafe or unconfirmed: $(jq -c '.landing' "$work/m-stereo-low/mission.json")"
