@@ -517,10 +517,11 @@ class Flight {
   // The footprint as a plane, recorded with each confirmation and not decided on (docs/mission.md): the
   // depth's points within the UAV's radius (the planner's) of the site horizontally, the median height of each
   // 5 cm cell of them (3 points at least), a least-squares plane z = a x + b y + c through the cells' medians;
-  // its slope and the largest and the RMS distance of a cell's median from it.
+  // its slope and the largest and the RMS distance of a cell's median from it. uv and z_c: the site's pixel and
+  // its depth along the optical axis (in front of the camera).
   ojson footprintPlane(const cv::Mat& depth, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, const Eigen::Vector3d& site,
-                       const Eigen::Vector2d& uv) const {
-    const double r = job_.planner.uav_radius_m, cell = 0.05, z_c = (T_W_C.inverse() * site).z();
+                       const Eigen::Vector2d& uv, double z_c) const {
+    const double r = job_.planner.uav_radius_m, cell = 0.05;
     const int n = static_cast<int>(std::ceil(2.0 * r / cell));
     std::vector<std::vector<float>> heights(static_cast<std::size_t>(n) * n);
     const double r_px = 2.0 * camera.fx * r / z_c;  // the box searched: a tilted view stretches the disk
@@ -614,8 +615,8 @@ class Flight {
         std::nth_element(err.begin(), err.begin() + static_cast<long>(err.size() / 2), err.end());
         rec["depth_error_median_at_site_m"] = err[err.size() / 2];
       }
-      rec["footprint_plane"] = footprintPlane(f.depth_m, f.camera, T_W_C, site, uv);
-      rec["footprint_plane_truth"] = footprintPlane(img.depth_m, f.camera, T_W_C, site, uv);
+      rec["footprint_plane"] = footprintPlane(f.depth_m, f.camera, T_W_C, site, uv, depth_at_site);
+      rec["footprint_plane_truth"] = footprintPlane(img.depth_m, f.camera, T_W_C, site, uv, depth_at_site);
     }
     rec["from_W"] = vec(pos_);
     rec["height_m"] = pos_.z() - site.z();
