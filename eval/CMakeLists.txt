@@ -9,8 +9,8 @@ target_link_libraries(autoland_eval PUBLIC autoland::scenes autoland::io autolan
                       PRIVATE autoland::datasets autoland::detectors autoland::json TBB::tbb)
 if(AUTOLAND_BUILD_TESTS)
   autoland_add_test(NAME eval_test SOURCES test/truth_test.cpp test/metrics_test.cpp test/evaluate_test.cpp
-                    test/shard_test.cpp
-                    LIBS autoland::eval autoland::datasets autoland::detectors autoland::json)
+                    test/shard_test.cpp test/footprint_truth_test.cpp
+                    LIBS autoland::eval autoland::datasets autoland::detectors autoland::json autoland::sim)
 endif()
 if(AUTOLAND_BUILD_BENCHMARKS)
   # Not a Google Benchmark: it writes the input whose merge docs/performance.md times (peak memory needs

@@ -22,6 +22,7 @@ autoland_add_library(core SOURCES
   src/core/costmaps.cpp
   src/core/depth.cpp
   src/core/depth_noise.cpp
+  src/core/footprint_check.cpp
   src/core/detector.cpp
   src/core/mittal_detector.cpp
   src/core/nms.cpp

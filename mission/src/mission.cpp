@@ -5,6 +5,7 @@
 #include <autoland/base/files.hpp>
 #include <autoland/base/json_file.hpp>
 #include <autoland/core/depth_noise.hpp>
+#include <autoland/core/footprint_check.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/datasets/renderer.hpp>
 #include <autoland/detectors/all.hpp>
@@ -14,7 +15,6 @@
 #include <autoland/io/sites_json.hpp>
 #include <autoland/scenes/scene.hpp>
 
-#include <Eigen/QR>
 #include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
 
@@ -514,61 +514,33 @@ class Flight {
     descent_views_ms_ += 1e3 * seconds(t0);
   }
 
-  // The footprint as a plane, recorded with each confirmation and not decided on (docs/mission.md): the
-  // depth's points within the UAV's radius (the planner's) of the site horizontally, the median height of each
-  // 5 cm cell of them (3 points at least), a least-squares plane z = a x + b y + c through the cells' medians;
-  // its slope and the largest and the RMS distance of a cell's median from it. uv and z_c: the site's pixel and
-  // its depth along the optical axis (in front of the camera).
-  ojson footprintPlane(const cv::Mat& depth, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, const Eigen::Vector3d& site,
-                       const Eigen::Vector2d& uv, double z_c) const {
-    const double r = job_.planner.uav_radius_m, cell = 0.05;
-    const int n = static_cast<int>(std::ceil(2.0 * r / cell));
-    std::vector<std::vector<float>> heights(static_cast<std::size_t>(n) * n);
-    const double r_px = 2.0 * camera.fx * r / z_c;  // the box searched: a tilted view stretches the disk
-    for (int v = std::max(0, static_cast<int>(uv.y() - r_px)); v <= std::min(depth.rows - 1, static_cast<int>(uv.y() + r_px)); ++v) {
-      for (int u = std::max(0, static_cast<int>(uv.x() - r_px)); u <= std::min(depth.cols - 1, static_cast<int>(uv.x() + r_px)); ++u) {
-        const float z = depth.at<float>(v, u);
-        if (!(z > 0.0f) || !std::isfinite(z)) continue;
-        const Eigen::Vector3d p = T_W_C * camera.backProject(u, v, z);
-        const Eigen::Vector2d d = (p - site).head<2>();
-        if (d.norm() > r) continue;
-        const int cx = std::min(n - 1, static_cast<int>((d.x() + r) / cell)), cy = std::min(n - 1, static_cast<int>((d.y() + r) / cell));
-        heights[static_cast<std::size_t>(cy) * n + cx].push_back(static_cast<float>(p.z()));
-      }
+  // The footprint check (core/footprint_check.hpp) with the planner's UAV radius, as mission.json records it.
+  FootprintCheck checkFootprintAt(const cv::Mat& depth, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+                                  const Eigen::Vector3d& site, const DepthNoise& noise) const {
+    FootprintCheckParams p;
+    p.radius_m = job_.planner.uav_radius_m;
+    return checkFootprint(depth, camera, T_W_C, site, noise, p);
+  }
+  static ojson footprintJson(const FootprintCheck& c) {
+    ojson j = {{"radius_m", c.radius_m}, {"cell_m", c.cell_m}, {"cells", c.cells}, {"cells_measured", c.cells_measured},
+               {"ring_cells_measured", c.ring_cells_measured}, {"sigma_z_m", c.sigma_z_m}, {"flat", c.flat()}};
+    if (c.has_plane) {
+      j["slope_deg"] = c.slope_deg;
+      j["offset_m"] = c.offset_m;
+      j["max_residual_m"] = c.max_residual_m;
+      j["rms_residual_m"] = c.rms_residual_m;
+      j["ring_max_rise_m"] = c.ring_max_rise_m;
     }
-    std::vector<Eigen::Vector3d> medians;
-    int cells = 0;
-    for (int cy = 0; cy < n; ++cy) {
-      for (int cx = 0; cx < n; ++cx) {
-        const Eigen::Vector2d c(-r + (cx + 0.5) * cell, -r + (cy + 0.5) * cell);
-        if (c.norm() > r) continue;
-        ++cells;
-        auto& h = heights[static_cast<std::size_t>(cy) * n + cx];
-        if (h.size() < 3) continue;
-        std::nth_element(h.begin(), h.begin() + static_cast<long>(h.size() / 2), h.end());
-        medians.emplace_back(c.x(), c.y(), h[h.size() / 2] - site.z());
-      }
-    }
-    ojson j = {{"radius_m", r}, {"cell_m", cell}, {"cells", cells}, {"cells_measured", medians.size()}};
-    if (medians.size() < 3) return j;
-    Eigen::MatrixXd A(static_cast<Eigen::Index>(medians.size()), 3);
-    Eigen::VectorXd b(A.rows());
-    for (Eigen::Index i = 0; i < A.rows(); ++i) {
-      const Eigen::Vector3d& m = medians[static_cast<std::size_t>(i)];
-      A.row(i) << m.x(), m.y(), 1.0;
-      b(i) = m.z();
-    }
-    const Eigen::Vector3d abc = A.colPivHouseholderQr().solve(b);
-    const Eigen::VectorXd res = A * abc - b;
-    j["slope_deg"] = radToDeg(std::atan(std::hypot(abc.x(), abc.y())));
-    j["max_residual_m"] = res.cwiseAbs().maxCoeff();
-    j["rms_residual_m"] = std::sqrt(res.squaredNorm() / static_cast<double>(res.size()));
+    j["allowed"] = {{"max_residual_m", c.max_residual_allowed_m}, {"rms_residual_m", c.rms_allowed_m},
+                    {"ring_rise_m", c.rise_allowed_m}};
+    if (!c.flat()) j["failed"] = c.failed;
     return j;
   }
 
   // One frame at the UAV's pose, detected by the landing method: the best candidate within radius_m of the site
-  // (horizontally; in z 0.5 m, or 1 m plus 2 sigma while descending), resolved if need_resolved, if any. rec gets
-  // what was seen.
+  // (horizontally; in z 0.5 m, or 1 m plus 2 sigma while descending), resolved if need_resolved, if any; without
+  // one, the site itself when its footprint is flat (job_.footprint_check). rec gets what was seen, and its
+  // outcome: "confirmed" (at the last stage, or by a resolved flat footprint), "followed" or "not confirmed".
   std::optional<Eigen::Vector3d> confirmAt(const Eigen::Vector3d& site, ojson& rec, double radius_m, bool need_resolved) {
     const Eigen::Isometry3d T_W_C = cam_.pose(pos_, yaw_);
     FrameImages img;
@@ -593,14 +565,15 @@ class Flight {
     const Eigen::Vector3d site_C = T_W_C.inverse() * site;
     const double depth_at_site = site_C.z();
     // What the sensor gave over the footprint around the site: the share of pixels with a depth, and the
-    // median of its error against the rendered depth there.
+    // median of its error against the rendered depth there (the pixel box clamped to the image in doubles).
     if (depth_at_site > 0.0) {
       const Eigen::Vector2d uv = f.camera.project(site_C);
       const double r_px = f.camera.fx * 0.5 / depth_at_site;  // a 0.5 m disk
+      const auto clampTo = [](double x, int size) { return static_cast<int>(std::clamp(std::floor(x), -1.0, static_cast<double>(size))); };
       int n = 0, valid = 0;
       std::vector<float> err;
-      for (int v = static_cast<int>(uv.y() - r_px); v <= static_cast<int>(uv.y() + r_px); ++v) {
-        for (int u = static_cast<int>(uv.x() - r_px); u <= static_cast<int>(uv.x() + r_px); ++u) {
+      for (int v = clampTo(uv.y() - r_px, f.depth_m.rows); v <= clampTo(uv.y() + r_px, f.depth_m.rows); ++v) {
+        for (int u = clampTo(uv.x() - r_px, f.depth_m.cols); u <= clampTo(uv.x() + r_px, f.depth_m.cols); ++u) {
           if (u < 0 || v < 0 || u >= f.depth_m.cols || v >= f.depth_m.rows || std::hypot(u - uv.x(), v - uv.y()) > r_px) continue;
           ++n;
           const float z = f.depth_m.at<float>(v, u), z_true = img.depth_m.at<float>(v, u);
@@ -615,8 +588,23 @@ class Flight {
         std::nth_element(err.begin(), err.begin() + static_cast<long>(err.size() / 2), err.end());
         rec["depth_error_median_at_site_m"] = err[err.size() / 2];
       }
-      rec["footprint_plane"] = footprintPlane(f.depth_m, f.camera, T_W_C, site, uv, depth_at_site);
-      rec["footprint_plane_truth"] = footprintPlane(img.depth_m, f.camera, T_W_C, site, uv, depth_at_site);
+    }
+    // The footprint check on the sensed depth with its noise, and on the rendered depth as exact (the truth's
+    // view of the same rule). Without a resolved candidate near the site, a flat footprint confirms the site
+    // itself at the plane's height (job_.footprint_check).
+    const FootprintCheck fc = checkFootprintAt(f.depth_m, f.camera, T_W_C, site, noise_);
+    rec["footprint_plane"] = footprintJson(fc);
+    rec["footprint_plane_truth"] = footprintJson(checkFootprintAt(img.depth_m, f.camera, T_W_C, site, DepthNoise{}));
+    // At a stage above the last the footprint confirms only where the rig resolves a step of the flatness
+    // tolerance at the site's depth (the last stage's height has a margin below that); elsewhere a flat
+    // footprint with no candidate near is followed down as the site itself.
+    bool confirmed = need_resolved && best;
+    rec["confirmed_by"] = confirmed ? ojson("detector") : ojson(nullptr);
+    if (!best && job_.footprint_check && fc.flat()) {
+      best = site + Eigen::Vector3d(0, 0, fc.offset_m);
+      confirmed = need_resolved || stepResolved(fc.sigma_z_m);
+      rec["confirmed_by"] = confirmed ? ojson("footprint") : ojson(nullptr);
+      rec["followed"] = confirmed ? ojson(nullptr) : ojson("footprint");
     }
     rec["from_W"] = vec(pos_);
     rec["height_m"] = pos_.z() - site.z();
@@ -625,7 +613,7 @@ class Flight {
     rec["candidates"] = out.candidates.size();
     rec["resolved"] = resolved;
     rec["near_site"] = near;
-    rec["outcome"] = best ? (need_resolved ? "confirmed" : "followed") : "not confirmed";
+    rec["outcome"] = best ? (confirmed ? "confirmed" : "followed") : "not confirmed";
     if (best) rec["confirmed_W"] = vec(*best);
     return best;
   }
@@ -751,7 +739,7 @@ void Flight::land() {
       if (job_.confirm) {
         // Descend over the site in stages, halving the height down to where the rig resolves its footprint; at
         // each stage look again and follow the best site near the target (within 2 m), at the last require a
-        // resolved one within confirm_radius_m.
+        // resolved one within confirm_radius_m or, without one, the target's footprint flat within the noise.
         const double h_final = confirmHeight();
         double h = std::max(h_final, pos_.z() - site.z());
         std::optional<Eigen::Vector3d> confirmed = site;
@@ -762,10 +750,10 @@ void Flight::land() {
           h = flyToLook(site, h, std::min(h_final, pp.approach_height_m), pp);
           const bool last = h <= h_final + 1e-9;
           ojson c = {{"site_W", vec(site)}, {"at_s", t_}, {"stage", last ? "confirm" : "descend"}};
-          c["target_safe_in_truth"] = judge(site).safe;  // for judging a confirmation rule; no decision reads it
+          c["target_safe_in_truth"] = judge(site).safe;  // for judging the confirmation; no decision reads it
           confirmed = confirmAt(site, c, last ? job_.confirm_radius_m : 2.0, last);
           confirmations.push_back(c);
-          if (!confirmed || last) break;
+          if (!confirmed || last || c["outcome"] == "confirmed") break;
           site = *confirmed;
         }
         if (!confirmed) {
@@ -816,6 +804,7 @@ void Flight::land() {
   landing_json_["tries"] = tries;
   landing_json_["began_s"] = began_s;
   landing_json_["confirm"] = job_.confirm;
+  landing_json_["footprint_check"] = job_.confirm && job_.footprint_check;
   landing_json_["confirmations"] = confirmations;
   landing_json_["battery_left"] = batteryLeft();
   landing_plan_s_ = seconds(t_land);

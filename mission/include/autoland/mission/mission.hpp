@@ -48,9 +48,12 @@ struct MissionJob {
   std::string preset;                  // the landing method's preset ("": its default; low-battery: its emergency one)
   // Descend and confirm: before touchdown the UAV descends over the chosen site to the height where the rig
   // resolves its footprint (0.8 of resolvedRange along the optical axis, 1.5 to 8 m above the site) and detects
-  // again; it lands only on a resolved candidate within confirm_radius_m of the site, else tries the next.
+  // again; it lands only on a resolved candidate within confirm_radius_m of the site, or, without one and with
+  // footprint_check, on the site itself when its footprint is one plane within the noise (core/footprint_check.hpp);
+  // else it tries the next.
   bool confirm = true;
   double confirm_radius_m = 0.5;
+  bool footprint_check = true;
   double battery_s = 0.0;              // capacity in hover-seconds; 0: 1.2 x duration (low-battery: 0.5 x) + the landing reserve
   plan::NbvParams nbv;
   plan::PlannerParams planner;
