@@ -8,9 +8,12 @@
 #include "../test/support/pcl_normals.hpp"
 #endif
 
+#include <autoland/base/rng.hpp>
 #include <autoland/core/costmaps.hpp>
 #include <autoland/core/depth.hpp>
 #include <autoland/core/depth_noise.hpp>
+#include <autoland/core/footprint_check.hpp>
+#include <autoland/core/pose.hpp>
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/site_list.hpp>
 #if AUTOLAND_BENCH_WITH_BASELINES
@@ -19,6 +22,7 @@
 #endif
 
 #include <algorithm>
+#include <cmath>
 
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
@@ -296,6 +300,54 @@ void BM_ClusterExtraction(benchmark::State& state) {
   state.counters["clusters"] = static_cast<double>(clusters);
 }
 BENCHMARK(BM_ClusterExtraction)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+// Descend-and-confirm's last look (docs/mission.md): the flat roof 1.6 m below a camera tilted 30 degrees, its
+// centre on the optical axis, with this project's rig's noise per pixel (k = 0.0052 per m). The footprint check
+// on that frame, against the stereo preset's detector on the same frame and sigma map (one thread).
+struct ConfirmFrame {
+  PinholeCamera camera = PinholeCamera::defaultCamera();
+  Eigen::Isometry3d T_W_C;
+  Eigen::Vector3d site{0.0, 0.0, 6.0};
+  DepthNoise noise = DepthNoise::fromRig(0.2, 38.4);
+  cv::Mat depth, sigma;
+};
+const ConfirmFrame& confirmFrame() {
+  static const ConfirmFrame f = [] {
+    ConfirmFrame c;
+    const double tilt = degToRad(30.0), h = 1.6;
+    c.T_W_C = cameraPoseFromMount(c.site + Eigen::Vector3d(-h * std::tan(tilt), 0.0, h), tilt, 0.0);
+    c.depth = sim::AnalyticWorld::named("flat-roof", 7).render(c.camera, c.T_W_C).depth_m;
+    SplitMix64 rng(1);
+    for (auto it = c.depth.begin<float>(); it != c.depth.end<float>(); ++it) {
+      if (*it > 0.0f) *it += static_cast<float>(c.noise.sigmaAt(*it) * rng.gaussian());
+    }
+    depthSigmaMap(c.depth, DepthRange{}, c.noise, c.sigma);
+    return c;
+  }();
+  return f;
+}
+
+void BM_Confirm_FootprintCheck(benchmark::State& state) {
+  const ConfirmFrame& f = confirmFrame();
+  for (auto _ : state) {
+    const FootprintCheck c = checkFootprint(f.depth, f.camera, f.T_W_C, f.site, f.noise);
+    if (!c.flat()) state.SkipWithError(c.failed);
+    benchmark::DoNotOptimize(c.rms_residual_m);
+  }
+}
+BENCHMARK(BM_Confirm_FootprintCheck)->Unit(benchmark::kMillisecond);
+
+void BM_Confirm_MittalStereo(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const ConfirmFrame& f = confirmFrame();
+  MittalDetector det(MittalParams::stereo());
+  MittalResult r;
+  for (auto _ : state) {
+    det.detect(f.depth, f.camera, f.T_W_C, r, f.sigma);
+    benchmark::DoNotOptimize(r.candidates.data());
+  }
+}
+BENCHMARK(BM_Confirm_MittalStereo)->Unit(benchmark::kMillisecond);
 
 #if AUTOLAND_BENCH_WITH_BASELINES
 DetectorFrame benchFrame() {

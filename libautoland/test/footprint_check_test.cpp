@@ -109,6 +109,9 @@ TEST(FootprintCheck, HolesInTheDepthAndBadInput) {
   p = {};
   p.cell_m = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(checkFootprint(depth, kCamera, T, site, {}, p), std::invalid_argument);
+  p = {};
+  p.ring_m = 1e9;
+  EXPECT_THROW(checkFootprint(depth, kCamera, T, site, {}, p), std::invalid_argument);
   cv::Mat d64;
   depth.convertTo(d64, CV_64FC1);
   EXPECT_THROW(checkFootprint(d64, kCamera, T, site, {}), std::invalid_argument);

@@ -192,8 +192,9 @@ if [[ $part == city-stereo ]]; then
   fi
 
   # On stereo depth from a 6 m survey (9.8 m over this rubble field): descend-and-confirm looks at each proposal on
-  # the camera's axis from 1.6 m; it lands only on a confirmed site, and never unsafely (docs/results.md: here it
-  # lands safely on the fifth cluster tried; what it does elsewhere is recorded, not asserted). Not under the
+  # the camera's axis from 1.6 m; it lands only on a site confirmed by the detector or by a flat footprint (whose
+  # record says so), and never unsafely (docs/results.md: here it lands safely, confirmed by the footprint check from
+  # 1.6 m, 2026-12-18; what it does elsewhere is recorded, not asserted). Not under the
   # sanitizers: this run is about where it lands, and its code (the stereo frames, the confirmed landing) runs there
   # in the 12 s stereo mission above and the exact-depth missions; under ASan it would add about 8 minutes.
   if [[ -n $sanitized ]]; then
@@ -201,9 +202,10 @@ if [[ $part == city-stereo ]]; then
   elif "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --no-mesh \
     --out "$work/m-stereo-low" >"$work/out.txt" 2>"$work/err.txt"; then
     jq -e '.complete and ((.landing.landed | not) or (.landing.safe and ([.landing.confirmations[] | select(.outcome == "confirmed")] | length) == 1))
-        and ([.landing.confirmations[] | select(.site_px) | (.footprint_plane | has("cells_measured")) and (.footprint_plane_truth.cells_measured > 0)] | all)' \
+        and ([.landing.confirmations[] | select(.site_px) | (.footprint_plane | has("cells_measured")) and (.footprint_plane_truth.cells_measured > 0)] | all)
+        and ([.landing.confirmations[] | select(.outcome == "confirmed") | .confirmed_by == "detector" or (.confirmed_by == "footprint" and .footprint_plane.flat)] | all)' \
       "$work/m-stereo-low/mission.json" >/dev/null \
-      && pass "the low stereo mission: $(jq -r 'if .landing.landed then "landed safe on a site confirmed from " + (.landing.confirmations[-1].height_m * 10 | floor / 10 | tostring) + " m" else "no landing: " + .landing.note end' "$work/m-stereo-low/mission.json")" \
+      && pass "the low stereo mission: $(jq -r 'if .landing.landed then "landed safe on a site confirmed from " + (.landing.confirmations[-1].height_m * 10 | floor / 10 | tostring) + " m by the " + .landing.confirmations[-1].confirmed_by else "no landing: " + .landing.note end' "$work/m-stereo-low/mission.json")" \
       || fail "low stereo mission landed unsafe or unconfirmed: $(jq -c '.landing' "$work/m-stereo-low/mission.json")"
   else
     fail "low stereo mission: $(cat "$work/err.txt")"

@@ -25,6 +25,7 @@ void FootprintCheckParams::validate() const {
   need(ring_m >= 0.0 && std::isfinite(ring_m), "ring_m", ">= 0");
   need(clearance_m > 0.0 && std::isfinite(clearance_m), "clearance_m", "> 0");
   need(sigmas >= 0.0 && std::isfinite(sigmas), "sigmas", ">= 0");
+  need((radius_m + ring_m) / cell_m <= 1000.0, "cell_m", "at least (radius_m + ring_m) / 1000");
 }
 
 FootprintCheck checkFootprint(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,

@@ -192,7 +192,8 @@ PlanSummary runPlanJob(const PlanJob& job) {
     j["confirm"] = {{"hover_W", vec(hover)}, {"height_m", s.confirm_height_m}, {"at_s", confirm_at_s},
                     {"depth_m", depth}, {"sigma_z_m", noise.sigmaAt(depth)}, {"noise_k_per_m", noise.k_per_m},
                     {"what", "the UAV stops here, the site on its camera's optical axis, and detects again; it descends only "
-                             "onto a resolved site within 0.5 m (docs/mission.md)"}};
+                             "onto a resolved site within 0.5 m, or onto the site itself when its footprint is flat within "
+                             "the depth's noise (docs/mission.md)"}};
   } else {
     j["confirm"] = nullptr;
   }
