@@ -604,7 +604,7 @@ class Flight {
       best = site + Eigen::Vector3d(0, 0, fc.offset_m);
       confirmed = need_resolved || stepResolved(fc.sigma_z_m);
       rec["confirmed_by"] = confirmed ? ojson("footprint") : ojson(nullptr);
-      rec["followed"] = confirmed ? ojson(nullptr) : ojson("footprint");
+      if (!confirmed) rec["followed"] = "footprint";
     }
     rec["from_W"] = vec(pos_);
     rec["height_m"] = pos_.z() - site.z();

@@ -87,6 +87,12 @@ if [[ $part == rubble ]]; then
     else
       fail "two runs with one seed differ"
     fi
+    # --no-footprint-check: the same mission confirms only on the detector's resolved candidates.
+    "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --no-footprint-check --out "$work/m-det3" >/dev/null 2>&1
+    jq -e '(.landing.footprint_check | not) and ([.landing.confirmations[] | (.confirmed_by != "footprint") and (has("followed") | not)] | all)' \
+      "$work/m-det3/mission.json" >/dev/null && [[ $(jq '.landing.footprint_check' "$work/m-det1/mission.json") == true ]] \
+      && pass "--no-footprint-check: no footprint decides ($(jq -c '[.landing.confirmations[] | .confirmed_by]' "$work/m-det1/mission.json") with it, $(jq -c '[.landing.confirmations[] | .confirmed_by]' "$work/m-det3/mission.json") without)" \
+      || fail "--no-footprint-check: $(jq -c '.landing' "$work/m-det3/mission.json" 2>&1 | head -c 600)"
   fi
 
   # The mesh in another program: assimp reads the glb (+Y up, turned to z up on import) and the PLY (z up);
