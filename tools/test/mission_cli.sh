@@ -4,7 +4,7 @@
 #   in a real browser; the mesh opens in another program (assimp) the right way up; the same seed flies the same
 #   mission; bad input is one line; a killed mission leaves nothing that claims a finished one.
 # - city-stereo: both strategies on the city block land safely; a low battery and a lost link still land safely; on
-#   stereo depth the frames saved verify, and descend-and-confirm lands only on a confirmed site.
+#   stereo depth the frames saved verify, and descend-and-confirm lands safely on a confirmed site on both presets.
 # Usage: mission_cli.sh AUTOLAND WORKDIR rubble|city-stereo
 set -u
 # shellcheck source=lib.sh
@@ -197,24 +197,31 @@ if [[ $part == city-stereo ]]; then
     fail "stereo mission: $(cat "$work/err.txt")"
   fi
 
-  # On stereo depth from a 6 m survey (9.8 m over this rubble field): descend-and-confirm looks at each proposal on
-  # the camera's axis from 1.6 m; it lands only on a site confirmed by the detector or by a flat footprint (whose
-  # record says so), and never unsafely (docs/results.md: here it lands safely, confirmed by the footprint check from
-  # 1.6 m, 2026-12-18; what it does elsewhere is recorded, not asserted). Not under the
-  # sanitizers: this run is about where it lands, and its code (the stereo frames, the confirmed landing) runs there
-  # in the 12 s stereo mission above and the exact-depth missions; under ASan it would add about 8 minutes.
+  # Descend-and-confirm on stereo depth lands safely on both presets: the rubble field and the city block (seed 1
+  # each, docs/results.md's runs of scripts/stereo-missions.sh with STEREO_MISSION_S=60 STEREO_ALTITUDE_M=6), from a
+  # survey 6 m over the terrain (9.8 m over this rubble field, 13.4 m over this city block, held up by its
+  # buildings). It looks at each proposal on the camera's axis from 1.6 m and lands only on a site confirmed by the
+  # detector or by a flat footprint (whose record says so), once. Here, 2026-12-18: the rubble field on the first
+  # cluster it tried (ranked 5), the city block on the fifth (ranked 18), both confirmed by the footprint check from 1.6 m. Not under the
+  # sanitizers: these runs are about where they land, and their code (the stereo frames, the confirmed landing)
+  # runs there in the 12 s stereo mission above and the exact-depth missions; under ASan each would add minutes.
   if [[ -n $sanitized ]]; then
-    echo "note: the low stereo mission is not run under the sanitizers (it measures an outcome; its code runs above)"
-  elif "$bin" mission --scene "$work/rubble" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --no-mesh \
-    --out "$work/m-stereo-low" >"$work/out.txt" 2>"$work/err.txt"; then
-    jq -e '.complete and ((.landing.landed | not) or (.landing.safe and ([.landing.confirmations[] | select(.outcome == "confirmed")] | length) == 1))
-        and ([.landing.confirmations[] | select(.site_px) | (.footprint_plane | has("cells_measured")) and (.footprint_plane_truth.cells_measured > 0)] | all)
-        and ([.landing.confirmations[] | select(.outcome == "confirmed") | .confirmed_by == "detector" or (.confirmed_by == "footprint" and .footprint_plane.flat)] | all)' \
-      "$work/m-stereo-low/mission.json" >/dev/null \
-      && pass "the low stereo mission: $(jq -r 'if .landing.landed then "landed safe on a site confirmed from " + (.landing.confirmations[-1].height_m * 10 | floor / 10 | tostring) + " m by the " + .landing.confirmations[-1].confirmed_by else "no landing: " + .landing.note end' "$work/m-stereo-low/mission.json")" \
-      || fail "low stereo mission landed unsafe or unconfirmed: $(jq -c '.landing' "$work/m-stereo-low/mission.json")"
+    echo "note: the low stereo missions are not run under the sanitizers (they measure an outcome; their code runs above)"
   else
-    fail "low stereo mission: $(cat "$work/err.txt")"
+    for scene in rubble city; do
+      low="$work/m-stereo-low-$scene"
+      if "$bin" mission --scene "$work/$scene" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --seed 1 \
+        --no-mesh --out "$low" >"$work/out.txt" 2>"$work/err.txt"; then
+        jq -e '.complete and .landing.landed and .landing.safe and ([.landing.confirmations[] | select(.outcome == "confirmed")] | length) == 1
+            and ([.landing.confirmations[] | select(.site_px) | (.footprint_plane | has("cells_measured")) and (.footprint_plane_truth.cells_measured > 0)] | all)
+            and ([.landing.confirmations[] | select(.outcome == "confirmed") | .confirmed_by == "detector" or (.confirmed_by == "footprint" and .footprint_plane.flat)] | all)' \
+          "$low/mission.json" >/dev/null \
+          && pass "the low stereo mission on the $scene: landed safe on $(jq -r '.landing.note + ", confirmed from " + (.landing.confirmations[-1].height_m * 10 | floor / 10 | tostring) + " m by the " + .landing.confirmations[-1].confirmed_by' "$low/mission.json")" \
+          || fail "the low stereo mission on the $scene did not land safely on a confirmed site: $(jq -c '{note: .landing.note, tries: .landing.tries, confirmations: [.landing.confirmations[] | {stage, height_m, outcome, confirmed_by, target_safe_in_truth}]}' "$low/mission.json")"
+      else
+        fail "the low stereo mission on the $scene: $(cat "$work/err.txt")"
+      fi
+    done
   fi
 
 fi
