@@ -81,12 +81,13 @@ TEST_P(FootprintAgainstTruth, ConfirmsNoUnsafeSiteAndTheFlatRoof) {
       if (*it > 0.0f) *it += static_cast<float>(noise.sigmaAt(*it) * rng.gaussian());
     }
     const FootprintCheck c = checkFootprint(depth, box, T, site, noise);
+    EXPECT_TRUE(c.resolved) << "k " << k << ": the confirmation height does not resolve the footprint";
     ++judged;
     safe += truth;
-    confirmed += c.flat();
-    confirmed_safe += c.flat() && truth;
-    on_roof += c.flat() && std::fabs(q.x() + 20.0) < 4.0 && q.y() == 0.0;
-    EXPECT_TRUE(!c.flat() || truth) << "k " << k << ": confirmed an unsafe site at (" << q.x() << ", " << q.y()
+    confirmed += c.confirms();
+    confirmed_safe += c.confirms() && truth;
+    on_roof += c.confirms() && std::fabs(q.x() + 20.0) < 4.0 && q.y() == 0.0;
+    EXPECT_TRUE(!c.confirms() || truth) << "k " << k << ": confirmed an unsafe site at (" << q.x() << ", " << q.y()
                                     << "): slope " << c.slope_deg << " deg, largest residual " << c.max_residual_m
                                     << " m, ring " << c.ring_max_rise_m << " m";
   }

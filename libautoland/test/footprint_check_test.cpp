@@ -5,6 +5,8 @@
 #include <autoland/core/pose.hpp>
 #include <autoland/sim/analytic_world.hpp>
 
+#include <opencv2/imgproc.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,13 +48,21 @@ TEST(FootprintCheck, APlaneIsFlatAndMeasuredWhole) {
   EXPECT_DOUBLE_EQ(c.rms_allowed_m, 0.02);
 }
 
+// A step across the middle tilts the plane, which absorbs part of it: on exact depth a step of the tolerance
+// (8 cm) leaves an RMS of about 2.1 cm, just over the 2 cm allowed; the largest step also tilts the plane past
+// 15 degrees.
 TEST(FootprintCheck, AStepThroughTheFootprintIsNotFlatASmallOneIs) {
-  for (const double step : {0.02, 0.12, 0.30}) {
+  for (const double step : {0.02, 0.08, 0.12, 0.30}) {
     sim::AnalyticWorld w;
     w.addGround(0.0, SemanticClass::kTerrain);
     w.addBox({0.0, -5.0, -1.0}, {5.0, 5.0, step}, SemanticClass::kRocks);
-    const FootprintCheck c = checkOn(w, {-0.05, 0.0, 0.0});
-    EXPECT_EQ(c.flat(), step < 0.05) << step << " m: " << why(c);  // a large one tilts the plane too steep as well
+    const FootprintCheck c = checkOn(w, {0.0, 0.0, 0.0});
+    EXPECT_EQ(c.flat(), step < 0.05) << step << " m: " << why(c) << ", RMS " << c.rms_residual_m << " m, slope "
+                                     << c.slope_deg << " deg";
+    if (step == 0.08) {
+      EXPECT_NEAR(c.rms_residual_m, 0.26 * step, 0.003);
+      EXPECT_EQ(why(c), "the footprint is not flat within the noise");
+    }
   }
 }
 
@@ -96,7 +106,18 @@ TEST(FootprintCheck, HolesInTheDepthAndBadInput) {
   FootprintCheck c = checkFootprint(depth, kCamera, T, site, {});
   EXPECT_EQ(why(c), "too little of the footprint has a depth");
   EXPECT_LT(c.cells_measured, 0.7 * c.cells);
+  // The ring unseen (its cells without a depth, the footprint whole): an obstacle there would be unseen too.
+  cv::Mat ringless = w.render(kCamera, T).depth_m;
+  const cv::Point centre(static_cast<int>(kCamera.cx), static_cast<int>(kCamera.cy));
+  cv::circle(ringless, centre, 200, cv::Scalar(0.0), -1);
+  cv::circle(ringless, centre, 84, cv::Scalar(1.6), -1);  // 0.42 m at 1.6 m: the footprint again, flat
+  c = checkFootprint(ringless, kCamera, T, site, {});
+  EXPECT_EQ(why(c), "too little of the ring around the footprint has a depth");
+  EXPECT_EQ(c.cells_measured, c.cells);
+  EXPECT_LT(c.ring_cells_measured, 0.25 * c.ring_cells);
   // A site behind the camera, an empty depth, an image far away from the site: not flat, no exception.
+  c = checkFootprint(cv::Mat(), kCamera, T, site, {});
+  EXPECT_EQ(why(c), "no depth image");
   c = checkFootprint(depth, kCamera, T, {0.0, 0.0, 5.0}, {});
   EXPECT_EQ(why(c), "the site is not in front of the camera");
   c = checkFootprint(depth, kCamera, T, {500.0, 0.0, 0.0}, {});
@@ -118,16 +139,17 @@ TEST(FootprintCheck, HolesInTheDepthAndBadInput) {
 }
 
 // With this project's rig (sigma_d 0.2 px, f b 38.4 px m) from its confirmation height, as Gaussian noise per
-// pixel: a flat footprint stays flat in every draw, the allowances grow with sigma_z, and a step of 0.3 m is
-// still found.
+// pixel: a flat footprint stays flat and resolved in every draw, the allowances grow with sigma_z, and a 0.2 m
+// step near the footprint's edge (which tilts the plane by about 7 degrees only) is still found by its
+// residuals. From 1.3 times as far the rig does not resolve the footprint: flat, but it would not confirm.
 TEST(FootprintCheck, TheRigsNoiseAtTheConfirmationHeight) {
   const DepthNoise rig = DepthNoise::fromRig(0.2, 38.4);
   const double tilt = degToRad(20.0), h = confirmationHeight(rig, tilt);
-  for (const double step : {0.0, 0.3}) {
+  for (const double step : {0.0, 0.2}) {
     sim::AnalyticWorld w;
     w.addGround(0.0, SemanticClass::kTerrain);
-    if (step > 0) w.addBox({0.0, -5.0, -1.0}, {5.0, 5.0, step}, SemanticClass::kRocks);
-    const Eigen::Vector3d site(-0.05, 0.0, 0.0);
+    if (step > 0) w.addBox({0.3, -5.0, -1.0}, {5.0, 5.0, step}, SemanticClass::kRocks);
+    const Eigen::Vector3d site(0.0, 0.0, 0.0);
     const Eigen::Isometry3d T = lookAt(site, h, tilt);
     const cv::Mat exact = w.render(kCamera, T).depth_m;
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
@@ -138,10 +160,23 @@ TEST(FootprintCheck, TheRigsNoiseAtTheConfirmationHeight) {
       }
       const FootprintCheck c = checkFootprint(depth, kCamera, T, site, rig);
       EXPECT_NEAR(c.sigma_z_m, rig.sigmaAt(h / std::cos(tilt)), 1e-9);
-      EXPECT_GT(c.max_residual_allowed_m, 0.04 + 2.0 * c.sigma_z_m);
-      EXPECT_EQ(c.flat(), step == 0.0) << "step " << step << " seed " << seed << ": " << why(c);
+      EXPECT_NEAR(c.max_residual_allowed_m, 0.04 + 3.0 * c.sigma_z_m, 1e-12);
+      EXPECT_NEAR(c.rms_allowed_m, std::hypot(0.02, c.sigma_z_m), 1e-12);
+      EXPECT_TRUE(c.resolved);
+      EXPECT_EQ(c.confirms(), step == 0.0) << "step " << step << " seed " << seed << ": " << why(c);
+      if (step > 0.0) {
+        EXPECT_EQ(why(c), "the footprint is not flat within the noise") << "slope " << c.slope_deg << " deg";
+        EXPECT_LT(c.slope_deg, 15.0);
+      }
     }
   }
+  sim::AnalyticWorld w;
+  w.addGround(0.0, SemanticClass::kTerrain);
+  const Eigen::Isometry3d T = lookAt({0.0, 0.0, 0.0}, 1.3 * h, tilt);
+  const FootprintCheck far = checkFootprint(w.render(kCamera, T).depth_m, kCamera, T, {0.0, 0.0, 0.0}, rig);
+  EXPECT_TRUE(far.flat()) << why(far);
+  EXPECT_FALSE(far.resolved);
+  EXPECT_FALSE(far.confirms());
 }
 
 }  // namespace

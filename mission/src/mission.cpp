@@ -523,7 +523,8 @@ class Flight {
   }
   static ojson footprintJson(const FootprintCheck& c) {
     ojson j = {{"radius_m", c.radius_m}, {"cell_m", c.cell_m}, {"cells", c.cells}, {"cells_measured", c.cells_measured},
-               {"ring_cells_measured", c.ring_cells_measured}, {"sigma_z_m", c.sigma_z_m}, {"flat", c.flat()}};
+               {"ring_cells", c.ring_cells}, {"ring_cells_measured", c.ring_cells_measured}, {"sigma_z_m", c.sigma_z_m},
+               {"resolved", c.resolved}, {"flat", c.flat()}};
     if (c.has_plane) {
       j["slope_deg"] = c.slope_deg;
       j["offset_m"] = c.offset_m;
@@ -595,14 +596,14 @@ class Flight {
     const FootprintCheck fc = checkFootprintAt(f.depth_m, f.camera, T_W_C, site, noise_);
     rec["footprint_plane"] = footprintJson(fc);
     rec["footprint_plane_truth"] = footprintJson(checkFootprintAt(img.depth_m, f.camera, T_W_C, site, DepthNoise{}));
-    // At a stage above the last the footprint confirms only where the rig resolves a step of the flatness
-    // tolerance at the site's depth (the last stage's height has a margin below that); elsewhere a flat
-    // footprint with no candidate near is followed down as the site itself.
+    // The footprint confirms, at any stage, only where the rig resolves it (the target within the margin of
+    // confirmationHeight, FootprintCheck::confirms); above that a flat footprint with no candidate near is
+    // followed down as the site itself.
     bool confirmed = need_resolved && best;
     rec["confirmed_by"] = confirmed ? ojson("detector") : ojson(nullptr);
-    if (!best && job_.footprint_check && fc.flat()) {
+    if (!best && job_.footprint_check && (need_resolved ? fc.confirms() : fc.flat())) {
       best = site + Eigen::Vector3d(0, 0, fc.offset_m);
-      confirmed = need_resolved || stepResolved(fc.sigma_z_m);
+      confirmed = fc.confirms();
       rec["confirmed_by"] = confirmed ? ojson("footprint") : ojson(nullptr);
       if (!confirmed) rec["followed"] = "footprint";
     }

@@ -214,7 +214,7 @@ if [[ $part == city-stereo ]]; then
         --no-mesh --out "$low" >"$work/out.txt" 2>"$work/err.txt"; then
         jq -e '.complete and .landing.landed and .landing.safe and ([.landing.confirmations[] | select(.outcome == "confirmed")] | length) == 1
             and ([.landing.confirmations[] | select(.site_px) | (.footprint_plane | has("cells_measured")) and (.footprint_plane_truth.cells_measured > 0)] | all)
-            and ([.landing.confirmations[] | select(.outcome == "confirmed") | .confirmed_by == "detector" or (.confirmed_by == "footprint" and .footprint_plane.flat)] | all)' \
+            and ([.landing.confirmations[] | select(.outcome == "confirmed") | .confirmed_by == "detector" or (.confirmed_by == "footprint" and .footprint_plane.flat and .footprint_plane.resolved)] | all)' \
           "$low/mission.json" >/dev/null \
           && pass "the low stereo mission on the $scene: landed safe on $(jq -r '.landing.note + ", confirmed from " + (.landing.confirmations[-1].height_m * 10 | floor / 10 | tostring) + " m by the " + .landing.confirmations[-1].confirmed_by' "$low/mission.json")" \
           || fail "the low stereo mission on the $scene did not land safely on a confirmed site: $(jq -c '{note: .landing.note, tries: .landing.tries, confirmations: [.landing.confirmations[] | {stage, height_m, outcome, confirmed_by, target_safe_in_truth}]}' "$low/mission.json")"

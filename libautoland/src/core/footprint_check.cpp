@@ -19,6 +19,8 @@ void FootprintCheckParams::validate() const {
   need(cell_m > 0.0 && cell_m <= radius_m, "cell_m", "> 0 and at most radius_m");
   need(min_points_per_cell >= 1, "min_points_per_cell", ">= 1");
   need(min_coverage > 0.0 && min_coverage <= 1.0, "min_coverage", "in (0, 1]");
+  need(min_ring_coverage >= 0.0 && min_ring_coverage <= 1.0, "min_ring_coverage", "in [0, 1]");
+  need(resolved_fraction > 0.0 && resolved_fraction <= 1.0, "resolved_fraction", "in (0, 1]");
   need(max_slope_deg >= 0.0 && max_slope_deg < 90.0, "max_slope_deg", "in [0, 90)");
   need(step_tolerance_m > 0.0 && std::isfinite(step_tolerance_m), "step_tolerance_m", "> 0");
   need(max_offset_m > 0.0 && std::isfinite(max_offset_m), "max_offset_m", "> 0");
@@ -31,10 +33,14 @@ void FootprintCheckParams::validate() const {
 FootprintCheck checkFootprint(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
                               const Eigen::Vector3d& site_W, const DepthNoise& noise, const FootprintCheckParams& p) {
   p.validate();
-  if (depth_m.type() != CV_32FC1) throw std::invalid_argument("checkFootprint: the depth must be CV_32FC1");
   FootprintCheck out;
   out.radius_m = p.radius_m;
   out.cell_m = p.cell_m;
+  if (depth_m.empty()) {
+    out.failed = "no depth image";
+    return out;
+  }
+  if (depth_m.type() != CV_32FC1) throw std::invalid_argument("checkFootprint: the depth must be CV_32FC1");
   const Eigen::Vector3d site_C = T_W_C.inverse() * site_W;
   out.depth_m = site_C.z();
   if (!(site_C.z() > 1e-3)) {
@@ -42,6 +48,7 @@ FootprintCheck checkFootprint(const cv::Mat& depth_m, const PinholeCamera& camer
     return out;
   }
   out.sigma_z_m = noise.sigmaAt(site_C.z());
+  out.resolved = site_C.z() <= p.resolved_fraction * resolvedRange(noise) * (1.0 + 1e-3);
   out.max_residual_allowed_m = 0.5 * p.step_tolerance_m + p.sigmas * out.sigma_z_m;
   out.rms_allowed_m = std::hypot(0.25 * p.step_tolerance_m, out.sigma_z_m);
   out.rise_allowed_m = p.clearance_m + p.sigmas * out.sigma_z_m;
@@ -82,6 +89,7 @@ FootprintCheck checkFootprint(const cv::Mat& depth_m, const PinholeCamera& camer
       if (d > R) continue;
       const bool in_foot = d <= p.radius_m;
       out.cells += in_foot;
+      out.ring_cells += !in_foot;
       auto& h = heights[static_cast<std::size_t>(cy) * n + cx];
       if (static_cast<int>(h.size()) < p.min_points_per_cell) continue;
       std::nth_element(h.begin(), h.begin() + static_cast<long>(h.size() / 2), h.end());
@@ -109,6 +117,8 @@ FootprintCheck checkFootprint(const cv::Mat& depth_m, const PinholeCamera& camer
   }
   if (out.cells_measured < p.min_coverage * out.cells || !out.has_plane) {
     out.failed = "too little of the footprint has a depth";
+  } else if (out.ring_cells_measured < p.min_ring_coverage * out.ring_cells) {
+    out.failed = "too little of the ring around the footprint has a depth";
   } else if (out.slope_deg > p.max_slope_deg) {
     out.failed = "the footprint's plane is too steep";
   } else if (std::fabs(out.offset_m) > p.max_offset_m) {
