@@ -542,7 +542,11 @@ class Flight {
   // (horizontally; in z 0.5 m, or 1 m plus 2 sigma while descending), resolved if need_resolved, if any; without
   // one, the site itself when its footprint is flat (job_.footprint_check). rec gets what was seen, and its
   // outcome: "confirmed" (at the last stage, or by a resolved flat footprint), "followed" or "not confirmed".
-  std::optional<Eigen::Vector3d> confirmAt(const Eigen::Vector3d& site, ojson& rec, double radius_m, bool need_resolved) {
+  struct Look {
+    std::optional<Eigen::Vector3d> site;  // the site confirmed or followed
+    bool confirmed = false;               // the descent ends here
+  };
+  Look confirmAt(const Eigen::Vector3d& site, ojson& rec, double radius_m, bool need_resolved) {
     const Eigen::Isometry3d T_W_C = cam_.pose(pos_, yaw_);
     FrameImages img;
     const cv::Mat& depth = sense(T_W_C, img, frameSeed(job_.seed, 1000000 + confirmations_));
@@ -616,7 +620,7 @@ class Flight {
     rec["near_site"] = near;
     rec["outcome"] = best ? (confirmed ? "confirmed" : "followed") : "not confirmed";
     if (best) rec["confirmed_W"] = vec(*best);
-    return best;
+    return {best, confirmed};
   }
 
   void land();
@@ -752,9 +756,10 @@ void Flight::land() {
           const bool last = h <= h_final + 1e-9;
           ojson c = {{"site_W", vec(site)}, {"at_s", t_}, {"stage", last ? "confirm" : "descend"}};
           c["target_safe_in_truth"] = judge(site).safe;  // for judging the confirmation; no decision reads it
-          confirmed = confirmAt(site, c, last ? job_.confirm_radius_m : 2.0, last);
+          const Look look = confirmAt(site, c, last ? job_.confirm_radius_m : 2.0, last);
+          confirmed = look.site;
           confirmations.push_back(c);
-          if (!confirmed || last || c["outcome"] == "confirmed") break;
+          if (!confirmed || last || look.confirmed) break;
           site = *confirmed;
         }
         if (!confirmed) {
