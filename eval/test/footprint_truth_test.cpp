@@ -77,9 +77,7 @@ TEST_P(FootprintAgainstTruth, ConfirmsNoUnsafeSiteAndTheFlatRoof) {
     box.cy -= v0;
     cv::Mat depth = world.render(box, T).depth_m;
     SplitMix64 rng(seed++);
-    for (auto it = depth.begin<float>(); it != depth.end<float>(); ++it) {
-      if (*it > 0.0f) *it += static_cast<float>(noise.sigmaAt(*it) * rng.gaussian());
-    }
+    addDepthNoise(depth, noise, rng);
     const FootprintCheck c = checkFootprint(depth, box, T, site, noise);
     EXPECT_TRUE(c.resolved) << "k " << k << ": the confirmation height does not resolve the footprint";
     ++judged;

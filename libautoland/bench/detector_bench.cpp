@@ -318,9 +318,7 @@ const ConfirmFrame& confirmFrame() {
     c.T_W_C = cameraPoseFromMount(c.site + Eigen::Vector3d(-h * std::tan(tilt), 0.0, h), tilt, 0.0);
     c.depth = sim::AnalyticWorld::named("flat-roof", 7).render(c.camera, c.T_W_C).depth_m;
     SplitMix64 rng(1);
-    for (auto it = c.depth.begin<float>(); it != c.depth.end<float>(); ++it) {
-      if (*it > 0.0f) *it += static_cast<float>(c.noise.sigmaAt(*it) * rng.gaussian());
-    }
+    addDepthNoise(c.depth, c.noise, rng);
     depthSigmaMap(c.depth, DepthRange{}, c.noise, c.sigma);
     return c;
   }();

@@ -155,9 +155,7 @@ TEST(FootprintCheck, TheRigsNoiseAtTheConfirmationHeight) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       cv::Mat depth = exact.clone();
       SplitMix64 rng(seed);
-      for (auto it = depth.begin<float>(); it != depth.end<float>(); ++it) {
-        if (*it > 0.0f) *it += static_cast<float>(rig.sigmaAt(*it) * rng.gaussian());
-      }
+      addDepthNoise(depth, rig, rng);
       const FootprintCheck c = checkFootprint(depth, kCamera, T, site, rig);
       EXPECT_NEAR(c.sigma_z_m, rig.sigmaAt(h / std::cos(tilt)), 1e-9);
       EXPECT_NEAR(c.max_residual_allowed_m, 0.04 + 3.0 * c.sigma_z_m, 1e-12);

@@ -1,5 +1,7 @@
 #include <autoland/core/depth_noise.hpp>
 
+#include <autoland/base/rng.hpp>
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -27,6 +29,14 @@ double confirmationHeight(const DepthNoise& noise, double tilt_rad) {
   const double range = 0.8 * resolvedRange(noise);
   const double h = std::isfinite(range) ? range * std::cos(tilt_rad) : 8.0;
   return std::clamp(h, 1.5, 8.0);
+}
+
+void addDepthNoise(cv::Mat& depth_m, const DepthNoise& noise, SplitMix64& rng) {
+  if (depth_m.type() != CV_32FC1) throw std::invalid_argument("addDepthNoise: the depth must be CV_32FC1");
+  const float k = static_cast<float>(noise.k_per_m);
+  for (auto it = depth_m.begin<float>(); it != depth_m.end<float>(); ++it) {
+    if (std::isfinite(*it) && *it > 0.0f) *it += k * *it * *it * static_cast<float>(rng.gaussian());
+  }
 }
 
 void depthSigmaMap(const cv::Mat& depth_m, const DepthRange& range, const DepthNoise& noise, cv::Mat& sigma_m) {

@@ -1,6 +1,7 @@
 #include <autoland/base/json_file.hpp>
 #include <autoland/base/rng.hpp>
 #include <autoland/config.hpp>
+#include <autoland/core/depth_noise.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/io/dataset.hpp>
 #include <autoland/jobs/analytic.hpp>
@@ -49,10 +50,7 @@ int writeAnalyticDataset(const AnalyticDatasetJob& job) {
     images.rgb = sim::shadeView(images, rec.T_W_C.linear());
     if (job.noise_k_per_m > 0.0) {
       SplitMix64 rng(job.seed * 0x9E3779B97F4A7C15ull + frame_number * 1000003ull + 17);
-      const float k = static_cast<float>(job.noise_k_per_m);
-      for (auto it = images.depth_m.begin<float>(); it != images.depth_m.end<float>(); ++it) {
-        if (std::isfinite(*it) && *it > 0.0f) *it += k * *it * *it * static_cast<float>(rng.gaussian());
-      }
+      addDepthNoise(images.depth_m, DepthNoise{job.noise_k_per_m}, rng);
     }
     writer.writeFrame(rec, images);
     ++frame_number;

@@ -16,6 +16,8 @@
 
 namespace autoland {
 
+class SplitMix64;
+
 struct DepthNoise {
   double k_per_m = 0.0;  // sigma_z = k z^2 (1/m); 0 = exact depth
 
@@ -51,6 +53,10 @@ double resolvedRange(const DepthNoise& noise, double tolerance_m = kFlatnessTole
 // looking at the site along its optical axis, sees the site's footprint resolved, with a margin: the site at
 // 0.8 resolvedRange along the axis (height = depth cos(tilt)), within [1.5, 8] m; 8 m for exact depth.
 double confirmationHeight(const DepthNoise& noise, double tilt_rad);
+
+// The noise model drawn onto a depth image (CV_32FC1): every finite positive pixel gains sigma_z(z) times one
+// Gaussian draw of rng, in row order, in float (the analytic worlds' noise, `dataset analytic --noise-k`).
+void addDepthNoise(cv::Mat& depth_m, const DepthNoise& noise, SplitMix64& rng);
 
 // sigma_m (CV_32FC1, the depth's size): noise.sigmaAt(z) at every valid pixel of depth_m, 0 elsewhere.
 void depthSigmaMap(const cv::Mat& depth_m, const DepthRange& range, const DepthNoise& noise, cv::Mat& sigma_m);
