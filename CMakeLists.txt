@@ -115,6 +115,7 @@ if(AUTOLAND_BUILD_MISSION AND AUTOLAND_BUILD_EVAL AND AUTOLAND_BUILD_PLAN AND AU
   set(AUTOLAND_HAVE_MISSION ON)
 endif()
 configure_file(cmake/config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/autoland/config.hpp @ONLY)
+configure_file(cmake/revision.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp @ONLY)
 
 add_subdirectory(libautoland)
 if(AUTOLAND_BUILD_DATASETS)
@@ -152,5 +153,11 @@ if(AUTOLAND_BUILD_TESTS)
                    "-DCONSUMER_LINK_FLAGS=$<$<BOOL:${AUTOLAND_SANITIZE}>:-fsanitize=address,undefined>"
                    "-DTOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE}" "-DEMULATOR=${_consumer_emulator}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/TestPackageConsumer.cmake)
-  set_tests_properties(package.consumer_builds_against_install PROPERTIES TIMEOUT 600 LABELS package)
+  set_tests_properties(package.consumer_builds_against_install PROPERTIES TIMEOUT 600 LABELS "integration;package")
+  # Every test carries exactly one tier label (cmake/AutolandHelpers.cmake, docs/testing.md); the check first shows
+  # that it catches a deliberately unlabelled test and a test with two tiers in a fixture project of its own.
+  add_test(NAME tests.tier_labels
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSELF_TEST=${CMAKE_BINARY_DIR}/tier_labels_fixture
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CheckTestTiers.cmake)
+  set_tests_properties(tests.tier_labels PROPERTIES TIMEOUT 120 LABELS unit)
 endif()

@@ -1,14 +1,28 @@
 # Small helpers shared by the parts of the build.
 
-# autoland_add_test(NAME <name> SOURCES <files...> LIBS <targets...> [COST <n>] [TIMEOUT <s>])
-# One Google Test executable; every TEST in it becomes its own ctest test. COST marks an executable of long tests:
-# ctest starts the costliest first (on a fresh build it has no timings of its own), so that a long test does not
-# run alone at the end while the other core idles. TIMEOUT is each test's limit in a native build (300 s unless
-# given).
+# Test tiers (docs/testing.md): every test carries exactly one of the labels unit (a library function, seconds),
+# integration (a command or a service end to end, about a minute at most) and slow (long sweeps, missions, kill
+# loops); other labels (cli, ros, reliability, sanitize, ...) stand beside it. scripts/test.sh picks tiers by label,
+# and the test tests.tier_labels (tools/test/tier_labels.sh) fails when a test has no tier or two.
+set(AUTOLAND_TEST_TIERS unit integration slow)
+
+# autoland_add_test(NAME <name> SOURCES <files...> LIBS <targets...> [TIER <tier>] [SLOW <gtest filter>]
+#                   [LABELS <labels...>] [COST <n>] [TIMEOUT <s>])
+# One Google Test executable; every TEST in it becomes its own ctest test, labelled TIER (unit unless given) and
+# LABELS. SLOW names, as a Google Test filter (Suite.Name patterns joined by ':'), the tests of the executable that
+# belong to the slow tier instead. COST marks an executable of long tests: ctest starts the costliest first (on a
+# fresh build it has no timings of its own), so that a long test does not run alone at the end while the other
+# core idles. TIMEOUT is each test's limit in a native build (300 s unless given).
 function(autoland_add_test)
-  cmake_parse_arguments(ARG "" "NAME;COST;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;COST;TIMEOUT;TIER;SLOW" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
+  endif()
+  if(NOT ARG_TIER)
+    set(ARG_TIER unit)
+  endif()
+  if(NOT ARG_TIER IN_LIST AUTOLAND_TEST_TIERS)
+    message(FATAL_ERROR "autoland_add_test(${ARG_NAME}): TIER '${ARG_TIER}' is none of ${AUTOLAND_TEST_TIERS}")
   endif()
   set(_cost)
   if(ARG_COST)
@@ -19,13 +33,36 @@ function(autoland_add_test)
   # Under the sanitizers (the asan preset) the tests run several times slower; a test that sweeps thousands of
   # inputs may sweep fewer there (AUTOLAND_SANITIZED, docs/reliability.md). Under an emulator (the arm64
   # preset's qemu) they run about 20 times slower and keep the same limit.
+  set(_timeout ${ARG_TIMEOUT})
+  set(_discovery 60)
   if(AUTOLAND_SANITIZE)
     target_compile_definitions(${ARG_NAME} PRIVATE AUTOLAND_SANITIZED=1)
-    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200 ${_cost})
+    set(_timeout 1200)
+    set(_discovery 120)
   elseif(CMAKE_CROSSCOMPILING_EMULATOR)
-    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200 ${_cost})
-  else()
-    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT} ${_cost})
+    set(_timeout 1200)
+    set(_discovery 120)
+  endif()
+  set(_filter)
+  if(ARG_SLOW)
+    set(_filter TEST_FILTER "-${ARG_SLOW}")
+    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT ${_discovery} TEST_FILTER "${ARG_SLOW}" TEST_LIST ${ARG_NAME}_SLOW_TESTS
+      PROPERTIES TIMEOUT ${_timeout} LABELS slow ${_cost})
+  endif()
+  gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT ${_discovery} ${_filter} TEST_LIST ${ARG_NAME}_TESTS
+    PROPERTIES TIMEOUT ${_timeout} LABELS ${ARG_TIER} ${_cost})
+  if(ARG_LABELS)
+    # gtest_discover_tests passes its properties through a flattened list, which cannot carry a list of labels: a
+    # file that ctest reads after the discovered tests' gives each of them its tier and LABELS.
+    set(_extra "${ARG_LABELS}")
+    set(_file ${CMAKE_CURRENT_BINARY_DIR}/${ARG_NAME}_labels.cmake)
+    file(WRITE ${_file} "foreach(_t IN LISTS ${ARG_NAME}_SLOW_TESTS)\n"
+                        "  set_tests_properties(\"\${_t}\" PROPERTIES LABELS \"slow;${_extra}\")\n"
+                        "endforeach()\n"
+                        "foreach(_t IN LISTS ${ARG_NAME}_TESTS)\n"
+                        "  set_tests_properties(\"\${_t}\" PROPERTIES LABELS \"${ARG_TIER};${_extra}\")\n"
+                        "endforeach()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_file})
   endif()
 endfunction()
 

@@ -23,7 +23,7 @@ function(autoland_add_fuzzer name)
   if(AUTOLAND_BUILD_TESTS)
     # Given files (not folders), libFuzzer runs each once and writes nothing.
     add_test(NAME fuzz.${name}.corpus COMMAND fuzz_${name} -rss_limit_mb=2048 ${inputs})
-    set_tests_properties(fuzz.${name}.corpus PROPERTIES LABELS fuzz TIMEOUT 600)
+    set_tests_properties(fuzz.${name}.corpus PROPERTIES LABELS "unit;fuzz" TIMEOUT 600)
   endif()
 endfunction()
 

@@ -8,7 +8,10 @@
 #   autoland::plan       OctoMap occupancy, RRT* (OMPL), minimum-snap trajectories (NLopt)
 #   autoland::detectors  the process-wide registry with every detector of this build
 
-autoland_add_library(base READER SOURCES src/base/files.cpp src/base/one_line.cpp src/base/params.cpp src/base/rng.cpp)
+autoland_add_library(base READER SOURCES src/base/files.cpp src/base/one_line.cpp src/base/params.cpp src/base/rng.cpp
+  ${PROJECT_BINARY_DIR}/generated/revision.cpp)
+# The revision changes with every commit: compiled on its own, so that a commit recompiles no unity batch.
+set_source_files_properties(${PROJECT_BINARY_DIR}/generated/revision.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_compile_features(autoland_base PUBLIC cxx_std_17)
 
 if(AUTOLAND_NEED_JSON)

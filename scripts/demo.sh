@@ -14,7 +14,9 @@ start=$(date +%s)
 stage() { printf '[demo %4ds] %s\n' "$(($(date +%s) - start))" "$*"; }
 
 stage "1/8 installing Debian packages"
-scripts/install-deps.sh
+# The test command's packages too (ROS 1, Chromium, jq): the build then finds what scripts/test.sh's finds, and the
+# test command after the demo runs on this build instead of reconfiguring and rebuilding it.
+scripts/install-deps.sh --tests
 stage "2/8 building (preset dev)"
 scripts/build.sh dev
 bin=build/dev/tools/autoland

@@ -9,6 +9,7 @@ set -euo pipefail
 
 onboard_packages=(
   build-essential cmake ninja-build pkg-config
+  ccache                   # the compiler cache scripts/build.sh uses where it is installed
   libeigen3-dev libnanoflann-dev
   libopencv-core-dev libopencv-imgproc-dev
   libgtest-dev libgmock-dev

@@ -69,9 +69,16 @@ endif()
 set_target_properties(autoland PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 install(TARGETS autoland RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# The command-line tests, each where the parts it drives are built.
+# The command-line tests, each where the parts it drives are built. Each carries one tier label (unit,
+# integration, slow: docs/testing.md) before its others; `sanitize` marks what the asan preset runs of the command
+# line: the hostile inputs, the bad input, and the smallest end-to-end case of each command (smoke_cli.sh).
 if(AUTOLAND_BUILD_TESTS)
+  # autoland_cli_test(NAME SCRIPT TIMEOUT LABELS [ARGS...]): LABELS is a list whose first entry is the tier.
   function(autoland_cli_test NAME SCRIPT TIMEOUT LABELS)
+    list(GET LABELS 0 _tier)
+    if(NOT _tier IN_LIST AUTOLAND_TEST_TIERS)
+      message(FATAL_ERROR "autoland_cli_test(${NAME}): the first label '${_tier}' is none of ${AUTOLAND_TEST_TIERS}")
+    endif()
     add_test(NAME ${NAME} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/${SCRIPT} $<TARGET_FILE:autoland>
              ${CMAKE_CURRENT_BINARY_DIR}/${NAME}_work ${ARGN})
     # The command-line tests are the longest: a high cost makes ctest start them first, so that the short
@@ -88,39 +95,47 @@ if(AUTOLAND_BUILD_TESTS)
     endif()
     set_tests_properties(${NAME} PROPERTIES TIMEOUT ${_t} LABELS "${LABELS}" COST 1000 ENVIRONMENT "${_env}")
   endfunction()
+  autoland_cli_test(cli.smoke smoke_cli.sh 300 "integration;cli;sanitize")
   if(AUTOLAND_BUILD_PLAN)
-    autoland_cli_test(cli.plan plan_cli.sh 600 cli)
+    autoland_cli_test(cli.plan plan_cli.sh 300 "integration;cli")
   endif()
   if(AUTOLAND_HAVE_MISSION)
-    # Two parts (mission_cli.sh says which checks each holds), so that the two cores fly them side by side.
-    autoland_cli_test(cli.mission.rubble mission_cli.sh 900 "cli;mission" rubble)
-    autoland_cli_test(cli.mission.city_stereo mission_cli.sh 900 "cli;mission" city-stereo)
+    # One test a part (mission_cli.sh says which checks each holds), so that the two cores fly them side by side.
+    foreach(_part rubble city kill situations stereo-confirm-rubble stereo-confirm-city)
+      autoland_cli_test(cli.mission.${_part} mission_cli.sh 600 "slow;cli;mission" ${_part})
+    endforeach()
+    foreach(_part same-seed stereo-frames)
+      autoland_cli_test(cli.mission.${_part} mission_cli.sh 300 "integration;cli;mission" ${_part})
+    endforeach()
+    autoland_cli_test(cli.mission.bad-input mission_cli.sh 300 "integration;cli;mission;sanitize" bad-input)
   endif()
   if(AUTOLAND_BUILD_EVAL)
-    autoland_cli_test(cli.bad_input cli_test.sh 300 cli)
-    autoland_cli_test(cli.eval_report eval_cli.sh 600 "cli;eval")
-    autoland_cli_test(eval.regress_golden_sites regress_cli.sh 600 "eval;regression"
+    autoland_cli_test(cli.bad_input cli_test.sh 300 "integration;cli;sanitize")
+    autoland_cli_test(cli.eval_report eval_cli.sh 300 "integration;cli;eval")
+    autoland_cli_test(eval.regress_golden_sites regress_cli.sh 300 "integration;eval;regression"
                       ${PROJECT_SOURCE_DIR}/eval/test/golden/rubble-small-seed3.json)
   endif()
   if(AUTOLAND_BUILD_SCENES)
-    autoland_cli_test(cli.render_faults render_faults.sh 600 cli)
-    autoland_cli_test(cli.hostile_inputs hostile_inputs.sh 600 "cli;reliability")
+    autoland_cli_test(cli.render_faults render_faults.sh 300 "integration;cli")
+    autoland_cli_test(cli.hostile_inputs hostile_inputs.sh 300 "integration;cli;reliability;sanitize")
     if(AUTOLAND_BUILD_EVAL)
       # Kills at seeded random moments, scaled by the uninterrupted run's time measured in the same test beside
-      # whatever else runs (kill_resume.sh requires that most kills land mid-run), so not serial.
-      autoland_cli_test(cli.kill_resume kill_resume.sh 600 "cli;reliability")
+      # whatever else runs (kill_resume.sh requires that most kills land mid-run), so not serial. Three parts.
+      foreach(_part render shards outputs)
+        autoland_cli_test(cli.kill_resume.${_part} kill_resume.sh 600 "slow;cli;reliability" ${_part})
+      endforeach()
       # A size-limited tmpfs mounted as root; skips with its reason (exit 77) where mounting is refused.
-      autoland_cli_test(cli.full_disk full_disk.sh 600 "cli;reliability")
+      autoland_cli_test(cli.full_disk full_disk.sh 300 "integration;cli;reliability")
       set_tests_properties(cli.full_disk PROPERTIES SKIP_RETURN_CODE 77)
     endif()
     # A Slurm cluster on this machine runs its own jobs on both cores: alone.
-    autoland_cli_test(slurm.arrays_equal_one_process slurm_test.sh 900 slurm ${PROJECT_SOURCE_DIR})
+    autoland_cli_test(slurm.arrays_equal_one_process slurm_test.sh 600 "integration;slurm" ${PROJECT_SOURCE_DIR})
     set_tests_properties(slurm.arrays_equal_one_process PROPERTIES RUN_SERIAL TRUE)
   endif()
   if(AUTOLAND_BUILD_SCENES AND AUTOLAND_BUILD_BASELINES AND AUTOLAND_BUILD_EVAL)
-    autoland_cli_test(cli.baselines baselines_cli.sh 600 cli)
+    autoland_cli_test(cli.baselines baselines_cli.sh 300 "integration;cli")
   endif()
   # Against a real ROS master; skips with its reason (exit 77) where ROS is not installed or not built.
-  autoland_cli_test(ros.node_against_master ros_cli.sh 600 "ros;cli" "${AUTOLAND_ROS_PACKAGE_DIR}")
+  autoland_cli_test(ros.node_against_master ros_cli.sh 300 "integration;ros;cli;sanitize" "${AUTOLAND_ROS_PACKAGE_DIR}")
   set_tests_properties(ros.node_against_master PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endif()

@@ -9,7 +9,7 @@ autoland_add_test(NAME noise_aware_test SOURCES noise_aware_test.cpp support/ope
 # loaded other core (the onboard stage's run of 2026-12-18 timed out at 300 s): 900 s.
 if(NOT AUTOLAND_SANITIZE)
   autoland_add_test(NAME stream_alloc_test SOURCES stream_alloc_test.cpp support/opencv_threads.cpp LIBS autoland::core autoland::sim
-    COST 400 TIMEOUT 900)
+    SLOW "StreamAllocations.HundredThousand*" COST 400 TIMEOUT 900)
 else()
   message(STATUS "autoland: stream_alloc_test is not built with AUTOLAND_SANITIZE (the sanitizers replace malloc)")
 endif()
@@ -22,7 +22,9 @@ if(AUTOLAND_HAVE_PCL)
 endif()
 if(AUTOLAND_BUILD_BASELINES)
   autoland_add_test(NAME baselines_test SOURCES baselines_test.cpp LIBS autoland::baselines autoland::detectors autoland::sim)
-  autoland_add_test(NAME hostile_depth_test SOURCES hostile_depth_test.cpp LIBS autoland::baselines autoland::detectors autoland::sim)
+  # Hostile depth is what the sanitizers must see (label sanitize); the 10,000-frame sweep is a slow test.
+  autoland_add_test(NAME hostile_depth_test SOURCES hostile_depth_test.cpp LIBS autoland::baselines autoland::detectors autoland::sim
+    SLOW "HostileDepth.Sweep*" LABELS sanitize)
 endif()
 if(AUTOLAND_BUILD_PLAN)
   autoland_add_test(NAME plan_test SOURCES plan_test.cpp exploration_test.cpp LIBS autoland::plan autoland::sim)

@@ -2,6 +2,7 @@
 
 #include <autoland/base/files.hpp>
 #include <autoland/config.hpp>
+#include <autoland/base/revision.hpp>
 #include <autoland/eval/page.hpp>
 #include <autoland/io/pictures.hpp>
 
@@ -99,7 +100,7 @@ void writeMissionPage(const std::vector<FlownStrategy>& flown, const TopView& vi
   h << "<p>Scene <b>" << eval::htmlEscape(scene_id) << "</b>, box x " << fmt(box.min().x(), 1) << "&ndash;" << fmt(box.max().x(), 1) << " m, y "
     << fmt(box.min().y(), 1) << "&ndash;" << fmt(box.max().y(), 1) << " m, z up to " << fmt(box.max().z(), 1) << " m; budget "
     << fmt(job.duration_s, 0) << " s simulated, depth " << eval::htmlEscape(job.depth) << ", situation " << eval::htmlEscape(job.situation)
-    << ", seed " << job.seed << ". autoland " << AUTOLAND_VERSION_STRING << " (" << eval::htmlEscape(AUTOLAND_GIT_REVISION) << ").</p>";
+    << ", seed " << job.seed << ". autoland " << AUTOLAND_VERSION_STRING << " (" << eval::htmlEscape(autoland::gitRevision()) << ").</p>";
   h << "<p>u(t): the unmapped share of the air between the scene's top surface and the flight altitude inside the box (OctoMap cells at 0.5 m that are still "
        "unknown, over those at the start). t<sub>50</sub>, t<sub>10</sub>: the first time u falls to 0.5 and 0.1. The touchdown is "
        "judged by the evaluation's ground-truth landability on the scene's exact mesh. Mesh: a TSDF at 0.1 m; accuracy is the share of "

@@ -3,6 +3,9 @@
 # and slurmd as root, no systemd, state under DIR. Run as root.
 #   scripts/slurm/local-cluster.sh start DIR   # prints "export SLURM_CONF=..." once the node is idle
 #   scripts/slurm/local-cluster.sh stop DIR    # stops exactly the daemons that start recorded
+# slurmd's spool holds the Unix sockets of the job steps (<node>_<job>.<step>), whose paths may not pass 108 bytes:
+# it lives in a short private directory under /tmp (its path in DIR/spool.path, removed by stop), not under DIR,
+# so that the cluster starts wherever DIR is (a clone in a deep folder).
 set -euo pipefail
 cmd=${1:?start|stop}
 dir=$(mkdir -p "${2:?DIR}" && cd "$2" && pwd)
@@ -18,6 +21,10 @@ stop() {
       rm -f "$dir/$name.pid"
     fi
   done
+  if [[ -f $dir/spool.path ]]; then
+    rm -rf "$(cat "$dir/spool.path")"
+    rm -f "$dir/spool.path"
+  fi
 }
 
 if [[ $cmd == stop ]]; then
@@ -32,7 +39,16 @@ done
 host=$(hostname -s)
 cpus=$(nproc)
 mem_mb=$(awk '/MemTotal/ {print int($2 / 1024 / 2)}' /proc/meminfo)
-mkdir -p "$dir/state" "$dir/spool" "$dir/log" /run/munge
+mkdir -p "$dir/state" "$dir/log" /run/munge
+spool=$(mktemp -d /tmp/autoland-slurm.XXXXXX)
+echo "$spool" >"$dir/spool.path"
+# The longest socket path: the spool, the node's name, the largest job id (2^26) and the batch step's id (2^32 - 5).
+sock="$spool/${host}_67108863.4294967291"
+if ((${#sock} > 100)); then
+  echo "local-cluster.sh: slurmd's socket path would be ${#sock} bytes ($sock), over the 108 of a Unix socket" >&2
+  stop
+  exit 1
+fi
 chown munge:munge /run/munge 2>/dev/null || true
 chmod 0755 /run/munge
 cat >"$conf" <<CONF
@@ -49,7 +65,7 @@ SelectTypeParameters=CR_Core
 ReturnToService=2
 MailProg=/bin/true
 StateSaveLocation=$dir/state
-SlurmdSpoolDir=$dir/spool
+SlurmdSpoolDir=$spool
 SlurmctldPidFile=$dir/slurmctld.pidfile
 SlurmdPidFile=$dir/slurmd.pidfile
 SlurmctldLogFile=$dir/log/slurmctld.log

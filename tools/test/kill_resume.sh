@@ -8,11 +8,20 @@
 #    sites.json, metrics.json or report.html are either absent or whole; `plan`, `tune` and `train` likewise
 #    (trajectory.json with its own waypoints.csv and plan.png, the params file, the model file). `mission` is
 #    killed in cli.mission.rubble (mission_cli.sh).
-# The moments come from bash's RANDOM seeded with 2026. Usage: kill_resume.sh AUTOLAND WORKDIR
+# The moments come from bash's RANDOM seeded with 2026. In three parts, which ctest runs as three tests side by side:
+# render (the render's kills), shards (the shards' and the merge's) and outputs (detect, eval, plan, tune, train); each
+# renders the uninterrupted dataset it compares with or works on.
+# Usage: kill_resume.sh AUTOLAND WORKDIR render|shards|outputs
 set -u
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
-RANDOM=2026
+part=${3:-}
+case $part in
+  render) RANDOM=2026 ;;
+  shards) RANDOM=2027 ;;
+  outputs) RANDOM=2028 ;;
+  *) echo "usage: kill_resume.sh AUTOLAND WORKDIR render|shards|outputs" >&2; exit 2 ;;
+esac
 
 "$bin" scene generate --preset city-block --size 40 --seed 3 --out "$work/scene" >/dev/null || fail "scene"
 # 3 positions (24 frames; 48 before the suite had to fit CI's time): the moments scale with the uninterrupted
@@ -51,6 +60,7 @@ kill_at() {
 # The moments: uniform in [100 ms, 100 ms + a twelfth of the whole render], so that most kills land mid-run.
 moment() { echo $((100 + RANDOM % (whole_ms / 12 + 1))); }
 
+if [[ $part == render ]]; then
 killed=0
 for i in $(seq $kills); do
   [[ $(kill_at "$(moment)" "${render[@]}" --out "$work/killed") == killed ]] && killed=$((killed + 1))
@@ -64,6 +74,9 @@ else
 fi
 [[ $killed -ge $((kills / 2)) ]] || fail "only $killed of the $kills kills landed before the render finished"
 
+fi
+
+if [[ $part == shards ]]; then
 # Two shards, each killed at random moments, then merged; the merge killed at random moments too.
 killed=0
 for i in $(seq $shard_rounds); do
@@ -81,6 +94,9 @@ else
   diff -rq "$work/whole" "$work/sharded" | head
 fi
 
+fi
+
+if [[ $part == outputs ]]; then
 # detect and eval: an output that exists is whole.
 whole_json() { python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); sys.exit(0 if sys.argv[2] in d else 1)' "$1" "$2"; }
 bad=0
@@ -137,4 +153,5 @@ for i in $(seq $each); do
   fi
 done
 [[ $bad -eq 0 ]] && pass "tune and train killed $each times each: the params file and the model absent or whole"
+fi
 finish

@@ -1,53 +1,48 @@
 #!/usr/bin/env bash
-# autoland mission, in two parts that ctest runs side by side (each several minutes, under ASan the longest tests):
-# - rubble: both strategies on the rubble field end with a landing that eval's judgement calls safe; the page loads
-#   in a real browser; the mesh opens in another program (assimp) the right way up; the same seed flies the same
-#   mission; bad input is one line; a killed mission leaves nothing that claims a finished one.
-# - city-stereo: both strategies on the city block land safely; a low battery and a lost link still land safely; on
-#   stereo depth the frames saved verify, and descend-and-confirm lands safely on a confirmed site on both presets.
-# Usage: mission_cli.sh AUTOLAND WORKDIR rubble|city-stereo
+# autoland mission, in parts that ctest runs as tests of their own (tools/CMakeLists.txt gives each its tier):
+# - rubble, city: both strategies over the rubble field (and the city block) end with a landing that eval's judgement
+#   calls safe, u(t) never grows, the flight keeps clear, the mesh is accurate and complete; over the rubble field the
+#   page loads in a real browser and the mesh opens in another program (assimp) the right way up.
+# - same-seed: the same seed flies the same mission; --no-footprint-check leaves the confirmation to the detector.
+# - bad-input: bad input is one line, and nothing is written.
+# - kill: a killed mission leaves nothing that claims a finished one.
+# - situations: a low battery and a lost link still land safely, with a baseline beside the landing method.
+# - stereo-frames: on stereo depth the frames saved verify, and detect runs on them.
+# - stereo-confirm-rubble, stereo-confirm-city: descend-and-confirm on stereo depth lands safely on a confirmed site.
+# Usage: mission_cli.sh AUTOLAND WORKDIR PART
 set -u
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
 part=${3:-}
 case $part in
-  rubble) presets=rubble ;;
-  city-stereo) presets=city ;;
-  *) echo "usage: mission_cli.sh AUTOLAND WORKDIR rubble|city-stereo" >&2; exit 2 ;;
+  rubble | city | same-seed | bad-input | kill | situations | stereo-frames | stereo-confirm-rubble | stereo-confirm-city) ;;
+  *) echo "usage: mission_cli.sh AUTOLAND WORKDIR rubble|city|same-seed|bad-input|kill|situations|stereo-frames|stereo-confirm-rubble|stereo-confirm-city" >&2; exit 2 ;;
 esac
-# Under the sanitizers (the asan preset, 4 to 7 times slower) the missions that fly the code of another one here
-# again with other numbers are left to the unsanitized run, each with a note: the city block's two strategies
-# (the rubble field's run the same code), the rubble field's lawn-mower (the city-stereo part flies it twice),
-# the same-seed pair and the low stereo mission (an outcome). What a
-# sanitizer looks for is reached by the rest: both strategies, the mesh and the confirmation on exact depth, the
-# situations with a baseline beside the landing method, stereo depth with its frames saved, the kills and the bad
-# input.
+# Under the sanitizers (the asan preset runs these parts only when asked: scripts/test.sh asan --all) the rubble field
+# is flown by next-best-view alone.
 sanitized=${AUTOLAND_SANITIZED:-}
-if [[ -n $sanitized && $part == city-stereo ]]; then
-  presets=
-  echo "note: under the sanitizers the city block's two strategies are not flown (the rubble field's run the same code)"
-fi
-# The rubble field's strategies: both (one comparison, each strategy in its own directory), or under the sanitizers
-# next-best-view alone, in the directory both would give it.
 strategies="nbv lawnmower"
 if [[ -n $sanitized && $part == rubble ]]; then
   strategies=nbv
-  echo "note: under the sanitizers the rubble field is flown by next-best-view alone (the city-stereo part flies the lawn-mower)"
+  echo "note: under the sanitizers the rubble field is flown by next-best-view alone"
 fi
-"$bin" scene generate --preset rubble-field --seed 1 --out "$work/rubble" >/dev/null || fail "scene rubble-field"
-if [[ $presets == city ]]; then
-  "$bin" scene generate --preset city-block --seed 1 --size 70 --out "$work/city" >/dev/null || fail "scene city-block"
-fi
+case $part in
+  city | stereo-confirm-city)
+    "$bin" scene generate --preset city-block --seed 1 --size 70 --out "$work/city" >/dev/null || fail "scene city-block" ;;
+  *) "$bin" scene generate --preset rubble-field --seed 1 --out "$work/rubble" >/dev/null || fail "scene rubble-field" ;;
+esac
 
-for preset in $presets; do
-  out="$work/m-$preset"
-  run=(--strategy both --out "$out")
+# fly_both PRESET: both strategies (one comparison) over the scene, 30 s each, and every check of each strategy's flight.
+fly_both() {
+  local preset=$1
+  local out="$work/m-$preset"
+  local run=(--strategy both --out "$out")
   [[ $strategies == nbv ]] && run=(--strategy nbv --out "$out/nbv")
   if "$bin" mission --scene "$work/$preset" "${run[@]}" --duration-s 30 --seed 1 >"$work/out.txt" 2>"$work/err.txt"; then
     pass "mission on $preset: $(tr '\n' ' ' <"$work/out.txt")"
   else
     fail "mission on $preset: $(cat "$work/err.txt")"
-    continue
+    return
   fi
   for s in $strategies; do
     m="$out/$s/mission.json"
@@ -72,29 +67,13 @@ for preset in $presets; do
   done
   [[ $strategies == nbv ]] || [[ $(jq -r '.format' "$out/mission.json") == autoland-mission-comparison ]] \
     || fail "$preset: the comparison's mission.json"
-done
+}
 
-if [[ $part == rubble ]]; then
-  if [[ -n $sanitized ]]; then
-    echo "note: under the sanitizers the same-seed pair is not flown (determinism is the unsanitized run's check)"
-  else
-    # The same seed flies the same mission: everything but the wall-clock timing is equal.
-    "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det1" >/dev/null 2>&1
-    "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det2" >/dev/null 2>&1
-    if cmp -s <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det1/mission.json") <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det2/mission.json") \
-      && cmp -s "$work/m-det1/sites.json" "$work/m-det2/sites.json"; then
-      pass "the same seed gives the same mission.json (timing aside) and sites.json"
-    else
-      fail "two runs with one seed differ"
-    fi
-    # --no-footprint-check: the same mission confirms only on the detector's resolved candidates.
-    "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --no-footprint-check --out "$work/m-det3" >/dev/null 2>&1
-    jq -e '(.landing.footprint_check | not) and ([.landing.confirmations[] | (.confirmed_by != "footprint") and (has("followed") | not)] | all)' \
-      "$work/m-det3/mission.json" >/dev/null && [[ $(jq '.landing.footprint_check' "$work/m-det1/mission.json") == true ]] \
-      && pass "--no-footprint-check: no footprint decides ($(jq -c '[.landing.confirmations[] | .confirmed_by]' "$work/m-det1/mission.json") with it, $(jq -c '[.landing.confirmations[] | .confirmed_by]' "$work/m-det3/mission.json") without)" \
-      || fail "--no-footprint-check: $(jq -c '.landing' "$work/m-det3/mission.json" 2>&1 | head -c 600)"
-  fi
+if [[ $part == rubble || $part == city ]]; then
+  fly_both "$part"
+fi
 
+if [[ $part == rubble && -d $work/m-rubble ]]; then
   # The mesh in another program: assimp reads the glb (+Y up, turned to z up on import) and the PLY (z up);
   # both must give the same bounds, and those of the scene's ground up to the geometry.
   m="$work/m-rubble/nbv"
@@ -118,7 +97,30 @@ if [[ $part == rubble ]]; then
   if page_in_chromium "$page" $figures "the mission page"; then
     grep -q '<svg id="fig-exploration"' "$work/dom.html" || fail "the exploration figure is not in the page"
   fi
+fi
 
+if [[ $part == same-seed ]]; then
+  # The same seed flies the same mission: everything but the wall-clock timing is equal.
+  "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det1" >/dev/null 2>&1
+  "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --out "$work/m-det2" >/dev/null 2>&1
+  if cmp -s <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det1/mission.json") <(jq -S 'del(.timing, .landing.planning_s)' "$work/m-det2/mission.json") \
+    && cmp -s "$work/m-det1/sites.json" "$work/m-det2/sites.json"; then
+    pass "the same seed gives the same mission.json (timing aside) and sites.json"
+  else
+    fail "two runs with one seed differ"
+  fi
+  # --no-footprint-check: the same mission confirms only on the detector's resolved candidates.
+  "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 10 --no-mesh --no-footprint-check --out "$work/m-det3" >/dev/null 2>&1
+  jq -e '(.landing.footprint_check | not) and ([.landing.confirmations[] | (.confirmed_by != "footprint") and (has("followed") | not)] | all)' \
+    "$work/m-det3/mission.json" >/dev/null && [[ $(jq '.landing.footprint_check' "$work/m-det1/mission.json") == true ]] \
+    && pass "--no-footprint-check: no footprint decides ($(jq -c '[.landing.confirmations[] | .confirmed_by]' "$work/m-det1/mission.json") with it, $(jq -c '[.landing.confirmations[] | .confirmed_by]' "$work/m-det3/mission.json") without)" \
+    || fail "--no-footprint-check: $(jq -c '.landing' "$work/m-det3/mission.json" 2>&1 | head -c 600)"
+fi
+
+if [[ $part == bad-input ]]; then
+  # A short mission for the box whose floor the start inside the geometry is taken from.
+  "$bin" mission --scene "$work/rubble" --strategy nbv --duration-s 4 --no-mesh --out "$work/m-rubble/nbv" >/dev/null 2>"$work/err.txt" \
+    || fail "the short mission: $(cat "$work/err.txt")"
   # Bad input: one line and a non-zero exit, nothing written.
   one_line_error "a duration of zero" "$bin" mission --scene "$work/rubble" --duration-s 0 --out "$work/x1"
   one_line_error "a negative duration" "$bin" mission --scene "$work/rubble" --duration-s -5 --out "$work/x2"
@@ -129,7 +131,12 @@ if [[ $part == rubble ]]; then
   one_line_error "an unknown strategy" "$bin" mission --scene "$work/rubble" --strategy spiral --out "$work/x6"
   one_line_error "an unknown method" "$bin" mission --scene "$work/rubble" --methods nope --duration-s 5 --out "$work/x7"
   for o in x1 x2 x3 x4 x5 x6 x7; do [[ -e "$work/$o/mission.json" ]] && fail "$o: a mission.json was written"; done
+fi
 
+if [[ $part == kill ]]; then
+  # A finished mission's directory, which each killed run writes over.
+  "$bin" mission --scene "$work/rubble" --strategy both --duration-s 4 --no-mesh --out "$work/m-rubble" >/dev/null 2>"$work/err.txt" \
+    || fail "the finished mission: $(cat "$work/err.txt")"
   # Killed part-way (over a finished mission's directory) at 6 s and at 3 moments drawn from bash's RANDOM seeded
   # with 2026 (1 to 12 s): no mission.json and no page remain. Under the sanitizers at 6 s and the first drawn
   # moment: a SIGKILLed process reports nothing to a sanitizer.
@@ -160,7 +167,7 @@ if [[ $part == rubble ]]; then
   [[ $bad -eq 0 ]] && pass "a mission killed at $(wc -w <<<"$moments") moments leaves no mission.json and no page"
 fi
 
-if [[ $part == city-stereo ]]; then
+if [[ $part == situations ]]; then
   # The situations: a low battery ends the exploration early, a lost link at half the budget; both still land
   # safely. A baseline runs beside the paper's detector and writes its own sites.
   "$bin" mission --scene "$work/rubble" --strategy lawnmower --situation low-battery --duration-s 60 --methods mittal,park \
@@ -180,6 +187,9 @@ if [[ $part == city-stereo ]]; then
       || fail "lost link: $(jq -c '{exploration, landing}' "$work/m-lost/mission.json")"
   fi
 
+fi
+
+if [[ $part == stereo-frames ]]; then
   # On stereo depth, with the frames saved as a dataset: it verifies, and detect runs on its stereo depth. It lands
   # without confirming: from 15 m (sigma_z about 1 m) its confirmations flew 183 descent views, each a stereo pair
   # and SGBM (220 of this test's 690 s here, 2026-12-18); the stereo confirmation is the low stereo mission's below,
@@ -196,33 +206,26 @@ if [[ $part == city-stereo ]]; then
   else
     fail "stereo mission: $(cat "$work/err.txt")"
   fi
+fi
 
-  # Descend-and-confirm on stereo depth lands safely on both presets: the rubble field and the city block (seed 1
-  # each, docs/results.md's runs of scripts/stereo-missions.sh with STEREO_MISSION_S=60 STEREO_ALTITUDE_M=6), from a
-  # survey 6 m over the terrain (9.8 m over this rubble field, 13.4 m over this city block, held up by its
-  # buildings). It looks at each proposal on the camera's axis from 1.6 m and lands only on a site confirmed by the
-  # detector or by a flat footprint (whose record says so), once. Here, 2026-12-18: the rubble field on the first
-  # cluster it tried (ranked 5), the city block on the fifth (ranked 18), both confirmed by the footprint check from 1.6 m. Not under the
-  # sanitizers: these runs are about where they land, and their code (the stereo frames, the confirmed landing)
-  # runs there in the 12 s stereo mission above and the exact-depth missions; under ASan each would add minutes.
-  if [[ -n $sanitized ]]; then
-    echo "note: the low stereo missions are not run under the sanitizers (they measure an outcome; their code runs above)"
+# Descend-and-confirm on stereo depth lands safely on both presets: the rubble field and the city block (seed 1
+# each, docs/results.md's runs of scripts/stereo-missions.sh with STEREO_MISSION_S=60 STEREO_ALTITUDE_M=6), from a
+# survey 6 m over the terrain (9.8 m over this rubble field, 13.4 m over this city block, held up by its
+# buildings). It looks at each proposal on the camera's axis from 1.6 m and lands only on a site confirmed by the
+# detector or by a flat footprint (whose record says so), once.
+if [[ $part == stereo-confirm-rubble || $part == stereo-confirm-city ]]; then
+  scene=${part#stereo-confirm-}
+  low="$work/m-stereo-low-$scene"
+  if "$bin" mission --scene "$work/$scene" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --seed 1 \
+    --no-mesh --out "$low" >"$work/out.txt" 2>"$work/err.txt"; then
+    jq -e '.complete and .landing.landed and .landing.safe and ([.landing.confirmations[] | select(.outcome == "confirmed")] | length) == 1
+        and ([.landing.confirmations[] | select(.site_px) | (.footprint_plane | has("cells_measured")) and (.footprint_plane_truth.cells_measured > 0)] | all)
+        and ([.landing.confirmations[] | select(.outcome == "confirmed") | .confirmed_by == "detector" or (.confirmed_by == "footprint" and .footprint_plane.flat and .footprint_plane.resolved)] | all)' \
+      "$low/mission.json" >/dev/null \
+      && pass "the low stereo mission on the $scene: landed safe on $(jq -r '.landing.note + ", confirmed from " + (.landing.confirmations[-1].height_m * 10 | floor / 10 | tostring) + " m by the " + .landing.confirmations[-1].confirmed_by' "$low/mission.json")" \
+      || fail "the low stereo mission on the $scene did not land safely on a confirmed site: $(jq -c '{note: .landing.note, tries: .landing.tries, confirmations: [.landing.confirmations[] | {stage, height_m, outcome, confirmed_by, target_safe_in_truth}]}' "$low/mission.json")"
   else
-    for scene in rubble city; do
-      low="$work/m-stereo-low-$scene"
-      if "$bin" mission --scene "$work/$scene" --strategy lawnmower --depth stereo --duration-s 60 --altitude-m 6 --seed 1 \
-        --no-mesh --out "$low" >"$work/out.txt" 2>"$work/err.txt"; then
-        jq -e '.complete and .landing.landed and .landing.safe and ([.landing.confirmations[] | select(.outcome == "confirmed")] | length) == 1
-            and ([.landing.confirmations[] | select(.site_px) | (.footprint_plane | has("cells_measured")) and (.footprint_plane_truth.cells_measured > 0)] | all)
-            and ([.landing.confirmations[] | select(.outcome == "confirmed") | .confirmed_by == "detector" or (.confirmed_by == "footprint" and .footprint_plane.flat and .footprint_plane.resolved)] | all)' \
-          "$low/mission.json" >/dev/null \
-          && pass "the low stereo mission on the $scene: landed safe on $(jq -r '.landing.note + ", confirmed from " + (.landing.confirmations[-1].height_m * 10 | floor / 10 | tostring) + " m by the " + .landing.confirmations[-1].confirmed_by' "$low/mission.json")" \
-          || fail "the low stereo mission on the $scene did not land safely on a confirmed site: $(jq -c '{note: .landing.note, tries: .landing.tries, confirmations: [.landing.confirmations[] | {stage, height_m, outcome, confirmed_by, target_safe_in_truth}]}' "$low/mission.json")"
-      else
-        fail "the low stereo mission on the $scene: $(cat "$work/err.txt")"
-      fi
-    done
+    fail "the low stereo mission on the $scene: $(cat "$work/err.txt")"
   fi
-
 fi
 finish

@@ -9,7 +9,9 @@ work=$2
 repo=$3
 rm -rf "$work"
 mkdir -p "$work"
-cluster=$work/cluster
+# The cluster's directory is deeper than a Unix socket's path may be long (108 bytes), as under a clone in a deep
+# folder: the cluster must start all the same (local-cluster.sh keeps slurmd's sockets in a short directory).
+cluster=$work/cluster/a-folder-as-deep-as-a-clone-in-a-long-home-directory-of-some-user-may-be
 trap '"$repo/scripts/slurm/local-cluster.sh" stop "$cluster"' EXIT
 # shellcheck source=lib.sh
 source "$repo/tools/test/lib.sh"
@@ -19,7 +21,8 @@ source "$repo/tools/test/lib.sh"
 
 env_line=$("$repo/scripts/slurm/local-cluster.sh" start "$cluster") || { fail "cluster start"; echo "0 passed, 1 failed"; exit 1; }
 eval "$env_line"
-pass "single-node cluster up ($SLURM_CONF)"
+pass "single-node cluster up in a directory of ${#cluster} bytes ($SLURM_CONF)"
+((${#cluster} > 108)) || fail "the cluster's directory ($cluster) is not deeper than a socket's path may be"
 export AUTOLAND_BIN=$bin
 cd "$work"
 ids=$("$repo/scripts/slurm/submit.sh" 4 "$work/scene" "$work/array" --positions 2 --scene-id s) || fail "sbatch"

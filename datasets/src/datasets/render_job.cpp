@@ -1,4 +1,5 @@
 #include <autoland/config.hpp>
+#include <autoland/base/revision.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/datasets/render_job.hpp>
 #include <autoland/datasets/renderer.hpp>
@@ -203,7 +204,7 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   if (placement.views.empty()) throw std::invalid_argument("the sweep leaves no valid view (every camera is too close to geometry)");
 
   ojson extra;
-  extra["git_revision"] = AUTOLAND_GIT_REVISION;
+  extra["git_revision"] = autoland::gitRevision();
   extra["seed"] = job.seed;
   extra["sweep"] = {{"name", sweep.name}, {"heights_m", sweep.heights_m}, {"tilts_deg", sweep.tilts_deg},
                     {"pans_deg", sweep.pans_deg}, {"positions", job.positions}, {"clearance_m", job.clearance_m}};

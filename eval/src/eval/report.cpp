@@ -1,5 +1,6 @@
 // report.html: one self-contained page (inline CSS, inline SVG figures, pictures as data URIs, no network).
 #include <autoland/config.hpp>
+#include <autoland/base/revision.hpp>
 #include <autoland/eval/evaluate.hpp>
 #include <autoland/eval/page.hpp>
 #include <autoland/base/files.hpp>
@@ -415,7 +416,7 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
     const std::string& p = r.scene_presets.at(r.scenes[i]);
     if (!p.empty()) h << " (" << esc(p) << ")";
   }
-  h << ". autoland " << AUTOLAND_VERSION_STRING << " (" << esc(AUTOLAND_GIT_REVISION) << ").</p>";
+  h << ". autoland " << AUTOLAND_VERSION_STRING << " (" << esc(autoland::gitRevision()) << ").</p>";
   h << "<p>Methods: ";
   for (const auto& m : r.methods) h << "<span class=sw style=\"background:" << methodColourHex(m) << "\"></span>" << esc(m) << " &nbsp; ";
   const TruthParams& t = job.truth;
