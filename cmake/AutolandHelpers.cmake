@@ -3,7 +3,7 @@
 # Test tiers (docs/testing.md): every test carries exactly one of the labels unit (a library function, seconds),
 # integration (a command or a service end to end, about a minute at most) and slow (long sweeps, missions, kill
 # loops); other labels (cli, ros, reliability, sanitize, ...) stand beside it. scripts/test.sh picks tiers by label,
-# and the test tests.tier_labels (tools/test/tier_labels.sh) fails when a test has no tier or two.
+# and the test tests.tier_labels (cmake/CheckTestTiers.cmake) fails when a test has no tier or two.
 set(AUTOLAND_TEST_TIERS unit integration slow)
 
 # autoland_add_test(NAME <name> SOURCES <files...> LIBS <targets...> [TIER <tier>] [SLOW <gtest filter>]

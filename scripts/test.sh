@@ -27,7 +27,7 @@ while (($#)); do
       ;;
     --tier=*) tiers=${1#--tier=} ;;
     dev | onboard | arm64 | asan) preset=$1 ;;
-    -h | --help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "test.sh: unknown argument '$1' (a preset: dev, onboard, arm64, asan; or --all, --tier TIER)" >&2; exit 2 ;;
   esac
   shift

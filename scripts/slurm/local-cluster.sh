@@ -22,7 +22,9 @@ stop() {
     fi
   done
   if [[ -f $dir/spool.path ]]; then
-    rm -rf "$(cat "$dir/spool.path")"
+    local spool_dir
+    spool_dir=$(cat "$dir/spool.path")
+    [[ $spool_dir == /tmp/autoland-slurm.* ]] && rm -rf "$spool_dir"
     rm -f "$dir/spool.path"
   fi
 }
@@ -39,9 +41,11 @@ done
 host=$(hostname -s)
 cpus=$(nproc)
 mem_mb=$(awk '/MemTotal/ {print int($2 / 1024 / 2)}' /proc/meminfo)
+stop  # whatever an earlier start in DIR left running, and its spool
 mkdir -p "$dir/state" "$dir/log" /run/munge
 spool=$(mktemp -d /tmp/autoland-slurm.XXXXXX)
 echo "$spool" >"$dir/spool.path"
+trap 'stop' ERR
 # The longest socket path: the spool, the node's name, the largest job id (2^26) and the batch step's id (2^32 - 5).
 sock="$spool/${host}_67108863.4294967291"
 if ((${#sock} > 100)); then

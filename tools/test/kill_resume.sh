@@ -7,10 +7,10 @@
 #  - `detect` and `eval` killed at random moments never leave an output that looks complete without its data:
 #    sites.json, metrics.json or report.html are either absent or whole; `plan`, `tune` and `train` likewise
 #    (trajectory.json with its own waypoints.csv and plan.png, the params file, the model file). `mission` is
-#    killed in cli.mission.rubble (mission_cli.sh).
-# The moments come from bash's RANDOM seeded with 2026. In three parts, which ctest runs as three tests side by side:
-# render (the render's kills), shards (the shards' and the merge's) and outputs (detect, eval, plan, tune, train); each
-# renders the uninterrupted dataset it compares with or works on.
+#    killed in cli.mission.kill (mission_cli.sh).
+# The moments come from bash's RANDOM, seeded with 2026, 2027 and 2028 in the three parts, which ctest runs as three
+# tests side by side: render (the render's kills), shards (the shards' and the merge's) and outputs (detect, eval,
+# plan, tune, train); each renders the uninterrupted dataset it compares with or works on.
 # Usage: kill_resume.sh AUTOLAND WORKDIR render|shards|outputs
 set -u
 # shellcheck source=lib.sh

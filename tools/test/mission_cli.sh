@@ -18,11 +18,11 @@ case $part in
   rubble | city | same-seed | bad-input | kill | situations | stereo-frames | stereo-confirm-rubble | stereo-confirm-city) ;;
   *) echo "usage: mission_cli.sh AUTOLAND WORKDIR rubble|city|same-seed|bad-input|kill|situations|stereo-frames|stereo-confirm-rubble|stereo-confirm-city" >&2; exit 2 ;;
 esac
-# Under the sanitizers (the asan preset runs these parts only when asked: scripts/test.sh asan --all) the rubble field
-# is flown by next-best-view alone.
+# Under the sanitizers (the asan preset runs bad-input, and the other parts when asked: scripts/test.sh asan --all) the
+# rubble field is flown, and killed, by next-best-view alone.
 sanitized=${AUTOLAND_SANITIZED:-}
 strategies="nbv lawnmower"
-if [[ -n $sanitized && $part == rubble ]]; then
+if [[ -n $sanitized && ($part == rubble || $part == kill) ]]; then
   strategies=nbv
   echo "note: under the sanitizers the rubble field is flown by next-best-view alone"
 fi
@@ -135,7 +135,9 @@ fi
 
 if [[ $part == kill ]]; then
   # A finished mission's directory, which each killed run writes over.
-  "$bin" mission --scene "$work/rubble" --strategy both --duration-s 4 --no-mesh --out "$work/m-rubble" >/dev/null 2>"$work/err.txt" \
+  finished=(--strategy both --out "$work/m-rubble")
+  [[ $strategies == nbv ]] && finished=(--strategy nbv --out "$work/m-rubble/nbv")
+  "$bin" mission --scene "$work/rubble" "${finished[@]}" --duration-s 4 --no-mesh >/dev/null 2>"$work/err.txt" \
     || fail "the finished mission: $(cat "$work/err.txt")"
   # Killed part-way (over a finished mission's directory) at 6 s and at 3 moments drawn from bash's RANDOM seeded
   # with 2026 (1 to 12 s): no mission.json and no page remain. Under the sanitizers at 6 s and the first drawn

@@ -44,7 +44,10 @@ if has scene generate; then
   ok "dataset merge" "$work/sharded/s/frames.jsonl" "$bin" dataset merge "$work/sharded"
   ok "dataset verify" "$work/out.txt" "$bin" dataset verify "$work/data"
   ok "dataset stereo-error" "$work/stereo-error.json" "$bin" dataset stereo-error "$work/data" --json "$work/stereo-error.json"
-  for m in mittal park forster px4slp; do
+  # The baselines where they are built (AUTOLAND_BUILD_BASELINES: train hinzmann is their subcommand).
+  methods=mittal
+  has train hinzmann && methods="mittal park forster px4slp"
+  for m in $methods; do
     ok "detect --method $m --depth stereo" "$work/det-$m/s/sites.json" \
       "$bin" detect --method "$m" --dataset "$work/data" --max-frames 1 --depth stereo --out "$work/det-$m"
   done
@@ -55,15 +58,19 @@ if has scene generate; then
   fi
   if has eval; then
     ok "eval truth" "$work/truth/landability.png" "$bin" eval truth "$work/scene" --out "$work/truth"
+    eval_methods=mittal
+    has train hinzmann && eval_methods=mittal,park
     ok "eval, one shard of 2" "$work/ev-sharded/shards/shard-1-of-2/shard.json" \
-      "$bin" eval --dataset "$work/data" --methods mittal,park --resamples 20 --shard 1/2 --out "$work/ev-sharded"
+      "$bin" eval --dataset "$work/data" --methods $eval_methods --resamples 20 --shard 1/2 --out "$work/ev-sharded"
     ok "eval, the other shard" "$work/ev-sharded/shards/shard-2-of-2/shard.json" \
-      "$bin" eval --dataset "$work/data" --methods mittal,park --resamples 20 --shard 2/2 --out "$work/ev-sharded"
+      "$bin" eval --dataset "$work/data" --methods $eval_methods --resamples 20 --shard 2/2 --out "$work/ev-sharded"
     ok "eval merge" "$work/ev-sharded/report.html" "$bin" eval merge "$work/ev-sharded"
     ok "eval regress --update (a new golden file)" "$work/golden.json" \
       "$bin" eval regress --golden "$work/golden.json" --sites "$work/det-mittal/s/sites.json" --update
     ok "eval regress" "$work/out.txt" "$bin" eval regress --golden "$work/golden.json" --sites "$work/det-mittal/s/sites.json"
-    ok "tune park" "$work/params.json" "$bin" tune --method park --dataset "$work/analytic" --out "$work/params.json"
+    tune_method=mittal
+    has train hinzmann && tune_method=park
+    ok "tune $tune_method" "$work/params.json" "$bin" tune --method $tune_method --dataset "$work/analytic" --out "$work/params.json"
   fi
   if has mission; then
     ok "mission (4 s, lawn-mower, no mesh)" "$work/mission/mission.json" \
