@@ -78,7 +78,6 @@ NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN
 PartitionName=main Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$conf
-trap 'stop' ERR
 setpriv --reuid=munge --regid=munge --init-groups -- munged -F >"$dir/log/munged.out" 2>&1 &
 echo $! >"$dir/munged.pid"
 for _ in $(seq 1 50); do [[ -S /run/munge/munge.socket.2 ]] && break; sleep 0.1; done

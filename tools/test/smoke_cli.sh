@@ -20,6 +20,9 @@ ok() {
   fi
 }
 has() { "$bin" "$@" --help >/dev/null 2>&1; }
+# The baselines where they are built (AUTOLAND_BUILD_BASELINES: train hinzmann is their subcommand).
+baselines=
+has train hinzmann && baselines=1
 
 ok "--version" "$work/out.txt" "$bin" --version
 "$bin" --version >"$work/version.txt"
@@ -44,14 +47,13 @@ if has scene generate; then
   ok "dataset merge" "$work/sharded/s/frames.jsonl" "$bin" dataset merge "$work/sharded"
   ok "dataset verify" "$work/out.txt" "$bin" dataset verify "$work/data"
   ok "dataset stereo-error" "$work/stereo-error.json" "$bin" dataset stereo-error "$work/data" --json "$work/stereo-error.json"
-  # The baselines where they are built (AUTOLAND_BUILD_BASELINES: train hinzmann is their subcommand).
   methods=mittal
-  has train hinzmann && methods="mittal park forster px4slp"
+  [[ -n $baselines ]] && methods="mittal park forster px4slp"
   for m in $methods; do
     ok "detect --method $m --depth stereo" "$work/det-$m/s/sites.json" \
       "$bin" detect --method "$m" --dataset "$work/data" --max-frames 1 --depth stereo --out "$work/det-$m"
   done
-  if has train hinzmann; then
+  if [[ -n $baselines ]]; then
     ok "train hinzmann" "$work/model.yml" "$bin" train hinzmann --dataset "$work/data" --out "$work/model.yml"
     ok "detect --method hinzmann" "$work/det-hinzmann/s/sites.json" \
       "$bin" detect --method hinzmann --model "$work/model.yml" --dataset "$work/data" --max-frames 1 --out "$work/det-hinzmann"
@@ -59,7 +61,7 @@ if has scene generate; then
   if has eval; then
     ok "eval truth" "$work/truth/landability.png" "$bin" eval truth "$work/scene" --out "$work/truth"
     eval_methods=mittal
-    has train hinzmann && eval_methods=mittal,park
+    [[ -n $baselines ]] && eval_methods=mittal,park
     ok "eval, one shard of 2" "$work/ev-sharded/shards/shard-1-of-2/shard.json" \
       "$bin" eval --dataset "$work/data" --methods $eval_methods --resamples 20 --shard 1/2 --out "$work/ev-sharded"
     ok "eval, the other shard" "$work/ev-sharded/shards/shard-2-of-2/shard.json" \
@@ -69,7 +71,7 @@ if has scene generate; then
       "$bin" eval regress --golden "$work/golden.json" --sites "$work/det-mittal/s/sites.json" --update
     ok "eval regress" "$work/out.txt" "$bin" eval regress --golden "$work/golden.json" --sites "$work/det-mittal/s/sites.json"
     tune_method=mittal
-    has train hinzmann && tune_method=park
+    [[ -n $baselines ]] && tune_method=park
     ok "tune $tune_method" "$work/params.json" "$bin" tune --method $tune_method --dataset "$work/analytic" --out "$work/params.json"
   fi
   if has mission; then
