@@ -107,7 +107,8 @@ endfunction()
 
 # autoland_add_library(<part> SOURCES <files...> [INCLUDE_DIR <dir>] [READER])
 # The library autoland_<part> with its namespaced alias autoland::<part> and export name <part>; the
-# include directory (default: ./include of the calling directory) is public in the build and installed.
+# include directory (default: ./include of the calling directory, holding autoland/<part>/) is public in the build
+# and installed; it is the part's alone, so that a file that includes a part it does not link fails to compile.
 # READER: it reads files from outside (autoland_reader_checks).
 function(autoland_add_library PART)
   cmake_parse_arguments(ARG "READER" "INCLUDE_DIR" "SOURCES" ${ARGN})
@@ -120,20 +121,24 @@ function(autoland_add_library PART)
   target_include_directories(autoland_${PART} PUBLIC
     $<BUILD_INTERFACE:${ARG_INCLUDE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set_target_properties(autoland_${PART} PROPERTIES AUTOLAND_INCLUDE_DIR ${ARG_INCLUDE_DIR})
   if(ARG_READER)
     autoland_reader_checks(autoland_${PART})
   endif()
 endfunction()
 
 # autoland_install_component(<component> TARGETS <targets...>)
-# Installs the targets, the calling directory's include/autoland headers and the export set
+# Installs the targets, the headers of each (its include folder's autoland/) and the export set
 # autoland_<component>Targets.cmake that autolandConfig.cmake loads for find_package(autoland COMPONENTS ...).
 function(autoland_install_component COMPONENT)
   cmake_parse_arguments(ARG "" "" "TARGETS" ${ARGN})
   install(TARGETS ${ARG_TARGETS} EXPORT autoland_${COMPONENT}
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/autoland DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  foreach(_target IN LISTS ARG_TARGETS)
+    get_target_property(_dir ${_target} AUTOLAND_INCLUDE_DIR)
+    install(DIRECTORY ${_dir}/autoland DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endforeach()
   install(EXPORT autoland_${COMPONENT} NAMESPACE autoland:: FILE autoland_${COMPONENT}Targets.cmake
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autoland)
 endfunction()

@@ -35,7 +35,7 @@ endif()
 find_library(AUTOLAND_ROSBAG_LIBRARY rosbag)
 find_library(AUTOLAND_ROSBAG_STORAGE_LIBRARY rosbag_storage)
 find_path(AUTOLAND_ROSBAG_INCLUDE rosbag/bag.h)
-# The bag check before rosbag reads a file (ros/src/bag_check.cpp) decompresses chunks as rosbag does.
+# The bag check before rosbag reads a file (ros1/src/bag_check.cpp) decompresses chunks as rosbag does.
 find_library(AUTOLAND_ROSLZ4_LIBRARY roslz4)
 find_path(AUTOLAND_ROSLZ4_INCLUDE roslz4/lz4s.h)
 find_package(BZip2 QUIET)

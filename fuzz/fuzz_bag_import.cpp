@@ -2,7 +2,7 @@
 // messages. Input: the bag file (fuzz/corpus/bag_import: bags written by Python's rosbag).
 #include "support.hpp"
 
-#include <autoland/ros1/tools.hpp>
+#include <autoland/ros1/bag_import.hpp>
 
 #include <dlfcn.h>
 

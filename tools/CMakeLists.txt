@@ -53,8 +53,12 @@ if(AUTOLAND_BUILD_EVAL)
   target_link_libraries(autoland_jobs PUBLIC autoland::eval PRIVATE autoland::scenes)
 endif()
 
+if(AUTOLAND_BUILD_TESTS)
+  autoland_add_test(NAME jobs_test SOURCES jobs/test/jobs_test.cpp LIBS autoland::jobs autoland::io autoland::sim autoland::json)
+endif()
+
 add_executable(autoland ${_cli})
-target_link_libraries(autoland PRIVATE autoland::jobs autoland::detectors CLI11::CLI11)
+target_link_libraries(autoland PRIVATE autoland::jobs autoland::detectors autoland::sim CLI11::CLI11)
 if(AUTOLAND_HAVE_MISSION)
   target_link_libraries(autoland PRIVATE autoland::mission)
 endif()
@@ -62,7 +66,7 @@ if(AUTOLAND_BUILD_SCENES)
   target_link_libraries(autoland PRIVATE autoland::scenes autoland::datasets)
 endif()
 if(AUTOLAND_HAVE_ROS)
-  target_link_libraries(autoland PRIVATE autoland::ros)
+  target_link_libraries(autoland PRIVATE autoland::ros1)
 endif()
 # CLI11 (2.1, header-only) emits its parser into every file that uses it: the subcommands' files are
 # compiled as one unit (each stays its own source file), about 25 s instead of 10 s a file on 2 cores.

@@ -1,6 +1,5 @@
 // runEval end to end on a small rendered scene whose answer is known (a flat roof on flat ground: every
 // method's best site should be safe), its bookkeeping against its own per-frame rows, and refusals.
-#include <autoland/baselines/baselines.hpp>
 #include <autoland/datasets/render_job.hpp>
 #include <autoland/eval/evaluate.hpp>
 #include <autoland/io/dataset.hpp>

@@ -1,4 +1,4 @@
-autoland_add_benchmark(NAME detector_bench SOURCES detector_bench.cpp ../test/support/reference_costmaps.cpp LIBS autoland::core autoland::sim)
+autoland_add_benchmark(NAME detector_bench SOURCES detector_bench.cpp LIBS autoland::core autoland::sim autoland::testing)
 if(AUTOLAND_HAVE_PCL)
   target_compile_definitions(detector_bench PRIVATE AUTOLAND_BENCH_WITH_PCL=1)
   target_link_libraries(detector_bench PRIVATE PCLNormals::PCLNormals)

@@ -2,10 +2,10 @@
 // like the paper's runtime table; the site list and clustering at 1k, 10k and 100k global sites; and
 // PCL's integral-image normals as the reference for the steepness stage (same frame, same run).
 // Run: build/dev/libautoland/bench/detector_bench  (see docs/performance.md)
-#include "../test/support/reference_costmaps.hpp"
-#include "../test/support/reference_frames.hpp"
+#include <autoland/testing/reference_costmaps.hpp>
+#include <autoland/testing/reference_frames.hpp>
 #if AUTOLAND_BENCH_WITH_PCL
-#include "../test/support/pcl_normals.hpp"
+#include <autoland/testing/pcl_normals.hpp>
 #endif
 
 #include <autoland/base/rng.hpp>

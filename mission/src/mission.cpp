@@ -3,7 +3,7 @@
 
 #include <autoland/base/check.hpp>
 #include <autoland/base/files.hpp>
-#include <autoland/base/json_file.hpp>
+#include <autoland/json/json_file.hpp>
 #include <autoland/core/depth_noise.hpp>
 #include <autoland/core/footprint_check.hpp>
 #include <autoland/core/pose.hpp>

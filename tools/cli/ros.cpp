@@ -1,7 +1,8 @@
 // autoland ros play, autoland dataset import-bag (ROS 1; built when ROS is: docs/onboard.md).
 #include "cli.hpp"
 
-#include <autoland/ros1/tools.hpp>
+#include <autoland/ros1/bag_import.hpp>
+#include <autoland/ros1/play.hpp>
 
 #include <iostream>
 #include <memory>

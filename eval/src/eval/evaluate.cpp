@@ -9,7 +9,7 @@
 
 #include "eval_json.hpp"
 
-#include <autoland/base/json_file.hpp>
+#include <autoland/json/json_file.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <tbb/parallel_for.h>
 #include <opencv2/imgproc.hpp>

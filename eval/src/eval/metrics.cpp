@@ -1,6 +1,6 @@
+#include <autoland/base/rng.hpp>
 #include <autoland/core/classes.hpp>
 #include <autoland/eval/metrics.hpp>
-#include <autoland/sim/analytic_world.hpp>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

@@ -1,7 +1,7 @@
 #include <autoland/base/check.hpp>
 #include <autoland/eval/regress.hpp>
 #include <autoland/base/files.hpp>
-#include <autoland/base/json_file.hpp>
+#include <autoland/json/json_file.hpp>
 #include <autoland/io/sites_json.hpp>
 
 

@@ -12,7 +12,7 @@
 //   stereo.json     the stereo statistics of the frames the shard owns, once complete
 #include <autoland/base/errors.hpp>
 #include <autoland/base/files.hpp>
-#include <autoland/base/json_file.hpp>
+#include <autoland/json/json_file.hpp>
 #include <autoland/detectors/all.hpp>
 #include <autoland/eval/evaluate.hpp>
 #include <autoland/io/dataset.hpp>

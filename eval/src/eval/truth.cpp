@@ -3,7 +3,7 @@
 #include <autoland/datasets/renderer.hpp>
 #include <autoland/eval/truth.hpp>
 #include <autoland/base/files.hpp>
-#include <autoland/base/json_file.hpp>
+#include <autoland/json/json_file.hpp>
 #include <autoland/io/pictures.hpp>
 
 #include <Eigen/Dense>

@@ -1,7 +1,7 @@
 // The scene presets: a collapsed city block, a rubble field, and the analytic test worlds.
+#include <autoland/base/rng.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/scenes/scene.hpp>
-#include <autoland/sim/analytic_world.hpp>
 
 #include <algorithm>
 #include <cmath>

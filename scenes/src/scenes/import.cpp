@@ -1,6 +1,6 @@
 // Users' meshes into scenes (assimp), with classes from node or material names.
 #include <autoland/base/files.hpp>
-#include <autoland/base/json_file.hpp>
+#include <autoland/json/json_file.hpp>
 #include <autoland/scenes/scene.hpp>
 #include "glb_header.hpp"
 #include "ply_header.hpp"

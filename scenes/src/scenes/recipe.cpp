@@ -1,5 +1,5 @@
 // scene.json read back: the reader beside writeScene()'s writer (scene_io.cpp).
-#include <autoland/base/json_file.hpp>
+#include <autoland/json/json_file.hpp>
 #include <autoland/scenes/scene.hpp>
 
 #include <algorithm>

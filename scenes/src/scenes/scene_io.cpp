@@ -1,7 +1,7 @@
 // scene.json, scene.glb (assimp) and scene.ply (CGAL) for a Scene, and reading scene.ply back.
 #include <autoland/config.hpp>
 #include <autoland/base/files.hpp>
-#include <autoland/base/json_file.hpp>
+#include <autoland/json/json_file.hpp>
 #include <autoland/scenes/scene.hpp>
 #include "ply_header.hpp"
 

@@ -1,4 +1,4 @@
-#include <autoland/base/json_file.hpp>
+#include <autoland/json/json_file.hpp>
 #include <autoland/base/rng.hpp>
 #include <autoland/config.hpp>
 #include <autoland/core/depth_noise.hpp>

@@ -1,4 +1,4 @@
-#include <autoland/base/json_file.hpp>
+#include <autoland/json/json_file.hpp>
 #include <autoland/core/classes.hpp>
 #include <autoland/core/depth.hpp>
 #include <autoland/io/dataset.hpp>
