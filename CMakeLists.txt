@@ -161,4 +161,13 @@ if(AUTOLAND_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSELF_TEST=${CMAKE_BINARY_DIR}/tier_labels_fixture
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CheckTestTiers.cmake)
   set_tests_properties(tests.tier_labels PROPERTIES TIMEOUT 120 LABELS unit)
+  # Each part's headers are in an include folder of its own: a file that includes a part its target does not link
+  # fails to compile. The test builds one probe file both ways (cmake/CheckUndeclaredInclude.cmake).
+  add_library(autoland_include_probe_declared OBJECT EXCLUDE_FROM_ALL test/include_probe/probe.cpp)
+  target_link_libraries(autoland_include_probe_declared PRIVATE autoland::core autoland::sim)
+  add_library(autoland_include_probe_undeclared OBJECT EXCLUDE_FROM_ALL test/include_probe/probe.cpp)
+  target_link_libraries(autoland_include_probe_undeclared PRIVATE autoland::core)
+  add_test(NAME tests.undeclared_include
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CheckUndeclaredInclude.cmake)
+  set_tests_properties(tests.undeclared_include PROPERTIES TIMEOUT 300 LABELS unit)
 endif()

@@ -2,7 +2,7 @@
 # the regression check on scored sites (autoland::eval).
 find_package(TBB REQUIRED)
 autoland_add_library(eval SOURCES src/eval/truth.cpp src/eval/truth_cache.cpp src/eval/metrics.cpp src/eval/evaluate.cpp
-                     src/eval/shard.cpp src/eval/report.cpp
+                     src/eval/shard.cpp src/eval/page.cpp src/eval/report.cpp
                      src/eval/regress.cpp)
 autoland_reader_sources(src/eval/regress.cpp)  # golden files and sites.json
 target_link_libraries(autoland_eval PUBLIC autoland::scenes autoland::io autoland::sensor

@@ -6,6 +6,7 @@ find_package(OpenSSL REQUIRED)
 autoland_add_library(io READER SOURCES
   src/dataset.cpp
   src/hash.cpp
+  src/json_codecs.cpp
   src/params_file.cpp
   src/pictures.cpp
   src/shard.cpp

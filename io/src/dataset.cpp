@@ -1,5 +1,6 @@
 #include <autoland/core/classes.hpp>
 #include <autoland/io/dataset.hpp>
+#include <autoland/io/json_codecs.hpp>
 #include <autoland/io/pictures.hpp>
 
 #include <autoland/base/files.hpp>
@@ -125,19 +126,7 @@ DatasetReader::DatasetReader(const fs::path& root) {
   info_.root = root;
   info_.version = version;
   if (j.contains("generator") && j.at("generator").is_string()) info_.generator = j.at("generator").get<std::string>();
-  const json& in = jsonKey(j, "intrinsics", where);
-  const std::string wi = where + " intrinsics";
-  info_.camera.width = jsonInt(in, "width", wi);
-  info_.camera.height = jsonInt(in, "height", wi);
-  info_.camera.fx = jsonNumber(in, "fx", wi);
-  info_.camera.fy = jsonNumber(in, "fy", wi);
-  info_.camera.cx = jsonNumber(in, "cx", wi);
-  info_.camera.cy = jsonNumber(in, "cy", wi);
-  try {
-    info_.camera.validate();
-  } catch (const std::invalid_argument& e) {
-    throw IoError(where + ": bad intrinsics (" + e.what() + ")");
-  }
+  info_.camera = cameraFromJson(jsonKey(j, "intrinsics", where), where + " intrinsics");
   if (j.contains("rig") && j.at("rig").is_object()) {
     const double b = jsonNumber(j.at("rig"), "baseline_m", where + " rig");
     if (!std::isfinite(b) || b <= 0.0) throw IoError(where + ": rig baseline_m must be positive");
@@ -352,8 +341,7 @@ void DatasetWriter::writeManifest() const {
   j["format"] = "autoland-dataset";
   j["version"] = kDatasetFormatVersion;
   j["generator"] = generator_;
-  j["intrinsics"] = {{"width", camera_.width}, {"height", camera_.height}, {"fx", camera_.fx},
-                     {"fy", camera_.fy},       {"cx", camera_.cx},         {"cy", camera_.cy}};
+  j["intrinsics"] = cameraToJson(camera_);
   ojson classes = ojson::array();
   for (const ClassInfo& c : kClasses) {
     classes.push_back({{"id", c.id}, {"name", c.name}, {"color", {c.color[0], c.color[1], c.color[2]}}});

@@ -22,12 +22,8 @@ const char* kStrategyHex[2] = {"#d03c3c", "#1e90e6"};
 
 int strategyIndex(const std::string& s) { return s == "nbv" ? 0 : 1; }
 
-std::string fmt(double v, int digits = 2) {
-  if (!std::isfinite(v) || v < 0) return "&ndash;";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
+// A time or a share: a dash where there is none (negative).
+std::string fmt(double v, int digits = 2) { return v < 0 ? "&ndash;" : eval::formatFixed(v, digits); }
 
 std::string jpegUri(const cv::Mat& bgr) {
   std::vector<unsigned char> buf;

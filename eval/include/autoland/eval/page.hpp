@@ -12,5 +12,7 @@ const char* pageStyle();
 const char* pageSelfCheckScript();
 std::string htmlEscape(const std::string& s);
 std::string jpegDataUri(const std::vector<unsigned char>& jpeg);
+// v with `digits` decimals, or a dash (&ndash;) where it is not finite: a table cell of a page.
+std::string formatFixed(double v, int digits);
 
 }  // namespace autoland::eval

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -29,6 +30,10 @@ double jsonNumber(const nlohmann::json& obj, const char* key, const std::string&
 // larger double to int is undefined (found by fuzz_dataset_manifest: a width of 6.6e107).
 int jsonInt(const nlohmann::json& obj, const char* key, const std::string& where);
 std::string jsonString(const nlohmann::json& obj, const char* key, const std::string& where);
+
+// A number, or null where it is not finite (JSON has no NaN or infinity): what every writer of metrics puts for
+// "no value".
+inline nlohmann::ordered_json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
 
 // A params struct as a JSON object in table order (integers as integers, booleans as booleans, lists
 // as arrays), and the members of such an object set by name (unknown names refused).
