@@ -8,6 +8,7 @@ if(AUTOLAND_BUILD_SCENES)
     src/egl_renderer.cpp
     src/embree_renderer.cpp
     src/render_job.cpp
+    src/sensor_description.cpp
   )
   target_link_libraries(autoland_datasets
     PUBLIC autoland::io autoland::scenes autoland::sensor

@@ -9,6 +9,8 @@ autoland_add_library(io READER SOURCES
   src/json_codecs.cpp
   src/params_file.cpp
   src/pictures.cpp
+  src/sensor_description.cpp
+  src/sensor_json.cpp
   src/shard.cpp
   src/sites_json.cpp
   src/verify.cpp
@@ -20,5 +22,5 @@ target_link_libraries(autoland_io
 autoland_install_component(io TARGETS autoland_io autoland_json)
 
 if(AUTOLAND_BUILD_TESTS)
-  autoland_add_test(NAME io_test SOURCES test/dataset_test.cpp LIBS autoland::io autoland::json)
+  autoland_add_test(NAME io_test SOURCES test/dataset_test.cpp test/sensor_json_test.cpp LIBS autoland::io autoland::json)
 endif()

@@ -3,7 +3,9 @@
 #include <autoland/core/pose.hpp>
 #include <autoland/datasets/render_job.hpp>
 #include <autoland/datasets/renderer.hpp>
+#include <autoland/datasets/sensor_description.hpp>
 #include <autoland/io/dataset.hpp>
+#include <autoland/io/sensor_json.hpp>
 #include <autoland/base/files.hpp>
 #include <autoland/base/rng.hpp>
 #include <autoland/scenes/scene.hpp>
@@ -212,27 +214,8 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
                        {"embree_version", embree.embreeVersion()},
                        {"sun_azimuth_deg", light.sun_azimuth_deg}, {"sun_elevation_deg", light.sun_elevation_deg},
                        {"shadows", job.backend == "embree" && light.shadows}};
-  if (stereo != "none") {
-    extra["rig"] = {{"type", "rectified stereo"}, {"baseline_m", job.rig.baseline_m},
-                    {"right_camera", "T_W_R = T_W_C * translation(baseline_m, 0, 0), the same intrinsics"},
-                    {"fb_px_m", job.rig.fb(job.camera)}};
-  }
-  {
-    ojson st = {{"method", stereo}};
-    if (stereo != "none") {
-      st["nearest_m"] = job.clearance_m;
-      st["sgbm"] = {{"mode", "SGBM (5 paths)"}, {"num_disparities", sgbm.num_disparities}, {"block_size", sgbm.block_size},
-                    {"P1", sgbm.p1()}, {"P2", sgbm.p2()},
-                    {"uniqueness_ratio", sgbm.uniqueness_ratio}, {"speckle_window_px", sgbm.speckle_window_px},
-                    {"speckle_range_px", sgbm.speckle_range_px}, {"disp12_max_diff_px", sgbm.disp12_max_diff_px},
-                    {"image_noise_dn", sgbm.image_noise_dn}, {"wls", sgbm.wls}, {"wls_min_confidence", sgbm.wls_min_confidence}};
-      st["model"] = {{"sigma_d_px", model.sigma_d_px}, {"quantum_px", model.quantum_px}, {"texture_dn", model.texture_dn}, {"measured_share", model.measured_share}, {"wrong_share", model.wrong_share},
-                     {"sigma_d_by_texture", model.sigma_d_by_texture}, {"pixel_locking", model.pixel_locking}, {"sigma_wrong_px", model.sigma_wrong_px}, {"blob_px", model.blob_px},
-                     {"block_size", model.block_size}, {"edge_px", model.edge_px}, {"edge_step_px", model.edge_step_px}};
-      st["disparity_at_max_height_px"] = job.rig.disparityPx(top, job.camera);
-    }
-    extra["stereo"] = st;
-  }
+  io::SensorDescription sensor_description = stereoSensorDescription(stereo, job.rig, job.camera, sgbm, model, job.clearance_m);
+  if (sensor_description.hasStereo()) sensor_description.disparity_at_max_height_px = job.rig.disparityPx(top, job.camera);
   if (job.pose_estimates) {
     const sensor::VioDriftModel& d = job.drift;
     extra["pose_estimates"] = {{"model", "VIO random walk per metre flown, GPS fixes fused per axis (Kalman)"},
@@ -254,7 +237,8 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
       old = nlohmann::json::object();  // unreadable: the writer rewrites it
     }
     if (old.is_object() && old.contains("scenes")) {
-      const nlohmann::json now = nlohmann::json::parse(extra.dump());
+      nlohmann::json now = nlohmann::json::parse(extra.dump());
+      now.update(nlohmann::json::parse(io::sensorToJson(sensor_description).dump()));
       const auto setting = [](const nlohmann::json& j, const char* key) {
         return j.contains(key) ? j.at(key) : nlohmann::json(key == std::string("stereo") ? nlohmann::json{{"method", "none"}} : nlohmann::json());
       };
@@ -275,7 +259,7 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
       }
     }
   }
-  io::DatasetWriter writer(job.out, job.camera, std::string("autoland ") + AUTOLAND_VERSION_STRING, extra.dump());
+  io::DatasetWriter writer(job.out, job.camera, std::string("autoland ") + AUTOLAND_VERSION_STRING, sensor_description, extra.dump());
   const std::string scene_id = job.scene_id.empty() ? fs::absolute(job.scene_dir).lexically_normal().filename().string() : job.scene_id;
   const std::vector<std::string> done_ids =
       writer.beginScene(scene_id, scene_json, true, job.shard.whole() ? std::string() : job.shard.tag());

@@ -213,7 +213,7 @@ TEST(Evaluate, HolesInTheDepthAndACutFile) {
   const fs::path dir = renderFlatRoof("holes");
   const io::DatasetReader reader(dir / "data");
   {
-    io::DatasetWriter writer(dir / "holes", reader.info().camera, "evaluate_test", "{}");
+    io::DatasetWriter writer(dir / "holes", reader.info().camera, "evaluate_test", io::SensorDescription{}, "{}");
     writer.beginScene("flat", readTextFile(dir / "data" / "flat" / "scene.json"));
     for (const io::FrameRecord& rec : reader.frames("flat")) {
       FrameImages im;

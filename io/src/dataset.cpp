@@ -1,6 +1,7 @@
 #include <autoland/core/classes.hpp>
 #include <autoland/io/dataset.hpp>
 #include <autoland/io/json_codecs.hpp>
+#include <autoland/io/sensor_json.hpp>
 #include <autoland/io/pictures.hpp>
 
 #include <autoland/base/files.hpp>
@@ -127,27 +128,8 @@ DatasetReader::DatasetReader(const fs::path& root) {
   info_.version = version;
   if (j.contains("generator") && j.at("generator").is_string()) info_.generator = j.at("generator").get<std::string>();
   info_.camera = cameraFromJson(jsonKey(j, "intrinsics", where), where + " intrinsics");
-  if (j.contains("rig") && j.at("rig").is_object()) {
-    const double b = jsonNumber(j.at("rig"), "baseline_m", where + " rig");
-    if (!std::isfinite(b) || b <= 0.0) throw IoError(where + ": rig baseline_m must be positive");
-    info_.baseline_m = b;
-  }
-  if (j.contains("stereo") && j.at("stereo").is_object()) {
-    const json& st = j.at("stereo");
-    if (st.contains("method") && st.at("method").is_string() && st.at("method").get<std::string>() != "none") {
-      info_.stereo = st.at("method").get<std::string>();
-    }
-    if (st.contains("model") && st.at("model").is_object() && st.at("model").contains("sigma_d_px") &&
-        st.at("model").at("sigma_d_px").is_number()) {
-      info_.stereo_sigma_d_px = st.at("model").at("sigma_d_px").get<double>();
-    }
-  }
+  info_.sensor = sensorFromJson(j, where);
   info_.pose_estimates = j.contains("pose_estimates") && j.at("pose_estimates").is_object();
-  if (j.contains("depth_noise")) {
-    const double k = jsonNumber(jsonKey(j, "depth_noise", where), "k_per_m", where + " depth_noise");
-    if (!(k >= 0.0) || !std::isfinite(k)) throw IoError(where + ": depth_noise k_per_m must be finite and not negative");
-    info_.depth_noise_k_per_m = k;
-  }
   const json& scenes = jsonKey(j, "scenes", where);
   if (!scenes.is_array() || scenes.empty()) throw IoError(where + ": 'scenes' must be a non-empty array");
   for (const json& s : scenes) {
@@ -251,7 +233,7 @@ cv::Mat DatasetReader::loadStereoDepth(const std::string& scene_id, const FrameR
 
 void DatasetReader::checkSource(const FrameSource& source) const {
   const std::string where = (info_.root / "dataset.json").string();
-  if (source.depth == FrameSource::Depth::kStereo && info_.stereo.empty()) {
+  if (source.depth == FrameSource::Depth::kStereo && !info_.sensor.hasStereo()) {
     throw IoError(where + ": --depth stereo, but the dataset has no stereo depth (version " + std::to_string(info_.version) +
                   (info_.version < 2 ? ", before stereo" : ", rendered with --stereo none") + "; render with --stereo sgbm or model)");
   }
@@ -275,10 +257,10 @@ DetectorFrame DatasetReader::loadFrame(const std::string& scene_id, const FrameR
 
 DepthNoise DatasetReader::depthNoise(const FrameSource& source) const {
   if (source.depth == FrameSource::Depth::kStereo) {
-    const double sigma_d = info_.stereo_sigma_d_px > 0.0 ? info_.stereo_sigma_d_px : kMeasuredSgbmSigmaDPx;
-    return DepthNoise::fromRig(sigma_d, info_.camera.fx * info_.baseline_m);
+    const double sigma_d = info_.sensor.model.sigma_d_px > 0.0 ? info_.sensor.model.sigma_d_px : kMeasuredSgbmSigmaDPx;
+    return DepthNoise::fromRig(sigma_d, info_.camera.fx * info_.sensor.baseline_m());
   }
-  return DepthNoise{info_.depth_noise_k_per_m};
+  return DepthNoise{info_.sensor.depth_noise_k_per_m.value_or(0.0)};
 }
 
 Eigen::Isometry3d DatasetReader::pose(const std::string& scene_id, const FrameRecord& frame, const FrameSource& source) const {
@@ -316,8 +298,8 @@ cv::Mat DatasetReader::loadSemantic(const std::string& scene_id, const FrameReco
 }
 
 DatasetWriter::DatasetWriter(const fs::path& root, const PinholeCamera& camera, const std::string& generator,
-                             const std::string& extra_json)
-    : root_(root), camera_(camera), generator_(generator), extra_json_(extra_json) {
+                             const SensorDescription& sensor, const std::string& extra_json)
+    : root_(root), camera_(camera), generator_(generator), sensor_(sensor), extra_json_(extra_json) {
   camera_.validate();
   ensureWritableDirectory(root_);
   const fs::path existing = root_ / "dataset.json";
@@ -361,6 +343,8 @@ void DatasetWriter::writeManifest() const {
                  {"camera", "OpenCV optical: x right, y down, z forward"},
                  {"pose", "T_W_C maps camera points to world points"},
                  {"pose_estimate", "T_W_C_est: the state estimator's T_W_C (drifting VIO fused with GPS)"}};
+  const ojson sensor = sensorToJson(sensor_);
+  for (auto it = sensor.begin(); it != sensor.end(); ++it) j[it.key()] = it.value();
   if (!extra_json_.empty()) {
     const json extra = parseJson(extra_json_, "DatasetWriter extra metadata");
     for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();

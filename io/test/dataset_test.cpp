@@ -175,12 +175,12 @@ TEST(Dataset, TemporariesOfDeadWritersAreRemovedAndALiveWritersKept) {
   const fs::path root = scratch("temporaries_writer");
   const PinholeCamera cam = PinholeCamera::defaultCamera();
   {
-    DatasetWriter w(root, cam, "test", "{}");
+    DatasetWriter w(root, cam, "test", SensorDescription{}, "{}");
     w.beginScene("s", "{}", true);
   }
   std::ofstream(root / "s" / "depth" / dead) << "half";
   ASSERT_TRUE(fs::exists(root / "s" / "depth" / dead));
-  DatasetWriter w(root, cam, "test", "{}");
+  DatasetWriter w(root, cam, "test", SensorDescription{}, "{}");
   w.beginScene("s", "{}", true);
   EXPECT_FALSE(fs::exists(root / "s" / "depth" / dead));
 }
@@ -201,8 +201,8 @@ TEST(Dataset, VersionOneAndTwoWrittenByHand) {
   {
     const DatasetReader r(root);
     EXPECT_EQ(r.info().version, 1);
-    EXPECT_TRUE(r.info().stereo.empty());
-    EXPECT_EQ(r.info().baseline_m, 0.0);
+    EXPECT_FALSE(r.info().sensor.hasStereo());
+    EXPECT_EQ(r.info().sensor.baseline_m(), 0.0);
     expectIoError([&] { r.checkSource(FrameSource::parse("stereo", "truth")); }, "no stereo depth (version 1");
     expectIoError([&] { r.checkSource(FrameSource::parse("truth", "estimated")); }, "no pose estimates (version 1");
     EXPECT_FALSE(r.frames("s")[0].has_estimate);
@@ -216,9 +216,9 @@ TEST(Dataset, VersionOneAndTwoWrittenByHand) {
   writeFileAtomic(root / "s" / "frames.jsonl", v2_line + "\n");
   const DatasetReader r(root);
   EXPECT_EQ(r.info().version, 2);
-  EXPECT_EQ(r.info().stereo, "sgbm");
-  EXPECT_DOUBLE_EQ(r.info().baseline_m, 0.12);
-  EXPECT_DOUBLE_EQ(r.info().stereo_sigma_d_px, 0.2);
+  EXPECT_EQ(r.info().sensor.stereo, "sgbm");
+  EXPECT_DOUBLE_EQ(r.info().sensor.baseline_m(), 0.12);
+  EXPECT_DOUBLE_EQ(r.info().sensor.model.sigma_d_px, 0.2);
   const auto frames = r.frames("s");
   ASSERT_TRUE(frames[0].has_estimate);
   EXPECT_DOUBLE_EQ(frames[0].time_s, 3.5);

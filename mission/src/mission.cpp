@@ -215,7 +215,7 @@ class Flight {
         st["model"] = {{"sigma_d_px", sensor::StereoModel::forSettings(sgbm_).sigma_d_px}};
       }
       extra["stereo"] = st;
-      writer_ = std::make_unique<io::DatasetWriter>(dir / "frames", cam_.camera, "autoland mission", extra.dump());
+      writer_ = std::make_unique<io::DatasetWriter>(dir / "frames", cam_.camera, "autoland mission", io::SensorDescription{}, extra.dump());
       writer_->beginScene(w.scene_id, w.scene_json);
     }
     // Default capacity: the budget (half of it in the low-battery situation) plus the reserve to land from

@@ -99,7 +99,9 @@ ImportBagSummary importBag(const ImportBagOptions& o) {
     extra["source"] = {{"bag", std::filesystem::absolute(o.bag).string()}, {"depth_topic", o.depth_topic},
                        {"info_topic", o.info_topic}, {"pose_frame", o.pose_frame}, {"world_frame", o.world_frame}};
     extra["truth"] = false;
-    io::DatasetWriter writer(o.out, camera, std::string("autoland import-bag ") + AUTOLAND_VERSION_STRING, extra.dump());
+    // The bag's depth is the dataset's depth, of a sensor the bag does not describe: no stereo pair, no noise model.
+    io::DatasetWriter writer(o.out, camera, std::string("autoland import-bag ") + AUTOLAND_VERSION_STRING, io::SensorDescription{},
+                             extra.dump());
     const std::string scene = o.scene.empty() ? o.bag.stem().string() : o.scene;
     nlohmann::ordered_json recipe;
     recipe["format"] = "autoland-imported-bag";

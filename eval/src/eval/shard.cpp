@@ -535,7 +535,7 @@ ShardSummary runEvalShard(const EvalJob& job, const EvalProgress& progress) {
   std::vector<std::unique_ptr<Detector>> detectors = makeDetectors(job, entries);
   bool stereo_source = false;
   for (const io::FrameSource& src : job.sources) stereo_source |= src.depth == io::FrameSource::Depth::kStereo;
-  const sensor::StereoRig rig{reader.info().baseline_m};
+  const sensor::StereoRig rig{reader.info().sensor.baseline_m()};
   if (reader.info().scenes.empty()) throw IoError((job.dataset / "dataset.json").string() + ": the dataset has no scenes");
   std::vector<SceneWork> scenes;
   std::size_t total = 0;

@@ -29,10 +29,9 @@ int writeAnalyticDataset(const AnalyticDatasetJob& job) {
   extra["seed"] = job.seed;
   extra["renderer"] = {{"backend", "analytic"}, {"primitives", world.primitives().size()}};
   extra["sweep"] = "analytic sequence '" + job.world + "'";
-  if (job.noise_k_per_m > 0.0) {
-    extra["depth_noise"] = {{"model", "gaussian, sigma_z = k z^2, independent per pixel"}, {"k_per_m", job.noise_k_per_m}};
-  }
-  io::DatasetWriter writer(job.out, job.camera, std::string("autoland ") + AUTOLAND_VERSION_STRING, extra.dump());
+  io::SensorDescription sensor;  // exact depth, or depth with added noise; no stereo pair
+  if (job.noise_k_per_m > 0.0) sensor.depth_noise_k_per_m = job.noise_k_per_m;
+  io::DatasetWriter writer(job.out, job.camera, std::string("autoland ") + AUTOLAND_VERSION_STRING, sensor, extra.dump());
   nlohmann::ordered_json scene;
   scene["format"] = kRecipeFormat;
   scene["version"] = kRecipeVersion;

@@ -119,7 +119,7 @@ PlanSummary runPlanJob(const PlanJob& job) {
   double confirm_at_s = 0.0;
   if (job.confirm) {
     // The sensor the dataset was flown with: its stereo rig, else the noise of its depth (exact: none).
-    noise = reader.info().baseline_m > 0.0 ? reader.depthNoise(io::FrameSource{io::FrameSource::Depth::kStereo})
+    noise = reader.info().sensor.baseline_m() > 0.0 ? reader.depthNoise(io::FrameSource{io::FrameSource::Depth::kStereo})
                                            : reader.depthNoise(io::FrameSource{});
     // The look point: confirm_height_m above the site, stood back along x (the trajectory's yaw is 0) so that the
     // tilted camera sees the site on its optical axis; the height halves while no plan reaches it.

@@ -17,10 +17,10 @@ StereoErrorResult measureStereoError(const StereoErrorJob& job, const std::funct
   source.depth = io::FrameSource::Depth::kStereo;
   reader.checkSource(source);
   StereoErrorResult r;
-  r.rig.baseline_m = reader.info().baseline_m;
+  r.rig.baseline_m = reader.info().sensor.baseline_m();
   r.camera = reader.info().camera;
-  r.method = reader.info().stereo;
-  r.model_sigma_d_px = reader.info().stereo_sigma_d_px;
+  r.method = reader.info().sensor.hasStereo() ? reader.info().sensor.stereo : std::string();
+  r.model_sigma_d_px = reader.info().sensor.model.sigma_d_px;
   r.prefilter = job.prefilter;
   const DepthNoise noise = reader.depthNoise(source);
   r.sigma_d_px = noise.k_per_m * r.rig.fb(r.camera);

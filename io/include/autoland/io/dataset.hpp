@@ -5,6 +5,7 @@
 #pragma once
 
 #include <autoland/core/camera.hpp>
+#include <autoland/io/sensor_description.hpp>
 #include <autoland/core/frame_images.hpp>
 #include <autoland/base/errors.hpp>
 #include <autoland/core/depth_noise.hpp>
@@ -63,11 +64,8 @@ struct DatasetInfo {
   std::string generator;
   PinholeCamera camera;
   std::vector<std::string> scenes;
-  double baseline_m = 0.0;     // the stereo rig's; 0 = no right camera
-  std::string stereo;          // how depth_stereo was made: sgbm, model; empty = none
-  double stereo_sigma_d_px = 0.0;  // the disparity noise the rig's depth uncertainty uses (0 = unknown)
+  SensorDescription sensor;     // the rig, the stereo matcher and its model, the depth noise (sensor_description.hpp)
   bool pose_estimates = false;  // frames carry T_W_C_est
-  double depth_noise_k_per_m = 0.0;  // `depth_noise` {k_per_m}: noise added to the depth (sigma_z = k z^2); 0 = none
 };
 
 // What a detector is given of a frame (`--depth truth|stereo`, `--pose truth|estimated`).
@@ -144,11 +142,11 @@ std::vector<std::string> repairManifest(const std::filesystem::path& manifest);
 
 class DatasetWriter {
  public:
-  // Creates root and writes dataset.json. extra_json is a JSON object whose keys are added to
-  // dataset.json (sweep, seed, renderer settings, ...). Scenes already listed in an existing
-  // dataset.json are kept.
-  DatasetWriter(const std::filesystem::path& root, const PinholeCamera& camera,
-                const std::string& generator, const std::string& extra_json);
+  // Creates root and writes dataset.json: the intrinsics, the sensor's description (sensor_json.hpp: rig, stereo,
+  // depth_noise), then the keys of extra_json, a JSON object (sweep, seed, renderer settings, ...). Scenes already
+  // listed in an existing dataset.json are kept.
+  DatasetWriter(const std::filesystem::path& root, const PinholeCamera& camera, const std::string& generator,
+                const SensorDescription& sensor, const std::string& extra_json);
 
   // Starts a scene: its directories, scene.json (the recipe), and its manifest: frames.jsonl and
   // poses.txt, or frames.<tag>.jsonl and poses.<tag>.txt for a shard (tag e.g. "shard-2-of-4"). With
@@ -172,6 +170,7 @@ class DatasetWriter {
   std::filesystem::path root_;
   PinholeCamera camera_;
   std::string generator_;
+  SensorDescription sensor_;
   std::string extra_json_;
   std::vector<std::string> scenes_;
   std::string scene_;
