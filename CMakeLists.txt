@@ -145,16 +145,20 @@ include(AutolandPackage)
 
 if(AUTOLAND_BUILD_TESTS)
   string(REPLACE ";" "|" _consumer_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
-  # An outside project builds against the installed package (find_package(autoland COMPONENTS core)).
-  add_test(NAME package.consumer_builds_against_install
+  # examples/ builds against the installed package as an outside project, and each example runs.
+  set(_examples_bin)
+  if(AUTOLAND_BUILD_TOOLS)
+    set(_examples_bin "-DAUTOLAND_BIN=$<TARGET_FILE:autoland>")
+  endif()
+  add_test(NAME package.examples
            COMMAND ${CMAKE_COMMAND}
                    -DBUILD_DIR=${CMAKE_BINARY_DIR}
-                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/test/package_consumer
+                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/examples ${_examples_bin}
                    -DWORK_DIR=${CMAKE_BINARY_DIR}/package_consumer_test
                    "-DCONSUMER_LINK_FLAGS=$<$<BOOL:${AUTOLAND_SANITIZE}>:-fsanitize=address,undefined>"
                    "-DTOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE}" "-DEMULATOR=${_consumer_emulator}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/TestPackageConsumer.cmake)
-  set_tests_properties(package.consumer_builds_against_install PROPERTIES TIMEOUT 600 LABELS "integration;package")
+  set_tests_properties(package.examples PROPERTIES TIMEOUT 600 LABELS "integration;package")
   # Every test carries exactly one tier label (cmake/AutolandHelpers.cmake, docs/testing.md); the check first shows
   # that it catches a deliberately unlabelled test and a test with two tiers in a fixture project of its own.
   add_test(NAME tests.tier_labels

@@ -2,7 +2,7 @@
 """The digest of every file under OUT_DIR that scripts/output-digest.sh wrote, one line per file (sha256, path).
 
 JSON, JSONL and CSV are digested as read back, without wall-clock fields (timing, *_ms, a detector's stages, wall_s, extract_s, measure_s)
-and the git revision, and with OUT_DIR's absolute path replaced by OUT (eval's shard.json names its dataset);
+and the git revision (with eval's dataset_sha256, a hash of a dataset.json that names it), and with OUT_DIR's absolute path replaced by OUT (eval's shard.json names its dataset);
 mission.html and report.html, which print timings, are left out. Usage: output-digest.py OUT_DIR
 """
 import csv
@@ -13,7 +13,7 @@ import os
 import re
 import sys
 
-TIMED = re.compile(r"(^|_)ms($|_|:)|^(stages|wall_s|extract_s|measure_s|simulated_s_per_wall_s|git_revision|timing)$")
+TIMED = re.compile(r"(^|_)ms($|_|:)|^(stages|wall_s|extract_s|measure_s|simulated_s_per_wall_s|git_revision|dataset_sha256|timing)$")
 
 
 def clean(v):

@@ -153,25 +153,23 @@ std::uint64_t frameSeed(std::uint64_t seed, const std::string& frame_id) {
 
 }  // namespace
 
-RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress) {
-  const auto t_start = std::chrono::steady_clock::now();
-  const Sweep sweep = Sweep::byName(job.sweep);
-  if (job.positions < 1 || job.positions > 100000) {
-    throw std::invalid_argument("--positions must be 1 to 100000, got " + std::to_string(job.positions));
-  }
-  if (job.backend != "embree" && job.backend != "egl") {
-    throw std::invalid_argument("unknown backend '" + job.backend + "' (expected embree or egl)");
-  }
-  if (job.batch < 1 || job.batch > 1024) throw std::invalid_argument("batch must be 1 to 1024");
-  job.camera.validate();
-  const std::string stereo = stereoMethod(job);
-  std::vector<std::string> warnings;
+namespace {
+
+// The stereo camera of a job: how depth_stereo is made, and the matcher and its model for the rig. A rig whose
+// disparity at the sweep's largest height is under 1 px is refused (with --force: a warning).
+struct StereoSetup {
+  std::string method;
   sensor::SgbmSettings sgbm;
   sensor::StereoModel model;
+};
+
+StereoSetup stereoSetup(const RenderJob& job, const Sweep& sweep, std::vector<std::string>& warnings) {
+  StereoSetup st;
+  st.method = stereoMethod(job);
   job.rig.validate();
   if (!(job.clearance_m >= 0.5 && job.clearance_m <= 100.0)) throw std::invalid_argument("--clearance must be 0.5 to 100 m");
   const double top = *std::max_element(sweep.heights_m.begin(), sweep.heights_m.end());
-  if (stereo != "none") {
+  if (st.method != "none") {
     const double d_top = job.rig.disparityPx(top, job.camera);
     if (d_top < 1.0) {
       char line[320];
@@ -183,28 +181,25 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
       warnings.emplace_back(line);
       if (job.warn) job.warn(line);
     }
-    sgbm = sensor::SgbmSettings::forRig(job.rig, job.camera, job.clearance_m);
-    sgbm.wls = job.sgbm_wls;
-    model = sensor::StereoModel::forSettings(sgbm);
+    st.sgbm = sensor::SgbmSettings::forRig(job.rig, job.camera, job.clearance_m);
+    st.sgbm.wls = job.sgbm_wls;
+    st.model = sensor::StereoModel::forSettings(st.sgbm);
   }
-  if (job.pose_estimates) job.drift.validate();
-  const fs::path ply = job.scene_dir / "scene.ply", recipe = job.scene_dir / "scene.json";
-  if (!fs::exists(ply) || !fs::exists(recipe)) {
-    throw IoError(job.scene_dir.string() + " is not a scene directory (scene.ply and scene.json are needed)");
-  }
-  const scenes::Scene scene = scenes::readScenePly(ply);
-  const std::string scene_json = readTextFile(recipe);
-  const scenes::SceneRecipe recipe_read = scenes::readSceneRecipe(recipe);
-  const std::vector<Material> materials = sceneMaterials(scene, recipe_read);
-  LightSettings light;
-  const EmbreeRenderer embree(scene, materials, light, job.isa);
-  std::unique_ptr<EglRenderer> egl;
-  if (job.backend == "egl") egl = std::make_unique<EglRenderer>(scene, light);
-  const FrameRenderer& renderer = egl ? static_cast<const FrameRenderer&>(*egl) : embree;
+  return st;
+}
 
-  const Placement placement = planViews(embree, scene, sweep, job.positions, job.seed, job.clearance_m);
-  if (placement.views.empty()) throw std::invalid_argument("the sweep leaves no valid view (every camera is too close to geometry)");
+// dataset.json's sensor: the stereo camera as it ran, with the disparity at the sweep's largest height.
+io::SensorDescription sensorOf(const RenderJob& job, const Sweep& sweep, const StereoSetup& st) {
+  io::SensorDescription d = stereoSensorDescription(st.method, job.rig, job.camera, st.sgbm, st.model, job.clearance_m);
+  const double top = *std::max_element(sweep.heights_m.begin(), sweep.heights_m.end());
+  if (d.hasStereo()) d.disparity_at_max_height_px = job.rig.disparityPx(top, job.camera);
+  return d;
+}
 
+// The rest of dataset.json: the revision, the seed, the sweep, the renderer, the pose estimates' model, the warnings and
+// the placement of the views.
+ojson datasetExtra(const RenderJob& job, const Sweep& sweep, const EmbreeRenderer& embree, const LightSettings& light,
+                   const Placement& placement, const std::vector<std::string>& warnings) {
   ojson extra;
   extra["git_revision"] = autoland::gitRevision();
   extra["seed"] = job.seed;
@@ -214,8 +209,6 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
                        {"embree_version", embree.embreeVersion()},
                        {"sun_azimuth_deg", light.sun_azimuth_deg}, {"sun_elevation_deg", light.sun_elevation_deg},
                        {"shadows", job.backend == "embree" && light.shadows}};
-  io::SensorDescription sensor_description = stereoSensorDescription(stereo, job.rig, job.camera, sgbm, model, job.clearance_m);
-  if (sensor_description.hasStereo()) sensor_description.disparity_at_max_height_px = job.rig.disparityPx(top, job.camera);
   if (job.pose_estimates) {
     const sensor::VioDriftModel& d = job.drift;
     extra["pose_estimates"] = {{"model", "VIO random walk per metre flown, GPS fixes fused per axis (Kalman)"},
@@ -227,8 +220,12 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   extra["warnings"] = warnings;
   extra["placement"] = {{"views", placement.views.size()}, {"positions_moved", placement.positions_moved},
                         {"views_dropped", placement.views_dropped}, {"notes", placement.notes}};
-  // A dataset keeps one sensor and one placement: resuming, sharding or adding a scene with other stereo,
-  // pose-estimate or clearance settings is refused (dataset.json would describe only the last run).
+  return extra;
+}
+
+// A dataset keeps one sensor and one placement: resuming, sharding or adding a scene with other stereo,
+// pose-estimate or clearance settings is refused (dataset.json would describe only the last run).
+void refuseOtherSettings(const RenderJob& job, const ojson& extra, const io::SensorDescription& sensor_description) {
   if (fs::exists(job.out / "dataset.json")) {
     nlohmann::json old;
     try {
@@ -259,6 +256,68 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
       }
     }
   }
+}
+
+// One view: its images, and with a stereo method the right camera's and the depth matched from the pair.
+FrameImages renderView(const RenderJob& job, const FrameRenderer& renderer, const EmbreeRenderer& embree,
+                       const StereoSetup& st, const ViewPlan& v) {
+  FrameImages frame;
+  renderer.render(job.camera, v.T_W_C, frame);
+  if (st.method != "none") {
+    const Eigen::Isometry3d T_W_R = job.rig.rightPose(v.T_W_C);
+    FrameImages right;
+    renderer.render(job.camera, T_W_R, right);
+    frame.rgb_right = right.rgb;
+    const std::uint64_t fseed = frameSeed(job.seed, v.frame_id);
+    cv::Mat disparity;
+    if (st.method == "sgbm") {
+      disparity = sensor::matchSgbm(frame.rgb, frame.rgb_right, st.sgbm, fseed);
+    } else {
+      const cv::Mat visible = embree.visibleFrom(job.camera, v.T_W_C, frame.depth_m, T_W_R.translation());
+      disparity = sensor::modelDisparity(frame.depth_m, frame.rgb, visible, job.rig, job.camera, st.model, fseed);
+    }
+    frame.depth_stereo_m = sensor::disparityToDepth(disparity, job.rig, job.camera);
+  }
+  return frame;
+}
+
+}  // namespace
+
+RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const Sweep sweep = Sweep::byName(job.sweep);
+  if (job.positions < 1 || job.positions > 100000) {
+    throw std::invalid_argument("--positions must be 1 to 100000, got " + std::to_string(job.positions));
+  }
+  if (job.backend != "embree" && job.backend != "egl") {
+    throw std::invalid_argument("unknown backend '" + job.backend + "' (expected embree or egl)");
+  }
+  if (job.batch < 1 || job.batch > 1024) throw std::invalid_argument("batch must be 1 to 1024");
+  job.camera.validate();
+  std::vector<std::string> warnings;
+  const StereoSetup st = stereoSetup(job, sweep, warnings);
+  const std::string& stereo = st.method;
+  if (job.pose_estimates) job.drift.validate();
+  const fs::path ply = job.scene_dir / "scene.ply", recipe = job.scene_dir / "scene.json";
+  if (!fs::exists(ply) || !fs::exists(recipe)) {
+    throw IoError(job.scene_dir.string() + " is not a scene directory (scene.ply and scene.json are needed)");
+  }
+  const scenes::Scene scene = scenes::readScenePly(ply);
+  const std::string scene_json = readTextFile(recipe);
+  const scenes::SceneRecipe recipe_read = scenes::readSceneRecipe(recipe);
+  const std::vector<Material> materials = sceneMaterials(scene, recipe_read);
+  LightSettings light;
+  const EmbreeRenderer embree(scene, materials, light, job.isa);
+  std::unique_ptr<EglRenderer> egl;
+  if (job.backend == "egl") egl = std::make_unique<EglRenderer>(scene, light);
+  const FrameRenderer& renderer = egl ? static_cast<const FrameRenderer&>(*egl) : embree;
+
+  const Placement placement = planViews(embree, scene, sweep, job.positions, job.seed, job.clearance_m);
+  if (placement.views.empty()) throw std::invalid_argument("the sweep leaves no valid view (every camera is too close to geometry)");
+
+  const ojson extra = datasetExtra(job, sweep, embree, light, placement, warnings);
+  const io::SensorDescription sensor_description = sensorOf(job, sweep, st);
+  refuseOtherSettings(job, extra, sensor_description);
   io::DatasetWriter writer(job.out, job.camera, std::string("autoland ") + AUTOLAND_VERSION_STRING, sensor_description, extra.dump());
   const std::string scene_id = job.scene_id.empty() ? fs::absolute(job.scene_dir).lexically_normal().filename().string() : job.scene_id;
   const std::vector<std::string> done_ids =
@@ -300,23 +359,7 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
     // same as a one-thread run's. An exception in any view stops before its batch is listed.
     tbb::parallel_for(start, end, [&](std::size_t i) {
       const ViewPlan& v = *todo[i];
-      FrameImages frame;
-      renderer.render(job.camera, v.T_W_C, frame);
-      if (stereo != "none") {
-        const Eigen::Isometry3d T_W_R = job.rig.rightPose(v.T_W_C);
-        FrameImages right;
-        renderer.render(job.camera, T_W_R, right);
-        frame.rgb_right = right.rgb;
-        const std::uint64_t fseed = frameSeed(job.seed, v.frame_id);
-        cv::Mat disparity;
-        if (stereo == "sgbm") {
-          disparity = sensor::matchSgbm(frame.rgb, frame.rgb_right, sgbm, fseed);
-        } else {
-          const cv::Mat visible = embree.visibleFrom(job.camera, v.T_W_C, frame.depth_m, T_W_R.translation());
-          disparity = sensor::modelDisparity(frame.depth_m, frame.rgb, visible, job.rig, job.camera, model, fseed);
-        }
-        frame.depth_stereo_m = sensor::disparityToDepth(disparity, job.rig, job.camera);
-      }
+      const FrameImages frame = renderView(job, renderer, embree, st, v);
       io::FrameRecord rec = io::viewRecord(v.position, v.x_m, v.y_m, v.height_m, v.tilt_deg, v.pan_deg, v.T_W_C);
       if (!estimates.empty()) {
         const sensor::PoseEstimate& e = estimates[static_cast<std::size_t>(&v - placement.views.data())];  // its place on the path

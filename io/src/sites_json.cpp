@@ -22,7 +22,7 @@ void addSigma(ojson& j, double sigma_height_m, double sigma_flatness_m, bool res
   j["resolved"] = resolved;
 }
 
-ojson clusterJson(const Cluster& c) {
+ojson clusterToJson(const Cluster& c) {
   ojson j = {{"p_W", point(c.p_W)}, {"score", c.score}, {"members", c.members}};
   addSigma(j, c.sigma_height_m, c.sigma_flatness_m, c.resolved);
   return j;
@@ -68,16 +68,16 @@ std::string sitesToJson(const SitesDocument& doc) {
   }
   j["sites"] = sites;
   ojson clusters = ojson::array();
-  for (const Cluster& c : doc.clusters) clusters.push_back(clusterJson(c));
+  for (const Cluster& c : doc.clusters) clusters.push_back(clusterToJson(c));
   j["clusters"] = clusters;
   j["dropped_candidates"] = doc.dropped_candidates;
   ojson sel;
   sel["planned"] = "clusters, best first";
-  sel["low_battery"] = doc.low_battery ? clusterJson(*doc.low_battery) : ojson(nullptr);
+  sel["low_battery"] = doc.low_battery ? clusterToJson(*doc.low_battery) : ojson(nullptr);
   if (doc.remote_station_W) {
     sel["lost_link"] = {{"remote_station_W", point(*doc.remote_station_W)},
                         {"min_score", doc.min_safe_score},
-                        {"site", doc.lost_link ? clusterJson(*doc.lost_link) : ojson(nullptr)}};
+                        {"site", doc.lost_link ? clusterToJson(*doc.lost_link) : ojson(nullptr)}};
   } else {
     sel["lost_link"] = nullptr;
   }

@@ -137,7 +137,7 @@ void BM_Reference_OpenCvSobelCanny(benchmark::State& state) {
   MittalDetector& d = warmDetector();
   cv::Mat edges;
   for (auto _ : state) {
-    reference::depthEdges(d.maps().clean_m, 0.08, 0.16, edges);
+    testing::depthEdges(d.maps().clean_m, 0.08, 0.16, edges);
     benchmark::DoNotOptimize(edges.data);
   }
 }
@@ -147,7 +147,7 @@ void BM_Reference_OpenCvDistanceTransform(benchmark::State& state) {
   MittalDetector& d = warmDetector();
   cv::Mat out;
   for (auto _ : state) {
-    reference::flatnessRaw(d.maps().edges, d.maps().valid, false, out);
+    testing::flatnessRaw(d.maps().edges, d.maps().valid, false, out);
     benchmark::DoNotOptimize(out.data);
   }
 }
@@ -157,7 +157,7 @@ void BM_Reference_OpenCvBoxFilterNormals(benchmark::State& state) {
   MittalDetector& d = warmDetector();
   cv::Mat n, nv;
   for (auto _ : state) {
-    reference::surfaceNormalsWorld(d.maps().clean_m, d.maps().valid, frame().camera, frame().T_W_C.linear(), 5, n, nv);
+    testing::surfaceNormalsWorld(d.maps().clean_m, d.maps().valid, frame().camera, frame().T_W_C.linear(), 5, n, nv);
     benchmark::DoNotOptimize(n.data);
   }
 }

@@ -83,7 +83,7 @@ void addDataset(CLI::App& app, Commands& out) {
                                  "median |dz| / sigma %.2f (0.67)\n",
                                  name, 100 * score->share(1), 100 * score->share(2), 100 * score->share(3), score->ratio.quantile(0.5));
                    }
-                   if (!se_json->empty()) writeFileAtomic(*se_json, jobs::stereoErrorJson(r));
+                   if (!se_json->empty()) writeFileAtomic(*se_json, jobs::stereoErrorToJson(r));
                    return 0;
                  }});
 }

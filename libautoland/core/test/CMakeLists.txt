@@ -1,9 +1,9 @@
 autoland_add_test(NAME core_test
   SOURCES costmaps_test.cpp costmaps_fast_test.cpp footprint_check_test.cpp detector_test.cpp stream_test.cpp params_test.cpp site_list_test.cpp camera_test.cpp
-  LIBS autoland::core autoland::sim autoland::detectors autoland::testing)
+  LIBS autoland::core autoland::sim autoland::testing)
 # The noise-aware flat-roof tests are the longest of the core (minutes under qemu): started first.
 autoland_add_test(NAME noise_aware_test SOURCES noise_aware_test.cpp
-  LIBS autoland::core autoland::sim autoland::detectors autoland::testing COST 500)
+  LIBS autoland::core autoland::sim autoland::testing COST 500)
 # Every malloc of the process counted (stream_alloc_test.cpp replaces them): not with the sanitizers, whose
 # runtimes replace them as well. The 100,000 frames take about 180 s on one free core here, and over 300 s beside a
 # loaded other core (the onboard stage's run of 2026-12-18 timed out at 300 s): 900 s.

@@ -87,7 +87,7 @@ class FastCostmaps : public ::testing::TestWithParam<int> {  // the parameter: O
   bool fixed_ = false;
 };
 
-// Sobel in float and a conversion to 16 bits, as reference::depthEdges computes the gradient.
+// Sobel in float and a conversion to 16 bits, as testing::depthEdges computes the gradient.
 void sobel16(const cv::Mat& clean, cv::Mat& dx, cv::Mat& dy) {
   cv::Mat gx, gy;
   cv::Sobel(clean, gx, CV_32F, 1, 0, 3, 250.0, 0.0, cv::BORDER_REPLICATE);
@@ -133,7 +133,7 @@ TEST_P(FastCostmaps, GradientIsSobelToWithinOneUnitAndEdgesAlmostEverywhere) {
       pixels += static_cast<long>(diff.total());
     }
     depthEdges(clean, 0.08, 0.16, fast);
-    reference::depthEdges(clean, 0.08, 0.16, ref);
+    testing::depthEdges(clean, 0.08, 0.16, ref);
     worst_view = std::max(worst_view, countDifferent(fast, ref));
     edge_pixels += cv::countNonZero(ref);
   }
@@ -149,11 +149,11 @@ TEST_P(FastCostmaps, FlatnessIsTheExactDistanceTransform) {
   for (const View& v : views()) {
     cv::Mat clean, valid, edges;
     sanitizeDepth(v.depth, DepthRange(), clean, valid);
-    reference::depthEdges(clean, 0.08, 0.16, edges);
+    testing::depthEdges(clean, 0.08, 0.16, edges);
     for (bool border : {false, true}) {
       cv::Mat fast, ref;
       flatnessRaw(edges, valid, border, fast);
-      reference::flatnessRaw(edges, valid, border, ref);
+      testing::flatnessRaw(edges, valid, border, ref);
       double worst = 0;
       cv::Mat diff;
       cv::absdiff(fast, ref, diff);
@@ -171,7 +171,7 @@ TEST_P(FastCostmaps, NormalsAreTheBoxFilteredGradientWithinFloatRounding) {
     for (int window : {5, 3, 9}) {
       cv::Mat n, nv, rn, rnv;
       surfaceNormalsWorld(clean, valid, cam, v.T_W_C.linear(), window, n, nv);
-      reference::surfaceNormalsWorld(clean, valid, cam, v.T_W_C.linear(), window, rn, rnv);
+      testing::surfaceNormalsWorld(clean, valid, cam, v.T_W_C.linear(), window, rn, rnv);
       int validity = 0, far = 0;
       for (int r = 0; r < n.rows; ++r) {
         for (int c = 0; c < n.cols; ++c) {
@@ -213,11 +213,11 @@ TEST_P(FastCostmaps, TinyFramesWork) {
         cv::Mat clean, valid, edges, ref_edges, fl, ref_fl, n, nv;
         sanitizeDepth(d, DepthRange(), clean, valid);
         depthEdges(clean, 0.08, 0.16, edges);
-        reference::depthEdges(clean, 0.08, 0.16, ref_edges);
+        testing::depthEdges(clean, 0.08, 0.16, ref_edges);
         EXPECT_EQ(countDifferent(edges, ref_edges), 0) << rows << "x" << cols;
         for (bool border : {false, true}) {
           flatnessRaw(edges, valid, border, fl);
-          reference::flatnessRaw(edges, valid, border, ref_fl);
+          testing::flatnessRaw(edges, valid, border, ref_fl);
           cv::Mat diff;
           cv::absdiff(fl, ref_fl, diff);
           double worst = 0;

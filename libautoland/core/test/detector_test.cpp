@@ -1,6 +1,5 @@
 // The paper's detector on analytic worlds with known answers.
 #include <autoland/core/detector.hpp>
-#include <autoland/detectors/all.hpp>
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/sim/analytic_world.hpp>
@@ -17,7 +16,7 @@ namespace {
 
 const PinholeCamera kCam = PinholeCamera::defaultCamera();
 
-using test::footprintSupported;
+using testing::footprintSupported;
 
 TEST(Mittal, PresetsAreThePapers) {
   const MittalParams sim = MittalParams::sim(), real = MittalParams::real(), em = MittalParams::emergency();
@@ -263,50 +262,6 @@ TEST(Mittal, BufferReuseOverASequenceIsDeterministic) {
     EXPECT_EQ(cv::norm(m1[i], m2[i], cv::NORM_INF), 0.0) << "frame " << i;
     EXPECT_EQ(cv::norm(m1[i], m3[i], cv::NORM_INF), 0.0) << "frame " << i;
   }
-}
-
-TEST(Registry, CreatesMittalWithOverridesAndRefusesUnknowns) {
-  DetectorRegistry& reg = detectorRegistry();
-  ASSERT_TRUE(reg.contains("mittal"));
-  DetectorConfig cfg;
-  cfg.preset = "real";
-  cfg.overrides["threshold"] = 0.65;
-  cfg.overrides["uav_radius_m"] = 0.4;
-  auto det = reg.create("mittal", cfg);
-  ASSERT_TRUE(det);
-  EXPECT_EQ(det->name(), "mittal");
-  EXPECT_DOUBLE_EQ(det->uavRadius(), 0.4);
-  bool saw_threshold = false;
-  for (const auto& [k, v] : det->params()) {
-    if (k == "threshold") {
-      saw_threshold = true;
-      EXPECT_DOUBLE_EQ(v, 0.65);
-    }
-    if (k == "nms_radius_m") {
-      EXPECT_DOUBLE_EQ(v, 0.4);
-    }
-    if (k == "c1") {
-      EXPECT_DOUBLE_EQ(v, 0.15);
-    }
-  }
-  EXPECT_TRUE(saw_threshold);
-  EXPECT_EQ(det->siteListParams().cluster_dz_m, 0.05);
-  EXPECT_THROW(reg.create("nope", {}), std::invalid_argument);
-  DetectorConfig bad;
-  bad.overrides["wings"] = 2;
-  EXPECT_THROW(reg.create("mittal", bad), std::invalid_argument);
-}
-
-TEST(Registry, InterfaceOnAllInvalidFrameAndMaps) {
-  auto det = detectorRegistry().create("mittal", {});
-  DetectorFrame f;
-  f.camera = kCam;
-  f.depth_m = cv::Mat(kCam.height, kCam.width, CV_32FC1, cv::Scalar(0.0f));
-  f.T_W_C = cameraPoseFromMount({0, 0, 10}, 0, 0);
-  const DetectorOutput out = det->process(f);
-  EXPECT_TRUE(out.candidates.empty());
-  ASSERT_EQ(out.maps.size(), 5u);
-  EXPECT_EQ(out.maps.back().name, "J");
 }
 
 }  // namespace

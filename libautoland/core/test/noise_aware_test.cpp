@@ -7,7 +7,6 @@
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/core/site_list.hpp>
-#include <autoland/detectors/all.hpp>
 #include <autoland/sim/analytic_world.hpp>
 #include <autoland/testing/footprint.hpp>
 
@@ -181,7 +180,7 @@ TEST_P(NoiseAwareAtK, StereoPresetResolvesNoUnsafeSiteAndFindsTheRoofLowEnough) 
         for (const Candidate& c : r.candidates) {
           EXPECT_TRUE(std::isfinite(c.sigma_height_m) && c.sigma_height_m > 0.0);
           if (!c.resolved) continue;
-          EXPECT_TRUE(test::footprintSupported(world, c.p_W, params.uav_radius_m, 0.05))
+          EXPECT_TRUE(testing::footprintSupported(world, c.p_W, params.uav_radius_m, 0.05))
               << "k " << k << " range " << range << " x " << x << " tilt " << tilt << ": resolved candidate at "
               << c.p_W.transpose() << " score " << c.score << " sigma_z " << c.sigma_height_m;
           if (range <= resolves && std::max(std::fabs(c.p_W.x()), std::fabs(c.p_W.y())) < 5.0 &&

@@ -10,7 +10,7 @@
 #include <limits>
 #include <vector>
 
-namespace autoland::reference {
+namespace autoland::testing {
 
 void depthEdges(const cv::Mat& clean_m, double canny_low_m, double canny_high_m, cv::Mat& edges) {
   // Sobel's 3x3 response to a step of h between two pixels is 4h; scale to millimetres of step.
@@ -126,4 +126,4 @@ void surfaceNormalsWorld(const cv::Mat& clean_m, const cv::Mat& valid, const Pin
   }
 }
 
-}  // namespace autoland::reference
+}  // namespace autoland::testing

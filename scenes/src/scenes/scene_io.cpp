@@ -36,7 +36,7 @@ const char* className(std::uint8_t id) {
   return "Void";
 }
 
-std::string sceneJson(const Scene& scene) {
+std::string sceneToJson(const Scene& scene) {
   const SceneParams& p = scene.params;
   ojson j;
   j["format"] = "autoland-scene";
@@ -165,7 +165,7 @@ std::string scenePly(const Scene& scene) {
 
 void writeScene(const Scene& scene, const fs::path& dir) {
   // Encode everything first, so that a failure to write leaves nothing of this call behind.
-  const std::string json = sceneJson(scene);
+  const std::string json = sceneToJson(scene);
   const std::vector<unsigned char> glb = sceneGlb(scene);
   const std::string ply = scenePly(scene);
   ensureWritableDirectory(dir);

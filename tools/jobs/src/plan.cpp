@@ -1,6 +1,7 @@
 #include <autoland/base/files.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/io/dataset.hpp>
+#include <autoland/io/json_codecs.hpp>
 #include <autoland/io/pictures.hpp>
 #include <autoland/io/sites_json.hpp>
 #include <autoland/jobs/plan.hpp>
@@ -34,8 +35,6 @@ Eigen::Vector3d siteFromSites(const fs::path& path, const std::string& mode) {
   }
   throw std::invalid_argument("unknown mode '" + mode + "' (planned, low-battery or lost-link)");
 }
-
-ojson vec(const Eigen::Vector3d& v) { return ojson::array({v.x(), v.y(), v.z()}); }
 
 // Top (x-y) and side (x-z) views: occupied voxels, the RRT* path, the waypoints, the trajectory by speed.
 cv::Mat picture(const plan::OccupancyMap& map, const PlanSummary& s) {
@@ -85,6 +84,56 @@ cv::Mat picture(const plan::OccupancyMap& map, const PlanSummary& s) {
   }
   cv::hconcat(views, out);
   return out;
+}
+
+// trajectory.json: the plan's start, site and settings, the RRT* path and the waypoints, the minimum-snap segments and
+// their states at 100 Hz, the look point of a confirmation, and the statistics.
+ojson trajectoryToJson(const PlanJob& job, const PlanSummary& s, const plan::PlannerParams& params,
+                     const std::vector<plan::TrajectoryState>& states, const Eigen::Vector3d& hover, double confirm_at_s,
+                     const DepthNoise& noise, double tilt_deg) {
+  ojson j;
+  j["format"] = "autoland-trajectory";
+  j["version"] = 1;
+  j["start_W"] = io::vec3ToJson(s.start);
+  j["site_W"] = io::vec3ToJson(s.site);
+  j["params"] = {{"uav_radius_m", job.params.uav_radius_m}, {"margin_m", job.params.margin_m},
+                 {"approach_height_m", params.approach_height_m}, {"v_max_mps", job.params.v_max_mps},
+                 {"a_max_mps2", job.params.a_max_mps2}, {"k_T", job.params.k_T}, {"resolution_m", job.resolution_m},
+                 {"seed", job.params.seed}};
+  ojson rrt = ojson::array(), wps = ojson::array();
+  for (const auto& w : s.result.rrt_path) rrt.push_back(io::vec3ToJson(w));
+  for (const auto& w : s.result.waypoints) wps.push_back(io::vec3ToJson(w));
+  j["rrt_path"] = rrt;
+  j["waypoints"] = wps;
+  ojson segs = ojson::array();
+  for (const auto& seg : s.result.trajectory.segments) {
+    ojson c;
+    const char* names[3] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a) c[names[a]] = std::vector<double>(seg.c[a].data(), seg.c[a].data() + plan::kCoeffs);
+    segs.push_back({{"T_s", seg.T}, {"coefficients", c}});
+  }
+  j["segments"] = segs;
+  j["yaw"] = "held at 0 rad";
+  ojson st = ojson::array();
+  for (const auto& x : states) {
+    st.push_back({{"t", x.t}, {"p", io::vec3ToJson(x.p)}, {"v", io::vec3ToJson(x.v)}, {"a", io::vec3ToJson(x.a)}, {"j", io::vec3ToJson(x.j)}, {"yaw", 0.0}});
+  }
+  j["states_100hz"] = st;
+  if (job.confirm) {
+    const double depth = s.confirm_height_m / std::cos(degToRad(tilt_deg));  // along the optical axis
+    j["confirm"] = {{"hover_W", io::vec3ToJson(hover)}, {"height_m", s.confirm_height_m}, {"at_s", confirm_at_s},
+                    {"depth_m", depth}, {"sigma_z_m", noise.sigmaAt(depth)}, {"noise_k_per_m", noise.k_per_m},
+                    {"what", "the UAV stops here, the site on its camera's optical axis, and detects again; it descends only "
+                             "onto a resolved site within 0.5 m, or onto the site itself when its footprint is flat within "
+                             "the depth's noise (docs/mission.md)"}};
+  } else {
+    j["confirm"] = nullptr;
+  }
+  j["stats"] = {{"duration_s", s.result.trajectory.duration()}, {"length_m", s.length_m},
+                {"snap_cost", s.result.trajectory.snap_cost}, {"peak_v_mps", s.result.trajectory.peak(1)},
+                {"peak_a_mps2", s.result.trajectory.peak(2)}, {"planning_s", s.result.planning_s}, {"rrt_s", s.result.rrt_s},
+                {"repairs", s.result.repairs}, {"stop_and_go", s.result.stop_and_go}, {"frames_in_map", s.frames}};
+  return j;
 }
 
 }  // namespace
@@ -159,48 +208,7 @@ PlanSummary runPlanJob(const PlanJob& job) {
   fs::remove(job.out / "trajectory.json", gone);
   const auto states = plan::sample(s.result.trajectory, 0.01);
   for (std::size_t i = 1; i < states.size(); ++i) s.length_m += (states[i].p - states[i - 1].p).norm();
-  ojson j;
-  j["format"] = "autoland-trajectory";
-  j["version"] = 1;
-  j["start_W"] = vec(s.start);
-  j["site_W"] = vec(site);
-  j["params"] = {{"uav_radius_m", job.params.uav_radius_m}, {"margin_m", job.params.margin_m},
-                 {"approach_height_m", params.approach_height_m}, {"v_max_mps", job.params.v_max_mps},
-                 {"a_max_mps2", job.params.a_max_mps2}, {"k_T", job.params.k_T}, {"resolution_m", job.resolution_m},
-                 {"seed", job.params.seed}};
-  ojson rrt = ojson::array(), wps = ojson::array();
-  for (const auto& w : s.result.rrt_path) rrt.push_back(vec(w));
-  for (const auto& w : s.result.waypoints) wps.push_back(vec(w));
-  j["rrt_path"] = rrt;
-  j["waypoints"] = wps;
-  ojson segs = ojson::array();
-  for (const auto& seg : s.result.trajectory.segments) {
-    ojson c;
-    const char* names[3] = {"x", "y", "z"};
-    for (int a = 0; a < 3; ++a) c[names[a]] = std::vector<double>(seg.c[a].data(), seg.c[a].data() + plan::kCoeffs);
-    segs.push_back({{"T_s", seg.T}, {"coefficients", c}});
-  }
-  j["segments"] = segs;
-  j["yaw"] = "held at 0 rad";
-  ojson st = ojson::array();
-  for (const auto& x : states) {
-    st.push_back({{"t", x.t}, {"p", vec(x.p)}, {"v", vec(x.v)}, {"a", vec(x.a)}, {"j", vec(x.j)}, {"yaw", 0.0}});
-  }
-  j["states_100hz"] = st;
-  if (job.confirm) {
-    const double depth = s.confirm_height_m / std::cos(degToRad(frames.back().tilt_deg));  // along the optical axis
-    j["confirm"] = {{"hover_W", vec(hover)}, {"height_m", s.confirm_height_m}, {"at_s", confirm_at_s},
-                    {"depth_m", depth}, {"sigma_z_m", noise.sigmaAt(depth)}, {"noise_k_per_m", noise.k_per_m},
-                    {"what", "the UAV stops here, the site on its camera's optical axis, and detects again; it descends only "
-                             "onto a resolved site within 0.5 m, or onto the site itself when its footprint is flat within "
-                             "the depth's noise (docs/mission.md)"}};
-  } else {
-    j["confirm"] = nullptr;
-  }
-  j["stats"] = {{"duration_s", s.result.trajectory.duration()}, {"length_m", s.length_m},
-                {"snap_cost", s.result.trajectory.snap_cost}, {"peak_v_mps", s.result.trajectory.peak(1)},
-                {"peak_a_mps2", s.result.trajectory.peak(2)}, {"planning_s", s.result.planning_s}, {"rrt_s", s.result.rrt_s},
-                {"repairs", s.result.repairs}, {"stop_and_go", s.result.stop_and_go}, {"frames_in_map", s.frames}};
+  const ojson j = trajectoryToJson(job, s, params, states, hover, confirm_at_s, noise, frames.back().tilt_deg);
   std::string csv = "index,t_s,x_m,y_m,z_m,yaw_rad\n";
   double t = 0;
   for (std::size_t i = 0; i < s.result.waypoints.size(); ++i) {

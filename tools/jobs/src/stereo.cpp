@@ -47,7 +47,7 @@ StereoErrorResult measureStereoError(const StereoErrorJob& job, const std::funct
   return r;
 }
 
-std::string stereoErrorJson(const StereoErrorResult& r) {
+std::string stereoErrorToJson(const StereoErrorResult& r) {
   using ojson = nlohmann::ordered_json;
   auto num = [](double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); };
   ojson j;

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-namespace autoland::test {
+namespace autoland::testing {
 
 // True when a UAV of radius r centred at p_W would sit on one level-ish surface: vertical rays at the
 // centre and on a ring of radius r all hit within max_dz of the centre height (no edge, no hole, no obstacle).
@@ -26,4 +26,4 @@ inline bool footprintSupported(const sim::AnalyticWorld& world, const Eigen::Vec
   return true;
 }
 
-}  // namespace autoland::test
+}  // namespace autoland::testing

@@ -32,6 +32,6 @@ struct StereoErrorResult {
 
 // IoError when the dataset has no stereo depth.
 StereoErrorResult measureStereoError(const StereoErrorJob& job, const std::function<void(int, int)>& progress = {});
-std::string stereoErrorJson(const StereoErrorResult& result);
+std::string stereoErrorToJson(const StereoErrorResult& result);
 
 }  // namespace autoland::jobs

@@ -1,5 +1,6 @@
-// A tiny outside program built against the installed autoland package: a nadir camera over a level
-// plane must give landing candidates.
+// The smallest program against the installed library (find_package(autoland COMPONENTS core)): the paper's detector
+// on the depth a nadir camera 12 m over a level plane sees. A level plane is landable everywhere: it must give landing
+// candidates. Usage: flat_plane
 #include <autoland/config.hpp>
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/pose.hpp>

@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""The size limits of docs/architecture.md: no source file over 700 lines, no function over 120 lines, outside tests,
+benchmarks and fuzz targets. A function is a definition whose header line ends with '{' at column 0 or 2 (a method
+defined in its class) and whose body ends at the '}' of the same indentation. Prints each breach and exits 1 if any.
+Usage: scripts/check-sizes.py [--list N]   (--list N: the N longest functions as well)
+"""
+import os
+import re
+import sys
+
+ROOTS = ["libautoland", "io", "datasets", "scenes", "eval", "mission", "ros1", "tools", "examples"]
+SKIP = re.compile(r"/(test|bench|testing)/")
+MAX_FILE, MAX_FUNCTION = 700, 120
+HEADER = re.compile(r"^( {0,2})[A-Za-z_~].*\)[^;]*\{\s*$")
+NOT_FUNCTION = re.compile(r"^\s*(if|for|while|switch|namespace|class|struct|enum|union|return|else|do)\b|=\s*\[|\]\s*\(")
+
+
+def functions(lines):
+    i = 0
+    while i < len(lines):
+        m = HEADER.match(lines[i])
+        if m and not NOT_FUNCTION.search(lines[i]):
+            indent = m.group(1)
+            close = re.compile("^" + indent + r"\}")
+            j = i + 1
+            while j < len(lines) and not close.match(lines[j]):
+                j += 1
+            yield i + 1, j - i + 1, lines[i].strip()
+            i = j + 1
+        else:
+            i += 1
+
+
+def main():
+    top = int(sys.argv[2]) if len(sys.argv) > 2 and sys.argv[1] == "--list" else 0
+    breaches, found = [], []
+    for root in ROOTS:
+        for d, _, names in os.walk(root):
+            for n in sorted(names):
+                path = os.path.join(d, n)
+                if not n.endswith((".cpp", ".hpp")) or SKIP.search("/" + path):
+                    continue
+                lines = open(path, encoding="utf-8").read().split("\n")
+                if len(lines) - 1 > MAX_FILE:
+                    breaches.append(f"{path}: {len(lines) - 1} lines (at most {MAX_FILE})")
+                for line, length, text in functions(lines):
+                    found.append((length, f"{path}:{line}", text[:90]))
+                    if length > MAX_FUNCTION:
+                        breaches.append(f"{path}:{line}: a function of {length} lines (at most {MAX_FUNCTION}): {text[:80]}")
+    for length, where, text in sorted(found, reverse=True)[:top]:
+        print(f"{length:4d}  {where}  {text}")
+    for b in breaches:
+        print(b)
+    print(f"check-sizes: {len(breaches)} over the limits" if breaches else
+          f"check-sizes: every source file within {MAX_FILE} lines, every function within {MAX_FUNCTION}")
+    return 1 if breaches else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

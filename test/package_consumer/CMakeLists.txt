@@ -1,5 +1,0 @@
-cmake_minimum_required(VERSION 3.22)
-project(autoland_consumer LANGUAGES CXX)
-find_package(autoland 0.1 REQUIRED COMPONENTS core)
-add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE autoland::core)
