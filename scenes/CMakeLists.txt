@@ -28,6 +28,6 @@ autoland_reader_sources(src/scenes/import.cpp src/scenes/ply_header.cpp src/scen
                         src/scenes/scene_io.cpp)
 
 if(AUTOLAND_BUILD_TESTS)
-  autoland_add_test(NAME scenes_test SOURCES test/scene_test.cpp
+  autoland_add_test(NAME scenes_test SOURCES test/generator_test.cpp test/scene_io_test.cpp test/import_test.cpp
     LIBS autoland::scenes autoland::io autoland::json)
 endif()
