@@ -1,8 +1,12 @@
 # eval/: ground truth from the scenes' exact geometry, metrics, the batch evaluation with its report, and
 # the regression check on scored sites (autoland::eval).
 find_package(TBB REQUIRED)
+# The evaluation's parts: evaluate (the job, results, summaries, metrics files), identity (what makes a run
+# the run it is), judge, records (a shard's records and their repair), examples (the report's pictures),
+# shard (one shard's detection pass), merge (the shards joined; the one-process run), report.
 autoland_add_library(eval SOURCES src/eval/truth.cpp src/eval/truth_cache.cpp src/eval/metrics.cpp src/eval/evaluate.cpp
-                     src/eval/shard.cpp src/eval/page.cpp src/eval/report.cpp
+                     src/eval/identity.cpp src/eval/judge.cpp src/eval/records.cpp src/eval/examples.cpp
+                     src/eval/shard.cpp src/eval/merge.cpp src/eval/page.cpp src/eval/report.cpp
                      src/eval/regress.cpp)
 autoland_reader_sources(src/eval/regress.cpp)  # golden files and sites.json
 target_link_libraries(autoland_eval PUBLIC autoland::scenes autoland::io autoland::sensor

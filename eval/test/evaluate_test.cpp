@@ -2,6 +2,7 @@
 // method's best site should be safe), its bookkeeping against its own per-frame rows, and refusals.
 #include <autoland/datasets/render_job.hpp>
 #include <autoland/eval/evaluate.hpp>
+#include <autoland/eval/merge.hpp>
 #include <autoland/io/dataset.hpp>
 #include <autoland/io/sites_json.hpp>
 #include <autoland/base/files.hpp>

@@ -5,6 +5,8 @@
 #include <autoland/base/files.hpp>
 #include <autoland/datasets/render_job.hpp>
 #include <autoland/eval/evaluate.hpp>
+#include <autoland/eval/merge.hpp>
+#include <autoland/eval/shard.hpp>
 #include <autoland/eval/truth.hpp>
 #include <autoland/scenes/scene.hpp>
 

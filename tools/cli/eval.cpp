@@ -5,7 +5,9 @@
 #include <autoland/base/files.hpp>
 #include <autoland/detectors/all.hpp>
 #include <autoland/eval/evaluate.hpp>
+#include <autoland/eval/merge.hpp>
 #include <autoland/eval/regress.hpp>
+#include <autoland/eval/shard.hpp>
 #include <autoland/eval/truth.hpp>
 #include <autoland/io/params_file.hpp>
 #include <autoland/scenes/scene.hpp>

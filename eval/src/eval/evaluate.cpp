@@ -1,24 +1,17 @@
+// The evaluation's job and results, the summaries, and the metrics files with their reader (eval/evaluate.hpp).
+#include <autoland/eval/evaluate.hpp>
+
 #include <autoland/base/check.hpp>
+#include <autoland/base/errors.hpp>
 #include <autoland/base/files.hpp>
 #include <autoland/detectors/all.hpp>
-#include <autoland/eval/evaluate.hpp>
-#include <autoland/io/dataset.hpp>
-#include <autoland/io/pictures.hpp>
-#include <autoland/io/sites_json.hpp>
-#include <autoland/scenes/scene.hpp>
-
-#include "eval_json.hpp"
-
 #include <autoland/json/json_file.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <tbb/parallel_for.h>
-#include <opencv2/imgproc.hpp>
 
-#include <algorithm>
-#include <chrono>
-#include <limits>
+#include "identity.hpp"
+
+#include <tbb/parallel_for.h>
+
 #include <cmath>
-#include <memory>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -159,18 +152,10 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
 }
 
 // ---------------------------------------------------------------- metrics files
-ojson truthJson(const EvalJob& job) {
-  ojson t = paramsToJson(job.truth, TruthParams::table());
-  t["surface_tolerance_m"] = job.surface_tolerance_m;
-  return t;
-}
-
 namespace {
 
-ojson num(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
-
-ojson intervalJson(const Interval& i) {
-  return {{"value", num(i.value)}, {"lo", num(i.lo)}, {"hi", num(i.hi)}, {"n", i.n}};
+ojson intervalToJson(const Interval& i) {
+  return {{"value", numberOrNull(i.value)}, {"lo", numberOrNull(i.lo)}, {"hi", numberOrNull(i.hi)}, {"n", i.n}};
 }
 
 std::string csvNum(double v) {
@@ -195,10 +180,64 @@ std::string keyOf(double v) {
   return s.str();
 }
 
-}  // namespace
+// A method's summary in metrics.json: every metric with its interval, the curve, the run times and the
+// breakdowns.
+ojson methodSummaryToJson(const MethodSummary& s) {
+  ojson m;
+  m["detector"] = s.detector;
+  m["preset"] = s.preset;
+  m["condition"] = {{"depth", s.depth}, {"pose", s.pose}};
+  m["top1_distance_mean_m"] = numberOrNull(s.distance_mean_m);
+  m["frames"] = s.frames;
+  m["frames_without_sites"] = s.frames_without_sites;
+  m["sequences_without_sites"] = s.sequences_without_sites;
+  m["frame_top1"] = intervalToJson(s.top1);
+  m["frame_top5"] = intervalToJson(s.top5);
+  m["frame_top10"] = intervalToJson(s.top10);
+  m["sequence_top1"] = intervalToJson(s.seq_top1);
+  m["sequence_top5"] = intervalToJson(s.seq_top5);
+  m["sequence_top10"] = intervalToJson(s.seq_top10);
+  m["top1_debris"] = intervalToJson(s.debris);
+  m["top1_safe_debris"] = intervalToJson(s.safe_debris);
+  m["sequence_top1_debris"] = intervalToJson(s.seq_debris);
+  m["average_precision"] = intervalToJson(s.ap);
+  ojson pr = ojson::array();
+  for (const PrPoint& p : s.pr) pr.push_back({numberOrNull(p.threshold), numberOrNull(p.precision), numberOrNull(p.recall)});
+  m["at_threshold"] = {{"threshold", s.threshold}, {"precision", numberOrNull(s.precision_at_threshold)},
+                       {"recall", numberOrNull(s.recall_at_threshold)}};
+  m["pr_curve"] = {{"columns", {"threshold", "precision", "recall"}}, {"points", pr}};
+  m["z_error_m"] = {{"median", numberOrNull(s.z_error_median_m)}, {"p95", numberOrNull(s.z_error_p95_m)}};
+  ojson rt = {{"median_ms", numberOrNull(s.ms_median)}, {"p95_ms", numberOrNull(s.ms_p95)}};
+  ojson stages = ojson::array();
+  for (const auto& [name, q] : s.stages) stages.push_back({{"stage", name}, {"median_ms", numberOrNull(q.first)}, {"p95_ms", numberOrNull(q.second)}});
+  rt["stages"] = stages;
+  m["runtime"] = rt;
+  ojson bt = ojson::object(), bh = ojson::object(), bp = ojson::object();
+  for (const auto& [k, v] : s.by_tilt) bt[keyOf(k)] = intervalToJson(v);
+  for (const auto& [k, v] : s.by_height) bh[keyOf(k)] = intervalToJson(v);
+  for (const auto& [k, v] : s.by_preset) bp[k] = intervalToJson(v);
+  m["frame_top1_by"] = {{"tilt_deg", bt}, {"height_m", bh}, {"preset", bp}};
+  ojson dp = ojson::object();
+  for (const auto& [k, v] : s.debris_by_preset) dp[k] = intervalToJson(v);
+  m["top1_debris_by"] = {{"preset", dp}};
+  return m;
+}
 
-void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) {
-  ensureWritableDirectory(dir);
+// The stereo depth error against range of metrics.json: the range bins with exact depth in them.
+ojson stereoErrorToJson(const EvalResult& r) {
+  const sensor::StereoErrorStats& st = r.stereo_error;
+  ojson bins = ojson::array();
+  for (const sensor::RangeBin& b : st.bins) {
+    if (b.truth == 0) continue;
+    bins.push_back({{"lo_m", b.lo_m}, {"hi_m", numberOrNull(b.hi_m)}, {"truth_px", b.truth}, {"measured_px", b.measured},
+                    {"median_abs_dz_m", numberOrNull(b.abs_dz.quantile(0.5))}, {"p90_abs_dz_m", numberOrNull(b.abs_dz.quantile(0.9))},
+                    {"sigma_d_px", numberOrNull(b.dd.robustSigma())}});
+  }
+  return {{"baseline_m", r.rig.baseline_m}, {"fb_px_m", r.rig.fb(r.camera)}, {"frames", st.frames},
+          {"sigma_d_px", numberOrNull(st.dd_all.robustSigma())}, {"range_bins", bins}};
+}
+
+ojson metricsToJson(const EvalResult& r, const EvalJob& job, const fs::path& dir) {
   ojson j;
   j["format"] = "autoland-eval";
   j["version"] = 1;
@@ -207,71 +246,24 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
   ojson scenes = ojson::array();
   for (const auto& s : r.scenes) scenes.push_back({{"scene", s}, {"preset", r.scene_presets.at(s)}});
   j["scenes"] = scenes;
-  j["truth"] = truthJson(job);
-  j["bootstrap"] = {{"resamples", job.resamples}, {"seed", job.seed}, {"level", job.level}};
+  j["truth"] = truthToJson(job);
+  j["bootstrap"] = bootstrapToJson(job);
   ojson methods = ojson::object();
-  for (const MethodSummary& s : r.summaries) {
-    ojson m;
-    m["detector"] = s.detector;
-    m["preset"] = s.preset;
-    m["condition"] = {{"depth", s.depth}, {"pose", s.pose}};
-    m["top1_distance_mean_m"] = num(s.distance_mean_m);
-    m["frames"] = s.frames;
-    m["frames_without_sites"] = s.frames_without_sites;
-    m["sequences_without_sites"] = s.sequences_without_sites;
-    m["frame_top1"] = intervalJson(s.top1);
-    m["frame_top5"] = intervalJson(s.top5);
-    m["frame_top10"] = intervalJson(s.top10);
-    m["sequence_top1"] = intervalJson(s.seq_top1);
-    m["sequence_top5"] = intervalJson(s.seq_top5);
-    m["sequence_top10"] = intervalJson(s.seq_top10);
-    m["top1_debris"] = intervalJson(s.debris);
-    m["top1_safe_debris"] = intervalJson(s.safe_debris);
-    m["sequence_top1_debris"] = intervalJson(s.seq_debris);
-    m["average_precision"] = intervalJson(s.ap);
-    ojson pr = ojson::array();
-    for (const PrPoint& p : s.pr) pr.push_back({num(p.threshold), num(p.precision), num(p.recall)});
-    m["at_threshold"] = {{"threshold", s.threshold}, {"precision", num(s.precision_at_threshold)},
-                         {"recall", num(s.recall_at_threshold)}};
-    m["pr_curve"] = {{"columns", {"threshold", "precision", "recall"}}, {"points", pr}};
-    m["z_error_m"] = {{"median", num(s.z_error_median_m)}, {"p95", num(s.z_error_p95_m)}};
-    ojson rt = {{"median_ms", num(s.ms_median)}, {"p95_ms", num(s.ms_p95)}};
-    ojson stages = ojson::array();
-    for (const auto& [name, q] : s.stages) stages.push_back({{"stage", name}, {"median_ms", num(q.first)}, {"p95_ms", num(q.second)}});
-    rt["stages"] = stages;
-    m["runtime"] = rt;
-    ojson bt = ojson::object(), bh = ojson::object(), bp = ojson::object();
-    for (const auto& [k, v] : s.by_tilt) bt[keyOf(k)] = intervalJson(v);
-    for (const auto& [k, v] : s.by_height) bh[keyOf(k)] = intervalJson(v);
-    for (const auto& [k, v] : s.by_preset) bp[k] = intervalJson(v);
-    m["frame_top1_by"] = {{"tilt_deg", bt}, {"height_m", bh}, {"preset", bp}};
-    ojson dp = ojson::object();
-    for (const auto& [k, v] : s.debris_by_preset) dp[k] = intervalJson(v);
-    m["top1_debris_by"] = {{"preset", dp}};
-    methods[s.method] = m;
-  }
+  for (const MethodSummary& s : r.summaries) methods[s.method] = methodSummaryToJson(s);
   j["results"] = methods;
   ojson seqs = ojson::array();
   for (const SequenceMetrics& q : r.sequences) {
-    seqs.push_back({{"scene", q.scene}, {"method", q.method}, {"clusters", q.clusters}, {"top1", num(q.top1)},
-                    {"top5", num(q.top5)}, {"top10", num(q.top10)}, {"top1_debris", num(q.top1_debris)},
+    seqs.push_back({{"scene", q.scene}, {"method", q.method}, {"clusters", q.clusters}, {"top1", numberOrNull(q.top1)},
+                    {"top5", numberOrNull(q.top5)}, {"top10", numberOrNull(q.top10)}, {"top1_debris", numberOrNull(q.top1_debris)},
                     {"sites", fs::relative(q.sites_json, dir).string()}});
   }
   j["sequences"] = seqs;
-  if (r.has_stereo_error) {
-    const sensor::StereoErrorStats& st = r.stereo_error;
-    ojson bins = ojson::array();
-    for (const sensor::RangeBin& b : st.bins) {
-      if (b.truth == 0) continue;
-      bins.push_back({{"lo_m", b.lo_m}, {"hi_m", num(b.hi_m)}, {"truth_px", b.truth}, {"measured_px", b.measured},
-                      {"median_abs_dz_m", num(b.abs_dz.quantile(0.5))}, {"p90_abs_dz_m", num(b.abs_dz.quantile(0.9))},
-                      {"sigma_d_px", num(b.dd.robustSigma())}});
-    }
-    j["stereo_error"] = {{"baseline_m", r.rig.baseline_m}, {"fb_px_m", r.rig.fb(r.camera)}, {"frames", st.frames},
-                         {"sigma_d_px", num(st.dd_all.robustSigma())}, {"range_bins", bins}};
-  }
-  writeFileAtomic(dir / "metrics.json", j.dump(1) + "\n");
+  if (r.has_stereo_error) j["stereo_error"] = stereoErrorToJson(r);
+  return j;
+}
 
+// metrics.csv: method,metric,group,value,lo,hi,n.
+std::string metricsCsv(const EvalResult& r) {
   std::ostringstream csv;
   csv << "method,metric,group,value,lo,hi,n\n";
   const auto row = [&](const std::string& m, const std::string& metric, const std::string& group, const Interval& i) {
@@ -312,8 +304,11 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     for (const auto& [k, v] : s.by_preset) row(s.method, "frame_top1", "preset=" + k, v);
     for (const auto& [k, v] : s.debris_by_preset) row(s.method, "top1_debris", "preset=" + k, v);
   }
-  writeFileAtomic(dir / "metrics.csv", csv.str());
+  return csv.str();
+}
 
+// frames.csv: one row per frame and entry.
+std::string framesCsv(const EvalResult& r) {
   std::ostringstream fc;
   fc << "scene,preset,frame_id,height_m,tilt_deg,pan_deg,method,candidates,top1,top5,top10,top1_debris,"
         "top1_safe_debris,top1_z_error_m,average_precision,truth_landable_share,ms,stages_ms,condition,top1_distance_m\n";
@@ -328,7 +323,16 @@ void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) 
     }
     fc << csvText(stages) << "," << csvText(f.condition) << "," << csvNum(f.top1_distance_m) << "\n";
   }
-  writeFileAtomic(dir / "frames.csv", fc.str());
+  return fc.str();
+}
+
+}  // namespace
+
+void writeMetrics(const EvalResult& r, const EvalJob& job, const fs::path& dir) {
+  ensureWritableDirectory(dir);
+  writeFileAtomic(dir / "metrics.json", metricsToJson(r, job, dir).dump(1) + "\n");
+  writeFileAtomic(dir / "metrics.csv", metricsCsv(r));
+  writeFileAtomic(dir / "frames.csv", framesCsv(r));
 }
 
 // ---------------------------------------------------------------- metrics.json read back
@@ -339,7 +343,7 @@ double numOrNaN(const nlohmann::json& j, const char* key, const std::string& whe
   return jsonNumber(j, key, where);
 }
 
-Interval intervalOf(const nlohmann::json& m, const char* key, const std::string& where) {
+Interval intervalFromJson(const nlohmann::json& m, const char* key, const std::string& where) {
   const nlohmann::json& j = jsonKey(m, key, where);
   const std::string w = where + "." + key;
   Interval i;
@@ -348,6 +352,44 @@ Interval intervalOf(const nlohmann::json& m, const char* key, const std::string&
   i.hi = numOrNaN(j, "hi", w);
   i.n = jsonInt(j, "n", w);
   return i;
+}
+
+// A method's summary as readMetrics gives it back (the breakdowns and the curve stay in the file).
+MethodSummary methodSummaryFromJson(const nlohmann::json& m, const std::string& name, const std::string& w) {
+  MethodSummary s;
+  s.method = name;
+  s.detector = m.contains("detector") && m.at("detector").is_string() ? m.at("detector").get<std::string>() : entryMethod(name);
+  if (m.contains("preset") && m.at("preset").is_string()) s.preset = m.at("preset").get<std::string>();
+  if (m.contains("condition") && m.at("condition").is_object()) {
+    const nlohmann::json& c = m.at("condition");
+    if (c.contains("depth") && c.at("depth").is_string()) s.depth = c.at("depth").get<std::string>();
+    if (c.contains("pose") && c.at("pose").is_string()) s.pose = c.at("pose").get<std::string>();
+  }
+  s.distance_mean_m = numOrNaN(m, "top1_distance_mean_m", w);
+  s.frames = jsonInt(m, "frames", w);
+  s.frames_without_sites = jsonInt(m, "frames_without_sites", w);
+  s.sequences_without_sites = jsonInt(m, "sequences_without_sites", w);
+  s.top1 = intervalFromJson(m, "frame_top1", w);
+  s.top5 = intervalFromJson(m, "frame_top5", w);
+  s.top10 = intervalFromJson(m, "frame_top10", w);
+  s.seq_top1 = intervalFromJson(m, "sequence_top1", w);
+  s.seq_top5 = intervalFromJson(m, "sequence_top5", w);
+  s.seq_top10 = intervalFromJson(m, "sequence_top10", w);
+  s.debris = intervalFromJson(m, "top1_debris", w);
+  s.safe_debris = intervalFromJson(m, "top1_safe_debris", w);
+  s.seq_debris = intervalFromJson(m, "sequence_top1_debris", w);
+  s.ap = intervalFromJson(m, "average_precision", w);
+  const nlohmann::json& at = jsonKey(m, "at_threshold", w);
+  s.threshold = jsonNumber(at, "threshold", w + ".at_threshold");
+  s.precision_at_threshold = numOrNaN(at, "precision", w);
+  s.recall_at_threshold = numOrNaN(at, "recall", w);
+  const nlohmann::json& z = jsonKey(m, "z_error_m", w);
+  s.z_error_median_m = numOrNaN(z, "median", w);
+  s.z_error_p95_m = numOrNaN(z, "p95", w);
+  const nlohmann::json& rt = jsonKey(m, "runtime", w);
+  s.ms_median = numOrNaN(rt, "median_ms", w);
+  s.ms_p95 = numOrNaN(rt, "p95_ms", w);
+  return s;
 }
 
 }  // namespace
@@ -365,42 +407,7 @@ EvalMetrics readMetrics(const fs::path& path) {
   }
   const nlohmann::json& results = jsonKey(j, "results", where);
   for (const std::string& name : out.methods) {
-    const std::string w = where + " results." + name;
-    const nlohmann::json& m = jsonKey(results, name.c_str(), where + " results");
-    MethodSummary s;
-    s.method = name;
-    s.detector = m.contains("detector") && m.at("detector").is_string() ? m.at("detector").get<std::string>() : entryMethod(name);
-    if (m.contains("preset") && m.at("preset").is_string()) s.preset = m.at("preset").get<std::string>();
-    if (m.contains("condition") && m.at("condition").is_object()) {
-      const nlohmann::json& c = m.at("condition");
-      if (c.contains("depth") && c.at("depth").is_string()) s.depth = c.at("depth").get<std::string>();
-      if (c.contains("pose") && c.at("pose").is_string()) s.pose = c.at("pose").get<std::string>();
-    }
-    s.distance_mean_m = numOrNaN(m, "top1_distance_mean_m", w);
-    s.frames = jsonInt(m, "frames", w);
-    s.frames_without_sites = jsonInt(m, "frames_without_sites", w);
-    s.sequences_without_sites = jsonInt(m, "sequences_without_sites", w);
-    s.top1 = intervalOf(m, "frame_top1", w);
-    s.top5 = intervalOf(m, "frame_top5", w);
-    s.top10 = intervalOf(m, "frame_top10", w);
-    s.seq_top1 = intervalOf(m, "sequence_top1", w);
-    s.seq_top5 = intervalOf(m, "sequence_top5", w);
-    s.seq_top10 = intervalOf(m, "sequence_top10", w);
-    s.debris = intervalOf(m, "top1_debris", w);
-    s.safe_debris = intervalOf(m, "top1_safe_debris", w);
-    s.seq_debris = intervalOf(m, "sequence_top1_debris", w);
-    s.ap = intervalOf(m, "average_precision", w);
-    const nlohmann::json& at = jsonKey(m, "at_threshold", w);
-    s.threshold = jsonNumber(at, "threshold", w + ".at_threshold");
-    s.precision_at_threshold = numOrNaN(at, "precision", w);
-    s.recall_at_threshold = numOrNaN(at, "recall", w);
-    const nlohmann::json& z = jsonKey(m, "z_error_m", w);
-    s.z_error_median_m = numOrNaN(z, "median", w);
-    s.z_error_p95_m = numOrNaN(z, "p95", w);
-    const nlohmann::json& rt = jsonKey(m, "runtime", w);
-    s.ms_median = numOrNaN(rt, "median_ms", w);
-    s.ms_p95 = numOrNaN(rt, "p95_ms", w);
-    out.summaries.push_back(std::move(s));
+    out.summaries.push_back(methodSummaryFromJson(jsonKey(results, name.c_str(), where + " results"), name, where + " results." + name));
   }
   return out;
 }

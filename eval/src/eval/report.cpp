@@ -1,17 +1,19 @@
-// report.html: one self-contained page (inline CSS, inline SVG figures, pictures as data URIs, no network).
-#include <autoland/config.hpp>
-#include <autoland/base/revision.hpp>
-#include <autoland/eval/evaluate.hpp>
-#include <autoland/eval/page.hpp>
+// report.html (eval/report.hpp): one self-contained page (inline CSS, inline SVG figures, pictures as data URIs, no network).
+#include <autoland/eval/report.hpp>
+
 #include <autoland/base/files.hpp>
+#include <autoland/base/revision.hpp>
+#include <autoland/config.hpp>
+#include <autoland/eval/page.hpp>
 
 #include <algorithm>
-#include <map>
-#include <tuple>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <ostream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 namespace autoland::eval {
 
@@ -338,14 +340,12 @@ std::string depthErrorFigure(const EvalResult& r) {
   return s.str();
 }
 
-}  // namespace
-
-void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem::path& path) {
-  std::ostringstream h;
+// The title, the dataset and methods, and what "safe" means under the job's truth parameters.
+void writeHead(std::ostream& h, const EvalResult& r, const EvalJob& job) {
   int frames = 0;
   for (const auto& s : r.summaries) frames = std::max(frames, s.frames);
-  h << "<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>autoland evaluation</title><style>" << kStyle
-    << "</style><script>" << kScript << "</script></head><body data-status=loading>";
+  h << "<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>autoland evaluation</title><style>" << pageStyle()
+    << "</style><script>" << pageSelfCheckScript() << "</script></head><body data-status=loading>";
   h << "<h1>autoland evaluation: landing sites against the scenes' exact geometry</h1>";
   h << "<p>Dataset <code>" << esc(std::filesystem::absolute(job.dataset).lexically_normal().string()) << "</code>, " << frames
     << " frames per method over " << r.scenes.size() << " scene(s): ";
@@ -367,7 +367,10 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
        "(per-frame candidates) or over sequences (clusters of the global site list). Intervals: "
     << fmt(job.level * 100, 0) << " % percentile bootstrap over frames (" << job.resamples << " resamples, seed " << job.seed
     << ").</p>";
+}
 
+// One row per method: its condition, frames and sequences, safe rates, AP, operating point, debris and z error.
+void writeSafeRateTable(std::ostream& h, const EvalResult& r) {
   h << "<h2>Safe rates</h2><table><tr><th>method</th><th>condition</th><th>frames (without a site)</th><th>top-1</th><th>top-5</th><th>top-10</th>"
        "<th>sequences (without a site)</th><th>top-1 cluster</th><th>top-5 clusters</th><th>top-10 clusters</th>"
        "<th>decision-map AP</th>"
@@ -384,45 +387,43 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
       << " / " << fmt(s.z_error_p95_m) << "</td></tr>";
   }
   h << "</table>";
-  h << "<figure data-figure=safe-rate>" << safeRateBars(r.summaries) << "</figure>";
-  h << "<figure data-figure=pr>" << prFigure(r.summaries) << "</figure>";
-  h << "<h2>What the sensor costs</h2><p>Each method (and each preset evaluated beside it) on what the detector is given: exact "
-       "depth and pose, the stereo camera's depth (<code>depth_stereo</code>), the state estimator's pose (<code>T_W_C_est</code>). "
-       "Sites are judged against the exact mesh in the true frame, where their coordinates put them.</p>";
-  h << "<figure data-figure=conditions>" << conditionBars(r.summaries) << "</figure>";
-  if (r.has_stereo_error) h << "<figure data-figure=depth-error>" << depthErrorFigure(r) << "</figure>";
-  {
-    // Closer sites under a preset (the paper's claim (b) for the emergency weights): the mean distance from
-    // the UAV to the best site under the preset, over that under the method's defaults, on the frames where
-    // both have a site.
-    std::map<std::tuple<std::string, std::string, std::string>, double> dist;  // label, scene, frame -> distance
-    for (const FrameMetrics& f : r.frames) {
-      if (std::isfinite(f.top1_distance_m)) dist[{f.method, f.scene, f.frame_id}] = f.top1_distance_m;
-    }
-    std::ostringstream rows;
-    for (const MethodSummary& p : r.summaries) {
-      if (p.preset.empty()) continue;
-      for (const MethodSummary& b : r.summaries) {
-        if (b.detector != p.detector || !b.preset.empty() || b.depth != p.depth || b.pose != p.pose) continue;
-        double sp = 0, sb = 0;
-        int n = 0;
-        for (const auto& [key, d] : dist) {
-          if (std::get<0>(key) != p.method) continue;
-          const auto it = dist.find({b.method, std::get<1>(key), std::get<2>(key)});
-          if (it == dist.end()) continue;
-          sp += d;
-          sb += it->second;
-          ++n;
-        }
-        rows << "<tr><td>" << esc(p.method) << "</td><td>" << esc(b.method) << "</td><td>" << n << "</td><td>" << fmt(n ? sp / n : kNaN, 2)
-             << "</td><td>" << fmt(n ? sb / n : kNaN, 2) << "</td><td>" << fmt(n && sb > 0 ? sp / sb : kNaN, 3) << "</td></tr>";
+}
+
+// Closer sites under a preset (the paper's claim (b) for the emergency weights): the mean distance from
+// the UAV to the best site under the preset, over that under the method's defaults, on the frames where
+// both have a site. Nothing when no entry runs under a preset.
+void writePresetDistanceTable(std::ostream& h, const EvalResult& r) {
+  std::map<std::tuple<std::string, std::string, std::string>, double> dist;  // label, scene, frame -> distance
+  for (const FrameMetrics& f : r.frames) {
+    if (std::isfinite(f.top1_distance_m)) dist[{f.method, f.scene, f.frame_id}] = f.top1_distance_m;
+  }
+  std::ostringstream rows;
+  for (const MethodSummary& p : r.summaries) {
+    if (p.preset.empty()) continue;
+    for (const MethodSummary& b : r.summaries) {
+      if (b.detector != p.detector || !b.preset.empty() || b.depth != p.depth || b.pose != p.pose) continue;
+      double sp = 0, sb = 0;
+      int n = 0;
+      for (const auto& [key, d] : dist) {
+        if (std::get<0>(key) != p.method) continue;
+        const auto it = dist.find({b.method, std::get<1>(key), std::get<2>(key)});
+        if (it == dist.end()) continue;
+        sp += d;
+        sb += it->second;
+        ++n;
       }
-    }
-    if (!rows.str().empty()) {
-      h << "<table><tr><th>preset</th><th>against</th><th>frames with both</th><th>mean distance to the best site (m)</th>"
-           "<th>with the defaults (m)</th><th>ratio</th></tr>" << rows.str() << "</table>";
+      rows << "<tr><td>" << esc(p.method) << "</td><td>" << esc(b.method) << "</td><td>" << n << "</td><td>" << fmt(n ? sp / n : kNaN, 2)
+           << "</td><td>" << fmt(n ? sb / n : kNaN, 2) << "</td><td>" << fmt(n && sb > 0 ? sp / sb : kNaN, 3) << "</td></tr>";
     }
   }
+  if (!rows.str().empty()) {
+    h << "<table><tr><th>preset</th><th>against</th><th>frames with both</th><th>mean distance to the best site (m)</th>"
+         "<th>with the defaults (m)</th><th>ratio</th></tr>" << rows.str() << "</table>";
+  }
+}
+
+// Top-1 safe rate against tilt and height, and top-1 safe and on debris per scene preset.
+void writeBreakdowns(std::ostream& h, const EvalResult& r) {
   h << "<h2>By camera tilt, flight height and scene preset</h2>";
   h << "<figure data-figure=safe-vs-tilt>" << safeRateLines(r.summaries, true) << "</figure>";
   h << "<figure data-figure=safe-vs-height>" << safeRateLines(r.summaries, false) << "</figure>";
@@ -445,7 +446,10 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
     h << "</tr>";
   }
   h << "</table>";
+}
 
+// Each method's run time per frame and per stage, beside the paper's table, and the stacked chart.
+void writeRuntimes(std::ostream& h, const EvalResult& r) {
   h << "<h2>Run time per frame</h2><p>Wall time of each method's <code>process()</code> on one thread, median and 95th "
        "percentile over the frames (ms), and the stages where a method reports them. The paper's table (i7-8750H, "
        "640&times;480): depth accuracy 5.1, flatness 91.7, steepness 25.1, energy 5.1, final map 5.1, candidates 11.0, "
@@ -459,7 +463,10 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
     }
   }
   h << "</table><figure data-figure=runtime>" << runtimeFigure(r.summaries) << "</figure>";
+}
 
+// The example frames: the best sites marked, the ground truth, and every map.
+void writeExamples(std::ostream& h, const EvalResult& r) {
   // The marks' colours, each method's own (its registry entry).
   std::string legend;
   for (const std::string& m : r.methods) {
@@ -481,6 +488,10 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
     }
     h << "</div>";
   }
+}
+
+// The sequences' cluster rates, and the files beside the page.
+void writeSequences(std::ostream& h, const EvalResult& r) {
   h << "<h2>Sequences</h2><table><tr><th>scene</th><th>method</th><th>clusters</th><th>top-1</th><th>top-5</th>"
        "<th>top-10</th><th>top-1 on debris</th></tr>";
   for (const auto& q : r.sequences) {
@@ -489,6 +500,26 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
   }
   h << "</table><p>Files beside this page: <code>metrics.json</code>, <code>metrics.csv</code>, <code>frames.csv</code>, "
        "<code>sites/&lt;method&gt;/&lt;scene&gt;/sites.json</code>, <code>truth/&lt;scene&gt;/</code>.</p></body></html>\n";
+}
+
+}  // namespace
+
+void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem::path& path) {
+  std::ostringstream h;
+  writeHead(h, r, job);
+  writeSafeRateTable(h, r);
+  h << "<figure data-figure=safe-rate>" << safeRateBars(r.summaries) << "</figure>";
+  h << "<figure data-figure=pr>" << prFigure(r.summaries) << "</figure>";
+  h << "<h2>What the sensor costs</h2><p>Each method (and each preset evaluated beside it) on what the detector is given: exact "
+       "depth and pose, the stereo camera's depth (<code>depth_stereo</code>), the state estimator's pose (<code>T_W_C_est</code>). "
+       "Sites are judged against the exact mesh in the true frame, where their coordinates put them.</p>";
+  h << "<figure data-figure=conditions>" << conditionBars(r.summaries) << "</figure>";
+  if (r.has_stereo_error) h << "<figure data-figure=depth-error>" << depthErrorFigure(r) << "</figure>";
+  writePresetDistanceTable(h, r);
+  writeBreakdowns(h, r);
+  writeRuntimes(h, r);
+  writeExamples(h, r);
+  writeSequences(h, r);
   writeFileAtomic(path, h.str());
 }
 

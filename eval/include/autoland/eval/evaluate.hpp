@@ -1,6 +1,8 @@
-// `autoland eval` as a library call: run registered detectors over every frame of a rendered dataset,
-// judge their sites and decision maps against the ground truth of each scene's exact mesh, and write
-// metrics.json, metrics.csv, frames.csv, sites.json per method and scene, the truth maps and report.html.
+// `autoland eval`: what an evaluation is (EvalJob) and what it gives (EvalResult: per-frame and
+// per-sequence metrics, per-method summaries, example frames), the summaries from the metrics, the
+// metrics files and their reader, and the methods' colours. The evaluation runs as shards
+// (runEvalShard, shard.hpp) merged into the result and its files (mergeEval and the one-process runEval,
+// merge.hpp); report.html is writeReport's (report.hpp).
 #pragma once
 
 #include <autoland/core/detector.hpp>
@@ -141,41 +143,10 @@ std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, co
                                      const std::vector<SequenceMetrics>& sequences, int resamples, std::uint64_t seed,
                                      double level);
 
-// One shard's detection pass: per-frame records in <out>/shards/shard-K-of-N/records.jsonl, one line per
-// frame and entry (and one per frame of its own with the frame's share of the stereo statistics), a
-// frame's lines appended together and flushed once complete; its example pictures beside them; shard.json
-// describes the evaluation and says when the shard is complete. A re-run resumes: frames whose records
-// are complete are skipped, a torn or incomplete last group is cut off and redone. Records of another
-// evaluation (other methods, parameters, truth or dataset) are refused, naming what differs; job.restart
-// discards them. The ground truth comes from the shared cache (cachedLandability).
-struct ShardSummary {
-  std::filesystem::path dir;
-  std::size_t frames = 0;     // frames this shard has work on
-  std::size_t skipped = 0;    // of them, complete before this run
-  std::size_t records = 0;    // record lines written by this run
-  int truth_computed = 0;     // scenes whose ground truth this run computed (the others came from the cache)
-};
-ShardSummary runEvalShard(const EvalJob& job, const EvalProgress& progress = {});
-
-// `eval merge`: joins the complete shards under <out>/shards (or the ones listed) into the result and its
-// files, exactly as a one-process evaluation of the same frames writes them (the same metrics, the same
-// bootstrap from the same seed). Records are read as a stream, scene by scene: what stays in memory is
-// one row of metrics per frame and entry (EvalResult::frames), and one scene's candidates at a time. IoError with one line on a
-// missing or incomplete shard, shards of different evaluations (naming what differs), a record in two
-// shards or a record missing.
-struct MergeOptions {
-  std::vector<std::filesystem::path> shards;  // empty: every shard directory under <out>/shards
-};
-EvalResult mergeEval(const std::filesystem::path& out, const MergeOptions& options = {}, const EvalProgress& progress = {});
-
-// The one-process evaluation: runEvalShard as shard 1/1, then mergeEval of it; a killed run resumes.
-// Throws IoError (files) or std::invalid_argument (methods, parameters) with a one-line message; every
-// detector is built and every scene's mesh found before anything is written.
-EvalResult runEval(const EvalJob& job, const EvalProgress& progress = {});
-
-// The files of a result (metrics.json, metrics.csv, frames.csv, report.html) in `dir`.
+// The metrics files of a result in `dir`: metrics.json (format "autoland-eval", version 1), metrics.csv (one
+// row per metric and breakdown group) and frames.csv (one row per frame and entry). report.html is
+// writeReport's (report.hpp).
 void writeMetrics(const EvalResult& result, const EvalJob& job, const std::filesystem::path& dir);
-void writeReport(const EvalResult& result, const EvalJob& job, const std::filesystem::path& path);
 
 // metrics.json read back (format "autoland-eval", version checked): each method's summary (its intervals,
 // operating point, z errors and run time; the per-group breakdowns and the curve stay in the file).
