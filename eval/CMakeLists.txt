@@ -13,8 +13,11 @@ target_link_libraries(autoland_eval PUBLIC autoland::scenes autoland::io autolan
                       PRIVATE autoland::datasets autoland::detectors autoland::json TBB::tbb)
 if(AUTOLAND_BUILD_TESTS)
   autoland_add_test(NAME eval_test SOURCES test/truth_test.cpp test/metrics_test.cpp test/evaluate_test.cpp
-                    test/shard_test.cpp test/footprint_truth_test.cpp
+                    test/shard_test.cpp test/footprint_truth_test.cpp test/identity_test.cpp test/records_test.cpp
+                    test/examples_test.cpp
                     LIBS autoland::eval autoland::datasets autoland::detectors autoland::json autoland::sim)
+  # identity_test, records_test and examples_test check the evaluation's internal parts (src/eval/*.hpp).
+  target_include_directories(eval_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/eval)
 endif()
 if(AUTOLAND_BUILD_BENCHMARKS)
   # Not a Google Benchmark: it writes the input whose merge docs/performance.md times (peak memory needs
