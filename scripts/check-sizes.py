@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The size limits of docs/architecture.md: no source file over 700 lines, no function over 120 lines, outside tests,
-benchmarks and fuzz targets. A function is a definition whose header line ends with '{' at column 0 or 2 (a method
-defined in its class) and whose body ends at the '}' of the same indentation. Prints each breach and exits 1 if any.
+benchmarks and fuzz targets. A function is a definition whose header starts at column 0 or 2 (a method defined in its
+class), over one line or several up to the one that ends with '{', and whose body ends at the '}' of the header's
+indentation. Prints each breach and exits 1 if any.
 Usage: scripts/check-sizes.py [--list N]   (--list N: the N longest functions as well)
 """
 import os
@@ -11,24 +12,29 @@ import sys
 ROOTS = ["libautoland", "io", "datasets", "scenes", "eval", "mission", "ros1", "tools", "examples"]
 SKIP = re.compile(r"/(test|bench|testing)/")
 MAX_FILE, MAX_FUNCTION = 700, 120
-HEADER = re.compile(r"^( {0,2})[A-Za-z_~].*\)[^;]*\{\s*$")
+START = re.compile(r"^( {0,2})[A-Za-z_~]")
 NOT_FUNCTION = re.compile(r"^\s*(if|for|while|switch|namespace|class|struct|enum|union|return|else|do)\b|=\s*\[|\]\s*\(")
 
 
 def functions(lines):
+    """(first line, length, header) of each definition whose header starts at column 0 or 2 and may run over several
+    lines until the one that ends with '{'."""
     i = 0
     while i < len(lines):
-        m = HEADER.match(lines[i])
-        if m and not NOT_FUNCTION.search(lines[i]):
-            indent = m.group(1)
-            close = re.compile("^" + indent + r"\}")
-            j = i + 1
-            while j < len(lines) and not close.match(lines[j]):
+        m = START.match(lines[i])
+        if m and "(" in lines[i] and not NOT_FUNCTION.search(lines[i]) and not lines[i].rstrip().endswith(";"):
+            j = i
+            while j < len(lines) and j < i + 8 and not lines[j].rstrip().endswith(("{", ";", "}")):
                 j += 1
-            yield i + 1, j - i + 1, lines[i].strip()
-            i = j + 1
-        else:
-            i += 1
+            if j < len(lines) and lines[j].rstrip().endswith("{") and not re.search(r"=\s*\{?\s*$", lines[j]):
+                close = re.compile("^" + m.group(1) + r"\}")
+                k = j + 1
+                while k < len(lines) and not close.match(lines[k]):
+                    k += 1
+                yield i + 1, k - i + 1, lines[i].strip()
+                i = k + 1
+                continue
+        i += 1
 
 
 def main():
