@@ -4,7 +4,18 @@ find_package(Open3D REQUIRED)
 set_target_properties(Open3D::Open3D PROPERTIES IMPORTED_GLOBAL TRUE)  # the program links it through this static library
 find_package(CGAL REQUIRED)
 find_package(TBB REQUIRED)
-autoland_add_library(mission SOURCES src/mission.cpp src/mesh.cpp src/mesh_metrics.cpp src/page.cpp)
+autoland_add_library(mission SOURCES
+  src/flight.cpp
+  src/frame_recorder.cpp
+  src/landing.cpp
+  src/mesh.cpp
+  src/mesh_metrics.cpp
+  src/mission.cpp
+  src/mission_json.cpp
+  src/page.cpp
+  src/sensors.cpp
+  src/world.cpp
+)
 target_link_libraries(autoland_mission PUBLIC autoland::plan autoland::sensor
                       PRIVATE autoland::eval autoland::datasets autoland::scenes autoland::io autoland::detectors autoland::json
                               Open3D::Open3D CGAL::CGAL TBB::tbb)

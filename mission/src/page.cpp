@@ -1,14 +1,19 @@
-#include "internal.hpp"
+#include "page.hpp"
+
+#include "world.hpp"
 
 #include <autoland/base/files.hpp>
-#include <autoland/config.hpp>
 #include <autoland/base/revision.hpp>
+#include <autoland/config.hpp>
+#include <autoland/core/classes.hpp>
 #include <autoland/eval/page.hpp>
 #include <autoland/io/pictures.hpp>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -32,6 +37,29 @@ std::string jpegUri(const cv::Mat& bgr) {
 }
 
 }  // namespace
+
+TopView topView(const World& w) {
+  TopView v;
+  v.px_per_m = 4.0;
+  v.x0 = w.box.min().x();
+  v.y0 = w.box.min().y();
+  const int W = static_cast<int>(w.box.sizes().x() * v.px_per_m), H = static_cast<int>(w.box.sizes().y() * v.px_per_m);
+  v.bgr = cv::Mat(H, W, CV_8UC3, cv::Scalar(40, 40, 40));
+  tbb::parallel_for(0, H, [&](int r) {
+    for (int c = 0; c < W; ++c) {
+      double z = 0;
+      Eigen::Vector3d n;
+      std::uint8_t cls = 255;
+      const double x = v.x0 + (c + 0.5) / v.px_per_m, y = v.y0 + (H - 1 - r + 0.5) / v.px_per_m;
+      if (!w.renderer->surfaceBelow(x, y, &z, &n, &cls) || cls >= kClasses.size()) continue;
+      const auto& col = kClasses[cls].color;
+      const double shade = 0.55 + 0.45 * std::clamp(n.z(), 0.0, 1.0);
+      v.bgr.at<cv::Vec3b>(r, c) = cv::Vec3b(static_cast<uchar>(col[2] * shade), static_cast<uchar>(col[1] * shade),
+                                            static_cast<uchar>(col[0] * shade));
+    }
+  });
+  return v;
+}
 
 cv::Mat pathPicture(const TopView& view, const FlownStrategy& s) {
   cv::Mat img = view.bgr.clone();

@@ -1,15 +1,20 @@
-// What the mission's pages and pictures need from a flown strategy. Internal to autoland::mission.
+// The mission's page and pictures (page.cpp): mission.html, path.png and exploration.png, and what they need of a
+// flown strategy. Internal to autoland::mission.
 #pragma once
 
-#include <autoland/eval/truth.hpp>
 #include <autoland/mission/mission.hpp>
 
+#include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include <cstddef>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 namespace autoland::mission {
+
+struct World;
 
 // The scene's top view: a class-coloured map (BGR) with its georeference.
 struct TopView {
@@ -28,6 +33,8 @@ struct FlownStrategy {
   std::size_t landing_states = 0;         // the last this-many path points are the landing
 };
 
+// The box's top view at 4 px per m: each column's top surface coloured by its class, shaded by its slope.
+TopView topView(const World& w);
 // path.png: the path over the class map, start, clusters, touchdown.
 cv::Mat pathPicture(const TopView& view, const FlownStrategy& s);
 // mission.html beside the strategies' files: a table, u(t) of every strategy in one SVG, the paths.

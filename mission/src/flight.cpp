@@ -1,0 +1,377 @@
+#include "flight.hpp"
+
+#include "frame_recorder.hpp"
+#include "landing.hpp"
+#include "mesh.hpp"
+#include "world.hpp"
+
+#include <autoland/base/files.hpp>
+#include <autoland/core/pose.hpp>
+#include <autoland/detectors/all.hpp>
+#include <autoland/io/dataset.hpp>
+#include <autoland/io/sites_json.hpp>
+#include <autoland/plan/planner.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace autoland::mission {
+
+namespace fs = std::filesystem;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string oneDecimal(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", v);
+  return b;
+}
+
+Battery::Battery(const MissionJob& job, const Eigen::AlignedBox3d& box) : v_max_mps_(job.v_max_mps) {
+  const double reserve = 1.5 * (box.sizes().head<2>().norm() / (0.5 * job.v_max_mps) + 10.0);
+  charge_ = job.battery_s > 0 ? job.battery_s : (job.situation == "low-battery" ? 0.5 : 1.2) * job.duration_s + reserve;
+  capacity_ = charge_;
+}
+
+void Battery::drain(double dt_s, double speed_mps) {
+  const double s = speed_mps / v_max_mps_;
+  charge_ -= dt_s * (1.0 + 0.2 * s * s);
+}
+
+double Battery::reserveFor(const Eigen::Vector3d& p_W, const Eigen::Vector3d& site_W) const {
+  const double d = (site_W - p_W).norm();
+  return 1.5 * (d / (0.5 * v_max_mps_) + 10.0);
+}
+
+std::string situationStop(const MissionJob& job, double t_s, const Battery& battery, const Eigen::Vector3d& p_W,
+                          const Eigen::Vector3d& target_W) {
+  if (job.situation == "lost-link" && t_s >= 0.5 * job.duration_s) {
+    return "the link was lost at t = " + oneDecimal(t_s) + " s (half the budget): land at the safe cluster closest to the remote station";
+  }
+  if (battery.charge() <= battery.reserveFor(p_W, target_W)) {
+    return "battery at " + oneDecimal(100.0 * battery.charge() / battery.capacity()) + " %, the reserve to land: land now";
+  }
+  return "";
+}
+
+void SeenSurface::add(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, double max_range_m) {
+  for (int v = 4; v < depth_m.rows; v += 8) {
+    for (int u = 4; u < depth_m.cols; u += 8) {
+      const float z = depth_m.at<float>(v, u);
+      if (!(z > 0) || z > max_range_m) continue;
+      const Eigen::Vector3d q = T_W_C * camera.backProject(u, v, z);
+      const std::int64_t key = (static_cast<std::int64_t>(std::floor(q.x() / 0.05)) * 73856093) ^
+                               (static_cast<std::int64_t>(std::floor(q.y() / 0.05)) * 19349663) ^
+                               (static_cast<std::int64_t>(std::floor(q.z() / 0.05)) * 83492791);
+      if (keys_.insert(key).second) points_.push_back(q.cast<float>());
+    }
+  }
+}
+
+namespace {
+
+// The job's methods, each with the preset it runs: the job's for the first, on stereo depth a method's stereo
+// preset unless another is asked for (docs/mission.md), in the low-battery situation the emergency preset.
+void makeDetectors(const MissionJob& job, const std::string& scene_id, std::vector<std::unique_ptr<Detector>>& detectors,
+                   std::vector<std::unique_ptr<io::SequenceSites>>& sequences) {
+  const auto& reg = detectorRegistry();
+  for (const std::string& m : job.methods) {
+    DetectorConfig config;
+    if (&m == &job.methods.front()) config.preset = job.preset;
+    const auto& presets = reg.info(m).presets;
+    if (config.preset.empty() && job.depth == "stereo" && std::find(presets.begin(), presets.end(), "stereo") != presets.end()) {
+      config.preset = "stereo";
+    }
+    if (job.situation == "low-battery") config.preset = reg.info(m).emergency_preset;
+    detectors.push_back(reg.create(m, config));
+    sequences.push_back(std::make_unique<io::SequenceSites>(*detectors.back(), config.preset, scene_id, job.depth, "truth"));
+  }
+}
+
+}  // namespace
+
+Flight::Flight(const World& w, const MissionJob& job, const std::string& strategy, const fs::path& dir)
+    : w_(w), job_(job), dir_(dir), sensors_(job), map_(0.5), grid_(w.box, 0.5),
+      rng_(job.seed * 0x2545F4914F6CDD1Dull + (strategy == "nbv" ? 1 : 2)), battery_(job, w.box) {
+  r_.result.strategy = strategy;
+  r_.result.dir = dir;
+  map_.trackChanges(true);
+  grid_.setMeasured([&w](const Eigen::Vector3d& c) { return w.measured(c); });
+  u0_ = grid_.unknownVolume();
+  makeDetectors(job, w.scene_id, detectors_, sequences_);
+  if (job.mesh) tsdf_ = std::make_unique<TsdfMesh>(0.1, 0.3, job.max_range_m);
+  if (job.save_frames) {
+    recorder_ = std::make_unique<FrameRecorder>(dir / "frames", sensors_.cam.camera, framesDescription(job, strategy, sensors_),
+                                                w.scene_id, w.scene_json);
+  }
+  pos_ = w.start;
+  map_.clearSphere(pos_, job.clear_radius_m);
+  grid_.update(map_);
+}
+
+Flight::~Flight() = default;
+
+FlownStrategy Flight::run() {
+  const auto t_wall = Clock::now();
+  capture(0.0, pos_, yaw_);
+  explore();
+  r_.result.wall_s = secondsSince(t_wall);
+  land();
+  finishSeries();
+  if (job_.mesh) buildMesh();
+  r_.result.wall_s = secondsSince(t_wall);
+  return std::move(r_);
+}
+
+bool Flight::nextBestView(std::vector<plan::NbvNode>& carry, Eigen::Vector3d* to, double* to_yaw) {
+  const auto t_plan = Clock::now();
+  const plan::NbvResult nr = plan::planNextBestView(grid_, sensors_.cam, pos_, yaw_, job_.nbv, rng_, carry);
+  timers_.nbv_ms.push_back(1e3 * secondsSince(t_plan));
+  if (nr.finished || !nr.next) return false;
+  carry.clear();
+  for (std::size_t k = 2; k < nr.best_branch.size(); ++k) carry.push_back(nr.tree[static_cast<std::size_t>(nr.best_branch[k])]);
+  *to = nr.next->p;
+  *to_yaw = nr.next->yaw;
+  return true;
+}
+
+bool Flight::nextRowEnd(const plan::LawnmowerPlan& mower, std::size_t& next, Eigen::Vector3d* to, double* to_yaw) const {
+  if (next >= mower.waypoints.size()) return false;
+  *to = mower.waypoints[next++];
+  const Eigen::Vector3d d = *to - pos_;
+  if (d.head<2>().norm() > 1e-6) *to_yaw = std::atan2(d.y(), d.x());
+  return true;
+}
+
+void Flight::explore() {
+  std::vector<plan::NbvNode> carry;
+  plan::LawnmowerPlan mower;
+  std::size_t next_wp = 0;
+  const bool nbv = r_.result.strategy == "nbv";
+  if (!nbv) {
+    const Eigen::AlignedBox2d area(w_.box.min().head<2>(), w_.box.max().head<2>());
+    const double fov_h = 2.0 * std::atan(sensors_.cam.camera.width * 0.5 / sensors_.cam.camera.fx);
+    mower = plan::planLawnmower(area, w_.fly_z, w_.fly_z - w_.ground_z, fov_h, job_.overlap);
+    note_ = "lawn-mower: " + std::to_string(mower.rows) + " rows " + std::to_string(mower.spacing_m) + " m apart";
+  }
+  while (t_ < job_.duration_s && !stop_) {
+    Eigen::Vector3d to;
+    double to_yaw = yaw_;
+    if (!(nbv ? nextBestView(carry, &to, &to_yaw) : nextRowEnd(mower, next_wp, &to, &to_yaw))) {
+      exploration_finished_ = true;
+      break;
+    }
+    fly(plan::Leg::make(pos_, to, yaw_, to_yaw, job_.v_max_mps, job_.a_max_mps2, job_.yaw_rate_max_rps));
+  }
+}
+
+void Flight::fly(const plan::Leg& leg) {
+  const double t0 = t_;
+  const double period = 1.0 / job_.rate_hz;
+  Eigen::Vector3d prev = pos_;
+  while (!stop_) {
+    const double t_next = next_frame_t_;
+    if (t_next > t0 + leg.T || t_next > job_.duration_s) break;
+    Eigen::Vector3d p;
+    double v = 0, yaw = 0;
+    leg.state(t_next - t0, &p, &v, &yaw);
+    path_m_ += (p - prev).norm();
+    prev = p;
+    battery_.drain(t_next - t_, v);
+    t_ = t_next;
+    pos_ = p;
+    yaw_ = yaw;
+    capture(t_, p, yaw);
+    next_frame_t_ += period;
+    checkSituation();
+  }
+  if (stop_ || t0 + leg.T > job_.duration_s) return;  // stopped on the way (the landing starts from here)
+  Eigen::Vector3d p;
+  double v = 0, yaw = 0;
+  leg.state(leg.T, &p, &v, &yaw);
+  path_m_ += (p - prev).norm();
+  battery_.drain(t0 + leg.T - t_, 0.0);
+  t_ = t0 + leg.T;
+  pos_ = p;
+  yaw_ = yaw;
+  map_.clearSphere(pos_, job_.clear_radius_m);
+  grid_.update(map_);
+  if (t_ < job_.duration_s) checkSituation();
+}
+
+void Flight::checkSituation() {
+  std::string why = situationStop(job_, t_, battery_, pos_, best_cluster_ ? *best_cluster_ : w_.start);
+  if (why.empty()) return;
+  stop_ = true;
+  stop_reason_ = std::move(why);
+}
+
+void Flight::capture(double t, const Eigen::Vector3d& p, double yaw) {
+  const Eigen::Isometry3d T_W_C = sensors_.cam.pose(p, yaw);
+  FrameImages img;
+  auto t_stage = Clock::now();
+  const cv::Mat& depth = sensors_.sense(*w_.renderer, T_W_C, img, frameSeed(job_.seed, frames_));
+  timers_.render_ms += 1e3 * secondsSince(t_stage);
+  t_stage = Clock::now();
+  integrateView(depth, sensors_.cam.camera, job_.map_stride, T_W_C, p);
+  timers_.map_ms += 1e3 * secondsSince(t_stage);
+  if (w_.collides(p, job_.planner.uav_radius_m)) ++collisions_;
+  t_stage = Clock::now();
+  const io::FrameRecord rec = io::viewRecord(frames_, p.x(), p.y(), std::max(0.0, p.z() - w_.ground_z), job_.mount_tilt_deg,
+                                             std::fmod(radToDeg(yaw) + 360.0, 360.0), T_W_C);
+  const DetectorFrame f = sensors_.detectorFrame(rec.frame_id, depth, img, T_W_C);
+  for (std::size_t m = 0; m < detectors_.size(); ++m) {
+    DetectorOutput out = detectors_[m]->process(f);
+    sequences_[m]->add(f.frame_id, std::move(out.candidates));
+  }
+  timers_.detect_ms += 1e3 * secondsSince(t_stage);
+  if (tsdf_) {
+    t_stage = Clock::now();
+    tsdf_->integrate(img.rgb, depth, sensors_.cam.camera, T_W_C);
+    timers_.tsdf_ms += 1e3 * secondsSince(t_stage);
+    seen_.add(img.depth_m, sensors_.cam.camera, T_W_C, job_.max_range_m);
+  }
+  if (recorder_) recorder_->record(rec, img);
+  path_.push_back(p);
+  ++frames_;
+  addSeriesPoint(t);
+}
+
+void Flight::addSeriesPoint(double t) {
+  SeriesPoint s;
+  s.t_s = t;
+  s.unknown_m3 = grid_.unknownVolume();
+  s.known_m3 = grid_.knownVolume();
+  s.u = u0_ > 0 ? s.unknown_m3 / u0_ : 0.0;
+  s.path_m = path_m_;
+  s.frames = frames_;
+  s.sites = static_cast<int>(sequences_.front()->sites().size());
+  s.battery = battery_.left();
+  // The clusters once a frame: the series counts them, the battery check flies to the best.
+  const std::vector<Cluster> clusters = sequences_.front()->sites().clusters();
+  s.clusters = static_cast<int>(clusters.size());
+  if (!clusters.empty()) best_cluster_ = clusters.front().p_W;
+  r_.result.series.push_back(s);
+  if (job_.progress && frames_ % 20 == 0) {
+    char line[200];
+    std::snprintf(line, sizeof line, "%s: t %.0f s, u %.3f, %d frames, %d sites", r_.result.strategy.c_str(), t, s.u, frames_, s.sites);
+    job_.progress(line);
+  }
+}
+
+void Flight::integrateView(const cv::Mat& depth, const PinholeCamera& camera, int stride, const Eigen::Isometry3d& T_W_C,
+                           const Eigen::Vector3d& p) {
+  map_.integrate(depth, camera, T_W_C, job_.max_range_m, stride);
+  map_.clearSphere(p, job_.clear_radius_m);
+  grid_.update(map_);
+}
+
+void Flight::mapView(const Eigen::Vector3d& p) {
+  const auto t0 = Clock::now();
+  const Eigen::Isometry3d T_W_C = sensors_.cam.pose(p, yaw_);
+  const std::uint64_t noise_seed = frameSeed(job_.seed, 2000000 + mapped_views_++);
+  if (!sensors_.stereo) {
+    const PinholeCamera rays = sensors_.cam.camera.subsampled(job_.map_stride);
+    cv::Mat depth;
+    w_.renderer->renderDepth(rays, T_W_C, depth);
+    integrateView(depth, rays, 1, T_W_C, p);
+  } else {
+    FrameImages img;
+    integrateView(sensors_.sense(*w_.renderer, T_W_C, img, noise_seed), sensors_.cam.camera, job_.map_stride, T_W_C, p);
+  }
+  timers_.descent_views_ms += 1e3 * secondsSince(t0);
+}
+
+void Flight::flyStates(const std::vector<plan::TrajectoryState>& states, std::size_t last, const Eigen::Vector3d& site_W) {
+  for (std::size_t i = 1; i <= last && i < states.size(); ++i) {
+    const double d = (states[i].p - states[i - 1].p).norm();
+    path_m_ += d;
+    path_.push_back(states[i].p);
+    if (w_.collidesApproaching(states[i].p, site_W)) ++collisions_;
+    const double dt = states[i].t - states[i - 1].t;
+    battery_.drain(dt, d / std::max(dt, 1e-9));
+    t_ += dt;
+    mapView(states[i].p);
+  }
+  if (last < states.size()) pos_ = states[last].p;
+}
+
+void Flight::standTurned(const Eigen::Vector3d& p_W, double yaw) {
+  const double turn = plan::wrapAngle(yaw - yaw_);
+  pos_ = p_W;
+  const double dt = std::fabs(turn) / job_.yaw_rate_max_rps;
+  battery_.drain(dt, 0.0);
+  t_ += dt;
+  yaw_ = yaw;
+}
+
+SiteView Flight::viewSite() {
+  const Eigen::Isometry3d T_W_C = sensors_.cam.pose(pos_, yaw_);
+  SiteView view;
+  view.from_W = pos_;
+  const cv::Mat& depth = sensors_.sense(*w_.renderer, T_W_C, view.img, frameSeed(job_.seed, 1000000 + confirmations_));
+  // The map learns what the low view sees, as it does from every exploration frame: the air around the site, which
+  // the survey from high up saw past buildings or not at all, so that the next, lower look point can be planned to.
+  integrateView(depth, sensors_.cam.camera, job_.map_stride, T_W_C, pos_);
+  view.frame = sensors_.detectorFrame("confirm-" + std::to_string(confirmations_), depth, view.img, T_W_C);
+  ++confirmations_;
+  view.out = detectors_.front()->process(view.frame);
+  return view;
+}
+
+void Flight::flyTouchdown(const std::vector<plan::TrajectoryState>& states, double duration_s, const Eigen::Vector3d& site_W) {
+  for (const auto& s : states) {
+    path_.push_back(s.p);
+    if (w_.collidesApproaching(s.p, site_W)) ++collisions_;
+  }
+  battery_.drain(duration_s, 0.5 * job_.v_max_mps);
+}
+
+const io::SitesDocument& Flight::finishSites() {
+  const io::SitesDocument& doc = sequences_.front()->finish(w_.start);
+  writeFileAtomic(dir_ / "sites.json", io::sitesToJson(doc));
+  for (std::size_t m = 1; m < sequences_.size(); ++m) {
+    writeFileAtomic(dir_ / ("sites-" + job_.methods[m] + ".json"), io::sitesToJson(sequences_[m]->finish(w_.start)));
+  }
+  return doc;
+}
+
+void Flight::land() {
+  const auto t_land = Clock::now();
+  const io::SitesDocument& doc = finishSites();
+  landing_json_ = landFlight(*this, w_, job_, doc, sequences_.front()->sites().sites(), r_);
+  timers_.landing_planning_s = secondsSince(t_land);
+  r_.path = path_;
+}
+
+void Flight::finishSeries() {
+  StrategyResult& res = r_.result;
+  res.frames = frames_;
+  for (const SeriesPoint& s : res.series) {
+    if (res.t50_s < 0 && s.u <= 0.5) res.t50_s = s.t_s;
+    if (res.t10_s < 0 && s.u <= 0.1) res.t10_s = s.t_s;
+  }
+}
+
+void Flight::buildMesh() {
+  const auto t0 = Clock::now();
+  const ColouredMesh mesh = tsdf_->extract();
+  writeMeshPly(mesh, dir_ / "mesh.ply");
+  writeMeshGlb(mesh, dir_ / "mesh.glb");
+  const double extract_s = secondsSince(t0);
+  const auto t1 = Clock::now();
+  const MeshQuality q = measureMesh(mesh, w_.scene.vertices(), w_.scene.triangles(), seen_.points());
+  StrategyResult& res = r_.result;
+  res.accuracy_10 = q.accuracy_10;
+  res.accuracy_20 = q.accuracy_20;
+  res.completeness_10 = q.completeness_10;
+  res.completeness_20 = q.completeness_20;
+  mesh_json_ = {{"voxel_m", 0.1}, {"truncation_m", 0.3}, {"vertices", mesh.vertices.size()}, {"triangles", mesh.triangles.size()},
+                {"accuracy", {{"within_0.1_m", q.accuracy_10}, {"within_0.2_m", q.accuracy_20}, {"vertices_checked", q.vertices_checked}}},
+                {"completeness", {{"within_0.1_m", q.completeness_10}, {"within_0.2_m", q.completeness_20},
+                                  {"seen_samples", seen_.points().size()}, {"samples_checked", q.samples_checked}}},
+                {"files", {"mesh.ply", "mesh.glb"}}, {"extract_s", extract_s}, {"measure_s", secondsSince(t1)}};
+}
+
+}  // namespace autoland::mission
