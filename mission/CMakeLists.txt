@@ -24,3 +24,12 @@ if(AUTOLAND_BUILD_BENCHMARKS)
   autoland_add_benchmark(NAME mission_bench SOURCES bench/mission_bench.cpp
                          LIBS autoland::mission autoland::datasets autoland::scenes Open3D::Open3D)
 endif()
+if(AUTOLAND_BUILD_TESTS)
+  # The mission's parts on the smallest inputs that show them: a world of a few triangles, hand-made site lists,
+  # analytic frames. They include the internal headers of src/.
+  autoland_add_test(NAME mission_test
+                    SOURCES test/flight_test.cpp test/frame_recorder_test.cpp test/landing_test.cpp test/world_test.cpp
+                    LIBS autoland::mission autoland::datasets autoland::scenes autoland::io autoland::json autoland::sim
+                         autoland::testing)
+  target_include_directories(mission_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+endif()

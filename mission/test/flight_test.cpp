@@ -1,0 +1,129 @@
+#include "flight.hpp"
+#include "small_world.hpp"
+
+#include <autoland/core/pose.hpp>
+#include <autoland/io/dataset.hpp>
+#include <autoland/plan/exploration.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace autoland::mission {
+namespace {
+
+const Eigen::AlignedBox3d kBox(Eigen::Vector3d(-10, -10, 0), Eigen::Vector3d(10, 10, 10));
+
+MissionJob batteryJob(const std::string& situation) {
+  MissionJob job;
+  job.situation = situation;
+  job.duration_s = 100.0;
+  job.v_max_mps = 2.0;
+  return job;
+}
+
+// The default capacity is the budget (1.2 of it; the low-battery situation half of it) plus the reserve to land from
+// the far corner: 1.5 (diagonal / (v_max / 2) + 10 s). Hovering costs 1 per second, full speed 1.2.
+TEST(Battery, CapacityFromTheBudgetAndDrainBySpeed) {
+  const double reserve = 1.5 * (std::sqrt(800.0) / 1.0 + 10.0);
+  EXPECT_NEAR(Battery(batteryJob("planned"), kBox).capacity(), 120.0 + reserve, 1e-9);
+  EXPECT_NEAR(Battery(batteryJob("lost-link"), kBox).capacity(), 120.0 + reserve, 1e-9);
+  EXPECT_NEAR(Battery(batteryJob("low-battery"), kBox).capacity(), 50.0 + reserve, 1e-9);
+  MissionJob given = batteryJob("low-battery");
+  given.battery_s = 70.0;
+  Battery b(given, kBox);
+  EXPECT_DOUBLE_EQ(b.capacity(), 70.0);
+  b.drain(10.0, 0.0);
+  EXPECT_NEAR(b.charge(), 60.0, 1e-12);
+  b.drain(10.0, 2.0);
+  EXPECT_NEAR(b.charge(), 48.0, 1e-12);
+  b.drain(10.0, 1.0);
+  EXPECT_NEAR(b.charge(), 37.5, 1e-12);
+  EXPECT_NEAR(b.left(), 37.5 / 70.0, 1e-12);
+  // The reserve to reach a site 20 m away at half the top speed and descend, with 50 % margin.
+  EXPECT_NEAR(b.reserveFor({0, 0, 0}, {20, 0, 0}), 1.5 * (20.0 + 10.0), 1e-12);
+}
+
+// When each situation ends the exploration of a UAV that hovers at one corner of the box with the best cluster at
+// the far one: planned flies the whole budget, low-battery stops at about half of it (the battery down to the
+// reserve), lost-link at exactly half (the link).
+double stopTime(const MissionJob& job, std::string* why) {
+  Battery b(job, kBox);
+  const Eigen::Vector3d p(-10, -10, 5), target(10, 10, 5);
+  for (double t = 0; t < job.duration_s; t += 0.5) {
+    *why = situationStop(job, t, b, p, target);
+    if (!why->empty()) return t;
+    b.drain(0.5, 0.0);
+  }
+  return -1;
+}
+
+TEST(Situations, PlannedFliesTheBudgetLowBatteryAndLostLinkLandAtHalf) {
+  std::string why;
+  EXPECT_EQ(stopTime(batteryJob("planned"), &why), -1) << why;
+  EXPECT_NEAR(stopTime(batteryJob("low-battery"), &why), 50.0, 1.0);
+  EXPECT_EQ(why.rfind("battery at ", 0), 0u) << why;
+  EXPECT_NE(why.find("the reserve to land"), std::string::npos) << why;
+  EXPECT_EQ(stopTime(batteryJob("lost-link"), &why), 50.0);
+  EXPECT_EQ(why.rfind("the link was lost at t = 50.0 s", 0), 0u) << why;
+  // A planned flight whose battery runs low lands too: a capacity below the budget.
+  MissionJob small = batteryJob("planned");
+  small.battery_s = 80.0;
+  EXPECT_NEAR(stopTime(small, &why), 80.0 - 1.5 * (std::sqrt(800.0) / 1.0 + 10.0), 0.5);
+  EXPECT_EQ(why.rfind("battery at ", 0), 0u) << why;
+}
+
+// A lawn-mower exploration over the small world, its frames recorded: between frames the UAV moves no faster than
+// v_max, its velocity changes no faster than a_max and its yaw no faster than the yaw-rate limit; every frame is at
+// the flight altitude inside the box.
+TEST(FlightLegs, FramesKeepTheJobsSpeedAccelerationAndYawRate) {
+  MissionJob job;
+  job.strategy = "lawnmower";
+  job.duration_s = 8.0;
+  job.rate_hz = 2.0;
+  job.v_max_mps = 2.0;
+  job.a_max_mps2 = 1.0;
+  job.yaw_rate_max_rps = 0.5;
+  job.altitude_m = 8.0;
+  // The first row starts at (-10, -4.4): the first leg turns 2.4 rad on 5.4 m (the yaw rate limits it), the row
+  // turns back and accelerates along x (the acceleration does).
+  job.start_W = Eigen::Vector3d(-6, -8, 8);
+  job.mesh = false;
+  job.confirm = false;
+  job.save_frames = true;
+  const World w = smallWorld(job);
+  const std::filesystem::path dir = missionScratch("legs");
+  Flight flight(w, job, "lawnmower", dir);
+  const FlownStrategy flown = flight.run();
+  const io::DatasetReader reader(dir / "frames");
+  const std::vector<io::FrameRecord> frames = reader.frames("small");
+  const auto& series = flown.result.series;
+  ASSERT_EQ(frames.size(), series.size());
+  ASSERT_GE(frames.size(), 10u);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const Eigen::Vector3d p = frames[k].T_W_C.translation();
+    EXPECT_NEAR(p.z(), w.fly_z, 1e-6) << k;
+    EXPECT_TRUE(w.box.contains(p)) << k;
+    if (k == 0) continue;
+    const double dt = series[k].t_s - series[k - 1].t_s;
+    const Eigen::Vector3d q = frames[k - 1].T_W_C.translation();
+    if (dt == 0.0) {  // the first leg's frame at its start is the first frame again
+      EXPECT_NEAR((p - q).norm(), 0.0, 1e-9) << k;
+      continue;
+    }
+    EXPECT_LE((p - q).norm() / dt, job.v_max_mps + 1e-6) << k;
+    const double dyaw = std::remainder(degToRad(frames[k].pan_deg - frames[k - 1].pan_deg), 2 * kPi);
+    EXPECT_LE(std::fabs(dyaw) / dt, job.yaw_rate_max_rps + 1e-6) << k;
+    if (k >= 2 && std::fabs(series[k - 1].t_s - series[k - 2].t_s - dt) < 1e-9) {
+      const Eigen::Vector3d a = (p - 2.0 * q + frames[k - 2].T_W_C.translation()) / (dt * dt);
+      EXPECT_LE(a.norm(), job.a_max_mps2 + 1e-6) << k;
+    }
+  }
+  // The UAV turned on the way (the rows' heading is not the start's) and flew: the limits were exercised.
+  EXPECT_GT(std::fabs(frames.back().pan_deg - frames.front().pan_deg), 1.0);
+  EXPECT_GT(flown.result.series.back().path_m, 3.0);
+}
+
+}  // namespace
+}  // namespace autoland::mission
