@@ -26,8 +26,8 @@ if(AUTOLAND_BUILD_BENCHMARKS)
 endif()
 if(AUTOLAND_BUILD_TESTS)
   # The mission's parts on the smallest inputs that show them: a world of a few triangles, hand-made site lists,
-  # analytic frames. They include the internal headers of src/.
-  autoland_add_test(NAME mission_test
+  # analytic frames; each test's suite is named Mission*. They include the internal headers of src/.
+  autoland_add_test(NAME mission_test LABELS mission
                     SOURCES test/flight_test.cpp test/frame_recorder_test.cpp test/landing_test.cpp test/world_test.cpp
                     LIBS autoland::mission autoland::datasets autoland::scenes autoland::io autoland::json autoland::sim
                          autoland::testing)

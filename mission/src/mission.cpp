@@ -83,8 +83,8 @@ MissionSummary runMission(const MissionJob& job) {
   }
   io::writePng(job.out / "exploration.png", explorationPlot(flown));
   // mission.json first (it is complete when written), the page that presents it after it.
-  const nlohmann::ordered_json& doc = job.strategy == "both" ? comparisonToJson(strategies) : docs.front();
-  writeFileAtomic(job.out / "mission.json", doc.dump(1) + "\n");
+  const nlohmann::ordered_json mission = job.strategy == "both" ? comparisonToJson(strategies) : docs.front();
+  writeFileAtomic(job.out / "mission.json", mission.dump(1) + "\n");
   writeMissionPage(flown, view, w.box, job, w.scene_id, job.out / "mission.html");
   return summary;
 }

@@ -25,7 +25,7 @@ MissionJob batteryJob(const std::string& situation) {
 
 // The default capacity is the budget (1.2 of it; the low-battery situation half of it) plus the reserve to land from
 // the far corner: 1.5 (diagonal / (v_max / 2) + 10 s). Hovering costs 1 per second, full speed 1.2.
-TEST(Battery, CapacityFromTheBudgetAndDrainBySpeed) {
+TEST(MissionBattery, CapacityFromTheBudgetAndDrainBySpeed) {
   const double reserve = 1.5 * (std::sqrt(800.0) / 1.0 + 10.0);
   EXPECT_NEAR(Battery(batteryJob("planned"), kBox).capacity(), 120.0 + reserve, 1e-9);
   EXPECT_NEAR(Battery(batteryJob("lost-link"), kBox).capacity(), 120.0 + reserve, 1e-9);
@@ -59,7 +59,7 @@ double stopTime(const MissionJob& job, std::string* why) {
   return -1;
 }
 
-TEST(Situations, PlannedFliesTheBudgetLowBatteryAndLostLinkLandAtHalf) {
+TEST(MissionSituations, PlannedFliesTheBudgetLowBatteryAndLostLinkLandAtHalf) {
   std::string why;
   EXPECT_EQ(stopTime(batteryJob("planned"), &why), -1) << why;
   EXPECT_NEAR(stopTime(batteryJob("low-battery"), &why), 50.0, 1.0);
@@ -77,7 +77,7 @@ TEST(Situations, PlannedFliesTheBudgetLowBatteryAndLostLinkLandAtHalf) {
 // A lawn-mower exploration over the small world, its frames recorded: between frames the UAV moves no faster than
 // v_max, its velocity changes no faster than a_max and its yaw no faster than the yaw-rate limit; every frame is at
 // the flight altitude inside the box.
-TEST(FlightLegs, FramesKeepTheJobsSpeedAccelerationAndYawRate) {
+TEST(MissionLegs, FramesKeepTheJobsSpeedAccelerationAndYawRate) {
   MissionJob job;
   job.strategy = "lawnmower";
   job.duration_s = 8.0;

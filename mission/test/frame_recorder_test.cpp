@@ -22,7 +22,7 @@ nlohmann::json readJson(const std::filesystem::path& p) {
 // Two frames of an analytic world as the flight records them (the rendered images, the pair's right image and its
 // stereo depth), read back by the dataset reader: dataset.json with the mission's description, frames.jsonl with both
 // frames, their poses and their depth.
-TEST(FrameRecorder, WritesADatasetTheReaderReadsWithTheStereoRig) {
+TEST(MissionFrameRecorder, WritesADatasetTheReaderReadsWithTheStereoRig) {
   MissionJob job;
   job.depth = "stereo";
   job.seed = 7;
@@ -72,7 +72,7 @@ TEST(FrameRecorder, WritesADatasetTheReaderReadsWithTheStereoRig) {
 }
 
 // With the rendered depth the description has no rig and "stereo" says none; the reader sees no stereo depth.
-TEST(FrameRecorder, DescribesTruthDepthWithoutARig) {
+TEST(MissionFrameRecorder, DescribesTruthDepthWithoutARig) {
   MissionJob job;
   const Sensors sensors(job);
   const nlohmann::ordered_json d = framesDescription(job, "lawnmower", sensors);

@@ -1,5 +1,8 @@
 #include "landing.hpp"
 
+#include "flight.hpp"
+#include "small_world.hpp"
+
 #include <autoland/core/pose.hpp>
 #include <autoland/io/sites_json.hpp>
 #include <autoland/sim/analytic_world.hpp>
@@ -7,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -45,7 +49,7 @@ Clusters sevenClusters() {
   return c;
 }
 
-TEST(ClusterTarget, IsTheMemberSiteNearestTheCentroid) {
+TEST(MissionClusterTarget, IsTheMemberSiteNearestTheCentroid) {
   std::vector<Site> sites(3);
   sites[0].p_W = {0, 0, 0};
   sites[1].p_W = {1, 0, 0};
@@ -56,7 +60,7 @@ TEST(ClusterTarget, IsTheMemberSiteNearestTheCentroid) {
 
 // Planned: the clusters best first, those with fewer than min_cluster_sites sites left out, at most 5 tries; the
 // situations' own choices are not tried.
-TEST(LandingOrder, PlannedTriesTheClustersBestFirstWithEnoughSitesAtMostFive) {
+TEST(MissionLandingOrder, PlannedTriesTheClustersBestFirstWithEnoughSitesAtMostFive) {
   const Clusters c = sevenClusters();
   const std::vector<LandingTarget> order = landingOrder(c.doc, c.sites, "planned", 3);
   ASSERT_EQ(order.size(), 5u);
@@ -73,7 +77,7 @@ TEST(LandingOrder, PlannedTriesTheClustersBestFirstWithEnoughSitesAtMostFive) {
 
 // Low battery and lost link try their own choice first, then fall back to the clusters best first; a choice with
 // too few sites, or none (no cluster safe enough for the lost link), is left out.
-TEST(LandingOrder, TheSituationsChoiceComesFirstThenTheClusters) {
+TEST(MissionLandingOrder, TheSituationsChoiceComesFirstThenTheClusters) {
   Clusters c = sevenClusters();
   std::vector<LandingTarget> order = landingOrder(c.doc, c.sites, "low-battery", 3);
   ASSERT_EQ(order.size(), 5u);
@@ -93,7 +97,7 @@ TEST(LandingOrder, TheSituationsChoiceComesFirstThenTheClusters) {
 }
 
 // From the look point h above the site, the camera on the mount sees the site on its optical axis.
-TEST(LookPoint, TheTiltedCameraSeesTheSiteOnItsAxis) {
+TEST(MissionLookPoint, TheTiltedCameraSeesTheSiteOnItsAxis) {
   const Eigen::Vector3d site(3, -2, 1.5);
   for (const double tilt_deg : {0.0, 30.0, 45.0}) {
     for (const double yaw : {0.0, 1.0, -2.5}) {
@@ -145,7 +149,7 @@ ConfirmRule descending() {
   return r;
 }
 
-TEST(Confirm, AFlatRoofWithoutACandidateIsConfirmedByItsFootprint) {
+TEST(MissionConfirm, AFlatRoofWithoutACandidateIsConfirmedByItsFootprint) {
   ojson rec;
   const Look look = confirmOnView(viewOf(kRoof), kRoof, lastStage(), DepthNoise{}, rec);
   ASSERT_TRUE(look.site);
@@ -165,7 +169,7 @@ TEST(Confirm, AFlatRoofWithoutACandidateIsConfirmedByItsFootprint) {
   EXPECT_TRUE(rec2["confirmed_by"].is_null());
 }
 
-TEST(Confirm, TheRoofsEdgeIsNeitherConfirmedNorFollowed) {
+TEST(MissionConfirm, TheRoofsEdgeIsNeitherConfirmedNorFollowed) {
   for (const ConfirmRule& rule : {lastStage(), descending()}) {
     ojson rec;
     const Look look = confirmOnView(viewOf(kRoofEdge), kRoofEdge, rule, DepthNoise{}, rec);
@@ -178,7 +182,7 @@ TEST(Confirm, TheRoofsEdgeIsNeitherConfirmedNorFollowed) {
 
 // At the last stage only a resolved candidate within the radius (and 0.5 m in height) counts: the best of them
 // confirms itself; the others leave the decision to the footprint.
-TEST(Confirm, AtTheLastStageTheBestResolvedCandidateNearTheSiteConfirmsIt) {
+TEST(MissionConfirm, AtTheLastStageTheBestResolvedCandidateNearTheSiteConfirmsIt) {
   const Eigen::Vector3d resolved_near(0.3, 0.1, 6.05);
   ojson rec;
   Look look = confirmOnView(viewOf(kRoof, {candidateAt({0.1, 0, 6}, false), candidateAt(resolved_near, true),
@@ -209,7 +213,7 @@ TEST(Confirm, AtTheLastStageTheBestResolvedCandidateNearTheSiteConfirmsIt) {
 
 // While descending the best candidate within 2 m (in z 1 m plus 2 sigma), resolved or not, is followed: the descent
 // goes on over it.
-TEST(Confirm, WhileDescendingTheBestCandidateNearIsFollowed) {
+TEST(MissionConfirm, WhileDescendingTheBestCandidateNearIsFollowed) {
   const Eigen::Vector3d unresolved(1.5, 0.5, 6.0 + 1.3);
   ojson rec;
   const Look look = confirmOnView(viewOf(kRoofEdge, {candidateAt({4.0, 3.0, 6.0}, true), candidateAt(unresolved, false, 0.2)}),
@@ -226,7 +230,7 @@ TEST(Confirm, WhileDescendingTheBestCandidateNearIsFollowed) {
 
 // Depth too noisy to resolve the footprint at this range: its flat plane is followed down while descending, and
 // confirms nothing at the last stage.
-TEST(Confirm, AnUnresolvedFlatFootprintIsFollowedButConfirmsNothing) {
+TEST(MissionConfirm, AnUnresolvedFlatFootprintIsFollowedButConfirmsNothing) {
   const DepthNoise noisy{0.05};  // 0.6 m at the site's 3.5 m
   ojson rec;
   const Look look = confirmOnView(viewOf(kRoof), kRoof, descending(), noisy, rec);
@@ -238,6 +242,46 @@ TEST(Confirm, AnUnresolvedFlatFootprintIsFollowedButConfirmsNothing) {
   rec = ojson();
   EXPECT_FALSE(confirmOnView(viewOf(kRoof), kRoof, lastStage(), noisy, rec).site);
   EXPECT_EQ(rec["outcome"], "not confirmed");
+}
+
+// A flight over the small world whose landing confirms no target (a confirmation radius of a millimetre and no
+// footprint check): it tries the clusters best first, at most five, each descended over and looked at or found
+// unreachable, and says why it did not land. The descents cost time, path and energy.
+TEST(MissionLandingFlight, FallsBackThroughTheTargetsInOrderAndSaysWhyItDidNotLand) {
+  MissionJob job;
+  job.strategy = "lawnmower";
+  job.duration_s = 8.0;
+  job.altitude_m = 8.0;
+  job.start_W = Eigen::Vector3d(-6, -8, 8);
+  job.mesh = false;
+  job.min_cluster_sites = 1;
+  job.confirm_radius_m = 1e-3;
+  job.footprint_check = false;
+  const World w = smallWorld(job);
+  const std::filesystem::path dir = missionScratch("fallback");
+  Flight flight(w, job, "lawnmower", dir);
+  const FlownStrategy flown = flight.run();
+  EXPECT_FALSE(flown.result.landed);
+  EXPECT_EQ(flown.result.landing_note, "no cluster was confirmed from where the rig resolves its footprint");
+  const std::size_t clusters = io::readSitesFile(dir / "sites.json").clusters.size();
+  const ojson& tries = flight.landingJson()["tries"];
+  ASSERT_GE(tries.size(), 2u);  // a fallback happened
+  EXPECT_EQ(tries.size(), std::min<std::size_t>(5, clusters));
+  std::size_t not_confirmed = 0;
+  for (std::size_t k = 0; k < tries.size(); ++k) {
+    EXPECT_EQ(tries[k]["why"].get<std::string>().rfind("cluster ranked " + std::to_string(k + 1) + " (", 0), 0u) << tries[k];
+    const std::string outcome = tries[k]["outcome"];
+    const bool seen = outcome.rfind("not confirmed at ", 0) == 0;
+    EXPECT_TRUE(seen || outcome.rfind("no plan: ", 0) == 0) << outcome;
+    not_confirmed += seen;
+  }
+  std::size_t views_not_confirmed = 0;
+  for (const ojson& c : flight.landingJson()["confirmations"]) views_not_confirmed += c["outcome"] == "not confirmed";
+  EXPECT_EQ(views_not_confirmed, not_confirmed);  // each such try ended on a view that confirmed nothing
+  EXPECT_GE(not_confirmed, 1u);
+  EXPECT_GT(flown.result.flight_s, job.duration_s);
+  EXPECT_LT(flight.landingJson()["battery_left"].get<double>(), flown.result.series.back().battery);
+  EXPECT_GT(flown.path.size(), static_cast<std::size_t>(flown.result.frames));
 }
 
 }  // namespace

@@ -9,7 +9,7 @@ namespace {
 
 // The box keeps the margin inside the terrain, its flight altitude clears the house by the exploration's inflation
 // and 2 m, and the metric counts the air between the top surface and that altitude only.
-TEST(World, TheBoxClearsTheTallestGeometryAndCountsTheAirAboveTheSurface) {
+TEST(MissionWorld, TheBoxClearsTheTallestGeometryAndCountsTheAirAboveTheSurface) {
   MissionJob job;
   job.altitude_m = 4.0;  // below what the house needs: the altitude is raised
   const World w = smallWorld(job);
@@ -27,7 +27,7 @@ TEST(World, TheBoxClearsTheTallestGeometryAndCountsTheAirAboveTheSurface) {
   EXPECT_FALSE(w.measured({12.25, 0.25, 1.25}));  // outside the box
 }
 
-TEST(World, CollisionsAreGeometryWithinReachButNotTheTouchdown) {
+TEST(MissionWorld, CollisionsAreGeometryWithinReachButNotTheTouchdown) {
   MissionJob job;
   const World w = smallWorld(job);
   EXPECT_TRUE(w.collides({0, 0, 1.5}, 0.1));    // inside the house
@@ -40,7 +40,7 @@ TEST(World, CollisionsAreGeometryWithinReachButNotTheTouchdown) {
   EXPECT_FALSE(w.collidesApproaching({1.0, 0, 3.5}, site));
 }
 
-TEST(World, AStartOutsideTheBoxOrInTheGeometryIsRefused) {
+TEST(MissionWorld, AStartOutsideTheBoxOrInTheGeometryIsRefused) {
   MissionJob job;
   job.start_W = Eigen::Vector3d(0, 0, 1.5);  // in the house
   EXPECT_THROW(smallWorld(job), std::invalid_argument);
