@@ -10,7 +10,6 @@
 #include <autoland/detectors/all.hpp>
 #include <autoland/io/dataset.hpp>
 #include <autoland/io/sites_json.hpp>
-#include <autoland/plan/planner.hpp>
 
 #include <algorithm>
 #include <cmath>

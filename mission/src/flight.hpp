@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
 #include <chrono>
 #include <cstdint>
@@ -39,6 +40,7 @@ class FrameRecorder;
 class TsdfMesh;
 struct SiteView;
 
+// The wall clock of the timings.
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0);
 // v with one decimal (printf's %.1f), as the notes of mission.json write numbers.
@@ -91,7 +93,7 @@ class SeenSurface {
 
 class Flight {
  public:
-  // Writes into dir (the frames, with job.save_frames, at once).
+  // w and job outlive the flight. Writes into dir (the frames' dataset.json, with job.save_frames, at once).
   Flight(const World& w, const MissionJob& job, const std::string& strategy, const std::filesystem::path& dir);
   ~Flight();
   Flight(const Flight&) = delete;
