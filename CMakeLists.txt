@@ -174,4 +174,13 @@ if(AUTOLAND_BUILD_TESTS)
   add_test(NAME tests.undeclared_include
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CheckUndeclaredInclude.cmake)
   set_tests_properties(tests.undeclared_include PROPERTIES TIMEOUT 300 LABELS unit)
+  # The size limits and the include graph of docs/architecture.md, on the sources as they are.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME tests.source_sizes COMMAND ${Python3_EXECUTABLE} scripts/check-sizes.py WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    add_test(NAME tests.include_graph COMMAND ${Python3_EXECUTABLE} scripts/include-graph.py WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(tests.source_sizes tests.include_graph PROPERTIES TIMEOUT 60 LABELS unit)
+  else()
+    message(STATUS "autoland: no python3: tests.source_sizes and tests.include_graph are not added")
+  endif()
 endif()

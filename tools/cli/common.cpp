@@ -60,7 +60,7 @@ std::vector<std::string> splitList(const std::string& s) {
 }
 
 bool setModelFile(const std::string& method, const std::string& path, std::map<std::string, std::string>& files, bool quiet) {
-  const DetectorInfo& info = detectorRegistry().info(method);
+  const DetectorInfo& info = detectors::registry().info(method);
   if (info.files.empty()) {
     if (quiet) return false;
     throw std::invalid_argument(method + " reads no model file (--model)");
@@ -71,8 +71,8 @@ bool setModelFile(const std::string& method, const std::string& path, std::map<s
 
 std::string detectorHelp() {
   std::string out = "Methods:\n";
-  for (const std::string& name : detectorRegistry().names()) {
-    const DetectorInfo& i = detectorRegistry().info(name);
+  for (const std::string& name : detectors::registry().names()) {
+    const DetectorInfo& i = detectors::registry().info(name);
     out += "\n" + name + ": " + i.description + "\n  presets:";
     for (const auto& p : i.presets) out += " " + p;
     out += i.emergency_preset.empty() ? " (no emergency preset)\n" : " (low battery: " + i.emergency_preset + ")\n";

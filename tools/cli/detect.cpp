@@ -61,7 +61,7 @@ int runDetect(DetectOptions& o, const CLI::App& cmd) {
 void addDetect(CLI::App& app, Commands& out) {
   auto o = std::make_shared<DetectOptions>();
   CLI::App* detect = app.add_subcommand("detect", "Detect landing sites over the frames of a dataset");
-  detect->add_option("--method", o->job.method, "Detector")->check(CLI::IsMember(detectorRegistry().names()))->capture_default_str();
+  detect->add_option("--method", o->job.method, "Detector")->check(CLI::IsMember(detectors::registry().names()))->capture_default_str();
   detect->add_option("--dataset", o->dataset, "Dataset directory (with dataset.json)")->required();
   detect->add_option("--preset", o->job.config.preset, "A preset of the method (mittal: sim (default), real, emergency)");
   detect->add_option("--weights", o->weights, "mittal's c1,c2,c3,c4: depth accuracy, flatness, steepness, energy")

@@ -42,7 +42,7 @@ int runEval(EvalOptions& o) {
   job.out = o.out;
   job.scenes_dir = o.scenes;
   job.methods = splitList(o.methods);
-  for (const auto& m : job.methods) detectorRegistry().info(eval::entryMethod(m));  // an unknown method is named with the known ones
+  for (const auto& m : job.methods) detectors::registry().info(eval::entryMethod(m));  // an unknown method is named with the known ones
   job.sources.clear();
   for (const std::string& d : splitList(o.depth)) {
     for (const std::string& p : splitList(o.pose)) job.sources.push_back(io::FrameSource::parse(d, p));

@@ -15,7 +15,7 @@ void addTune(CLI::App& app, Commands& out) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* tune = app.add_subcommand("tune", "Grid-search a detector's main parameters for the best safe-site rate (eval's judgement)");
-  tune->add_option("--method", o->method, "Detector")->check(CLI::IsMember(detectorRegistry().names()))->capture_default_str();
+  tune->add_option("--method", o->method, "Detector")->check(CLI::IsMember(detectors::registry().names()))->capture_default_str();
   tune->add_option("--dataset", o->dataset, "Dataset (an analytic one, or rendered with its scene.ply)")->required();
   tune->add_option("--out", o->out, "PARAMS.json to write")->required();
   tune->add_option("--model", o->model, "Model file of a learned detector (hinzmann)");

@@ -55,7 +55,7 @@ namespace {
 const DetectorInfo& infoOrDefault(const std::string& m) {
   static const DetectorInfo unknown;
   const std::string d = entryMethod(m);
-  return detectorRegistry().contains(d) ? detectorRegistry().info(d) : unknown;
+  return detectors::registry().contains(d) ? detectors::registry().info(d) : unknown;
 }
 
 }  // namespace

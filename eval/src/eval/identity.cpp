@@ -60,7 +60,7 @@ std::vector<std::unique_ptr<Detector>> makeDetectors(const EvalJob& job, std::ve
     const auto it = job.configs.find(e.entry);
     DetectorConfig cfg = it == job.configs.end() ? DetectorConfig() : it->second;
     cfg.preset = e.preset;
-    detectors.push_back(detectorRegistry().create(e.detector, cfg));
+    detectors.push_back(detectors::registry().create(e.detector, cfg));
     e.sequential = detectors.back()->keepsSequenceState();
   }
   return detectors;

@@ -6,21 +6,21 @@
 
 #include <mutex>
 
-namespace autoland {
+namespace autoland::detectors {
 
-DetectorRegistry& detectorRegistry() {
-  static DetectorRegistry registry;
+DetectorRegistry& registry() {
+  static DetectorRegistry all;
   static std::once_flag once;
   std::call_once(once, [] {
-    registry.add(mittalDetectorInfo());
+    all.add(mittalDetectorInfo());
 #if AUTOLAND_BUILD_BASELINES
-    registry.add(baselines::parkDetectorInfo());
-    registry.add(baselines::forsterDetectorInfo());
-    registry.add(baselines::hinzmannDetectorInfo());
-    registry.add(baselines::px4slpDetectorInfo());
+    all.add(baselines::parkDetectorInfo());
+    all.add(baselines::forsterDetectorInfo());
+    all.add(baselines::hinzmannDetectorInfo());
+    all.add(baselines::px4slpDetectorInfo());
 #endif
   });
-  return registry;
+  return all;
 }
 
-}  // namespace autoland
+}  // namespace autoland::detectors

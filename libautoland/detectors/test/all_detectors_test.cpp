@@ -25,7 +25,7 @@ sim::AnalyticWorld ground() {
 }
 
 TEST(AllDetectors, InterfaceCrossChecks) {
-  const DetectorRegistry& reg = detectorRegistry();
+  const DetectorRegistry& reg = detectors::registry();
   const sim::AnalyticWorld world = sim::AnalyticWorld::named("flat-roof", 2);
   const Eigen::Isometry3d T = cameraPoseFromMount({-3, 1, 16}, degToRad(20), degToRad(30));
   for (const std::string name : {"mittal", "park", "forster", "hinzmann"}) {
@@ -71,14 +71,14 @@ TEST(AllDetectors, RoadOrRubbleTopIsRecorded) {
   w.addOrientedBox({5.0, 0.0, 2.0}, {1.4, 1.4, 0.3},
                    Eigen::AngleAxisd(degToRad(5.0), Eigen::Vector3d::UnitY()).toRotationMatrix(), SemanticClass::kHouses);
   const Eigen::Isometry3d T = cameraPoseFromMount({0, 0, 18}, 0.0, 0.0);
-  const std::vector<std::string> names = detectorRegistry().names();
+  const std::vector<std::string> names = detectors::registry().names();
   ASSERT_GE(names.size(), 5u);
   for (const std::string& name : names) {
     // px4slp's .cfg wants 100 points in a 0.25 m cell, which no view from 18 m has (docs/baselines-impl.md):
     // its simulation's parameters (1 point) stand in.
     DetectorConfig config;
     if (name == "px4slp") config.preset = "px4-sim";
-    auto det = detectorRegistry().create(name, config);
+    auto det = detectors::registry().create(name, config);
     const DetectorOutput out = det->process(testing::analyticFrame(w, T));
     ASSERT_FALSE(out.candidates.empty()) << name;
     const Eigen::Vector3d b = out.candidates[0].p_W;
@@ -100,7 +100,7 @@ TEST(DepthNoise, EveryDetectorsCandidatesCarryTheFramesSigma) {
   f.depth_m = world.render(kCam, f.T_W_C).depth_m;
   depthSigmaMap(f.depth_m, DepthRange{}, DepthNoise{0.0005}, f.depth_sigma_m);
   for (const char* name : {"mittal", "park", "px4slp"}) {
-    const auto det = detectorRegistry().create(name, DetectorConfig{});
+    const auto det = detectors::registry().create(name, DetectorConfig{});
     const DetectorOutput out = det->process(f);
     ASSERT_FALSE(out.candidates.empty()) << name;
     for (const Candidate& c : out.candidates) {

@@ -101,7 +101,7 @@ bool finiteIn01(const cv::Mat& m) {
 }
 
 TEST(HostileDepth, SweepThroughEveryDetectorTheSiteListsAndTheStream) {
-  const DetectorRegistry& reg = detectorRegistry();
+  const DetectorRegistry& reg = detectors::registry();
   const auto world = sim::AnalyticWorld::named("mixed", 1);
   std::vector<std::string> names = reg.names();
   std::vector<std::unique_ptr<Detector>> detectors;
@@ -166,7 +166,7 @@ TEST(HostileDepth, SweepThroughEveryDetectorTheSiteListsAndTheStream) {
 
 // The same kinds at the full 640 x 480 once each, through every detector and the paper's maps.
 TEST(HostileDepth, FullSizeFramesThroughEveryDetector) {
-  const DetectorRegistry& reg = detectorRegistry();
+  const DetectorRegistry& reg = detectors::registry();
   const auto world = sim::AnalyticWorld::named("mixed", 1);
   MittalDetector det;
   std::mt19937 rng(7);

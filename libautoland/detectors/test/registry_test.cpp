@@ -15,7 +15,7 @@ namespace {
 using testing::kCam;
 
 TEST(Registry, CreatesMittalWithOverridesAndRefusesUnknowns) {
-  DetectorRegistry& reg = detectorRegistry();
+  DetectorRegistry& reg = detectors::registry();
   ASSERT_TRUE(reg.contains("mittal"));
   DetectorConfig cfg;
   cfg.preset = "real";
@@ -47,7 +47,7 @@ TEST(Registry, CreatesMittalWithOverridesAndRefusesUnknowns) {
 }
 
 TEST(Registry, InterfaceOnAllInvalidFrameAndMaps) {
-  auto det = detectorRegistry().create("mittal", {});
+  auto det = detectors::registry().create("mittal", {});
   DetectorFrame f;
   f.camera = kCam;
   f.depth_m = cv::Mat(kCam.height, kCam.width, CV_32FC1, cv::Scalar(0.0f));

@@ -15,7 +15,7 @@ std::string presetForSituation(const std::string& method, const std::string& pre
   if (situation != "planned" && situation != "low-battery" && situation != "lost-link") {
     throw std::invalid_argument("unknown situation '" + situation + "' (planned, low-battery or lost-link)");
   }
-  if (situation == "low-battery" && preset.empty()) return detectorRegistry().info(method).emergency_preset;
+  if (situation == "low-battery" && preset.empty()) return detectors::registry().info(method).emergency_preset;
   return preset;
 }
 
@@ -36,7 +36,7 @@ std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgre
   DetectorConfig config = job.config;
   config.preset = presetForSituation(job.method, config.preset, job.situation);
   // Built before any output is written, so that a bad method or parameter leaves nothing behind.
-  std::unique_ptr<Detector> detector = detectorRegistry().create(job.method, config);
+  std::unique_ptr<Detector> detector = detectors::registry().create(job.method, config);
   ensureWritableDirectory(job.out);
 
   std::vector<DetectSummary> summaries;

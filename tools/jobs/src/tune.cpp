@@ -51,9 +51,9 @@ SiteJudge siteJudgeOf(const fs::path& dataset, const std::string& scene_id, cons
 
 TuneResult tuneDetector(const std::string& method, const DetectorConfig& base, const fs::path& dataset, const fs::path& out_json,
                         const eval::TruthParams& truth, double surface_tolerance_m) {
-  const std::vector<TuningAxis> grid = detectorRegistry().info(method).tuning_grid;
+  const std::vector<TuningAxis> grid = detectors::registry().info(method).tuning_grid;
   if (grid.empty()) throw std::invalid_argument(method + " has no tuning grid");
-  detectorRegistry().create(method, base);  // a bad config is refused before the truth is computed
+  detectors::registry().create(method, base);  // a bad config is refused before the truth is computed
   const io::DatasetReader reader(dataset);
   struct Scene {
     std::string id;
@@ -79,7 +79,7 @@ TuneResult tuneDetector(const std::string& method, const DetectorConfig& base, c
     std::map<std::string, double> point;
     for (std::size_t a = 0; a < grid.size(); ++a) point[grid[a].name] = grid[a].values[idx[a]];
     for (const auto& [k, v] : point) cfg.overrides[k] = v;
-    auto det = detectorRegistry().create(method, cfg);
+    auto det = detectors::registry().create(method, cfg);
     std::size_t safe = 0;
     for (const Scene& s : scenes) {
       det->reset();

@@ -6,8 +6,8 @@
 
 #include <autoland/core/detector.hpp>
 
-namespace autoland {
+namespace autoland::detectors {
 
-DetectorRegistry& detectorRegistry();
+DetectorRegistry& registry();
 
-}  // namespace autoland
+}  // namespace autoland::detectors
