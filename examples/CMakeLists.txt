@@ -10,7 +10,10 @@ find_package(autoland 0.1 REQUIRED COMPONENTS core)
 add_executable(flat_plane flat_plane.cpp)
 target_link_libraries(flat_plane PRIVATE autoland::core)
 
-find_package(OpenCV 4 QUIET COMPONENTS core imgcodecs)
+# A cross build (arm64) finds OpenCV's core and imgproc by their files and has no imgcodecs to link.
+if(NOT CMAKE_CROSSCOMPILING)
+  find_package(OpenCV 4 QUIET COMPONENTS core imgcodecs)
+endif()
 if(OpenCV_FOUND)
   add_executable(detect_depth_image detect_depth_image.cpp)
   target_link_libraries(detect_depth_image PRIVATE autoland::core opencv_imgcodecs)
