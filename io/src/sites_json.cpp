@@ -117,7 +117,7 @@ const SitesDocument& SequenceSites::finish(const std::optional<Eigen::Vector3d>&
 
 namespace {
 
-SitesFile::Site siteOf(const nlohmann::json& c, const std::string& where) {
+SitesFile::Site siteFromJson(const nlohmann::json& c, const std::string& where) {
   SitesFile::Site s;
   const nlohmann::json& p = jsonKey(c, "p_W", where);
   if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) {
@@ -172,16 +172,16 @@ SitesFile readSitesFile(const std::filesystem::path& path) {
   const nlohmann::json& clusters = jsonKey(j, "clusters", where);
   if (!clusters.is_array()) throw IoError(where + ": clusters must be a list");
   for (std::size_t i = 0; i < clusters.size(); ++i) {
-    f.clusters.push_back(siteOf(clusters[i], where + " clusters[" + std::to_string(i) + "]"));
+    f.clusters.push_back(siteFromJson(clusters[i], where + " clusters[" + std::to_string(i) + "]"));
   }
   if (j.contains("selection") && j.at("selection").is_object()) {
     const nlohmann::json& sel = j.at("selection");
     if (sel.contains("low_battery") && !sel.at("low_battery").is_null()) {
-      f.low_battery = siteOf(sel.at("low_battery"), where + " selection.low_battery");
+      f.low_battery = siteFromJson(sel.at("low_battery"), where + " selection.low_battery");
     }
     if (sel.contains("lost_link") && sel.at("lost_link").is_object() && sel.at("lost_link").contains("site") &&
         !sel.at("lost_link").at("site").is_null()) {
-      f.lost_link = siteOf(sel.at("lost_link").at("site"), where + " selection.lost_link");
+      f.lost_link = siteFromJson(sel.at("lost_link").at("site"), where + " selection.lost_link");
     }
   }
   return f;

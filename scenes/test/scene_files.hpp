@@ -117,7 +117,7 @@ inline std::string makeGlb(const nlohmann::json& gltf, std::string bin) {
 }
 
 // The JSON chunk of a GLB file, after checking its header.
-inline nlohmann::json glbJson(const fs::path& file) {
+inline nlohmann::json glbJsonChunk(const fs::path& file) {
   const std::string b = readTextFile(file);
   auto u32 = [&b](std::size_t at) {
     std::uint32_t v = 0;

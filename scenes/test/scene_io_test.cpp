@@ -117,7 +117,7 @@ TEST(SceneAxes, SceneGlbIsYUpWithAccessorBoundsInGltfAxes) {
   const Scene s = generateScene(p);
   const fs::path dir = scratch("glb_axes");
   writeScene(s, dir);
-  const nlohmann::json g = glbJson(dir / "scene.glb");
+  const nlohmann::json g = glbJsonChunk(dir / "scene.glb");
   ASSERT_TRUE(g.is_object());
   EXPECT_EQ(g.at("asset").at("version"), "2.0");
   // The vertices carry the conversion; no node rotates or scales them.

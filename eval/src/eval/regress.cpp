@@ -17,7 +17,7 @@ using ojson = nlohmann::ordered_json;
 
 namespace {
 
-ScoredSite siteOf(const nlohmann::json& c) {
+ScoredSite siteFromJson(const nlohmann::json& c) {
   ScoredSite s;
   const auto& p = c.at("p_W");
   if (!p.is_array() || p.size() != 3) throw std::invalid_argument("p_W is not [x, y, z]");
@@ -28,13 +28,13 @@ ScoredSite siteOf(const nlohmann::json& c) {
   return s;
 }
 
-SiteSet setOf(const nlohmann::json& j) {
+SiteSet siteSetFromJson(const nlohmann::json& j) {
   SiteSet s;
   s.method = j.at("method").get<std::string>();
   s.scene = j.at("scene").get<std::string>();
   if (j.contains("threshold")) s.threshold = j.at("threshold").get<double>();
   if (j.contains("params") && j.at("params").contains("threshold")) s.threshold = j.at("params").at("threshold").get<double>();
-  for (const auto& c : j.at("clusters")) s.sites.push_back(siteOf(c));
+  for (const auto& c : j.at("clusters")) s.sites.push_back(siteFromJson(c));
   return s;
 }
 
@@ -82,7 +82,7 @@ Golden readGolden(const fs::path& path) {
     checkPositive("tolerance", "position_m", g.tolerance.position_m);
     checkRange("tolerance", "score", g.tolerance.score, 0, std::numeric_limits<double>::infinity());
     checkPositive("tolerance", "match_m", g.tolerance.match_m);
-    for (const auto& s : j.at("sets")) g.sets.push_back(setOf(s));
+    for (const auto& s : j.at("sets")) g.sets.push_back(siteSetFromJson(s));
   } catch (const std::exception& e) {
     throw IoError(path.string() + ": " + e.what());
   }
