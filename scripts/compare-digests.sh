@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Compares the paper's detector on x86-64 (natively) and aarch64 (under qemu) over every view of the analytic
-# worlds (libautoland/test/detector_digest), twice:
+# worlds (libautoland/core/test/detector_digest), twice:
 #  1. on the same depth bits (x86-64's rendering, read by both): every map and every candidate's pixel and
 #     score must be equal bit for bit, the world points within 1e-9 m (the pose's sin and cos come from each
 #     machine's libm); this decides the exit status;

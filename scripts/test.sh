@@ -75,5 +75,5 @@ if [[ $preset == arm64 ]]; then
   # The x86-64 side is built from the same sources every time (an earlier build's binary would compare old code).
   cmake --preset onboard >/dev/null
   cmake --build --preset onboard -j "$jobs" --target detector_digest
-  scripts/compare-digests.sh build/onboard/libautoland/test/detector_digest build/arm64/libautoland/test/detector_digest
+  scripts/compare-digests.sh build/onboard/libautoland/core/test/detector_digest build/arm64/libautoland/core/test/detector_digest
 fi
