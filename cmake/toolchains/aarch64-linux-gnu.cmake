@@ -16,7 +16,7 @@ set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
 # ctest (and gtest_discover_tests) run every test binary under user-mode emulation, with OpenCV on one
-# thread: oneTBB (its parallel backend) hangs under qemu-user 7.2 (libautoland/test/support/opencv_threads.cpp).
+# thread: oneTBB (its parallel backend) hangs under qemu-user 7.2 (libautoland/testing/src/opencv_threads.cpp).
 # The stream's long-flight test runs 5,000 frames instead of 100,000 under emulation (about 20 times slower),
 # and its steady-state test 4 laps of its flight instead of 20; AUTOLAND_TEST_EMULATED tells the tests with a sweep of
 # views which they may thin (the noise-aware roof test: its nadir views alone, 12 minutes each k before; the fast
