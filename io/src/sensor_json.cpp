@@ -19,16 +19,16 @@ void optionalInt(const json& obj, const char* key, const std::string& where, int
 }
 void optionalBool(const json& obj, const char* key, const std::string& where, bool& out) {
   if (!obj.contains(key)) return;
-  if (!obj.at(key).is_boolean()) throw IoError(where + ": " + key + " must be true or false");
+  if (!obj.at(key).is_boolean()) throw IoError(where + ": key '" + key + "' must be true or false");
   out = obj.at(key).get<bool>();
 }
 void optionalList(const json& obj, const char* key, const std::string& where, std::vector<double>& out) {
   if (!obj.contains(key)) return;
   const json& a = obj.at(key);
-  if (!a.is_array()) throw IoError(where + ": " + key + " must be a list of numbers");
+  if (!a.is_array()) throw IoError(where + ": key '" + key + "' must be a list of numbers");
   out.clear();
   for (const json& v : a) {
-    if (!v.is_number()) throw IoError(where + ": " + key + " must be a list of numbers");
+    if (!v.is_number()) throw IoError(where + ": key '" + key + "' must be a list of numbers");
     out.push_back(v.get<double>());
   }
 }
@@ -82,7 +82,7 @@ StereoModelDescription modelFromJson(const json& j, const std::string& where) {
 
 const json& objectAt(const json& j, const char* key, const std::string& where) {
   const json& o = j.at(key);
-  if (!o.is_object()) throw IoError(where + ": " + key + " must be an object");
+  if (!o.is_object()) throw IoError(where + ": key '" + key + "' must be an object");
   return o;
 }
 

@@ -72,7 +72,7 @@ TEST(SensorJson, AMistypedParameterIsNamed) {
     }
   };
   expectError(R"({"stereo": {"method": "sgbm", "sgbm": {"block_size": "five"}}})", "d/dataset.json stereo sgbm: key 'block_size'");
-  expectError(R"({"stereo": {"method": "sgbm", "model": {"texture_dn": [1, "x"]}}})", "stereo model: texture_dn must be a list");
+  expectError(R"({"stereo": {"method": "sgbm", "model": {"texture_dn": [1, "x"]}}})", "stereo model: key 'texture_dn' must be a list");
   expectError(R"({"rig": {"baseline_m": -1}})", "rig baseline_m must be positive");
   expectError(R"({"depth_noise": {"k_per_m": -0.1}})", "depth_noise k_per_m must be finite");
 }
