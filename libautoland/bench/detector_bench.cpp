@@ -16,6 +16,7 @@
 #include <autoland/core/pose.hpp>
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/site_list.hpp>
+#include <autoland/core/terrain_map.hpp>
 #if AUTOLAND_BENCH_WITH_BASELINES
 #include <autoland/baselines/baselines.hpp>
 #include <autoland/core/detector.hpp>
@@ -365,6 +366,16 @@ void BM_Method_Mittal(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(det->process(f).candidates.data());
 }
 BENCHMARK(BM_Method_Mittal)->Unit(benchmark::kMillisecond);
+
+// The terrain map's update with one 640 x 480 frame (the reference frame: 15 m over the flat roof among rubble, with
+// the 12 cm rig's noise model), one core; beside BM_Method_Mittal, the per-frame detector on the same frame.
+void BM_TerrainMap_Fuse(benchmark::State& state) {
+  TerrainMap map;
+  const DepthNoise noise{0.0026};
+  map.recentre(frame().T_W_C.translation().x(), frame().T_W_C.translation().y());
+  for (auto _ : state) benchmark::DoNotOptimize(map.fuse(frame().view.depth_m, frame().camera, frame().T_W_C, noise));
+}
+BENCHMARK(BM_TerrainMap_Fuse)->Unit(benchmark::kMillisecond);
 
 // The stereo preset (docs/detector.md) on the same frame with the sigma map of this project's SGBM rig
 // (sigma_d 0.2 px, f b = 38.4 px m: k = 0.0052 per m), against BM_Method_Mittal.

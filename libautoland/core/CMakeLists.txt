@@ -12,6 +12,7 @@ autoland_add_library(core SOURCES
   src/selection.cpp
   src/site_list.cpp
   src/stream.cpp
+  src/terrain_map.cpp
 )
 target_include_directories(autoland_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 # sqrt without errno, and selects between floats without the assumption that arithmetic may trap, let the
