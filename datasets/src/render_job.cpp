@@ -159,6 +159,7 @@ namespace {
 // disparity at the sweep's largest height is under 1 px is refused (with --force: a warning).
 struct StereoSetup {
   std::string method;
+  double top_m = 0.0;  // the sweep's largest height
   sensor::SgbmSettings sgbm;
   sensor::StereoModel model;
 };
@@ -168,7 +169,7 @@ StereoSetup stereoSetup(const RenderJob& job, const Sweep& sweep, std::vector<st
   st.method = stereoMethod(job);
   job.rig.validate();
   if (!(job.clearance_m >= 0.5 && job.clearance_m <= 100.0)) throw std::invalid_argument("--clearance must be 0.5 to 100 m");
-  const double top = *std::max_element(sweep.heights_m.begin(), sweep.heights_m.end());
+  const double top = st.top_m = *std::max_element(sweep.heights_m.begin(), sweep.heights_m.end());
   if (st.method != "none") {
     const double d_top = job.rig.disparityPx(top, job.camera);
     if (d_top < 1.0) {
@@ -189,10 +190,9 @@ StereoSetup stereoSetup(const RenderJob& job, const Sweep& sweep, std::vector<st
 }
 
 // dataset.json's sensor: the stereo camera as it ran, with the disparity at the sweep's largest height.
-io::SensorDescription sensorOf(const RenderJob& job, const Sweep& sweep, const StereoSetup& st) {
+io::SensorDescription sensorOf(const RenderJob& job, const StereoSetup& st) {
   io::SensorDescription d = stereoSensorDescription(st.method, job.rig, job.camera, st.sgbm, st.model, job.clearance_m);
-  const double top = *std::max_element(sweep.heights_m.begin(), sweep.heights_m.end());
-  if (d.hasStereo()) d.disparity_at_max_height_px = job.rig.disparityPx(top, job.camera);
+  if (d.hasStereo()) d.disparity_at_max_height_px = job.rig.disparityPx(st.top_m, job.camera);
   return d;
 }
 
@@ -316,7 +316,7 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   if (placement.views.empty()) throw std::invalid_argument("the sweep leaves no valid view (every camera is too close to geometry)");
 
   const ojson extra = datasetExtra(job, sweep, embree, light, placement, warnings);
-  const io::SensorDescription sensor_description = sensorOf(job, sweep, st);
+  const io::SensorDescription sensor_description = sensorOf(job, st);
   refuseOtherSettings(job, extra, sensor_description);
   io::DatasetWriter writer(job.out, job.camera, std::string("autoland ") + AUTOLAND_VERSION_STRING, sensor_description, extra.dump());
   const std::string scene_id = job.scene_id.empty() ? fs::absolute(job.scene_dir).lexically_normal().filename().string() : job.scene_id;
