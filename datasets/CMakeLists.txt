@@ -15,7 +15,7 @@ if(AUTOLAND_BUILD_SCENES)
     PRIVATE embree TBB::tbb OpenGL::EGL ${AUTOLAND_GLESV2_LIBRARY} autoland::json)
   if(AUTOLAND_BUILD_TESTS)
     autoland_add_test(NAME render_test SOURCES test/render_test.cpp
-      LIBS autoland::datasets autoland::json)
+      LIBS autoland::datasets autoland::json autoland::testing)
     autoland_add_test(NAME stereo_test SOURCES test/stereo_test.cpp LIBS autoland::datasets autoland::sensor)
   endif()
   if(AUTOLAND_BUILD_BENCHMARKS)

@@ -22,5 +22,5 @@ target_link_libraries(autoland_io
 autoland_install_component(io TARGETS autoland_io autoland_json)
 
 if(AUTOLAND_BUILD_TESTS)
-  autoland_add_test(NAME io_test SOURCES test/dataset_test.cpp test/sensor_json_test.cpp LIBS autoland::io autoland::json)
+  autoland_add_test(NAME io_test SOURCES test/dataset_test.cpp test/sensor_json_test.cpp LIBS autoland::io autoland::json autoland::testing)
 endif()

@@ -29,5 +29,5 @@ autoland_reader_sources(src/scenes/import.cpp src/scenes/ply_header.cpp src/scen
 
 if(AUTOLAND_BUILD_TESTS)
   autoland_add_test(NAME scenes_test SOURCES test/generator_test.cpp test/scene_io_test.cpp test/import_test.cpp
-    LIBS autoland::scenes autoland::io autoland::json)
+    LIBS autoland::scenes autoland::io autoland::json autoland::testing)
 endif()

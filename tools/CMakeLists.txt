@@ -54,7 +54,7 @@ if(AUTOLAND_BUILD_EVAL)
 endif()
 
 if(AUTOLAND_BUILD_TESTS)
-  autoland_add_test(NAME jobs_test SOURCES jobs/test/jobs_test.cpp LIBS autoland::jobs autoland::io autoland::sim autoland::json)
+  autoland_add_test(NAME jobs_test SOURCES jobs/test/jobs_test.cpp LIBS autoland::jobs autoland::io autoland::sim autoland::json autoland::testing)
 endif()
 
 add_executable(autoland ${_cli})

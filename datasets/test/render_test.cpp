@@ -4,6 +4,7 @@
 #include <autoland/io/dataset.hpp>
 #include <autoland/base/files.hpp>
 #include <autoland/scenes/scene.hpp>
+#include <autoland/testing/scratch.hpp>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -18,11 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 const PinholeCamera kCam = PinholeCamera::defaultCamera();
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("autoland_render_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return testing::scratchDir("render_test", name); }
 
 scenes::Scene analytic(const std::string& preset) { return scenes::generateScene(scenes::SceneParams::forPreset(preset)); }
 

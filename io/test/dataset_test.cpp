@@ -4,6 +4,7 @@
 #include <autoland/io/params_file.hpp>
 #include <autoland/io/pictures.hpp>
 #include <autoland/io/sites_json.hpp>
+#include <autoland/testing/scratch.hpp>
 #include <autoland/base/files.hpp>
 
 #include <gtest/gtest.h>
@@ -21,11 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("autoland_io_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return testing::scratchDir("io_test", name); }
 
 TEST(FrameId, FollowsTheConventions) {
   EXPECT_EQ(makeFrameId(12, 15, 25, 90), "p00012_h15_t25_y090");

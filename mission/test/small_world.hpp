@@ -2,6 +2,7 @@
 // high in the middle; the box 10 m inside the terrain (x and y from -10 to 10 m).
 #pragma once
 
+#include <autoland/testing/scratch.hpp>
 #include "world.hpp"
 
 #include <autoland/scenes/trimesh.hpp>
@@ -21,8 +22,7 @@ inline World smallWorld(const MissionJob& job) {
 
 // An empty folder of this process's own for one test.
 inline std::filesystem::path missionScratch(const std::string& name) {
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("autoland_mission_test_" + std::to_string(::getpid())) / name;
-  std::filesystem::remove_all(p);
+  const std::filesystem::path p = testing::scratchDir("mission_test", name);
   std::filesystem::create_directories(p);
   return p;
 }

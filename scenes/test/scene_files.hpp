@@ -6,6 +6,7 @@
 #include <autoland/base/files.hpp>
 #include <autoland/io/hash.hpp>
 #include <autoland/scenes/scene.hpp>
+#include <autoland/testing/scratch.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -26,11 +27,7 @@ namespace autoland::scenes::test {
 
 namespace fs = std::filesystem;
 
-inline fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("autoland_scene_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
+inline fs::path scratch(const std::string& name) { return testing::scratchDir("scene_test", name); }
 
 inline SceneParams preset(const std::string& name, double size = 0.0) {
   SceneParams p = SceneParams::forPreset(name);

@@ -6,6 +6,7 @@
 #include <autoland/jobs/analytic.hpp>
 #include <autoland/jobs/detect.hpp>
 #include <autoland/sim/analytic_world.hpp>
+#include <autoland/testing/scratch.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -25,11 +26,7 @@ using io::FrameRecord;
 using io::makeFrameId;
 using io::sha256OfFile;
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("autoland_jobs_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return testing::scratchDir("jobs_test", name); }
 
 TEST(Dataset, AnalyticDatasetRoundTripsExactly) {
   const fs::path root = scratch("ramps");
