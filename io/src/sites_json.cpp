@@ -48,6 +48,7 @@ std::string sitesToJson(const SitesDocument& doc) {
     for (const Candidate& c : f.candidates) {
       ojson cj = {{"u", c.u}, {"v", c.v}, {"p_W", point(c.p_W)}, {"score", c.score}};
       addSigma(cj, c.sigma_height_m, c.sigma_flatness_m, c.resolved);
+      if (c.state != SiteState::kFrame) cj["state"] = siteStateName(c.state);
       cands.push_back(std::move(cj));
     }
     frames.push_back({{"frame_id", f.frame_id}, {"candidates", cands}});

@@ -5,6 +5,7 @@ autoland_add_library(core SOURCES
   src/depth.cpp
   src/depth_noise.cpp
   src/footprint_check.cpp
+  src/map_detector.cpp
   src/detector.cpp
   src/mittal_detector.cpp
   src/nms.cpp
@@ -13,6 +14,7 @@ autoland_add_library(core SOURCES
   src/site_list.cpp
   src/stream.cpp
   src/terrain_map.cpp
+  src/terrain_sites.cpp
 )
 target_include_directories(autoland_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 # sqrt without errno, and selects between floats without the assumption that arithmetic may trap, let the

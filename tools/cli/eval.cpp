@@ -6,10 +6,12 @@
 #include <autoland/detectors/all.hpp>
 #include <autoland/eval/evaluate.hpp>
 #include <autoland/eval/merge.hpp>
+#include <autoland/eval/page.hpp>
 #include <autoland/eval/regress.hpp>
 #include <autoland/eval/shard.hpp>
 #include <autoland/eval/truth.hpp>
 #include <autoland/io/params_file.hpp>
+#include <autoland/jobs/states.hpp>
 #include <autoland/scenes/scene.hpp>
 
 #include <algorithm>
@@ -174,6 +176,49 @@ int runTruth(const TruthOptions& o) {
   return 0;
 }
 
+struct StatesOptions {
+  jobs::StatesJob job;
+  std::string dataset, json, methods = "mittal,mittal+map";
+  std::string depth = "truth", pose = "truth";
+  std::vector<std::string> presets;  // METHOD=PRESET
+};
+
+std::string shareText(const jobs::SafeCount& c) {
+  if (c.n == 0) return "-";
+  return std::to_string(c.safe) + "/" + std::to_string(c.n) + " = " + eval::formatFixed(c.share, 3) + " [" +
+         eval::formatFixed(c.lo, 3) + ", " + eval::formatFixed(c.hi, 3) + "]";
+}
+
+int runStates(StatesOptions& o) {
+  jobs::StatesJob& job = o.job;
+  job.dataset = o.dataset;
+  job.methods = splitList(o.methods);
+  for (const auto& m : job.methods) detectors::registry().info(eval::entryMethod(m));
+  job.source = io::FrameSource::parse(o.depth, o.pose);
+  for (const auto& p : o.presets) {
+    const auto [m, v] = splitPair(p, "--preset", "METHOD=PRESET");
+    if (std::find(job.methods.begin(), job.methods.end(), m) == job.methods.end()) {
+      throw std::invalid_argument("'" + m + "' is configured but not in --methods");
+    }
+    job.configs[m].preset = v;
+  }
+  auto progress = [](const std::string& scene, int i, int n) { showProgress("[eval states] %s: frame %d/%d", scene.c_str(), i + 1, n); };
+  const auto rows = jobs::runStatesJob(job, progress);
+  endProgress();
+  std::cout << "sites by state, safe in the truth (" << job.source.label() << "; Wilson " << eval::formatFixed(100.0 * job.level, 0)
+            << " % intervals):\n";
+  for (const auto& r : rows) {
+    std::cout << "  " << r.method << " " << r.group << ": " << r.frames << " frames, top-1 safe " << shareText(r.top1) << "\n";
+    for (const auto& [state, c] : r.by_state) std::cout << "    " << state << ": " << shareText(c) << "\n";
+    if (r.claimed_safe.n > 0) std::cout << "    called resolved-safe in a frame: " << shareText(r.claimed_safe) << "\n";
+  }
+  if (!o.json.empty()) {
+    jobs::writeStatesJson(rows, job, o.json);
+    std::cout << "states: " << o.json << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 void addEval(CLI::App& app, Commands& out) {
@@ -228,6 +273,21 @@ void addEval(CLI::App& app, Commands& out) {
   truth->add_option("--max-slope", to->params.max_slope_deg, "Steepest landable plane, degrees")->capture_default_str();
   truth->add_option("--roughness", to->params.roughness_m, "Largest deviation from the plane, metres")->capture_default_str();
   out.push_back({truth, "eval truth", [to] { return runTruth(*to); }});
+
+  auto so = std::make_shared<StatesOptions>();
+  CLI::App* states = eval->add_subcommand("states", "How often the states of the methods' sites (resolved-safe, unresolved, resolved-unsafe) are right");
+  states->add_option("--dataset", so->dataset, "Dataset (a rendered one with its scene meshes, or an analytic one)")->required();
+  states->add_option("--methods", so->methods, "Comma-separated detectors (METHOD:PRESET for a preset)")->capture_default_str();
+  states->add_option("--preset", so->presets, "METHOD=PRESET (repeatable)");
+  states->add_option("--depth", so->depth, "Depth the detectors see: truth or stereo")->check(CLI::IsMember({"truth", "stereo"}))->capture_default_str();
+  states->add_option("--pose", so->pose, "Pose the detectors see: truth or estimated")->check(CLI::IsMember({"truth", "estimated"}))->capture_default_str();
+  states->add_option("--max-frames", so->job.max_frames, "Only the first N frames of each scene (0 = all)")->check(CLI::Range(0, 100000000));
+  states->add_option("--level", so->job.level, "Level of the Wilson intervals")->check(CLI::Range(0.5, 0.9999))->capture_default_str();
+  states->add_option("--surface-tolerance", so->job.surface_tolerance_m, "A site further than this off the top surface is not safe (m)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  states->add_option("--json", so->json, "Write the counts as states.json here");
+  out.push_back({states, "eval states", [so] { return runStates(*so); }});
 }
 
 }  // namespace autoland::cli

@@ -215,4 +215,26 @@ Interval bootstrapAp(const std::vector<const ScoreHistogram*>& frames, int resam
   return out;
 }
 
+Interval wilsonInterval(int successes, int n, double level) {
+  if (n < 0 || successes < 0 || successes > n || !(level > 0.0 && level < 1.0)) {
+    throw std::invalid_argument("wilsonInterval: needs 0 <= successes <= n and a level in (0, 1)");
+  }
+  Interval out;
+  out.n = n;
+  if (n == 0) return out;
+  // The standard normal quantile of (1 + level) / 2: erfc(z / sqrt 2) = 1 - level, by bisection.
+  double lo = 0.0, hi = 40.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (std::erfc(mid / std::sqrt(2.0)) > 1.0 - level ? lo : hi) = mid;
+  }
+  const double z = 0.5 * (lo + hi), z2 = z * z, p = static_cast<double>(successes) / n;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  out.value = p;
+  out.lo = std::max(0.0, centre - half);
+  out.hi = std::min(1.0, centre + half);
+  return out;
+}
+
 }  // namespace autoland::eval

@@ -31,11 +31,18 @@ void TerrainMapParams::validate() const {
   require(replace_after >= 1 && replace_after <= 1000, "replace_after must be 1 to 1000, got " + std::to_string(replace_after));
   require(std::isfinite(min_sigma_m) && min_sigma_m > 0.0, "min_sigma_m must be positive, got " + std::to_string(min_sigma_m));
   require(std::isfinite(max_range_m) && max_range_m > 0.0, "max_range_m must be positive, got " + std::to_string(max_range_m));
+  require(std::isfinite(pixels_per_look) && pixels_per_look >= 1.0 && pixels_per_look <= 1e6,
+          "pixels_per_look must be 1 to 1e6, got " + std::to_string(pixels_per_look));
+  require(std::isfinite(pose_sigma_m) && pose_sigma_m >= 0.0 && pose_sigma_m <= 100.0,
+          "pose_sigma_m must be 0 to 100 m, got " + std::to_string(pose_sigma_m));
 }
 
 TerrainMap::TerrainMap(const TerrainMapParams& params) : params_(params) {
   params_.validate();
-  cells_.assign(static_cast<std::size_t>(params_.cells) * static_cast<std::size_t>(params_.cells), TerrainCell{});
+  const std::size_t n = static_cast<std::size_t>(params_.cells) * static_cast<std::size_t>(params_.cells);
+  cells_.assign(n, TerrainCell{});
+  looks_.assign(n, Look{});
+  touched_.reserve(n);
   recentre(0.0, 0.0);
 }
 
@@ -76,49 +83,51 @@ void TerrainMap::recentre(double x_W, double y_W) {
   iy0_ = ny0;
 }
 
-void TerrainMap::update(TerrainCell& c, double h, double r) const {
-  if (!c.known()) {
-    c.height_m = static_cast<float>(h);
-    c.variance_m2 = static_cast<float>(r);
-    c.hits = 1;
-    c.above = 0;
-    return;
-  }
-  const double d = h - c.height_m, s = c.variance_m2 + r;
-  if (d * d > params_.gate_sigma * params_.gate_sigma * s) {
-    if (d <= 0.0) return;
-    if (c.above_frame != frame_) {  // one count a frame, however many of its pixels fall in the cell
-      c.above_frame = frame_;
-      ++c.above;
-    }
-    if (c.above >= params_.replace_after) {  // a higher surface has appeared: start over at it
-      c.height_m = static_cast<float>(h);
-      c.variance_m2 = static_cast<float>(r);
+void TerrainMap::endLook(TerrainCell& c, Look& look) const {
+  const double pose2 = params_.pose_sigma_m * params_.pose_sigma_m;
+  // Pixels of a frame in a cell share their errors: pixels_per_look of them are one independent measurement.
+  auto variance = [&](double sum_r, std::uint32_t n) { return sum_r / n / std::max(1.0, n / params_.pixels_per_look) + pose2; };
+  if (look.n_up > look.n) {  // mostly above the estimate: evidence of a higher surface
+    if (++c.above >= params_.replace_after) {
+      c.height_m = static_cast<float>(look.sum_h_up / look.n_up);
+      c.variance_m2 = static_cast<float>(variance(look.sum_r_up, look.n_up));
       c.hits = 1;
       c.above = 0;
     }
-    return;
+  } else if (look.n > 0) {
+    const double h = look.sum_h / look.n, r = variance(look.sum_r, look.n);
+    if (!c.known()) {
+      c.height_m = static_cast<float>(h);
+      c.variance_m2 = static_cast<float>(r);
+    } else {
+      const double k = c.variance_m2 / (c.variance_m2 + r);
+      c.height_m = static_cast<float>(c.height_m + k * (h - c.height_m));
+      c.variance_m2 = static_cast<float>((1.0 - k) * c.variance_m2);
+    }
+    ++c.hits;
+    c.above = 0;
   }
-  const double k = c.variance_m2 / s;
-  c.height_m = static_cast<float>(c.height_m + k * d);
-  c.variance_m2 = static_cast<float>((1.0 - k) * c.variance_m2);
-  ++c.hits;
-  c.above = 0;
+  look = Look{};
 }
 
-std::size_t TerrainMap::fuse(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
-                             const DepthNoise& noise) {
+void TerrainMap::check(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C) const {
   require(depth_m.type() == CV_32FC1, "depth must be CV_32FC1 metres");
   require(depth_m.cols == camera.width && depth_m.rows == camera.height,
           "depth is " + std::to_string(depth_m.cols) + "x" + std::to_string(depth_m.rows) + ", the camera " +
               std::to_string(camera.width) + "x" + std::to_string(camera.height));
   const Eigen::Matrix3d R = T_W_C.linear();
-  const Eigen::Vector3d t = T_W_C.translation();
-  require(R.allFinite() && t.allFinite() && (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6,
+  require(R.allFinite() && T_W_C.translation().allFinite() &&
+              (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6,
           "the pose must be finite and its rotation orthonormal");
-  require(std::isfinite(noise.k_per_m) && noise.k_per_m >= 0.0, "the depth noise must be finite and not negative");
+}
+
+template <class SigmaAt>
+std::size_t TerrainMap::fuseWith(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+                                 SigmaAt sigma_at) {
+  const Eigen::Matrix3d R = T_W_C.linear();
+  const Eigen::Vector3d t = T_W_C.translation();
   const double cell = params_.cell_m, floor2 = params_.min_sigma_m * params_.min_sigma_m;
-  ++frame_;
+  const double gate2 = params_.gate_sigma * params_.gate_sigma, pose2 = params_.pose_sigma_m * params_.pose_sigma_m;
   std::size_t fused = 0;
   for (int v = 0; v < depth_m.rows; ++v) {
     const float* row = depth_m.ptr<float>(v);
@@ -133,25 +142,67 @@ std::size_t TerrainMap::fuse(const cv::Mat& depth_m, const PinholeCamera& camera
       // The depth's error moves the point along its ray: the height's sigma is the ray's z per metre of depth. The
       // sigma is taken at the range where the ray meets the cell's estimate, not at the measured range: a measurement
       // that is too far would otherwise count less than one too near, and the estimate would drift up.
-      TerrainCell& c = cells_[static_cast<std::size_t>(s)];
+      const TerrainCell& c = cells_[static_cast<std::size_t>(s)];
       const double dz = ray_W.z();
       double z_sigma = z;
       if (c.known() && std::fabs(dz) > 1e-6) {
         const double z_hat = (c.height_m - t.z()) / dz;
         if (z_hat > 0.0) z_sigma = z_hat;
       }
-      const double sigma_z = std::max(params_.min_sigma_m, noise.sigmaAt(z_sigma));
+      const double sigma_z = std::max(params_.min_sigma_m, sigma_at(u, v, z, z_sigma));
       const double r = std::max(floor2, sigma_z * sigma_z * dz * dz);
-      update(c, p.z(), r);
+      Look& look = looks_[static_cast<std::size_t>(s)];
+      if (look.n == 0 && look.n_up == 0) touched_.push_back(static_cast<std::uint32_t>(s));
+      const double d = p.z() - c.height_m;
+      if (!c.known() || d * d <= gate2 * (c.variance_m2 + r + pose2)) {
+        look.sum_h += p.z();
+        look.sum_r += r;
+        ++look.n;
+      } else if (d > 0.0) {
+        look.sum_h_up += p.z();
+        look.sum_r_up += r;
+        ++look.n_up;
+      }
       ++fused;
     }
   }
+  for (const std::uint32_t s : touched_) endLook(cells_[s], looks_[s]);
+  touched_.clear();
   return fused;
+}
+
+std::size_t TerrainMap::fuse(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+                             const DepthNoise& noise) {
+  check(depth_m, camera, T_W_C);
+  require(std::isfinite(noise.k_per_m) && noise.k_per_m >= 0.0, "the depth noise must be finite and not negative");
+  return fuseWith(depth_m, camera, T_W_C, [&](int, int, double, double z) { return noise.sigmaAt(z); });
+}
+
+std::size_t TerrainMap::fuse(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+                             const cv::Mat& depth_sigma_m) {
+  check(depth_m, camera, T_W_C);
+  if (depth_sigma_m.empty()) return fuseWith(depth_m, camera, T_W_C, [](int, int, double, double) { return 0.0; });
+  require(depth_sigma_m.type() == CV_32FC1 && depth_sigma_m.size() == depth_m.size(),
+          "the depth sigma map must be CV_32FC1 of the depth's size");
+  // A sigma map is sigma_z at the measured depth: sigma_z = k z^2 there, carried to the range of the estimate.
+  return fuseWith(depth_m, camera, T_W_C, [&](int u, int v, double z, double z_at) {
+    const double s = depth_sigma_m.at<float>(v, u);
+    if (!(s > 0.0) || !std::isfinite(s)) return 0.0;
+    const double q = z_at / z;
+    return s * q * q;
+  });
 }
 
 const TerrainCell* TerrainMap::cell(double x_W, double y_W) const {
   if (!std::isfinite(x_W) || !std::isfinite(y_W)) return nullptr;
   const long s = slot(cellIndex(x_W, params_.cell_m), cellIndex(y_W, params_.cell_m));
+  return s < 0 ? nullptr : &cells_[static_cast<std::size_t>(s)];
+}
+
+long TerrainMap::indexOf(double x_W) const { return cellIndex(x_W, params_.cell_m); }
+
+const TerrainCell* TerrainMap::cellAt(long ix, long iy) const {
+  const long s = slot(ix, iy);
   return s < 0 ? nullptr : &cells_[static_cast<std::size_t>(s)];
 }
 

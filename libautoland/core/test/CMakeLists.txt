@@ -1,6 +1,6 @@
 autoland_add_test(NAME core_test
   SOURCES costmaps_test.cpp costmaps_fast_test.cpp footprint_check_test.cpp detector_test.cpp stream_test.cpp params_test.cpp site_list_test.cpp camera_test.cpp
-    terrain_map_test.cpp
+    terrain_map_test.cpp terrain_sites_test.cpp
   LIBS autoland::core autoland::sim autoland::testing)
 # The noise-aware flat-roof tests are the longest of the core (minutes under qemu): started first.
 autoland_add_test(NAME noise_aware_test SOURCES noise_aware_test.cpp

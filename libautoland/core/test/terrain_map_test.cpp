@@ -70,8 +70,50 @@ TEST(TerrainMap, NoisyDepthConvergesAndTheVarianceShrinksWithEveryLook) {
   }
   EXPECT_LT(outside, cells / 50);  // within 3 sigma but for a few (0.3 % expected)
   const TerrainCell* c = map.cell(1.0, 1.0);
-  EXPECT_LT(c->variance_m2, var_after_one / 10.0);  // 20 looks, several pixels each
-  EXPECT_LT(std::sqrt(c->variance_m2), 0.06);
+  EXPECT_GE(c->hits, 18u);  // one look a frame (an unlucky look may fall outside the gate)
+  EXPECT_LE(c->hits, 20u);
+  EXPECT_NEAR(c->variance_m2 * c->hits / var_after_one, 1.0, 0.15);  // looks of about the same variance
+}
+
+TEST(TerrainMap, ThePixelsOfOneFrameInACellAreOneLookOfTheirIndependentGroups) {
+  // From 1 m a 5 cm cell holds 16 x 16 pixels of the default camera: 256 pixels, 256 / 25 independent groups.
+  TerrainMap map(wideWindow());
+  const sim::AnalyticWorld world = terrainGroundWith(0.0);
+  const Eigen::Isometry3d low = cameraPoseFromMount({0.3, 0.2, 1.0}, 0.0, 0.0);
+  const DepthNoise noise{0.02};  // sigma_z 2 cm at 1 m
+  SplitMix64 rng(7);
+  cv::Mat d = world.render(kTerrainCam, low).depth_m;
+  addDepthNoise(d, noise, rng);
+  map.fuse(d, kTerrainCam, low, noise);
+  const TerrainCell* c = map.cell(0.325, 0.225);
+  ASSERT_TRUE(c && c->known());
+  EXPECT_EQ(c->hits, 1u);
+  const double per_pixel = 0.02 * 0.02, groups = 256.0 / 25.0;
+  EXPECT_NEAR(c->variance_m2, per_pixel / groups, 0.25 * per_pixel / groups);
+  EXPECT_LT(std::fabs(c->height_m), 4.0 * std::sqrt(per_pixel / 256.0) + 1e-3);  // the mean of its pixels
+}
+
+TEST(TerrainMap, ASigmaMapFusesAsItsNoiseModelDoes) {
+  TerrainMap by_model, by_map;
+  const sim::AnalyticWorld world = terrainGroundWith(2.0);
+  const DepthNoise noise{0.0026};
+  SplitMix64 rng(9);
+  for (int k = 0; k < 3; ++k) {
+    cv::Mat d = world.render(kTerrainCam, kTerrainNadir10).depth_m, sigma;
+    addDepthNoise(d, noise, rng);
+    depthSigmaMap(d, DepthRange{}, noise, sigma);
+    by_model.fuse(d, kTerrainCam, kTerrainNadir10, noise);
+    by_map.fuse(d, kTerrainCam, kTerrainNadir10, sigma);
+  }
+  for (double x : {-0.5, 0.5, 3.0}) {
+    const TerrainCell *a = by_model.cell(x, 0.1), *b = by_map.cell(x, 0.1);
+    ASSERT_TRUE(a && b && a->known() && b->known());
+    EXPECT_NEAR(a->height_m, b->height_m, 1e-4);
+    EXPECT_NEAR(a->variance_m2, b->variance_m2, 1e-3 * a->variance_m2);
+  }
+  cv::Mat wrong(10, 10, CV_32FC1, cv::Scalar(0.1f));
+  EXPECT_THROW(by_map.fuse(world.render(kTerrainCam, kTerrainNadir10).depth_m, kTerrainCam, kTerrainNadir10, wrong),
+               std::invalid_argument);
 }
 
 TEST(TerrainMap, TheWindowMovesAndKeepsTheWorldFixed) {
@@ -162,6 +204,8 @@ TEST(TerrainMap, AbsurdParametersAreRefusedWithTheirName) {
   refused([](TerrainMapParams& p) { p.replace_after = 0; }, "replace_after");
   refused([](TerrainMapParams& p) { p.min_sigma_m = -1.0; }, "min_sigma_m");
   refused([](TerrainMapParams& p) { p.max_range_m = 0.0; }, "max_range_m");
+  refused([](TerrainMapParams& p) { p.pixels_per_look = 0.5; }, "pixels_per_look");
+  refused([](TerrainMapParams& p) { p.pose_sigma_m = -0.1; }, "pose_sigma_m");
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include <autoland/config.hpp>
+#include <autoland/core/map_detector.hpp>
 #include <autoland/detectors/all.hpp>
 #if AUTOLAND_BUILD_BASELINES
 #include <autoland/baselines/baselines.hpp>
@@ -13,6 +14,7 @@ DetectorRegistry& registry() {
   static std::once_flag once;
   std::call_once(once, [] {
     all.add(mittalDetectorInfo());
+    all.add(mapDetectorInfo());
 #if AUTOLAND_BUILD_BASELINES
     all.add(baselines::parkDetectorInfo());
     all.add(baselines::forsterDetectorInfo());

@@ -63,6 +63,10 @@ struct Interval {
   double hi = kNaN;
   int n = 0;
 };
+// The share successes / n with its Wilson score interval at `level` (two-sided): the interval for a rate near 0 or 1
+// that a bootstrap cannot give (all successes resample to all successes). n = 0: all NaN. std::invalid_argument
+// unless 0 <= successes <= n and 0 < level < 1.
+Interval wilsonInterval(int successes, int n, double level = 0.95);
 // Mean of the finite values, with a `level` percentile-bootstrap interval from `resamples` resamples
 // drawn with a seeded generator (same inputs and seed, same interval). n = 0: all NaN.
 Interval bootstrapMean(const std::vector<double>& values, int resamples = 1000, std::uint64_t seed = 1,

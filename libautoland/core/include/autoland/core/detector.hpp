@@ -48,6 +48,9 @@ struct DetectorOutput {
   // Index into maps of the per-pixel decision map (higher = more landable), the one that evaluation
   // scores against the ground-truth mask; -1 when the method has none in the image.
   int decision_map = -1;
+  // Sites the method judged and refused (the terrain map's resolved-unsafe ones, best first), for evaluation: no
+  // caller lands on them. Empty for a per-frame detector.
+  std::vector<Candidate> refused;
   // Wall time of the method's stages for this frame (milliseconds, in order), empty when it has none.
   std::vector<std::pair<std::string, double>> stage_ms;
 };

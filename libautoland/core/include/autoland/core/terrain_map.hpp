@@ -1,12 +1,16 @@
 // A terrain map of the ground below the UAV: a world-fixed grid of square
 // cells in a window that moves with the UAV (bounded memory: cells^2 cells), each holding the height of the surface in
 // it and the variance of that estimate, fused from every depth pixel that falls in it with that pixel's own variance.
-// A pixel's height variance is its depth's (DepthNoise: sigma_z = k z^2, at least min_sigma_m) carried along its
-// ray onto the world's z (at least min_sigma_m^2: a grazing ray's height is no better than the floor). Each cell is a scalar Kalman filter: a measurement within gate_sigma of the estimate
-// updates it; one beyond is an outlier and is dropped, except that outliers above the estimate in replace_after frames
-// in a row mean that a higher surface has appeared (a person, a vehicle, a slab that moved) and restart the cell at it.
-// Heights are in the frame the poses are given in (the estimated frame on a UAV). Not thread-safe; no allocation
-// after construction.
+// A pixel's height variance is its depth's (a sigma map, or DepthNoise: sigma_z = k z^2; at least min_sigma_m)
+// carried along its ray onto the world's z (at least min_sigma_m^2: a grazing ray's height is no better than the
+// floor). Each cell is a scalar Kalman filter fed once a frame: the pixels of one frame in a cell share their
+// errors (a stereo matcher's window, the frame's pose), so they make one look, the mean of the pixels that pass the
+// gate, with the mean pixel variance divided by the number of independent groups among them (pixels / pixels_per_look,
+// at least 1) plus the pose's variance. A pixel further than gate_sigma of the estimate is an outlier and is
+// dropped, except that a frame whose pixels in a cell are mostly outliers above the estimate counts towards a
+// higher surface (a person, a vehicle, a slab that moved): replace_after such frames in a row restart the cell at it.
+// A lower surface never replaces a higher one. Heights are in the frame the poses are given in (the estimated frame
+// on a UAV). Not thread-safe; no allocation after construction.
 #pragma once
 
 #include <autoland/core/camera.hpp>
@@ -27,17 +31,18 @@ struct TerrainMapParams {
   int replace_after = 3;         // frames in a row with an outlier above the estimate that restart the cell there
   double min_sigma_m = 0.002;    // the floor of a pixel's depth sigma (exact depth has none of its own)
   double max_range_m = 60.0;     // pixels beyond are not fused
+  double pixels_per_look = 25.0; // pixels of one frame whose errors are one (a 5 x 5 matching window)
+  double pose_sigma_m = 0.0;     // the pose's height error within a look, added to every look's variance
   // std::invalid_argument naming the parameter: cell_m in [0.005, 5] m, cells in [2, 4096], gate_sigma > 0,
-  // replace_after >= 1, min_sigma_m > 0, max_range_m > 0, all finite.
+  // replace_after >= 1, min_sigma_m > 0, max_range_m > 0, pixels_per_look >= 1, pose_sigma_m >= 0, all finite.
   void validate() const;
 };
 
 struct TerrainCell {
   float height_m = 0.0f;      // the estimate (meaningful when hits > 0)
   float variance_m2 = 0.0f;   // its variance
-  std::uint32_t hits = 0;     // measurements fused (0: unknown)
-  std::uint16_t above = 0;    // frames in a row with an outlier above the estimate
-  std::uint32_t above_frame = 0;  // the last frame counted in `above`
+  std::uint32_t hits = 0;     // looks (frames) fused (0: unknown)
+  std::uint16_t above = 0;    // frames in a row whose pixels here were mostly outliers above the estimate
   bool known() const { return hits > 0; }
 };
 
@@ -55,6 +60,10 @@ class TerrainMap {
   // std::invalid_argument, the map as it was, on a depth of another type or size than the camera's, or a pose that is
   // not finite or not a rotation.
   std::size_t fuse(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, const DepthNoise& noise);
+  // The same with each pixel's sigma_z from a sigma map (CV_32FC1 of the depth's size, metres; 0 or NaN: the floor),
+  // as DetectorFrame::depth_sigma_m carries it; an empty map is exact depth.
+  std::size_t fuse(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+                   const cv::Mat& depth_sigma_m);
 
   // The cell under (x_W, y_W), or nullptr outside the window.
   const TerrainCell* cell(double x_W, double y_W) const;
@@ -62,6 +71,12 @@ class TerrainMap {
   Eigen::Vector2d centre() const;
   double sideM() const { return params_.cell_m * params_.cells; }
   std::size_t knownCells() const;
+  // The world index of a coordinate (floor(x / cell_m)), the window's first column and row, and the cell of a world
+  // index (nullptr outside the window): for walking the window cell by cell.
+  long indexOf(double x_W) const;
+  long firstColumn() const { return ix0_; }
+  long firstRow() const { return iy0_; }
+  const TerrainCell* cellAt(long ix, long iy) const;
   const TerrainMapParams& params() const { return params_; }
   void clear();
 
@@ -70,11 +85,22 @@ class TerrainMap {
   long slot(long ix, long iy) const;
   void clearColumn(long ix);
   void clearRow(long iy);
-  void update(TerrainCell& c, double h, double r) const;
-  std::uint32_t frame_ = 0;  // fuse() calls so far
+  // One frame's pixels in one cell, before they make a look.
+  struct Look {
+    double sum_h = 0.0, sum_r = 0.0;        // of the pixels within the gate
+    double sum_h_up = 0.0, sum_r_up = 0.0;  // of the outliers above the estimate
+    std::uint32_t n = 0, n_up = 0;
+  };
+  void check(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C) const;
+  // sigma_at(u, v, z): the pixel's sigma_z at depth z.
+  template <class SigmaAt>
+  std::size_t fuseWith(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, SigmaAt sigma_at);
+  void endLook(TerrainCell& c, Look& look) const;
 
   TerrainMapParams params_;
   std::vector<TerrainCell> cells_;
+  std::vector<Look> looks_;            // per cell, zero between frames
+  std::vector<std::uint32_t> touched_; // the cells with pixels in the frame being fused
   long ix0_ = 0, iy0_ = 0;  // the world index of the window's first column and row
 };
 

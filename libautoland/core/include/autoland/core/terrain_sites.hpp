@@ -1,0 +1,105 @@
+// Landing sites on the terrain map (docs/detector.md, "Sites on the terrain map"): for a candidate footprint every
+// stride_cells cells of the window, the plane of its known cells (weighted by their inverse variance, as the
+// footprint check fits its cells' medians), and the three hazards of eval's truth with their confidence bounds:
+//  - slope: of the plane; its sigma from the plane's covariance;
+//  - roughness: the largest distance (in z) of a footprint cell from the plane; each cell's bound is its distance
+//    plus or minus sigmas times its own sigma (the cell's and the plane's there);
+//  - rise: the highest rise of a ring cell above the plane, its bounds the same way.
+// A cell's height is the mean of the surface over the cell, where the truth is the top surface at its centre: at a
+// wall, a rock's flank or a roof's edge the two differ by up to the height change to the next cell. So a cell's
+// upper bound is at least what its 8 neighbours are known to reach (their height less sigmas sigma) and its lower
+// bound at most what they are known to stay under.
+// A site is resolved-safe when enough of its footprint (min_coverage) and ring (min_ring_coverage) is known and
+// every upper bound is within the tolerance (max_slope_deg, roughness_m, clearance_m); resolved-unsafe when a lower
+// bound (at unsafe_sigmas) exceeds one; unresolved otherwise. The paper's four costs have map versions, weighted
+// by its c1..c4: depth accuracy from the cells' sigma, flatness from the expected roughness (the residuals less
+// their noise) and the rise, steepness from the plane's slope, energy from the distance to the UAV. The score
+// ranks the sites: the resolved-safe best first, then the unresolved by their score (the most promising to descend
+// to), no resolved-unsafe one; no site within min_separation_m of a better one.
+#pragma once
+
+#include <autoland/base/params.hpp>
+#include <autoland/core/candidate.hpp>
+#include <autoland/core/terrain_map.hpp>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <vector>
+
+namespace autoland {
+
+struct TerrainSiteParams {
+  double radius_m = 0.31;        // the footprint: eval's truth (UAV radius 0.26 m and its 0.05 m margin)
+  double ring_m = 0.30;          // the ring around it checked for obstacles
+  double max_slope_deg = 15.0;   // the hazards' tolerances: eval's truth
+  double roughness_m = 0.05;
+  double clearance_m = 0.50;
+  double sigmas = 3.0;           // upper bounds: estimate + sigmas sigma
+  double unsafe_sigmas = 4.0;    // lower bounds: estimate - unsafe_sigmas sigma (a maximum over many cells)
+  double min_coverage = 0.95;    // share of the footprint's cells known to resolve a site safe
+  double min_ring_coverage = 0.9;  // and of the ring's
+  double min_listed_coverage = 0.5;  // a footprint less known than this is no site at all
+  int stride_cells = 4;          // candidate centres every this many cells
+  double min_separation_m = 0.31;  // no site within this of a better one
+  int max_sites = 256;           // at most this many sites
+  double c1 = 0.05, c2 = 0.40, c3 = 0.40, c4 = 0.15;  // the paper's weights (sim), as the mittal presets set them
+  double energy_range_m = 15.0;  // J_EC falls from 1 under the UAV to 0 at this distance
+
+  static const ParamTable<TerrainSiteParams>& table();
+  // std::invalid_argument naming the member (out of its range; weights not summing to 1).
+  void validate() const;
+};
+
+// A hazard's estimate and its confidence bounds.
+struct HazardBound {
+  double value = 0.0, lo = 0.0, hi = 0.0;
+};
+
+struct TerrainSite {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // the footprint's centre, z on its plane
+  SiteState state = SiteState::kUnresolved;
+  double score = 0.0;          // c1 J_DE + c2 J_FL + c3 J_N + c4 J_EC in [0, 1]
+  HazardBound slope_deg, roughness_m, rise_m;
+  double sigma_height_m = 0.0;  // of the plane's height at the centre
+  double cell_sigma_m = 0.0;    // the footprint cells' RMS sigma
+  double coverage = 0.0, ring_coverage = 0.0;
+};
+
+struct TerrainSiteCounts {
+  int footprints = 0;  // centres with a footprint known enough to judge
+  int resolved_safe = 0, unresolved = 0, resolved_unsafe = 0;
+};
+
+// Finds and judges sites on a terrain map. Holds the footprint's and the ring's cell offsets and its scratch: no
+// allocation after the first find() (out keeps its capacity). Not thread-safe.
+class TerrainSiteFinder {
+ public:
+  // For maps of cells of cell_m; std::invalid_argument on bad parameters.
+  TerrainSiteFinder(const TerrainSiteParams& params, double cell_m);
+  // Searches the map's window; uav_W is the UAV's position (energy). out (cleared) receives the sites, best first;
+  // counts, when given, what was judged before the ranking kept max_sites; unsafe, when given, the resolved-unsafe
+  // sites (best first, the same separation, at most max_sites). std::invalid_argument on a map of another cell
+  // size or a non-finite uav_W.
+  void find(const TerrainMap& map, const Eigen::Vector3d& uav_W, std::vector<TerrainSite>& out,
+            TerrainSiteCounts* counts = nullptr, std::vector<TerrainSite>* unsafe = nullptr);
+  // The one site centred on the cell under (x_W, y_W), judged the same way: what a descent asks of the map over its
+  // target. State kUnresolved and coverage below min_listed_coverage where the map knows too little there or
+  // (x_W, y_W) is outside its window.
+  TerrainSite judge(const TerrainMap& map, double x_W, double y_W, const Eigen::Vector3d& uav_W) const;
+  const TerrainSiteParams& params() const { return params_; }
+
+ private:
+  bool judgeAt(const TerrainMap& map, long ix, long iy, const Eigen::Vector3d& uav_W, TerrainSite& site) const;
+  // The bounds of the cell's top surface from it and its neighbours (the envelope), from env_ when it is built.
+  void envelope(const TerrainMap& map, long ix, long iy, const TerrainCell& c, double* lo, double* hi) const;
+  void buildEnvelope(const TerrainMap& map);
+  TerrainSiteParams params_;
+  double cell_m_;
+  std::vector<Eigen::Vector2i> foot_, ring_;  // cell offsets from the centre
+  std::vector<TerrainSite> judged_;           // scratch of find()
+  std::vector<float> env_lo_, env_hi_;        // the envelope of each window cell during find()
+  long env_x0_ = 0, env_y0_ = 0, env_n_ = 0;  // its first column and row, its side (0: not built)
+};
+
+}  // namespace autoland

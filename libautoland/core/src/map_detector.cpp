@@ -1,0 +1,187 @@
+#include <autoland/core/map_detector.hpp>
+#include <autoland/core/mittal_detector.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace autoland {
+
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+class MapDetector final : public Detector {
+ public:
+  explicit MapDetector(const MapDetectorParams& p) : params_(p), map_(p.map), finder_(p.sites, p.map.cell_m) {
+    ground_.reserve(4096);
+  }
+  std::string name() const override { return "mittal+map"; }
+  ParamList params() const override {
+    ParamList out = listParams(params_, MapDetectorParams::table());
+    out.emplace_back("map_resets", resets_);  // reported state: resets for a jump over the sequence
+    return out;
+  }
+  SiteListParams siteListParams() const override { return params_.site_list; }
+  double uavRadius() const override { return params_.sites.radius_m - 0.05; }
+  double minSafeScore() const override { return 0.5; }
+  bool keepsSequenceState() const override { return true; }
+  void reset() override {
+    map_.clear();
+    has_last_ = false;
+  }
+
+ protected:
+  DetectorOutput run(const DetectorFrame& frame) override {
+    const Eigen::Vector3d t = frame.T_W_C.translation();
+    if (!t.allFinite()) throw std::invalid_argument("mittal+map: the pose is not finite");
+    if (has_last_ && (t - last_t_).norm() > params_.max_jump_m) {  // a jump: start over, never smear
+      map_.clear();
+      ++resets_;
+    }
+    last_t_ = t;
+    has_last_ = true;
+    const auto t0 = std::chrono::steady_clock::now();
+    follow(frame);
+    map_.fuse(frame.depth_m, frame.camera, frame.T_W_C, frame.depth_sigma_m);
+    DetectorOutput out;
+    out.stage_ms.emplace_back("fuse", msSince(t0));
+    const auto t1 = std::chrono::steady_clock::now();
+    finder_.find(map_, t, sites_, nullptr, &unsafe_);
+    out.stage_ms.emplace_back("sites", msSince(t1));
+    const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
+    out.candidates.reserve(sites_.size());
+    for (const TerrainSite& s : sites_) out.candidates.push_back(candidateOf(s, frame, T_C_W));
+    out.refused.reserve(unsafe_.size());
+    for (const TerrainSite& s : unsafe_) out.refused.push_back(candidateOf(s, frame, T_C_W));
+    return out;
+  }
+
+ private:
+  static Candidate candidateOf(const TerrainSite& s, const DetectorFrame& frame, const Eigen::Isometry3d& T_C_W) {
+      Candidate c;
+      c.p_W = s.p_W;
+      c.state = s.state;
+      c.score = s.state == SiteState::kResolvedSafe ? 0.5 + 0.5 * s.score : s.state == SiteState::kUnresolved ? 0.5 * s.score : 0.0;
+      c.sigma_height_m = std::max(1e-6, s.sigma_height_m);
+      c.sigma_flatness_m = stepSigma(s.cell_sigma_m);
+      c.resolved = s.state != SiteState::kUnresolved;
+      const Eigen::Vector3d p_C = T_C_W * s.p_W;
+      const Eigen::Vector2d uv = p_C.z() > 0.0 ? frame.camera.project(p_C) : Eigen::Vector2d(-1.0, -1.0);
+      c.u = std::clamp(static_cast<int>(std::lround(uv.x())), 0, frame.camera.width - 1);
+      c.v = std::clamp(static_cast<int>(std::lround(uv.y())), 0, frame.camera.height - 1);
+      return c;
+  }
+
+  // Centres the window on the frame's median ground point when that has moved a quarter window away.
+  void follow(const DetectorFrame& f) {
+    ground_.clear();
+    const Eigen::Matrix3d R = f.T_W_C.linear();
+    const Eigen::Vector3d t = f.T_W_C.translation();
+    const int step = std::max(1, static_cast<int>(std::sqrt(f.depth_m.total() / 1024.0)));
+    if (f.depth_m.type() == CV_32FC1) {
+      for (int v = step / 2; v < f.depth_m.rows; v += step) {
+        const float* row = f.depth_m.ptr<float>(v);
+        for (int u = step / 2; u < f.depth_m.cols; u += step) {
+          const double z = row[u];
+          if (!(z > 0.0) || !(z <= params_.map.max_range_m)) continue;
+          const Eigen::Vector3d p = t + R * f.camera.backProject(u, v, z);
+          ground_.emplace_back(p.x(), p.y());
+        }
+      }
+    }
+    Eigen::Vector2d c(t.x(), t.y());
+    if (!ground_.empty()) {
+      const std::size_t mid = ground_.size() / 2;
+      auto byX = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x(); };
+      auto byY = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.y() < b.y(); };
+      std::nth_element(ground_.begin(), ground_.begin() + mid, ground_.end(), byX);
+      c.x() = ground_[mid].x();
+      std::nth_element(ground_.begin(), ground_.begin() + mid, ground_.end(), byY);
+      c.y() = ground_[mid].y();
+    }
+    if (!c.allFinite()) return;
+    if (map_.knownCells() == 0 || (c - map_.centre()).cwiseAbs().maxCoeff() > 0.25 * map_.sideM()) map_.recentre(c.x(), c.y());
+  }
+
+  MapDetectorParams params_;
+  TerrainMap map_;
+  TerrainSiteFinder finder_;
+  std::vector<TerrainSite> sites_, unsafe_;
+  std::vector<Eigen::Vector2d> ground_;
+  Eigen::Vector3d last_t_ = Eigen::Vector3d::Zero();
+  bool has_last_ = false;
+  int resets_ = 0;
+};
+
+}  // namespace
+
+MapDetectorParams MapDetectorParams::preset(const std::string& name) {
+  const MittalParams m = MittalParams::preset(name.empty() ? "sim" : name);
+  MapDetectorParams p;
+  p.sites.c1 = m.c1;
+  p.sites.c2 = m.c2;
+  p.sites.c3 = m.c3;
+  p.sites.c4 = m.c4;
+  p.site_list = m.sites;
+  return p;
+}
+
+const ParamTable<MapDetectorParams>& MapDetectorParams::table() {
+  using P = MapDetectorParams;
+  static const ParamTable<P> t = [] {
+    ParamTable<P> t = {
+        {"map_cell_m", "m", 0.005, 5, "the terrain map's cell", [](P& p) -> ParamRef { return &p.map.cell_m; }},
+        {"map_cells", "", 2, 4096, "the window's side in cells", [](P& p) -> ParamRef { return &p.map.cells; }},
+        {"map_gate_sigma", "", 1e-3, 100, "a pixel further than this many sigma from the estimate is an outlier",
+         [](P& p) -> ParamRef { return &p.map.gate_sigma; }},
+        {"map_replace_after", "", 1, 1000, "frames in a row that restart a cell at a higher surface",
+         [](P& p) -> ParamRef { return &p.map.replace_after; }},
+        {"map_min_sigma_m", "m", 1e-5, 10, "the floor of a pixel's depth sigma", [](P& p) -> ParamRef { return &p.map.min_sigma_m; }},
+        {"map_max_range_m", "m", 0.1, 1e4, "pixels beyond are not fused", [](P& p) -> ParamRef { return &p.map.max_range_m; }},
+        {"map_pixels_per_look", "", 1, 1e6, "pixels of a frame whose errors are one", [](P& p) -> ParamRef { return &p.map.pixels_per_look; }},
+        {"map_pose_sigma_m", "m", 0, 100, "the pose's height error within a look", [](P& p) -> ParamRef { return &p.map.pose_sigma_m; }},
+        {"max_jump_m", "m", 1e-3, 1e6, "a camera move larger than this between frames resets the map",
+         [](P& p) -> ParamRef { return &p.max_jump_m; }},
+    };
+    appendParams<P, TerrainSiteParams>(t, TerrainSiteParams::table(), [](P& p) -> TerrainSiteParams& { return p.sites; });
+    appendParams<P, SiteListParams>(t, SiteListParams::table(), [](P& p) -> SiteListParams& { return p.site_list; });
+    return t;
+  }();
+  return t;
+}
+
+void MapDetectorParams::validate() const {
+  checkParams(*this, table(), "mittal+map");
+  map.validate();
+  sites.validate();
+  site_list.validate();
+}
+
+std::unique_ptr<Detector> makeMapDetector(const DetectorConfig& config) {
+  MapDetectorParams p = MapDetectorParams::preset(config.preset);
+  for (const auto& [key, value] : config.overrides) setParam(p, MapDetectorParams::table(), key, value, "mittal+map");
+  p.validate();
+  return std::make_unique<MapDetector>(p);
+}
+
+DetectorInfo mapDetectorInfo() {
+  DetectorInfo i;
+  i.name = "mittal+map";
+  i.description = "the paper's costs on a terrain map fused over the sequence: sites resolved-safe, unresolved or resolved-unsafe";
+  i.presets = {"sim", "real", "emergency", "stereo"};
+  i.emergency_preset = "emergency";
+  i.tuning_grid = {{"site_sigmas", {2.0, 3.0}}, {"map_pixels_per_look", {9.0, 25.0}}};
+  i.colour_rgb = {0, 160, 255};
+  i.colour_hex = "#0070c0";
+  i.params = paramDocs(MapDetectorParams::preset("sim"), MapDetectorParams::table());
+  i.factory = makeMapDetector;
+  return i;
+}
+
+}  // namespace autoland
