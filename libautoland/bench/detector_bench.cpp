@@ -16,7 +16,9 @@
 #include <autoland/core/pose.hpp>
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/site_list.hpp>
+#include <autoland/core/map_detector.hpp>
 #include <autoland/core/terrain_map.hpp>
+#include <autoland/core/terrain_sites.hpp>
 #if AUTOLAND_BENCH_WITH_BASELINES
 #include <autoland/baselines/baselines.hpp>
 #include <autoland/core/detector.hpp>
@@ -376,6 +378,35 @@ void BM_TerrainMap_Fuse(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(map.fuse(frame().view.depth_m, frame().camera, frame().T_W_C, noise));
 }
 BENCHMARK(BM_TerrainMap_Fuse)->Unit(benchmark::kMillisecond);
+
+// The sites on the map of that frame: every 4th cell of the 20 x 20 m window judged (plane, slope, roughness, rise
+// and their bounds), ranked and kept apart. One core.
+void BM_TerrainSites_Find(benchmark::State& state) {
+  TerrainMap map;
+  const DepthNoise noise{0.0026};
+  map.recentre(frame().T_W_C.translation().x(), frame().T_W_C.translation().y());
+  map.fuse(frame().view.depth_m, frame().camera, frame().T_W_C, noise);
+  TerrainSiteFinder finder(TerrainSiteParams(), map.params().cell_m);
+  std::vector<TerrainSite> sites;
+  TerrainSiteCounts counts;
+  for (auto _ : state) {
+    finder.find(map, frame().T_W_C.translation(), sites, &counts);
+    benchmark::DoNotOptimize(sites.data());
+  }
+  state.counters["footprints"] = counts.footprints;
+  state.counters["known_cells"] = static_cast<double>(map.knownCells());
+}
+BENCHMARK(BM_TerrainSites_Find)->Unit(benchmark::kMillisecond);
+
+// The whole terrain-map detector (fuse, sites, candidates) on the frame with the rig's sigma map, as eval runs it.
+void BM_Method_MittalMap(benchmark::State& state) {
+  cv::setNumThreads(1);
+  auto det = makeMapDetector({});
+  DetectorFrame f = benchFrame();
+  depthSigmaMap(f.depth_m, DepthRange{}, DepthNoise{0.0026}, f.depth_sigma_m);
+  for (auto _ : state) benchmark::DoNotOptimize(det->process(f).candidates.data());
+}
+BENCHMARK(BM_Method_MittalMap)->Unit(benchmark::kMillisecond);
 
 // The stereo preset (docs/detector.md) on the same frame with the sigma map of this project's SGBM rig
 // (sigma_d 0.2 px, f b = 38.4 px m: k = 0.0052 per m), against BM_Method_Mittal.

@@ -19,10 +19,18 @@ struct DetectOptions {
   double threshold = 0.0, uav_radius_m = 0.26, grid_m = 10.0;
   std::vector<std::string> params;  // NAME=VALUE
   std::string depth = "truth", pose = "truth";
+  bool map = false;
 };
 
 int runDetect(DetectOptions& o, const CLI::App& cmd) {
   jobs::DetectJob& job = o.job;
+  if (o.map) {  // the method's costs on the terrain map fused over each scene's frames in order
+    const std::string mapped = job.method + "+map";
+    if (!detectors::registry().contains(mapped)) {
+      throw std::invalid_argument("--map: " + job.method + " has no terrain-map form (mittal has: mittal+map)");
+    }
+    job.method = mapped;
+  }
   job.dataset = o.dataset;
   job.out = o.out;
   job.source = io::FrameSource::parse(o.depth, o.pose);
@@ -73,6 +81,8 @@ void addDetect(CLI::App& app, Commands& out) {
   detect->add_option("--param", o->params, "Any parameter of the method as NAME=VALUE (repeatable; listed below)");
   detect->add_option("--out", o->out, "Output directory (one sub-directory per scene)")->required();
   detect->add_flag("--save-costmaps", o->job.save_costmaps, "Write every costmap and the candidates as PNG");
+  detect->add_flag("--map", o->map,
+                   "Detect on a terrain map fused over each scene's frames in order (METHOD+map): sites resolved-safe or unresolved");
   detect->add_option("--situation", o->job.situation,
                      "planned (ranked list), low-battery (the method's emergency preset, best site), lost-link")
       ->check(CLI::IsMember({"planned", "low-battery", "lost-link"}))

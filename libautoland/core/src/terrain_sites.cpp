@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -76,133 +77,215 @@ TerrainSiteFinder::TerrainSiteFinder(const TerrainSiteParams& params, double cel
   params_.validate();
   if (!(cell_m > 0.0) || !std::isfinite(cell_m)) throw std::invalid_argument("terrain sites: the map's cell must be positive");
   const double r = params_.radius_m / cell_m, R = (params_.radius_m + params_.ring_m) / cell_m;
+  if (R > 1000.0) throw std::invalid_argument("terrain sites: the footprint and its ring span more than 1000 cells");
   const int n = static_cast<int>(std::ceil(R));
+  margin_ = n + 1;
+  const auto add = [](std::vector<Span>& spans, int dx, int dy) {
+    if (!spans.empty() && spans.back().dy == dy && spans.back().dx + spans.back().len == dx) {
+      ++spans.back().len;
+    } else {
+      Span s;
+      s.dx = dx;
+      s.dy = dy;
+      s.len = 1;
+      spans.push_back(s);
+    }
+  };
   for (int dy = -n; dy <= n; ++dy) {
     for (int dx = -n; dx <= n; ++dx) {
       const double d = std::hypot(dx, dy);
-      if (d <= r) foot_.emplace_back(dx, dy);
-      else if (d <= R) ring_.emplace_back(dx, dy);
+      if (d <= r) {
+        add(foot_, dx, dy);
+        ++foot_cells_;
+      } else if (d <= R) {
+        add(ring_, dx, dy);
+        ++ring_cells_;
+      }
     }
   }
 }
 
-void TerrainSiteFinder::envelope(const TerrainMap& map, long ix, long iy, const TerrainCell& c, double* lo, double* hi) const {
-  if (env_n_ > 0) {
-    const long i = (iy - env_y0_) * env_n_ + (ix - env_x0_);
-    *lo = env_lo_[static_cast<std::size_t>(i)];
-    *hi = env_hi_[static_cast<std::size_t>(i)];
-    return;
-  }
-  const double z = params_.sigmas;
-  double l = c.height_m - z * std::sqrt(c.variance_m2), h = c.height_m + z * std::sqrt(c.variance_m2);
-  for (long dy = -1; dy <= 1; ++dy) {
-    for (long dx = -1; dx <= 1; ++dx) {
-      const TerrainCell* n = map.cellAt(ix + dx, iy + dy);
-      if (!n || !n->known() || (dx == 0 && dy == 0)) continue;
-      const double s = z * std::sqrt(n->variance_m2);
-      h = std::max(h, n->height_m - s);
-      l = std::min(l, n->height_m + s);
-    }
-  }
-  *lo = l;
-  *hi = h;
-}
-
-void TerrainSiteFinder::buildEnvelope(const TerrainMap& map) {
-  const long n = map.params().cells;
-  env_n_ = 0;  // computed from the cells while it is being built
-  env_lo_.resize(static_cast<std::size_t>(n * n));
-  env_hi_.resize(static_cast<std::size_t>(n * n));
+void TerrainSiteFinder::copyWindow(const TerrainMap& map) {
+  const long n = map.params().cells, side = n + 2 * margin_;
+  stride_ = side;
+  x0_ = map.firstColumn() - margin_;
+  y0_ = map.firstRow() - margin_;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  h_.assign(static_cast<std::size_t>(side * side), nan);
+  sd_.assign(h_.size(), nan);
+  env_lo_.assign(h_.size(), nan);
+  env_hi_.assign(h_.size(), nan);
   for (long r = 0; r < n; ++r) {
     for (long q = 0; q < n; ++q) {
-      const long ix = map.firstColumn() + q, iy = map.firstRow() + r;
-      const TerrainCell* c = map.cellAt(ix, iy);
-      double lo = 0.0, hi = 0.0;
-      if (c && c->known()) envelope(map, ix, iy, *c, &lo, &hi);
-      env_lo_[static_cast<std::size_t>(r * n + q)] = static_cast<float>(lo);
-      env_hi_[static_cast<std::size_t>(r * n + q)] = static_cast<float>(hi);
+      const TerrainCell* c = map.cellAt(map.firstColumn() + q, map.firstRow() + r);
+      if (!c || !c->known()) continue;
+      const std::size_t i = static_cast<std::size_t>((r + margin_) * side + q + margin_);
+      h_[i] = c->height_m;
+      sd_[i] = std::sqrt(std::max(0.0f, c->variance_m2));
     }
   }
-  env_x0_ = map.firstColumn();
-  env_y0_ = map.firstRow();
-  env_n_ = n;
+  // The envelope: a cell's top surface may reach what a neighbour is known to reach (its height less sigmas sigma)
+  // and fall to what a neighbour is known to stay under.
+  const float z = static_cast<float>(params_.sigmas);
+  for (long r = 1; r + 1 < side; ++r) {
+    for (long q = 1; q + 1 < side; ++q) {
+      const long i = r * side + q;
+      if (std::isnan(h_[static_cast<std::size_t>(i)])) continue;
+      float lo = h_[static_cast<std::size_t>(i)] - z * sd_[static_cast<std::size_t>(i)];
+      float hi = h_[static_cast<std::size_t>(i)] + z * sd_[static_cast<std::size_t>(i)];
+      for (const long o : {-side - 1, -side, -side + 1, -1L, 1L, side - 1, side, side + 1}) {
+        const float nh = h_[static_cast<std::size_t>(i + o)];
+        if (std::isnan(nh)) continue;
+        const float ns = z * sd_[static_cast<std::size_t>(i + o)];
+        hi = std::max(hi, nh - ns);
+        lo = std::min(lo, nh + ns);
+      }
+      env_lo_[static_cast<std::size_t>(i)] = lo;
+      env_hi_[static_cast<std::size_t>(i)] = hi;
+    }
+  }
+  for (Span& sp : foot_) sp.at = static_cast<long>(sp.dy) * side + sp.dx;
+  for (Span& sp : ring_) sp.at = static_cast<long>(sp.dy) * side + sp.dx;
 }
 
-bool TerrainSiteFinder::judgeAt(const TerrainMap& map, long ix, long iy, const Eigen::Vector3d& uav_W, TerrainSite& site) const {
+bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W, TerrainSite& site) const {
   const TerrainSiteParams& p = params_;
   const double cell = cell_m_;
+  const long centre = row * stride_ + col;
+  const float* h = h_.data();
+  const float* sd = sd_.data();
   // The plane z = a x + b y + c through the known cells, weighted by their inverse variance (x, y from the centre).
-  Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  // Sums per run of a row (y fixed, x = dx + j; x and y in cells, scaled to metres after), branch-free: an unknown
+  // cell (NaN) has weight 0.
+  double n00 = 0, n01 = 0, n02 = 0, n11 = 0, n12 = 0, n22 = 0, b0 = 0, b1 = 0, b2 = 0, sum_var = 0;
   int known = 0;
-  double sum_var = 0.0;
-  for (const Eigen::Vector2i& o : foot_) {
-    const TerrainCell* c = map.cellAt(ix + o.x(), iy + o.y());
-    if (!c || !c->known()) continue;
-    const double var = std::max(1e-12, static_cast<double>(c->variance_m2)), w = 1.0 / var;
-    const Eigen::Vector3d q(o.x() * cell, o.y() * cell, 1.0);
-    N.noalias() += w * q * q.transpose();
-    rhs += w * c->height_m * q;
-    sum_var += var;
-    ++known;
+  for (const Span& sp : foot_) {
+    const float* hr = h + centre + sp.at;
+    const float* sr = sd + centre + sp.at;
+    float w0 = 0, wx = 0, wxx = 0, wz = 0, wxz = 0, v = 0;
+    int k = 0;
+    for (int j = 0; j < sp.len; ++j) {
+      const bool ok = hr[j] == hr[j];
+      const float var = std::max(1e-12f, sr[j] * sr[j]);
+      const float w = ok ? 1.0f / var : 0.0f, z = ok ? hr[j] : 0.0f, x = static_cast<float>(sp.dx + j);
+      w0 += w;
+      wx += w * x;
+      wxx += w * x * x;
+      wz += w * z;
+      wxz += w * x * z;
+      v += ok ? var : 0.0f;
+      k += ok ? 1 : 0;
+    }
+    const double y = sp.dy;
+    n00 += wxx;
+    n01 += wx * y;
+    n02 += wx;
+    n11 += w0 * y * y;
+    n12 += w0 * y;
+    n22 += w0;
+    b0 += wxz;
+    b1 += wz * y;
+    b2 += wz;
+    sum_var += v;
+    known += k;
   }
-  site.coverage = static_cast<double>(known) / static_cast<double>(foot_.size());
+  // From cells to metres: x and y scale by cell in the sums that carry them.
+  n00 *= cell * cell;
+  n01 *= cell * cell;
+  n11 *= cell * cell;
+  n02 *= cell;
+  n12 *= cell;
+  b0 *= cell;
+  b1 *= cell;
+  site.coverage = static_cast<double>(known) / static_cast<double>(foot_cells_);
   if (known < 3 || site.coverage < p.min_listed_coverage) return false;
+  Eigen::Matrix3d N;
+  N << n00, n01, n02, n01, n11, n12, n02, n12, n22;
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(N);
   if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) return false;
-  const Eigen::Vector3d plane = ldlt.solve(rhs);
+  const Eigen::Vector3d plane = ldlt.solve(Eigen::Vector3d(b0, b1, b2));
   const Eigen::Matrix3d cov = ldlt.solve(Eigen::Matrix3d::Identity());
   if (!plane.allFinite() || !cov.allFinite()) return false;
+  const long ix = col + x0_, iy = row + y0_;
   const double x0 = (ix + 0.5) * cell, y0 = (iy + 0.5) * cell;
   site.p_W = Eigen::Vector3d(x0, y0, plane.z());
   site.sigma_height_m = std::sqrt(std::max(0.0, cov(2, 2)));
   site.cell_sigma_m = std::sqrt(sum_var / known);
+  // The plane's sigma at a cell is at most its largest over the disk of the ring's radius (q' cov q, q = (x, y, 1),
+  // is convex in x, y: largest on the circle); a cell's sigma and the plane's add to at most their sum. Both bounds
+  // widen the confidence interval, never narrow it, and keep square roots out of the loops below.
+  const double c00 = cov(0, 0), c01 = cov(0, 1), c02 = cov(0, 2), c11 = cov(1, 1), c12 = cov(1, 2), c22 = cov(2, 2);
+  double plane_var_max = c22;
+  const double R = p.radius_m + p.ring_m;
+  for (int k = 0; k < 16; ++k) {
+    const double a = k * (3.141592653589793 / 8.0), x = R * std::cos(a), y = R * std::sin(a);
+    plane_var_max = std::max(plane_var_max, c00 * x * x + 2.0 * c01 * x * y + 2.0 * c02 * x + c11 * y * y + 2.0 * c12 * y + c22);
+  }
+  const double sp = std::sqrt(std::max(0.0, plane_var_max));
 
   // Slope and its bounds: the gradient's norm with its sigma along the gradient.
   const Eigen::Vector2d g = plane.head<2>();
   const double gn = g.norm();
   const Eigen::Matrix2d cg = cov.topLeftCorner<2, 2>();
-  const double sg = gn > 1e-9 ? std::sqrt(std::max(0.0, g.dot(cg * g)) ) / gn : std::sqrt(std::max(0.0, 0.5 * cg.trace()));
+  const double sg = gn > 1e-9 ? std::sqrt(std::max(0.0, g.dot(cg * g))) / gn : std::sqrt(std::max(0.0, 0.5 * cg.trace()));
   site.slope_deg = {std::atan(gn) * kDegPerRad, std::atan(std::max(0.0, gn - p.unsafe_sigmas * sg)) * kDegPerRad,
                     std::atan(gn + p.sigmas * sg) * kDegPerRad};
 
-  // Roughness: each cell's distance from the plane, bounded by its own sigma and the plane's there.
-  HazardBound rough{0.0, 0.0, 0.0};
+  // Roughness: each cell's distance from the plane, bounded by its own sigma and the plane's there, and by the
+  // envelope of its top surface.
+  const float pa = static_cast<float>(plane.x() * cell), pb = static_cast<float>(plane.y() * cell), pc = static_cast<float>(plane.z());
+  const float zs = static_cast<float>(p.sigmas), zu = static_cast<float>(p.unsafe_sigmas), spf = static_cast<float>(sp);
+  // Branch-free: an unknown cell is NaN, and std::max(a, NaN) is a.
+  float r_max = 0.0f, r_hi = 0.0f, r_lo = 0.0f;
   double excess = 0.0;
-  for (const Eigen::Vector2i& o : foot_) {
-    const TerrainCell* c = map.cellAt(ix + o.x(), iy + o.y());
-    if (!c || !c->known()) continue;
-    const Eigen::Vector3d q(o.x() * cell, o.y() * cell, 1.0);
-    const double at = q.dot(plane), r = std::fabs(c->height_m - at);
-    const double plane_var = q.dot(cov * q), var = static_cast<double>(c->variance_m2) + plane_var;
-    const double s = std::sqrt(std::max(0.0, var)), sp = p.sigmas * std::sqrt(std::max(0.0, plane_var));
-    double env_lo = 0.0, env_hi = 0.0;
-    envelope(map, ix + o.x(), iy + o.y(), *c, &env_lo, &env_hi);
-    rough.value = std::max(rough.value, r);
-    rough.hi = std::max({rough.hi, r + p.sigmas * s, env_hi - at + sp, at - env_lo + sp});
-    rough.lo = std::max(rough.lo, r - p.unsafe_sigmas * s);
-    excess += r * r - var;
+  for (const Span& sp : foot_) {
+    const long i0 = centre + sp.at;
+    const float* hr = h + i0;
+    const float* sr = sd + i0;
+    const float* eh = env_hi_.data() + i0;
+    const float* el = env_lo_.data() + i0;
+    const float row_at = pb * sp.dy + pc;
+    float ex = 0.0f;
+    for (int j = 0; j < sp.len; ++j) {
+      const float at = pa * (sp.dx + j) + row_at, d = hr[j] - at, r = std::fabs(d), s = sr[j] + spf;
+      r_max = std::max(r_max, r);
+      r_hi = std::max(r_hi, r + zs * s);
+      r_hi = std::max(r_hi, eh[j] - at + zs * spf);
+      r_hi = std::max(r_hi, at - el[j] + zs * spf);
+      r_lo = std::max(r_lo, r - zu * s);
+      ex += hr[j] == hr[j] ? d * d - sr[j] * sr[j] : 0.0f;
+    }
+    excess += ex;
   }
+  const HazardBound rough{r_max, r_lo, r_hi};
   site.roughness_m = rough;
 
-  // Rise of the ring above the plane.
+  // Rise of the ring above the plane (not needed once the footprint is resolved unsafe).
   HazardBound rise{0.0, 0.0, 0.0};
   int ring_known = 0;
-  for (const Eigen::Vector2i& o : ring_) {
-    const TerrainCell* c = map.cellAt(ix + o.x(), iy + o.y());
-    if (!c || !c->known()) continue;
-    const Eigen::Vector3d q(o.x() * cell, o.y() * cell, 1.0);
-    const double at = q.dot(plane), up = c->height_m - at, plane_var = q.dot(cov * q);
-    const double s = std::sqrt(std::max(0.0, static_cast<double>(c->variance_m2) + plane_var));
-    double env_lo = 0.0, env_hi = 0.0;
-    envelope(map, ix + o.x(), iy + o.y(), *c, &env_lo, &env_hi);
-    rise.value = std::max(rise.value, up);
-    rise.hi = std::max({rise.hi, up + p.sigmas * s, env_hi - at + p.sigmas * std::sqrt(std::max(0.0, plane_var))});
-    rise.lo = std::max(rise.lo, up - p.unsafe_sigmas * s);
-    ++ring_known;
+  if (!(site.slope_deg.lo > p.max_slope_deg || rough.lo > p.roughness_m)) {
+    float u_max = 0.0f, u_hi = 0.0f, u_lo = 0.0f;
+    for (const Span& sp : ring_) {
+      const long i0 = centre + sp.at;
+      const float* hr = h + i0;
+      const float* sr = sd + i0;
+      const float* eh = env_hi_.data() + i0;
+      const float row_at = pb * sp.dy + pc;
+      int k = 0;
+      for (int j = 0; j < sp.len; ++j) {
+        const float at = pa * (sp.dx + j) + row_at, up = hr[j] - at, s = sr[j] + spf;
+        u_max = std::max(u_max, up);
+        u_hi = std::max(u_hi, up + zs * s);
+        u_hi = std::max(u_hi, eh[j] - at + zs * spf);
+        u_lo = std::max(u_lo, up - zu * s);
+        k += hr[j] == hr[j] ? 1 : 0;
+      }
+      ring_known += k;
+    }
+    rise = {u_max, u_lo, u_hi};
   }
   site.rise_m = rise;
-  site.ring_coverage = ring_.empty() ? 1.0 : static_cast<double>(ring_known) / static_cast<double>(ring_.size());
+  site.ring_coverage = ring_cells_ == 0 ? 1.0 : static_cast<double>(ring_known) / static_cast<double>(ring_cells_);
 
   if (site.slope_deg.lo > p.max_slope_deg || rough.lo > p.roughness_m || rise.lo > p.clearance_m) {
     site.state = SiteState::kResolvedUnsafe;
@@ -231,16 +314,16 @@ void TerrainSiteFinder::find(const TerrainMap& map, const Eigen::Vector3d& uav_W
   if (unsafe) unsafe->clear();
   judged_.clear();
   TerrainSiteCounts n;
-  buildEnvelope(map);
+  copyWindow(map);
   const long stride = params_.stride_cells, cells = map.params().cells;
   // Centres on a world-fixed lattice, so that a site keeps its place as the window moves.
   const auto first = [stride](long i0) { return i0 + ((stride - i0 % stride) % stride); };
   for (long iy = first(map.firstRow()); iy < map.firstRow() + cells; iy += stride) {
     for (long ix = first(map.firstColumn()); ix < map.firstColumn() + cells; ix += stride) {
-      const TerrainCell* c = map.cellAt(ix, iy);
-      if (!c || !c->known()) continue;
+      const long col = ix - x0_, row = iy - y0_;
+      if (std::isnan(h_[static_cast<std::size_t>(row * stride_ + col)])) continue;
       TerrainSite site;
-      if (!judgeAt(map, ix, iy, uav_W, site)) continue;
+      if (!judgeAt(col, row, uav_W, site)) continue;
       ++n.footprints;
       if (site.state == SiteState::kResolvedSafe) ++n.resolved_safe;
       else if (site.state == SiteState::kUnresolved) ++n.unresolved;
@@ -270,15 +353,19 @@ void TerrainSiteFinder::find(const TerrainMap& map, const Eigen::Vector3d& uav_W
     if (!near) to.push_back(s);
   }
   if (counts) *counts = n;
-  env_n_ = 0;
 }
 
-TerrainSite TerrainSiteFinder::judge(const TerrainMap& map, double x_W, double y_W, const Eigen::Vector3d& uav_W) const {
+TerrainSite TerrainSiteFinder::judge(const TerrainMap& map, double x_W, double y_W, const Eigen::Vector3d& uav_W) {
   TerrainSite site;
   site.p_W = Eigen::Vector3d(x_W, y_W, 0.0);
-  if (!std::isfinite(x_W) || !std::isfinite(y_W) || std::fabs(map.params().cell_m - cell_m_) > 1e-12) return site;
+  if (!std::isfinite(x_W) || !std::isfinite(y_W) || !uav_W.allFinite() || std::fabs(map.params().cell_m - cell_m_) > 1e-12 ||
+      !map.cell(x_W, y_W)) {
+    return site;
+  }
+  copyWindow(map);
   TerrainSite judged;
-  if (!judgeAt(map, map.indexOf(x_W), map.indexOf(y_W), uav_W, judged)) {
+  const long col = map.indexOf(x_W) - x0_, row = map.indexOf(y_W) - y0_;
+  if (std::isnan(h_[static_cast<std::size_t>(row * stride_ + col)]) || !judgeAt(col, row, uav_W, judged)) {
     site.coverage = judged.coverage;
     return site;
   }

@@ -86,20 +86,28 @@ class TerrainSiteFinder {
   // The one site centred on the cell under (x_W, y_W), judged the same way: what a descent asks of the map over its
   // target. State kUnresolved and coverage below min_listed_coverage where the map knows too little there or
   // (x_W, y_W) is outside its window.
-  TerrainSite judge(const TerrainMap& map, double x_W, double y_W, const Eigen::Vector3d& uav_W) const;
+  TerrainSite judge(const TerrainMap& map, double x_W, double y_W, const Eigen::Vector3d& uav_W);
   const TerrainSiteParams& params() const { return params_; }
 
  private:
-  bool judgeAt(const TerrainMap& map, long ix, long iy, const Eigen::Vector3d& uav_W, TerrainSite& site) const;
-  // The bounds of the cell's top surface from it and its neighbours (the envelope), from env_ when it is built.
-  void envelope(const TerrainMap& map, long ix, long iy, const TerrainCell& c, double* lo, double* hi) const;
-  void buildEnvelope(const TerrainMap& map);
+  // The window copied flat with a margin of unknown cells as wide as the footprint and its ring, so that a site's
+  // cells are fixed offsets from its centre: height, sigma (NaN: unknown) and the envelope of each cell.
+  void copyWindow(const TerrainMap& map);
+  bool judgeAt(long col, long row, const Eigen::Vector3d& uav_W, TerrainSite& site) const;
   TerrainSiteParams params_;
   double cell_m_;
-  std::vector<Eigen::Vector2i> foot_, ring_;  // cell offsets from the centre
-  std::vector<TerrainSite> judged_;           // scratch of find()
-  std::vector<float> env_lo_, env_hi_;        // the envelope of each window cell during find()
-  long env_x0_ = 0, env_y0_ = 0, env_n_ = 0;  // its first column and row, its side (0: not built)
+  long margin_ = 0;                            // cells of the flat copy's margin
+  // The footprint's and the ring's cells as runs along a row: offset of the first into the flat copy, its cell
+  // offset from the centre, the run's length.
+  struct Span {
+    long at = 0;
+    int dx = 0, dy = 0, len = 0;
+  };
+  std::vector<Span> foot_, ring_;
+  int foot_cells_ = 0, ring_cells_ = 0;
+  std::vector<float> h_, sd_, env_lo_, env_hi_;  // the flat copy
+  long stride_ = 0, x0_ = 0, y0_ = 0;          // its row length, the world index of its first column and row
+  std::vector<TerrainSite> judged_;            // scratch of find()
 };
 
 }  // namespace autoland
