@@ -55,6 +55,9 @@ endif()
 
 if(AUTOLAND_BUILD_TESTS)
   autoland_add_test(NAME jobs_test SOURCES jobs/test/jobs_test.cpp LIBS autoland::jobs autoland::io autoland::sim autoland::json autoland::testing)
+  if(AUTOLAND_BUILD_EVAL)
+    autoland_add_test(NAME states_test SOURCES jobs/test/states_test.cpp LIBS autoland::jobs autoland::testing)
+  endif()
 endif()
 
 add_executable(autoland ${_cli})

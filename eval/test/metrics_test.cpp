@@ -67,6 +67,21 @@ TEST(JudgeSite, HandMadeMap) {
   EXPECT_TRUE(judgeSite(bordered, {1.0, 1.0, 2.0}).on_surface);
 }
 
+TEST(Wilson, IntervalsOfKnownShares) {
+  // 95 %: z = 1.95996. 10 of 10: [0.7225, 1]; 0 of 10: [0, 0.2775]; 50 of 100: [0.4038, 0.5962].
+  const Interval all = wilsonInterval(10, 10);
+  EXPECT_DOUBLE_EQ(all.value, 1.0);
+  EXPECT_NEAR(all.lo, 0.7225, 1e-4);
+  EXPECT_DOUBLE_EQ(all.hi, 1.0);
+  EXPECT_NEAR(wilsonInterval(0, 10).hi, 0.2775, 1e-4);
+  const Interval half = wilsonInterval(50, 100);
+  EXPECT_NEAR(half.lo, 0.4038, 1e-4);
+  EXPECT_NEAR(half.hi, 0.5962, 1e-4);
+  EXPECT_TRUE(std::isnan(wilsonInterval(0, 0).value));
+  EXPECT_THROW(wilsonInterval(3, 2), std::invalid_argument);
+  EXPECT_THROW(wilsonInterval(1, 2, 1.0), std::invalid_argument);
+}
+
 TEST(TopK, SharesOfTheFirstK) {
   const std::vector<bool> s = {true, false, true, true, false, false};
   EXPECT_DOUBLE_EQ(topKRate(s, 1), 1.0);

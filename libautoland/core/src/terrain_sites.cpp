@@ -148,17 +148,16 @@ void TerrainSiteFinder::copyWindow(const TerrainMap& map) {
   for (Span& sp : ring_) sp.at = static_cast<long>(sp.dy) * side + sp.dx;
 }
 
-bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W, TerrainSite& site) const {
-  const TerrainSiteParams& p = params_;
-  const double cell = cell_m_;
-  const long centre = row * stride_ + col;
-  const float* h = h_.data();
-  const float* sd = sd_.data();
+bool TerrainSiteFinder::fitPlane(long centre, Eigen::Vector3d& plane, Eigen::Matrix3d& cov, int& known, double& sum_var) const {
   // The plane z = a x + b y + c through the known cells, weighted by their inverse variance (x, y from the centre).
   // Sums per run of a row (y fixed, x = dx + j; x and y in cells, scaled to metres after), branch-free: an unknown
   // cell (NaN) has weight 0.
-  double n00 = 0, n01 = 0, n02 = 0, n11 = 0, n12 = 0, n22 = 0, b0 = 0, b1 = 0, b2 = 0, sum_var = 0;
-  int known = 0;
+  double n00 = 0, n01 = 0, n02 = 0, n11 = 0, n12 = 0, n22 = 0, b0 = 0, b1 = 0, b2 = 0;
+  known = 0;
+  sum_var = 0.0;
+  const float* h = h_.data();
+  const float* sd = sd_.data();
+  const double cell = cell_m_;
   for (const Span& sp : foot_) {
     const float* hr = h + centre + sp.at;
     const float* sr = sd + centre + sp.at;
@@ -197,15 +196,30 @@ bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W
   n12 *= cell;
   b0 *= cell;
   b1 *= cell;
-  site.coverage = static_cast<double>(known) / static_cast<double>(foot_cells_);
-  if (known < 3 || site.coverage < p.min_listed_coverage) return false;
+  if (known < 3) return false;
   Eigen::Matrix3d N;
   N << n00, n01, n02, n01, n11, n12, n02, n12, n22;
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(N);
   if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) return false;
-  const Eigen::Vector3d plane = ldlt.solve(Eigen::Vector3d(b0, b1, b2));
-  const Eigen::Matrix3d cov = ldlt.solve(Eigen::Matrix3d::Identity());
+  plane = ldlt.solve(Eigen::Vector3d(b0, b1, b2));
+  cov = ldlt.solve(Eigen::Matrix3d::Identity());
   if (!plane.allFinite() || !cov.allFinite()) return false;
+  return true;
+}
+
+bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W, TerrainSite& site) const {
+  const TerrainSiteParams& p = params_;
+  const double cell = cell_m_;
+  const long centre = row * stride_ + col;
+  const float* h = h_.data();
+  const float* sd = sd_.data();
+  Eigen::Vector3d plane;
+  Eigen::Matrix3d cov;
+  int known = 0;
+  double sum_var = 0.0;
+  const bool fitted = fitPlane(centre, plane, cov, known, sum_var);
+  site.coverage = static_cast<double>(known) / static_cast<double>(foot_cells_);
+  if (!fitted || site.coverage < p.min_listed_coverage) return false;
   const long ix = col + x0_, iy = row + y0_;
   const double x0 = (ix + 0.5) * cell, y0 = (iy + 0.5) * cell;
   site.p_W = Eigen::Vector3d(x0, y0, plane.z());

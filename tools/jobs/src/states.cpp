@@ -10,7 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <limits>
 #include <memory>
 #include <utility>
 
@@ -76,7 +76,9 @@ std::vector<StatesRow> runStatesJob(const StatesJob& job, const StatesProgress& 
     total += job.max_frames > 0 ? std::min(n, job.max_frames) : n;
   }
   for (const std::string& id : reader.info().scenes) {
-    const SiteJudge judge = siteJudgeOf(job.dataset, id, job.truth, job.surface_tolerance_m);
+    // As eval judges them: a site of the sensor carries its z error and is judged by the top surface under its x, y.
+    const double tolerance = job.source.truth() ? job.surface_tolerance_m : std::numeric_limits<double>::infinity();
+    const SiteJudge judge = siteJudgeOf(job.dataset, id, job.truth, tolerance);
     std::map<std::pair<long, long>, bool> safe_at;  // judged once per place
     const auto safe = [&](const Eigen::Vector3d& p) {
       const auto key = siteKey(p);
@@ -109,8 +111,6 @@ std::vector<StatesRow> runStatesJob(const StatesJob& job, const StatesProgress& 
             s.last = c.state;
             s.claimed_safe = s.claimed_safe || c.state == SiteState::kResolvedSafe;
             s.safe = safe(c.p_W);
-            if (std::getenv("AUTOLAND_STATES_DEBUG") && c.state == SiteState::kResolvedSafe && !s.safe)
-              std::fprintf(stderr, "false-safe %s %.3f %.3f %.3f score %.3f\n", rec.frame_id.c_str(), c.p_W.x(), c.p_W.y(), c.p_W.z(), c.score);
             s.group = group;
           }
         }

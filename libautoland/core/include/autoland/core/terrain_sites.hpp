@@ -94,6 +94,8 @@ class TerrainSiteFinder {
   // cells are fixed offsets from its centre: height, sigma (NaN: unknown) and the envelope of each cell.
   void copyWindow(const TerrainMap& map);
   bool judgeAt(long col, long row, const Eigen::Vector3d& uav_W, TerrainSite& site) const;
+  // The weighted plane of the footprint around a flat index, its covariance, the known cells and their summed variance.
+  bool fitPlane(long centre, Eigen::Vector3d& plane, Eigen::Matrix3d& cov, int& known, double& sum_var) const;
   TerrainSiteParams params_;
   double cell_m_;
   long margin_ = 0;                            // cells of the flat copy's margin

@@ -25,7 +25,7 @@ struct StatesJob {
   std::map<std::string, DetectorConfig> configs;       // per entry
   io::FrameSource source;
   eval::TruthParams truth;
-  double surface_tolerance_m = 0.10;
+  double surface_tolerance_m = 0.10;  // on truth depth and pose; off the truth, as eval: the top surface under x, y
   int max_frames = 0;        // per scene, 0 = all
   double level = 0.95;       // of the Wilson intervals
 };
