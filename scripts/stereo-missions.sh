@@ -6,15 +6,17 @@
 # are safe in the truth). Usage: scripts/stereo-missions.sh OUT [AUTOLAND]
 # Budget: STEREO_MISSION_S simulated seconds (30); city-block scenes are STEREO_CITY_SIZE m (70); the survey's
 # altitude above the terrain STEREO_ALTITUDE_M (15, the mission's default; raised to clear the box's tallest
-# geometry).
+# geometry); the detectors STEREO_METHODS (mittal; the first lands: mittal+map for the terrain map, whose
+# confirmations are then by "map" where a resolved-safe site near the target confirms).
 set -euo pipefail
 out=${1:?usage: stereo-missions.sh OUT [AUTOLAND]}
 bin=${2:-build/dev/tools/autoland}
 budget=${STEREO_MISSION_S:-30}
 city_size=${STEREO_CITY_SIZE:-70}
 altitude=${STEREO_ALTITUDE_M:-15}
+methods=${STEREO_METHODS:-mittal}
 mkdir -p "$out"
-echo "preset,seed,confirm,flight_altitude_z,landed,safe,landing_s,confirmations,confirmed,safe_clusters_of_20,note" >"$out/stereo-missions.csv"
+echo "preset,seed,confirm,flight_altitude_z,landed,safe,landing_s,confirmations,confirmed,confirmed_by_map,safe_clusters_of_20,clusters,note" >"$out/stereo-missions.csv"
 for preset in rubble-field city-block; do
   for seed in 1 2 3; do
     scene="$out/scenes/$preset-$seed"
@@ -26,11 +28,12 @@ for preset in rubble-field city-block; do
       flag=()
       [[ $confirm == off ]] && flag=(--no-confirm)
       [[ -f $run/mission.json ]] || "$bin" mission --scene "$scene" --strategy lawnmower --depth stereo --duration-s "$budget" \
-        --seed "$seed" --altitude-m "$altitude" --no-mesh "${flag[@]}" --out "$run" >/dev/null
+        --seed "$seed" --altitude-m "$altitude" --methods "$methods" --no-mesh "${flag[@]}" --out "$run" >/dev/null
       jq -r --arg p "$preset" --arg s "$seed" --arg c "$confirm" '[$p, $s, $c, .box.flight_altitude_z, .landing.landed, .landing.safe,
           (if .landing.landed then (.flight.flight_s - .landing.began_s) else "none" end),
           (.landing.confirmations | length), ([.landing.confirmations[] | select(.outcome == "confirmed")] | length),
-          ([.clusters_best_first[] | select(.safe_in_truth)] | length), .landing.note] | @csv' "$run/mission.json" \
+          ([.landing.confirmations[] | select(.confirmed_by == "map")] | length),
+          ([.clusters_best_first[] | select(.safe_in_truth)] | length), (.clusters_best_first | length), .landing.note] | @csv' "$run/mission.json" \
         >>"$out/stereo-missions.csv"
     done
   done

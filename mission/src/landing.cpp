@@ -77,6 +77,7 @@ namespace {
 // The candidates of a view near the site: the best that counts (best first), and how many were resolved and near.
 struct NearSite {
   std::optional<Eigen::Vector3d> best;
+  SiteState best_state = SiteState::kFrame;  // the state a terrain map gave the best (kFrame: a per-frame detector's)
   int resolved = 0, near = 0;
 };
 
@@ -88,7 +89,10 @@ NearSite candidatesNear(const std::vector<Candidate>& candidates, const Eigen::V
     const bool close = (c.p_W - site).head<2>().norm() <= rule.radius_m && std::fabs(c.p_W.z() - site.z()) <= dz;
     if (!close || (rule.need_resolved && !c.resolved)) continue;
     ++n.near;
-    if (!n.best) n.best = c.p_W;
+    if (!n.best) {
+      n.best = c.p_W;
+      n.best_state = c.state;
+    }
   }
   return n;
 }
@@ -144,9 +148,12 @@ Look confirmOnView(const SiteView& view, const Eigen::Vector3d& site, const Conf
   // The footprint confirms, at any stage, only where the rig resolves it (the target within the margin of
   // confirmationHeight, FootprintCheck::confirms); above that a flat footprint with no candidate near is followed
   // down as the site itself.
+  // A terrain map's resolved-safe site confirms as the map's verdict (the footprint check beside it is the second
+  // opinion, recorded in footprint_plane).
   std::optional<Eigen::Vector3d>& best = near.best;
   bool confirmed = rule.need_resolved && best;
-  rec["confirmed_by"] = confirmed ? ojson("detector") : ojson(nullptr);
+  rec["confirmed_by"] = confirmed ? ojson(near.best_state == SiteState::kResolvedSafe ? "map" : "detector") : ojson(nullptr);
+  if (confirmed && near.best_state == SiteState::kResolvedSafe) rec["second_opinion_flat"] = fc.flat();
   if (!best && rule.footprint_check && (rule.need_resolved ? fc.confirms() : fc.flat())) {
     best = site + Eigen::Vector3d(0, 0, fc.offset_m);
     confirmed = fc.confirms();

@@ -18,9 +18,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 class MapDetector final : public Detector {
  public:
-  explicit MapDetector(const MapDetectorParams& p) : params_(p), map_(p.map), finder_(p.sites, p.map.cell_m) {
-    ground_.reserve(4096);
-  }
+  explicit MapDetector(const MapDetectorParams& p) : params_(p), map_(p.map), finder_(p.sites, p.map.cell_m) {}
   std::string name() const override { return "mittal+map"; }
   ParamList params() const override {
     ParamList out = listParams(params_, MapDetectorParams::table());
@@ -29,7 +27,7 @@ class MapDetector final : public Detector {
   }
   SiteListParams siteListParams() const override { return params_.site_list; }
   double uavRadius() const override { return params_.sites.radius_m - 0.05; }
-  double minSafeScore() const override { return 0.5; }
+  double minSafeScore() const override { return kTerrainSafeScore; }
   bool keepsSequenceState() const override { return true; }
   void reset() override {
     map_.clear();
@@ -47,7 +45,7 @@ class MapDetector final : public Detector {
     last_t_ = t;
     has_last_ = true;
     const auto t0 = std::chrono::steady_clock::now();
-    follow(frame);
+    map_.follow(frame.depth_m, frame.camera, frame.T_W_C);
     map_.fuse(frame.depth_m, frame.camera, frame.T_W_C, frame.depth_sigma_m);
     DetectorOutput out;
     out.stage_ms.emplace_back("fuse", msSince(t0));
@@ -56,64 +54,17 @@ class MapDetector final : public Detector {
     out.stage_ms.emplace_back("sites", msSince(t1));
     const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
     out.candidates.reserve(sites_.size());
-    for (const TerrainSite& s : sites_) out.candidates.push_back(candidateOf(s, frame, T_C_W));
+    for (const TerrainSite& s : sites_) out.candidates.push_back(terrainSiteCandidate(s, frame.camera, T_C_W));
     out.refused.reserve(unsafe_.size());
-    for (const TerrainSite& s : unsafe_) out.refused.push_back(candidateOf(s, frame, T_C_W));
+    for (const TerrainSite& s : unsafe_) out.refused.push_back(terrainSiteCandidate(s, frame.camera, T_C_W));
     return out;
   }
 
  private:
-  static Candidate candidateOf(const TerrainSite& s, const DetectorFrame& frame, const Eigen::Isometry3d& T_C_W) {
-      Candidate c;
-      c.p_W = s.p_W;
-      c.state = s.state;
-      c.score = s.state == SiteState::kResolvedSafe ? 0.5 + 0.5 * s.score : s.state == SiteState::kUnresolved ? 0.5 * s.score : 0.0;
-      c.sigma_height_m = std::max(1e-6, s.sigma_height_m);
-      c.sigma_flatness_m = stepSigma(s.cell_sigma_m);
-      c.resolved = s.state != SiteState::kUnresolved;
-      const Eigen::Vector3d p_C = T_C_W * s.p_W;
-      const Eigen::Vector2d uv = p_C.z() > 0.0 ? frame.camera.project(p_C) : Eigen::Vector2d(-1.0, -1.0);
-      c.u = std::clamp(static_cast<int>(std::lround(uv.x())), 0, frame.camera.width - 1);
-      c.v = std::clamp(static_cast<int>(std::lround(uv.y())), 0, frame.camera.height - 1);
-      return c;
-  }
-
-  // Centres the window on the frame's median ground point when that has moved a quarter window away.
-  void follow(const DetectorFrame& f) {
-    ground_.clear();
-    const Eigen::Matrix3d R = f.T_W_C.linear();
-    const Eigen::Vector3d t = f.T_W_C.translation();
-    const int step = std::max(1, static_cast<int>(std::sqrt(f.depth_m.total() / 1024.0)));
-    if (f.depth_m.type() == CV_32FC1) {
-      for (int v = step / 2; v < f.depth_m.rows; v += step) {
-        const float* row = f.depth_m.ptr<float>(v);
-        for (int u = step / 2; u < f.depth_m.cols; u += step) {
-          const double z = row[u];
-          if (!(z > 0.0) || !(z <= params_.map.max_range_m)) continue;
-          const Eigen::Vector3d p = t + R * f.camera.backProject(u, v, z);
-          ground_.emplace_back(p.x(), p.y());
-        }
-      }
-    }
-    Eigen::Vector2d c(t.x(), t.y());
-    if (!ground_.empty()) {
-      const std::size_t mid = ground_.size() / 2;
-      auto byX = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x(); };
-      auto byY = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.y() < b.y(); };
-      std::nth_element(ground_.begin(), ground_.begin() + mid, ground_.end(), byX);
-      c.x() = ground_[mid].x();
-      std::nth_element(ground_.begin(), ground_.begin() + mid, ground_.end(), byY);
-      c.y() = ground_[mid].y();
-    }
-    if (!c.allFinite()) return;
-    if (map_.knownCells() == 0 || (c - map_.centre()).cwiseAbs().maxCoeff() > 0.25 * map_.sideM()) map_.recentre(c.x(), c.y());
-  }
-
   MapDetectorParams params_;
   TerrainMap map_;
   TerrainSiteFinder finder_;
   std::vector<TerrainSite> sites_, unsafe_;
-  std::vector<Eigen::Vector2d> ground_;
   Eigen::Vector3d last_t_ = Eigen::Vector3d::Zero();
   bool has_last_ = false;
   int resets_ = 0;

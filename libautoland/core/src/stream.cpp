@@ -27,7 +27,7 @@ const char* situationName(LandingSituation situation) {
 }
 
 void StreamOptions::validate(const MittalParams& params) const {
-  const std::size_t per_frame = static_cast<std::size_t>(params.max_candidates);
+  const std::size_t per_frame = static_cast<std::size_t>(terrain_map ? map_sites.max_sites : params.max_candidates);
   if (site_capacity < 2 * per_frame || site_capacity > 100'000'000) {
     throw std::invalid_argument("StreamOptions: site_capacity = " + std::to_string(site_capacity) +
                                 " (must hold at least two frames of candidates, " + std::to_string(2 * per_frame) +
@@ -38,6 +38,13 @@ void StreamOptions::validate(const MittalParams& params) const {
                                 " (must be in (0, 10000] m)");
   }
   if (!remote_station_W.allFinite()) throw std::invalid_argument("StreamOptions: remote_station_W is not finite");
+  if (terrain_map) {
+    map.validate();
+    map_sites.validate();
+    if (!(map_max_jump_m > 0.0) || !std::isfinite(map_max_jump_m)) {
+      throw std::invalid_argument("StreamOptions: map_max_jump_m = " + std::to_string(map_max_jump_m) + " (must be positive)");
+    }
+  }
 }
 
 namespace {
@@ -54,6 +61,41 @@ SiteListParams boundedSites(const MittalParams& params, const StreamOptions& opt
 LandingSiteStream::LandingSiteStream(const MittalParams& params, const StreamOptions& options)
     : detector_(params), options_(options), sites_(boundedSites(params, options)) {
   sites_.reserve(options_.site_capacity);
+  if (options_.terrain_map) {
+    map_ = std::make_unique<TerrainMap>(options_.map);
+    finder_ = std::make_unique<TerrainSiteFinder>(options_.map_sites, options_.map.cell_m);
+    const std::size_t n = static_cast<std::size_t>(options_.map_sites.max_sites);
+    terrain_sites_.reserve(n);
+    terrain_unsafe_.reserve(n);
+    result_.candidates.reserve(n);
+  }
+}
+
+void LandingSiteStream::processMap(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+                                   const cv::Mat& depth_sigma_m) {
+  const Eigen::Vector3d t = T_W_C.translation();
+  // A jump (a relocalisation) resets the map rather than smear its surfaces across the jump.
+  const bool jump = frames_ > 0 && (t - last_t_).norm() > options_.map_max_jump_m;
+  // Everything the map would refuse, refused before anything changes.
+  if (!depth_sigma_m.empty() && (depth_sigma_m.type() != CV_32FC1 || depth_sigma_m.size() != depth_m.size())) {
+    throw std::invalid_argument("LandingSiteStream::process: depth_sigma_m must be CV_32FC1 of the depth's size");
+  }
+  const Eigen::Matrix3d R = T_W_C.linear();
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() >= 1e-6) {
+    throw std::invalid_argument("LandingSiteStream::process: the pose's rotation is not orthonormal");
+  }
+  if (jump) {
+    map_->clear();
+    ++map_resets_;
+  }
+  map_->follow(depth_m, camera, T_W_C);
+  result_.valid_pixels = static_cast<int>(map_->fuse(depth_m, camera, T_W_C, depth_sigma_m));
+  finder_->find(*map_, t, terrain_sites_, nullptr, &terrain_unsafe_);
+  result_.candidates.clear();
+  const Eigen::Isometry3d T_C_W = T_W_C.inverse();
+  for (const TerrainSite& s : terrain_sites_) result_.candidates.push_back(terrainSiteCandidate(s, camera, T_C_W));
+  result_.maps = nullptr;
+  last_t_ = t;
 }
 
 const StreamFrameStats& LandingSiteStream::process(const cv::Mat& depth_m, const PinholeCamera& camera,
@@ -71,7 +113,11 @@ const StreamFrameStats& LandingSiteStream::process(const cv::Mat& depth_m, const
   if (!T_W_C.matrix().allFinite()) throw std::invalid_argument(who + ": the pose is not finite");
 
   const auto t0 = std::chrono::steady_clock::now();
-  detector_.detect(depth_m, camera, T_W_C, result_, depth_sigma_m);
+  if (map_) {
+    processMap(depth_m, camera, T_W_C, depth_sigma_m);
+  } else {
+    detector_.detect(depth_m, camera, T_W_C, result_, depth_sigma_m);
+  }
   const auto t1 = std::chrono::steady_clock::now();
 
   stats_.compacted = false;
@@ -91,7 +137,8 @@ const StreamFrameStats& LandingSiteStream::process(const cv::Mat& depth_m, const
       selected_ = lowBatteryIndex(clusters_.data(), cluster_count_);
       break;
     case LandingSituation::kLostLink:
-      selected_ = lostLinkIndex(clusters_.data(), cluster_count_, options_.remote_station_W, detector_.params().threshold);
+      selected_ = lostLinkIndex(clusters_.data(), cluster_count_, options_.remote_station_W,
+                                map_ ? kTerrainSafeScore : detector_.params().threshold);
       break;
   }
   const auto t2 = std::chrono::steady_clock::now();
@@ -117,6 +164,10 @@ void LandingSiteStream::reset() {
   frames_ = 0;
   compactions_ = 0;
   stats_ = StreamFrameStats();
+  if (map_) map_->clear();
+  terrain_sites_.clear();
+  terrain_unsafe_.clear();
+  map_resets_ = 0;
 }
 
 }  // namespace autoland

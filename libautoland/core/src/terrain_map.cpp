@@ -9,6 +9,11 @@ namespace autoland {
 
 namespace {
 
+// A literal's check builds its message only when it fails (fuse() allocates nothing); the parameters' checks build theirs
+// with the values.
+void require(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("terrain map: ") + what);
+}
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("terrain map: " + what);
 }
@@ -43,6 +48,8 @@ TerrainMap::TerrainMap(const TerrainMapParams& params) : params_(params) {
   cells_.assign(n, TerrainCell{});
   looks_.assign(n, Look{});
   touched_.reserve(n);
+  ground_x_.reserve(2048);
+  ground_y_.reserve(2048);
   recentre(0.0, 0.0);
 }
 
@@ -112,9 +119,10 @@ void TerrainMap::endLook(TerrainCell& c, Look& look) const {
 
 void TerrainMap::check(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C) const {
   require(depth_m.type() == CV_32FC1, "depth must be CV_32FC1 metres");
-  require(depth_m.cols == camera.width && depth_m.rows == camera.height,
-          "depth is " + std::to_string(depth_m.cols) + "x" + std::to_string(depth_m.rows) + ", the camera " +
-              std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  if (depth_m.cols != camera.width || depth_m.rows != camera.height) {  // the message only when it is needed: no allocation
+    require(false, "depth is " + std::to_string(depth_m.cols) + "x" + std::to_string(depth_m.rows) + ", the camera " +
+                       std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  }
   const Eigen::Matrix3d R = T_W_C.linear();
   require(R.allFinite() && T_W_C.translation().allFinite() &&
               (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6,
@@ -197,6 +205,38 @@ const TerrainCell* TerrainMap::cell(double x_W, double y_W) const {
   if (!std::isfinite(x_W) || !std::isfinite(y_W)) return nullptr;
   const long s = slot(cellIndex(x_W, params_.cell_m), cellIndex(y_W, params_.cell_m));
   return s < 0 ? nullptr : &cells_[static_cast<std::size_t>(s)];
+}
+
+void TerrainMap::follow(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C) {
+  ground_x_.clear();
+  ground_y_.clear();
+  const Eigen::Matrix3d R = T_W_C.linear();
+  const Eigen::Vector3d t = T_W_C.translation();
+  if (!t.allFinite()) return;
+  if (depth_m.type() == CV_32FC1) {
+    const int step = std::max(1, static_cast<int>(std::sqrt(depth_m.total() / 1024.0)));
+    for (int v = step / 2; v < depth_m.rows; v += step) {
+      const float* row = depth_m.ptr<float>(v);
+      for (int u = step / 2; u < depth_m.cols; u += step) {
+        const double z = row[u];
+        if (!(z > 0.0) || !(z <= params_.max_range_m)) continue;
+        const Eigen::Vector3d p = t + R * camera.backProject(u, v, z);
+        ground_x_.push_back(p.x());
+        ground_y_.push_back(p.y());
+      }
+    }
+  }
+  double cx = t.x(), cy = t.y();
+  if (!ground_x_.empty()) {
+    const auto mid = static_cast<std::ptrdiff_t>(ground_x_.size() / 2);
+    std::nth_element(ground_x_.begin(), ground_x_.begin() + mid, ground_x_.end());
+    std::nth_element(ground_y_.begin(), ground_y_.begin() + mid, ground_y_.end());
+    cx = ground_x_[static_cast<std::size_t>(mid)];
+    cy = ground_y_[static_cast<std::size_t>(mid)];
+  }
+  if (!std::isfinite(cx) || !std::isfinite(cy)) return;
+  const Eigen::Vector2d c0 = centre();
+  if (knownCells() == 0 || std::max(std::fabs(cx - c0.x()), std::fabs(cy - c0.y())) > 0.25 * sideM()) recentre(cx, cy);
 }
 
 long TerrainMap::indexOf(double x_W) const { return cellIndex(x_W, params_.cell_m); }

@@ -35,6 +35,23 @@ SiteState siteStateFromName(const std::string& name) {
   throw std::invalid_argument("unknown site state '" + name + "' (expected frame, resolved-safe, unresolved or resolved-unsafe)");
 }
 
+Candidate terrainSiteCandidate(const TerrainSite& s, const PinholeCamera& camera, const Eigen::Isometry3d& T_C_W) {
+  Candidate c;
+  c.p_W = s.p_W;
+  c.state = s.state;
+  c.score = s.state == SiteState::kResolvedSafe ? kTerrainSafeScore + (1.0 - kTerrainSafeScore) * s.score
+            : s.state == SiteState::kUnresolved ? kTerrainSafeScore * s.score
+                                                : 0.0;
+  c.sigma_height_m = std::max(1e-6, s.sigma_height_m);
+  c.sigma_flatness_m = 1.4142135623730951 * s.cell_sigma_m;
+  c.resolved = s.state != SiteState::kUnresolved;
+  const Eigen::Vector3d p_C = T_C_W * s.p_W;
+  const Eigen::Vector2d uv = p_C.z() > 0.0 ? camera.project(p_C) : Eigen::Vector2d(-1.0, -1.0);
+  c.u = std::clamp(static_cast<int>(std::lround(uv.x())), 0, std::max(0, camera.width - 1));
+  c.v = std::clamp(static_cast<int>(std::lround(uv.y())), 0, std::max(0, camera.height - 1));
+  return c;
+}
+
 const ParamTable<TerrainSiteParams>& TerrainSiteParams::table() {
   using P = TerrainSiteParams;
   static const ParamTable<P> t = {

@@ -162,5 +162,75 @@ TEST(StreamAllocations, HundredThousandFramesStayWithinCapacityAndFlatResidentSi
               kFrames, sites_added, most_sites, options.site_capacity, stream.compactions(), rss_at_warm, warm, rss_max);
 }
 
+// The terrain map inside the stream (StreamOptions::terrain_map): over mapped ground no frame allocates, whatever the
+// map fuses; only frames that add sites to the list may.
+TEST(StreamAllocations, TerrainMapNonePerFrameOverMappedGround) {
+  oneThread();
+  const PinholeCamera cam = PinholeCamera::defaultCamera();
+  const std::vector<Frame> frames = flight(cam);
+  StreamOptions options;
+  options.terrain_map = true;
+  LandingSiteStream stream(MittalParams::sim(), options);
+  double stamp = 0;
+  // Warm-up: the fused sites settle into their clusters over the first laps, whose storage grows until they have.
+  for (int lap = 0; lap < 4; ++lap) {
+    for (const Frame& f : frames) stream.process(f.depth, cam, f.T_W_C, stamp += 0.1);
+  }
+  ASSERT_GT(stream.clusters().size(), 0u);
+  ASSERT_NE(stream.terrainMap(), nullptr);
+  long other_allocating = 0, worst = 0;
+  for (int lap = 0; lap < 3; ++lap) {
+    for (const Frame& f : frames) {
+      const long before = g_allocations.load();
+      const StreamFrameStats& s = stream.process(f.depth, cam, f.T_W_C, stamp += 0.1);
+      const long n = g_allocations.load() - before;
+      if (n > 0 && s.new_sites == 0 && !s.compacted) ++other_allocating;
+      worst = std::max(worst, n);
+    }
+  }
+  EXPECT_EQ(other_allocating, 0) << "worst frame: " << worst << " allocations";
+}
+
+// 100,000 frames of a long flight with the terrain map (a 5 m window, so that they take a minute): the map's memory is
+// fixed, the site list within its capacity, the resident size flat.
+TEST(StreamAllocations, HundredThousandTerrainMapFramesKeepAFlatResidentSize) {
+  oneThread();
+  const PinholeCamera cam = testing::smallCamera(80, 60);
+  const std::vector<Frame> frames = flight(cam);
+  StreamOptions options;
+  options.site_capacity = 4000;
+  options.terrain_map = true;
+  options.map.cells = 100;
+  options.map.cell_m = 0.2;
+  options.map_sites.max_sites = 64;
+  options.map_sites.stride_cells = 2;
+  options.map_sites.radius_m = 0.6;
+  LandingSiteStream stream(MittalParams::sim(), options);
+  const char* env = std::getenv("AUTOLAND_STREAM_TEST_FRAMES");
+  const int kFrames = env ? std::max(2000, std::atoi(env)) : 100000;
+  const int warm = kFrames / 10;
+  long rss_at_warm = 0, rss_max = 0, other_allocating = 0;
+  std::size_t most_sites = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    const Frame& f = frames[i % frames.size()];
+    Eigen::Isometry3d T = f.T_W_C;
+    T.translation().y() += 50.0 * static_cast<double>(i / frames.size());  // new ground on every lap
+    const long before = g_allocations.load();
+    const StreamFrameStats& s = stream.process(f.depth, cam, T, 0.05 * i);
+    const long n = g_allocations.load() - before;
+    if (i > warm && n > 0 && s.new_sites == 0 && !s.compacted) ++other_allocating;
+    most_sites = std::max(most_sites, stream.sites().size());
+    if (i == warm) rss_at_warm = residentKiB();
+    if (i > warm && i % 500 == 0) rss_max = std::max(rss_max, residentKiB());
+  }
+  EXPECT_LE(most_sites, options.site_capacity);
+  EXPECT_GT(stream.mapResets(), 1000u);  // every lap starts 50 m away: a jump
+  EXPECT_EQ(other_allocating, 0);
+  ASSERT_GT(rss_at_warm, 0);
+  EXPECT_LE(rss_max - rss_at_warm, 1024) << "KiB at frame " << warm << ": " << rss_at_warm << ", most after: " << rss_max;
+  std::printf("%d terrain-map frames: at most %zu sites held, %zu map resets; resident %ld KiB at frame %d, at most %ld KiB after\n",
+              kFrames, most_sites, stream.mapResets(), rss_at_warm, warm, rss_max);
+}
+
 }  // namespace
 }  // namespace autoland

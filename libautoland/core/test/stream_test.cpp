@@ -173,6 +173,34 @@ TEST(Stream, OptionsAreChecked) {
   EXPECT_THROW(LandingSiteStream(MittalParams::sim(), o), std::invalid_argument);
 }
 
+TEST(Stream, TheTerrainMapGivesTheCandidatesTheirStateAndKeepsItsMapOnBadInput) {
+  const PinholeCamera cam = PinholeCamera::defaultCamera();
+  StreamOptions o;
+  o.terrain_map = true;
+  LandingSiteStream stream(MittalParams::sim(), o);
+  const Frame& f = mixedFlight().front();  // exact depth over the flat roof among rubble
+  stream.process(f.depth, cam, f.T_W_C, 1.0);
+  ASSERT_NE(stream.terrainMap(), nullptr);
+  ASSERT_FALSE(stream.candidates().empty());
+  EXPECT_EQ(stream.candidates().front().state, SiteState::kResolvedSafe);
+  EXPECT_FALSE(stream.terrainSites().empty());
+  ASSERT_NE(stream.selected(), nullptr);
+  const std::size_t known = stream.terrainMap()->knownCells();
+  Eigen::Isometry3d skew = f.T_W_C;
+  skew.linear() *= 1.5;  // not a rotation
+  EXPECT_THROW(stream.process(f.depth, cam, skew, 2.0), std::invalid_argument);
+  EXPECT_THROW(stream.process(f.depth, cam, f.T_W_C, 2.0, cv::Mat(), cv::Mat(4, 4, CV_32FC1)), std::invalid_argument);
+  EXPECT_EQ(stream.terrainMap()->knownCells(), known);
+  EXPECT_EQ(stream.frames(), 1u);
+  Eigen::Isometry3d far = f.T_W_C;
+  far.translation().x() += 100.0;  // a relocalisation: the map starts over
+  stream.process(f.depth, cam, far, 3.0);
+  EXPECT_EQ(stream.mapResets(), 1u);
+  StreamOptions bad = o;
+  bad.map.cells = 1;
+  EXPECT_THROW(LandingSiteStream(MittalParams::sim(), bad), std::invalid_argument);
+}
+
 TEST(SiteList, ClustersIntoReusesStorageAndEqualsClusters) {
   SiteList list;
   std::vector<Cluster> storage;

@@ -12,6 +12,10 @@
 // new site (hovering or flying over mapped ground), with OpenCV on one thread. A frame that adds sites may
 // allocate inside the k-d tree (nanoflann's dynamic index grows in blocks), and a compaction rebuilds the
 // tree. stream_alloc_test counts every malloc to show both.
+// With StreamOptions::terrain_map, the frames go into a terrain map (core/terrain_map.hpp) instead of the per-frame
+// detector, and the frame's candidates are the map's sites after it (core/terrain_sites.hpp: resolved-safe, then
+// unresolved; terrainSiteCandidate's scores), so that the site list and the situation's choice rest on the fused map;
+// the lost-link choice takes only resolved-safe clusters. The map's memory is fixed at construction.
 // Not thread-safe: one stream per camera, used from one thread.
 #pragma once
 
@@ -20,11 +24,14 @@
 #include <autoland/core/mittal_detector.hpp>
 #include <autoland/core/selection.hpp>
 #include <autoland/core/site_list.hpp>
+#include <autoland/core/terrain_map.hpp>
+#include <autoland/core/terrain_sites.hpp>
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,6 +46,10 @@ struct StreamOptions {
   double eviction_cell_m = 1.0;        // the compaction's first cell size
   LandingSituation situation = LandingSituation::kPlanned;
   Eigen::Vector3d remote_station_W = Eigen::Vector3d::Zero();  // for kLostLink
+  bool terrain_map = false;            // candidates from a terrain map fused over the flight
+  TerrainMapParams map;
+  TerrainSiteParams map_sites;         // its weights: set them from the MittalParams' c1..c4 to keep the preset's
+  double map_max_jump_m = 5.0;         // a camera move larger than this between frames resets the map
   // Throws std::invalid_argument naming the bad member (a capacity below two frames of candidates, ...).
   void validate(const MittalParams& params) const;
 };
@@ -88,6 +99,11 @@ class LandingSiteStream {
   // link, the safe cluster (score >= the threshold) closest to the remote station. nullptr when none.
   const Cluster* selected() const { return selected_ < 0 ? nullptr : &clusters_[selected_]; }
 
+  // The terrain map and its last frame's sites (all states, best first), nullptr and empty without terrain_map.
+  const TerrainMap* terrainMap() const { return map_.get(); }
+  const std::vector<TerrainSite>& terrainSites() const { return terrain_sites_; }
+  std::size_t mapResets() const { return map_resets_; }
+
   std::size_t frames() const { return frames_; }
   std::size_t compactions() const { return compactions_; }
   const MittalParams& params() const { return detector_.params(); }
@@ -96,8 +112,16 @@ class LandingSiteStream {
   void reset();  // forget the flight
 
  private:
+  // The terrain map's part of process(): fuse, sites, candidates into result_.
+  void processMap(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, const cv::Mat& depth_sigma_m);
+
   MittalDetector detector_;
   StreamOptions options_;
+  std::unique_ptr<TerrainMap> map_;
+  std::unique_ptr<TerrainSiteFinder> finder_;
+  std::vector<TerrainSite> terrain_sites_, terrain_unsafe_;
+  Eigen::Vector3d last_t_ = Eigen::Vector3d::Zero();
+  std::size_t map_resets_ = 0;
   SiteList sites_;
   MittalResult result_;
   StreamFrameStats stats_;

@@ -65,6 +65,12 @@ class TerrainMap {
   std::size_t fuse(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
                    const cv::Mat& depth_sigma_m);
 
+  // Keeps the window on the view: recentres it on the frame's median ground point (the valid pixels of a grid of
+  // about 32 x 32, back-projected) when that lies more than a quarter of the window from its centre, or when the map
+  // is empty; on the camera's x-y without a valid pixel. Call before fuse(); a depth of another type leaves the
+  // window as it is (fuse() refuses it).
+  void follow(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C);
+
   // The cell under (x_W, y_W), or nullptr outside the window.
   const TerrainCell* cell(double x_W, double y_W) const;
   // The window's centre cell's world x-y, and its side in metres.
@@ -101,6 +107,7 @@ class TerrainMap {
   std::vector<TerrainCell> cells_;
   std::vector<Look> looks_;            // per cell, zero between frames
   std::vector<std::uint32_t> touched_; // the cells with pixels in the frame being fused
+  std::vector<double> ground_x_, ground_y_;  // follow()'s sample of ground points
   long ix0_ = 0, iy0_ = 0;  // the world index of the window's first column and row
 };
 

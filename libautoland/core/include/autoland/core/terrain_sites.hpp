@@ -19,10 +19,11 @@
 #pragma once
 
 #include <autoland/base/params.hpp>
+#include <autoland/core/camera.hpp>
 #include <autoland/core/candidate.hpp>
 #include <autoland/core/terrain_map.hpp>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstddef>
 #include <vector>
@@ -73,6 +74,13 @@ struct TerrainSiteCounts {
 
 // Finds and judges sites on a terrain map. Holds the footprint's and the ring's cell offsets and its scratch: no
 // allocation after the first find() (out keeps its capacity). Not thread-safe.
+// A site as a detector's candidate: its point, state and sigmas; scored 0.5 + score / 2 when resolved-safe, score / 2
+// when unresolved, 0 when resolved-unsafe (so that 0.5 separates what the map resolves safe); u, v its pixel in the
+// frame of T_W_C (clamped to the image; the image's corner when behind the camera).
+Candidate terrainSiteCandidate(const TerrainSite& site, const PinholeCamera& camera, const Eigen::Isometry3d& T_C_W);
+// The score that separates resolved-safe candidates from the others.
+inline constexpr double kTerrainSafeScore = 0.5;
+
 class TerrainSiteFinder {
  public:
   // For maps of cells of cell_m; std::invalid_argument on bad parameters.
