@@ -1,5 +1,7 @@
 #include <autoland/core/terrain_sites.hpp>
 
+#include "terrain_sites_kernels.hpp"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -13,6 +15,8 @@ namespace autoland {
 namespace {
 
 constexpr double kDegPerRad = 57.29577951308232;
+// The envelope of an unknown cell: below and above anything (the kernels' max reductions ignore it).
+constexpr float kUnknownLo = 1e30f, kUnknownHi = -1e30f;
 
 int stateRank(SiteState s) { return s == SiteState::kResolvedSafe ? 0 : s == SiteState::kUnresolved ? 1 : 2; }
 
@@ -97,11 +101,13 @@ TerrainSiteFinder::TerrainSiteFinder(const TerrainSiteParams& params, double cel
   if (R > 1000.0) throw std::invalid_argument("terrain sites: the footprint and its ring span more than 1000 cells");
   const int n = static_cast<int>(std::ceil(R));
   margin_ = n + 1;
-  const auto add = [](std::vector<Span>& spans, int dx, int dy) {
+  const double Rm = params_.radius_m + params_.ring_m;
+  for (int k = 0; k < 16; ++k) circle_.emplace_back(Rm * std::cos(k * 3.141592653589793 / 8.0), Rm * std::sin(k * 3.141592653589793 / 8.0));
+  const auto add = [](std::vector<TerrainRun>& spans, int dx, int dy) {
     if (!spans.empty() && spans.back().dy == dy && spans.back().dx + spans.back().len == dx) {
       ++spans.back().len;
     } else {
-      Span s;
+      TerrainRun s;
       s.dx = dx;
       s.dy = dy;
       s.len = 1;
@@ -127,11 +133,12 @@ void TerrainSiteFinder::copyWindow(const TerrainMap& map) {
   stride_ = side;
   x0_ = map.firstColumn() - margin_;
   y0_ = map.firstRow() - margin_;
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  h_.assign(static_cast<std::size_t>(side * side), nan);
-  sd_.assign(h_.size(), nan);
-  env_lo_.assign(h_.size(), nan);
-  env_hi_.assign(h_.size(), nan);
+  const std::size_t size = static_cast<std::size_t>(side * side);
+  h_.assign(size, 0.0f);
+  sd_.assign(size, 0.0f);
+  known_.assign(size, 0.0f);
+  env_lo_.assign(size, kUnknownLo);
+  env_hi_.assign(size, kUnknownHi);
   for (long r = 0; r < n; ++r) {
     for (long q = 0; q < n; ++q) {
       const TerrainCell* c = map.cellAt(map.firstColumn() + q, map.firstRow() + r);
@@ -139,6 +146,7 @@ void TerrainSiteFinder::copyWindow(const TerrainMap& map) {
       const std::size_t i = static_cast<std::size_t>((r + margin_) * side + q + margin_);
       h_[i] = c->height_m;
       sd_[i] = std::sqrt(std::max(0.0f, c->variance_m2));
+      known_[i] = 1.0f;
     }
   }
   // The envelope: a cell's top surface may reach what a neighbour is known to reach (its height less sigmas sigma)
@@ -146,90 +154,52 @@ void TerrainSiteFinder::copyWindow(const TerrainMap& map) {
   const float z = static_cast<float>(params_.sigmas);
   for (long r = 1; r + 1 < side; ++r) {
     for (long q = 1; q + 1 < side; ++q) {
-      const long i = r * side + q;
-      if (std::isnan(h_[static_cast<std::size_t>(i)])) continue;
-      float lo = h_[static_cast<std::size_t>(i)] - z * sd_[static_cast<std::size_t>(i)];
-      float hi = h_[static_cast<std::size_t>(i)] + z * sd_[static_cast<std::size_t>(i)];
+      const std::size_t i = static_cast<std::size_t>(r * side + q);
+      if (known_[i] == 0.0f) continue;
+      float lo = h_[i] - z * sd_[i], hi = h_[i] + z * sd_[i];
       for (const long o : {-side - 1, -side, -side + 1, -1L, 1L, side - 1, side, side + 1}) {
-        const float nh = h_[static_cast<std::size_t>(i + o)];
-        if (std::isnan(nh)) continue;
-        const float ns = z * sd_[static_cast<std::size_t>(i + o)];
-        hi = std::max(hi, nh - ns);
-        lo = std::min(lo, nh + ns);
+        const std::size_t j = static_cast<std::size_t>(static_cast<long>(i) + o);
+        if (known_[j] == 0.0f) continue;
+        hi = std::max(hi, h_[j] - z * sd_[j]);
+        lo = std::min(lo, h_[j] + z * sd_[j]);
       }
-      env_lo_[static_cast<std::size_t>(i)] = lo;
-      env_hi_[static_cast<std::size_t>(i)] = hi;
+      env_lo_[i] = lo;
+      env_hi_[i] = hi;
     }
   }
-  for (Span& sp : foot_) sp.at = static_cast<long>(sp.dy) * side + sp.dx;
-  for (Span& sp : ring_) sp.at = static_cast<long>(sp.dy) * side + sp.dx;
+  for (TerrainRun& run : foot_) run.at = static_cast<long>(run.dy) * side + run.dx;
+  for (TerrainRun& run : ring_) run.at = static_cast<long>(run.dy) * side + run.dx;
+}
+
+terrain_kernels::Window TerrainSiteFinder::window() const {
+  return {h_.data(), sd_.data(), known_.data(), env_lo_.data(), env_hi_.data()};
 }
 
 bool TerrainSiteFinder::fitPlane(long centre, Eigen::Vector3d& plane, Eigen::Matrix3d& cov, int& known, double& sum_var) const {
-  // The plane z = a x + b y + c through the known cells, weighted by their inverse variance (x, y from the centre).
-  // Sums per run of a row (y fixed, x = dx + j; x and y in cells, scaled to metres after), branch-free: an unknown
-  // cell (NaN) has weight 0.
-  double n00 = 0, n01 = 0, n02 = 0, n11 = 0, n12 = 0, n22 = 0, b0 = 0, b1 = 0, b2 = 0;
-  known = 0;
-  sum_var = 0.0;
-  const float* h = h_.data();
-  const float* sd = sd_.data();
+  // The plane z = a x + b y + c through the known cells, weighted by their inverse variance (x, y from the centre, in
+  // cells in the sums and scaled to metres after).
+  terrain_kernels::PlaneSums ps;
+  terrain_kernels::planeSums(window(), centre, foot_.data(), foot_.size(), ps);
+  known = ps.known;
+  sum_var = ps.sum_var;
   const double cell = cell_m_;
-  for (const Span& sp : foot_) {
-    const float* hr = h + centre + sp.at;
-    const float* sr = sd + centre + sp.at;
-    float w0 = 0, wx = 0, wxx = 0, wz = 0, wxz = 0, v = 0;
-    int k = 0;
-    for (int j = 0; j < sp.len; ++j) {
-      const bool ok = hr[j] == hr[j];
-      const float var = std::max(1e-12f, sr[j] * sr[j]);
-      const float w = ok ? 1.0f / var : 0.0f, z = ok ? hr[j] : 0.0f, x = static_cast<float>(sp.dx + j);
-      w0 += w;
-      wx += w * x;
-      wxx += w * x * x;
-      wz += w * z;
-      wxz += w * x * z;
-      v += ok ? var : 0.0f;
-      k += ok ? 1 : 0;
-    }
-    const double y = sp.dy;
-    n00 += wxx;
-    n01 += wx * y;
-    n02 += wx;
-    n11 += w0 * y * y;
-    n12 += w0 * y;
-    n22 += w0;
-    b0 += wxz;
-    b1 += wz * y;
-    b2 += wz;
-    sum_var += v;
-    known += k;
-  }
-  // From cells to metres: x and y scale by cell in the sums that carry them.
-  n00 *= cell * cell;
-  n01 *= cell * cell;
-  n11 *= cell * cell;
-  n02 *= cell;
-  n12 *= cell;
-  b0 *= cell;
-  b1 *= cell;
   if (known < 3) return false;
   Eigen::Matrix3d N;
-  N << n00, n01, n02, n01, n11, n12, n02, n12, n22;
+  N << ps.n00 * cell * cell, ps.n01 * cell * cell, ps.n02 * cell, ps.n01 * cell * cell, ps.n11 * cell * cell, ps.n12 * cell,
+      ps.n02 * cell, ps.n12 * cell, ps.n22;
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(N);
-  if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) return false;
-  plane = ldlt.solve(Eigen::Vector3d(b0, b1, b2));
+  // Degenerate (cells on a line): the smallest pivot against the largest, cheaper than rcond's estimate.
+  const Eigen::Vector3d piv = ldlt.vectorD().cwiseAbs();
+  if (ldlt.info() != Eigen::Success || !(piv.minCoeff() > 1e-12 * piv.maxCoeff())) return false;
+  plane = ldlt.solve(Eigen::Vector3d(ps.b0 * cell, ps.b1 * cell, ps.b2));
   cov = ldlt.solve(Eigen::Matrix3d::Identity());
-  if (!plane.allFinite() || !cov.allFinite()) return false;
-  return true;
+  return plane.allFinite() && cov.allFinite();
 }
 
 bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W, TerrainSite& site) const {
   const TerrainSiteParams& p = params_;
   const double cell = cell_m_;
   const long centre = row * stride_ + col;
-  const float* h = h_.data();
-  const float* sd = sd_.data();
   Eigen::Vector3d plane;
   Eigen::Matrix3d cov;
   int known = 0;
@@ -247,9 +217,8 @@ bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W
   // widen the confidence interval, never narrow it, and keep square roots out of the loops below.
   const double c00 = cov(0, 0), c01 = cov(0, 1), c02 = cov(0, 2), c11 = cov(1, 1), c12 = cov(1, 2), c22 = cov(2, 2);
   double plane_var_max = c22;
-  const double R = p.radius_m + p.ring_m;
-  for (int k = 0; k < 16; ++k) {
-    const double a = k * (3.141592653589793 / 8.0), x = R * std::cos(a), y = R * std::sin(a);
+  for (const Eigen::Vector2d& d : circle_) {
+    const double x = d.x(), y = d.y();
     plane_var_max = std::max(plane_var_max, c00 * x * x + 2.0 * c01 * x * y + 2.0 * c02 * x + c11 * y * y + 2.0 * c12 * y + c22);
   }
   const double sp = std::sqrt(std::max(0.0, plane_var_max));
@@ -266,54 +235,21 @@ bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W
   // envelope of its top surface.
   const float pa = static_cast<float>(plane.x() * cell), pb = static_cast<float>(plane.y() * cell), pc = static_cast<float>(plane.z());
   const float zs = static_cast<float>(p.sigmas), zu = static_cast<float>(p.unsafe_sigmas), spf = static_cast<float>(sp);
-  // Branch-free: an unknown cell is NaN, and std::max(a, NaN) is a.
-  float r_max = 0.0f, r_hi = 0.0f, r_lo = 0.0f;
-  double excess = 0.0;
-  for (const Span& sp : foot_) {
-    const long i0 = centre + sp.at;
-    const float* hr = h + i0;
-    const float* sr = sd + i0;
-    const float* eh = env_hi_.data() + i0;
-    const float* el = env_lo_.data() + i0;
-    const float row_at = pb * sp.dy + pc;
-    float ex = 0.0f;
-    for (int j = 0; j < sp.len; ++j) {
-      const float at = pa * (sp.dx + j) + row_at, d = hr[j] - at, r = std::fabs(d), s = sr[j] + spf;
-      r_max = std::max(r_max, r);
-      r_hi = std::max(r_hi, r + zs * s);
-      r_hi = std::max(r_hi, eh[j] - at + zs * spf);
-      r_hi = std::max(r_hi, at - el[j] + zs * spf);
-      r_lo = std::max(r_lo, r - zu * s);
-      ex += hr[j] == hr[j] ? d * d - sr[j] * sr[j] : 0.0f;
-    }
-    excess += ex;
-  }
-  const HazardBound rough{r_max, r_lo, r_hi};
+  const terrain_kernels::Window win = window();
+  terrain_kernels::Bounds fb;
+  terrain_kernels::footprintBounds(win, centre, foot_.data(), foot_.size(), pa, pb, pc, zs, zu, spf, fb);
+  const HazardBound rough{fb.value, fb.lo, fb.hi};
+  const double excess = fb.excess;
   site.roughness_m = rough;
 
   // Rise of the ring above the plane (not needed once the footprint is resolved unsafe).
   HazardBound rise{0.0, 0.0, 0.0};
   int ring_known = 0;
   if (!(site.slope_deg.lo > p.max_slope_deg || rough.lo > p.roughness_m)) {
-    float u_max = 0.0f, u_hi = 0.0f, u_lo = 0.0f;
-    for (const Span& sp : ring_) {
-      const long i0 = centre + sp.at;
-      const float* hr = h + i0;
-      const float* sr = sd + i0;
-      const float* eh = env_hi_.data() + i0;
-      const float row_at = pb * sp.dy + pc;
-      int k = 0;
-      for (int j = 0; j < sp.len; ++j) {
-        const float at = pa * (sp.dx + j) + row_at, up = hr[j] - at, s = sr[j] + spf;
-        u_max = std::max(u_max, up);
-        u_hi = std::max(u_hi, up + zs * s);
-        u_hi = std::max(u_hi, eh[j] - at + zs * spf);
-        u_lo = std::max(u_lo, up - zu * s);
-        k += hr[j] == hr[j] ? 1 : 0;
-      }
-      ring_known += k;
-    }
-    rise = {u_max, u_lo, u_hi};
+    terrain_kernels::Bounds rb;
+    terrain_kernels::ringBounds(win, centre, ring_.data(), ring_.size(), pa, pb, pc, zs, zu, spf, rb);
+    rise = {rb.value, rb.lo, rb.hi};
+    ring_known = rb.known;
   }
   site.rise_m = rise;
   site.ring_coverage = ring_cells_ == 0 ? 1.0 : static_cast<double>(ring_known) / static_cast<double>(ring_cells_);
@@ -352,7 +288,7 @@ void TerrainSiteFinder::find(const TerrainMap& map, const Eigen::Vector3d& uav_W
   for (long iy = first(map.firstRow()); iy < map.firstRow() + cells; iy += stride) {
     for (long ix = first(map.firstColumn()); ix < map.firstColumn() + cells; ix += stride) {
       const long col = ix - x0_, row = iy - y0_;
-      if (std::isnan(h_[static_cast<std::size_t>(row * stride_ + col)])) continue;
+      if (known_[static_cast<std::size_t>(row * stride_ + col)] == 0.0f) continue;
       TerrainSite site;
       if (!judgeAt(col, row, uav_W, site)) continue;
       ++n.footprints;
@@ -396,7 +332,7 @@ TerrainSite TerrainSiteFinder::judge(const TerrainMap& map, double x_W, double y
   copyWindow(map);
   TerrainSite judged;
   const long col = map.indexOf(x_W) - x0_, row = map.indexOf(y_W) - y0_;
-  if (std::isnan(h_[static_cast<std::size_t>(row * stride_ + col)]) || !judgeAt(col, row, uav_W, judged)) {
+  if (known_[static_cast<std::size_t>(row * stride_ + col)] == 0.0f || !judgeAt(col, row, uav_W, judged)) {
     site.coverage = judged.coverage;
     return site;
   }

@@ -81,6 +81,17 @@ Candidate terrainSiteCandidate(const TerrainSite& site, const PinholeCamera& cam
 // The score that separates resolved-safe candidates from the others.
 inline constexpr double kTerrainSafeScore = 0.5;
 
+// A run of a footprint's cells along a row, as TerrainSiteFinder keeps them: the first cell's offset from the centre in
+// its flat copy of the window, its cell offset, the run's length.
+struct TerrainRun {
+  long at = 0;
+  int dx = 0, dy = 0, len = 0;
+};
+
+namespace terrain_kernels {
+struct Window;
+}
+
 class TerrainSiteFinder {
  public:
   // For maps of cells of cell_m; std::invalid_argument on bad parameters.
@@ -101,21 +112,17 @@ class TerrainSiteFinder {
   // The window copied flat with a margin of unknown cells as wide as the footprint and its ring, so that a site's
   // cells are fixed offsets from its centre: height, sigma (NaN: unknown) and the envelope of each cell.
   void copyWindow(const TerrainMap& map);
+  terrain_kernels::Window window() const;
   bool judgeAt(long col, long row, const Eigen::Vector3d& uav_W, TerrainSite& site) const;
   // The weighted plane of the footprint around a flat index, its covariance, the known cells and their summed variance.
   bool fitPlane(long centre, Eigen::Vector3d& plane, Eigen::Matrix3d& cov, int& known, double& sum_var) const;
   TerrainSiteParams params_;
   double cell_m_;
   long margin_ = 0;                            // cells of the flat copy's margin
-  // The footprint's and the ring's cells as runs along a row: offset of the first into the flat copy, its cell
-  // offset from the centre, the run's length.
-  struct Span {
-    long at = 0;
-    int dx = 0, dy = 0, len = 0;
-  };
-  std::vector<Span> foot_, ring_;
+  std::vector<TerrainRun> foot_, ring_;  // the footprint's and the ring's cells
   int foot_cells_ = 0, ring_cells_ = 0;
-  std::vector<float> h_, sd_, env_lo_, env_hi_;  // the flat copy
+  std::vector<Eigen::Vector2d> circle_;        // 16 points on the ring's outer circle (the plane's largest sigma)
+  std::vector<float> h_, sd_, known_, env_lo_, env_hi_;  // the flat copy (unknown: 0, 0, 0, +1e30, -1e30)
   long stride_ = 0, x0_ = 0, y0_ = 0;          // its row length, the world index of its first column and row
   std::vector<TerrainSite> judged_;            // scratch of find()
 };
