@@ -1,5 +1,7 @@
 #include <autoland/ros1/convert.hpp>
 
+#include <sensor_msgs/point_cloud2_iterator.h>
+
 #include <autoland/core/pose.hpp>
 
 #include <cmath>
@@ -145,6 +147,64 @@ void mountAngles(const Eigen::Isometry3d& T_W_C, double* tilt_deg, double* pan_d
   if (pan < 0) pan += 360.0;
   if (pan >= 359.5) pan = 0.0;
   *pan_deg = pan;
+}
+
+nav_msgs::OccupancyGrid landabilityGrid(const TerrainMap& map, const std::vector<TerrainSite>& judged, int stride_cells,
+                                        const std::string& frame_id, const ros::Time& stamp) {
+  if (stride_cells < 1) throw std::invalid_argument("landabilityGrid: stride_cells must be at least 1");
+  const double cell = map.params().cell_m, res = cell * stride_cells;
+  const long n = (map.params().cells + stride_cells - 1) / stride_cells;
+  nav_msgs::OccupancyGrid g;
+  g.header.frame_id = frame_id;
+  g.header.stamp = stamp;
+  g.info.map_load_time = stamp;
+  g.info.resolution = static_cast<float>(res);
+  g.info.width = static_cast<std::uint32_t>(n);
+  g.info.height = static_cast<std::uint32_t>(n);
+  const double x0 = map.firstColumn() * cell, y0 = map.firstRow() * cell;
+  g.info.origin.position.x = x0;
+  g.info.origin.position.y = y0;
+  g.info.origin.orientation.w = 1.0;
+  g.data.assign(static_cast<std::size_t>(n * n), -1);
+  for (const TerrainSite& s : judged) {
+    const long q = static_cast<long>(std::floor((s.p_W.x() - x0) / res)), r = static_cast<long>(std::floor((s.p_W.y() - y0) / res));
+    if (q < 0 || r < 0 || q >= n || r >= n) continue;
+    const std::int8_t v = s.state == SiteState::kResolvedSafe ? 0 : s.state == SiteState::kUnresolved ? 50 : 100;
+    std::int8_t& cellv = g.data[static_cast<std::size_t>(r * n + q)];
+    cellv = std::max(cellv, v);  // the worst of the sites in a grid cell
+  }
+  return g;
+}
+
+sensor_msgs::PointCloud2 heightCloud(const TerrainMap& map, const std::string& frame_id, const ros::Time& stamp) {
+  sensor_msgs::PointCloud2 cloud;
+  cloud.header.frame_id = frame_id;
+  cloud.header.stamp = stamp;
+  sensor_msgs::PointCloud2Modifier mod(cloud);
+  mod.setPointCloud2Fields(4, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32, "z", 1,
+                           sensor_msgs::PointField::FLOAT32, "variance", 1, sensor_msgs::PointField::FLOAT32);
+  mod.resize(map.knownCells());
+  sensor_msgs::PointCloud2Iterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z"), var(cloud, "variance");
+  const double cell = map.params().cell_m;
+  const long n = map.params().cells;
+  for (long r = 0; r < n; ++r) {
+    for (long q = 0; q < n; ++q) {
+      const long ix = map.firstColumn() + q, iy = map.firstRow() + r;
+      const TerrainCell* c = map.cellAt(ix, iy);
+      if (!c || !c->known()) continue;
+      *x = static_cast<float>((ix + 0.5) * cell);
+      *y = static_cast<float>((iy + 0.5) * cell);
+      *z = c->height_m;
+      *var = c->variance_m2;
+      ++x;
+      ++y;
+      ++z;
+      ++var;
+    }
+  }
+  cloud.height = 1;
+  cloud.is_dense = true;
+  return cloud;
 }
 
 }  // namespace autoland::ros1

@@ -112,6 +112,11 @@ NodeConfig readNodeConfig(const ros::NodeHandle& nh) {
   if (!(capacity >= 1 && capacity <= 1e8)) throw std::invalid_argument("~site_capacity = " + std::to_string(capacity));
   c.stream.site_capacity = static_cast<std::size_t>(capacity);
   c.stream.eviction_cell_m = getNumber(nh, "eviction_cell", c.stream.eviction_cell_m);
+  getParam(nh, "terrain_map", c.stream.terrain_map);
+  c.stream.map_sites.c1 = c.params.c1;
+  c.stream.map_sites.c2 = c.params.c2;
+  c.stream.map_sites.c3 = c.params.c3;
+  c.stream.map_sites.c4 = c.params.c4;
   c.stream.validate(c.params);
   return c;
 }
@@ -133,6 +138,10 @@ struct DetectorNode::Impl {
     clusters_pub = pnh.advertise<visualization_msgs::MarkerArray>("clusters", 10);
     site_pub = pnh.advertise<geometry_msgs::PoseStamped>("site", 10);
     timing_pub = pnh.advertise<diagnostic_msgs::DiagnosticArray>("timing", 10);
+    if (c.stream.terrain_map) {
+      landability_pub = pnh.advertise<nav_msgs::OccupancyGrid>("terrain_landability", 2);
+      heights_pub = pnh.advertise<sensor_msgs::PointCloud2>("terrain_heights", 2);
+    }
     depth_sub.subscribe(nh, "depth", static_cast<std::uint32_t>(c.queue_size));
     info_sub.subscribe(nh, "camera_info", static_cast<std::uint32_t>(c.queue_size));
     if (c.pose_source == "odometry") {
@@ -145,9 +154,9 @@ struct DetectorNode::Impl {
           depth_sub, info_sub, static_cast<std::uint32_t>(c.queue_size));
       sync2->registerCallback(&Impl::onTfFrame, this);
     }
-    ROS_INFO("autoland_detector: threshold %.3f, situation %s, pose from %s in '%s', site capacity %zu",
+    ROS_INFO("autoland_detector: threshold %.3f, situation %s, pose from %s in '%s', site capacity %zu%s",
              c.params.threshold, situationName(c.stream.situation), c.pose_source == "tf" ? "TF" : "odometry",
-             c.world_frame.c_str(), c.stream.site_capacity);
+             c.world_frame.c_str(), c.stream.site_capacity, c.stream.terrain_map ? ", terrain map" : "");
   }
 
   void onTfFrame(const sensor_msgs::ImageConstPtr& depth, const sensor_msgs::CameraInfoConstPtr& info) {
@@ -227,7 +236,7 @@ struct DetectorNode::Impl {
       m.pose.position.z = c.p_W.z();
       m.pose.orientation.w = 1.0;
       m.scale.x = m.scale.y = m.scale.z = diameter;
-      scoreColour(c.score, stream.params().threshold, &m.color.r, &m.color.g, &m.color.b);
+      scoreColour(c.score, safeScore(), &m.color.r, &m.color.g, &m.color.b);
       m.color.a = 0.8f;
       char text[64];
       std::snprintf(text, sizeof(text), "%.17g %zu", c.score, c.members.size());
@@ -244,6 +253,13 @@ struct DetectorNode::Impl {
       p.pose.position.z = site->p_W.z();
       p.pose.orientation.w = 1.0;
       site_pub.publish(p);
+    }
+
+    if (const TerrainMap* map = stream.terrainMap()) {
+      if (landability_pub.getNumSubscribers() > 0) {
+        landability_pub.publish(landabilityGrid(*map, stream.terrainJudged(), config.stream.map_sites.stride_cells, config.world_frame, stamp));
+      }
+      if (heights_pub.getNumSubscribers() > 0) heights_pub.publish(heightCloud(*map, config.world_frame, stamp));
     }
 
     diagnostic_msgs::DiagnosticArray diag;
@@ -283,7 +299,10 @@ struct DetectorNode::Impl {
   message_filters::Subscriber<nav_msgs::Odometry> odom_sub;
   std::unique_ptr<message_filters::TimeSynchronizer<sensor_msgs::Image, sensor_msgs::CameraInfo>> sync2;
   std::unique_ptr<message_filters::TimeSynchronizer<sensor_msgs::Image, sensor_msgs::CameraInfo, nav_msgs::Odometry>> sync3;
-  ros::Publisher candidates_pub, clusters_pub, site_pub, timing_pub;
+  // The score a site needs to be called safe: the threshold, or the terrain map's resolved-safe line.
+  double safeScore() const { return config.stream.terrain_map ? kTerrainSafeScore : stream.params().threshold; }
+
+  ros::Publisher candidates_pub, clusters_pub, site_pub, timing_pub, landability_pub, heights_pub;
   cv::Mat depth;
   std::size_t skipped = 0;
 };

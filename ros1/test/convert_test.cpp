@@ -1,8 +1,10 @@
 // The ROS message conversions: depth encodings, intrinsics, poses, the mount angles of a pose, the colour of
-// a score.
+// a score; the terrain map as an occupancy grid and a point cloud.
 #include <autoland/core/pose.hpp>
 #include <autoland/ros1/convert.hpp>
 #include <autoland/ros1/node.hpp>
+
+#include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <gtest/gtest.h>
 
@@ -105,6 +107,66 @@ TEST(RosConvert, ScoreColourIsRedAtTheThresholdGreenAtOneAndInvertible) {
   EXPECT_NEAR(scoreFromColour(g, 0.72), 0.86, 1e-7);
   scoreColour(0.1, 0.72, &r, &g, &b);  // below the threshold: clamped
   EXPECT_FLOAT_EQ(r, 1.0f);
+}
+
+}  // namespace
+}  // namespace autoland::ros1
+
+namespace autoland::ros1 {
+namespace {
+
+// A level ground 4 m under a nadir camera, fused into a 2 m map (40 cells of 5 cm).
+TerrainMap rosGroundMap() {
+  TerrainMapParams p;
+  p.cells = 40;
+  TerrainMap map(p);
+  PinholeCamera cam;
+  cam.width = 160;
+  cam.height = 120;
+  cam.fx = cam.fy = 80.0;
+  cam.cx = 80.0;
+  cam.cy = 60.0;
+  const Eigen::Isometry3d T = cameraPoseFromMount({0.0, 0.0, 4.0}, 0.0, 0.0);
+  map.recentre(0.0, 0.0);
+  map.fuse(cv::Mat(cam.height, cam.width, CV_32FC1, cv::Scalar(4.0f)), cam, T, DepthNoise{});
+  return map;
+}
+
+TEST(RosConvert, TheTerrainMapsLandabilityIsAnOccupancyGridOfItsSites) {
+  const TerrainMap map = rosGroundMap();
+  TerrainSiteFinder finder(TerrainSiteParams(), map.params().cell_m);
+  std::vector<TerrainSite> sites;
+  finder.find(map, {0.0, 0.0, 4.0}, sites);
+  ASSERT_FALSE(finder.judged().empty());
+  const nav_msgs::OccupancyGrid g = landabilityGrid(map, finder.judged(), 4, "world", ros::Time(5.0));
+  EXPECT_EQ(g.header.frame_id, "world");
+  EXPECT_EQ(g.info.width, 10u);
+  EXPECT_EQ(g.info.height, 10u);
+  EXPECT_FLOAT_EQ(g.info.resolution, 0.2f);
+  EXPECT_NEAR(g.info.origin.position.x, map.firstColumn() * 0.05, 1e-9);
+  ASSERT_EQ(g.data.size(), 100u);
+  int safe = 0, unjudged = 0;
+  for (const std::int8_t v : g.data) {
+    safe += v == 0;
+    unjudged += v == -1;
+    EXPECT_TRUE(v == 0 || v == 50 || v == 100 || v == -1);
+  }
+  EXPECT_GT(safe, 0);      // level ground, seen exactly: resolved-safe in the middle
+  EXPECT_GT(unjudged, 0);  // along the edge the footprint leaves the window: not judged
+  EXPECT_THROW(landabilityGrid(map, finder.judged(), 0, "world", ros::Time(5.0)), std::invalid_argument);
+}
+
+TEST(RosConvert, TheTerrainMapsHeightsAreAPointCloudOfItsKnownCells) {
+  const TerrainMap map = rosGroundMap();
+  const sensor_msgs::PointCloud2 cloud = heightCloud(map, "world", ros::Time(5.0));
+  EXPECT_EQ(cloud.width * cloud.height, map.knownCells());
+  ASSERT_EQ(cloud.fields.size(), 4u);
+  EXPECT_EQ(cloud.fields[3].name, "variance");
+  sensor_msgs::PointCloud2ConstIterator<float> z(cloud, "z"), var(cloud, "variance");
+  for (; z != z.end(); ++z, ++var) {
+    EXPECT_NEAR(*z, 0.0f, 1e-4f);
+    EXPECT_GT(*var, 0.0f);
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #    detect` on the frames the node received: the recorded bag imported with `autoland dataset import-bag`.
 #  - The round trip: the imported depth is the played depth byte for byte, the poses agree to 1e-12, and detect
 #    on it finds what detect finds on the original dataset.
+#  - With ~terrain_map the node publishes its landability grid and its heights;
 #  - The node on odometry instead of TF gives the same clusters; bad parameters, a missing master and bad
 #    bags are one line and a non-zero exit.
 # Skips (exit 77, with the reason) where ROS 1 is not installed or autoland was built without it.
@@ -157,6 +158,48 @@ if out=$(compare_clusters "$work/odom.bag" "$work/det_imported/tf/sites.json" 2>
   pass "the node on odometry gives the same clusters: $out"
 else
   fail "node (odometry): $out"
+fi
+
+# The terrain map in the node (~terrain_map): its landability grid and its heights reach a subscriber.
+"$package/lib/autoland/autoland_detector" _terrain_map:=true __name:=autoland_map >"$work/map.node.log" 2>&1 &
+map_node=$!
+pids+=("$map_node")
+rosbag record -O "$work/map.bag" /autoland_map/terrain_landability /autoland_map/terrain_heights __name:=rec_map \
+  >"$work/map.rec.log" 2>&1 &
+pids+=($!)
+for _ in $(seq 100); do
+  rosnode list 2>/dev/null | grep -q '^/autoland_map$' && rosnode list 2>/dev/null | grep -q '^/rec_map$' && break
+  sleep 0.2
+done
+sleep 1
+"$bin" ros play "$work/ds" --rate 4 >"$work/map.play.txt" 2>"$work/map.play.err" || fail "ros play (terrain map): $(cat "$work/map.play.err")"
+sleep 2
+rosnode kill /rec_map >/dev/null 2>&1
+rosnode kill /autoland_map >/dev/null 2>&1
+wait "$map_node" 2>/dev/null
+for _ in $(seq 50); do [[ -f $work/map.bag && ! -f $work/map.bag.active ]] && break; sleep 0.2; done
+if out=$($py - "$work/map.bag" 2>&1 <<'PY'
+import sys, rosbag
+grids = clouds = 0
+safe = points = 0
+for topic, m, _ in rosbag.Bag(sys.argv[1]).read_messages():
+    if topic.endswith('terrain_landability'):
+        grids += 1
+        assert len(m.data) == m.info.width * m.info.height, 'grid size'
+        assert set(m.data) <= {-1, 0, 50, 100}, 'grid values %s' % sorted(set(m.data))
+        safe = max(safe, sum(1 for v in m.data if v == 0))
+    else:
+        clouds += 1
+        assert [f.name for f in m.fields] == ['x', 'y', 'z', 'variance'], 'cloud fields'
+        points = max(points, m.width * m.height)
+assert grids > 0 and clouds > 0, '%d grids, %d clouds' % (grids, clouds)
+assert safe > 0 and points > 0, 'no resolved-safe cell (%d) or no point (%d)' % (safe, points)
+print('%d landability grids (up to %d resolved-safe cells), %d height clouds (up to %d points)' % (grids, safe, clouds, points))
+PY
+); then
+  pass "the node's terrain map: $out"
+else
+  fail "the node's terrain map: $out"
 fi
 
 # Bad input: one line, non-zero exit.

@@ -4,15 +4,20 @@
 #pragma once
 
 #include <autoland/core/camera.hpp>
+#include <autoland/core/terrain_map.hpp>
+#include <autoland/core/terrain_sites.hpp>
 
 #include <Eigen/Geometry>
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Transform.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <opencv2/core.hpp>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <sensor_msgs/PointCloud2.h>
 
 #include <string>
+#include <vector>
 
 namespace autoland::ros1 {
 
@@ -35,5 +40,15 @@ geometry_msgs::Pose poseFromIsometry(const Eigen::Isometry3d& T);
 // Tilt and pan of the conventions' mount (autoland/core/pose.hpp) that a camera pose has, in degrees:
 // tilt from nadir, pan in [0, 360).
 void mountAngles(const Eigen::Isometry3d& T_W_C, double* tilt_deg, double* pan_deg);
+
+// The terrain map's landability as an occupancy grid over its window, one cell per site lattice point (stride_cells
+// map cells; the grid's origin the window's corner, z 0, no rotation; row-major from the corner, x along a row):
+// 0 where the site there is resolved-safe, 50 unresolved, 100 resolved-unsafe, -1 where no footprint was judged.
+// `judged` is TerrainSiteFinder::judged() of the same map (all states).
+nav_msgs::OccupancyGrid landabilityGrid(const TerrainMap& map, const std::vector<TerrainSite>& judged, int stride_cells,
+                                        const std::string& frame_id, const ros::Time& stamp);
+// The terrain map's heights as a point cloud, one point per known cell at its centre: fields x, y, z and variance
+// (float32, metres and square metres), unorganised (height 1), dense.
+sensor_msgs::PointCloud2 heightCloud(const TerrainMap& map, const std::string& frame_id, const ros::Time& stamp);
 
 }  // namespace autoland::ros1

@@ -3,7 +3,10 @@
 // synchronised by stamp, with the camera's pose from TF (world_frame <- the image's frame at its stamp) or
 // from a nav_msgs/Odometry on odom with the same stamp; publishes ~candidates (geometry_msgs/PoseArray),
 // ~clusters (visualization_msgs/MarkerArray, score as colour), ~site (geometry_msgs/PoseStamped, the site
-// for the situation) and ~timing (diagnostic_msgs/DiagnosticArray) for every frame.
+// for the situation) and ~timing (diagnostic_msgs/DiagnosticArray) for every frame. With ~terrain_map true the
+// stream fuses a terrain map (core/stream.hpp) and the node also publishes ~terrain_landability
+// (nav_msgs/OccupancyGrid: 0 resolved-safe, 50 unresolved, 100 resolved-unsafe, -1 unjudged) and ~terrain_heights
+// (sensor_msgs/PointCloud2: x, y, z, variance of every known cell), both for RViz.
 #pragma once
 
 #include <autoland/core/mittal_detector.hpp>
@@ -28,7 +31,7 @@ struct NodeConfig {
 // The private parameters (the command line's names, with its checks): preset, weights [c1, c2, c3, c4],
 // threshold, uav_radius, params {NAME: VALUE} (any of the method's parameters), situation, remote_station
 // [x, y, z], and the node's own: pose_source, world_frame, queue_size, tf_timeout, site_capacity,
-// eviction_cell. Throws std::invalid_argument with one line naming the bad parameter.
+// eviction_cell, terrain_map (bool; the preset's weights go to the map's sites). Throws std::invalid_argument with one line naming the bad parameter.
 NodeConfig readNodeConfig(const ros::NodeHandle& private_nh);
 
 // Marker colour of a cluster's score: red at the threshold, green at 1 (r = 1 - f, g = f, f = (score -

@@ -99,9 +99,12 @@ class LandingSiteStream {
   // link, the safe cluster (score >= the threshold) closest to the remote station. nullptr when none.
   const Cluster* selected() const { return selected_ < 0 ? nullptr : &clusters_[selected_]; }
 
-  // The terrain map and its last frame's sites (all states, best first), nullptr and empty without terrain_map.
+  // The terrain map and its last frame's sites (resolved-safe, then unresolved, best first), nullptr and empty without
+  // terrain_map.
   const TerrainMap* terrainMap() const { return map_.get(); }
   const std::vector<TerrainSite>& terrainSites() const { return terrain_sites_; }
+  // Every footprint the map's last search judged, in all three states (TerrainSiteFinder::judged); empty without it.
+  const std::vector<TerrainSite>& terrainJudged() const { return finder_ ? finder_->judged() : terrain_unsafe_; }
   std::size_t mapResets() const { return map_resets_; }
 
   std::size_t frames() const { return frames_; }

@@ -107,6 +107,9 @@ class TerrainSiteFinder {
   // (x_W, y_W) is outside its window.
   TerrainSite judge(const TerrainMap& map, double x_W, double y_W, const Eigen::Vector3d& uav_W);
   const TerrainSiteParams& params() const { return params_; }
+  // Every footprint the last find() judged, ranked as its output (the resolved-unsafe ones only when it was asked
+  // for them), before the separation and max_sites: the map's landability at every lattice point.
+  const std::vector<TerrainSite>& judged() const { return judged_; }
 
  private:
   // The window copied flat with a margin of unknown cells as wide as the footprint and its ring, so that a site's
