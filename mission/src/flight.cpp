@@ -319,6 +319,11 @@ SiteView Flight::viewSite() {
   return view;
 }
 
+void Flight::hover(double dt_s) {
+  battery_.drain(dt_s, 0.0);
+  t_ += dt_s;
+}
+
 void Flight::flyTouchdown(const std::vector<plan::TrajectoryState>& states, double duration_s, const Eigen::Vector3d& site_W) {
   for (const auto& s : states) {
     path_.push_back(s.p);

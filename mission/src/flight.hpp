@@ -132,6 +132,8 @@ class Flight {
   void standTurned(const Eigen::Vector3d& p_W, double yaw);
   // One view from where the UAV stands, into the map, detected by the landing method (the first of the job's).
   SiteView viewSite();
+  // Hovers where it stands for dt_s: the clock and the battery.
+  void hover(double dt_s);
   // Flies the landing's sampled states to the touchdown at the site: the path and the battery (at half the top
   // speed for duration_s). The clock and the position stay where the landing began.
   void flyTouchdown(const std::vector<plan::TrajectoryState>& states, double duration_s, const Eigen::Vector3d& site_W);

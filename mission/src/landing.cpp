@@ -241,9 +241,20 @@ bool descendAndConfirm(Flight& flight, const World& w, const MissionJob& job, co
     ConfirmRule rule;
     rule.radius_m = last ? job.confirm_radius_m : 2.0;
     rule.need_resolved = last;
-    rule.footprint_check = job.footprint_check;
     rule.uav_radius_m = job.planner.uav_radius_m;
-    const Look look = confirmOnView(flight.viewSite(), site, rule, flight.sensors().noise, c);
+    // At the confirmation height, confirm_looks looks while hovering until one confirms: the detector's (a terrain
+    // map's resolved-safe site) on every look, the footprint check, the second opinion, on the last only.
+    const int looks = last ? job.confirm_looks : 1;
+    rule.footprint_check = job.footprint_check && looks == 1;
+    Look look = confirmOnView(flight.viewSite(), site, rule, flight.sensors().noise, c);
+    for (int k = 1; !look.confirmed && k < looks; ++k) {
+      confirmations.push_back(c);
+      flight.hover(1.0 / job.rate_hz);
+      rule.footprint_check = job.footprint_check && k + 1 == looks;
+      c = {{"site_W", io::vec3ToJson(site)}, {"at_s", flight.time()}, {"stage", "confirm"}, {"look", k + 1}};
+      c["target_safe_in_truth"] = judgeInTruth(w, site).safe;
+      look = confirmOnView(flight.viewSite(), site, rule, flight.sensors().noise, c);
+    }
     confirmed = look.site;
     confirmations.push_back(c);
     if (!confirmed || last || look.confirmed) break;

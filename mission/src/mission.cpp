@@ -21,6 +21,9 @@ namespace fs = std::filesystem;
 namespace {
 
 void validate(const MissionJob& j) {
+  if (j.confirm_looks < 1 || j.confirm_looks > 100) {
+    throw std::invalid_argument("--confirm-looks must be 1 to 100, got " + std::to_string(j.confirm_looks));
+  }
   const std::string who = "mission";
   checkPositive(who, "--duration-s", j.duration_s);
   checkRange(who, "--duration-s", j.duration_s, 1e-3, 86400);

@@ -211,6 +211,19 @@ TEST(MissionConfirm, AtTheLastStageTheBestResolvedCandidateNearTheSiteConfirmsIt
   EXPECT_NEAR((*look.site - kRoof).norm(), 0.0, 0.02);
 }
 
+// A terrain map's resolved-safe site near the target confirms as the map's; the footprint check beside it is recorded
+// as the second opinion.
+TEST(MissionConfirm, ATerrainMapsResolvedSafeSiteConfirmsAsTheMapsWithTheFootprintsOpinionBeside) {
+  Candidate c = candidateAt({0.1, 0.1, 6.0}, true);
+  c.state = SiteState::kResolvedSafe;
+  ojson rec;
+  const Look look = confirmOnView(viewOf(kRoof, {c}), kRoof, lastStage(), DepthNoise{}, rec);
+  ASSERT_TRUE(look.site);
+  EXPECT_TRUE(look.confirmed);
+  EXPECT_EQ(rec["confirmed_by"], "map");
+  EXPECT_EQ(rec["second_opinion_flat"], true);  // the roof is flat
+}
+
 // While descending the best candidate within 2 m (in z 1 m plus 2 sigma), resolved or not, is followed: the descent
 // goes on over it.
 TEST(MissionConfirm, WhileDescendingTheBestCandidateNearIsFollowed) {

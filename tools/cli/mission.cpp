@@ -68,6 +68,8 @@ void addMission(CLI::App& app, Commands& out) {
   m->add_flag("!--no-confirm", j.confirm, "Land on the chosen cluster without descending to confirm it first");
   m->add_option("--confirm-radius", j.confirm_radius_m, "A confirmation must find a resolved site this close (m)")
       ->check(CLI::Range(0.05, 10.0))->capture_default_str();
+  m->add_option("--confirm-looks", j.confirm_looks, "Looks at the confirmation height, while hovering, until one confirms")
+      ->check(CLI::Range(1, 100))->capture_default_str();
   m->add_flag("!--no-footprint-check", j.footprint_check,
               "Confirm only on a resolved detection, never on the footprint's plane alone");
   m->add_flag("!--no-mesh", j.mesh, "Skip the TSDF mesh");

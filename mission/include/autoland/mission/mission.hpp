@@ -53,6 +53,9 @@ struct MissionJob {
   // else it tries the next.
   bool confirm = true;
   double confirm_radius_m = 0.5;
+  // Looks at the confirmation height, one a frame (1 / rate_hz apart) while hovering, until one confirms: each
+  // sensed anew, so that a terrain map (mittal+map) fuses them and its error shrinks with every look.
+  int confirm_looks = 1;
   bool footprint_check = true;
   double battery_s = 0.0;              // capacity in hover-seconds; 0: 1.2 x duration (low-battery: 0.5 x) + the landing reserve
   plan::NbvParams nbv;
