@@ -119,6 +119,7 @@ if(AUTOLAND_BUILD_TESTS)
   if(AUTOLAND_BUILD_EVAL)
     autoland_cli_test(cli.bad_input cli_test.sh 300 "integration;cli;sanitize")
     autoland_cli_test(cli.eval_report eval_cli.sh 300 "integration;cli;eval")
+    autoland_cli_test(cli.terrain_map map_cli.sh 300 "integration;cli;eval")
     autoland_cli_test(eval.regress_golden_sites regress_cli.sh 300 "integration;eval;regression"
                       ${PROJECT_SOURCE_DIR}/eval/test/golden/rubble-small-seed3.json)
   endif()
