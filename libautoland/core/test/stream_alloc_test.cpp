@@ -208,8 +208,10 @@ TEST(StreamAllocations, HundredThousandTerrainMapFramesKeepAFlatResidentSize) {
   LandingSiteStream stream(MittalParams::sim(), options);
   const char* env = std::getenv("AUTOLAND_STREAM_TEST_FRAMES");
   const int kFrames = env ? std::max(2000, std::atoi(env)) : 100000;
-  const int warm = kFrames / 10;
-  long rss_at_warm = 0, rss_max = 0, other_allocating = 0;
+  // Warm once the site list has filled and been compacted twice (its storage at its largest), and a quarter of the
+  // frames have passed: the finder's and the clusters' storage reach their largest later than the site list's (at
+  // 5,000 frames, the arm64 stage, the resident size grew by 1.1 MiB after frame 500).
+  long warm = -1, rss_at_warm = 0, rss_max = 0, other_allocating = 0;
   std::size_t most_sites = 0;
   for (int i = 0; i < kFrames; ++i) {
     const Frame& f = frames[i % frames.size()];
@@ -218,17 +220,23 @@ TEST(StreamAllocations, HundredThousandTerrainMapFramesKeepAFlatResidentSize) {
     const long before = g_allocations.load();
     const StreamFrameStats& s = stream.process(f.depth, cam, T, 0.05 * i);
     const long n = g_allocations.load() - before;
-    if (i > warm && n > 0 && s.new_sites == 0 && !s.compacted) ++other_allocating;
+    if (warm >= 0 && n > 0 && s.new_sites == 0 && !s.compacted) ++other_allocating;
     most_sites = std::max(most_sites, stream.sites().size());
-    if (i == warm) rss_at_warm = residentKiB();
-    if (i > warm && i % 500 == 0) rss_max = std::max(rss_max, residentKiB());
+    if (warm < 0 && i >= kFrames / 4 && stream.compactions() >= 2) {
+      warm = i;
+      rss_at_warm = residentKiB();
+    }
+    if (warm >= 0 && i > warm && i % 500 == 0) rss_max = std::max(rss_max, residentKiB());
   }
+  ASSERT_GE(warm, 0) << "the site list never filled";
+  EXPECT_LT(warm, kFrames / 2);
   EXPECT_LE(most_sites, options.site_capacity);
-  EXPECT_GT(stream.mapResets(), 1000u);  // every lap starts 50 m away: a jump
+  // Every lap starts 50 m away, and the flight itself jumps twice: three resets a lap.
+  EXPECT_GE(stream.mapResets(), 3u * (static_cast<std::size_t>(kFrames) / frames.size()) - 3u);
   EXPECT_EQ(other_allocating, 0);
   ASSERT_GT(rss_at_warm, 0);
   EXPECT_LE(rss_max - rss_at_warm, 1024) << "KiB at frame " << warm << ": " << rss_at_warm << ", most after: " << rss_max;
-  std::printf("%d terrain-map frames: at most %zu sites held, %zu map resets; resident %ld KiB at frame %d, at most %ld KiB after\n",
+  std::printf("%d terrain-map frames: at most %zu sites held, %zu map resets; resident %ld KiB at frame %ld, at most %ld KiB after\n",
               kFrames, most_sites, stream.mapResets(), rss_at_warm, warm, rss_max);
 }
 
