@@ -76,14 +76,7 @@ void LandingSiteStream::processMap(const cv::Mat& depth_m, const PinholeCamera& 
   const Eigen::Vector3d t = T_W_C.translation();
   // A jump (a relocalisation) resets the map rather than smear its surfaces across the jump.
   const bool jump = frames_ > 0 && (t - last_t_).norm() > options_.map_max_jump_m;
-  // Everything the map would refuse, refused before anything changes.
-  if (!depth_sigma_m.empty() && (depth_sigma_m.type() != CV_32FC1 || depth_sigma_m.size() != depth_m.size())) {
-    throw std::invalid_argument("LandingSiteStream::process: depth_sigma_m must be CV_32FC1 of the depth's size");
-  }
-  const Eigen::Matrix3d R = T_W_C.linear();
-  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() >= 1e-6) {
-    throw std::invalid_argument("LandingSiteStream::process: the pose's rotation is not orthonormal");
-  }
+  map_->checkFrame(depth_m, camera, T_W_C, depth_sigma_m);  // refused before anything changes
   if (jump) {
     map_->clear();
     ++map_resets_;

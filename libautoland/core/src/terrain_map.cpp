@@ -117,7 +117,8 @@ void TerrainMap::endLook(TerrainCell& c, Look& look) const {
   look = Look{};
 }
 
-void TerrainMap::check(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C) const {
+void TerrainMap::checkFrame(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+                            const cv::Mat& depth_sigma_m) const {
   require(depth_m.type() == CV_32FC1, "depth must be CV_32FC1 metres");
   if (depth_m.cols != camera.width || depth_m.rows != camera.height) {  // the message only when it is needed: no allocation
     require(false, "depth is " + std::to_string(depth_m.cols) + "x" + std::to_string(depth_m.rows) + ", the camera " +
@@ -127,6 +128,8 @@ void TerrainMap::check(const cv::Mat& depth_m, const PinholeCamera& camera, cons
   require(R.allFinite() && T_W_C.translation().allFinite() &&
               (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6,
           "the pose must be finite and its rotation orthonormal");
+  require(depth_sigma_m.empty() || (depth_sigma_m.type() == CV_32FC1 && depth_sigma_m.size() == depth_m.size()),
+          "the depth sigma map must be CV_32FC1 of the depth's size");
 }
 
 template <class SigmaAt>
@@ -181,17 +184,15 @@ std::size_t TerrainMap::fuseWith(const cv::Mat& depth_m, const PinholeCamera& ca
 
 std::size_t TerrainMap::fuse(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
                              const DepthNoise& noise) {
-  check(depth_m, camera, T_W_C);
+  checkFrame(depth_m, camera, T_W_C);
   require(std::isfinite(noise.k_per_m) && noise.k_per_m >= 0.0, "the depth noise must be finite and not negative");
   return fuseWith(depth_m, camera, T_W_C, [&](int, int, double, double z) { return noise.sigmaAt(z); });
 }
 
 std::size_t TerrainMap::fuse(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
                              const cv::Mat& depth_sigma_m) {
-  check(depth_m, camera, T_W_C);
+  checkFrame(depth_m, camera, T_W_C, depth_sigma_m);
   if (depth_sigma_m.empty()) return fuseWith(depth_m, camera, T_W_C, [](int, int, double, double) { return 0.0; });
-  require(depth_sigma_m.type() == CV_32FC1 && depth_sigma_m.size() == depth_m.size(),
-          "the depth sigma map must be CV_32FC1 of the depth's size");
   // A sigma map is sigma_z at the measured depth: sigma_z = k z^2 there, carried to the range of the estimate.
   return fuseWith(depth_m, camera, T_W_C, [&](int u, int v, double z, double z_at) {
     const double s = depth_sigma_m.at<float>(v, u);

@@ -71,6 +71,12 @@ class TerrainMap {
   // window as it is (fuse() refuses it).
   void follow(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C);
 
+  // What fuse() refuses, refused here without touching the map (std::invalid_argument): a depth of another type or
+  // size than the camera's, a pose not finite or not a rotation, a sigma map (when not empty) of another type or size.
+  // For a caller that must refuse a frame before it changes anything else.
+  void checkFrame(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
+                  const cv::Mat& depth_sigma_m = cv::Mat()) const;
+
   // The cell under (x_W, y_W), or nullptr outside the window.
   const TerrainCell* cell(double x_W, double y_W) const;
   // The window's centre cell's world x-y, and its side in metres.
@@ -97,7 +103,6 @@ class TerrainMap {
     double sum_h_up = 0.0, sum_r_up = 0.0;  // of the outliers above the estimate
     std::uint32_t n = 0, n_up = 0;
   };
-  void check(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C) const;
   // sigma_at(u, v, z): the pixel's sigma_z at depth z.
   template <class SigmaAt>
   std::size_t fuseWith(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C, SigmaAt sigma_at);
