@@ -90,6 +90,26 @@ TEST(Records, EntryLineRoundTripsWithNaNAsNull) {
   EXPECT_EQ(back[0].score, a.score);
   EXPECT_EQ(back[1].p_W, b.p_W);
 
+  // A terrain map's candidate keeps its sigmas and state, and the sites a frame refused travel beside.
+  Candidate m = a;
+  m.sigma_height_m = 0.02;
+  m.sigma_flatness_m = 0.03;
+  m.resolved = false;
+  m.state = SiteState::kUnresolved;
+  Candidate r = b;
+  r.state = SiteState::kResolvedUnsafe;
+  const json map_line = json::parse(entryLineToJson(42, f, {m}, {r}).dump());
+  const std::vector<Candidate> m_back = candidatesFromJson(map_line.at("candidates"), "records.jsonl");
+  ASSERT_EQ(m_back.size(), 1u);
+  EXPECT_EQ(m_back[0].sigma_height_m, 0.02);
+  EXPECT_EQ(m_back[0].sigma_flatness_m, 0.03);
+  EXPECT_FALSE(m_back[0].resolved);
+  EXPECT_EQ(m_back[0].state, SiteState::kUnresolved);
+  const std::vector<Candidate> r_back = candidatesFromJson(map_line.at("refused"), "records.jsonl");
+  ASSERT_EQ(r_back.size(), 1u);
+  EXPECT_EQ(r_back[0].state, SiteState::kResolvedUnsafe);
+  EXPECT_FALSE(line.contains("refused")) << "a frame that refused nothing writes no list";
+
   // A method without a decision map writes no histogram and reads back without one.
   FrameMetrics no_map = f;
   no_map.has_map = false;

@@ -237,6 +237,12 @@ void DatasetReader::checkSource(const FrameSource& source) const {
     throw IoError(where + ": --depth stereo, but the dataset has no stereo depth (version " + std::to_string(info_.version) +
                   (info_.version < 2 ? ", before stereo" : ", rendered with --stereo none") + "; render with --stereo sgbm or model)");
   }
+  if (!(source.sigma_d_px >= 0.0) || !std::isfinite(source.sigma_d_px)) {
+    throw IoError("--sigma-d " + std::to_string(source.sigma_d_px) + " px: the disparity noise must be a positive number");
+  }
+  if (source.depth == FrameSource::Depth::kStereo && !(source.sigma_d_px > 0.0) && !(info_.sensor.model.sigma_d_px > 0.0)) {
+    throw IoError(where + ": stereo.model.sigma_d_px is missing (the noise of its stereo depth); give it with --sigma-d PX");
+  }
   if (source.pose == FrameSource::Pose::kEstimated && !info_.pose_estimates) {
     throw IoError(where + ": --pose estimated, but the dataset has no pose estimates (version " + std::to_string(info_.version) +
                   (info_.version < 2 ? ", before estimates" : ", rendered with --pose-estimates off") + ")");
@@ -257,7 +263,10 @@ DetectorFrame DatasetReader::loadFrame(const std::string& scene_id, const FrameR
 
 DepthNoise DatasetReader::depthNoise(const FrameSource& source) const {
   if (source.depth == FrameSource::Depth::kStereo) {
-    const double sigma_d = info_.sensor.model.sigma_d_px > 0.0 ? info_.sensor.model.sigma_d_px : kMeasuredSgbmSigmaDPx;
+    const double sigma_d = source.sigma_d_px > 0.0 ? source.sigma_d_px : info_.sensor.model.sigma_d_px;
+    if (!(sigma_d > 0.0)) {
+      throw IoError((info_.root / "dataset.json").string() + ": stereo.model.sigma_d_px is missing (the noise of its stereo depth); give it with --sigma-d PX");
+    }
     return DepthNoise::fromRig(sigma_d, info_.camera.fx * info_.sensor.baseline_m());
   }
   return DepthNoise{info_.sensor.depth_noise_k_per_m.value_or(0.0)};

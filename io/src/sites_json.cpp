@@ -64,6 +64,7 @@ std::string sitesToJson(const SitesDocument& doc) {
       ojson sj = {{"frame_id", frame_id}, {"u", s.u}, {"v", s.v}, {"p_W", point(s.p_W)}, {"score", s.score}};
       addSigma(sj, s.sigma_height_m, s.sigma_flatness_m, s.resolved);
       if (sj.contains("resolved")) sj["observations"] = s.observations;
+      if (s.state != SiteState::kFrame) sj["state"] = siteStateName(s.state);
       sites.push_back(std::move(sj));
     }
   }
@@ -96,8 +97,9 @@ SequenceSites::SequenceSites(const Detector& detector, const std::string& preset
   doc_.scene_id = scene_id;
 }
 
-void SequenceSites::add(const std::string& frame_id, std::vector<Candidate> candidates) {
+void SequenceSites::add(const std::string& frame_id, std::vector<Candidate> candidates, const std::vector<Candidate>& refused) {
   sites_.add(candidates, static_cast<int>(doc_.frames.size()));
+  sites_.refuse(refused);
   doc_.site_frame_ids.push_back(frame_id);
   doc_.frames.push_back({frame_id, std::move(candidates)});
 }

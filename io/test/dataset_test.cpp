@@ -238,6 +238,24 @@ TEST(Dataset, VersionOneAndTwoWrittenByHand) {
   EXPECT_THROW(FrameSource::parse("lidar", "truth"), std::invalid_argument);
 }
 
+// A sensor description without the noise of its stereo depth: one line naming the key, unless the user gives it.
+TEST(Dataset, StereoDepthWithoutItsNoiseNeedsSigmaD) {
+  const fs::path root = scratch("no_sigma_d");
+  fs::create_directories(root / "s");
+  writeFileAtomic(root / "dataset.json",
+                  std::string(R"({"format": "autoland-dataset", "version": 2, "scenes": ["s"], "rig": {"baseline_m": 0.12},
+                  "stereo": {"method": "sgbm"}, "intrinsics": {"width": 4, "height": 3, "fx": 2, "fy": 2, "cx": 2, "cy": 1.5}})"));
+  const DatasetReader r(root);
+  const FrameSource stereo = FrameSource::parse("stereo", "truth");
+  expectIoError([&] { r.checkSource(stereo); }, "stereo.model.sigma_d_px is missing");
+  expectIoError([&] { r.depthNoise(stereo); }, "--sigma-d");
+  FrameSource given = stereo;
+  given.sigma_d_px = 0.5;
+  r.checkSource(given);
+  EXPECT_DOUBLE_EQ(r.depthNoise(given).k_per_m, 0.5 / (2.0 * 0.12));
+  r.checkSource(FrameSource{});  // exact depth needs no sigma_d
+}
+
 TEST(SitesFile, ReadsWhatTheWriterWroteAndRefusesForeignAndNewerFiles) {
   const fs::path root = scratch("sites_reader");
   fs::create_directories(root);

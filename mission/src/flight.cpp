@@ -222,7 +222,7 @@ void Flight::capture(double t, const Eigen::Vector3d& p, double yaw) {
   const DetectorFrame f = sensors_.detectorFrame(rec.frame_id, depth, img, T_W_C);
   for (std::size_t m = 0; m < detectors_.size(); ++m) {
     DetectorOutput out = detectors_[m]->process(f);
-    sequences_[m]->add(f.frame_id, std::move(out.candidates));
+    sequences_[m]->add(f.frame_id, std::move(out.candidates), out.refused);
   }
   timers_.detect_ms += 1e3 * secondsSince(t_stage);
   if (tsdf_) {

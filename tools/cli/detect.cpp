@@ -19,6 +19,7 @@ struct DetectOptions {
   double threshold = 0.0, uav_radius_m = 0.26, grid_m = 10.0;
   std::vector<std::string> params;  // NAME=VALUE
   std::string depth = "truth", pose = "truth";
+  double sigma_d_px = 0.0;
   bool map = false;
 };
 
@@ -34,6 +35,7 @@ int runDetect(DetectOptions& o, const CLI::App& cmd) {
   job.dataset = o.dataset;
   job.out = o.out;
   job.source = io::FrameSource::parse(o.depth, o.pose);
+  job.source.sigma_d_px = o.sigma_d_px;
   if (!o.model.empty()) setModelFile(job.method, o.model, job.config.files);
   if (!o.params_json.empty()) job.config.overrides = io::readParamsFile(o.params_json);
   for (const std::string& kv : o.params) {
@@ -97,6 +99,8 @@ void addDetect(CLI::App& app, Commands& out) {
   detect->add_option("--pose", o->pose, "Pose the detector sees: truth (T_W_C) or estimated (T_W_C_est)")
       ->check(CLI::IsMember({"truth", "estimated"}))
       ->capture_default_str();
+  detect->add_option("--sigma-d", o->sigma_d_px, "Stereo depth's disparity noise (px), where dataset.json has no stereo.model.sigma_d_px")
+      ->check(CLI::Range(0.001, 50.0));
   detect->add_option("--max-frames", o->job.max_frames, "Only the first N frames of each scene (0 = all)")
       ->check(CLI::Range(0, 100000000));
   detect->add_option("--model", o->model, "Model file of a learned detector (hinzmann: from autoland train hinzmann)");

@@ -32,6 +32,7 @@ struct EvalOptions {
   std::string model;
   std::vector<std::string> params;   // METHOD=PARAMS.json
   std::string depth = "truth", pose = "truth";
+  double sigma_d_px = 0.0;
   std::string shard, truth_cache;
 };
 
@@ -47,7 +48,10 @@ int runEval(EvalOptions& o) {
   for (const auto& m : job.methods) detectors::registry().info(eval::entryMethod(m));  // an unknown method is named with the known ones
   job.sources.clear();
   for (const std::string& d : splitList(o.depth)) {
-    for (const std::string& p : splitList(o.pose)) job.sources.push_back(io::FrameSource::parse(d, p));
+    for (const std::string& p : splitList(o.pose)) {
+      job.sources.push_back(io::FrameSource::parse(d, p));
+      job.sources.back().sigma_d_px = o.sigma_d_px;
+    }
   }
   const auto listed = [&](const std::string& m) {
     if (std::find(job.methods.begin(), job.methods.end(), m) == job.methods.end()) {
@@ -180,6 +184,7 @@ struct StatesOptions {
   jobs::StatesJob job;
   std::string dataset, json, methods = "mittal,mittal+map";
   std::string depth = "truth", pose = "truth";
+  double sigma_d_px = 0.0;
   std::vector<std::string> presets;  // METHOD=PRESET
 };
 
@@ -195,6 +200,7 @@ int runStates(StatesOptions& o) {
   job.methods = splitList(o.methods);
   for (const auto& m : job.methods) detectors::registry().info(eval::entryMethod(m));
   job.source = io::FrameSource::parse(o.depth, o.pose);
+  job.source.sigma_d_px = o.sigma_d_px;
   for (const auto& p : o.presets) {
     const auto [m, v] = splitPair(p, "--preset", "METHOD=PRESET");
     if (std::find(job.methods.begin(), job.methods.end(), m) == job.methods.end()) {
@@ -230,6 +236,8 @@ void addEval(CLI::App& app, Commands& out) {
       ->capture_default_str();
   eval->add_option("--depth", eo->depth, "Depth the detectors see: truth, stereo, or truth,stereo (each in turn)")->capture_default_str();
   eval->add_option("--pose", eo->pose, "Pose the detectors see: truth, estimated, or truth,estimated")->capture_default_str();
+  eval->add_option("--sigma-d", eo->sigma_d_px, "Stereo depth's disparity noise (px), where dataset.json has no stereo.model.sigma_d_px")
+      ->check(CLI::Range(0.001, 50.0));
   eval->add_option("--out", eo->out, "Output directory (metrics.json, metrics.csv, frames.csv, report.html)");
   eval->add_option("--scenes", eo->scenes, "Directory of scene directories (<DIR>/<scene_id>/scene.ply)");
   eval->add_option("--preset", eo->presets, "METHOD=PRESET, e.g. mittal=sim (repeatable)");
@@ -281,6 +289,8 @@ void addEval(CLI::App& app, Commands& out) {
   states->add_option("--preset", so->presets, "METHOD=PRESET (repeatable)");
   states->add_option("--depth", so->depth, "Depth the detectors see: truth or stereo")->check(CLI::IsMember({"truth", "stereo"}))->capture_default_str();
   states->add_option("--pose", so->pose, "Pose the detectors see: truth or estimated")->check(CLI::IsMember({"truth", "estimated"}))->capture_default_str();
+  states->add_option("--sigma-d", so->sigma_d_px, "Stereo depth's disparity noise (px), where dataset.json has no stereo.model.sigma_d_px")
+      ->check(CLI::Range(0.001, 50.0));
   states->add_option("--max-frames", so->job.max_frames, "Only the first N frames of each scene (0 = all)")->check(CLI::Range(0, 100000000));
   states->add_option("--level", so->job.level, "Level of the Wilson intervals")->check(CLI::Range(0.5, 0.9999))->capture_default_str();
   states->add_option("--surface-tolerance", so->job.surface_tolerance_m, "A site further than this off the top surface is not safe (m)")

@@ -258,6 +258,15 @@ ojson metricsToJson(const EvalResult& r, const EvalJob& job, const fs::path& dir
                     {"sites", fs::relative(q.sites_json, dir).string()}});
   }
   j["sequences"] = seqs;
+  if (!r.states.empty()) {
+    ojson states = ojson::array();
+    for (const StateCount& s : r.states) {
+      const Interval i = wilsonInterval(s.safe, s.n, job.level);
+      states.push_back({{"method", s.method}, {"group", s.group}, {"state", s.state}, {"n", s.n}, {"safe", s.safe},
+                        {"share", numberOrNull(i.value)}, {"lo", numberOrNull(i.lo)}, {"hi", numberOrNull(i.hi)}});
+    }
+    j["site_states"] = states;
+  }
   if (r.has_stereo_error) j["stereo_error"] = stereoErrorToJson(r);
   return j;
 }

@@ -108,7 +108,10 @@ json evaluationToJson(const EvalJob& job, const std::string& dataset_sha256, con
     configs[m] = detectorConfigToJson(it == job.configs.end() ? DetectorConfig() : it->second);
   }
   json sources = json::array();
-  for (const io::FrameSource& s : job.sources) sources.push_back({s.depthName(), s.poseName()});
+  for (const io::FrameSource& s : job.sources) {
+    sources.push_back({s.depthName(), s.poseName()});
+    if (s.sigma_d_px > 0.0) sources.back().push_back(s.sigma_d_px);  // --sigma-d: part of what the records depend on
+  }
   json sj = json::array();
   for (const SceneWork& s : scenes) {
     sj.push_back({{"scene", s.scene}, {"frames", s.count}, {"truth_key", s.truth_key}, {"preset", s.preset}});
@@ -166,7 +169,10 @@ EvalJob evalJobFromJson(const json& m, const fs::path& out, const std::string& w
     job.methods = e.at("methods").get<std::vector<std::string>>();
     for (auto it = e.at("configs").begin(); it != e.at("configs").end(); ++it) job.configs[it.key()] = detectorConfigFromJson(*it);
     job.sources.clear();
-    for (const json& s : e.at("sources")) job.sources.push_back(io::FrameSource::parse(s.at(0).get<std::string>(), s.at(1).get<std::string>()));
+    for (const json& s : e.at("sources")) {
+      job.sources.push_back(io::FrameSource::parse(s.at(0).get<std::string>(), s.at(1).get<std::string>()));
+      if (s.size() > 2) job.sources.back().sigma_d_px = s.at(2).get<double>();
+    }
     truthFromJson(e.at("truth"), where, job);
     job.max_frames = e.at("max_frames").get<int>();
     job.examples = e.at("examples").get<int>();

@@ -17,10 +17,13 @@
 #include "records.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <tuple>
 
 namespace autoland::eval {
 
@@ -158,6 +161,17 @@ struct MergeRun {
   std::vector<std::unique_ptr<Detector>> detectors;
   std::map<std::string, std::size_t> entry_index;  // label -> entry
   EvalResult result;
+  // Per entry, the current scene's sites that carry a state, at their place to the centimetre: the latest state, the
+  // point and the height group of the frame that gave it.
+  struct StatedSite {
+    SiteState state;
+    Eigen::Vector3d p_W;
+    std::string group;
+  };
+  std::vector<std::map<std::pair<long, long>, StatedSite>> stated;
+  std::map<std::tuple<std::string, std::string, std::string>, std::pair<int, int>> state_tally;  // (label, group, state) -> n, safe
+  void noteStates(std::size_t d, const std::vector<Candidate>& sites, double height_m);
+  void judgeStates(const LandabilityMap& truth);
 
   void start(const json& manifest, const std::string& where);
   void mergeScene(const SceneWork& w);
@@ -176,6 +190,7 @@ void MergeRun::start(const json& manifest, const std::string& where) {
   detectors = makeDetectors(job, entries);
   for (std::size_t d = 0; d < entries.size(); ++d) entry_index[entries[d].label] = d;
   for (const Entry& e : entries) result.methods.push_back(e.label);
+  stated.resize(entries.size());
   result.camera = io::cameraFromJson(manifest.at("camera"), where + " camera");
   result.rig.baseline_m = manifest.at("baseline_m").get<double>();
   for (const io::FrameSource& src : job.sources) result.has_stereo_error |= src.depth == io::FrameSource::Depth::kStereo;
@@ -197,6 +212,31 @@ void MergeRun::mergeScene(const SceneWork& w) {
     mergeFrame(w, i, fr, sequences);
   }
   for (std::size_t d = 0; d < detectors.size(); ++d) result.sequences.push_back(sequenceMetrics(w, d, sequences[d], truth));
+  judgeStates(truth);
+}
+
+void MergeRun::noteStates(std::size_t d, const std::vector<Candidate>& sites, double height_m) {
+  char group[32];
+  std::snprintf(group, sizeof group, "h%02.0f", height_m);
+  for (const Candidate& c : sites) {
+    if (c.state == SiteState::kFrame || !c.p_W.allFinite()) continue;
+    stated[d][{std::lround(c.p_W.x() * 100.0), std::lround(c.p_W.y() * 100.0)}] = {c.state, c.p_W, group};
+  }
+}
+
+void MergeRun::judgeStates(const LandabilityMap& truth) {
+  for (std::size_t d = 0; d < stated.size(); ++d) {
+    const double tolerance = surfaceTolerance(job, entries[d].source);
+    for (const auto& [key, s] : stated[d]) {
+      const bool safe = judgeSite(truth, s.p_W, tolerance).safe;
+      for (const std::string& g : {std::string("all"), s.group}) {
+        auto& t = state_tally[{entries[d].label, g, siteStateName(s.state)}];
+        ++t.first;
+        t.second += safe ? 1 : 0;
+      }
+    }
+    stated[d].clear();
+  }
 }
 
 FrameRecords MergeRun::gatherFrame(const SceneWork& w, std::size_t i) {
@@ -274,7 +314,11 @@ void MergeRun::mergeFrame(const SceneWork& w, std::size_t i, FrameRecords& fr, s
         example.maps.push_back({fm.method + " " + names[k].get<std::string>(), readPictureBytes(exampleMapPath(dir, d, k))});
       }
     }
-    sequences[d].add(fr.frame_id, std::move(cands));
+    std::vector<Candidate> refused;
+    if (line.contains("refused")) refused = candidatesFromJson(line.at("refused"), where);
+    noteStates(d, cands, fm.height_m);
+    noteStates(d, refused, fm.height_m);
+    sequences[d].add(fr.frame_id, std::move(cands), refused);
     result.frames.push_back(std::move(fm));
   }
   if (frame.example) {
@@ -359,6 +403,9 @@ EvalResult mergeEval(const fs::path& out, const MergeOptions& options, const Eva
   run.checkNothingBeyond(total);
   result.summaries = summarize(result.methods, result.frames, result.sequences, job.resamples, job.seed, job.level);
   run.completeSummaries();
+  for (const auto& [key, t] : run.state_tally) {
+    run.result.states.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), t.first, t.second});
+  }
   if (progress) progress("writing metrics and report", 0, 1);
   writeMetrics(result, job, out);
   result.report = out / "report.html";

@@ -54,7 +54,16 @@ void scoreHistogramFromJson(const json& h, const std::string& where, ScoreHistog
 
 json candidatesToJson(const std::vector<Candidate>& cands) {
   json a = json::array();
-  for (const Candidate& c : cands) a.push_back({c.u, c.v, c.p_W.x(), c.p_W.y(), c.p_W.z(), c.score});
+  for (const Candidate& c : cands) {
+    json k = {c.u, c.v, c.p_W.x(), c.p_W.y(), c.p_W.z(), c.score};
+    // What the sensor could tell and the map's verdict, where the candidate has them (the site list reads both).
+    if (c.sigma_height_m > 0.0 || c.sigma_flatness_m > 0.0 || !c.resolved || c.state != SiteState::kFrame) {
+      for (const json& v : {json(c.sigma_height_m), json(c.sigma_flatness_m), json(c.resolved), json(siteStateName(c.state))}) {
+        k.push_back(v);
+      }
+    }
+    a.push_back(std::move(k));
+  }
   return a;
 }
 
@@ -62,18 +71,36 @@ std::vector<Candidate> candidatesFromJson(const json& a, const std::string& wher
   std::vector<Candidate> out;
   if (!a.is_array()) throw IoError(where + ": candidates must be a list");
   for (const json& c : a) {
-    if (!c.is_array() || c.size() != 6) throw IoError(where + ": a candidate must be [u, v, x, y, z, score]");
+    const bool plain = c.is_array() && c.size() == 6;
+    const bool full = c.is_array() && c.size() == 10 && c[6].is_number() && c[7].is_number() && c[8].is_boolean() && c[9].is_string();
+    if (!plain && !full) {
+      throw IoError(where + ": a candidate must be [u, v, x, y, z, score] or [u, v, x, y, z, score, sigma_height_m, "
+                            "sigma_flatness_m, resolved, state]");
+    }
+    for (std::size_t k = 0; k < 6; ++k) {
+      if (!c[k].is_number()) throw IoError(where + ": a candidate's first six entries must be numbers");
+    }
     Candidate k;
     k.u = c[0].get<int>();
     k.v = c[1].get<int>();
     k.p_W = Eigen::Vector3d(c[2].get<double>(), c[3].get<double>(), c[4].get<double>());
     k.score = c[5].get<double>();
+    if (full) {
+      k.sigma_height_m = c[6].get<double>();
+      k.sigma_flatness_m = c[7].get<double>();
+      k.resolved = c[8].get<bool>();
+      try {
+        k.state = siteStateFromName(c[9].get<std::string>());
+      } catch (const std::invalid_argument& e) {
+        throw IoError(where + ": " + e.what());
+      }
+    }
     out.push_back(k);
   }
   return out;
 }
 
-json entryLineToJson(std::size_t i, const FrameMetrics& f, const std::vector<Candidate>& cands) {
+json entryLineToJson(std::size_t i, const FrameMetrics& f, const std::vector<Candidate>& cands, const std::vector<Candidate>& refused) {
   json j = {{"i", i},
             {"scene", f.scene},
             {"frame", f.frame_id},
@@ -95,6 +122,7 @@ json entryLineToJson(std::size_t i, const FrameMetrics& f, const std::vector<Can
   json st = json::array();
   for (const auto& [name, ms] : f.stage_ms) st.push_back({name, ms});
   j["stages"] = st;
+  if (!refused.empty()) j["refused"] = candidatesToJson(refused);
   if (f.has_map) j["histogram"] = {f.histogram.positive, f.histogram.negative};
   return j;
 }

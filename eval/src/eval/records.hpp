@@ -21,14 +21,17 @@
 
 namespace autoland::eval {
 
-// [[u, v, x, y, z, score]], best first.
+// [[u, v, x, y, z, score]], best first; a candidate with a sigma or a terrain map's state has four more entries:
+// sigma_height_m, sigma_flatness_m, resolved, state (its name).
 nlohmann::json candidatesToJson(const std::vector<Candidate>& candidates);
-// IoError naming `where` when it is not a list of six-number lists.
+// IoError naming `where` when it is not a list of such lists.
 std::vector<Candidate> candidatesFromJson(const nlohmann::json& a, const std::string& where);
 
 // An entry line: frame index i, the frame's metrics for one entry (null where a value is NaN), its
-// stage times, its candidates and, when it has a decision map, its score histogram.
-nlohmann::json entryLineToJson(std::size_t i, const FrameMetrics& f, const std::vector<Candidate>& candidates);
+// stage times, its candidates, the sites it refused (a terrain map's resolved-unsafe ones, when there are any) and,
+// when it has a decision map, its score histogram.
+nlohmann::json entryLineToJson(std::size_t i, const FrameMetrics& f, const std::vector<Candidate>& candidates,
+                               const std::vector<Candidate>& refused = {});
 // The metrics of an entry line (not its condition, preset or candidates, which the line does not carry or
 // candidatesFromJson reads; `candidates` stays 0): NaN where the line has null. IoError naming `where`
 // when it is malformed.

@@ -491,6 +491,22 @@ void writeExamples(std::ostream& h, const EvalResult& r) {
 }
 
 // The sequences' cluster rates, and the files beside the page.
+void writeStates(std::ostream& h, const EvalResult& r, double level) {
+  if (r.states.empty()) return;
+  h << "<h2>Site states</h2><p>The terrain map's sites by the state it gives them: each site an entry listed or refused over a "
+       "scene counts once, under its latest state, in the height group of the frame that gave it; safe in the truth as eval judges "
+       "a site. Wilson intervals at "
+    << fmt(100.0 * level, 0)
+    << " %. A resolved-safe site that is not safe is the map's error; unresolved sites are proposals.</p>"
+       "<table data-table=states><tr><th>method</th><th>height</th><th>state</th><th>sites</th><th>safe</th><th>safe share</th></tr>";
+  for (const StateCount& s : r.states) {
+    const Interval i = wilsonInterval(s.safe, s.n, level);
+    h << "<tr><td>" << esc(s.method) << "</td><td>" << esc(s.group) << "</td><td>" << esc(s.state) << "</td><td>" << s.n << "</td><td>"
+      << s.safe << "</td>" << cell(i) << "</tr>";
+  }
+  h << "</table>";
+}
+
 void writeSequences(std::ostream& h, const EvalResult& r) {
   h << "<h2>Sequences</h2><table><tr><th>scene</th><th>method</th><th>clusters</th><th>top-1</th><th>top-5</th>"
        "<th>top-10</th><th>top-1 on debris</th></tr>";
@@ -519,6 +535,7 @@ void writeReport(const EvalResult& r, const EvalJob& job, const std::filesystem:
   writeBreakdowns(h, r);
   writeRuntimes(h, r);
   writeExamples(h, r);
+  writeStates(h, r, job.level);
   writeSequences(h, r);
   writeFileAtomic(path, h.str());
 }

@@ -304,7 +304,7 @@ json ShardRun::entryRecord(std::size_t d, std::size_t s, std::size_t f, const De
     fm.histogram.add(out.maps[out.decision_map].map, ft.mask, ft.judged);
     fm.ap = averagePrecision(fm.histogram);
   }
-  json line = entryLineToJson(w.first + f, fm, out.candidates);
+  json line = entryLineToJson(w.first + f, fm, out.candidates, out.refused);
   // The parameters as they stand after the sequence (a detector may report state), for sites.json.
   if (f + 1 == w.count) line["params"] = reportedParamsToJson(detectors[d]->params());
   if (example_dir) line["maps"] = writeExampleMaps(*example_dir, d, out, input.depth_m);

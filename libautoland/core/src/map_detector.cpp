@@ -18,11 +18,12 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 class MapDetector final : public Detector {
  public:
-  explicit MapDetector(const MapDetectorParams& p) : params_(p), map_(p.map), finder_(p.sites, p.map.cell_m) {}
+  explicit MapDetector(const MapDetectorParams& p)
+      : params_(p), map_(p.map), finder_(p.sites, p.map.cell_m), jumps_(p.max_jump_m, "mittal+map") {}
   std::string name() const override { return "mittal+map"; }
   ParamList params() const override {
     ParamList out = listParams(params_, MapDetectorParams::table());
-    out.emplace_back("map_resets", resets_);  // reported state: resets for a jump over the sequence
+    out.emplace_back("map_resets", jumps_.resets());  // reported state: resets for a jump over the sequence
     return out;
   }
   SiteListParams siteListParams() const override { return params_.site_list; }
@@ -31,19 +32,15 @@ class MapDetector final : public Detector {
   bool keepsSequenceState() const override { return true; }
   void reset() override {
     map_.clear();
-    has_last_ = false;
+    jumps_.reset();
   }
 
  protected:
   DetectorOutput run(const DetectorFrame& frame) override {
     const Eigen::Vector3d t = frame.T_W_C.translation();
     if (!t.allFinite()) throw std::invalid_argument("mittal+map: the pose is not finite");
-    if (has_last_ && (t - last_t_).norm() > params_.max_jump_m) {  // a jump: start over, never smear
-      map_.clear();
-      ++resets_;
-    }
-    last_t_ = t;
-    has_last_ = true;
+    map_.checkFrame(frame.depth_m, frame.camera, frame.T_W_C, frame.depth_sigma_m);  // refused before anything changes
+    if (jumps_.jumped(t)) map_.clear();  // a relocalisation: start over, never smear
     const auto t0 = std::chrono::steady_clock::now();
     map_.follow(frame.depth_m, frame.camera, frame.T_W_C);
     map_.fuse(frame.depth_m, frame.camera, frame.T_W_C, frame.depth_sigma_m);
@@ -65,9 +62,7 @@ class MapDetector final : public Detector {
   TerrainMap map_;
   TerrainSiteFinder finder_;
   std::vector<TerrainSite> sites_, unsafe_;
-  Eigen::Vector3d last_t_ = Eigen::Vector3d::Zero();
-  bool has_last_ = false;
-  int resets_ = 0;
+  MapJumpGuard jumps_;
 };
 
 }  // namespace

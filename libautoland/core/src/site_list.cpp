@@ -87,6 +87,10 @@ struct SiteList::Impl {
   std::vector<unsigned char> rank;
   std::size_t dropped = 0;
   std::vector<std::pair<std::size_t, double>> matches;  // scratch for radius searches
+  static constexpr std::size_t kNoSite = static_cast<std::size_t>(-1);
+  // The site a candidate repeats (the nearest within dedup_radius_m, z discounted by the sigmas), kNoSite if none;
+  // leaves every site within reach in matches.
+  std::size_t repeatOf(const Candidate& c, double sigma, double reach);
   // Scratch of clustersInto.
   mutable std::vector<std::size_t> cluster_of_root, cluster_of_site, cluster_count, cluster_offset, cluster_fill,
       flat_members;
@@ -139,36 +143,61 @@ void fuseInto(Site& site, const Candidate& c) {
   site.resolved = site.resolved || c.resolved;
 }
 
+double candidateSigma(const Candidate& c) {
+  return c.sigma_height_m > 0.0 && std::isfinite(c.sigma_height_m) ? c.sigma_height_m : 0.0;
+}
+
+// A terrain map's verdict replaces what the site held: the map has fused the looks already.
+void takeVerdict(Site& site, const Candidate& c, double sigma) {
+  ++site.observations;
+  site.p_W = c.p_W;
+  site.score = c.score;
+  site.sigma_height_m = sigma;
+  site.sigma_flatness_m = c.sigma_flatness_m > 0.0 && std::isfinite(c.sigma_flatness_m) ? c.sigma_flatness_m : 0.0;
+  site.resolved = c.resolved;
+  site.state = c.state;
+}
+
 }  // namespace
+
+std::size_t SiteList::Impl::repeatOf(const Candidate& c, double sigma, double reach) {
+  // Every site within reach once its z difference is discounted; nanoflann's radius test is strict, so it is widened
+  // by a hair for a link at exactly the threshold.
+  const double radius = sigma > 0.0 ? reach + 2.0 * std::sqrt(sigma * sigma + max_sigma_height * max_sigma_height) : reach;
+  const double dedup2 = params.dedup_radius_m * params.dedup_radius_m;
+  matches.clear();
+  if (!sites.empty()) {
+    nanoflann::RadiusResultSet<double, std::size_t> result(radius * radius * (1.0 + 1e-9) + 1e-12, matches);
+    tree->findNeighbors(result, c.p_W.data(), nanoflann::SearchParams());
+  }
+  std::size_t repeat_of = kNoSite;
+  double repeat_d2 = dedup2;
+  for (const auto& m : matches) {
+    const Separation sep = separation(c.p_W, sigma, anchors[m.first], sites[m.first].sigma_height_m);
+    if (sep.d2 < repeat_d2 || (sep.d2 == repeat_d2 && sep.d2 < dedup2 && m.first < repeat_of)) {
+      repeat_d2 = sep.d2;
+      repeat_of = m.first;
+    }
+  }
+  return repeat_of;
+}
 
 std::size_t SiteList::add(const std::vector<Candidate>& candidates, int frame_index) {
   Impl& s = *impl_;
-  const double dedup2 = s.params.dedup_radius_m * s.params.dedup_radius_m;
   const double link2 = s.params.cluster_distance_m * s.params.cluster_distance_m;
   const double reach = std::max(s.params.dedup_radius_m, s.params.cluster_distance_m);
   std::size_t added = 0;
   for (const Candidate& c : candidates) {
     if (!c.p_W.allFinite()) continue;
-    const double sigma = c.sigma_height_m > 0.0 && std::isfinite(c.sigma_height_m) ? c.sigma_height_m : 0.0;
-    // Every site within reach once its z difference is discounted; nanoflann's radius test is strict, so it
-    // is widened by a hair for a link at exactly the threshold.
-    const double radius = sigma > 0.0 ? reach + 2.0 * std::sqrt(sigma * sigma + s.max_sigma_height * s.max_sigma_height) : reach;
-    s.matches.clear();
-    if (!s.sites.empty()) {
-      nanoflann::RadiusResultSet<double, std::size_t> result(radius * radius * (1.0 + 1e-9) + 1e-12, s.matches);
-      s.tree->findNeighbors(result, c.p_W.data(), nanoflann::SearchParams());
-    }
-    std::size_t repeat_of = static_cast<std::size_t>(-1);
-    double repeat_d2 = dedup2;
-    for (const auto& m : s.matches) {
-      const Separation sep = separation(c.p_W, sigma, s.anchors[m.first], s.sites[m.first].sigma_height_m);
-      if (sep.d2 < repeat_d2 || (sep.d2 == repeat_d2 && sep.d2 < dedup2 && m.first < repeat_of)) {
-        repeat_d2 = sep.d2;
-        repeat_of = m.first;
+    const double sigma = candidateSigma(c);
+    const std::size_t repeat_of = s.repeatOf(c, sigma, reach);
+    if (repeat_of != Impl::kNoSite) {
+      if (c.state != SiteState::kFrame) {
+        takeVerdict(s.sites[repeat_of], c, sigma);
+        s.max_sigma_height = std::max(s.max_sigma_height, sigma);
+      } else {
+        fuseInto(s.sites[repeat_of], c);
       }
-    }
-    if (repeat_of != static_cast<std::size_t>(-1)) {
-      fuseInto(s.sites[repeat_of], c);
       continue;
     }
     if (s.sites.size() >= s.params.max_sites) {
@@ -180,6 +209,7 @@ std::size_t SiteList::add(const std::vector<Candidate>& candidates, int frame_in
     site.sigma_height_m = sigma;
     site.sigma_flatness_m = c.sigma_flatness_m > 0.0 && std::isfinite(c.sigma_flatness_m) ? c.sigma_flatness_m : 0.0;
     site.resolved = c.resolved;
+    site.state = c.state;
     s.sites.push_back(site);
     s.anchors.push_back(c.p_W);
     s.max_sigma_height = std::max(s.max_sigma_height, sigma);
@@ -193,6 +223,23 @@ std::size_t SiteList::add(const std::vector<Candidate>& candidates, int frame_in
     ++added;
   }
   return added;
+}
+
+std::size_t SiteList::refuse(const std::vector<Candidate>& refused) {
+  Impl& s = *impl_;
+  std::size_t marked = 0;
+  for (const Candidate& c : refused) {
+    if (!c.p_W.allFinite()) continue;
+    const double sigma = candidateSigma(c);
+    const std::size_t i = s.repeatOf(c, sigma, s.params.dedup_radius_m);
+    if (i == Impl::kNoSite) continue;
+    Candidate verdict = c;
+    verdict.state = SiteState::kResolvedUnsafe;
+    takeVerdict(s.sites[i], verdict, sigma);
+    s.max_sigma_height = std::max(s.max_sigma_height, sigma);
+    ++marked;
+  }
+  return marked;
 }
 
 const std::vector<Site>& SiteList::sites() const { return impl_->sites; }
@@ -219,7 +266,13 @@ std::size_t SiteList::clustersInto(std::vector<Cluster>& out) const {
   count.clear();
   auto& cluster_of_site = s.cluster_of_site;  // each site's root found once
   cluster_of_site.resize(n_sites);
+  std::size_t listed = 0;  // the sites in a cluster: all but the resolved-unsafe ones
   for (std::size_t i = 0; i < n_sites; ++i) {
+    if (s.sites[i].state == SiteState::kResolvedUnsafe) {
+      cluster_of_site[i] = kNone;
+      continue;
+    }
+    ++listed;
     const std::size_t root = s.findConst(i);
     if (id[root] == kNone) {
       id[root] = count.size();
@@ -233,7 +286,7 @@ std::size_t SiteList::clustersInto(std::vector<Cluster>& out) const {
   offset.assign(n + 1, 0);
   for (std::size_t c = 0; c < n; ++c) offset[c + 1] = offset[c] + count[c];
   auto& flat = s.flat_members;
-  flat.resize(n_sites);
+  flat.resize(listed);
   auto& fill = s.cluster_fill;
   fill.assign(offset.begin(), offset.end() - 1);
   auto& centroid = s.cluster_centroid;
@@ -242,6 +295,7 @@ std::size_t SiteList::clustersInto(std::vector<Cluster>& out) const {
   score.assign(n, 0.0);
   for (std::size_t i = 0; i < n_sites; ++i) {
     const std::size_t c = cluster_of_site[i];
+    if (c == kNone) continue;
     flat[fill[c]++] = i;
     centroid[c] += s.sites[i].p_W;
     score[c] += s.sites[i].score;
@@ -347,6 +401,7 @@ double SiteList::compact(double cell_m, std::size_t keep_at_most) {
     one[0].sigma_height_m = site.sigma_height_m;
     one[0].sigma_flatness_m = site.sigma_flatness_m;
     one[0].resolved = site.resolved;
+    one[0].state = site.state;
     if (add(one, site.frame_index) == 1) s.sites.back().observations = site.observations;
   }
   return cell_m;

@@ -64,31 +64,29 @@ LandingSiteStream::LandingSiteStream(const MittalParams& params, const StreamOpt
   if (options_.terrain_map) {
     map_ = std::make_unique<TerrainMap>(options_.map);
     finder_ = std::make_unique<TerrainSiteFinder>(options_.map_sites, options_.map.cell_m);
+    jumps_ = std::make_unique<MapJumpGuard>(options_.map_max_jump_m, "StreamOptions");
     const std::size_t n = static_cast<std::size_t>(options_.map_sites.max_sites);
     terrain_sites_.reserve(n);
     terrain_unsafe_.reserve(n);
     result_.candidates.reserve(n);
+    refused_.reserve(n);
   }
 }
 
 void LandingSiteStream::processMap(const cv::Mat& depth_m, const PinholeCamera& camera, const Eigen::Isometry3d& T_W_C,
                                    const cv::Mat& depth_sigma_m) {
   const Eigen::Vector3d t = T_W_C.translation();
-  // A jump (a relocalisation) resets the map rather than smear its surfaces across the jump.
-  const bool jump = frames_ > 0 && (t - last_t_).norm() > options_.map_max_jump_m;
   map_->checkFrame(depth_m, camera, T_W_C, depth_sigma_m);  // refused before anything changes
-  if (jump) {
-    map_->clear();
-    ++map_resets_;
-  }
+  if (jumps_->jumped(t)) map_->clear();
   map_->follow(depth_m, camera, T_W_C);
   result_.valid_pixels = static_cast<int>(map_->fuse(depth_m, camera, T_W_C, depth_sigma_m));
   finder_->find(*map_, t, terrain_sites_, nullptr, &terrain_unsafe_);
   result_.candidates.clear();
   const Eigen::Isometry3d T_C_W = T_W_C.inverse();
   for (const TerrainSite& s : terrain_sites_) result_.candidates.push_back(terrainSiteCandidate(s, camera, T_C_W));
+  refused_.clear();
+  for (const TerrainSite& s : terrain_unsafe_) refused_.push_back(terrainSiteCandidate(s, camera, T_C_W));
   result_.maps = nullptr;
-  last_t_ = t;
 }
 
 const StreamFrameStats& LandingSiteStream::process(const cv::Mat& depth_m, const PinholeCamera& camera,
@@ -121,6 +119,7 @@ const StreamFrameStats& LandingSiteStream::process(const cv::Mat& depth_m, const
     ++compactions_;
   }
   stats_.new_sites = sites_.add(result_.candidates, static_cast<int>(frames_));
+  if (map_) sites_.refuse(refused_);  // what the map now resolves unsafe leaves the clusters
   cluster_count_ = sites_.clustersInto(clusters_);
   switch (options_.situation) {
     case LandingSituation::kPlanned:
@@ -160,7 +159,7 @@ void LandingSiteStream::reset() {
   if (map_) map_->clear();
   terrain_sites_.clear();
   terrain_unsafe_.clear();
-  map_resets_ = 0;
+  if (jumps_) jumps_->reset();
 }
 
 }  // namespace autoland

@@ -256,4 +256,18 @@ std::size_t TerrainMap::knownCells() const {
   return static_cast<std::size_t>(std::count_if(cells_.begin(), cells_.end(), [](const TerrainCell& c) { return c.known(); }));
 }
 
+MapJumpGuard::MapJumpGuard(double max_jump_m, const char* who) : max_jump_m_(max_jump_m) {
+  if (!(max_jump_m > 0.0) || !std::isfinite(max_jump_m)) {
+    throw std::invalid_argument(std::string(who) + ": the map's largest camera jump is " + std::to_string(max_jump_m) + " m (must be positive)");
+  }
+}
+
+bool MapJumpGuard::jumped(const Eigen::Vector3d& camera_W) {
+  const bool jump = has_last_ && (camera_W - last_).norm() > max_jump_m_;
+  if (jump) ++resets_;
+  last_ = camera_W;
+  has_last_ = true;
+  return jump;
+}
+
 }  // namespace autoland

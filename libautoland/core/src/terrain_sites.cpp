@@ -18,6 +18,16 @@ constexpr double kDegPerRad = 57.29577951308232;
 // The envelope of an unknown cell: below and above anything (the kernels' max reductions ignore it).
 constexpr float kUnknownLo = 1e30f, kUnknownHi = -1e30f;
 
+// P(x <= tolerance) for a Gaussian of mean `value` whose upper bound `hi` lies `sigmas` sigma above it.
+double probabilityWithin(double value, double hi, double sigmas, double tolerance) {
+  const double sigma = sigmas > 0.0 ? (hi - value) / sigmas : 0.0;
+  if (!(sigma > 1e-12)) return value <= tolerance ? 1.0 : 0.0;
+  return 0.5 * std::erfc((value - tolerance) / (sigma * 1.4142135623730951));
+}
+
+// What a site is expected to score: its score where it is safe, 0 where it is not.
+double expectedScore(const TerrainSite& s) { return s.score * s.p_safe; }
+
 int stateRank(SiteState s) { return s == SiteState::kResolvedSafe ? 0 : s == SiteState::kUnresolved ? 1 : 2; }
 
 }  // namespace
@@ -44,7 +54,7 @@ Candidate terrainSiteCandidate(const TerrainSite& s, const PinholeCamera& camera
   c.p_W = s.p_W;
   c.state = s.state;
   c.score = s.state == SiteState::kResolvedSafe ? kTerrainSafeScore + (1.0 - kTerrainSafeScore) * s.score
-            : s.state == SiteState::kUnresolved ? kTerrainSafeScore * s.score
+            : s.state == SiteState::kUnresolved ? kTerrainSafeScore * expectedScore(s)
                                                 : 0.0;
   c.sigma_height_m = std::max(1e-6, s.sigma_height_m);
   c.sigma_flatness_m = 1.4142135623730951 * s.cell_sigma_m;
@@ -270,6 +280,15 @@ bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W
   const double j_n = p.max_slope_deg > 0.0 ? 1.0 - std::min(1.0, site.slope_deg.value / p.max_slope_deg) : 0.0;
   const double j_ec = 1.0 - std::min(1.0, std::hypot(x0 - uav_W.x(), y0 - uav_W.y()) / p.energy_range_m);
   site.score = std::clamp(p.c1 * j_de + p.c2 * j_fl + p.c3 * j_n + p.c4 * j_ec, 0.0, 1.0);
+  // The chance that the site is safe, each hazard a Gaussian about its estimate with the sigma of its upper bound, the
+  // three taken as independent: what the unresolved sites are ranked by (score times p_safe, the expected score).
+  const double z = p.sigmas;
+  const double rough_p = probabilityWithin(rough.value, rough.hi, z, p.roughness_m);
+  site.p_safe = site.state == SiteState::kResolvedSafe ? 1.0
+                : site.state == SiteState::kResolvedUnsafe
+                    ? 0.0
+                    : probabilityWithin(site.slope_deg.value, site.slope_deg.hi, z, p.max_slope_deg) * rough_p *
+                          probabilityWithin(rise.value, rise.hi, z, p.clearance_m);
   return true;
 }
 
@@ -301,7 +320,8 @@ void TerrainSiteFinder::find(const TerrainMap& map, const Eigen::Vector3d& uav_W
   std::sort(judged_.begin(), judged_.end(), [](const TerrainSite& a, const TerrainSite& b) {
     const int ra = stateRank(a.state), rb = stateRank(b.state);
     if (ra != rb) return ra < rb;
-    if (a.score != b.score) return a.score > b.score;
+    const double ea = expectedScore(a), eb = expectedScore(b);
+    if (ea != eb) return ea > eb;
     if (a.p_W.y() != b.p_W.y()) return a.p_W.y() < b.p_W.y();
     return a.p_W.x() < b.p_W.x();
   });

@@ -117,6 +117,43 @@ TEST(SiteList, IncrementalEqualsBatchSingleLinkage) {
   }
 }
 
+Candidate mapCand(double x, double y, double score, SiteState state) {
+  Candidate c = cand(x, y, 0.0, score);
+  c.sigma_height_m = 0.01;
+  c.state = state;
+  return c;
+}
+
+TEST(SiteList, AMapsLatestVerdictReplacesTheSitesInsteadOfFusingIt) {
+  SiteList list;
+  list.add({mapCand(0, 0, 0.4, SiteState::kUnresolved)}, 0);
+  list.add({mapCand(0, 0, 0.9, SiteState::kResolvedSafe)}, 1);
+  ASSERT_EQ(list.size(), 1u);
+  EXPECT_EQ(list.sites()[0].score, 0.9);  // fused with equal sigmas it would be 0.65
+  EXPECT_EQ(list.sites()[0].state, SiteState::kResolvedSafe);
+  EXPECT_EQ(list.sites()[0].observations, 2);
+}
+
+TEST(SiteList, ARefusedSiteLeavesItsClusterAndAClusterOfRefusedSitesIsGone) {
+  SiteList list;
+  list.add({mapCand(0, 0, 0.45, SiteState::kUnresolved), mapCand(0.3, 0, 0.25, SiteState::kUnresolved),
+            mapCand(5, 5, 0.3, SiteState::kUnresolved)},
+           0);
+  EXPECT_EQ(list.refuse({mapCand(0, 0.02, 0.0, SiteState::kResolvedUnsafe), mapCand(9, 9, 0.0, SiteState::kResolvedUnsafe)}), 1u);
+  EXPECT_EQ(list.size(), 3u);  // refusing adds no site
+  std::vector<Cluster> clusters = list.clusters();
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_NEAR(clusters[0].score, 0.3, 1e-12);  // the far site now ranks first; the other cluster lost its best
+  ASSERT_EQ(clusters[1].members.size(), 1u);
+  EXPECT_NEAR(clusters[1].p_W.x(), 0.3, 1e-12);
+  list.refuse({mapCand(0.3, 0, 0.0, SiteState::kResolvedUnsafe)});
+  clusters = list.clusters();
+  ASSERT_EQ(clusters.size(), 1u);
+  EXPECT_NEAR(clusters[0].p_W.x(), 5.0, 1e-12);
+  list.add({mapCand(0.3, 0, 0.6, SiteState::kUnresolved)}, 1);  // the map changes its mind: the site is back
+  EXPECT_EQ(list.clusters().size(), 2u);
+}
+
 TEST(Selection, ThreeSituations) {
   std::vector<Cluster> clusters(3);
   clusters[0].p_W = {10, 0, 0};

@@ -88,6 +88,29 @@ TEST(TerrainSites, TheRigsNoiseFromAltitudeLeavesGroundUnresolvedAndLooksFromLow
   EXPECT_EQ(low.state, SiteState::kResolvedSafe) << "roughness bound " << low.roughness_m.hi;
 }
 
+TEST(TerrainSites, UnresolvedSitesRankByTheirChanceOfBeingSafe) {
+  // From altitude with the rig's noise nothing resolves; a 0.3 m block beside open ground is less likely safe.
+  sim::AnalyticWorld w = sitesGround();
+  w.addBox({1.0, -5.0, 0.0}, {5.0, 5.0, 0.3}, SemanticClass::kRocks);
+  const TerrainMap map = sitesMapOf(w, 0.0, 0.0, 6.0, 0.0052, 4);
+  const TerrainSite open = sitesJudged(map, -1.5, 0.5), edge = sitesJudged(map, 1.0, 0.5);
+  EXPECT_EQ(open.state, SiteState::kUnresolved);
+  EXPECT_GT(open.p_safe, 0.0);
+  EXPECT_LT(open.p_safe, 1.0);
+  EXPECT_LT(edge.p_safe, open.p_safe);
+  TerrainSiteFinder finder(TerrainSiteParams(), map.params().cell_m);
+  std::vector<TerrainSite> out;
+  finder.find(map, {0.0, 0.0, 6.0}, out);
+  ASSERT_GT(out.size(), 2u);
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    if (out[i - 1].state == SiteState::kUnresolved) EXPECT_GE(out[i - 1].score * out[i - 1].p_safe, out[i].score * out[i].p_safe);
+  }
+  // What the map resolves is certain.
+  const TerrainSite exact = sitesJudged(sitesMapOf(w, 0.0, 0.0, 5.0), -1.5, 0.5);
+  EXPECT_EQ(exact.state, SiteState::kResolvedSafe);
+  EXPECT_EQ(exact.p_safe, 1.0);
+}
+
 TEST(TerrainSites, AnUnseenFootprintIsNoSite) {
   TerrainMap map;  // nothing fused
   const TerrainSite s = sitesJudged(map, 0.0, 0.0);
@@ -148,13 +171,23 @@ TEST(MapDetector, CandidatesCarryTheirStateAndAJumpResetsTheMap) {
   ASSERT_FALSE(out.candidates.empty());
   EXPECT_EQ(out.candidates.front().state, SiteState::kResolvedSafe);
   EXPECT_GE(out.candidates.front().score, det->minSafeScore());
+  const auto resets = [&] {
+    double n = -1.0;
+    for (const auto& [name, value] : det->params()) {
+      if (name == "map_resets") n = value;
+    }
+    return n;
+  };
+  // A jump with a bad frame is refused before the map or its jump count change.
+  DetectorFrame broken = f;
+  broken.T_W_C = cameraPoseFromMount({50.0, 0.0, 4.0}, 0.0, 0.0);
+  broken.depth_sigma_m = cv::Mat(3, 3, CV_32FC1, cv::Scalar(0.01f));  // not the depth's size
+  EXPECT_THROW(det->process(broken), std::invalid_argument);
+  EXPECT_EQ(resets(), 0.0);
+  EXPECT_EQ(det->process(f).candidates.front().state, SiteState::kResolvedSafe);  // and it goes on fusing
   f.T_W_C = cameraPoseFromMount({50.0, 0.0, 4.0}, 0.0, 0.0);  // a relocalisation far away
   det->process(f);
-  double resets = -1.0;
-  for (const auto& [name, value] : det->params()) {
-    if (name == "map_resets") resets = value;
-  }
-  EXPECT_EQ(resets, 1.0);
+  EXPECT_EQ(resets(), 1.0);
   DetectorConfig bad;
   bad.overrides["map_cell_m"] = 100.0;
   EXPECT_THROW(makeMapDetector(bad), std::invalid_argument);

@@ -65,7 +65,7 @@ std::vector<DetectSummary> runDetectJob(const DetectJob& job, const DetectProgre
         io::writePng(pictures / (rec.frame_id + "_candidates.png"),
                      io::drawCandidates(frame.rgb, frame.depth_m, frame.camera, out.candidates, detector->uavRadius()));
       }
-      sequence.add(rec.frame_id, std::move(out.candidates));
+      sequence.add(rec.frame_id, std::move(out.candidates), out.refused);
     }
     const io::SitesDocument& doc = sequence.finish(job.remote_station_W);
     summary.sites_json = scene_out / "sites.json";

@@ -85,6 +85,15 @@ struct SequenceMetrics {
   std::filesystem::path sites_json;
 };
 
+// A terrain map's sites in one state, judged (docs/eval.md, "Site states"): over each scene every site an entry listed
+// or refused counts once, under its latest state, in the height group of the frame that gave it ("all" besides).
+struct StateCount {
+  std::string method;  // the entry's label
+  std::string group;   // "all" or "h<height>"
+  std::string state;   // siteStateName
+  int n = 0, safe = 0;
+};
+
 struct MethodSummary {
   std::string method;             // the label: ENTRY or ENTRY@CONDITION
   std::string detector, preset;   // the registered method and its preset ("" = its defaults)
@@ -125,6 +134,7 @@ struct EvalResult {
   std::map<std::string, std::string> scene_presets;
   std::vector<FrameMetrics> frames;
   std::vector<SequenceMetrics> sequences;
+  std::vector<StateCount> states;  // only entries whose sites carry a state (a terrain map's)
   std::vector<MethodSummary> summaries;
   std::vector<ExampleFrame> examples;
   std::filesystem::path report;

@@ -72,6 +72,8 @@ struct DatasetInfo {
 struct FrameSource {
   enum class Depth { kTruth, kStereo } depth = Depth::kTruth;
   enum class Pose { kTruth, kEstimated } pose = Pose::kTruth;
+  // The stereo depth's disparity noise (px) as the user gives it (--sigma-d); 0: the dataset's stereo.model.sigma_d_px.
+  double sigma_d_px = 0.0;
   // "truth" or "stereo", "truth" or "estimated"; std::invalid_argument on anything else.
   static FrameSource parse(const std::string& depth, const std::string& pose);
   std::string depthName() const { return depth == Depth::kStereo ? "stereo" : "truth"; }
@@ -104,14 +106,15 @@ class DatasetReader {
   // the intrinsics.
   // The frame's depth_sigma_m is the source's depthNoise() at each valid pixel (empty for exact depth).
   DetectorFrame loadFrame(const std::string& scene_id, const FrameRecord& frame, const FrameSource& source = {}) const;
-  // The noise of the depth the source selects: stereo depth, sigma_d / (f b) of the rig (sigma_d from
-  // dataset.json's stereo model, else kMeasuredSgbmSigmaDPx); the rendered depth, depth_noise's k (0 when
-  // exact).
+  // The noise of the depth the source selects: stereo depth, sigma_d / (f b) of the rig (sigma_d the source's, else
+  // dataset.json's stereo.model.sigma_d_px; checkSource refuses a dataset that has neither); the rendered depth,
+  // depth_noise's k (0 when exact).
   DepthNoise depthNoise(const FrameSource& source) const;
   // The pose the source selects: T_W_C, or T_W_C_est (IoError naming the frame when it has none).
   Eigen::Isometry3d pose(const std::string& scene_id, const FrameRecord& frame, const FrameSource& source) const;
   // One line (IoError) when the dataset cannot give what the source selects: `--depth stereo` on a
-  // dataset without stereo depth, `--pose estimated` on one without estimates.
+  // dataset without stereo depth or without the noise of its stereo depth (stereo.model.sigma_d_px, unless the
+  // source gives sigma_d_px), `--pose estimated` on one without estimates.
   void checkSource(const FrameSource& source) const;
   // Class ids (CV_8UC1), or an empty Mat when the frame has none.
   cv::Mat loadSemantic(const std::string& scene_id, const FrameRecord& frame) const;

@@ -47,8 +47,9 @@ class SequenceSites {
  public:
   SequenceSites(const Detector& detector, const std::string& preset, const std::string& scene_id,
                 const std::string& depth = "truth", const std::string& pose = "truth");
-  // The next frame's candidates (best first).
-  void add(const std::string& frame_id, std::vector<Candidate> candidates);
+  // The next frame's candidates (best first), and the sites it refused (DetectorOutput::refused: a terrain map's
+  // resolved-unsafe sites, which take that verdict in the site list and leave its clusters).
+  void add(const std::string& frame_id, std::vector<Candidate> candidates, const std::vector<Candidate>& refused = {});
   // The detector's parameters as they stand after the sequence (a detector may report state, such as
   // hinzmann's "degraded"), the clusters, the low-battery choice and, with a remote station, the lost-link
   // choice among clusters scoring at least the detector's minimum safe score. The document refers to this

@@ -11,6 +11,10 @@
 // and sigmas), so a site seen from 8 m outweighs the same site seen from 25 m. A site is found and linked
 // where it was first seen; what it reports is the fusion. Without sigmas (0) the tests and the site are the
 // paper's: a repeat is dropped.
+// Sites of a terrain map (candidates whose state is not kFrame, autoland/core/terrain_sites.hpp): the map has fused
+// every look already, so a repeat takes the map's latest verdict (position, score, sigmas, state) instead of being
+// fused again, and refuse() marks the sites the map now resolves unsafe. A resolved-unsafe site is in no cluster (a
+// cluster whose every site is refused is gone); the links it made stay, so two groups it joined stay one cluster.
 // Memory is bounded: at most max_sites sites are kept; later candidates are counted as dropped, unless the
 // owner compacts the list (compact(): the best site per spatial cell), as LandingSiteStream does on a flight of
 // any length (autoland/core/stream.hpp).
@@ -47,6 +51,7 @@ struct Site {
   double sigma_flatness_m = 0.0;  // sigma of a depth step in its footprint, fused (0: unknown)
   bool resolved = true;           // some observation resolved its flatness (Candidate::resolved)
   int observations = 1;           // the candidates that found it (the first and its repeats)
+  SiteState state = SiteState::kFrame;  // a terrain map's latest verdict (kFrame: a per-frame detector's site)
 };
 
 struct Cluster {
@@ -67,12 +72,15 @@ class SiteList {
 
   // Adds the candidates of one frame; returns how many became new sites.
   std::size_t add(const std::vector<Candidate>& candidates, int frame_index);
+  // The sites a terrain map resolves unsafe in this frame (DetectorOutput::refused): each one's repeat in the list,
+  // if any, takes the verdict and its score and leaves the clusters. Adds no site; returns how many it marked.
+  std::size_t refuse(const std::vector<Candidate>& refused);
 
   const std::vector<Site>& sites() const;
   std::size_t size() const;
   std::size_t droppedCount() const;  // candidates refused because max_sites was reached
 
-  // The clusters, best score first (ties: more members first, then lower first member index).
+  // The clusters of the sites that are not resolved unsafe, best score first (ties: more members first, then lower first member index).
   std::vector<Cluster> clusters() const;
   // The same clusters in the first N elements of storage, N returned. Elements and their member vectors are
   // reused and storage never shrinks, so once it has grown this allocates nothing.

@@ -105,7 +105,7 @@ class LandingSiteStream {
   const std::vector<TerrainSite>& terrainSites() const { return terrain_sites_; }
   // Every footprint the map's last search judged, in all three states (TerrainSiteFinder::judged); empty without it.
   const std::vector<TerrainSite>& terrainJudged() const { return finder_ ? finder_->judged() : terrain_unsafe_; }
-  std::size_t mapResets() const { return map_resets_; }
+  std::size_t mapResets() const { return jumps_ ? static_cast<std::size_t>(jumps_->resets()) : 0; }
 
   std::size_t frames() const { return frames_; }
   std::size_t compactions() const { return compactions_; }
@@ -123,8 +123,8 @@ class LandingSiteStream {
   std::unique_ptr<TerrainMap> map_;
   std::unique_ptr<TerrainSiteFinder> finder_;
   std::vector<TerrainSite> terrain_sites_, terrain_unsafe_;
-  Eigen::Vector3d last_t_ = Eigen::Vector3d::Zero();
-  std::size_t map_resets_ = 0;
+  std::vector<Candidate> refused_;  // the terrain map's resolved-unsafe sites of the last frame, as candidates
+  std::unique_ptr<MapJumpGuard> jumps_;  // the map's reset on a pose jump
   SiteList sites_;
   MittalResult result_;
   StreamFrameStats stats_;

@@ -116,4 +116,26 @@ class TerrainMap {
   long ix0_ = 0, iy0_ = 0;  // the world index of the window's first column and row
 };
 
+// A sequence's rule for pose jumps, the map detector's and the stream's alike: a camera that moves more than max_jump_m
+// between two frames (a relocalisation, the next survey position) resets the map rather than smear its surfaces across
+// the jump. Call it after TerrainMap::checkFrame, so that a refused frame changes nothing.
+class MapJumpGuard {
+ public:
+  // std::invalid_argument naming `who` unless max_jump_m is positive and finite.
+  MapJumpGuard(double max_jump_m, const char* who);
+  // The next frame's camera position: true, and counted, when it is more than max_jump_m from the last one's.
+  bool jumped(const Eigen::Vector3d& camera_W);
+  void reset() {
+    has_last_ = false;
+    resets_ = 0;
+  }
+  int resets() const { return resets_; }
+
+ private:
+  double max_jump_m_;
+  Eigen::Vector3d last_ = Eigen::Vector3d::Zero();
+  bool has_last_ = false;
+  int resets_ = 0;
+};
+
 }  // namespace autoland

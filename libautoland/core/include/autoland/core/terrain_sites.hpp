@@ -13,9 +13,10 @@
 // every upper bound is within the tolerance (max_slope_deg, roughness_m, clearance_m); resolved-unsafe when a lower
 // bound (at unsafe_sigmas) exceeds one; unresolved otherwise. The paper's four costs have map versions, weighted
 // by its c1..c4: depth accuracy from the cells' sigma, flatness from the expected roughness (the residuals less
-// their noise) and the rise, steepness from the plane's slope, energy from the distance to the UAV. The score
-// ranks the sites: the resolved-safe best first, then the unresolved by their score (the most promising to descend
-// to), no resolved-unsafe one; no site within min_separation_m of a better one.
+// their noise) and the rise, steepness from the plane's slope, energy from the distance to the UAV. p_safe is the
+// chance that every hazard is within its tolerance (each a Gaussian about its estimate with its upper bound's sigma).
+// The ranking: the resolved-safe best score first, then the unresolved by their expected score, score x p_safe (the
+// most promising to descend to), no resolved-unsafe one; no site within min_separation_m of a better one.
 #pragma once
 
 #include <autoland/base/params.hpp>
@@ -61,6 +62,7 @@ struct TerrainSite {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // the footprint's centre, z on its plane
   SiteState state = SiteState::kUnresolved;
   double score = 0.0;          // c1 J_DE + c2 J_FL + c3 J_N + c4 J_EC in [0, 1]
+  double p_safe = 0.0;         // the probability that every hazard is within its tolerance (Gaussian bounds)
   HazardBound slope_deg, roughness_m, rise_m;
   double sigma_height_m = 0.0;  // of the plane's height at the centre
   double cell_sigma_m = 0.0;    // the footprint cells' RMS sigma
@@ -74,8 +76,8 @@ struct TerrainSiteCounts {
 
 // Finds and judges sites on a terrain map. Holds the footprint's and the ring's cell offsets and its scratch: no
 // allocation after the first find() (out keeps its capacity). Not thread-safe.
-// A site as a detector's candidate: its point, state and sigmas; scored 0.5 + score / 2 when resolved-safe, score / 2
-// when unresolved, 0 when resolved-unsafe (so that 0.5 separates what the map resolves safe); u, v its pixel in the
+// A site as a detector's candidate: its point, state and sigmas; scored 0.5 + score / 2 when resolved-safe,
+// score x p_safe / 2 when unresolved, 0 when resolved-unsafe (so that 0.5 separates what the map resolves safe); u, v its pixel in the
 // frame of T_W_C (clamped to the image; the image's corner when behind the camera).
 Candidate terrainSiteCandidate(const TerrainSite& site, const PinholeCamera& camera, const Eigen::Isometry3d& T_C_W);
 // The score that separates resolved-safe candidates from the others.
