@@ -258,6 +258,7 @@ DetectorFrame DatasetReader::loadFrame(const std::string& scene_id, const FrameR
   f.T_W_C = pose(scene_id, frame, source);
   const DepthNoise noise = depthNoise(source);
   if (!noise.exact()) depthSigmaMap(f.depth_m, DepthRange{}, noise, f.depth_sigma_m);
+  f.depth_outliers = source.depth == FrameSource::Depth::kStereo;
   return f;
 }
 

@@ -38,6 +38,7 @@ DetectorFrame Sensors::detectorFrame(const std::string& id, const cv::Mat& depth
   f.camera = cam.camera;
   f.T_W_C = T_W_C;
   if (!noise.exact()) depthSigmaMap(depth, DepthRange{}, noise, f.depth_sigma_m);
+  f.depth_outliers = stereo;
   return f;
 }
 

@@ -113,6 +113,8 @@ NodeConfig readNodeConfig(const ros::NodeHandle& nh) {
   c.stream.site_capacity = static_cast<std::size_t>(capacity);
   c.stream.eviction_cell_m = getNumber(nh, "eviction_cell", c.stream.eviction_cell_m);
   getParam(nh, "terrain_map", c.stream.terrain_map);
+  c.stream.map_depth_outliers = true;  // a stereo camera's depth, unless the parameter says otherwise
+  getParam(nh, "depth_outliers", c.stream.map_depth_outliers);
   c.stream.map_sites.c1 = c.params.c1;
   c.stream.map_sites.c2 = c.params.c2;
   c.stream.map_sites.c3 = c.params.c3;

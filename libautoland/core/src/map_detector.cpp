@@ -41,6 +41,7 @@ class MapDetector final : public Detector {
     if (!t.allFinite()) throw std::invalid_argument("mittal+map: the pose is not finite");
     map_.checkFrame(frame.depth_m, frame.camera, frame.T_W_C, frame.depth_sigma_m);  // refused before anything changes
     if (jumps_.jumped(t)) map_.clear();  // a relocalisation: start over, never smear
+    finder_.setDepthOutliers(frame.depth_outliers);
     const auto t0 = std::chrono::steady_clock::now();
     map_.follow(frame.depth_m, frame.camera, frame.T_W_C);
     map_.fuse(frame.depth_m, frame.camera, frame.T_W_C, frame.depth_sigma_m);

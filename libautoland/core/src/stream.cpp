@@ -65,6 +65,7 @@ LandingSiteStream::LandingSiteStream(const MittalParams& params, const StreamOpt
     map_ = std::make_unique<TerrainMap>(options_.map);
     finder_ = std::make_unique<TerrainSiteFinder>(options_.map_sites, options_.map.cell_m);
     jumps_ = std::make_unique<MapJumpGuard>(options_.map_max_jump_m, "StreamOptions");
+    finder_->setDepthOutliers(options_.map_depth_outliers);
     const std::size_t n = static_cast<std::size_t>(options_.map_sites.max_sites);
     terrain_sites_.reserve(n);
     terrain_unsafe_.reserve(n);

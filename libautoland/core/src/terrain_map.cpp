@@ -94,22 +94,28 @@ void TerrainMap::endLook(TerrainCell& c, Look& look) const {
   const double pose2 = params_.pose_sigma_m * params_.pose_sigma_m;
   // Pixels of a frame in a cell share their errors: pixels_per_look of them are one independent measurement.
   auto variance = [&](double sum_r, std::uint32_t n) { return sum_r / n / std::max(1.0, n / params_.pixels_per_look) + pose2; };
+  // The cells that share a look's error: a group of pixels_per_look pixels spread over pixels_per_look / n cells.
+  auto shared = [&](std::uint32_t n) { return std::clamp(params_.pixels_per_look / n, 1.0, 65535.0); };
   if (look.n_up > look.n) {  // mostly above the estimate: evidence of a higher surface
     if (++c.above >= params_.replace_after) {
       c.height_m = static_cast<float>(look.sum_h_up / look.n_up);
       c.variance_m2 = static_cast<float>(variance(look.sum_r_up, look.n_up));
+      c.shared = static_cast<std::uint16_t>(std::lround(shared(look.n_up)));
       c.hits = 1;
       c.above = 0;
     }
   } else if (look.n > 0) {
     const double h = look.sum_h / look.n, r = variance(look.sum_r, look.n);
+    const double m = shared(look.n);
     if (!c.known()) {
       c.height_m = static_cast<float>(h);
       c.variance_m2 = static_cast<float>(r);
+      c.shared = static_cast<std::uint16_t>(std::lround(m));
     } else {
       const double k = c.variance_m2 / (c.variance_m2 + r);
       c.height_m = static_cast<float>(c.height_m + k * (h - c.height_m));
       c.variance_m2 = static_cast<float>((1.0 - k) * c.variance_m2);
+      c.shared = static_cast<std::uint16_t>(std::clamp(std::lround(c.shared + k * (m - c.shared)), 1L, 65535L));
     }
     ++c.hits;
     c.above = 0;

@@ -86,6 +86,8 @@ const ParamTable<TerrainSiteParams>& TerrainSiteParams::table() {
       {"site_stride_cells", "", 1, 1000, "candidate centres every this many cells", [](P& p) -> ParamRef { return &p.stride_cells; }},
       {"site_min_separation_m", "m", 0, 100, "no site within this of a better one", [](P& p) -> ParamRef { return &p.min_separation_m; }},
       {"site_max_sites", "", 1, 1e6, "at most this many sites", [](P& p) -> ParamRef { return &p.max_sites; }},
+      {"site_confirm_looks", "", 1, 1000, "looks a cell needs to show a hazard when the depth may hold gross errors",
+       [](P& p) -> ParamRef { return &p.confirm_looks; }},
       {"c1", "", 0, 1, "weight of depth accuracy (the cells' sigma)", [](P& p) -> ParamRef { return &p.c1; }},
       {"c2", "", 0, 1, "weight of flatness (the expected roughness, the rise)", [](P& p) -> ParamRef { return &p.c2; }},
       {"c3", "", 0, 1, "weight of steepness (the plane's slope)", [](P& p) -> ParamRef { return &p.c3; }},
@@ -147,6 +149,8 @@ void TerrainSiteFinder::copyWindow(const TerrainMap& map) {
   h_.assign(size, 0.0f);
   sd_.assign(size, 0.0f);
   known_.assign(size, 0.0f);
+  shared_.assign(size, 0.0f);
+  confirmed_.assign(size, 0.0f);
   env_lo_.assign(size, kUnknownLo);
   env_hi_.assign(size, kUnknownHi);
   for (long r = 0; r < n; ++r) {
@@ -157,6 +161,8 @@ void TerrainSiteFinder::copyWindow(const TerrainMap& map) {
       h_[i] = c->height_m;
       sd_[i] = std::sqrt(std::max(0.0f, c->variance_m2));
       known_[i] = 1.0f;
+      shared_[i] = c->shared;
+      confirmed_[i] = !outliers_ || c->hits >= static_cast<std::uint32_t>(params_.confirm_looks) ? 1.0f : 0.0f;
     }
   }
   // The envelope: a cell's top surface may reach what a neighbour is known to reach (its height less sigmas sigma)
@@ -182,14 +188,15 @@ void TerrainSiteFinder::copyWindow(const TerrainMap& map) {
 }
 
 terrain_kernels::Window TerrainSiteFinder::window() const {
-  return {h_.data(), sd_.data(), known_.data(), env_lo_.data(), env_hi_.data()};
+  return {h_.data(), sd_.data(), known_.data(), env_lo_.data(), env_hi_.data(), shared_.data()};
 }
 
-bool TerrainSiteFinder::fitPlane(long centre, Eigen::Vector3d& plane, Eigen::Matrix3d& cov, int& known, double& sum_var) const {
+bool TerrainSiteFinder::fitPlane(const terrain_kernels::Window& w, long centre, Eigen::Vector3d& plane, Eigen::Matrix3d& cov, int& known,
+                                 double& sum_var) const {
   // The plane z = a x + b y + c through the known cells, weighted by their inverse variance (x, y from the centre, in
   // cells in the sums and scaled to metres after).
   terrain_kernels::PlaneSums ps;
-  terrain_kernels::planeSums(window(), centre, foot_.data(), foot_.size(), ps);
+  terrain_kernels::planeSums(w, centre, foot_.data(), foot_.size(), ps);
   known = ps.known;
   sum_var = ps.sum_var;
   const double cell = cell_m_;
@@ -203,7 +210,57 @@ bool TerrainSiteFinder::fitPlane(long centre, Eigen::Vector3d& plane, Eigen::Mat
   if (ldlt.info() != Eigen::Success || !(piv.minCoeff() > 1e-12 * piv.maxCoeff())) return false;
   plane = ldlt.solve(Eigen::Vector3d(ps.b0 * cell, ps.b1 * cell, ps.b2));
   cov = ldlt.solve(Eigen::Matrix3d::Identity());
+  // Cells that share their errors are fewer independent ones: the plane's covariance grows by their mean count, up to
+  // what three independent cells would give.
+  cov *= std::clamp(ps.sum_shared / known, 1.0, std::max(1.0, known / 3.0));
   return plane.allFinite() && cov.allFinite();
+}
+
+namespace {
+
+// The plane's sigma at a cell is at most its largest over the disk of the ring's radius (q' cov q, q = (x, y, 1), is
+// convex in x, y: largest on the circle); a cell's sigma and the plane's add to at most their sum. Both bounds widen
+// the confidence interval, never narrow it, and keep square roots out of the kernels' loops.
+double planeSigmaMax(const Eigen::Matrix3d& cov, const std::vector<Eigen::Vector2d>& circle) {
+  const double c00 = cov(0, 0), c01 = cov(0, 1), c02 = cov(0, 2), c11 = cov(1, 1), c12 = cov(1, 2), c22 = cov(2, 2);
+  double var_max = c22;
+  for (const Eigen::Vector2d& d : circle) {
+    const double x = d.x(), y = d.y();
+    var_max = std::max(var_max, c00 * x * x + 2.0 * c01 * x * y + 2.0 * c02 * x + c11 * y * y + 2.0 * c12 * y + c22);
+  }
+  return std::sqrt(std::max(0.0, var_max));
+}
+
+// The slope and its bounds: the gradient's norm with its sigma along the gradient.
+HazardBound slopeBounds(const Eigen::Vector3d& plane, const Eigen::Matrix3d& cov, double sigmas, double unsafe_sigmas) {
+  const Eigen::Vector2d g = plane.head<2>();
+  const double gn = g.norm();
+  const Eigen::Matrix2d cg = cov.topLeftCorner<2, 2>();
+  const double sg = gn > 1e-9 ? std::sqrt(std::max(0.0, g.dot(cg * g))) / gn : std::sqrt(std::max(0.0, 0.5 * cg.trace()));
+  return {std::atan(gn) * kDegPerRad, std::atan(std::max(0.0, gn - unsafe_sigmas * sg)) * kDegPerRad,
+          std::atan(gn + sigmas * sg) * kDegPerRad};
+}
+
+}  // namespace
+
+void TerrainSiteFinder::confirmedLowerBounds(long centre, TerrainSite& site) const {
+  const TerrainSiteParams& p = params_;
+  terrain_kernels::Window w = window();
+  w.known = confirmed_.data();
+  Eigen::Vector3d plane;
+  Eigen::Matrix3d cov;
+  int known = 0;
+  double sum_var = 0.0;
+  site.slope_deg.lo = site.roughness_m.lo = site.rise_m.lo = 0.0;
+  if (!fitPlane(w, centre, plane, cov, known, sum_var) || known < p.min_listed_coverage * foot_cells_) return;
+  site.slope_deg.lo = slopeBounds(plane, cov, p.sigmas, p.unsafe_sigmas).lo;
+  const float pa = static_cast<float>(plane.x() * cell_m_), pb = static_cast<float>(plane.y() * cell_m_), pc = static_cast<float>(plane.z());
+  const float zs = static_cast<float>(p.sigmas), zu = static_cast<float>(p.unsafe_sigmas), spf = static_cast<float>(planeSigmaMax(cov, circle_));
+  terrain_kernels::Bounds b;
+  terrain_kernels::footprintBounds(w, centre, foot_.data(), foot_.size(), pa, pb, pc, zs, zu, spf, b);
+  site.roughness_m.lo = b.lo;
+  terrain_kernels::ringBounds(w, centre, ring_.data(), ring_.size(), pa, pb, pc, zs, zu, spf, b);
+  site.rise_m.lo = b.lo;
 }
 
 bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W, TerrainSite& site) const {
@@ -214,7 +271,7 @@ bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W
   Eigen::Matrix3d cov;
   int known = 0;
   double sum_var = 0.0;
-  const bool fitted = fitPlane(centre, plane, cov, known, sum_var);
+  const bool fitted = fitPlane(window(), centre, plane, cov, known, sum_var);
   site.coverage = static_cast<double>(known) / static_cast<double>(foot_cells_);
   if (!fitted || site.coverage < p.min_listed_coverage) return false;
   const long ix = col + x0_, iy = row + y0_;
@@ -222,24 +279,8 @@ bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W
   site.p_W = Eigen::Vector3d(x0, y0, plane.z());
   site.sigma_height_m = std::sqrt(std::max(0.0, cov(2, 2)));
   site.cell_sigma_m = std::sqrt(sum_var / known);
-  // The plane's sigma at a cell is at most its largest over the disk of the ring's radius (q' cov q, q = (x, y, 1),
-  // is convex in x, y: largest on the circle); a cell's sigma and the plane's add to at most their sum. Both bounds
-  // widen the confidence interval, never narrow it, and keep square roots out of the loops below.
-  const double c00 = cov(0, 0), c01 = cov(0, 1), c02 = cov(0, 2), c11 = cov(1, 1), c12 = cov(1, 2), c22 = cov(2, 2);
-  double plane_var_max = c22;
-  for (const Eigen::Vector2d& d : circle_) {
-    const double x = d.x(), y = d.y();
-    plane_var_max = std::max(plane_var_max, c00 * x * x + 2.0 * c01 * x * y + 2.0 * c02 * x + c11 * y * y + 2.0 * c12 * y + c22);
-  }
-  const double sp = std::sqrt(std::max(0.0, plane_var_max));
-
-  // Slope and its bounds: the gradient's norm with its sigma along the gradient.
-  const Eigen::Vector2d g = plane.head<2>();
-  const double gn = g.norm();
-  const Eigen::Matrix2d cg = cov.topLeftCorner<2, 2>();
-  const double sg = gn > 1e-9 ? std::sqrt(std::max(0.0, g.dot(cg * g))) / gn : std::sqrt(std::max(0.0, 0.5 * cg.trace()));
-  site.slope_deg = {std::atan(gn) * kDegPerRad, std::atan(std::max(0.0, gn - p.unsafe_sigmas * sg)) * kDegPerRad,
-                    std::atan(gn + p.sigmas * sg) * kDegPerRad};
+  const double sp = planeSigmaMax(cov, circle_);
+  site.slope_deg = slopeBounds(plane, cov, p.sigmas, p.unsafe_sigmas);
 
   // Roughness: each cell's distance from the plane, bounded by its own sigma and the plane's there, and by the
   // envelope of its top surface.
@@ -255,7 +296,7 @@ bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W
   // Rise of the ring above the plane (not needed once the footprint is resolved unsafe).
   HazardBound rise{0.0, 0.0, 0.0};
   int ring_known = 0;
-  if (!(site.slope_deg.lo > p.max_slope_deg || rough.lo > p.roughness_m)) {
+  if (outliers_ || !(site.slope_deg.lo > p.max_slope_deg || rough.lo > p.roughness_m)) {
     terrain_kernels::Bounds rb;
     terrain_kernels::ringBounds(win, centre, ring_.data(), ring_.size(), pa, pb, pc, zs, zu, spf, rb);
     rise = {rb.value, rb.lo, rb.hi};
@@ -263,8 +304,12 @@ bool TerrainSiteFinder::judgeAt(long col, long row, const Eigen::Vector3d& uav_W
   }
   site.rise_m = rise;
   site.ring_coverage = ring_cells_ == 0 ? 1.0 : static_cast<double>(ring_known) / static_cast<double>(ring_cells_);
+  const auto unsafe = [&] {
+    return site.slope_deg.lo > p.max_slope_deg || site.roughness_m.lo > p.roughness_m || site.rise_m.lo > p.clearance_m;
+  };
+  if (outliers_ && unsafe()) confirmedLowerBounds(centre, site);  // a hazard only where looks agree
 
-  if (site.slope_deg.lo > p.max_slope_deg || rough.lo > p.roughness_m || rise.lo > p.clearance_m) {
+  if (unsafe()) {
     site.state = SiteState::kResolvedUnsafe;
   } else if (site.coverage >= p.min_coverage && site.ring_coverage >= p.min_ring_coverage &&
              site.slope_deg.hi <= p.max_slope_deg && rough.hi <= p.roughness_m && rise.hi <= p.clearance_m) {

@@ -12,7 +12,8 @@ void planeSums(const Window& w, long centre, const Run* runs, std::size_t n_runs
     const float* h = w.h + centre + run.at;
     const float* sd = w.sd + centre + run.at;
     const float* k = w.known + centre + run.at;
-    float w0 = 0, wx = 0, wxx = 0, wz = 0, wxz = 0, v = 0, kn = 0;
+    const float* m = w.shared + centre + run.at;
+    float w0 = 0, wx = 0, wxx = 0, wz = 0, wxz = 0, v = 0, kn = 0, sh = 0;
     for (int j = 0; j < run.len; ++j) {
       const float var = std::max(1e-12f, sd[j] * sd[j]), wt = k[j] / var, x = static_cast<float>(run.dx + j);
       w0 += wt;
@@ -22,6 +23,7 @@ void planeSums(const Window& w, long centre, const Run* runs, std::size_t n_runs
       wxz += wt * x * h[j];
       v += k[j] * var;
       kn += k[j];
+      sh += m[j];
     }
     const double y = run.dy;
     out.n00 += wxx;
@@ -34,6 +36,7 @@ void planeSums(const Window& w, long centre, const Run* runs, std::size_t n_runs
     out.b1 += wz * y;
     out.b2 += wz;
     out.sum_var += v;
+    out.sum_shared += sh;
     out.known += static_cast<int>(kn + 0.5f);
   }
 }

@@ -18,12 +18,13 @@ struct Window {
   const float* known;   // 1 or 0
   const float* env_lo;  // what the cell's top surface is known to stay above (+1e30 unknown)
   const float* env_hi;  // ... to reach (-1e30 unknown)
+  const float* shared;  // cells that share its errors (0 unknown)
 };
 
 // The weighted normal equations of z = a x + b y + c (x, y in cells): n = [xx xy x; xy yy y; x y 1], b = [xz yz z],
-// weights 1 / max(1e-12, sd^2); the known cells' count and summed variance.
+// weights 1 / max(1e-12, sd^2); the known cells' count, summed variance and summed shared count.
 struct PlaneSums {
-  double n00 = 0, n01 = 0, n02 = 0, n11 = 0, n12 = 0, n22 = 0, b0 = 0, b1 = 0, b2 = 0, sum_var = 0;
+  double n00 = 0, n01 = 0, n02 = 0, n11 = 0, n12 = 0, n22 = 0, b0 = 0, b1 = 0, b2 = 0, sum_var = 0, sum_shared = 0;
   int known = 0;
 };
 void planeSums(const Window& w, long centre, const Run* runs, std::size_t n_runs, PlaneSums& out);

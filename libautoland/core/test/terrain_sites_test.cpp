@@ -80,6 +80,20 @@ TEST(TerrainSites, AStepInTheFootprintAndAPoleBesideItAreResolvedUnsafe) {
   EXPECT_GT(by_pole.rise_m.lo, 0.5);
 }
 
+TEST(TerrainSites, DepthWithGrossErrorsShowsAHazardOnlyWhereASecondLookConfirmsIt) {
+  sim::AnalyticWorld step = sitesGround();
+  step.addBox({0.0, -2.0, 0.0}, {2.0, 2.0, 0.2}, SemanticClass::kRocks);
+  const auto judgedWithOutliers = [](const TerrainMap& map) {
+    TerrainSiteFinder finder(TerrainSiteParams(), map.params().cell_m);
+    finder.setDepthOutliers(true);  // a stereo matcher's depth: one look's step may be a wrong match
+    return finder.judge(map, 0.0, 0.0, {0.0, 0.0, 4.0});
+  };
+  const TerrainMap once = sitesMapOf(step, 0.0, 0.0, 4.0);
+  EXPECT_EQ(judgedWithOutliers(once).state, SiteState::kUnresolved);
+  EXPECT_EQ(sitesJudged(once, 0.0, 0.0).state, SiteState::kResolvedUnsafe);  // exact depth: one look shows it
+  EXPECT_EQ(judgedWithOutliers(sitesMapOf(step, 0.0, 0.0, 4.0, 0.0, 2)).state, SiteState::kResolvedUnsafe);
+}
+
 TEST(TerrainSites, TheRigsNoiseFromAltitudeLeavesGroundUnresolvedAndLooksFromLowResolveIt) {
   const double k = 0.0052;  // the 12 cm rig with SGBM's 0.2 px: sigma_z 0.47 m at 9.5 m, 1.3 cm at 1.6 m
   const TerrainSite high = sitesJudged(sitesMapOf(sitesGround(), 0.0, 0.0, 9.5, k, 4), 0.3, 0.3);

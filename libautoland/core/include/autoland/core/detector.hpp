@@ -33,6 +33,9 @@ struct DetectorFrame {
   // noise (autoland/core/depth_noise.hpp: depthSigmaMap). A method may use it; every method's candidates
   // carry it (Detector::process).
   cv::Mat depth_sigma_m;
+  // The depth may hold gross errors beyond its sigma: a stereo matcher's wrong matches (a disparity off by a pixel at
+  // 1.5 px puts a point metres away). A terrain map then lets a cell show a hazard only once a second look confirms it.
+  bool depth_outliers = false;
 };
 
 // A picture-ready map of a detector: CV_32FC1 in [0, 1] (1 = best), invalid pixels 0.

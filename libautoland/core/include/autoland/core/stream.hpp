@@ -50,6 +50,7 @@ struct StreamOptions {
   TerrainMapParams map;
   TerrainSiteParams map_sites;         // its weights: set them from the MittalParams' c1..c4 to keep the preset's
   double map_max_jump_m = 5.0;         // a camera move larger than this between frames resets the map
+  bool map_depth_outliers = false;     // the depth may hold gross errors (a stereo camera: DetectorFrame::depth_outliers)
   // Throws std::invalid_argument naming the bad member (a capacity below two frames of candidates, ...).
   void validate(const MittalParams& params) const;
 };

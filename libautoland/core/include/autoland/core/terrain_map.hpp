@@ -6,7 +6,8 @@
 // floor). Each cell is a scalar Kalman filter fed once a frame: the pixels of one frame in a cell share their
 // errors (a stereo matcher's window, the frame's pose), so they make one look, the mean of the pixels that pass the
 // gate, with the mean pixel variance divided by the number of independent groups among them (pixels / pixels_per_look,
-// at least 1) plus the pose's variance. A pixel further than gate_sigma of the estimate is an outlier and is
+// at least 1) plus the pose's variance; a look of fewer pixels than a group shares its error with its neighbours
+// (TerrainCell::shared), which a plane through many cells must not average away. A pixel further than gate_sigma of the estimate is an outlier and is
 // dropped, except that a frame whose pixels in a cell are mostly outliers above the estimate counts towards a
 // higher surface (a person, a vehicle, a slab that moved): replace_after such frames in a row restart the cell at it.
 // A lower surface never replaces a higher one. Heights are in the frame the poses are given in (the estimated frame
@@ -43,6 +44,9 @@ struct TerrainCell {
   float variance_m2 = 0.0f;   // its variance
   std::uint32_t hits = 0;     // looks (frames) fused (0: unknown)
   std::uint16_t above = 0;    // frames in a row whose pixels here were mostly outliers above the estimate
+  // Cells whose errors are this one's: a look of n < pixels_per_look pixels shares its matcher window's error with about
+  // pixels_per_look / n cells around it (weighted over the looks as the height is); 1 when a cell holds a window or more.
+  std::uint16_t shared = 1;
   bool known() const { return hits > 0; }
 };
 

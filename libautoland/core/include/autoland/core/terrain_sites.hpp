@@ -1,7 +1,8 @@
 // Landing sites on the terrain map (docs/detector.md, "Sites on the terrain map"): for a candidate footprint every
 // stride_cells cells of the window, the plane of its known cells (weighted by their inverse variance, as the
 // footprint check fits its cells' medians), and the three hazards of eval's truth with their confidence bounds:
-//  - slope: of the plane; its sigma from the plane's covariance;
+//  - slope: of the plane; its sigma from the plane's covariance, widened by the cells that share their errors (a look
+//    of fewer pixels than a matcher window per cell: TerrainCell::shared), at most to what 3 independent cells give;
 //  - roughness: the largest distance (in z) of a footprint cell from the plane; each cell's bound is its distance
 //    plus or minus sigmas times its own sigma (the cell's and the plane's there);
 //  - rise: the highest rise of a ring cell above the plane, its bounds the same way.
@@ -45,6 +46,7 @@ struct TerrainSiteParams {
   int stride_cells = 4;          // candidate centres every this many cells
   double min_separation_m = 0.31;  // no site within this of a better one
   int max_sites = 256;           // at most this many sites
+  int confirm_looks = 2;         // looks a cell needs to show a hazard when the depth may hold gross errors
   double c1 = 0.05, c2 = 0.40, c3 = 0.40, c4 = 0.15;  // the paper's weights (sim), as the mittal presets set them
   double energy_range_m = 15.0;  // J_EC falls from 1 under the UAV to 0 at this distance
 
@@ -109,6 +111,10 @@ class TerrainSiteFinder {
   // (x_W, y_W) is outside its window.
   TerrainSite judge(const TerrainMap& map, double x_W, double y_W, const Eigen::Vector3d& uav_W);
   const TerrainSiteParams& params() const { return params_; }
+  // Whether the map's depth may hold gross errors (DetectorFrame::depth_outliers: a stereo matcher's wrong matches).
+  // Then a lower bound (a resolved-unsafe call) rests only on cells of confirm_looks looks or more, with the plane
+  // through them: one wrong match cannot be told from a hazard. Upper bounds and the ranking use every known cell.
+  void setDepthOutliers(bool outliers) { outliers_ = outliers; }
   // Every footprint the last find() judged, ranked as its output (the resolved-unsafe ones only when it was asked
   // for them), before the separation and max_sites: the map's landability at every lattice point.
   const std::vector<TerrainSite>& judged() const { return judged_; }
@@ -120,14 +126,19 @@ class TerrainSiteFinder {
   terrain_kernels::Window window() const;
   bool judgeAt(long col, long row, const Eigen::Vector3d& uav_W, TerrainSite& site) const;
   // The weighted plane of the footprint around a flat index, its covariance, the known cells and their summed variance.
-  bool fitPlane(long centre, Eigen::Vector3d& plane, Eigen::Matrix3d& cov, int& known, double& sum_var) const;
+  bool fitPlane(const terrain_kernels::Window& w, long centre, Eigen::Vector3d& plane, Eigen::Matrix3d& cov, int& known,
+                double& sum_var) const;
   TerrainSiteParams params_;
   double cell_m_;
   long margin_ = 0;                            // cells of the flat copy's margin
   std::vector<TerrainRun> foot_, ring_;  // the footprint's and the ring's cells
   int foot_cells_ = 0, ring_cells_ = 0;
   std::vector<Eigen::Vector2d> circle_;        // 16 points on the ring's outer circle (the plane's largest sigma)
-  std::vector<float> h_, sd_, known_, env_lo_, env_hi_;  // the flat copy (unknown: 0, 0, 0, +1e30, -1e30)
+  std::vector<float> h_, sd_, known_, env_lo_, env_hi_, shared_;  // the flat copy (unknown: 0, 0, 0, +1e30, -1e30, 0)
+  std::vector<float> confirmed_;  // 1 where a cell has confirm_looks looks (with outliers_), else as known_
+  bool outliers_ = false;
+  // The lower bounds of a would-be resolved-unsafe site from its confirmed cells only (with outliers_).
+  void confirmedLowerBounds(long centre, TerrainSite& site) const;
   long stride_ = 0, x0_ = 0, y0_ = 0;          // its row length, the world index of its first column and row
   std::vector<TerrainSite> judged_;            // scratch of find()
 };
