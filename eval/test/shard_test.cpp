@@ -48,7 +48,7 @@ EvalJob baseJob(const fs::path& dir, const std::string& out) {
   EvalJob job;
   job.dataset = dir / "data";
   job.out = dir / out;
-  job.methods = {"mittal", "mittal:real", "park", "forster", "hinzmann", "px4slp"};
+  job.methods = {"mittal", "mittal:real", "park", "forster", "hinzmann", "px4slp", "mittal+map"};
   job.sources = {io::FrameSource{}, io::FrameSource::parse("stereo", "truth")};
   job.resamples = 200;
   job.seed = 7;
@@ -89,7 +89,20 @@ void expectSameSites(const fs::path& a, const fs::path& b) {
 TEST(ShardedEval, ShardsMergedEqualTheOneProcessEvaluationAndAKilledShardResumes) {
   const fs::path dir = renderTwoScenes("equal");
   const EvalResult one = runEval(baseJob(dir, "one"));
-  ASSERT_EQ(one.frames.size(), 16u * 12u);  // 2 scenes x 8 views, 6 methods x 2 sources
+  ASSERT_EQ(one.frames.size(), 16u * 14u);  // 2 scenes x 8 views, 7 methods x 2 sources
+  // The detectors on stereo depth are given its sigma (their candidates carry it), those on exact depth none.
+  int with_sigma = 0;
+  for (const json& r : recordsWithoutTimes(dir / "one" / "shards" / "shard-1-of-1" / "records.jsonl")) {
+    const std::string entry = r.value("entry", std::string());
+    if (entry.empty() || entry.rfind("mittal+map", 0) == 0) continue;
+    for (const json& c : r.at("candidates")) {
+      const bool stereo = entry.find("@stereo") != std::string::npos;
+      EXPECT_EQ(c.size(), stereo ? 10u : 6u) << entry;
+      with_sigma += c.size() == 10u ? 1 : 0;
+    }
+  }
+  EXPECT_GT(with_sigma, 0);
+  EXPECT_FALSE(one.states.empty()) << "the terrain map's sites are counted by state";
 
   EvalJob job = baseJob(dir, "sharded");
   job.truth_cache = dir / "cache";

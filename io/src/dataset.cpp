@@ -256,10 +256,15 @@ DetectorFrame DatasetReader::loadFrame(const std::string& scene_id, const FrameR
   f.rgb = loadRgb(scene_id, frame);  // a learned detector reads the texture (hinzmann)
   f.camera = info_.camera;
   f.T_W_C = pose(scene_id, frame, source);
+  describeDepth(f, source);
+  return f;
+}
+
+void DatasetReader::describeDepth(DetectorFrame& f, const FrameSource& source) const {
+  f.depth_sigma_m = cv::Mat();
   const DepthNoise noise = depthNoise(source);
   if (!noise.exact()) depthSigmaMap(f.depth_m, DepthRange{}, noise, f.depth_sigma_m);
   f.depth_outliers = source.depth == FrameSource::Depth::kStereo;
-  return f;
 }
 
 DepthNoise DatasetReader::depthNoise(const FrameSource& source) const {

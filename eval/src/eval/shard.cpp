@@ -222,6 +222,7 @@ FrameInputs ShardRun::loadInputs(const SceneWork& w, const io::FrameRecord& rec)
       if (in.stereo_depth.empty()) in.stereo_depth = reader.loadStereoDepth(w.scene, rec);
       in.seen[si].depth_m = in.stereo_depth;
     }
+    reader.describeDepth(in.seen[si], src);  // the stereo depth's sigma, not the exact depth's
     in.seen[si].T_W_C = reader.pose(w.scene, rec, src);
   }
   return in;

@@ -106,6 +106,10 @@ class DatasetReader {
   // the intrinsics.
   // The frame's depth_sigma_m is the source's depthNoise() at each valid pixel (empty for exact depth).
   DetectorFrame loadFrame(const std::string& scene_id, const FrameRecord& frame, const FrameSource& source = {}) const;
+  // What the frame's depth_m (the source's depth) carries with it: its depth_sigma_m (the source's depthNoise, empty
+  // for exact depth) and depth_outliers (stereo depth). loadFrame's; for a frame whose depth was swapped for another
+  // source's.
+  void describeDepth(DetectorFrame& f, const FrameSource& source) const;
   // The noise of the depth the source selects: stereo depth, sigma_d / (f b) of the rig (sigma_d the source's, else
   // dataset.json's stereo.model.sigma_d_px; checkSource refuses a dataset that has neither); the rendered depth,
   // depth_noise's k (0 when exact).
