@@ -408,6 +408,18 @@ void BM_Method_MittalMap(benchmark::State& state) {
 }
 BENCHMARK(BM_Method_MittalMap)->Unit(benchmark::kMillisecond);
 
+// The same with the frame marked as a stereo matcher's depth (DetectorFrame::depth_outliers): a would-be resolved-unsafe
+// site is judged again on its confirmed cells.
+void BM_Method_MittalMap_Outliers(benchmark::State& state) {
+  cv::setNumThreads(1);
+  auto det = makeMapDetector({});
+  DetectorFrame f = benchFrame();
+  depthSigmaMap(f.depth_m, DepthRange{}, DepthNoise{0.0026}, f.depth_sigma_m);
+  f.depth_outliers = true;
+  for (auto _ : state) benchmark::DoNotOptimize(det->process(f).candidates.data());
+}
+BENCHMARK(BM_Method_MittalMap_Outliers)->Unit(benchmark::kMillisecond);
+
 // The stereo preset (docs/detector.md) on the same frame with the sigma map of this project's SGBM rig
 // (sigma_d 0.2 px, f b = 38.4 px m: k = 0.0052 per m), against BM_Method_Mittal.
 void BM_Method_MittalStereo(benchmark::State& state) {

@@ -150,7 +150,7 @@ void TerrainSiteFinder::copyWindow(const TerrainMap& map) {
   sd_.assign(size, 0.0f);
   known_.assign(size, 0.0f);
   shared_.assign(size, 0.0f);
-  confirmed_.assign(size, 0.0f);
+  if (outliers_) confirmed_.assign(size, 0.0f);  // read only with outliers
   env_lo_.assign(size, kUnknownLo);
   env_hi_.assign(size, kUnknownHi);
   for (long r = 0; r < n; ++r) {
@@ -162,7 +162,7 @@ void TerrainSiteFinder::copyWindow(const TerrainMap& map) {
       sd_[i] = std::sqrt(std::max(0.0f, c->variance_m2));
       known_[i] = 1.0f;
       shared_[i] = c->shared;
-      confirmed_[i] = !outliers_ || c->hits >= static_cast<std::uint32_t>(params_.confirm_looks) ? 1.0f : 0.0f;
+      if (outliers_) confirmed_[i] = c->hits >= static_cast<std::uint32_t>(params_.confirm_looks) ? 1.0f : 0.0f;
     }
   }
   // The envelope: a cell's top surface may reach what a neighbour is known to reach (its height less sigmas sigma)

@@ -135,7 +135,7 @@ class TerrainSiteFinder {
   int foot_cells_ = 0, ring_cells_ = 0;
   std::vector<Eigen::Vector2d> circle_;        // 16 points on the ring's outer circle (the plane's largest sigma)
   std::vector<float> h_, sd_, known_, env_lo_, env_hi_, shared_;  // the flat copy (unknown: 0, 0, 0, +1e30, -1e30, 0)
-  std::vector<float> confirmed_;  // 1 where a cell has confirm_looks looks (with outliers_), else as known_
+  std::vector<float> confirmed_;  // with outliers_: 1 where a cell has confirm_looks looks
   bool outliers_ = false;
   // The lower bounds of a would-be resolved-unsafe site from its confirmed cells only (with outliers_).
   void confirmedLowerBounds(long centre, TerrainSite& site) const;
