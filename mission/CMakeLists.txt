@@ -5,6 +5,8 @@ set_target_properties(Open3D::Open3D PROPERTIES IMPORTED_GLOBAL TRUE)  # the pro
 find_package(CGAL REQUIRED)
 find_package(TBB REQUIRED)
 autoland_add_library(mission SOURCES
+  src/campaign.cpp
+  src/campaign_merge.cpp
   src/flight.cpp
   src/frame_recorder.cpp
   src/landing.cpp
@@ -28,7 +30,7 @@ if(AUTOLAND_BUILD_TESTS)
   # The mission's parts on the smallest inputs that show them: a world of a few triangles, hand-made site lists,
   # analytic frames; each test's suite is named Mission*. They include the internal headers of src/.
   autoland_add_test(NAME mission_test LABELS mission
-                    SOURCES test/flight_test.cpp test/frame_recorder_test.cpp test/landing_test.cpp test/world_test.cpp
+                    SOURCES test/campaign_test.cpp test/flight_test.cpp test/frame_recorder_test.cpp test/landing_test.cpp test/world_test.cpp
                     LIBS autoland::mission autoland::datasets autoland::scenes autoland::io autoland::json autoland::sim
                          autoland::testing)
   target_include_directories(mission_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -33,6 +33,7 @@ void addRender(CLI::App& app, Commands& out);
 void addEval(CLI::App& app, Commands& out);
 void addTune(CLI::App& app, Commands& out);
 void addMission(CLI::App& app, Commands& out);
+void addCampaign(CLI::App& app, Commands& out);
 void addRos(CLI::App& app, Commands& out);
 
 // The progress line of a long job, shown only when stderr is a terminal: redrawn in place, and ended

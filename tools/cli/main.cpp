@@ -27,6 +27,7 @@ const autoland::cli::AddCommands kCommands[] = {
 #endif
 #if AUTOLAND_HAVE_MISSION
     autoland::cli::addMission,
+    autoland::cli::addCampaign,
 #endif
 #if AUTOLAND_HAVE_ROS
     autoland::cli::addRos,  // after addDataset: it adds `dataset import-bag`

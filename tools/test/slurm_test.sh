@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # On a single-node Slurm cluster: a small dataset rendered as a 4-task array, merged and verified, must be
 # identical (files and hashes) to the same dataset rendered in one process; and its evaluation as a 4-task
-# array with the merge after it must give the one-process metrics.json (run times aside) and sites. Every
+# array with the merge after it must give the one-process metrics.json (run times aside) and sites; a campaign of two
+# missions as a 2-task array must give the one-process campaign.json. Every
 # daemon started here is stopped again, also on failure. Usage: slurm_test.sh AUTOLAND WORKDIR REPO
 set -u
 bin=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
@@ -61,4 +62,17 @@ else
   fail "the array's metrics.json differs from the one-process one"
 fi
 diff -r "$work/eval-one/sites" "$work/eval-array/sites" >/dev/null && pass "the array's sites equal the one-process ones" || fail "sites differ"
+
+# A campaign of two short missions, in one process and as a 2-task array with the merge after it.
+grid=(--presets rubble-field --seeds 7-8 --depth truth --duration-s 8 --altitude-m 15 --methods mittal --confirm-looks 1)
+"$bin" campaign "${grid[@]}" --out "$work/campaign-one" >/dev/null 2>&1 || fail "one-process campaign"
+ids=$("$repo/scripts/slurm/submit-campaign.sh" 2 "$work/campaign-array" "${grid[@]}") || fail "sbatch campaign"
+wait_jobs "$ids" 300
+[[ $s_array == "JobState=COMPLETED " ]] && pass "campaign array job $array: 2 shards completed" || { fail "campaign array job: $s_array"; cat "$work"/autoland-campaign-*.log; }
+[[ $s_merge == "JobState=COMPLETED " ]] && pass "campaign merge job $merge completed" || { fail "campaign merge job: $s_merge"; cat "$work"/autoland-campaign-merge-*.log; }
+if [[ -s $work/campaign-array/campaign.json ]] && diff <(jq -S . "$work/campaign-one/campaign.json") <(jq -S . "$work/campaign-array/campaign.json") >/dev/null; then
+  pass "the array's campaign.json equals the one-process one"
+else
+  fail "the array's campaign.json differs from the one-process one"
+fi
 finish

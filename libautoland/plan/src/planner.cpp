@@ -55,6 +55,23 @@ Eigen::Vector3d toEigen(const ob::State* s) {
 
 }  // namespace
 
+namespace {
+
+// OMPL seeds each generator from one process-wide sequence, so a plan's random draws would depend on how many
+// generators the process made before it (a campaign flies many missions in one process). The planner's and the
+// sampler's generators are seeded from the request instead: the same request plans the same path in any process.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::RealVectorStateSampler(space) { rng_.setLocalSeed(seed); }
+};
+
+class SeededRrtStar : public og::RRTstar {
+ public:
+  SeededRrtStar(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : og::RRTstar(si) { rng_.setLocalSeed(seed); }
+};
+
+}  // namespace
+
 std::vector<Eigen::Vector3d> planRrtStar(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                                          const PlannerParams& p, const Eigen::AlignedBox3d& box) {
   static std::once_flag once;
@@ -70,6 +87,8 @@ std::vector<Eigen::Vector3d> planRrtStar(const OccupancyMap& map, const Eigen::V
     bounds.setHigh(i, box.max()[i]);
   }
   space->setBounds(bounds);
+  const auto seed = static_cast<std::uint_fast32_t>(p.seed);
+  space->setStateSamplerAllocator([seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
   og::SimpleSetup ss(space);
   ss.setStateValidityChecker([&](const ob::State* s) { return map.pointValid(toEigen(s), rho, p.unknown_blocked); });
   ss.getSpaceInformation()->setStateValidityCheckingResolution(0.25 / space->getMaximumExtent());
@@ -79,7 +98,7 @@ std::vector<Eigen::Vector3d> planRrtStar(const OccupancyMap& map, const Eigen::V
     s1[i] = goal[i];
   }
   ss.setStartAndGoalStates(s0, s1, 0.25);
-  auto planner = std::make_shared<og::RRTstar>(ss.getSpaceInformation());
+  auto planner = std::make_shared<SeededRrtStar>(ss.getSpaceInformation(), seed + 1);
   planner->setRange(p.rrt_range_m);
   planner->setGoalBias(p.goal_bias);
   planner->setRewireFactor(1.1);
