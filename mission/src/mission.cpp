@@ -67,6 +67,7 @@ MissionSummary runMission(const MissionJob& job) {
   for (const std::string& s : strategies) {
     for (const char* f : {"mission.json", "path.png"}) fs::remove(job.out / s / f, ec);
   }
+  plan::restartPlannerRandomness();  // the mission plans as in a fresh process, whatever flew before
   const World w = loadWorld(job);
   ensureWritableDirectory(job.out);
   const TopView view = topView(w);

@@ -10,7 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
+#include <atomic>
 
 namespace autoland::plan {
 
@@ -56,29 +56,17 @@ Eigen::Vector3d toEigen(const ob::State* s) {
 }  // namespace
 
 namespace {
-
-// OMPL seeds each generator from one process-wide sequence, so a plan's random draws would depend on how many
-// generators the process made before it (a campaign flies many missions in one process). The planner's and the
-// sampler's generators are seeded from the request instead: the same request plans the same path in any process.
-class SeededSampler : public ob::RealVectorStateSampler {
- public:
-  SeededSampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::RealVectorStateSampler(space) { rng_.setLocalSeed(seed); }
-};
-
-class SeededRrtStar : public og::RRTstar {
- public:
-  SeededRrtStar(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : og::RRTstar(si) { rng_.setLocalSeed(seed); }
-};
-
+std::atomic<bool> restart_pending{true};  // the next plan restarts OMPL's seed sequence: a process's first, or after a restart
 }  // namespace
+
+void restartPlannerRandomness() { restart_pending = true; }
 
 std::vector<Eigen::Vector3d> planRrtStar(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                                          const PlannerParams& p, const Eigen::AlignedBox3d& box) {
-  static std::once_flag once;
-  std::call_once(once, [&] {
+  if (restart_pending.exchange(false)) {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    ompl::RNG::setSeed(p.seed);  // before any OMPL generator exists: every plan of the process is seeded
-  });
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(p.seed));  // restarts the sequence every generator's seed comes from
+  }
   const double rho = p.uav_radius_m + p.margin_m;
   auto space = std::make_shared<ob::RealVectorStateSpace>(3);
   ob::RealVectorBounds bounds(3);
@@ -87,8 +75,6 @@ std::vector<Eigen::Vector3d> planRrtStar(const OccupancyMap& map, const Eigen::V
     bounds.setHigh(i, box.max()[i]);
   }
   space->setBounds(bounds);
-  const auto seed = static_cast<std::uint_fast32_t>(p.seed);
-  space->setStateSamplerAllocator([seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
   og::SimpleSetup ss(space);
   ss.setStateValidityChecker([&](const ob::State* s) { return map.pointValid(toEigen(s), rho, p.unknown_blocked); });
   ss.getSpaceInformation()->setStateValidityCheckingResolution(0.25 / space->getMaximumExtent());
@@ -98,7 +84,7 @@ std::vector<Eigen::Vector3d> planRrtStar(const OccupancyMap& map, const Eigen::V
     s1[i] = goal[i];
   }
   ss.setStartAndGoalStates(s0, s1, 0.25);
-  auto planner = std::make_shared<SeededRrtStar>(ss.getSpaceInformation(), seed + 1);
+  auto planner = std::make_shared<og::RRTstar>(ss.getSpaceInformation());
   planner->setRange(p.rrt_range_m);
   planner->setGoalBias(p.goal_bias);
   planner->setRewireFactor(1.1);

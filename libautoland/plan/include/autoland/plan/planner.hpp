@@ -70,6 +70,11 @@ void appendPlan(PlanResult& first, const PlanResult& then);
 Eigen::AlignedBox3d planningBox(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& approach,
                                 const PlannerParams& params);
 
+// OMPL seeds every generator from one process-wide sequence, which the first plan of a process starts at its
+// PlannerParams::seed: a plan's draws depend on the generators the process made before it. After this call the next
+// plan starts the sequence again, so that what follows (a whole mission) plans as it would in a fresh process (a
+// campaign flies many missions in one).
+void restartPlannerRandomness();
 // RRT* alone (OMPL) between two points: the states of the solution; throws PlanningError when none.
 std::vector<Eigen::Vector3d> planRrtStar(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                                          const PlannerParams& params, const Eigen::AlignedBox3d& box);
