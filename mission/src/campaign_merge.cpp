@@ -138,8 +138,8 @@ std::string cell(int k, int n) {
 void writeReport(const CampaignResult& r, const fs::path& out) {
   using eval::htmlEscape;
   std::ostringstream h;
-  h << "<!doctype html><html><head><meta charset=utf-8><title>autoland campaign</title><style>" << eval::pageStyle()
-    << "</style></head><body><h1>Campaign: " << r.records.size() << " missions</h1><p>"
+  h << "<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>autoland campaign</title><style>" << eval::pageStyle()
+    << "</style><script>" << eval::pageSelfCheckScript() << "</script></head><body data-status=loading><h1>Campaign: " << r.records.size() << " missions</h1><p>"
     << htmlEscape(std::to_string(r.spec.presets.size()) + " scene presets x " + std::to_string(r.spec.seeds.size()) + " seeds x " +
                   std::to_string(r.spec.strategies.size()) + " strategies, depth " + r.spec.depth + ", " +
                   eval::formatFixed(r.spec.duration_s, 0) + " s of exploration at " + eval::formatFixed(r.spec.altitude_m, 1) +

@@ -29,6 +29,7 @@ for id in rubble-field-s7-lawnmower rubble-field-s8-lawnmower; do
 done
 grep -q 'missions/rubble-field-s7-lawnmower/mission.html' "$work/c/report.html" && pass "the report links each mission's page" \
   || fail "report.html"
+page_in_chromium "$work/c/report.html" 0 "the campaign's report"
 
 # A rerun shard resumes: everything is recorded, nothing is flown again.
 "$bin" campaign "${grid[@]}" --duration-s 8 --shard 1/2 --out "$work/c" >"$work/again.txt" 2>&1
