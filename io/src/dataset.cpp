@@ -240,9 +240,7 @@ void DatasetReader::checkSource(const FrameSource& source) const {
   if (!(source.sigma_d_px >= 0.0) || !std::isfinite(source.sigma_d_px)) {
     throw IoError("--sigma-d " + std::to_string(source.sigma_d_px) + " px: the disparity noise must be a positive number");
   }
-  if (source.depth == FrameSource::Depth::kStereo && !(source.sigma_d_px > 0.0) && !(info_.sensor.model.sigma_d_px > 0.0)) {
-    throw IoError(where + ": stereo.model.sigma_d_px is missing (the noise of its stereo depth); give it with --sigma-d PX");
-  }
+  depthNoise(source);  // stereo depth without its noise is refused here too, before anything runs
   if (source.pose == FrameSource::Pose::kEstimated && !info_.pose_estimates) {
     throw IoError(where + ": --pose estimated, but the dataset has no pose estimates (version " + std::to_string(info_.version) +
                   (info_.version < 2 ? ", before estimates" : ", rendered with --pose-estimates off") + ")");

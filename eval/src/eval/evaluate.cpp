@@ -12,6 +12,7 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -66,6 +67,16 @@ cv::Scalar methodColour(const std::string& m) {
 }
 std::string methodColourHex(const std::string& m) { return infoOrDefault(m).colour_hex; }
 
+
+std::pair<long, long> siteLatticeKey(const Eigen::Vector3d& p_W) {
+  return {std::lround(p_W.x() * 100.0), std::lround(p_W.y() * 100.0)};
+}
+
+std::string heightGroup(double height_m) {
+  char b[32];
+  std::snprintf(b, sizeof b, "h%02.0f", height_m);
+  return b;
+}
 
 std::vector<MethodSummary> summarize(const std::vector<std::string>& methods, const std::vector<FrameMetrics>& frames,
                                      const std::vector<SequenceMetrics>& sequences, int resamples, std::uint64_t seed,

@@ -17,8 +17,6 @@
 #include "records.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -216,11 +214,10 @@ void MergeRun::mergeScene(const SceneWork& w) {
 }
 
 void MergeRun::noteStates(std::size_t d, const std::vector<Candidate>& sites, double height_m) {
-  char group[32];
-  std::snprintf(group, sizeof group, "h%02.0f", height_m);
+  const std::string group = heightGroup(height_m);
   for (const Candidate& c : sites) {
     if (c.state == SiteState::kFrame || !c.p_W.allFinite()) continue;
-    stated[d][{std::lround(c.p_W.x() * 100.0), std::lround(c.p_W.y() * 100.0)}] = {c.state, c.p_W, group};
+    stated[d][siteLatticeKey(c.p_W)] = {c.state, c.p_W, group};
   }
 }
 

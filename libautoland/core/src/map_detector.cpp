@@ -51,10 +51,8 @@ class MapDetector final : public Detector {
     finder_.find(map_, t, sites_, nullptr, &unsafe_);
     out.stage_ms.emplace_back("sites", msSince(t1));
     const Eigen::Isometry3d T_C_W = frame.T_W_C.inverse();
-    out.candidates.reserve(sites_.size());
-    for (const TerrainSite& s : sites_) out.candidates.push_back(terrainSiteCandidate(s, frame.camera, T_C_W));
-    out.refused.reserve(unsafe_.size());
-    for (const TerrainSite& s : unsafe_) out.refused.push_back(terrainSiteCandidate(s, frame.camera, T_C_W));
+    terrainSiteCandidates(sites_, frame.camera, T_C_W, out.candidates);
+    terrainSiteCandidates(unsafe_, frame.camera, T_C_W, out.refused);
     return out;
   }
 

@@ -91,6 +91,8 @@ struct SiteList::Impl {
   // The site a candidate repeats (the nearest within dedup_radius_m, z discounted by the sigmas), kNoSite if none;
   // leaves every site within reach in matches.
   std::size_t repeatOf(const Candidate& c, double sigma, double reach);
+  // A terrain map's verdict (c, with state `state`) replaces what site i held: the map has fused the looks already.
+  void takeVerdict(std::size_t i, const Candidate& c, SiteState state);
   // Scratch of clustersInto.
   mutable std::vector<std::size_t> cluster_of_root, cluster_of_site, cluster_count, cluster_offset, cluster_fill,
       flat_members;
@@ -143,20 +145,8 @@ void fuseInto(Site& site, const Candidate& c) {
   site.resolved = site.resolved || c.resolved;
 }
 
-double candidateSigma(const Candidate& c) {
-  return c.sigma_height_m > 0.0 && std::isfinite(c.sigma_height_m) ? c.sigma_height_m : 0.0;
-}
-
-// A terrain map's verdict replaces what the site held: the map has fused the looks already.
-void takeVerdict(Site& site, const Candidate& c, double sigma) {
-  ++site.observations;
-  site.p_W = c.p_W;
-  site.score = c.score;
-  site.sigma_height_m = sigma;
-  site.sigma_flatness_m = c.sigma_flatness_m > 0.0 && std::isfinite(c.sigma_flatness_m) ? c.sigma_flatness_m : 0.0;
-  site.resolved = c.resolved;
-  site.state = c.state;
-}
+// A candidate's sigmas as a site keeps them: 0 (unknown) unless positive and finite.
+double knownSigma(double sigma) { return sigma > 0.0 && std::isfinite(sigma) ? sigma : 0.0; }
 
 }  // namespace
 
@@ -182,6 +172,18 @@ std::size_t SiteList::Impl::repeatOf(const Candidate& c, double sigma, double re
   return repeat_of;
 }
 
+void SiteList::Impl::takeVerdict(std::size_t i, const Candidate& c, SiteState state) {
+  Site& site = sites[i];
+  ++site.observations;
+  site.p_W = c.p_W;
+  site.score = c.score;
+  site.sigma_height_m = knownSigma(c.sigma_height_m);
+  site.sigma_flatness_m = knownSigma(c.sigma_flatness_m);
+  site.resolved = c.resolved;
+  site.state = state;
+  max_sigma_height = std::max(max_sigma_height, site.sigma_height_m);
+}
+
 std::size_t SiteList::add(const std::vector<Candidate>& candidates, int frame_index) {
   Impl& s = *impl_;
   const double link2 = s.params.cluster_distance_m * s.params.cluster_distance_m;
@@ -189,12 +191,11 @@ std::size_t SiteList::add(const std::vector<Candidate>& candidates, int frame_in
   std::size_t added = 0;
   for (const Candidate& c : candidates) {
     if (!c.p_W.allFinite()) continue;
-    const double sigma = candidateSigma(c);
+    const double sigma = knownSigma(c.sigma_height_m);
     const std::size_t repeat_of = s.repeatOf(c, sigma, reach);
     if (repeat_of != Impl::kNoSite) {
       if (c.state != SiteState::kFrame) {
-        takeVerdict(s.sites[repeat_of], c, sigma);
-        s.max_sigma_height = std::max(s.max_sigma_height, sigma);
+        s.takeVerdict(repeat_of, c, c.state);
       } else {
         fuseInto(s.sites[repeat_of], c);
       }
@@ -207,7 +208,7 @@ std::size_t SiteList::add(const std::vector<Candidate>& candidates, int frame_in
     const std::size_t i = s.sites.size();
     Site site{c.p_W, c.score, frame_index, c.u, c.v};
     site.sigma_height_m = sigma;
-    site.sigma_flatness_m = c.sigma_flatness_m > 0.0 && std::isfinite(c.sigma_flatness_m) ? c.sigma_flatness_m : 0.0;
+    site.sigma_flatness_m = knownSigma(c.sigma_flatness_m);
     site.resolved = c.resolved;
     site.state = c.state;
     s.sites.push_back(site);
@@ -230,13 +231,9 @@ std::size_t SiteList::refuse(const std::vector<Candidate>& refused) {
   std::size_t marked = 0;
   for (const Candidate& c : refused) {
     if (!c.p_W.allFinite()) continue;
-    const double sigma = candidateSigma(c);
-    const std::size_t i = s.repeatOf(c, sigma, s.params.dedup_radius_m);
+    const std::size_t i = s.repeatOf(c, knownSigma(c.sigma_height_m), s.params.dedup_radius_m);
     if (i == Impl::kNoSite) continue;
-    Candidate verdict = c;
-    verdict.state = SiteState::kResolvedUnsafe;
-    takeVerdict(s.sites[i], verdict, sigma);
-    s.max_sigma_height = std::max(s.max_sigma_height, sigma);
+    s.takeVerdict(i, c, SiteState::kResolvedUnsafe);
     ++marked;
   }
   return marked;

@@ -82,11 +82,9 @@ void LandingSiteStream::processMap(const cv::Mat& depth_m, const PinholeCamera& 
   map_->follow(depth_m, camera, T_W_C);
   result_.valid_pixels = static_cast<int>(map_->fuse(depth_m, camera, T_W_C, depth_sigma_m));
   finder_->find(*map_, t, terrain_sites_, nullptr, &terrain_unsafe_);
-  result_.candidates.clear();
   const Eigen::Isometry3d T_C_W = T_W_C.inverse();
-  for (const TerrainSite& s : terrain_sites_) result_.candidates.push_back(terrainSiteCandidate(s, camera, T_C_W));
-  refused_.clear();
-  for (const TerrainSite& s : terrain_unsafe_) refused_.push_back(terrainSiteCandidate(s, camera, T_C_W));
+  terrainSiteCandidates(terrain_sites_, camera, T_C_W, result_.candidates);
+  terrainSiteCandidates(terrain_unsafe_, camera, T_C_W, refused_);
   result_.maps = nullptr;
 }
 

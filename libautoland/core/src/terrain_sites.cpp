@@ -66,6 +66,13 @@ Candidate terrainSiteCandidate(const TerrainSite& s, const PinholeCamera& camera
   return c;
 }
 
+void terrainSiteCandidates(const std::vector<TerrainSite>& sites, const PinholeCamera& camera, const Eigen::Isometry3d& T_C_W,
+                           std::vector<Candidate>& out) {
+  out.clear();
+  out.reserve(sites.size());
+  for (const TerrainSite& s : sites) out.push_back(terrainSiteCandidate(s, camera, T_C_W));
+}
+
 const ParamTable<TerrainSiteParams>& TerrainSiteParams::table() {
   using P = TerrainSiteParams;
   static const ParamTable<P> t = {

@@ -8,8 +8,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
-#include <cstdio>
 #include <limits>
 #include <memory>
 #include <utility>
@@ -28,8 +26,6 @@ struct Tally {
   std::map<std::string, std::pair<int, int>> by_state;  // n, safe
 };
 
-// A site's key on the map's lattice: its x, y to the centimetre.
-std::pair<long, long> siteKey(const Eigen::Vector3d& p) { return {std::lround(p.x() * 100.0), std::lround(p.y() * 100.0)}; }
 
 struct SeenSite {
   SiteState last = SiteState::kFrame;
@@ -38,11 +34,6 @@ struct SeenSite {
   std::string group;  // the height group of the frame that last listed it
 };
 
-std::string heightGroup(double h) {
-  char b[32];
-  std::snprintf(b, sizeof b, "h%02.0f", h);
-  return b;
-}
 
 SafeCount counted(int n, int safe, double level) {
   SafeCount c;
@@ -81,7 +72,7 @@ std::vector<StatesRow> runStatesJob(const StatesJob& job, const StatesProgress& 
     const SiteJudge judge = siteJudgeOf(job.dataset, id, job.truth, tolerance);
     std::map<std::pair<long, long>, bool> safe_at;  // judged once per place
     const auto safe = [&](const Eigen::Vector3d& p) {
-      const auto key = siteKey(p);
+      const auto key = eval::siteLatticeKey(p);
       const auto it = safe_at.find(key);
       if (it != safe_at.end()) return it->second;
       return safe_at[key] = judge(p);
@@ -93,7 +84,7 @@ std::vector<StatesRow> runStatesJob(const StatesJob& job, const StatesProgress& 
       if (job.max_frames > 0 && f >= job.max_frames) break;
       ++f;
       const DetectorFrame frame = reader.loadFrame(id, rec, job.source);
-      const std::string group = heightGroup(rec.height_m);
+      const std::string group = eval::heightGroup(rec.height_m);
       for (std::size_t d = 0; d < detectors.size(); ++d) {
         const DetectorOutput out = detectors[d]->process(frame);
         for (const std::string& g : {std::string("all"), group}) {
@@ -107,7 +98,7 @@ std::vector<StatesRow> runStatesJob(const StatesJob& job, const StatesProgress& 
         }
         for (const std::vector<Candidate>* list : {&out.candidates, &out.refused}) {
           for (const Candidate& c : *list) {
-            SeenSite& s = seen[d][siteKey(c.p_W)];
+            SeenSite& s = seen[d][eval::siteLatticeKey(c.p_W)];
             s.last = c.state;
             s.claimed_safe = s.claimed_safe || c.state == SiteState::kResolvedSafe;
             s.safe = safe(c.p_W);

@@ -87,6 +87,12 @@ struct SequenceMetrics {
 
 // A terrain map's sites in one state, judged (docs/eval.md, "Site states"): over each scene every site an entry listed
 // or refused counts once, under its latest state, in the height group of the frame that gave it ("all" besides).
+// How a site counts once over a scene, under its latest state (eval's merge and `autoland eval states` alike): its
+// place on the terrain map's world-fixed lattice, x and y to the centimetre, and the height group of the frame that
+// gave it ("h15").
+std::pair<long, long> siteLatticeKey(const Eigen::Vector3d& p_W);
+std::string heightGroup(double height_m);
+
 struct StateCount {
   std::string method;  // the entry's label
   std::string group;   // "all" or "h<height>"

@@ -82,6 +82,9 @@ struct TerrainSiteCounts {
 // score x p_safe / 2 when unresolved, 0 when resolved-unsafe (so that 0.5 separates what the map resolves safe); u, v its pixel in the
 // frame of T_W_C (clamped to the image; the image's corner when behind the camera).
 Candidate terrainSiteCandidate(const TerrainSite& site, const PinholeCamera& camera, const Eigen::Isometry3d& T_C_W);
+// Every one of `sites` as a candidate, in order, into out (cleared first; no allocation once out has the capacity).
+void terrainSiteCandidates(const std::vector<TerrainSite>& sites, const PinholeCamera& camera, const Eigen::Isometry3d& T_C_W,
+                           std::vector<Candidate>& out);
 // The score that separates resolved-safe candidates from the others.
 inline constexpr double kTerrainSafeScore = 0.5;
 
