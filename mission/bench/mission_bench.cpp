@@ -2,6 +2,7 @@
 // insertion per 640 x 480 frame, one next-best-view replan, and whole 30 s missions of each strategy
 // (simulated seconds per wall second). Scene: rubble-field, seed 1. Run: build/dev/mission/mission_bench
 #include "../src/mesh.hpp"
+#include "../src/sensors.hpp"
 
 #include <autoland/core/pose.hpp>
 #include <autoland/datasets/renderer.hpp>
@@ -94,6 +95,65 @@ void BM_NbvReplan(benchmark::State& state) {
   state.counters["nodes"] = benchmark::Counter(static_cast<double>(nodes), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_NbvReplan)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One stereo view as the mission senses it, and its parts: the full render of the left view, the right image, SGBM and
+// its depth; and the same view at half resolution (the camera subsampled by 2).
+const datasets::EmbreeRenderer& renderer() {
+  static const datasets::EmbreeRenderer r(scene(), {}, datasets::LightSettings());
+  return r;
+}
+
+void BM_StereoSense(benchmark::State& state) {
+  MissionJob job;
+  job.depth = "stereo";
+  const Sensors sensors(job);
+  int i = 0;
+  for (auto _ : state) {
+    FrameImages img;
+    benchmark::DoNotOptimize(sensors.sense(renderer(), frames().poses[i % 8], img, static_cast<std::uint64_t>(i)).data);
+    ++i;
+  }
+}
+BENCHMARK(BM_StereoSense)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+void BM_RenderFull_640x480(benchmark::State& state) {
+  int i = 0;
+  for (auto _ : state) {
+    FrameImages img;
+    renderer().render(kCam, frames().poses[i++ % 8], img);
+  }
+}
+BENCHMARK(BM_RenderFull_640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RenderDepthOnly_640x480(benchmark::State& state) {
+  int i = 0;
+  cv::Mat depth;
+  for (auto _ : state) renderer().renderDepth(kCam, frames().poses[i++ % 8], depth);
+}
+BENCHMARK(BM_RenderDepthOnly_640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RenderNoShadows_640x480(benchmark::State& state) {
+  datasets::LightSettings light;
+  light.shadows = false;
+  static const datasets::EmbreeRenderer r(scene(), {}, light);
+  int i = 0;
+  for (auto _ : state) {
+    FrameImages img;
+    r.render(kCam, frames().poses[i++ % 8], img);
+  }
+}
+BENCHMARK(BM_RenderNoShadows_640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Sgbm_640x480(benchmark::State& state) {
+  MissionJob job;
+  job.depth = "stereo";
+  const Sensors sensors(job);
+  FrameImages right;
+  renderer().render(kCam, sensors.rig.rightPose(frames().poses[0]), right);
+  std::uint64_t seed = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(sensor::matchSgbm(frames().images[0].rgb, right.rgb, sensors.sgbm, seed++).data);
+}
+BENCHMARK(BM_Sgbm_640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // A whole mission: simulated seconds per wall second (the counter), mesh included.
 void BM_Mission30s(benchmark::State& state, const char* strategy) {

@@ -73,13 +73,14 @@ void CampaignSpec::validate() const {
   if (!(altitude_m >= 2.0 && altitude_m <= 200.0)) throw std::invalid_argument("campaign: --altitude-m must be 2 to 200 m");
   if (methods.empty()) throw std::invalid_argument("campaign: --methods needs at least one method");
   if (confirm_looks < 1 || confirm_looks > 100) throw std::invalid_argument("campaign: --confirm-looks must be 1 to 100");
+  if (!(detect_hz >= 0.0 && detect_hz <= 2.0)) throw std::invalid_argument("campaign: --detect-hz must be 0 (every frame) to 2 Hz");
   if (!(city_size_m >= 20.0 && city_size_m <= 1000.0)) throw std::invalid_argument("campaign: --city-size-m must be 20 to 1000 m");
 }
 
 json CampaignSpec::toJson() const {
   return {{"presets", presets}, {"seeds", seeds},          {"strategies", strategies},       {"depth", depth},
           {"duration_s", duration_s}, {"altitude_m", altitude_m}, {"methods", methods},   {"preset", preset},
-          {"confirm", confirm},   {"confirm_looks", confirm_looks}, {"city_size_m", city_size_m}};
+          {"confirm", confirm},   {"confirm_looks", confirm_looks}, {"city_size_m", city_size_m}, {"detect_hz", detect_hz}};
 }
 
 CampaignSpec CampaignSpec::fromJson(const json& j, const std::string& where) {
@@ -104,6 +105,7 @@ CampaignSpec CampaignSpec::fromJson(const json& j, const std::string& where) {
     if (j.contains("confirm")) s.confirm = j.at("confirm").get<bool>();
     if (j.contains("confirm_looks")) s.confirm_looks = j.at("confirm_looks").get<int>();
     if (j.contains("city_size_m")) s.city_size_m = j.at("city_size_m").get<double>();
+    if (j.contains("detect_hz")) s.detect_hz = j.at("detect_hz").get<double>();
   } catch (const json::exception& e) {
     throw std::invalid_argument(where + ": " + e.what());
   }
@@ -249,6 +251,7 @@ MissionJob missionJobFor(const CampaignSpec& spec, const CampaignMission& m, con
   j.preset = spec.preset;
   j.confirm = spec.confirm;
   j.confirm_looks = spec.confirm_looks;
+  j.detect_hz = spec.detect_hz;
   j.mesh = false;  // mesh quality is measured on its own (docs/mission.md)
   return j;
 }

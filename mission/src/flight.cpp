@@ -208,6 +208,21 @@ void Flight::checkSituation() {
 
 void Flight::capture(double t, const Eigen::Vector3d& p, double yaw) {
   const Eigen::Isometry3d T_W_C = sensors_.cam.pose(p, yaw);
+  const int every = job_.detect_hz > 0.0 ? std::max(1, static_cast<int>(std::lround(job_.rate_hz / job_.detect_hz))) : 1;
+  if (frames_ % every != 0 && !tsdf_ && !recorder_) {  // a frame for the occupancy map only
+    const auto t0 = Clock::now();
+    PinholeCamera camera;
+    const cv::Mat depth = sensors_.senseForMap(*w_.renderer, T_W_C, job_.map_stride, frameSeed(job_.seed, frames_), &camera);
+    timers_.render_ms += 1e3 * secondsSince(t0);
+    const auto t1 = Clock::now();
+    integrateView(depth, camera, std::max(1, job_.map_stride * camera.width / sensors_.cam.camera.width), T_W_C, p);
+    timers_.map_ms += 1e3 * secondsSince(t1);
+    if (w_.collides(p, job_.planner.uav_radius_m)) ++collisions_;
+    path_.push_back(p);
+    ++frames_;
+    addSeriesPoint(t);
+    return;
+  }
   FrameImages img;
   auto t_stage = Clock::now();
   const cv::Mat& depth = sensors_.sense(*w_.renderer, T_W_C, img, frameSeed(job_.seed, frames_));
@@ -270,15 +285,9 @@ void Flight::mapView(const Eigen::Vector3d& p) {
   const auto t0 = Clock::now();
   const Eigen::Isometry3d T_W_C = sensors_.cam.pose(p, yaw_);
   const std::uint64_t noise_seed = frameSeed(job_.seed, 2000000 + mapped_views_++);
-  if (!sensors_.stereo) {
-    const PinholeCamera rays = sensors_.cam.camera.subsampled(job_.map_stride);
-    cv::Mat depth;
-    w_.renderer->renderDepth(rays, T_W_C, depth);
-    integrateView(depth, rays, 1, T_W_C, p);
-  } else {
-    FrameImages img;
-    integrateView(sensors_.sense(*w_.renderer, T_W_C, img, noise_seed), sensors_.cam.camera, job_.map_stride, T_W_C, p);
-  }
+  PinholeCamera camera;
+  const cv::Mat depth = sensors_.senseForMap(*w_.renderer, T_W_C, job_.map_stride, noise_seed, &camera);
+  integrateView(depth, camera, std::max(1, job_.map_stride * camera.width / sensors_.cam.camera.width), T_W_C, p);
   timers_.descent_views_ms += 1e3 * secondsSince(t0);
 }
 

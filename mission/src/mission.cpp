@@ -35,6 +35,7 @@ void validate(const MissionJob& j) {
     throw std::invalid_argument("--situation must be planned, low-battery or lost-link, got '" + j.situation + "'");
   }
   checkRange(who, "--rate-hz", j.rate_hz, 0.1, 30);
+  if (j.detect_hz != 0.0) checkRange(who, "--detect-hz", j.detect_hz, 0.01, j.rate_hz);
   checkRange(who, "--v-max", j.v_max_mps, 0.1, 30);
   checkRange(who, "--a-max", j.a_max_mps2, 0.1, 30);
   checkRange(who, "--yaw-rate", j.yaw_rate_max_rps, 0.01, 10);

@@ -15,6 +15,8 @@ Sensors::Sensors(const MissionJob& job) : stereo(job.depth == "stereo") {
   if (stereo) {
     sgbm = sensor::SgbmSettings::forRig(rig, cam.camera, kNearestM);
     noise = DepthNoise::fromRig(sensor::StereoModel::forSettings(sgbm).sigma_d_px, rig.fb(cam.camera));
+    map_camera = cam.camera.subsampled(kMapViewScale);
+    map_sgbm = sensor::SgbmSettings::forRig(rig, map_camera, kNearestM);
   }
 }
 
@@ -27,6 +29,21 @@ const cv::Mat& Sensors::sense(const datasets::EmbreeRenderer& renderer, const Ei
   img.rgb_right = right.rgb;
   img.depth_stereo_m = sensor::disparityToDepth(sensor::matchSgbm(img.rgb, img.rgb_right, sgbm, noise_seed), rig, cam.camera);
   return img.depth_stereo_m;
+}
+
+cv::Mat Sensors::senseForMap(const datasets::EmbreeRenderer& renderer, const Eigen::Isometry3d& T_W_C, int stride,
+                             std::uint64_t noise_seed, PinholeCamera* camera) const {
+  cv::Mat depth;
+  if (!stereo) {
+    *camera = cam.camera.subsampled(stride);
+    renderer.renderDepth(*camera, T_W_C, depth);
+    return depth;
+  }
+  *camera = map_camera;
+  FrameImages left, right;
+  renderer.render(map_camera, T_W_C, left);
+  renderer.render(map_camera, rig.rightPose(T_W_C), right);
+  return sensor::disparityToDepth(sensor::matchSgbm(left.rgb, right.rgb, map_sgbm, noise_seed), rig, map_camera);
 }
 
 DetectorFrame Sensors::detectorFrame(const std::string& id, const cv::Mat& depth, const FrameImages& img,

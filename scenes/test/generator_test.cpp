@@ -167,6 +167,49 @@ TEST(SceneGenerate, RubbleFieldHasLandableTopsAndManyThatAreNot) {
   EXPECT_GT(rough, 50 * std::max(landable, 1));
 }
 
+// The paper's comparison sites: each preset has the kinds that make it that site, and every closed part of them is a
+// valid outward mesh.
+struct SitePreset {
+  const char* preset;
+  std::vector<const char*> kinds;  // each must be there
+  bool houses;                     // any building at all
+};
+
+class SitePresets : public ::testing::TestWithParam<SitePreset> {};
+
+TEST_P(SitePresets, HaveTheirKindsAndValidClosedMeshes) {
+  const SitePreset& sp = GetParam();
+  const Scene s = generateScene(preset(sp.preset));
+  std::set<std::string> kinds;
+  int houses = 0, bad = 0, checked = 0;
+  for (const SceneObject& o : s.objects()) {
+    kinds.insert(o.kind);
+    houses += o.class_id == static_cast<std::uint8_t>(SemanticClass::kHouses);
+    if (!o.closed || o.class_id == static_cast<std::uint8_t>(SemanticClass::kRocks)) continue;  // rocks: the city test
+    for (const TriMesh& part : components(s.objectMesh(o))) {
+      const MeshValidity v = checkMesh(part);
+      ++checked;
+      bad += !v.closed || !v.outward_oriented || v.self_intersects || v.degenerate_faces > 0;
+    }
+  }
+  for (const char* k : sp.kinds) EXPECT_TRUE(kinds.count(k)) << sp.preset << ": no " << k;
+  EXPECT_EQ(houses > 0, sp.houses) << sp.preset;
+  EXPECT_GT(checked, 5);
+  EXPECT_EQ(bad, 0) << sp.preset;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, SitePresets,
+    ::testing::Values(SitePreset{"open-area", {"soil", "grass", "tree_standing", "bush", "stones"}, false},
+                      SitePreset{"road-rubble", {"road", "sidewalk", "rubble_pile", "rubble_field", "bus", "road_debris"}, true},
+                      SitePreset{"pancake-street", {"road", "house_pancake_collapse", "debris", "car_upright"}, true},
+                      SitePreset{"partial-house", {"house_partial_collapse", "debris", "barrier", "grass_clump"}, true}),
+    [](const ::testing::TestParamInfo<SitePreset>& i) {
+      std::string n = i.param.preset;
+      n.erase(std::remove(n.begin(), n.end(), '-'), n.end());
+      return n;
+    });
+
 TEST(SceneAnalytic, RampsHaveTheirAnglesWithinATenthOfADegree) {
   const SceneParams p = preset("test-ramps");
   const Scene s = generateScene(p);

@@ -13,7 +13,7 @@ namespace {
 struct CampaignOptions {
   std::filesystem::path file, out;
   std::string presets, seeds, strategy, depth, methods, preset, shard;
-  double duration_s = 0, altitude_m = 0, city_size_m = 0;
+  double duration_s = 0, altitude_m = 0, city_size_m = 0, detect_hz = 0;
   int confirm_looks = 0;
   bool no_confirm = false;
 };
@@ -41,6 +41,7 @@ int runCampaign(CampaignOptions& o, const CLI::App& cmd) {
   if (cmd.count("--preset")) job.spec.preset = o.preset;
   if (cmd.count("--confirm-looks")) job.spec.confirm_looks = o.confirm_looks;
   if (cmd.count("--city-size-m")) job.spec.city_size_m = o.city_size_m;
+  if (cmd.count("--detect-hz")) job.spec.detect_hz = o.detect_hz;
   if (o.no_confirm) job.spec.confirm = false;
   job.spec.validate();
   job.out = o.out;
@@ -68,6 +69,7 @@ void addCampaign(CLI::App& app, Commands& out) {
   c->add_option("--altitude-m", o->altitude_m, "Survey altitude above the terrain (default 6 m)");
   c->add_option("--methods", o->methods, "Detectors, comma-separated; the first lands (default mittal+map)");
   c->add_option("--preset", o->preset, "Preset of the landing method");
+  c->add_option("--detect-hz", o->detect_hz, "Frames per second the detectors see, of the camera's 2 (default 1; 0: every frame)");
   c->add_option("--confirm-looks", o->confirm_looks, "Looks at the confirmation height (default 8)");
   c->add_flag("--no-confirm", o->no_confirm, "Land without descending to confirm");
   c->add_option("--city-size-m", o->city_size_m, "Side of the city-block scenes (default 70 m)");

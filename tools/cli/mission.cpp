@@ -52,6 +52,8 @@ void addMission(CLI::App& app, Commands& out) {
   m->add_option("--start", o->start, "X,Y,Z of the take-off point (default: inside the box's corner at the flight altitude)")
       ->delimiter(',')->expected(3);
   m->add_option("--rate-hz", j.rate_hz, "Camera frames per simulated second")->capture_default_str();
+  m->add_option("--detect-hz", j.detect_hz, "Frames per simulated second the detectors see (0: every frame; the others map only)")
+      ->capture_default_str();
   m->add_option("--v-max", j.v_max_mps, "Velocity limit (m/s)")->capture_default_str();
   m->add_option("--a-max", j.a_max_mps2, "Acceleration limit (m/s^2)")->capture_default_str();
   m->add_option("--yaw-rate", j.yaw_rate_max_rps, "Yaw rate limit (rad/s; Bircher et al.'s 0.5)")->capture_default_str();

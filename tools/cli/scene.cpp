@@ -64,7 +64,7 @@ void addScene(CLI::App& app, Commands& out) {
   scene->require_subcommand(1);
   CLI::App* generate = scene->add_subcommand("generate", "Generate a procedural collapsed-city scene");
   generate->add_option("--seed", o->seed, "Seed: picks the world")->capture_default_str();
-  generate->add_option("--preset", o->preset, "city-block, rubble-field, test-flat, test-ramps, test-pole")
+  generate->add_option("--preset", o->preset, "city-block, rubble-field, open-area, road-rubble, pancake-street, partial-house, test-flat, test-ramps, test-pole")
       ->check(CLI::IsMember(scenes::SceneParams::presets()))
       ->capture_default_str();
   generate->add_option("--size", o->size_m, "Side of the square scene in metres");

@@ -1,4 +1,5 @@
-// The scene presets: a collapsed city block, a rubble field, and the analytic test worlds.
+// The scene presets: a collapsed city block, a rubble field, the paper's comparison sites (an open area, a road beside
+// rubble, a pancaked slab beside a street, a partly collapsed house over a yard), and the analytic test worlds.
 #include <autoland/base/rng.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/scenes/scene.hpp>
@@ -112,9 +113,10 @@ class CityBuilder {
     scene_.add(SemanticClass::kTerrain, "grass", grass, false);
   }
 
-  // Roads along x and y at the given offsets: asphalt with potholes and cracks, sidewalks both sides.
-  void addRoads(const std::vector<double>& offsets, double width) {
-    for (int axis = 0; axis < 2; ++axis) {
+  // Roads along x (and along y unless along_x_only) at the given offsets: asphalt with potholes and cracks, sidewalks
+  // both sides.
+  void addRoads(const std::vector<double>& offsets, double width, bool along_x_only = false) {
+    for (int axis = 0; axis < (along_x_only ? 1 : 2); ++axis) {
       for (double off : offsets) {
         const int nx = static_cast<int>(std::ceil(p_.size_m)), ny = static_cast<int>(std::ceil(width));
         std::vector<Vector3d> holes;  // potholes: (x, y, radius) along the road
@@ -222,24 +224,36 @@ class CityBuilder {
     scene_.add(SemanticClass::kHouses, "slab", slab_mesh, true);
   }
 
-  // One building on a lot; intact (flat or pitched roof) or collapsed in one of three modes.
+  enum class Collapse { kPartial, kPancake, kPile };
+
+  // One building on a lot; intact (flat or pitched roof) or collapsed in one of three modes, drawn.
   void addBuilding(const Vector2d& c, double lx, double ly, int floors, double yaw, bool damaged) {
-    const double h = 3.0 * floors;
-    const double z0 = ground(c.x(), c.y()) - 0.3;  // sunk a little so that no gap shows on a slope
-    const Isometry3d T = pose({c.x(), c.y(), z0}, yaw);
     if (!damaged) {
-      TriMesh body = makeBoxMinMax({-lx / 2, -ly / 2, 0}, {lx / 2, ly / 2, h + 0.3});
-      if (rng_.uniform(0, 1) < 0.5) {
-        scene_.add(SemanticClass::kHouses, "house_flat", body.transformed(T), true);
-      } else {
-        body.append(makeGableRoof(lx + 0.4, ly + 0.4, rng_.uniform(1.5, 3.5))
-                        .transformed(pose({0, 0, h + 0.3})));
-        scene_.add(SemanticClass::kHouses, "house_pitched", body.transformed(T), true);
-      }
+      addIntactBuilding(c, lx, ly, floors, yaw);
       return;
     }
     const double mode = rng_.uniform(0, 3);
-    if (mode < 1.0) {
+    addCollapsedBuilding(c, lx, ly, floors, yaw, mode < 1.0 ? Collapse::kPartial : mode < 2.0 ? Collapse::kPancake : Collapse::kPile);
+  }
+
+  void addIntactBuilding(const Vector2d& c, double lx, double ly, int floors, double yaw) {
+    const double h = 3.0 * floors;
+    const double z0 = ground(c.x(), c.y()) - 0.3;  // sunk a little so that no gap shows on a slope
+    const Isometry3d T = pose({c.x(), c.y(), z0}, yaw);
+    TriMesh body = makeBoxMinMax({-lx / 2, -ly / 2, 0}, {lx / 2, ly / 2, h + 0.3});
+    if (rng_.uniform(0, 1) < 0.5) {
+      scene_.add(SemanticClass::kHouses, "house_flat", body.transformed(T), true);
+    } else {
+      body.append(makeGableRoof(lx + 0.4, ly + 0.4, rng_.uniform(1.5, 3.5)).transformed(pose({0, 0, h + 0.3})));
+      scene_.add(SemanticClass::kHouses, "house_pitched", body.transformed(T), true);
+    }
+  }
+
+  void addCollapsedBuilding(const Vector2d& c, double lx, double ly, int floors, double yaw, Collapse mode) {
+    const double h = 3.0 * floors;
+    const double z0 = ground(c.x(), c.y()) - 0.3;
+    const Isometry3d T = pose({c.x(), c.y(), z0}, yaw);
+    if (mode == Collapse::kPartial) {
       // Partial collapse: a hollow shell with a corner gone, broken walls and holes in the roof.
       TriMesh shell;
       const TriMesh outer = makeBoxMinMax({-lx / 2, -ly / 2, 0}, {lx / 2, ly / 2, h + 0.3});
@@ -269,7 +283,7 @@ class CityBuilder {
       scene_.add(SemanticClass::kHouses, "house_partial_collapse", shell.transformed(T), true);
       addRockField(c + Vector2d(sx * lx / 2, sy * ly / 2), 0.35 * std::min(lx, ly), static_cast<int>(120 * p_.rubble_density),
                    0.1, 1.2, "debris");
-    } else if (mode < 2.0) {
+    } else if (mode == Collapse::kPancake) {
       // Pancake collapse: the floor slabs stacked on each other, tilted and shifted.
       TriMesh slabs;
       double z = 0.0;
@@ -360,6 +374,7 @@ class CityBuilder {
 
   Rng& rng() { return rng_; }
   double half() const { return half_; }
+  const SceneParams& params() const { return p_; }
 
  private:
   static void flip(TriMesh& m) {
@@ -502,6 +517,140 @@ void buildRubbleField(const SceneParams& p, Scene& scene) {
   }
 }
 
+// Vegetation scattered over the scene away from the roads: trees (a share uprooted), bushes and grass clumps.
+void scatterVegetation(CityBuilder& b, double trees_per_m2, double fallen_share, double flora_per_tree) {
+  Rng& rng = b.rng();
+  const double half = b.half();
+  const int trees = static_cast<int>(4.0 * half * half * trees_per_m2 * b.params().vegetation_density);
+  for (int i = 0; i < trees; ++i) {
+    const Vector2d c = draw2(rng, {-half + 3, half - 3}, {-half + 3, half - 3}, DrawOrder::kInOrder);
+    const bool fallen = rng.uniform(0, 1) < fallen_share;
+    if (!b.onRoad(c.x(), c.y(), 1.0)) b.addTree(c, fallen);
+  }
+  for (int i = 0; i < static_cast<int>(trees * flora_per_tree); ++i) {
+    const Vector2d c = draw2(rng, {-half + 1, half - 1}, {-half + 1, half - 1}, DrawOrder::kInOrder);
+    const bool bush = rng.uniform(0, 1) < 0.4;
+    if (!b.onRoad(c.x(), c.y(), 0.0)) b.addFlora(c, bush);
+  }
+}
+
+// The open area of the paper's comparison: a field with its gentle relief, grass, scattered trees and bushes, a
+// few stones and a little debris blown in; no buildings. Most of it is landable.
+void buildOpenArea(const SceneParams& p, Scene& scene) {
+  CityBuilder b(p, scene);
+  Rng& rng = b.rng();
+  const double half = b.half();
+  b.addGround();
+  scatterVegetation(b, 1.0 / 500.0, 0.2, 6.0);
+  for (int i = 0; i < 3; ++i) {
+    const Vector2d c = draw2(rng, {-half + 6, half - 6}, {-half + 6, half - 6}, DrawOrder::kInOrder);
+    const double r = rng.uniform(2.0, 5.0);
+    b.addRockField(c, r, static_cast<int>(M_PI * r * r * 2.0 * p.rubble_density), 0.1, 0.8, "stones");
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double yaw = rng.uniform(0, M_PI);
+    b.addOther(draw2(rng, {-half + 4, half - 4}, {-half + 4, half - 4}, DrawOrder::kInOrder), i, yaw);
+  }
+}
+
+// A road beside rubble: one road along x through the middle (cars, a bus, debris on the asphalt), collapsed buildings
+// and rubble piles on one side, rock fields spilling toward the road, yards on the other side.
+void buildRoadRubble(const SceneParams& p, Scene& scene) {
+  CityBuilder b(p, scene);
+  Rng& rng = b.rng();
+  const double half = b.half();
+  b.addGround();
+  b.addRoads({0.0}, 8.0, true);
+  const double side = rng.uniform(0, 1) < 0.5 ? -1.0 : 1.0;  // the rubble's side of the road
+  const int piles = std::max(2, static_cast<int>(p.size_m / 25.0));
+  for (int i = 0; i < piles; ++i) {
+    const double x = -half + p.size_m * (i + 0.5) / piles + rng.uniform(-3, 3);
+    const Vector2d rh = draw2(rng, {4.0, 7.0}, {2.0, 4.0}, DrawOrder::kInOrder);
+    const double y = side * (4.0 + 2.0 + rh.x() + rng.uniform(0.0, 0.3 * half));
+    b.addRubblePile({x, y}, rh.x(), rh.y(), static_cast<int>(1200 * p.rubble_density), 6, 3);
+  }
+  for (int i = 0; i < piles; ++i) {
+    const double x = rng.uniform(-half + 6, half - 6), y = side * rng.uniform(4.5, 10.0);
+    b.addRockField({x, y}, rng.uniform(3.0, 6.0), static_cast<int>(250 * p.rubble_density), 0.1, 1.5, "rubble_field");
+  }
+  for (int i = 0; i < std::max(1, piles / 2); ++i) {
+    const double x = rng.uniform(-half + 8, half - 8), y = side * rng.uniform(0.55, 0.8) * half;
+    const Vector2d size = draw2(rng, {7, 11}, {7, 11}, DrawOrder::kInOrder);
+    const int floors = 2 + static_cast<int>(rng.next() % 3);
+    const double yaw = rng.uniform(-0.2, 0.2);
+    b.addBuilding({x, y}, size.x(), size.y(), floors, yaw, true);
+  }
+  const int cars = std::max(1, static_cast<int>(p.size_m / 100.0 * 4.0 * p.car_density));
+  for (int i = 0; i < cars + 1; ++i) {
+    const Vector2d c = draw2(rng, {-half + 6, half - 6}, {-2.5, 2.5}, DrawOrder::kInOrder);
+    const double yaw = rng.uniform(-0.3, 0.3);
+    b.addCar(c, yaw, i == 0 ? 2 : (rng.uniform(0, 1) < 0.35 ? 1 : 0));
+  }
+  b.addRockField({rng.uniform(-half + 6, half - 6), side * 2.0}, 4.0, static_cast<int>(60 * p.rubble_density), 0.1, 0.8, "road_debris");
+  for (int i = 0; i < 4; ++i) {
+    const Vector2d c(rng.uniform(-half + 3, half - 3), (i % 2 == 0 ? -5.0 : 5.0));
+    b.addOther(c, i % 2 == 0 ? 0 : 1, 0.0);
+  }
+  scatterVegetation(b, 1.0 / 600.0, 0.3, 3.0);
+}
+
+// A pancaked slab beside a street: a street along x, a building collapsed floor on floor beside it with its debris,
+// an intact or partly collapsed neighbour, cars parked along the kerb.
+void buildPancakeStreet(const SceneParams& p, Scene& scene) {
+  CityBuilder b(p, scene);
+  Rng& rng = b.rng();
+  const double half = b.half();
+  b.addGround();
+  const double street_y = rng.uniform(-0.35, -0.2) * half;
+  b.addRoads({street_y}, 8.0, true);
+  const Vector2d size = draw2(rng, {12, 18}, {10, 14}, DrawOrder::kInOrder);
+  const Vector2d at = draw2(rng, {-0.2 * half, 0.2 * half}, {1.0, 3.0}, DrawOrder::kInOrder);
+  const Vector2d slab(at.x(), street_y + 4.0 + 2.0 + 0.5 * size.y() + at.y());
+  const int floors = 3 + static_cast<int>(rng.next() % 3);
+  const double yaw = rng.uniform(-0.1, 0.1);
+  b.addCollapsedBuilding(slab, size.x(), size.y(), floors, yaw, CityBuilder::Collapse::kPancake);
+  for (const double dx : {-1.0, 1.0}) {
+    const Vector2d c(slab.x() + dx * (0.5 * size.x() + 9.0), slab.y() + rng.uniform(-2, 2));
+    const bool damaged = rng.uniform(0, 1) < p.damage_ratio;
+    const Vector2d lot = draw2(rng, {8, 11}, {8, 11}, DrawOrder::kInOrder);
+    const int neighbour_floors = 1 + static_cast<int>(rng.next() % 3);
+    const double neighbour_yaw = rng.uniform(-0.1, 0.1);
+    b.addBuilding(c, lot.x(), lot.y(), neighbour_floors, neighbour_yaw, damaged);
+  }
+  const int cars = std::max(2, static_cast<int>(p.size_m / 100.0 * 6.0 * p.car_density));
+  for (int i = 0; i < cars; ++i) {
+    const double x = rng.uniform(-half + 6, half - 6);
+    const double kerb = rng.uniform(0, 1) < 0.5 ? -2.8 : 2.8;
+    const double yaw = rng.uniform(-0.1, 0.1);
+    const int mode = rng.uniform(0, 1) < 0.2 ? 1 : 0;
+    b.addCar({x, street_y + kerb}, yaw, mode);
+  }
+  b.addRockField({slab.x() + rng.uniform(-3, 3), street_y + 3.0}, 3.5, static_cast<int>(80 * p.rubble_density), 0.1, 0.9, "road_debris");
+  for (int i = 0; i < 4; ++i) b.addOther({rng.uniform(-half + 3, half - 3), street_y - 5.0}, i % 2 == 0 ? 0 : 1, 0.0);
+  scatterVegetation(b, 1.0 / 700.0, 0.2, 4.0);
+}
+
+// A partly collapsed house over a yard: a house with a corner fallen in and its debris spilling onto the yard in front;
+// the yard's lawn, a few trees and bushes, a fence of barriers, a shed.
+void buildPartialHouse(const SceneParams& p, Scene& scene) {
+  CityBuilder b(p, scene);
+  Rng& rng = b.rng();
+  const double half = b.half();
+  b.addGround();
+  const Vector2d size = draw2(rng, {10, 14}, {8, 12}, DrawOrder::kInOrder);
+  const Vector2d house = draw2(rng, {-0.15 * half, 0.15 * half}, {0.15 * half, 0.3 * half}, DrawOrder::kInOrder);
+  const int floors = 2 + static_cast<int>(rng.next() % 2);
+  const double yaw = rng.uniform(-0.15, 0.15);
+  b.addCollapsedBuilding(house, size.x(), size.y(), floors, yaw, CityBuilder::Collapse::kPartial);
+  b.addRockField({house.x() + rng.uniform(-3, 3), house.y() - 0.5 * size.y() - 2.0}, 4.0, static_cast<int>(150 * p.rubble_density),
+                 0.1, 1.2, "debris");
+  const Vector2d shed = draw2(rng, {0.4 * half, 0.6 * half}, {0.3 * half, 0.5 * half}, DrawOrder::kInOrder);
+  b.addIntactBuilding({house.x() + shed.x(), house.y() - shed.y()}, 3.0, 2.5, 1, 0.0);
+  const double fence_y = house.y() - rng.uniform(0.55, 0.7) * half;
+  for (double x = -0.8 * half; x < 0.8 * half; x += 2.4) b.addOther({x, fence_y}, 1, 0.0);
+  scatterVegetation(b, 1.0 / 300.0, 0.25, 5.0);
+}
+
 TriMesh flatGround(const SceneParams& p) {
   const int n = static_cast<int>(std::ceil(p.size_m / p.terrain_cell_m));
   return makeHeightField(-0.5 * p.size_m, -0.5 * p.size_m, n, n, p.size_m / n, [](double, double) { return 0.0; });
@@ -517,6 +666,14 @@ Scene generateScene(const SceneParams& params) {
     buildCityBlock(params, scene);
   } else if (params.preset == "rubble-field") {
     buildRubbleField(params, scene);
+  } else if (params.preset == "open-area") {
+    buildOpenArea(params, scene);
+  } else if (params.preset == "road-rubble") {
+    buildRoadRubble(params, scene);
+  } else if (params.preset == "pancake-street") {
+    buildPancakeStreet(params, scene);
+  } else if (params.preset == "partial-house") {
+    buildPartialHouse(params, scene);
   } else if (params.preset == "test-flat") {
     scene.add(SemanticClass::kTerrain, "ground", flatGround(params), false);
     const double s = 0.5 * params.flat_size_m;

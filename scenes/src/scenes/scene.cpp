@@ -9,7 +9,7 @@
 namespace autoland::scenes {
 
 std::vector<std::string> SceneParams::presets() {
-  return {"city-block", "rubble-field", "test-flat", "test-ramps", "test-pole"};
+  return {"city-block", "rubble-field", "open-area", "road-rubble", "pancake-street", "partial-house", "test-flat", "test-ramps", "test-pole"};
 }
 
 SceneParams SceneParams::forPreset(const std::string& preset) {
@@ -22,6 +22,13 @@ SceneParams SceneParams::forPreset(const std::string& preset) {
     p.rubble_density = 1.0;
     p.vegetation_density = 0.3;
     p.car_density = 0.0;
+    return p;
+  }
+  if (preset == "open-area" || preset == "road-rubble" || preset == "pancake-street" || preset == "partial-house") {
+    p.size_m = preset == "partial-house" ? 50.0 : 60.0;
+    p.damage_ratio = preset == "pancake-street" ? 0.5 : 1.0;
+    p.vegetation_density = preset == "open-area" || preset == "partial-house" ? 1.0 : 0.5;
+    p.car_density = preset == "road-rubble" || preset == "pancake-street" ? 1.0 : 0.0;
     return p;
   }
   if (preset == "test-flat" || preset == "test-ramps" || preset == "test-pole") {

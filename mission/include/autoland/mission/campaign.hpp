@@ -32,6 +32,7 @@ struct CampaignSpec {
   std::string depth = "stereo";         // truth or stereo
   double duration_s = 60.0;             // the exploration budget
   double altitude_m = 6.0;              // the survey above the terrain (raised to clear the box's geometry)
+  double detect_hz = 1.0;               // the detectors' rate (MissionJob::detect_hz; the camera's is 2 Hz)
   std::vector<std::string> methods = {"mittal+map"};  // the first lands
   std::string preset;                   // the landing method's preset ("": its own)
   bool confirm = true;                  // descend and confirm

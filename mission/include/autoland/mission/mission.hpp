@@ -31,6 +31,9 @@ struct MissionJob {
   std::string situation = "planned";   // planned, low-battery or lost-link
   std::optional<Eigen::Vector3d> start_W;  // default: inside the box's corner at the flight altitude
   double rate_hz = 2.0;                // camera frames per simulated second
+  // The detectors' rate: every round(rate_hz / detect_hz)-th frame is sensed in full and detected on; the frames
+  // between go into the occupancy map only, sensed as the descent's views are (Sensors::senseForMap). 0: every frame.
+  double detect_hz = 0.0;
   double v_max_mps = 3.0;
   double a_max_mps2 = 2.0;
   double yaw_rate_max_rps = 0.5;

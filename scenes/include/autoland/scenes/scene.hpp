@@ -24,7 +24,9 @@ namespace autoland::scenes {
 inline constexpr int kSceneFormatVersion = 1;
 
 struct SceneParams {
-  std::string preset = "city-block";  // city-block, rubble-field, test-flat, test-ramps, test-pole
+  // city-block, rubble-field, open-area, road-rubble, pancake-street, partial-house (docs/scenes.md), test-flat,
+  // test-ramps, test-pole
+  std::string preset = "city-block";
   std::uint64_t seed = 1;
   double size_m = 150.0;          // side of the square scene (city-block 150, rubble-field 60)
   double damage_ratio = 0.6;      // share of buildings that are collapsed (city-block)
