@@ -2,6 +2,7 @@
 #include <autoland/base/files.hpp>
 #include <autoland/core/pose.hpp>
 #include <autoland/datasets/renderer.hpp>
+#include <autoland/core/classes.hpp>
 #include <autoland/eval/truth.hpp>
 
 #include <gtest/gtest.h>
@@ -54,6 +55,34 @@ TEST(Truth, APolesSurroundingsAreNotLandable) {
   EXPECT_TRUE(m.landableAt(2.0, 0.0));
   const double keep = 0.1 + 0.26 + 0.05 + 0.30;  // pole + footprint + ring
   for (double d = 0.0; d < keep - 0.1; d += 0.05) EXPECT_FALSE(m.landableAt(d, 0.0)) << d;
+}
+
+// Each part of the rule names itself where it alone fails, on a probed surface of strips along y (x in metres):
+// flat ground, a 0.2 m step, a corrugation of 0.08 m amplitude, a 25 degree slope, a tree, a hole, a 1 m post beside flat ground.
+TEST(Truth, AnUnlandableCellSaysWhichPartOfTheRuleFails) {
+  const SurfaceProbe probe = [](double x, double y, double* z, std::uint8_t* cls) {
+    *cls = static_cast<std::uint8_t>(SemanticClass::kTerrain);
+    *z = 0.0;
+    if (x >= 4 && x < 6) *z = x < 5 ? 0.0 : 0.2;                          // step at x = 5
+    if (x >= 8 && x < 10) *z = 0.08 * std::sin(2 * M_PI * x / 0.4);       // corrugation, no jump between cells
+    if (x >= 12 && x < 14) *z = std::tan(25 * M_PI / 180) * (x - 12);    // slope
+    if (x >= 16 && x < 18) *cls = static_cast<std::uint8_t>(SemanticClass::kTrees);
+    if (x >= 20 && x < 22 && std::hypot(x - 21, y) < 0.2) return false;  // a hole
+    if (std::hypot(x - 25, y) < 0.05) *z = 1.0;                          // a post
+    return true;
+  };
+  const LandabilityMap m = computeLandability(probe, cv::Rect2d(0, -2, 28, 4), TruthParams());
+  EXPECT_EQ(unlandableAt(m, 2.0, 0.0), Unlandable::kNone);
+  EXPECT_EQ(unlandableAt(m, 5.0, 0.0), Unlandable::kStep);
+  EXPECT_EQ(unlandableAt(m, 9.0, 0.0), Unlandable::kRoughness);
+  EXPECT_EQ(unlandableAt(m, 13.0, 0.0), Unlandable::kSlope);
+  EXPECT_EQ(unlandableAt(m, 17.0, 0.0), Unlandable::kVegetation);
+  EXPECT_EQ(unlandableAt(m, 21.0, 0.0), Unlandable::kNoSurface);
+  EXPECT_EQ(unlandableAt(m, 25.45, 0.0), Unlandable::kObstacle);  // the post in the ring, not the footprint
+  EXPECT_EQ(unlandableAt(m, 0.1, 0.0), Unlandable::kNotJudged);   // the map's border
+  EXPECT_EQ(unlandableName(Unlandable::kStep), "step");
+  // The rule and its reasons agree everywhere judged.
+  for (double x = 1.0; x < 27.0; x += 0.25) EXPECT_EQ(m.landableAt(x, 0.3), unlandableAt(m, x, 0.3) == Unlandable::kNone) << x;
 }
 
 TEST(Truth, FrameMaskFollowsTheMapAndTheSurface) {

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <unistd.h>
@@ -74,13 +75,15 @@ void CampaignSpec::validate() const {
   if (methods.empty()) throw std::invalid_argument("campaign: --methods needs at least one method");
   if (confirm_looks < 1 || confirm_looks > 100) throw std::invalid_argument("campaign: --confirm-looks must be 1 to 100");
   if (!(detect_hz >= 0.0 && detect_hz <= 2.0)) throw std::invalid_argument("campaign: --detect-hz must be 0 (every frame) to 2 Hz");
+  if (map_view_scale != 1 && map_view_scale != 2) throw std::invalid_argument("campaign: --map-view-scale must be 1 or 2");
   if (!(city_size_m >= 20.0 && city_size_m <= 1000.0)) throw std::invalid_argument("campaign: --city-size-m must be 20 to 1000 m");
 }
 
 json CampaignSpec::toJson() const {
   return {{"presets", presets}, {"seeds", seeds},          {"strategies", strategies},       {"depth", depth},
           {"duration_s", duration_s}, {"altitude_m", altitude_m}, {"methods", methods},   {"preset", preset},
-          {"confirm", confirm},   {"confirm_looks", confirm_looks}, {"city_size_m", city_size_m}, {"detect_hz", detect_hz}};
+          {"confirm", confirm},   {"confirm_looks", confirm_looks}, {"city_size_m", city_size_m}, {"detect_hz", detect_hz},
+          {"map_view_scale", map_view_scale}};
 }
 
 CampaignSpec CampaignSpec::fromJson(const json& j, const std::string& where) {
@@ -106,6 +109,7 @@ CampaignSpec CampaignSpec::fromJson(const json& j, const std::string& where) {
     if (j.contains("confirm_looks")) s.confirm_looks = j.at("confirm_looks").get<int>();
     if (j.contains("city_size_m")) s.city_size_m = j.at("city_size_m").get<double>();
     if (j.contains("detect_hz")) s.detect_hz = j.at("detect_hz").get<double>();
+    if (j.contains("map_view_scale")) s.map_view_scale = j.at("map_view_scale").get<int>();
   } catch (const json::exception& e) {
     throw std::invalid_argument(where + ": " + e.what());
   }
@@ -140,8 +144,8 @@ std::string causeOf(const json& m) {
     if (landing.value("battery_left", 0.0) < 0.0) return "battery";  // touched down on a battery already spent
     if (landing.value("safe", false)) return "safe touchdown";
     const json& judged = landing.contains("judgement") ? landing.at("judgement") : json::object();
-    if (!judged.value("on_surface", true)) return "unsafe touchdown (off the surface)";
-    return "unsafe touchdown";
+    const json because = judged.value("unsafe_because", json());
+    return "unsafe touchdown (" + (because.is_string() ? because.get<std::string>() : std::string("not judged")) + ")";
   }
   const std::string note = landing.value("note", std::string());
   if (landing.value("battery_left", 0.0) < 0.0) return "battery";
@@ -152,6 +156,14 @@ std::string causeOf(const json& m) {
 }
 
 }  // namespace
+
+std::string planFailureKind(const std::string& m) {
+  if (m.find("from an obstacle") != std::string::npos) return "look point near an obstacle";
+  if (m.find("unknown space") != std::string::npos && m.find("goal") != std::string::npos) return "look point in unknown space";
+  if (m.find("approach point") != std::string::npos) return "approach point blocked";
+  if (m.find("RRT*") != std::string::npos) return "RRT* budget";
+  return "other";
+}
 
 MissionRecord missionRecord(const CampaignMission& m, const std::string& depth, const json& mission, double wall_s) {
   MissionRecord r;
@@ -167,6 +179,12 @@ MissionRecord missionRecord(const CampaignMission& m, const std::string& depth, 
   r.safe = landing.value("safe", false);
   r.note = landing.value("note", std::string());
   r.cause = causeOf(mission);
+  std::map<std::string, int> failures;
+  for (const json& t : landing.value("tries", json::array())) {
+    const std::string outcome = t.value("outcome", std::string());
+    if (outcome.rfind("no plan: ", 0) == 0) ++failures[planFailureKind(outcome.substr(9))];
+  }
+  r.plan_failures.assign(failures.begin(), failures.end());
   r.battery_left = landing.value("battery_left", 0.0);
   if (mission.contains("flight")) {
     r.flight_s = mission.at("flight").value("flight_s", 0.0);
@@ -186,6 +204,9 @@ json recordToJson(const MissionRecord& r) {
             {"touchdown_s", r.touchdown_s}, {"flight_s", r.flight_s}, {"path_m", r.path_m}, {"battery_left", r.battery_left},
             {"wall_s", r.wall_s}};
   j["p_W"] = r.p_W ? json(*r.p_W) : json(nullptr);
+  json failures = json::object();
+  for (const auto& [kind, n] : r.plan_failures) failures[kind] = n;
+  j["plan_failures"] = failures;
   return j;
 }
 
@@ -208,6 +229,9 @@ MissionRecord recordFromJson(const json& j, const std::string& where) {
     r.battery_left = j.at("battery_left").get<double>();
     r.wall_s = j.at("wall_s").get<double>();
     if (!j.at("p_W").is_null()) r.p_W = j.at("p_W").get<std::array<double, 3>>();
+    if (j.contains("plan_failures")) {  // records of the first campaigns have none
+      for (auto it = j.at("plan_failures").begin(); it != j.at("plan_failures").end(); ++it) r.plan_failures.emplace_back(it.key(), it.value().get<int>());
+    }
   } catch (const json::exception& e) {
     throw IoError(where + ": not a mission record (" + e.what() + ")");
   }
@@ -252,6 +276,7 @@ MissionJob missionJobFor(const CampaignSpec& spec, const CampaignMission& m, con
   j.confirm = spec.confirm;
   j.confirm_looks = spec.confirm_looks;
   j.detect_hz = spec.detect_hz;
+  j.map_view_scale = spec.map_view_scale;
   j.mesh = false;  // mesh quality is measured on its own (docs/mission.md)
   return j;
 }

@@ -66,7 +66,7 @@ std::vector<ShardFiles> readShards(const fs::path& out) {
 
 std::vector<CampaignCondition> conditionsOf(const std::vector<MissionRecord>& records) {
   std::map<std::tuple<std::string, std::string, std::string>, CampaignCondition> by;
-  std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, int>> causes;
+  std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, int>> causes, failures;
   for (const MissionRecord& r : records) {
     for (const auto& key : {std::make_tuple(r.preset, r.strategy, r.depth), std::make_tuple(std::string("all"), std::string("all"), std::string("all"))}) {
       CampaignCondition& c = by[key];
@@ -75,11 +75,18 @@ std::vector<CampaignCondition> conditionsOf(const std::vector<MissionRecord>& re
       c.landed += r.landed ? 1 : 0;
       c.landed_safe += r.safeTouchdown() ? 1 : 0;
       if (!r.safeTouchdown()) ++causes[key][r.cause];
+      for (const auto& [kind, n] : r.plan_failures) failures[key][kind] += n;
+      if (r.landed) {
+        c.touchdown_s.push_back(r.touchdown_s);
+        c.flight_s.push_back(r.flight_s);
+        c.battery_used.push_back(1.0 - r.battery_left);
+      }
     }
   }
   std::vector<CampaignCondition> out;
   for (auto& [key, c] : by) {
     for (const auto& [cause, n] : causes[key]) c.causes.emplace_back(cause, n);
+    for (const auto& [kind, n] : failures[key]) c.plan_failures.emplace_back(kind, n);
     std::sort(c.causes.begin(), c.causes.end(), [](const auto& a, const auto& b) { return a.second != b.second ? a.second > b.second : a.first < b.first; });
     out.push_back(c);
   }
@@ -94,6 +101,29 @@ ojson intervalJson(int k, int n) {
   return {{"k", k}, {"n", n}, {"share", num(i.value)}, {"lo", num(i.lo)}, {"hi", num(i.hi)}};
 }
 
+double quantile(const std::vector<double>& sorted, double q) {
+  const double at = q * static_cast<double>(sorted.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(std::floor(at));
+  const double f = at - static_cast<double>(i);
+  return i + 1 < sorted.size() ? sorted[i] * (1.0 - f) + sorted[i + 1] * f : sorted[i];
+}
+
+}  // namespace
+
+ojson distributionJson(std::vector<double> v) {
+  ojson j = {{"n", v.size()}};
+  if (v.empty()) return j;
+  std::sort(v.begin(), v.end());
+  j["min"] = v.front();
+  j["p10"] = quantile(v, 0.1);
+  j["median"] = quantile(v, 0.5);
+  j["p90"] = quantile(v, 0.9);
+  j["max"] = v.back();
+  return j;
+}
+
+namespace {
+
 ojson conditionJson(const CampaignCondition& c) {
   ojson causes = ojson::object();
   for (const auto& [cause, n] : c.causes) causes[cause] = n;
@@ -102,7 +132,13 @@ ojson conditionJson(const CampaignCondition& c) {
           // A touchdown that is not safe for any reason (the truth's judgement, a spent battery, a collision) counts
           // against the safe share.
           {"safe_share_of_landings", intervalJson(c.landed_safe, c.landed)},
-          {"safe_touchdown_rate", intervalJson(c.landed_safe, c.missions)}, {"causes", causes}};
+          {"safe_touchdown_rate", intervalJson(c.landed_safe, c.missions)}, {"causes", causes},
+          {"touchdown_s", distributionJson(c.touchdown_s)}, {"flight_s", distributionJson(c.flight_s)},
+          {"battery_used", distributionJson(c.battery_used)}, {"plan_failures", [&c] {
+             ojson f = ojson::object();
+             for (const auto& [kind, n] : c.plan_failures) f[kind] = n;
+             return f;
+           }()}};
 }
 
 std::string csvText(const std::string& s) {
@@ -154,13 +190,38 @@ void writeReport(const CampaignResult& r, const fs::path& out) {
       << cell(c.landed, c.missions) << cell(c.landed_safe, c.landed) << cell(c.landed_safe, c.missions) << "<td>" << htmlEscape(why)
       << "</td></tr>";
   }
+  h << "</table><h2>Time and energy of the touchdowns</h2><p>Of the missions that touched down: the landing from its start "
+       "to touchdown, the whole flight, the share of the battery used; median [10th, 90th percentile] (min to max).</p>"
+       "<table data-table=distributions><tr><th>preset</th><th>strategy</th><th>depth</th><th>touchdowns</th><th>landing</th>"
+       "<th>flight</th><th>battery used</th></tr>";
+  const auto dist = [](const std::vector<double>& v, const std::string& unit, int digits) {
+    const ojson d = distributionJson(v);
+    if (v.empty()) return std::string("<td>&ndash;</td>");
+    const auto f = [&](const char* k) { return eval::formatFixed(d.at(k).get<double>(), digits); };
+    return "<td>" + f("median") + unit + " [" + f("p10") + ", " + f("p90") + "] <span class=ci>(" + f("min") + " to " + f("max") + ")</span></td>";
+  };
+  for (const CampaignCondition& c : r.conditions) {
+    h << "<tr><td>" << htmlEscape(c.preset) << "</td><td>" << htmlEscape(c.strategy) << "</td><td>" << htmlEscape(c.depth) << "</td><td>"
+      << c.touchdown_s.size() << "</td>" << dist(c.touchdown_s, " s", 1) << dist(c.flight_s, " s", 1) << dist(c.battery_used, "", 2) << "</tr>";
+  }
+  h << "</table><h2>Why the planner refused a landing's try</h2><p>Every try of a landing that ended in \"no plan\" (a "
+       "mission may have several), by the planner's reason: the look point within the UAV's inflation of an occupied "
+       "cell or of unknown space, the approach point above the site blocked, RRT* without a path within its budget."
+       "</p><table data-table=plan_failures><tr><th>preset</th><th>strategy</th><th>depth</th><th>refusals</th></tr>";
+  for (const CampaignCondition& c : r.conditions) {
+    std::string kinds;
+    for (const auto& [kind, n] : c.plan_failures) kinds += (kinds.empty() ? "" : "; ") + kind + " " + std::to_string(n);
+    h << "<tr><td>" << htmlEscape(c.preset) << "</td><td>" << htmlEscape(c.strategy) << "</td><td>" << htmlEscape(c.depth) << "</td><td>"
+      << (kinds.empty() ? std::string("none") : htmlEscape(kinds)) << "</td></tr>";
+  }
   h << "</table><h2>Missions</h2><table data-table=missions><tr><th>mission</th><th>outcome</th><th>touchdown after</th>"
        "<th>path</th><th>battery left</th><th>its words</th></tr>";
   for (const MissionRecord& m : r.records) {
     const std::string page = "missions/" + m.id + "/mission.html";
+    const std::string path_png = "missions/" + m.id + "/path.png";
     h << "<tr><td><a href=\"" << htmlEscape(page) << "\">" << htmlEscape(m.id) << "</a></td><td>" << htmlEscape(m.cause) << "</td><td>"
-      << (m.touchdown_s >= 0 ? eval::formatFixed(m.touchdown_s, 1) + " s" : std::string("&ndash;")) << "</td><td>"
-      << eval::formatFixed(m.path_m, 0) << " m</td><td>" << eval::formatFixed(m.battery_left, 2) << "</td><td>" << htmlEscape(m.note)
+      << (m.touchdown_s >= 0 ? eval::formatFixed(m.touchdown_s, 1) + " s" : std::string("&ndash;")) << "</td><td><a href=\""
+      << htmlEscape(path_png) << "\">" << eval::formatFixed(m.path_m, 0) << " m</a></td><td>" << eval::formatFixed(m.battery_left, 2) << "</td><td>" << htmlEscape(m.note)
       << "</td></tr>";
   }
   h << "</table><p>Files beside this page: <code>campaign.json</code>, <code>missions.csv</code>, "

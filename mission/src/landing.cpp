@@ -174,14 +174,21 @@ Look confirmOnView(const SiteView& view, const Eigen::Vector3d& site, const Conf
 
 namespace {
 
-// The evaluation's ground-truth judgement of a touchdown at p on the scene's exact geometry (a 6 m square around it).
-eval::SiteTruth judgeInTruth(const World& w, const Eigen::Vector3d& p) {
+// The evaluation's ground-truth judgement of a touchdown at p on the scene's exact geometry (a 6 m square around it);
+// reason, when given and p is not safe: why (eval::unlandableName of the cell's rule, or "off the surface" where the
+// cell is landable but p's height is not its surface's).
+eval::SiteTruth judgeInTruth(const World& w, const Eigen::Vector3d& p, std::string* reason = nullptr) {
   const eval::TruthParams truth;
   const double half = 3.0;
   const eval::LandabilityMap lm = eval::computeLandability(
       [&w](double x, double y, double* z, std::uint8_t* cls) { return w.renderer->surfaceBelow(x, y, z, nullptr, cls); },
       cv::Rect2d(p.x() - half, p.y() - half, 2 * half, 2 * half), truth);
-  return eval::judgeSite(lm, p);
+  const eval::SiteTruth t = eval::judgeSite(lm, p);
+  if (reason && !t.safe) {
+    const eval::Unlandable u = eval::unlandableAt(lm, p.x(), p.y());
+    *reason = u == eval::Unlandable::kNone ? "off the surface" : eval::unlandableName(u);
+  }
+  return t;
 }
 
 // The landing planner as the job flies it.
@@ -195,13 +202,17 @@ plan::PlannerParams landingPlanner(const MissionJob& job) {
 
 // Flies to a look point at the site for height h. First heading toward the site from where the UAV is: the look
 // point then lies near the line of sight along which the UAV's tilted camera saw the site, space the map knows to be
-// free; then its own heading, then the first's quarter, three-quarter and half turns. The height halves (not below
-// h_min) while no look point can be planned to. Turning costs its time at the yaw-rate limit. Returns the height
-// reached; throws the last PlanningError.
+// free; then its own heading, then the first's quarter, three-quarter and half turns. When none can be planned to, a
+// look point half as high again (on rubble the low look point is often within the UAV's inflation of the debris
+// around the site; higher up it is clear), if that is still at least a metre below the UAV; then the height halves
+// (not below h_min) while no look point can be planned to. Turning costs its time at the yaw-rate limit. Returns the
+// height reached; throws the last PlanningError.
 double flyToLook(Flight& flight, const MissionJob& job, const Eigen::Vector3d& site, double h, double h_min, const plan::PlannerParams& pp) {
   const Eigen::Vector2d to_site = (site - flight.position()).head<2>();
   const double toward = to_site.norm() > 0.1 ? std::atan2(to_site.y(), to_site.x()) : flight.yaw();
   const double tilt = flight.sensors().cam.tilt_rad;
+  const double h_asked = h, h_now = flight.position().z() - site.z();
+  bool tried_higher = false;
   for (;;) {
     std::optional<plan::PlanningError> last;
     for (const double heading : {toward, flight.yaw(), toward + 0.5 * kPi, toward - 0.5 * kPi, toward + kPi}) {
@@ -216,6 +227,12 @@ double flyToLook(Flight& flight, const MissionJob& job, const Eigen::Vector3d& s
         last = e;
       }
     }
+    if (!tried_higher && 1.5 * h_asked <= h_now - 1.0) {
+      tried_higher = true;
+      h = 1.5 * h_asked;
+      continue;
+    }
+    if (h > h_asked) h = h_asked;  // the higher look failed too: from the height asked, down
     if (h <= h_min + 1e-9) throw *last;
     h = std::max(h_min, 0.5 * h);
   }
@@ -274,7 +291,8 @@ ojson touchDown(Flight& flight, const World& w, const MissionJob& job, const pla
   for (std::size_t i = 1; i < states.size(); ++i) len += (states[i].p - states[i - 1].p).norm();
   flight.flyTouchdown(states, pr.trajectory.duration(), site);
   r.landing_states = states.size();
-  const eval::SiteTruth st = judgeInTruth(w, site);
+  std::string reason;
+  const eval::SiteTruth st = judgeInTruth(w, site, &reason);
   StrategyResult& res = r.result;
   res.landed = true;
   res.safe = st.safe;
@@ -285,7 +303,8 @@ ojson touchDown(Flight& flight, const World& w, const MissionJob& job, const pla
   return {{"site_W", io::vec3ToJson(site)}, {"why", why}, {"from_W", io::vec3ToJson(flight.position())}, {"at_s", flight.time()},
           {"trajectory_s", pr.trajectory.duration()}, {"length_m", len}, {"waypoints", pr.waypoints.size()},
           {"repairs", pr.repairs}, {"stop_and_go", pr.stop_and_go},
-          {"judgement", {{"safe", st.safe}, {"on_surface", st.on_surface}, {"debris", st.debris}, {"z_error_m", numberOrNull(st.z_error_m)}}}};
+          {"judgement", {{"safe", st.safe}, {"on_surface", st.on_surface}, {"debris", st.debris}, {"z_error_m", numberOrNull(st.z_error_m)},
+                         {"unsafe_because", st.safe ? ojson(nullptr) : ojson(reason)}}}};
 }
 
 }  // namespace

@@ -47,6 +47,7 @@ void validate(const MissionJob& j) {
   checkRange(who, "--clear-radius", j.clear_radius_m, 0, 20);
   checkRange(who, "--battery-s", j.battery_s, 0, 1e6);
   if (j.min_cluster_sites < 1 || j.min_cluster_sites > 1000000) throw std::invalid_argument("--min-cluster-sites must be 1 to 1e6");
+  if (j.map_view_scale != 1 && j.map_view_scale != 2) throw std::invalid_argument("--map-view-scale must be 1 or 2");
   if (j.map_stride < 1 || j.map_stride > 64) throw std::invalid_argument("the mapping stride must be 1 to 64");
   if (j.methods.empty()) throw std::invalid_argument("--methods needs at least one method");
   if (j.start_W && !j.start_W->allFinite()) throw std::invalid_argument("--start must be finite");

@@ -15,7 +15,7 @@ Sensors::Sensors(const MissionJob& job) : stereo(job.depth == "stereo") {
   if (stereo) {
     sgbm = sensor::SgbmSettings::forRig(rig, cam.camera, kNearestM);
     noise = DepthNoise::fromRig(sensor::StereoModel::forSettings(sgbm).sigma_d_px, rig.fb(cam.camera));
-    map_camera = cam.camera.subsampled(kMapViewScale);
+    map_camera = cam.camera.subsampled(job.map_view_scale);
     map_sgbm = sensor::SgbmSettings::forRig(rig, map_camera, kNearestM);
   }
 }

@@ -35,18 +35,17 @@ struct Sensors {
   bool stereo = false;
   sensor::StereoRig rig;
   sensor::SgbmSettings sgbm;
-  PinholeCamera map_camera;          // the camera subsampled by kMapViewScale: the views only the maps see
+  PinholeCamera map_camera;          // the camera subsampled by MissionJob::map_view_scale: the views only the maps see
   sensor::SgbmSettings map_sgbm;     // the matcher for map_camera's pair
-  static constexpr int kMapViewScale = 2;
   DepthNoise noise;  // the depth's: the rig's with stereo, none for the rendered depth
 
   // Renders the view at T_W_C into img; with stereo depth also the right image and SGBM's depth, its sensor noise
   // drawn from noise_seed. Returns the depth the detectors and the maps see (img's rendered or stereo depth).
   const cv::Mat& sense(const datasets::EmbreeRenderer& renderer, const Eigen::Isometry3d& T_W_C, FrameImages& img,
                        std::uint64_t noise_seed) const;
-  // A view for the occupancy map only (the descent's): with stereo depth the pair rendered and matched at map_camera
-  // (a quarter of the pixels: its depth's noise is twice the full image's, beside the map's 0.5 m voxels); with the
-  // rendered depth only the depth of every stride-th ray. Returns the depth and, in camera, the camera it is in.
+  // A view for the occupancy map only (the descent's, and with MissionJob::detect_hz the frames between detections):
+  // with stereo depth the pair rendered and matched at map_camera (at map_view_scale 2 a quarter of the pixels, and
+  // twice the full image's depth noise); with the rendered depth only the depth of every stride-th ray. Returns the depth and, in camera, the camera it is in.
   cv::Mat senseForMap(const datasets::EmbreeRenderer& renderer, const Eigen::Isometry3d& T_W_C, int stride, std::uint64_t noise_seed,
                       PinholeCamera* camera) const;
   // The detectors' frame of a sensed view, with the depth's sigma unless the depth is exact.

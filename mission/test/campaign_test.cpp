@@ -54,7 +54,7 @@ json missionJson(bool landed, bool safe, const std::string& note, double battery
   json landing = {{"landed", landed}, {"safe", safe}, {"note", note}, {"battery_left", battery_left}, {"began_s", 30.0}};
   if (landed) {
     landing["site_W"] = {1.0, 2.0, 0.5};
-    landing["judgement"] = {{"safe", safe}, {"on_surface", true}};
+    landing["judgement"] = {{"safe", safe}, {"on_surface", true}, {"unsafe_because", safe ? json(nullptr) : json("step")}};
   }
   return {{"landing", landing}, {"flight", {{"flight_s", 52.5}, {"path_m", 140.0}}}, {"timing", {{"collisions", collisions}}}};
 }
@@ -63,12 +63,22 @@ TEST(MissionCampaign, EveryMissionThatDoesNotEndInASafeTouchdownHasANamedCause) 
   const CampaignMission m{3, "rubble-field", "lawnmower", 7};
   const auto cause = [&](const json& j) { return missionRecord(m, "stereo", j, 1.0).cause; };
   EXPECT_EQ(cause(missionJson(true, true, "cluster ranked 1 (5 sites)")), "safe touchdown");
-  EXPECT_EQ(cause(missionJson(true, false, "cluster ranked 1")), "unsafe touchdown");
+  EXPECT_EQ(cause(missionJson(true, false, "cluster ranked 1")), "unsafe touchdown (step)");  // the truth's reason
   EXPECT_EQ(cause(missionJson(true, true, "cluster ranked 1", -0.2)), "battery");
   EXPECT_EQ(cause(missionJson(true, true, "cluster ranked 1", 0.3, 2)), "collision");
   EXPECT_EQ(cause(missionJson(false, false, "no cluster was found to land on")), "no proposal");
   EXPECT_EQ(cause(missionJson(false, false, "no cluster could be reached")), "no plan to a look point");
   EXPECT_EQ(cause(missionJson(false, false, "no cluster was confirmed from where the rig resolves its footprint")), "no confirmation");
+  json tried = missionJson(true, true, "cluster ranked 2");
+  tried["landing"]["tries"] = {{{"outcome", "no plan: the goal is 1.12 m from an obstacle (the UAV needs 1.33 m)"}},
+                               {{"outcome", "no plan: the goal is in or within 1.33 m of unknown space"}},
+                               {{"outcome", "no plan: the goal is 0.39 m from an obstacle (the UAV needs 1.33 m)"}},
+                               {{"outcome", "landed"}}};
+  const MissionRecord with_tries = missionRecord(m, "stereo", tried, 1.0);
+  EXPECT_EQ(with_tries.plan_failures, (std::vector<std::pair<std::string, int>>{{"look point in unknown space", 1}, {"look point near an obstacle", 2}}));
+  EXPECT_EQ(planFailureKind("RRT* found no collision-free path within its budget"), "RRT* budget");
+  EXPECT_EQ(planFailureKind("the approach point above the site is blocked"), "approach point blocked");
+  EXPECT_EQ(recordFromJson(json::parse(recordToJson(with_tries).dump()), "r").plan_failures, with_tries.plan_failures);
   const MissionRecord r = missionRecord(m, "stereo", missionJson(true, true, "cluster ranked 1"), 1.0);
   ASSERT_TRUE(r.p_W.has_value());
   EXPECT_EQ((*r.p_W)[1], 2.0);
@@ -98,6 +108,17 @@ fs::path handMadeCampaign(const std::string& name, const CampaignSpec& spec, int
   return dir;
 }
 
+TEST(MissionCampaign, ADistributionIsSummedUpByItsOrderStatistics) {
+  const auto d = distributionJson({4.0, 1.0, 3.0, 2.0, 5.0});
+  EXPECT_EQ(d.at("n"), 5);
+  EXPECT_DOUBLE_EQ(d.at("min").get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(d.at("p10").get<double>(), 1.4);  // between the first two
+  EXPECT_DOUBLE_EQ(d.at("median").get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(d.at("p90").get<double>(), 4.6);
+  EXPECT_DOUBLE_EQ(d.at("max").get<double>(), 5.0);
+  EXPECT_EQ(distributionJson({}).size(), 1u);  // n only
+}
+
 TEST(MissionCampaign, MergeCountsEachConditionAndRefusesWhatIsNotOneCampaign) {
   CampaignSpec s;
   s.presets = {"rubble-field"};
@@ -112,7 +133,12 @@ TEST(MissionCampaign, MergeCountsEachConditionAndRefusesWhatIsNotOneCampaign) {
   EXPECT_EQ(c.landed_safe, 2);  // 2 and 4 (0 and 3 unsafe)
   EXPECT_EQ(r.conditions.back().preset, "all");
   const json j = readJsonFile(dir / "campaign.json");
-  EXPECT_EQ(j.at("conditions").at(0).at("causes").at("unsafe touchdown"), 2);
+  EXPECT_EQ(j.at("conditions").at(0).at("causes").at("unsafe touchdown (step)"), 2);
+  // The distributions of the 4 touchdowns: each landed 22.5 s after its landing began, on a 52.5 s flight, using 0.7.
+  const json& td = j.at("conditions").at(0).at("touchdown_s");
+  EXPECT_EQ(td.at("n"), 4);
+  EXPECT_DOUBLE_EQ(td.at("median").get<double>(), 22.5);
+  EXPECT_NEAR(j.at("conditions").at(0).at("battery_used").at("p90").get<double>(), 0.7, 1e-12);
   EXPECT_EQ(j.at("conditions").at(0).at("causes").at("no plan to a look point"), 2);
   EXPECT_TRUE(fs::exists(dir / "missions.csv") && fs::exists(dir / "report.html"));
   // One shard split the same grid in one process: the same campaign.json.

@@ -14,7 +14,7 @@ struct CampaignOptions {
   std::filesystem::path file, out;
   std::string presets, seeds, strategy, depth, methods, preset, shard;
   double duration_s = 0, altitude_m = 0, city_size_m = 0, detect_hz = 0;
-  int confirm_looks = 0;
+  int confirm_looks = 0, map_view_scale = 0;
   bool no_confirm = false;
 };
 
@@ -42,6 +42,7 @@ int runCampaign(CampaignOptions& o, const CLI::App& cmd) {
   if (cmd.count("--confirm-looks")) job.spec.confirm_looks = o.confirm_looks;
   if (cmd.count("--city-size-m")) job.spec.city_size_m = o.city_size_m;
   if (cmd.count("--detect-hz")) job.spec.detect_hz = o.detect_hz;
+  if (cmd.count("--map-view-scale")) job.spec.map_view_scale = o.map_view_scale;
   if (o.no_confirm) job.spec.confirm = false;
   job.spec.validate();
   job.out = o.out;
@@ -61,7 +62,7 @@ void addCampaign(CLI::App& app, Commands& out) {
   CLI::App* c = app.add_subcommand("campaign", "Fly a grid of seeded missions in shards and merge them (docs/mission.md, \"Campaigns\")");
   c->require_subcommand(0, 1);
   c->add_option("--file", o->file, "Campaign file (JSON: presets, seeds, strategies, depth, duration_s, altitude_m, methods, ...); flags override it");
-  c->add_option("--presets", o->presets, "Scene presets, comma-separated (default rubble-field,city-block)");
+  c->add_option("--presets", o->presets, "Scene presets, comma-separated (default rubble-field,city-block,open-area,road-rubble,pancake-street,partial-house)");
   c->add_option("--seeds", o->seeds, "Scene seeds A-B or A,B,C (default 101-150: none the tests use)");
   c->add_option("--strategy", o->strategy, "nbv, lawnmower, or both comma-separated (default lawnmower)");
   c->add_option("--depth", o->depth, "truth or stereo (default stereo)");
@@ -69,7 +70,8 @@ void addCampaign(CLI::App& app, Commands& out) {
   c->add_option("--altitude-m", o->altitude_m, "Survey altitude above the terrain (default 6 m)");
   c->add_option("--methods", o->methods, "Detectors, comma-separated; the first lands (default mittal+map)");
   c->add_option("--preset", o->preset, "Preset of the landing method");
-  c->add_option("--detect-hz", o->detect_hz, "Frames per second the detectors see, of the camera's 2 (default 1; 0: every frame)");
+  c->add_option("--detect-hz", o->detect_hz, "Frames per second the detectors see, of the camera's 2 (default 0: every frame)");
+  c->add_option("--map-view-scale", o->map_view_scale, "Stereo: the map-only views at 1/SCALE resolution (1 or 2; default 1)");
   c->add_option("--confirm-looks", o->confirm_looks, "Looks at the confirmation height (default 8)");
   c->add_flag("--no-confirm", o->no_confirm, "Land without descending to confirm");
   c->add_option("--city-size-m", o->city_size_m, "Side of the city-block scenes (default 70 m)");

@@ -54,6 +54,8 @@ void addMission(CLI::App& app, Commands& out) {
   m->add_option("--rate-hz", j.rate_hz, "Camera frames per simulated second")->capture_default_str();
   m->add_option("--detect-hz", j.detect_hz, "Frames per simulated second the detectors see (0: every frame; the others map only)")
       ->capture_default_str();
+  m->add_option("--map-view-scale", j.map_view_scale, "Stereo: render and match the map-only views at 1/SCALE resolution (1 or 2)")
+      ->capture_default_str();
   m->add_option("--v-max", j.v_max_mps, "Velocity limit (m/s)")->capture_default_str();
   m->add_option("--a-max", j.a_max_mps2, "Acceleration limit (m/s^2)")->capture_default_str();
   m->add_option("--yaw-rate", j.yaw_rate_max_rps, "Yaw rate limit (rad/s; Bircher et al.'s 0.5)")->capture_default_str();

@@ -46,6 +46,107 @@ bool LandabilityMap::landableAt(double x, double y) const {
   return cellOf(x, y, &c, &r) && landable.at<unsigned char>(r, c) != 0;
 }
 
+namespace {
+
+// The footprint rule of one cell (computeLandability, unlandableAt): footprint and ring offsets, and the plane fit's
+// pseudo-inverse, the same for every full footprint.
+struct CellJudge {
+  explicit CellJudge(const TruthParams& p) : p(p) {
+    const double rf = p.uav_radius_m + p.margin_m, rr = rf + p.ring_m;
+    kr = static_cast<int>(std::ceil(rr / p.cell_m));
+    for (int dy = -kr; dy <= kr; ++dy) {
+      for (int dx = -kr; dx <= kr; ++dx) {
+        const double d = std::hypot(dx, dy) * p.cell_m;
+        if (d <= rf) foot.emplace_back(dx, dy);
+        else if (d <= rr) ring.emplace_back(dx, dy);
+      }
+    }
+    Eigen::MatrixXd A(foot.size(), 3);
+    for (std::size_t i = 0; i < foot.size(); ++i) A.row(static_cast<Eigen::Index>(i)) << foot[i].x * p.cell_m, foot[i].y * p.cell_m, 1.0;
+    pinv = (A.transpose() * A).inverse() * A.transpose();  // 3 x n
+    max_grad = std::tan(p.max_slope_deg * M_PI / 180.0);
+  }
+
+  // Why the cell (c, r), at least kr from the map's edge, is not landable; kNone when it is. z: scratch of foot's
+  // size. debris: the whole footprint is Rocks or Houses.
+  Unlandable operator()(const LandabilityMap& m, int c, int r, Eigen::VectorXd& z, bool* debris) const {
+    bool ok = true, bears = true;
+    *debris = true;
+    for (std::size_t i = 0; i < foot.size() && ok; ++i) {
+      const float h = m.height.at<float>(r + foot[i].y, c + foot[i].x);
+      const unsigned char cls = m.semantic.at<unsigned char>(r + foot[i].y, c + foot[i].x);
+      if (!std::isfinite(h)) ok = false;
+      z[static_cast<Eigen::Index>(i)] = h;
+      bears &= cls != static_cast<unsigned char>(SemanticClass::kTrees) && cls != static_cast<unsigned char>(SemanticClass::kFlora) &&
+               cls != static_cast<unsigned char>(SemanticClass::kSky) && cls != 255;
+      *debris &= cls == static_cast<unsigned char>(SemanticClass::kRocks) || cls == static_cast<unsigned char>(SemanticClass::kHouses);
+    }
+    if (!ok) return Unlandable::kNoSurface;
+    if (!bears) return Unlandable::kVegetation;
+    const Eigen::Vector3d plane = pinv * z;  // z = a x + b y + c around the cell
+    Unlandable fails = Unlandable::kNone;
+    if (std::hypot(plane[0], plane[1]) > max_grad) fails = Unlandable::kSlope;
+    if (fails == Unlandable::kNone) {
+      double dev = 0;
+      for (std::size_t i = 0; i < foot.size(); ++i) {
+        dev = std::max(dev, std::fabs(z[static_cast<Eigen::Index>(i)] - (plane[0] * foot[i].x * p.cell_m + plane[1] * foot[i].y * p.cell_m + plane[2])));
+      }
+      if (dev > p.roughness_m) fails = Unlandable::kRoughness;
+    }
+    if (fails == Unlandable::kNone) {
+      for (const cv::Point& o : ring) {
+        const float h = m.height.at<float>(r + o.y, c + o.x);
+        if (std::isfinite(h) && h - (plane[0] * o.x * p.cell_m + plane[1] * o.y * p.cell_m + plane[2]) > p.clearance_m) {
+          return Unlandable::kObstacle;
+        }
+      }
+      return Unlandable::kNone;
+    }
+    // The footprint's own geometry fails: a step where neighbouring cells of it part by more than twice the roughness
+    // allowed (the plane over a step tilts, so a step reads as slope or roughness to the fit).
+    for (const cv::Point& f : foot) {
+      const float h = m.height.at<float>(r + f.y, c + f.x);
+      if ((f.x < kr && std::fabs(h - m.height.at<float>(r + f.y, c + f.x + 1)) > 2.0 * p.roughness_m) ||
+          (f.y < kr && std::fabs(h - m.height.at<float>(r + f.y + 1, c + f.x)) > 2.0 * p.roughness_m)) {
+        return Unlandable::kStep;
+      }
+    }
+    return fails;
+  }
+
+  const TruthParams& p;
+  int kr = 0;
+  std::vector<cv::Point> foot, ring;
+  Eigen::MatrixXd pinv;
+  double max_grad = 0;
+};
+
+}  // namespace
+
+std::string unlandableName(Unlandable u) {
+  switch (u) {
+    case Unlandable::kNone: return "landable";
+    case Unlandable::kNoSurface: return "no surface";
+    case Unlandable::kVegetation: return "vegetation";
+    case Unlandable::kSlope: return "slope";
+    case Unlandable::kStep: return "step";
+    case Unlandable::kRoughness: return "roughness";
+    case Unlandable::kObstacle: return "obstacle";
+    case Unlandable::kNotJudged: return "not judged";
+  }
+  return "?";
+}
+
+Unlandable unlandableAt(const LandabilityMap& map, double x, double y) {
+  int c = 0, r = 0;
+  if (!map.cellOf(x, y, &c, &r) || !map.judgedCell(c, r)) return Unlandable::kNotJudged;
+  const CellJudge judge(map.params);
+  if (judge.kr > map.border) return Unlandable::kNotJudged;
+  Eigen::VectorXd z(static_cast<Eigen::Index>(judge.foot.size()));
+  bool debris = false;
+  return judge(map, c, r, z, &debris);
+}
+
 LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams& p, const cv::Rect2d& region) {
   p.validate();
   if (scene.triangleCount() == 0) throw std::invalid_argument("computeLandability: the scene has no triangles");
@@ -81,55 +182,15 @@ LandabilityMap computeLandability(const SurfaceProbe& probe, const cv::Rect2d& a
       m.semantic.at<unsigned char>(r, c) = hit ? cls : 255;
     }
   });
-  // Footprint and ring offsets; the plane fit's pseudo-inverse is the same for every full footprint.
-  const double rf = p.uav_radius_m + p.margin_m, rr = rf + p.ring_m;
-  const int kr = static_cast<int>(std::ceil(rr / p.cell_m));
-  std::vector<cv::Point> foot, ring;
-  for (int dy = -kr; dy <= kr; ++dy) {
-    for (int dx = -kr; dx <= kr; ++dx) {
-      const double d = std::hypot(dx, dy) * p.cell_m;
-      if (d <= rf) foot.emplace_back(dx, dy);
-      else if (d <= rr) ring.emplace_back(dx, dy);
-    }
-  }
-  Eigen::MatrixXd A(foot.size(), 3);
-  for (std::size_t i = 0; i < foot.size(); ++i) A.row(static_cast<Eigen::Index>(i)) << foot[i].x * p.cell_m, foot[i].y * p.cell_m, 1.0;
-  const Eigen::MatrixXd pinv = (A.transpose() * A).inverse() * A.transpose();  // 3 x n
-  const double max_grad = std::tan(p.max_slope_deg * M_PI / 180.0);
+  const CellJudge judge(p);
   m.landable = cv::Mat::zeros(ny, nx, CV_8UC1);
   m.mission = cv::Mat::zeros(ny, nx, CV_8UC1);
-  m.border = kr;
-  tbb::parallel_for(kr, std::max(kr, ny - kr), [&](int r) {
-    Eigen::VectorXd z(static_cast<Eigen::Index>(foot.size()));
-    for (int c = kr; c < nx - kr; ++c) {
-      bool ok = true;
-      bool bears = true, debris = true;
-      for (std::size_t i = 0; i < foot.size() && ok; ++i) {
-        const float h = m.height.at<float>(r + foot[i].y, c + foot[i].x);
-        const unsigned char cls = m.semantic.at<unsigned char>(r + foot[i].y, c + foot[i].x);
-        if (!std::isfinite(h)) ok = false;
-        z[static_cast<Eigen::Index>(i)] = h;
-        bears &= cls != static_cast<unsigned char>(SemanticClass::kTrees) && cls != static_cast<unsigned char>(SemanticClass::kFlora) &&
-                 cls != static_cast<unsigned char>(SemanticClass::kSky) && cls != 255;
-        debris &= cls == static_cast<unsigned char>(SemanticClass::kRocks) || cls == static_cast<unsigned char>(SemanticClass::kHouses);
-      }
-      if (!ok || !bears) continue;
-      const Eigen::Vector3d plane = pinv * z;  // z = a x + b y + c around the cell
-      if (std::hypot(plane[0], plane[1]) > max_grad) continue;
-      double dev = 0;
-      for (std::size_t i = 0; i < foot.size(); ++i) {
-        dev = std::max(dev, std::fabs(z[static_cast<Eigen::Index>(i)] - (plane[0] * foot[i].x * p.cell_m + plane[1] * foot[i].y * p.cell_m + plane[2])));
-      }
-      if (dev > p.roughness_m) continue;
-      bool clear = true;
-      for (const cv::Point& o : ring) {
-        const float h = m.height.at<float>(r + o.y, c + o.x);
-        if (std::isfinite(h) && h - (plane[0] * o.x * p.cell_m + plane[1] * o.y * p.cell_m + plane[2]) > p.clearance_m) {
-          clear = false;
-          break;
-        }
-      }
-      if (!clear) continue;
+  m.border = judge.kr;
+  tbb::parallel_for(judge.kr, std::max(judge.kr, ny - judge.kr), [&](int r) {
+    Eigen::VectorXd z(static_cast<Eigen::Index>(judge.foot.size()));
+    for (int c = judge.kr; c < nx - judge.kr; ++c) {
+      bool debris = false;
+      if (judge(m, c, r, z, &debris) != Unlandable::kNone) continue;
       m.landable.at<unsigned char>(r, c) = 255;
       if (debris) m.mission.at<unsigned char>(r, c) = 255;
     }

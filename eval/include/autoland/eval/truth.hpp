@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace autoland::eval {
 
@@ -59,6 +60,15 @@ LandabilityMap computeLandability(const SurfaceProbe& probe, const cv::Rect2d& r
 // The same over a scene's exact mesh (Embree), over its bounds or `region` when given.
 LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams& params,
                                   const cv::Rect2d& region = cv::Rect2d());
+
+// Why a cell is not landable, in the order the rule tests it: no surface under part of the footprint (an edge or a
+// hole), vegetation in it (trees, flora), the plane too steep, a step (neighbouring cells parting by more than twice
+// roughness_m) or roughness (the plane's deviation above roughness_m without one), an obstacle in the ring. kNotJudged:
+// outside the judged part of the map.
+enum class Unlandable { kNone, kNoSurface, kVegetation, kSlope, kStep, kRoughness, kObstacle, kNotJudged };
+std::string unlandableName(Unlandable u);  // "landable", "no surface", "vegetation", "slope", "step", ...
+// The reason at (x, y), by the rule computeLandability applied to the map's cell there.
+Unlandable unlandableAt(const LandabilityMap& map, double x, double y);
 
 // The ground-truth landable mask of one frame (CV_8UC1, 255 = landable): a valid pixel is landable when its
 // back-projected point lies on the map's top surface (within surface_tolerance_m) in a landable cell.

@@ -24,7 +24,8 @@
 namespace autoland::mission {
 
 struct CampaignSpec {
-  std::vector<std::string> presets = {"rubble-field", "city-block"};  // scene presets, generated from each seed
+  // Scene presets, generated from each seed: the two of the paper's dataset and its four comparison sites.
+  std::vector<std::string> presets = {"rubble-field", "city-block", "open-area", "road-rubble", "pancake-street", "partial-house"};
   // Scene seeds; each mission flies with its scene's seed. The default grid keeps clear of the seeds 1 to 3 that the
   // tests, the tuning and docs/results.md use.
   std::vector<std::uint64_t> seeds = seedRange(101, 150);
@@ -32,7 +33,8 @@ struct CampaignSpec {
   std::string depth = "stereo";         // truth or stereo
   double duration_s = 60.0;             // the exploration budget
   double altitude_m = 6.0;              // the survey above the terrain (raised to clear the box's geometry)
-  double detect_hz = 1.0;               // the detectors' rate (MissionJob::detect_hz; the camera's is 2 Hz)
+  double detect_hz = 0.0;               // the detectors' rate (MissionJob::detect_hz; 0: every frame of the camera's 2 Hz)
+  int map_view_scale = 1;               // MissionJob::map_view_scale
   std::vector<std::string> methods = {"mittal+map"};  // the first lands
   std::string preset;                   // the landing method's preset ("": its own)
   bool confirm = true;                  // descend and confirm
@@ -73,8 +75,13 @@ struct MissionRecord {
   std::optional<std::array<double, 3>> p_W;  // the touchdown (world frame, as mission.json)
   double touchdown_s = -1.0;               // from the start of the landing to touchdown; -1 without one
   double flight_s = 0.0, path_m = 0.0, battery_left = 0.0, wall_s = 0.0;
+  // The landing's tries that found no plan, by the planner's reason (planFailureKind): "look point near an obstacle",
+  // "look point in unknown space", "approach point blocked", "RRT* budget", "other".
+  std::vector<std::pair<std::string, int>> plan_failures;
   bool safeTouchdown() const { return cause == "safe touchdown"; }
 };
+// The kind of a planner's refusal (a PlanningError's message), as MissionRecord::plan_failures counts it.
+std::string planFailureKind(const std::string& message);
 // The record of a mission from its mission.json (a parsed document).
 MissionRecord missionRecord(const CampaignMission& m, const std::string& depth, const nlohmann::json& mission, double wall_s);
 nlohmann::json recordToJson(const MissionRecord& r);
@@ -100,7 +107,14 @@ struct CampaignCondition {
   std::string preset, strategy, depth;  // "all" in each for the whole campaign
   int missions = 0, landed = 0, landed_safe = 0;
   std::vector<std::pair<std::string, int>> causes;  // of the missions that did not end in a safe touchdown
+  std::vector<std::pair<std::string, int>> plan_failures;  // the landing tries refused by the planner, by kind
+  // Of the missions that touched down, by index: the landing's time (from its start to touchdown), the whole
+  // flight's, and the share of the battery used.
+  std::vector<double> touchdown_s, flight_s, battery_used;
 };
+// A distribution's summary (campaign.json): n, min, p10, median, p90, max (linear between order statistics); only n
+// when empty.
+nlohmann::ordered_json distributionJson(std::vector<double> values);
 struct CampaignResult {
   CampaignSpec spec;
   std::vector<MissionRecord> records;  // by index

@@ -44,6 +44,9 @@ struct MissionJob {
   double max_range_m = 30.0;           // mapping range (rays beyond are free up to it)
   double clear_radius_m = 2.0;         // known free around every pose the UAV occupied
   int map_stride = 4;                  // every stride-th pixel per axis is a mapping ray
+  // With stereo depth, the views only the occupancy map sees are rendered and matched at 1 / map_view_scale of the
+  // camera's resolution per axis (1 or 2; docs/performance.md, "Mission campaigns", has what 2 saves and changes).
+  int map_view_scale = 1;
   bool mesh = true;                    // the TSDF mesh and its accuracy and completeness
   bool save_frames = false;            // the frames as a dataset in OUT/frames
   std::vector<std::string> methods = {"mittal"};  // the first lands; the others' sites are kept beside it
