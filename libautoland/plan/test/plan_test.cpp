@@ -330,6 +330,26 @@ TEST(Planner, AFlightThenALandingAreOnePlan) {
   for (std::size_t i = 1; i < r.waypoints.size(); ++i) EXPECT_GT((r.waypoints[i] - r.waypoints[i - 1]).norm(), 1e-9);
 }
 
+// A look point over a flat roof seen only from above (nadir views from 15 to 25 m): the air over the roof is known
+// free, so a look point 2 m over its middle plans, with the landing's own inflation (0.4 m + 0.5 m).
+TEST(Planner, ALookPointOverARoofSeenFromAbovePlans) {
+  sim::AnalyticWorld world = sim::AnalyticWorld::named("ground", 1);
+  world.addBox({-3.75, -3.75, -0.5}, {3.75, 3.75, 4.0}, SemanticClass::kHouses);
+  OccupancyMap map(0.5);
+  const PinholeCamera cam = PinholeCamera::defaultCamera();
+  for (int i = 0; i < 7; ++i) {
+    const Eigen::Isometry3d T = cameraPoseFromMount({-6.0 + 2.0 * i, 0.0, 15.0 + 10.0 * i / 6.0}, 0.0, 0.0);
+    map.integrate(world.render(cam, T).depth_m, cam, T, 60.0, 4);
+    map.clearSphere(T.translation(), 2.0);
+  }
+  PlannerParams p;
+  p.time_limit_s = 0.3;  // RRT* is anytime: its first path is found well within this
+  const PlanResult r = planFlight(map, {0, 0, 20}, {0, 0, 6}, p);
+  EXPECT_LT((r.trajectory.state(r.trajectory.duration()).p - Eigen::Vector3d(0, 0, 6)).norm(), 1e-6);
+  const PlanResult land = planLanding(map, {0, 0, 20}, {1.0, 1.0, 4.0}, p);
+  EXPECT_GE(land.waypoints.size(), 2u);
+}
+
 TEST(Planner, LandingOnARoofKeepsClearOfEveryVoxel) {
   sim::AnalyticWorld world = sim::AnalyticWorld::named("ground", 1);
   world.addBox({-3, -3, -0.5}, {3, 3, 6}, SemanticClass::kHouses);       // the roof to land on
