@@ -148,7 +148,7 @@ std::string causeOf(const json& m) {
     return "unsafe touchdown (" + (because.is_string() ? because.get<std::string>() : std::string("not judged")) + ")";
   }
   const std::string note = landing.value("note", std::string());
-  if (landing.value("battery_left", 0.0) < 0.0) return "battery";
+  if (landing.value("battery_left", 0.0) < 0.0 || note.find("battery was down") != std::string::npos) return "battery";
   if (note.find("no cluster was found") != std::string::npos) return "no proposal";
   if (note.find("could be reached") != std::string::npos) return "no plan to a look point";
   if (note.find("confirmed") != std::string::npos) return "no confirmation";

@@ -27,8 +27,9 @@ std::string oneDecimal(double v) {
   return b;
 }
 
-Battery::Battery(const MissionJob& job, const Eigen::AlignedBox3d& box) : v_max_mps_(job.v_max_mps) {
-  const double reserve = 1.5 * (box.sizes().head<2>().norm() / (0.5 * job.v_max_mps) + 10.0);
+Battery::Battery(const MissionJob& job, const Eigen::AlignedBox3d& box)
+    : v_max_mps_(job.v_max_mps), confirm_(job.confirm), confirm_looks_s_(job.confirm_looks / job.rate_hz) {
+  const double reserve = reserve_s(box.sizes().head<2>().norm(), box.sizes().z());
   charge_ = job.battery_s > 0 ? job.battery_s : (job.situation == "low-battery" ? 0.5 : 1.2) * job.duration_s + reserve;
   capacity_ = charge_;
 }
@@ -39,8 +40,13 @@ void Battery::drain(double dt_s, double speed_mps) {
 }
 
 double Battery::reserveFor(const Eigen::Vector3d& p_W, const Eigen::Vector3d& site_W) const {
-  const double d = (site_W - p_W).norm();
-  return 1.5 * (d / (0.5 * v_max_mps_) + 10.0);
+  return reserve_s((site_W - p_W).norm(), p_W.z() - site_W.z());
+}
+
+double Battery::reserve_s(double distance_m, double above_m) const {
+  double confirm_s = 0.0;
+  if (confirm_) confirm_s = std::ceil(std::log2(std::max(kConfirmFloorM, above_m) / kConfirmFloorM)) * kStageS + confirm_looks_s_;
+  return 1.5 * (distance_m / (0.5 * v_max_mps_) + 10.0 + confirm_s);
 }
 
 std::string situationStop(const MissionJob& job, double t_s, const Battery& battery, const Eigen::Vector3d& p_W,

@@ -50,17 +50,25 @@ std::string oneDecimal(double v);
 class Battery {
  public:
   // The capacity: job.battery_s, or by default the budget (half of it in the low-battery situation) plus the
-  // reserve to land from the far corner of the box, so that only the low-battery situation lands early.
+  // reserve to land from the far corner of the box (its horizontal diagonal away, its height above), so that only the
+  // low-battery situation lands early.
   Battery(const MissionJob& job, const Eigen::AlignedBox3d& box);
   void drain(double dt_s, double speed_mps);
-  // The reserve to fly from p to the site at half the top speed and descend, with 50 % margin.
+  // The reserve to fly from p to the site at half the top speed and descend, and with descend-and-confirm
+  // (MissionJob::confirm) its stages (one for each halving of the height above the site down to kConfirmFloorM,
+  // kStageS each: a turn of up to half a revolution at the yaw-rate limit, the flight down, the look) and its looks
+  // at the confirmation height; with 50 % margin.
   double reserveFor(const Eigen::Vector3d& p_W, const Eigen::Vector3d& site_W) const;
+  static constexpr double kConfirmFloorM = 1.5, kStageS = 10.0;
   double charge() const { return charge_; }
   double capacity() const { return capacity_; }
   double left() const { return charge_ / capacity_; }  // the share of the capacity
 
  private:
+  double reserve_s(double distance_m, double above_m) const;
   double v_max_mps_;
+  bool confirm_;
+  double confirm_looks_s_;
   double charge_;
   double capacity_;
 };

@@ -323,6 +323,12 @@ ojson landFlight(Flight& flight, const World& w, const MissionJob& job, const io
   for (const LandingTarget& target : order) {
     Eigen::Vector3d site = target.site_W;
     ojson tr = {{"site_W", io::vec3ToJson(site)}, {"why", target.why}};
+    // Another try only on the charge to make it (the first is what the exploration kept its reserve for).
+    if (!tries.empty() && flight.battery().charge() <= flight.battery().reserveFor(flight.position(), site)) {
+      tr["outcome"] = "battery: " + oneDecimal(100.0 * flight.battery().left()) + " % left, less than the reserve to try this cluster";
+      tries.push_back(tr);
+      break;
+    }
     try {
       if (job.confirm) {
         if (!descendAndConfirm(flight, w, job, pp, site, confirmations)) {
@@ -345,7 +351,9 @@ ojson landFlight(Flight& flight, const World& w, const MissionJob& job, const io
   if (!res.landed) {
     res.flight_s = flight.time();
     res.path_m = flight.pathLength();
+    const bool out_of_charge = !tries.empty() && tries.back().value("outcome", std::string()).rfind("battery: ", 0) == 0;
     res.landing_note = order.empty() ? "no cluster was found to land on"
+                       : out_of_charge ? "the battery was down to its reserve before another cluster could be tried"
                        : confirmations.empty() ? "no cluster could be reached"
                                                : "no cluster was confirmed from where the rig resolves its footprint";
   }

@@ -17,6 +17,7 @@ const Eigen::AlignedBox3d kBox(Eigen::Vector3d(-10, -10, 0), Eigen::Vector3d(10,
 
 MissionJob batteryJob(const std::string& situation) {
   MissionJob job;
+  job.confirm = false;  // the confirmation's part of the reserve: MissionBattery.TheReserveHoldsTheConfirmationsStages
   job.situation = situation;
   job.duration_s = 100.0;
   job.v_max_mps = 2.0;
@@ -25,6 +26,23 @@ MissionJob batteryJob(const std::string& situation) {
 
 // The default capacity is the budget (1.2 of it; the low-battery situation half of it) plus the reserve to land from
 // the far corner: 1.5 (diagonal / (v_max / 2) + 10 s). Hovering costs 1 per second, full speed 1.2.
+// With descend-and-confirm the reserve (and so the capacity) holds its stages, one for each halving of the height
+// above the site down to 1.5 m, 10 s each, and its looks at the confirmation height.
+TEST(MissionBattery, TheReserveHoldsTheConfirmationsStages) {
+  MissionJob job = batteryJob("planned");
+  job.confirm = true;
+  job.confirm_looks = 8;
+  job.rate_hz = 2.0;
+  const Battery b(job, kBox);
+  const double looks = 8 / 2.0;
+  // 6 m above the site: two halvings (6 to 3 to 1.5).
+  EXPECT_NEAR(b.reserveFor({0, 0, 6}, {20, 0, 0}), 1.5 * (std::sqrt(436.0) + 10.0 + 2 * 10.0 + looks), 1e-9);
+  // At the confirmation height already: the looks only.
+  EXPECT_NEAR(b.reserveFor({0, 0, 1.5}, {0, 0, 0}), 1.5 * (1.5 + 10.0 + looks), 1e-9);
+  // The capacity: from the far corner, the box's 10 m above: three halvings (10 / 1.5 = 6.7).
+  EXPECT_NEAR(b.capacity(), 120.0 + 1.5 * (std::sqrt(800.0) + 10.0 + 3 * 10.0 + looks), 1e-9);
+}
+
 TEST(MissionBattery, CapacityFromTheBudgetAndDrainBySpeed) {
   const double reserve = 1.5 * (std::sqrt(800.0) / 1.0 + 10.0);
   EXPECT_NEAR(Battery(batteryJob("planned"), kBox).capacity(), 120.0 + reserve, 1e-9);
