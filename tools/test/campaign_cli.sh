@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # autoland campaign: a grid of two short missions flown in two shards and merged equals the same grid in one process;
-# a rerun shard flies nothing it has recorded; another campaign's shard and bad input are one line each.
+# a rerun shard flies nothing it has recorded; a killed campaign resumes to the same result; another campaign's shard and
+# bad input are one line each.
 # Usage: campaign_cli.sh AUTOLAND WORKDIR
 set -u
 # shellcheck source=lib.sh
@@ -35,6 +36,29 @@ page_in_chromium "$work/c/report.html" 0 "the campaign's report"
 "$bin" campaign "${grid[@]}" --duration-s 8 --shard 1/2 --out "$work/c" >"$work/again.txt" 2>&1
 grep -q '0 flown now (0 threw), 1 recorded before' "$work/again.txt" && pass "a rerun shard flies nothing it has recorded" \
   || { fail "the rerun shard"; cat "$work/again.txt"; }
+
+# A kill (SIGKILL) while the second mission flies: the record of the first is complete, none of the second; the
+# rerun flies only the second, and the campaign equals the uninterrupted one.
+"$bin" campaign "${grid[@]}" --duration-s 8 --out "$work/killed" >/dev/null 2>&1 &
+pid=$!
+records=$work/killed/shards/shard-1-of-1/records.jsonl
+for _ in $(seq 1 600); do
+  [[ -s $records ]] && break
+  sleep 0.1
+done
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+n=$( [[ -f $records ]] && wc -l <"$records" || echo 0)
+if [[ $n -eq 1 ]] && jq -e '.cause | length > 0' "$records" >/dev/null && [[ ! -e $work/killed/missions/rubble-field-s8-lawnmower/mission.json ]]; then
+  pass "killed during the second mission: one complete record, no mission.json of the second"
+else
+  fail "the kill: $n records"
+fi
+"$bin" campaign "${grid[@]}" --duration-s 8 --out "$work/killed" >"$work/resumed.txt" 2>&1 || { fail "the resume after the kill"; cat "$work/resumed.txt"; }
+grep -q '1 flown now (0 threw), 1 recorded before' "$work/resumed.txt" && pass "the resume flies only the mission the kill cut" \
+  || { fail "the resume"; cat "$work/resumed.txt"; }
+diff <(jq -S . "$work/killed/campaign.json") <(jq -S . "$work/one/campaign.json") >/dev/null \
+  && pass "the resumed campaign equals the uninterrupted one" || fail "the resumed campaign.json differs"
 
 one_line_error "another campaign in the same directory" "$bin" campaign "${grid[@]}" --duration-s 9 --shard 1/2 --out "$work/c"
 one_line_error "seeds backwards" "$bin" campaign --seeds 9-7 --out "$work/bad"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A real full disk (the reliability issue, item 4): a size-limited tmpfs mounted as root. A render into it stops with
 # one line, no frame it lists is incomplete, and once the file system is grown the resume completes, byte-identical to
-# a render elsewhere; the same for eval's outputs. Skips (exit 77, with the reason) where mounting is refused.
+# a render elsewhere; the same for eval's outputs and a campaign's. Skips (exit 77, with the reason) where mounting is refused.
 # Usage: full_disk.sh AUTOLAND WORKDIR
 set -u
 # shellcheck source=lib.sh
@@ -60,4 +60,24 @@ if [[ -e $disk/ev/report.html ]] && ! grep -q '</html>' "$disk/ev/report.html"; 
 mount -o remount,size=64m "$disk"
 "${eval_cmd[@]}" >"$work/out.txt" 2>&1 && [[ -s $disk/ev/metrics.json ]] && grep -q '</html>' "$disk/ev/report.html" \
   && pass "eval completes once there is room" || { fail "eval after the space came back"; tail -3 "$work/out.txt"; }
+
+# A campaign on a full disk: one line and a non-zero exit, no record of a mission whose files did not all land; once
+# there is room it resumes and finishes.
+rm -rf "${disk:?}/ev"
+mount -o remount,size=1m "$disk"
+campaign=("$bin" campaign --presets test-flat --seeds 1-2 --depth truth --duration-s 8 --altitude-m 15 --methods mittal
+          --confirm-looks 1 --out "$disk/c")
+"${campaign[@]}" >"$work/out.txt" 2>"$work/err.txt"
+rc=$?
+if [[ $rc -ne 0 && $(wc -l <"$work/err.txt") -eq 1 ]]; then pass "a campaign into the full disk: $(cat "$work/err.txt")"; else
+  fail "campaign into the full disk: rc=$rc"; cat "$work/err.txt"; fi
+records=$disk/c/shards/shard-1-of-1/records.jsonl
+recorded_ok=1
+if [[ -f $records ]]; then
+  while read -r id; do [[ -s $disk/c/missions/$id/mission.json ]] || recorded_ok=0; done < <(jq -r .id "$records")
+fi
+[[ $recorded_ok -eq 1 ]] && pass "every recorded mission has its mission.json" || fail "a mission recorded without its files"
+mount -o remount,size=64m "$disk"
+"${campaign[@]}" >"$work/out.txt" 2>&1 && jq -e '(.missions | length) == 2' "$disk/c/campaign.json" >/dev/null \
+  && pass "the campaign resumes and finishes once there is room" || { fail "the campaign after the space came back"; tail -3 "$work/out.txt"; }
 finish
