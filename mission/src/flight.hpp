@@ -59,6 +59,8 @@ class Battery {
   // kStageS each: a turn of up to half a revolution at the yaw-rate limit, the flight down, the look) and its looks
   // at the confirmation height; with 50 % margin.
   double reserveFor(const Eigen::Vector3d& p_W, const Eigen::Vector3d& site_W) const;
+  // The same without the margin: what flying there, confirming and landing is expected to cost.
+  double costFor(const Eigen::Vector3d& p_W, const Eigen::Vector3d& site_W) const { return reserveFor(p_W, site_W) / 1.5; }
   static constexpr double kConfirmFloorM = 1.5, kStageS = 10.0;
   double charge() const { return charge_; }
   double capacity() const { return capacity_; }

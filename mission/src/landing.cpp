@@ -202,17 +202,13 @@ plan::PlannerParams landingPlanner(const MissionJob& job) {
 
 // Flies to a look point at the site for height h. First heading toward the site from where the UAV is: the look
 // point then lies near the line of sight along which the UAV's tilted camera saw the site, space the map knows to be
-// free; then its own heading, then the first's quarter, three-quarter and half turns. When none can be planned to, a
-// look point half as high again (on rubble the low look point is often within the UAV's inflation of the debris
-// around the site; higher up it is clear), if that is still at least a metre below the UAV; then the height halves
-// (not below h_min) while no look point can be planned to. Turning costs its time at the yaw-rate limit. Returns the
-// height reached; throws the last PlanningError.
+// free; then its own heading, then the first's quarter, three-quarter and half turns. The height halves (not below
+// h_min) while no look point can be planned to. Turning costs its time at the yaw-rate limit. Returns the height
+// reached; throws the last PlanningError.
 double flyToLook(Flight& flight, const MissionJob& job, const Eigen::Vector3d& site, double h, double h_min, const plan::PlannerParams& pp) {
   const Eigen::Vector2d to_site = (site - flight.position()).head<2>();
   const double toward = to_site.norm() > 0.1 ? std::atan2(to_site.y(), to_site.x()) : flight.yaw();
   const double tilt = flight.sensors().cam.tilt_rad;
-  const double h_asked = h, h_now = flight.position().z() - site.z();
-  bool tried_higher = false;
   for (;;) {
     std::optional<plan::PlanningError> last;
     for (const double heading : {toward, flight.yaw(), toward + 0.5 * kPi, toward - 0.5 * kPi, toward + kPi}) {
@@ -227,12 +223,6 @@ double flyToLook(Flight& flight, const MissionJob& job, const Eigen::Vector3d& s
         last = e;
       }
     }
-    if (!tried_higher && 1.5 * h_asked <= h_now - 1.0) {
-      tried_higher = true;
-      h = 1.5 * h_asked;
-      continue;
-    }
-    if (h > h_asked) h = h_asked;  // the higher look failed too: from the height asked, down
     if (h <= h_min + 1e-9) throw *last;
     h = std::max(h_min, 0.5 * h);
   }
@@ -323,9 +313,9 @@ ojson landFlight(Flight& flight, const World& w, const MissionJob& job, const io
   for (const LandingTarget& target : order) {
     Eigen::Vector3d site = target.site_W;
     ojson tr = {{"site_W", io::vec3ToJson(site)}, {"why", target.why}};
-    // Another try only on the charge to make it (the first is what the exploration kept its reserve for).
-    if (!tries.empty() && flight.battery().charge() <= flight.battery().reserveFor(flight.position(), site)) {
-      tr["outcome"] = "battery: " + oneDecimal(100.0 * flight.battery().left()) + " % left, less than the reserve to try this cluster";
+    // Another try only on the charge it is expected to cost (the first is what the exploration kept its reserve for).
+    if (!tries.empty() && flight.battery().charge() <= flight.battery().costFor(flight.position(), site)) {
+      tr["outcome"] = "battery: " + oneDecimal(100.0 * flight.battery().left()) + " % left, less than trying this cluster costs";
       tries.push_back(tr);
       break;
     }
