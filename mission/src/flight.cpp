@@ -29,7 +29,7 @@ std::string oneDecimal(double v) {
 
 Battery::Battery(const MissionJob& job, const Eigen::AlignedBox3d& box)
     : v_max_mps_(job.v_max_mps), confirm_(job.confirm), confirm_looks_s_(job.confirm_looks / job.rate_hz) {
-  const double reserve = reserve_s(box.sizes().head<2>().norm(), box.sizes().z());
+  const double reserve = kMargin * cost_s(box.sizes().head<2>().norm(), box.sizes().z());
   charge_ = job.battery_s > 0 ? job.battery_s : (job.situation == "low-battery" ? 0.5 : 1.2) * job.duration_s + reserve;
   capacity_ = charge_;
 }
@@ -40,13 +40,17 @@ void Battery::drain(double dt_s, double speed_mps) {
 }
 
 double Battery::reserveFor(const Eigen::Vector3d& p_W, const Eigen::Vector3d& site_W) const {
-  return reserve_s((site_W - p_W).norm(), p_W.z() - site_W.z());
+  return kMargin * costFor(p_W, site_W);
 }
 
-double Battery::reserve_s(double distance_m, double above_m) const {
+double Battery::costFor(const Eigen::Vector3d& p_W, const Eigen::Vector3d& site_W) const {
+  return cost_s((site_W - p_W).norm(), p_W.z() - site_W.z());
+}
+
+double Battery::cost_s(double distance_m, double above_m) const {
   double confirm_s = 0.0;
   if (confirm_) confirm_s = std::ceil(std::log2(std::max(kConfirmFloorM, above_m) / kConfirmFloorM)) * kStageS + confirm_looks_s_;
-  return 1.5 * (distance_m / (0.5 * v_max_mps_) + 10.0 + confirm_s);
+  return distance_m / (0.5 * v_max_mps_) + 10.0 + confirm_s;
 }
 
 std::string situationStop(const MissionJob& job, double t_s, const Battery& battery, const Eigen::Vector3d& p_W,
@@ -217,11 +221,10 @@ void Flight::capture(double t, const Eigen::Vector3d& p, double yaw) {
   const int every = job_.detect_hz > 0.0 ? std::max(1, static_cast<int>(std::lround(job_.rate_hz / job_.detect_hz))) : 1;
   if (frames_ % every != 0 && !tsdf_ && !recorder_) {  // a frame for the occupancy map only
     const auto t0 = Clock::now();
-    PinholeCamera camera;
-    const cv::Mat depth = sensors_.senseForMap(*w_.renderer, T_W_C, job_.map_stride, frameSeed(job_.seed, frames_), &camera);
+    const Sensors::MapView view = sensors_.senseForMap(*w_.renderer, T_W_C, job_.map_stride, frameSeed(job_.seed, frames_));
     timers_.render_ms += 1e3 * secondsSince(t0);
     const auto t1 = Clock::now();
-    integrateView(depth, camera, std::max(1, job_.map_stride * camera.width / sensors_.cam.camera.width), T_W_C, p);
+    integrateView(view.depth, view.camera, view.stride, T_W_C, p);
     timers_.map_ms += 1e3 * secondsSince(t1);
     if (w_.collides(p, job_.planner.uav_radius_m)) ++collisions_;
     path_.push_back(p);
@@ -291,9 +294,8 @@ void Flight::mapView(const Eigen::Vector3d& p) {
   const auto t0 = Clock::now();
   const Eigen::Isometry3d T_W_C = sensors_.cam.pose(p, yaw_);
   const std::uint64_t noise_seed = frameSeed(job_.seed, 2000000 + mapped_views_++);
-  PinholeCamera camera;
-  const cv::Mat depth = sensors_.senseForMap(*w_.renderer, T_W_C, job_.map_stride, noise_seed, &camera);
-  integrateView(depth, camera, std::max(1, job_.map_stride * camera.width / sensors_.cam.camera.width), T_W_C, p);
+  const Sensors::MapView view = sensors_.senseForMap(*w_.renderer, T_W_C, job_.map_stride, noise_seed);
+  integrateView(view.depth, view.camera, view.stride, T_W_C, p);
   timers_.descent_views_ms += 1e3 * secondsSince(t0);
 }
 

@@ -60,14 +60,14 @@ class Battery {
   // at the confirmation height; with 50 % margin.
   double reserveFor(const Eigen::Vector3d& p_W, const Eigen::Vector3d& site_W) const;
   // The same without the margin: what flying there, confirming and landing is expected to cost.
-  double costFor(const Eigen::Vector3d& p_W, const Eigen::Vector3d& site_W) const { return reserveFor(p_W, site_W) / 1.5; }
-  static constexpr double kConfirmFloorM = 1.5, kStageS = 10.0;
+  double costFor(const Eigen::Vector3d& p_W, const Eigen::Vector3d& site_W) const;
+  static constexpr double kConfirmFloorM = 1.5, kStageS = 10.0, kMargin = 1.5;
   double charge() const { return charge_; }
   double capacity() const { return capacity_; }
   double left() const { return charge_ / capacity_; }  // the share of the capacity
 
  private:
-  double reserve_s(double distance_m, double above_m) const;
+  double cost_s(double distance_m, double above_m) const;
   double v_max_mps_;
   bool confirm_;
   double confirm_looks_s_;

@@ -3,6 +3,8 @@
 #include <autoland/core/pose.hpp>
 #include <autoland/datasets/renderer.hpp>
 
+#include <algorithm>
+
 namespace autoland::mission {
 
 std::uint64_t frameSeed(std::uint64_t seed, int index) {
@@ -31,19 +33,21 @@ const cv::Mat& Sensors::sense(const datasets::EmbreeRenderer& renderer, const Ei
   return img.depth_stereo_m;
 }
 
-cv::Mat Sensors::senseForMap(const datasets::EmbreeRenderer& renderer, const Eigen::Isometry3d& T_W_C, int stride,
-                             std::uint64_t noise_seed, PinholeCamera* camera) const {
-  cv::Mat depth;
+Sensors::MapView Sensors::senseForMap(const datasets::EmbreeRenderer& renderer, const Eigen::Isometry3d& T_W_C, int stride,
+                                      std::uint64_t noise_seed) const {
+  MapView v;
   if (!stereo) {
-    *camera = cam.camera.subsampled(stride);
-    renderer.renderDepth(*camera, T_W_C, depth);
-    return depth;
+    v.camera = cam.camera.subsampled(stride);
+    renderer.renderDepth(v.camera, T_W_C, v.depth);
+    return v;
   }
-  *camera = map_camera;
+  v.camera = map_camera;
+  v.stride = std::max(1, stride * map_camera.width / cam.camera.width);
   FrameImages left, right;
   renderer.render(map_camera, T_W_C, left);
   renderer.render(map_camera, rig.rightPose(T_W_C), right);
-  return sensor::disparityToDepth(sensor::matchSgbm(left.rgb, right.rgb, map_sgbm, noise_seed), rig, map_camera);
+  v.depth = sensor::disparityToDepth(sensor::matchSgbm(left.rgb, right.rgb, map_sgbm, noise_seed), rig, map_camera);
+  return v;
 }
 
 DetectorFrame Sensors::detectorFrame(const std::string& id, const cv::Mat& depth, const FrameImages& img,

@@ -45,9 +45,14 @@ struct Sensors {
                        std::uint64_t noise_seed) const;
   // A view for the occupancy map only (the descent's, and with MissionJob::detect_hz the frames between detections):
   // with stereo depth the pair rendered and matched at map_camera (at map_view_scale 2 a quarter of the pixels, and
-  // twice the full image's depth noise); with the rendered depth only the depth of every stride-th ray. Returns the depth and, in camera, the camera it is in.
-  cv::Mat senseForMap(const datasets::EmbreeRenderer& renderer, const Eigen::Isometry3d& T_W_C, int stride, std::uint64_t noise_seed,
-                      PinholeCamera* camera) const;
+  // twice the full image's depth noise); with the rendered depth only the depth of every stride-th ray. The depth, the
+  // camera it is in, and the stride in it that gives the same rays as every stride-th pixel of the full image.
+  struct MapView {
+    cv::Mat depth;
+    PinholeCamera camera;
+    int stride = 1;
+  };
+  MapView senseForMap(const datasets::EmbreeRenderer& renderer, const Eigen::Isometry3d& T_W_C, int stride, std::uint64_t noise_seed) const;
   // The detectors' frame of a sensed view, with the depth's sigma unless the depth is exact.
   DetectorFrame detectorFrame(const std::string& id, const cv::Mat& depth, const FrameImages& img, const Eigen::Isometry3d& T_W_C) const;
   // The height above a site where the rig resolves its footprint (MissionJob::confirm).
