@@ -157,14 +157,6 @@ std::string causeOf(const json& m) {
 
 }  // namespace
 
-std::string planFailureKind(const std::string& m) {
-  if (m.find("from an obstacle") != std::string::npos) return "look point near an obstacle";
-  if (m.find("unknown space") != std::string::npos && m.find("goal") != std::string::npos) return "look point in unknown space";
-  if (m.find("approach point") != std::string::npos) return "approach point blocked";
-  if (m.find("RRT*") != std::string::npos) return "RRT* budget";
-  return "other";
-}
-
 MissionRecord missionRecord(const CampaignMission& m, const std::string& depth, const json& mission, double wall_s) {
   MissionRecord r;
   r.index = m.index;
@@ -181,8 +173,7 @@ MissionRecord missionRecord(const CampaignMission& m, const std::string& depth, 
   r.cause = causeOf(mission);
   std::map<std::string, int> failures;
   for (const json& t : landing.value("tries", json::array())) {
-    const std::string outcome = t.value("outcome", std::string());
-    if (outcome.rfind("no plan: ", 0) == 0) ++failures[planFailureKind(outcome.substr(9))];
+    if (t.value("outcome", std::string()).rfind("no plan: ", 0) == 0) ++failures[t.value("refused", std::string("other"))];
   }
   r.plan_failures.assign(failures.begin(), failures.end());
   r.battery_left = landing.value("battery_left", 0.0);

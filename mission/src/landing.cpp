@@ -334,6 +334,7 @@ ojson landFlight(Flight& flight, const World& w, const MissionJob& job, const io
       break;
     } catch (const plan::PlanningError& e) {
       tr["outcome"] = std::string("no plan: ") + e.what();
+      tr["refused"] = plan::planningErrorKindName(e.kind());
       tries.push_back(tr);
     }
   }

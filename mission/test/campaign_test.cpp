@@ -70,14 +70,14 @@ TEST(MissionCampaign, EveryMissionThatDoesNotEndInASafeTouchdownHasANamedCause) 
   EXPECT_EQ(cause(missionJson(false, false, "no cluster could be reached")), "no plan to a look point");
   EXPECT_EQ(cause(missionJson(false, false, "no cluster was confirmed from where the rig resolves its footprint")), "no confirmation");
   json tried = missionJson(true, true, "cluster ranked 2");
-  tried["landing"]["tries"] = {{{"outcome", "no plan: the goal is 1.12 m from an obstacle (the UAV needs 1.33 m)"}},
-                               {{"outcome", "no plan: the goal is in or within 1.33 m of unknown space"}},
-                               {{"outcome", "no plan: the goal is 0.39 m from an obstacle (the UAV needs 1.33 m)"}},
+  tried["landing"]["tries"] = {{{"outcome", "no plan: the goal is 1.12 m from an obstacle (the UAV needs 1.33 m)"}, {"refused", "goal near an obstacle"}},
+                               {{"outcome", "no plan: the goal is in or within 1.33 m of unknown space"}, {"refused", "goal in unknown space"}},
+                               {{"outcome", "no plan: the goal is 0.39 m from an obstacle (the UAV needs 1.33 m)"}, {"refused", "goal near an obstacle"}},
+                               {{"outcome", "no plan: a try of an older mission.json"}},
                                {{"outcome", "landed"}}};
   const MissionRecord with_tries = missionRecord(m, "stereo", tried, 1.0);
-  EXPECT_EQ(with_tries.plan_failures, (std::vector<std::pair<std::string, int>>{{"look point in unknown space", 1}, {"look point near an obstacle", 2}}));
-  EXPECT_EQ(planFailureKind("RRT* found no collision-free path within its budget"), "RRT* budget");
-  EXPECT_EQ(planFailureKind("the approach point above the site is blocked"), "approach point blocked");
+  EXPECT_EQ(with_tries.plan_failures,
+            (std::vector<std::pair<std::string, int>>{{"goal in unknown space", 1}, {"goal near an obstacle", 2}, {"other", 1}}));
   EXPECT_EQ(recordFromJson(json::parse(recordToJson(with_tries).dump()), "r").plan_failures, with_tries.plan_failures);
   const MissionRecord r = missionRecord(m, "stereo", missionJson(true, true, "cluster ranked 1"), 1.0);
   ASSERT_TRUE(r.p_W.has_value());

@@ -99,7 +99,7 @@ std::vector<Eigen::Vector3d> planRrtStar(const OccupancyMap& map, const Eigen::V
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > 4.0 * p.time_limit_s;
   });
   const ob::PlannerStatus status = ss.solve(ptc);
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) throw PlanningError("RRT* found no collision-free path within its budget");
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) throw PlanningError(PlanningError::Kind::kNoPath, "RRT* found no collision-free path within its budget");
   std::vector<Eigen::Vector3d> out;
   for (const ob::State* s : ss.getSolutionPath().getStates()) out.push_back(toEigen(s));
   return out;
@@ -187,7 +187,7 @@ Trajectory smooth(const std::vector<Eigen::Vector3d>& wps, const PlannerParams& 
     tr = solveMinSnap(wps, T, o);
   }
   if (tr.peak(1) > p.v_max_mps * (1.0 + 1e-3) || tr.peak(2) > p.a_max_mps2 * (1.0 + 1e-3)) {
-    throw PlanningError("the limits cannot be met from the measured start velocity and acceleration");
+    throw PlanningError(PlanningError::Kind::kLimits, "the limits cannot be met from the measured start velocity and acceleration");
   }
   return tr;
 }
@@ -240,7 +240,7 @@ std::string pointText(const Eigen::Vector3d& v) {
 // Throws when the map's keys cannot hold the point (above: the point that much higher as well).
 void requireRepresentable(const OccupancyMap& map, const char* what, const Eigen::Vector3d& q, double above_m) {
   if (map.representable(q) && map.representable(q + Eigen::Vector3d(0, 0, above_m))) return;
-  throw PlanningError(std::string("the ") + what + " " + pointText(q) + " is outside the range of the occupancy map (mapped: " +
+  throw PlanningError(PlanningError::Kind::kInvalidRequest, std::string("the ") + what + " " + pointText(q) + " is outside the range of the occupancy map (mapped: " +
                       pointText(map.bounds().min()) + " to " + pointText(map.bounds().max()) + ")");
 }
 
@@ -262,11 +262,26 @@ PlanResult flightTo(const OccupancyMap& map, const Eigen::Vector3d& start, const
 
 }  // namespace
 
+const char* planningErrorKindName(PlanningError::Kind kind) {
+  switch (kind) {
+    case PlanningError::Kind::kInvalidRequest: return "invalid request";
+    case PlanningError::Kind::kSiteBlocked: return "site blocked";
+    case PlanningError::Kind::kSiteUnknown: return "site in unknown space";
+    case PlanningError::Kind::kStartBlocked: return "start blocked";
+    case PlanningError::Kind::kApproachBlocked: return "approach point blocked";
+    case PlanningError::Kind::kGoalNearObstacle: return "goal near an obstacle";
+    case PlanningError::Kind::kGoalUnknown: return "goal in unknown space";
+    case PlanningError::Kind::kNoPath: return "RRT* budget";
+    case PlanningError::Kind::kLimits: return "limits";
+  }
+  return "invalid request";
+}
+
 PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& site, const PlannerParams& p) {
   p.validate();
   const auto t0 = std::chrono::steady_clock::now();
-  if (map.empty()) throw PlanningError("the occupancy map is empty");
-  if (!start.allFinite() || !site.allFinite()) throw PlanningError("start and site must be finite");
+  if (map.empty()) throw PlanningError(PlanningError::Kind::kInvalidRequest, "the occupancy map is empty");
+  if (!start.allFinite() || !site.allFinite()) throw PlanningError(PlanningError::Kind::kInvalidRequest, "start and site must be finite");
   requireRepresentable(map, "start", start, p.approach_height_m);
   requireRepresentable(map, "site", site, p.approach_height_m);
   const double rho = p.uav_radius_m + p.margin_m, res = map.resolution();
@@ -274,11 +289,11 @@ PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, co
   // a half voxels up, not one: a surface at a voxel boundary (a roof at 6.0 m with 0.5 m voxels) has its
   // points on either side of it, and one voxel up would land in the surface's voxel.
   const Eigen::Vector3d above_site = site + Eigen::Vector3d(0, 0, 1.5 * res);
-  if (map.cell(above_site) == OccupancyMap::Cell::kOccupied) throw PlanningError("the site is inside an obstacle");
-  if (map.cell(above_site) == OccupancyMap::Cell::kUnknown && p.unknown_blocked) throw PlanningError("the site is in unknown space");
-  if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError("the start is inside or too close to an obstacle (or in unknown space)");
+  if (map.cell(above_site) == OccupancyMap::Cell::kOccupied) throw PlanningError(PlanningError::Kind::kSiteBlocked, "the site is inside an obstacle");
+  if (map.cell(above_site) == OccupancyMap::Cell::kUnknown && p.unknown_blocked) throw PlanningError(PlanningError::Kind::kSiteUnknown, "the site is in unknown space");
+  if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError(PlanningError::Kind::kStartBlocked, "the start is inside or too close to an obstacle (or in unknown space)");
   const Eigen::Vector3d approach = site + Eigen::Vector3d(0, 0, p.approach_height_m);
-  if (!map.pointValid(approach, rho, p.unknown_blocked)) throw PlanningError("the approach point above the site is blocked");
+  if (!map.pointValid(approach, rho, p.unknown_blocked)) throw PlanningError(PlanningError::Kind::kApproachBlocked, "the approach point above the site is blocked");
   PlanResult r = flightTo(map, start, approach, p);
   // The vertical, rest-to-rest descent from the approach point to the site.
   const Trajectory descent = smooth({approach, site}, p, true, false);
@@ -304,12 +319,12 @@ void appendPlan(PlanResult& first, const PlanResult& then) {
 PlanResult planFlight(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const PlannerParams& p) {
   p.validate();
   const auto t0 = std::chrono::steady_clock::now();
-  if (map.empty()) throw PlanningError("the occupancy map is empty");
-  if (!start.allFinite() || !goal.allFinite()) throw PlanningError("start and goal must be finite");
+  if (map.empty()) throw PlanningError(PlanningError::Kind::kInvalidRequest, "the occupancy map is empty");
+  if (!start.allFinite() || !goal.allFinite()) throw PlanningError(PlanningError::Kind::kInvalidRequest, "start and goal must be finite");
   requireRepresentable(map, "start", start, 0.0);
   requireRepresentable(map, "goal", goal, 0.0);
   const double rho = p.uav_radius_m + p.margin_m;
-  if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError("the start is inside or too close to an obstacle (or in unknown space)");
+  if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError(PlanningError::Kind::kStartBlocked, "the start is inside or too close to an obstacle (or in unknown space)");
   if (!map.pointValid(goal, rho, p.unknown_blocked)) {
     // Which of the two: an obstacle within the inflation, or (when unknown space blocks) unknown space.
     const double reach = rho + map.resolution() * std::sqrt(3.0) / 2.0;
@@ -317,10 +332,10 @@ PlanResult planFlight(const OccupancyMap& map, const Eigen::Vector3d& start, con
     char b[160];
     if (d <= reach) {
       std::snprintf(b, sizeof b, "the goal is %.2f m from an obstacle (the UAV needs %.2f m)", d, reach);
-    } else {
-      std::snprintf(b, sizeof b, "the goal is in or within %.2f m of unknown space", reach);
+      throw PlanningError(PlanningError::Kind::kGoalNearObstacle, b);
     }
-    throw PlanningError(b);
+    std::snprintf(b, sizeof b, "the goal is in or within %.2f m of unknown space", reach);
+    throw PlanningError(PlanningError::Kind::kGoalUnknown, b);
   }
   PlanResult r = flightTo(map, start, goal, p);
   r.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -294,17 +294,19 @@ TEST(Planner, FlightToAPointEndsThereAtRestClearOfTheWall) {
   EXPECT_LE(r.trajectory.peak(2), p.a_max_mps2 * 1.001);
   for (const auto& s : sample(r.trajectory, 0.02)) EXPECT_GE(m.distanceToOccupied(s.p, 3.0), p.uav_radius_m) << s.p.transpose();
   EXPECT_LT((r.waypoints.back() - goal).norm(), 1e-9);  // no descent after it
+  // The message says why, the kind names the rule (what a campaign counts).
   const auto why = [&](const Eigen::Vector3d& goal) {
     try {
       planFlight(m, start, goal, p);
     } catch (const PlanningError& e) {
-      return std::string(e.what());
+      return std::string(planningErrorKindName(e.kind())) + ": " + e.what();
     }
     return std::string("planned");
   };
-  EXPECT_NE(why({5.0, 0, 3}).find("from an obstacle"), std::string::npos) << why({5.0, 0, 3});  // in the wall
-  EXPECT_NE(why({10, 0, 6.9}).find("unknown space"), std::string::npos) << why({10, 0, 6.9});  // at the known air's top
-  EXPECT_THROW(planFlight(m, start, {10, 0, 40}, p), PlanningError);  // beyond the map
+  EXPECT_EQ(why({5.0, 0, 3}).rfind("goal near an obstacle: the goal is", 0), 0u) << why({5.0, 0, 3});  // in the wall
+  EXPECT_EQ(why({10, 0, 6.9}).rfind("goal in unknown space: the goal is in or within", 0), 0u) << why({10, 0, 6.9});  // the known air's top
+  EXPECT_EQ(why({10, 0, 40}).rfind("goal in unknown space", 0), 0u) << why({10, 0, 40});   // above the mapped air
+  EXPECT_EQ(why({1e6, 0, 3}).rfind("invalid request: the goal", 0), 0u) << why({1e6, 0, 3});  // beyond the map's keys
 }
 
 // appendPlan joins a flight to a look point and the landing from it into one plan (`plan --confirm`).
@@ -392,10 +394,19 @@ TEST(Planner, LandingOnARoofKeepsClearOfEveryVoxel) {
     }
   }
   // Bad requests.
-  EXPECT_THROW(planLanding(map, start, {0, 0, 3}, p), PlanningError);   // inside the building
-  EXPECT_THROW(planLanding(map, start, {0, 60, 0}, p), PlanningError);  // unknown space
-  EXPECT_THROW(planLanding(map, {-8.5, 0, 6}, site, p), PlanningError); // start inside the tower
-  EXPECT_THROW(planLanding(OccupancyMap(0.5), start, site, p), PlanningError);
+  const auto refused = [&](const OccupancyMap& in, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+    try {
+      planLanding(in, from, to, p);
+    } catch (const PlanningError& e) {
+      return std::string(planningErrorKindName(e.kind()));
+    }
+    return std::string("planned");
+  };
+  EXPECT_EQ(refused(map, start, {0, 0, 3}), "site in unknown space");    // inside the building: never seen
+  EXPECT_EQ(refused(map, start, {0, 0, 5.4}), "site blocked");           // under the roof: its voxel over the site
+  EXPECT_EQ(refused(map, start, {0, 60, 0}), "site in unknown space");    // unknown space
+  EXPECT_EQ(refused(map, {-8.5, 0, 6}, site), "start blocked");           // start inside the tower
+  EXPECT_EQ(refused(OccupancyMap(0.5), start, site), "invalid request");  // an empty map
   PlannerParams bad = p;
   bad.v_max_mps = -1;
   EXPECT_THROW(planLanding(map, start, site, bad), std::invalid_argument);

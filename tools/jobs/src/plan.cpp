@@ -176,7 +176,7 @@ PlanSummary runPlanJob(const PlanJob& job) {
     if (!map.representable(site)) {
       char b[200];
       std::snprintf(b, sizeof b, "the site (%g, %g, %g) is outside the range of the occupancy map", site.x(), site.y(), site.z());
-      throw plan::PlanningError(b);
+      throw plan::PlanningError(plan::PlanningError::Kind::kInvalidRequest, b);
     }
     double h = std::max(params.approach_height_m, confirmationHeight(noise, tilt));
     for (;;) {
@@ -192,7 +192,7 @@ PlanSummary runPlanJob(const PlanJob& job) {
           char b[120];
           std::snprintf(b, sizeof b, "no plan reaches the look point above the site (%g, %g, %g) and lands from it: ", site.x(),
                         site.y(), site.z());
-          throw plan::PlanningError(b + std::string(e.what()));
+          throw plan::PlanningError(e.kind(), b + std::string(e.what()));
         }
         h = std::max(params.approach_height_m, 0.5 * h);
       }

@@ -75,13 +75,12 @@ struct MissionRecord {
   std::optional<std::array<double, 3>> p_W;  // the touchdown (world frame, as mission.json)
   double touchdown_s = -1.0;               // from the start of the landing to touchdown; -1 without one
   double flight_s = 0.0, path_m = 0.0, battery_left = 0.0, wall_s = 0.0;
-  // The landing's tries that found no plan, by the planner's reason (planFailureKind): "look point near an obstacle",
-  // "look point in unknown space", "approach point blocked", "RRT* budget", "other".
+  // The landing's tries that found no plan, by the kind of the planner's refusal (each try's `refused`, the name of
+  // plan::PlanningError's kind: "goal near an obstacle", "goal in unknown space", "approach point blocked", "RRT*
+  // budget", ...; "other" for a try without one).
   std::vector<std::pair<std::string, int>> plan_failures;
   bool safeTouchdown() const { return cause == "safe touchdown"; }
 };
-// The kind of a planner's refusal (a PlanningError's message), as MissionRecord::plan_failures counts it.
-std::string planFailureKind(const std::string& message);
 // The record of a mission from its mission.json (a parsed document).
 MissionRecord missionRecord(const CampaignMission& m, const std::string& depth, const nlohmann::json& mission, double wall_s);
 nlohmann::json recordToJson(const MissionRecord& r);

@@ -37,11 +37,32 @@ struct PlannerParams {
   void validate() const;
 };
 
-// A planning request that cannot be met: the message says why (one line).
+// A planning request that cannot be met: the message says why (one line), the kind which rule refused it (for
+// whoever counts refusals: a campaign's records, docs/mission.md).
 class PlanningError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  enum class Kind {
+    kInvalidRequest,    // an empty map, a point not finite or outside the map's range
+    kSiteBlocked,       // the site is inside an obstacle
+    kSiteUnknown,       // the site is in unknown space
+    kStartBlocked,      // the start is in or too close to an obstacle (or in unknown space)
+    kApproachBlocked,   // the approach point above the site is blocked
+    kGoalNearObstacle,  // a flight's goal within the UAV's inflation of an occupied cell
+    kGoalUnknown,       // a flight's goal in or within the inflation of unknown space
+    kNoPath,            // RRT* found no collision-free path within its budget
+    kLimits,            // the velocity and acceleration limits cannot be met from the start state
+  };
+  PlanningError(Kind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
+  Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_;
 };
+
+// The kind's name, as records and reports write it: "invalid request", "site blocked", "site in unknown space",
+// "start blocked", "approach point blocked", "goal near an obstacle", "goal in unknown space", "RRT* budget",
+// "limits".
+const char* planningErrorKindName(PlanningError::Kind kind);
 
 struct PlanResult {
   std::vector<Eigen::Vector3d> rrt_path;    // RRT* states, start to approach point
