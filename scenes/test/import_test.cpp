@@ -30,6 +30,39 @@ TEST(SceneBadInput, ImportRefusesMissingPointOnlyAndUnmatchedMeshes) {
   EXPECT_THROW(importMesh(dir / "tri.obj", dir / "map3.json"), IoError);
 }
 
+// A PLY another program classified per face (a 2.5D mesh from a lidar survey: Terrain, Trees, Houses), all its faces
+// of instance 0: every face keeps its class, the instance split into one object per class, and the split is counted.
+TEST(SceneImport, APlyInstanceSpanningThreeClassesKeepsEveryFacesClass) {
+  const fs::path dir = scratch("ply_three_classes");
+  fs::create_directories(dir);
+  const std::string header =
+      "ply\nformat ascii 1.0\ncomment written by hand from the PLY specification\nelement vertex 5\n"
+      "property float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+      "property uchar semantic\nproperty int instance\nend_header\n";
+  const std::string body = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 1\n"
+                           "3 0 1 4 0 0\n3 1 2 4 1 0\n3 2 3 4 0 0\n3 3 0 4 6 0\n";  // Terrain, Trees, Terrain, Houses
+  writeFileAtomic(dir / "survey.ply", header + body);
+  int split = -1;
+  const Scene s = importMesh(dir / "survey.ply", {}, UpAxis::kAuto, &split);
+  EXPECT_EQ(split, 1);
+  ASSERT_EQ(s.objects().size(), 3u);
+  std::map<std::uint8_t, int> faces;
+  for (std::uint32_t t = 0; t < s.triangleCount(); ++t) ++faces[s.semantic()[t]];
+  EXPECT_EQ(faces, (std::map<std::uint8_t, int>{{static_cast<std::uint8_t>(SemanticClass::kTerrain), 2},
+                                                 {static_cast<std::uint8_t>(SemanticClass::kTrees), 1},
+                                                 {static_cast<std::uint8_t>(SemanticClass::kHouses), 1}}));
+  for (const auto& o : s.objects()) {  // one class an object, as its faces say
+    for (std::uint32_t t = 0; t < s.triangleCount(); ++t) {
+      if (s.instance()[t] == o.instance) {
+        EXPECT_EQ(s.semantic()[t], o.class_id);
+      }
+    }
+  }
+  int again = -1;
+  readScenePly(dir / "survey.ply", &again);
+  EXPECT_EQ(again, 1);
+}
+
 TEST(SceneBadInput, HostilePlyIsRefusedNotACrash) {
   const fs::path dir = scratch("hostile_ply");
   fs::create_directories(dir);

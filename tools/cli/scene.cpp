@@ -40,10 +40,15 @@ int runGenerate(const SceneOptions& o, const CLI::App& cmd) {
 
 int runImport(const SceneOptions& o) {
   const scenes::UpAxis up = o.up == "z" ? scenes::UpAxis::kZ : o.up == "y" ? scenes::UpAxis::kY : scenes::UpAxis::kAuto;
-  const scenes::Scene scene = scenes::importMesh(o.mesh, o.classes, up);
+  int split = 0;
+  const scenes::Scene scene = scenes::importMesh(o.mesh, o.classes, up, &split);
   scenes::writeScene(scene, o.out);
   std::cout << "imported " << o.mesh << ": " << scene.objects().size() << " objects, " << scene.triangleCount()
             << " triangles -> " << o.out << "\n";
+  if (split > 0) {
+    std::cout << "note: " << split << (split == 1 ? " instance holds" : " instances hold")
+              << " faces of several classes; each is split into one object per class\n";
+  }
   return 0;
 }
 

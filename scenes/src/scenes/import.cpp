@@ -275,7 +275,7 @@ Scene rotated(const Scene& s, const Eigen::Matrix3d& R) {
 
 }  // namespace
 
-Scene importMesh(const fs::path& mesh, const fs::path& classes_json, UpAxis up) {
+Scene importMesh(const fs::path& mesh, const fs::path& classes_json, UpAxis up, int* instances_split) {
   if (!fs::exists(mesh)) throw IoError("mesh " + mesh.string() + " does not exist");
   std::string ext = mesh.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -285,7 +285,7 @@ Scene importMesh(const fs::path& mesh, const fs::path& classes_json, UpAxis up) 
   // assimp's glTF importers read any file that starts with "glTF" as binary glTF, and trust its chunk lengths.
   if (looksLikeGlb(mesh)) checkGlbHeader(mesh);
   if (ext == ".ply" && ply.semantic) {
-    Scene s = readScenePly(mesh);  // autoland's own axes: z up
+    Scene s = readScenePly(mesh, instances_split);  // autoland's own axes: z up
     if (s.triangleCount() == 0) throw IoError(mesh.string() + ": holds no triangles");
     if (up == UpAxis::kY) s = rotated(s, upRotation(1, 1));
     return s;

@@ -216,7 +216,7 @@ std::string plySoupProblem(const std::string& bytes) {
 
 }  // namespace
 
-Scene readScenePly(const fs::path& ply) {
+Scene readScenePly(const fs::path& ply, int* instances_split) {
   checkScenePlyLayout(checkPlyFile(ply), ply);  // CGAL's reader trusts the header and the face indices
   std::string bytes;
   {
@@ -241,17 +241,20 @@ Scene readScenePly(const fs::path& ply) {
   auto [semantic, has_sem] = m.property_map<PlyMesh::Face_index, std::uint8_t>("f:semantic");
   auto [instance, has_inst] = m.property_map<PlyMesh::Face_index, std::int32_t>("f:instance");
   if (!has_sem) throw IoError(ply.string() + ": no per-face 'semantic' property (uchar)");
-  // Group faces by instance, in the order instances first appear.
-  std::map<std::int32_t, std::size_t> order;
+  // Group faces by instance and class, in the order they first appear: an object has one class, so an instance
+  // whose faces hold several (a mesh another program classified per face) becomes one object per class.
+  std::map<std::pair<std::int32_t, std::uint8_t>, std::size_t> order;
+  std::map<std::int32_t, int> classes_of_instance;
   std::vector<std::pair<std::uint8_t, TriMesh>> groups;
   std::vector<std::map<PlyMesh::Vertex_index, int>> local;
   for (PlyMesh::Face_index f : m.faces()) {
     const std::int32_t inst = has_inst ? instance[f] : 0;
-    auto it = order.find(inst);
+    auto it = order.find({inst, semantic[f]});
     if (it == order.end()) {
-      it = order.emplace(inst, groups.size()).first;
+      it = order.emplace(std::make_pair(inst, semantic[f]), groups.size()).first;
       groups.emplace_back(semantic[f], TriMesh());
       local.emplace_back();
+      ++classes_of_instance[inst];
     }
     TriMesh& t = groups[it->second].second;
     auto& lv = local[it->second];
@@ -268,6 +271,10 @@ Scene readScenePly(const fs::path& ply) {
     if (poly.size() < 3) throw IoError(ply.string() + ": a face has fewer than 3 vertices");
     // A polygon becomes a fan of triangles (scene.ply holds triangles only).
     for (std::size_t k = 1; k + 1 < poly.size(); ++k) t.triangles.push_back({poly[0], poly[k], poly[k + 1]});
+  }
+  if (instances_split) {
+    *instances_split = 0;
+    for (const auto& [inst, n] : classes_of_instance) *instances_split += n > 1 ? 1 : 0;
   }
   Scene scene;
   scene.params.preset = "import";

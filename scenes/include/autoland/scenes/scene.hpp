@@ -112,8 +112,11 @@ struct SceneRecipe {
 };
 SceneRecipe readSceneRecipe(const std::filesystem::path& scene_json);
 
-// Triangles with classes and instances from a scene.ply written by writeScene (CGAL's PLY reader).
-Scene readScenePly(const std::filesystem::path& ply);
+// Triangles with classes and instances from a scene.ply written by writeScene, or any PLY with a per-face
+// "semantic" (uchar) and optionally "instance" (int) property (CGAL's PLY reader). An object has one class: the
+// faces of an instance that hold several classes become one object per class, and instances_split (when given)
+// counts the instances split so.
+Scene readScenePly(const std::filesystem::path& ply, int* instances_split = nullptr);
 
 // Which axis of a mesh file points up. autoland is z up; assimp's (and glTF's) convention is y up, and a
 // y-up file is turned to z up on import: autoland (x, y, z) = file (x, -z, y), a rotation (winding kept).
@@ -125,12 +128,13 @@ enum class UpAxis { kAuto, kZ, kY };
 // A user's mesh (OBJ, FBX, glTF, PLY, ... through assimp) as a scene, z up (see UpAxis). Each mesh's
 // class comes from the first rule of classes_json whose regular expression matches its node, mesh or
 // material name: {"rules": [{"pattern": "roof|wall", "class": "Houses"}, ...], "default": "Terrain"};
-// "default" is optional. A PLY with a per-face "semantic" property (readScenePly) keeps its classes and
-// needs no map; it is taken as z up unless up is kY. Throws IoError (one line naming the file) when
+// "default" is optional. A PLY with a per-face "semantic" property (readScenePly) keeps every face's class
+// (instances_split as readScenePly's) and needs no map; it is taken as z up unless up is kY. Throws IoError (one
+// line naming the file) when
 // the file cannot be read, a face refers to a vertex that is not there, a vertex is not finite, it
 // holds no triangles, or a mesh matches no rule and there is no default.
 Scene importMesh(const std::filesystem::path& mesh, const std::filesystem::path& classes_json,
-                 UpAxis up = UpAxis::kAuto);
+                 UpAxis up = UpAxis::kAuto, int* instances_split = nullptr);
 
 // Two pictures: a top-down class-coloured map and a shaded oblique overview, side by side (BGR).
 cv::Mat previewScene(const Scene& scene, int tile_px = 800);
