@@ -13,6 +13,7 @@ autoland_add_library(scenes SOURCES
   src/scenes/recipe.cpp
   src/scenes/scene.cpp
   src/scenes/scene_io.cpp
+  src/scenes/survey.cpp
   src/scenes/trimesh.cpp
 )
 target_link_libraries(autoland_scenes
@@ -25,9 +26,11 @@ set_source_files_properties(src/scenes/cgal_ops.cpp src/scenes/scene_io.cpp PROP
                             SKIP_UNITY_BUILD_INCLUSION ON)
 # The readers: users' meshes through assimp with the PLY and glb checks before it, scene.json, the recipe.
 autoland_reader_sources(src/scenes/import.cpp src/scenes/ply_header.cpp src/scenes/glb_header.cpp src/scenes/recipe.cpp
-                        src/scenes/scene_io.cpp)
+                        src/scenes/scene_io.cpp src/scenes/survey.cpp)
 
 if(AUTOLAND_BUILD_TESTS)
-  autoland_add_test(NAME scenes_test SOURCES test/generator_test.cpp test/scene_io_test.cpp test/import_test.cpp
+  autoland_add_test(NAME scenes_test SOURCES test/generator_test.cpp test/scene_io_test.cpp test/import_test.cpp test/survey_test.cpp
     LIBS autoland::scenes autoland::io autoland::json autoland::testing)
+  # Survey files another program wrote (test/data/real/README.md).
+  target_compile_definitions(scenes_test PRIVATE AUTOLAND_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/test/data/real")
 endif()

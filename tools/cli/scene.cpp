@@ -1,9 +1,10 @@
-// autoland scene generate | import | preview
+// autoland scene generate | import | import-survey | preview
 #include "cli.hpp"
 
 #include <autoland/base/files.hpp>
 #include <autoland/io/pictures.hpp>
 #include <autoland/scenes/scene.hpp>
+#include <autoland/scenes/survey.hpp>
 
 #include <iostream>
 #include <memory>
@@ -19,6 +20,8 @@ struct SceneOptions {
   std::vector<std::string> params;  // NAME=VALUE
   double size_m = 0.0, damage_ratio = 0.0;
   std::string mesh, classes, up = "auto", scene_dir, picture;
+  double cell_m = 0.0;
+  std::vector<double> window;  // X0, Y0, SIZE
 };
 
 int runGenerate(const SceneOptions& o, const CLI::App& cmd) {
@@ -49,6 +52,21 @@ int runImport(const SceneOptions& o) {
     std::cout << "note: " << split << (split == 1 ? " instance holds" : " instances hold")
               << " faces of several classes; each is split into one object per class\n";
   }
+  return 0;
+}
+
+int runImportSurvey(const SceneOptions& o, const CLI::App& cmd) {
+  scenes::SurveyOptions so;
+  if (cmd.count("--cell")) so.cell_m = o.cell_m;
+  if (!o.window.empty()) so.window = std::array<double, 3>{o.window[0], o.window[1], o.window[2]};
+  so.classes_json = o.classes;
+  scenes::SurveySummary s;
+  const scenes::Scene scene = scenes::importSurvey(o.mesh, so, &s);
+  scenes::writeScene(scene, o.out);
+  std::cout << "imported " << o.mesh << " (" << s.format << ", " << s.units << "): " << s.points_used << " of " << s.points_read
+            << " points on " << s.cells_x << " x " << s.cells_y << " cells of " << s.cell_m << " m (" << s.cells_filled
+            << " filled from neighbours), " << scene.objects().size() << " objects, " << scene.triangleCount() << " triangles -> "
+            << o.out << "\n";
   return 0;
 }
 
@@ -89,6 +107,16 @@ void addScene(CLI::App& app, Commands& out) {
       ->capture_default_str();
   import->add_option("--out", o->out, "Scene directory")->required();
   out.push_back({import, "scene import", [o] { return runImport(*o); }});
+
+  CLI::App* survey = scene->add_subcommand("import-survey", "Bring an airborne lidar survey (LAS 1.0 to 1.4) in as a 2.5D scene");
+  survey->add_option("file", o->mesh, "LAS file (uncompressed; point formats 0 to 3, 6 to 8)")->required();
+  survey->add_option("--cell", o->cell_m, "Grid cell in metres, 0.05 to 100 (default: from the point density)");
+  survey->add_option("--window", o->window, "X0,Y0,SIZE: a square of the file's coordinates (its units) to import")
+      ->expected(3)
+      ->delimiter(',');
+  survey->add_option("--classes", o->classes, "ASPRS code overrides: {\"codes\": {\"1\": \"Houses\"}, \"default\": \"Terrain\"}");
+  survey->add_option("--out", o->out, "Scene directory")->required();
+  out.push_back({survey, "scene import-survey", [o, survey] { return runImportSurvey(*o, *survey); }});
 
   CLI::App* preview = scene->add_subcommand("preview", "Top-down class map and shaded overview as PNG");
   preview->add_option("scene_dir", o->scene_dir, "Scene directory")->required();

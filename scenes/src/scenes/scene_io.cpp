@@ -60,6 +60,7 @@ std::string sceneToJson(const Scene& scene) {
                        {"kind", o.kind}, {"triangles", o.triangle_count}, {"closed", o.closed}});
   }
   j["objects"] = objects;
+  if (!scene.source_json.empty()) j["source"] = ojson::parse(scene.source_json);
   return j.dump(1) + "\n";
 }
 

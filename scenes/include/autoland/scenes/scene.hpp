@@ -80,6 +80,9 @@ class Scene {
   TriMesh objectMesh(const SceneObject& object) const;
 
   SceneParams params;
+  // Where an imported site came from, as scene.json's "source" (a JSON object: file, format, units, local origin,
+  // grid); empty for a generated scene.
+  std::string source_json;
 
  private:
   std::vector<Eigen::Vector3f> vertices_;

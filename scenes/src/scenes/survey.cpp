@@ -1,0 +1,656 @@
+// LAS point clouds (ASPRS LAS 1.4 R15, which also defines 1.0 to 1.3's layouts) and their gridding to a scene.
+#include <autoland/scenes/survey.hpp>
+
+#include <autoland/base/errors.hpp>
+#include <autoland/base/files.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+namespace autoland::scenes {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Little-endian reads at an offset the caller has checked.
+template <typename T>
+T at(std::string_view b, std::size_t off) {
+  T v;
+  std::memcpy(&v, b.data() + off, sizeof v);
+  return v;
+}
+
+std::string text(std::string_view b, std::size_t off, std::size_t n) {
+  std::string s(b.substr(off, n));
+  s.erase(std::find(s.begin(), s.end(), '\0'), s.end());
+  return s;
+}
+
+// The smallest record of each point format (formats 4, 5, 9, 10 carry waveforms: not read).
+int formatSize(int f) {
+  switch (f) {
+    case 0: return 20;
+    case 1: return 28;
+    case 2: return 26;
+    case 3: return 34;
+    case 6: return 30;
+    case 7: return 36;
+    case 8: return 38;
+    default: return 0;
+  }
+}
+
+// A WKT element: KEYWORD[arg, ...], an argument a quoted string, a number, or an element.
+struct Wkt {
+  std::string keyword;
+  std::vector<std::string> values;  // the quoted and bare arguments, in order
+  std::vector<Wkt> children;
+};
+
+// WKT 1 or 2 (OGC 01-009, 18-010): brackets or parentheses; throws std::runtime_error on a malformed text.
+class WktParser {
+ public:
+  explicit WktParser(std::string_view s) : s_(s) {}
+  Wkt element(int depth = 0) {
+    if (depth > 32) throw std::runtime_error("nested too deeply");
+    Wkt w;
+    skip();
+    while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_')) w.keyword += s_[i_++];
+    if (w.keyword.empty()) throw std::runtime_error("an element without a keyword");
+    skip();
+    if (i_ >= s_.size() || (s_[i_] != '[' && s_[i_] != '(')) throw std::runtime_error("'" + w.keyword + "' without its bracket");
+    const char close = s_[i_] == '[' ? ']' : ')';
+    ++i_;
+    for (;;) {
+      skip();
+      if (i_ >= s_.size()) throw std::runtime_error("'" + w.keyword + "' is not closed");
+      if (s_[i_] == '"') {
+        std::string v;
+        for (++i_;; ++i_) {
+          if (i_ >= s_.size()) throw std::runtime_error("a string is not closed");
+          if (s_[i_] == '"') {
+            if (i_ + 1 < s_.size() && s_[i_ + 1] == '"') {  // "" inside a string is a quote
+              v += '"';
+              ++i_;
+              continue;
+            }
+            ++i_;
+            break;
+          }
+          v += s_[i_];
+        }
+        w.values.push_back(v);
+      } else if (std::isalpha(static_cast<unsigned char>(s_[i_]))) {
+        const std::size_t save = i_;
+        std::string word;
+        while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_')) word += s_[i_++];
+        skip();
+        if (i_ < s_.size() && (s_[i_] == '[' || s_[i_] == '(')) {
+          i_ = save;
+          w.children.push_back(element(depth + 1));
+        } else {
+          w.values.push_back(word);  // an enumeration such as NORTH
+        }
+      } else {
+        std::string v;
+        while (i_ < s_.size() && s_[i_] != ',' && s_[i_] != close && !std::isspace(static_cast<unsigned char>(s_[i_]))) v += s_[i_++];
+        if (v.empty()) throw std::runtime_error("an empty argument in '" + w.keyword + "'");
+        w.values.push_back(v);
+      }
+      skip();
+      if (i_ < s_.size() && s_[i_] == ',') {
+        ++i_;
+        continue;
+      }
+      if (i_ < s_.size() && s_[i_] == close) {
+        ++i_;
+        return w;
+      }
+      throw std::runtime_error("'" + w.keyword + "' has a stray character");
+    }
+  }
+
+ private:
+  void skip() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  std::string_view s_;
+  std::size_t i_ = 0;
+};
+
+const Wkt* child(const Wkt& w, std::initializer_list<const char*> keywords) {
+  for (const Wkt& c : w.children) {
+    for (const char* k : keywords) {
+      if (c.keyword == k) return &c;
+    }
+  }
+  return nullptr;
+}
+
+// A unit element's name and metres per unit.
+bool unitOf(const Wkt* u, std::string* name, double* metres) {
+  if (!u || u->values.size() < 2) return false;
+  char* end = nullptr;
+  const double f = std::strtod(u->values[1].c_str(), &end);
+  if (!end || *end != '\0' || !std::isfinite(f) || f <= 0.0) return false;
+  *name = u->values[0];
+  *metres = f;
+  return true;
+}
+
+// The units of an OGC WKT coordinate system: the projected system's linear unit and the vertical one.
+void wktUnits(const std::string& wkt, const std::string& name, LasCloud& c) {
+  std::string trimmed = wkt;
+  trimmed.erase(std::find(trimmed.begin(), trimmed.end(), '\0'), trimmed.end());
+  if (trimmed.find_first_not_of(" \t\r\n'\"") == std::string::npos) return;  // an empty text: no system declared
+  Wkt root;
+  try {
+    root = WktParser(trimmed).element();
+  } catch (const std::exception& e) {
+    throw IoError(name + ": its OGC WKT coordinate system cannot be read (" + e.what() + ")");
+  }
+  const Wkt* horizontal = nullptr;
+  const Wkt* vertical = nullptr;
+  if (root.keyword == "COMPD_CS" || root.keyword == "COMPOUNDCRS") {
+    horizontal = child(root, {"PROJCS", "PROJCRS", "GEOGCS", "GEOGCRS", "GEODCRS"});
+    vertical = child(root, {"VERT_CS", "VERTCRS"});
+  } else {
+    horizontal = &root;
+  }
+  if (horizontal && (horizontal->keyword == "GEOGCS" || horizontal->keyword == "GEOGCRS" || horizontal->keyword == "GEODCRS")) {
+    throw IoError(name + ": its coordinates are geographic (degrees); project them to metres or feet first");
+  }
+  const auto unitIn = [](const Wkt* cs) -> const Wkt* {
+    if (!cs) return nullptr;
+    if (const Wkt* u = child(*cs, {"UNIT", "LENGTHUNIT"})) return u;
+    // WKT 2 may keep it in each AXIS instead.
+    for (const Wkt& a : cs->children) {
+      if (a.keyword == "AXIS") {
+        if (const Wkt* u = child(a, {"UNIT", "LENGTHUNIT"})) return u;
+      }
+    }
+    return nullptr;
+  };
+  std::string n;
+  double f = 0;
+  if (unitOf(unitIn(horizontal), &n, &f)) {
+    c.horizontal_unit = n;
+    c.horizontal_unit_m = f;
+    c.vertical_unit = n;  // without a vertical system, heights are in the horizontal unit
+    c.vertical_unit_m = f;
+  }
+  if (unitOf(unitIn(vertical), &n, &f)) {
+    c.vertical_unit = n;
+    c.vertical_unit_m = f;
+  }
+}
+
+// GeoTIFF's EPSG unit codes (GeoTIFF 1.1, 7.5.4): metres per unit.
+bool epsgUnit(int code, std::string* name, double* metres) {
+  switch (code) {
+    case 9001: *name = "metre"; *metres = 1.0; return true;
+    case 9002: *name = "foot"; *metres = 0.3048; return true;
+    case 9003: *name = "US survey foot"; *metres = 1200.0 / 3937.0; return true;
+    default: return false;
+  }
+}
+
+// The units in a GeoKeyDirectoryTag record (GeoTIFF 1.1, 7.1): GTModelType (1024), ProjLinearUnits (3076),
+// VerticalUnits (4099).
+void geoKeyUnits(std::string_view d, const std::string& name, LasCloud& c) {
+  if (d.size() < 8) throw IoError(name + ": its GeoKeyDirectoryTag is shorter than its 8-byte header");
+  const int keys = at<std::uint16_t>(d, 6);
+  if (d.size() < 8u + 8u * static_cast<std::size_t>(keys)) {
+    throw IoError(name + ": its GeoKeyDirectoryTag claims " + std::to_string(keys) + " keys, more than its record holds");
+  }
+  for (int k = 0; k < keys; ++k) {
+    const std::size_t o = 8 + 8 * static_cast<std::size_t>(k);
+    const int id = at<std::uint16_t>(d, o), location = at<std::uint16_t>(d, o + 2), value = at<std::uint16_t>(d, o + 6);
+    if (location != 0) continue;  // a value kept elsewhere (doubles, ASCII): not a unit code
+    std::string n;
+    double f = 0;
+    if (id == 1024 && value == 2) throw IoError(name + ": its coordinates are geographic (degrees); project them to metres or feet first");
+    if (id == 3076 || id == 4099) {
+      if (!epsgUnit(value, &n, &f)) {
+        throw IoError(name + ": its GeoTIFF key " + std::to_string(id) + " declares unit code " + std::to_string(value) +
+                      ", not metre (9001), foot (9002) or US survey foot (9003)");
+      }
+      if (id == 3076) {
+        c.horizontal_unit = n;
+        c.horizontal_unit_m = f;
+        if (c.vertical_unit.rfind("metre (assumed", 0) == 0) {  // heights in the horizontal unit unless a key says so
+          c.vertical_unit = n;
+          c.vertical_unit_m = f;
+        }
+      } else {
+        c.vertical_unit = n;
+        c.vertical_unit_m = f;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+LasCloud parseLas(std::string_view b, const std::string& name) {
+  LasCloud c;
+  if (b.size() < 227) throw IoError(name + ": " + std::to_string(b.size()) + " bytes, shorter than a LAS header (227)");
+  if (b.substr(0, 4) != "LASF") throw IoError(name + ": not a LAS file (no 'LASF' signature)");
+  c.version_major = at<std::uint8_t>(b, 24);
+  c.version_minor = at<std::uint8_t>(b, 25);
+  if (c.version_major != 1 || c.version_minor > 4) {
+    throw IoError(name + ": LAS version " + std::to_string(c.version_major) + "." + std::to_string(c.version_minor) + " (this reads 1.0 to 1.4)");
+  }
+  c.system_id = text(b, 26, 32);
+  c.software = text(b, 58, 32);
+  const std::size_t header_size = at<std::uint16_t>(b, 94);
+  const std::size_t need = c.version_minor >= 4 ? 375 : c.version_minor == 3 ? 235 : 227;
+  if (header_size < need || header_size > b.size()) {
+    throw IoError(name + ": header size " + std::to_string(header_size) + " (LAS 1." + std::to_string(c.version_minor) + " needs " +
+                  std::to_string(need) + ", the file has " + std::to_string(b.size()) + " bytes)");
+  }
+  const std::size_t point_offset = at<std::uint32_t>(b, 96);
+  if (point_offset < header_size || point_offset > b.size()) {
+    throw IoError(name + ": offset to point data " + std::to_string(point_offset) + " outside [" + std::to_string(header_size) + ", " +
+                  std::to_string(b.size()) + "]");
+  }
+  const std::uint32_t vlrs = at<std::uint32_t>(b, 100);
+  const int format_byte = at<std::uint8_t>(b, 104);
+  if (format_byte & 0xC0) throw IoError(name + ": compressed (LAZ, point format byte " + std::to_string(format_byte) + "); decompress it first");
+  c.point_format = format_byte;
+  const int size = formatSize(c.point_format);
+  if (size == 0) {
+    throw IoError(name + ": point format " + std::to_string(c.point_format) + " (this reads 0 to 3 and 6 to 8; 4, 5, 9, 10 carry waveforms)");
+  }
+  if (c.point_format >= 6 && c.version_minor < 4) {
+    throw IoError(name + ": point format " + std::to_string(c.point_format) + " needs LAS 1.4, the file is 1." + std::to_string(c.version_minor));
+  }
+  c.record_length = at<std::uint16_t>(b, 105);
+  if (c.record_length < size) {
+    throw IoError(name + ": point record length " + std::to_string(c.record_length) + " is shorter than format " +
+                  std::to_string(c.point_format) + "'s " + std::to_string(size) + " bytes");
+  }
+  const std::uint64_t legacy = at<std::uint32_t>(b, 107);
+  std::uint64_t count = legacy;
+  if (c.version_minor >= 4) {
+    const std::uint64_t wide = at<std::uint64_t>(b, 247);
+    if (legacy != 0 && wide != 0 && legacy != wide) {
+      throw IoError(name + ": its point counts disagree (legacy " + std::to_string(legacy) + ", LAS 1.4 " + std::to_string(wide) + ")");
+    }
+    count = wide != 0 ? wide : legacy;
+  }
+  for (int a = 0; a < 3; ++a) {
+    c.scale[a] = at<double>(b, 131 + 8 * a);
+    c.offset[a] = at<double>(b, 155 + 8 * a);
+    c.header_max[a] = at<double>(b, 179 + 16 * a);
+    c.header_min[a] = at<double>(b, 187 + 16 * a);
+    const char* axis = a == 0 ? "x" : a == 1 ? "y" : "z";
+    if (!std::isfinite(c.scale[a]) || c.scale[a] == 0.0) throw IoError(name + ": " + axis + " scale factor is zero or not finite");
+    if (!std::isfinite(c.offset[a])) throw IoError(name + ": " + axis + " offset is not finite");
+    if (!std::isfinite(c.header_min[a]) || !std::isfinite(c.header_max[a])) throw IoError(name + ": " + axis + " bounds are not finite");
+  }
+  const std::uint64_t room = (b.size() - point_offset) / static_cast<std::uint64_t>(c.record_length);
+  if (count > room) {
+    throw IoError(name + ": its header claims " + std::to_string(count) + " points, the file holds " + std::to_string(room));
+  }
+  // The variable-length records between the header and the points: the coordinate system's units.
+  std::size_t o = header_size;
+  for (std::uint32_t v = 0; v < vlrs; ++v) {
+    if (o + 54 > point_offset) throw IoError(name + ": variable-length record " + std::to_string(v + 1) + " of " + std::to_string(vlrs) + " runs into the point data");
+    const std::string user = text(b, o + 2, 16);
+    const std::uint16_t record = at<std::uint16_t>(b, o + 18);
+    const std::size_t length = at<std::uint16_t>(b, o + 20);
+    if (o + 54 + length > point_offset) throw IoError(name + ": variable-length record " + std::to_string(v + 1) + " runs into the point data");
+    const std::string_view data = b.substr(o + 54, length);
+    if (user == "LASF_Projection" && record == 34735) geoKeyUnits(data, name, c);
+    if (user == "LASF_Projection" && record == 2112) wktUnits(std::string(data), name, c);
+    o += 54 + length;
+  }
+  c.has_rgb = c.point_format == 2 || c.point_format == 3 || c.point_format == 7 || c.point_format == 8;
+  const int rgb_at = c.point_format == 2 ? 20 : c.point_format == 3 ? 28 : 30;
+  c.points.resize(count);
+  for (std::uint64_t i = 0; i < count; ++i) {
+    const std::size_t p = point_offset + i * static_cast<std::size_t>(c.record_length);
+    LasPoint& q = c.points[i];
+    q.x = at<std::int32_t>(b, p) * c.scale.x() + c.offset.x();
+    q.y = at<std::int32_t>(b, p + 4) * c.scale.y() + c.offset.y();
+    q.z = at<std::int32_t>(b, p + 8) * c.scale.z() + c.offset.z();
+    const std::uint8_t returns = at<std::uint8_t>(b, p + 14);
+    if (c.point_format < 6) {
+      q.return_number = returns & 7;
+      q.number_of_returns = (returns >> 3) & 7;
+      const std::uint8_t cls = at<std::uint8_t>(b, p + 15);
+      q.classification = cls & 31;
+      q.withheld = (cls & 128) != 0;
+    } else {
+      q.return_number = returns & 15;
+      q.number_of_returns = returns >> 4;
+      q.withheld = (at<std::uint8_t>(b, p + 15) & 4) != 0;
+      q.classification = at<std::uint8_t>(b, p + 16);
+    }
+    if (c.has_rgb) {
+      for (int k = 0; k < 3; ++k) q.rgb[k] = at<std::uint16_t>(b, p + rgb_at + 2 * k);
+    }
+  }
+  return c;
+}
+
+LasCloud readLas(const fs::path& las) {
+  if (!fs::exists(las)) throw IoError(las.string() + ": no such file");
+  const std::string bytes = readTextFile(las);
+  return parseLas(bytes, las.string());
+}
+
+AsprsClassMap AsprsClassMap::standard() {
+  AsprsClassMap m;
+  m.to_class.fill(-2);  // not mapped
+  const auto set = [&](std::initializer_list<int> codes, int cls) {
+    for (int k : codes) m.to_class[k] = cls;
+  };
+  set({2, 8, 12, 20, 21}, static_cast<int>(SemanticClass::kTerrain));
+  set({0, 1}, static_cast<int>(SemanticClass::kOther));  // not classified: what it is is not known
+  set({3, 4}, static_cast<int>(SemanticClass::kFlora));
+  set({5}, static_cast<int>(SemanticClass::kTrees));
+  set({6}, static_cast<int>(SemanticClass::kHouses));
+  set({10, 11, 17}, static_cast<int>(SemanticClass::kRoads));
+  set({9, 13, 14, 15, 16, 19}, static_cast<int>(SemanticClass::kOther));
+  set({7, 18, 22}, -1);  // noise, temporal exclusion
+  return m;
+}
+
+AsprsClassMap AsprsClassMap::fromJson(const fs::path& classes_json) {
+  AsprsClassMap m = standard();
+  if (classes_json.empty()) return m;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(readTextFile(classes_json));
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(classes_json.string() + ": not JSON (" + e.what() + ")");
+  }
+  const auto classId = [&](const nlohmann::json& v) {
+    if (!v.is_string()) throw IoError(classes_json.string() + ": a class must be a name such as \"Terrain\" or \"drop\"");
+    const std::string s = v.get<std::string>();
+    if (s == "drop") return -1;
+    for (const ClassInfo& c : kClasses) {
+      if (s == c.name && c.id != static_cast<std::uint8_t>(SemanticClass::kSky)) return static_cast<int>(c.id);
+    }
+    throw IoError(classes_json.string() + ": unknown class '" + s + "'");
+  };
+  if (!j.is_object()) throw IoError(classes_json.string() + ": must be an object {\"codes\": {...}, \"default\": ...}");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (it.key() != "codes" && it.key() != "default") throw IoError(classes_json.string() + ": unknown key '" + it.key() + "'");
+  }
+  if (j.contains("default")) {
+    const int d = classId(j.at("default"));
+    for (int& t : m.to_class) {
+      if (t == -2) t = d;
+    }
+  }
+  if (j.contains("codes")) {
+    if (!j.at("codes").is_object()) throw IoError(classes_json.string() + ": \"codes\" must be an object {\"CODE\": \"Class\"}");
+    for (auto it = j.at("codes").begin(); it != j.at("codes").end(); ++it) {
+      char* end = nullptr;
+      const long code = std::strtol(it.key().c_str(), &end, 10);
+      if (it.key().empty() || *end != '\0' || code < 0 || code > 255) {
+        throw IoError(classes_json.string() + ": code '" + it.key() + "' is not 0 to 255");
+      }
+      m.to_class[static_cast<std::size_t>(code)] = classId(it.value());
+    }
+  }
+  return m;
+}
+
+namespace {
+
+struct Grid {
+  int nx = 0, ny = 0;
+  std::vector<float> z;         // the highest point's height (metres), NaN: no point
+  std::vector<int> cls;         // its class
+  std::vector<unsigned char> filled;
+  std::size_t measured = 0;
+  float& zAt(int x, int y) { return z[static_cast<std::size_t>(y) * nx + x]; }
+};
+
+// The points (metres, relative to the grid's corner) in nx x ny cells of cell_m: the highest per cell.
+Grid gridOf(const std::vector<Eigen::Vector3d>& pts, const std::vector<int>& cls, int nx, int ny, double cell_m) {
+  Grid g;
+  g.nx = nx;
+  g.ny = ny;
+  g.z.assign(static_cast<std::size_t>(g.nx) * g.ny, std::numeric_limits<float>::quiet_NaN());
+  g.cls.assign(g.z.size(), 0);
+  g.filled.assign(g.z.size(), 0);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const int x = std::clamp(static_cast<int>(std::floor(pts[i].x() / cell_m)), 0, g.nx - 1);
+    const int y = std::clamp(static_cast<int>(std::floor(pts[i].y() / cell_m)), 0, g.ny - 1);
+    float& z = g.zAt(x, y);
+    if (std::isnan(z)) ++g.measured;
+    if (std::isnan(z) || pts[i].z() > z) {
+      z = static_cast<float>(pts[i].z());
+      g.cls[static_cast<std::size_t>(y) * g.nx + x] = cls[i];
+    }
+  }
+  return g;
+}
+
+// The grid over the points at cell_m: a window's own square, else the points' extent with a cell centred on the
+// lowest x and y (points on a regular spacing of cell_m then fall one to a cell). corner: the grid's lower corner
+// (metres, the file's frame).
+struct GridFrame {
+  Eigen::Vector2d corner;
+  int nx = 0, ny = 0;
+};
+GridFrame frameFor(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const std::optional<std::array<double, 3>>& window,
+                   double unit_m, double cell_m) {
+  GridFrame f;
+  if (window) {
+    f.corner = Eigen::Vector2d((*window)[0], (*window)[1]) * unit_m;
+    f.nx = f.ny = std::max(2, static_cast<int>(std::ceil((*window)[2] * unit_m / cell_m - 1e-9)));
+    return f;
+  }
+  f.corner = lo - Eigen::Vector2d::Constant(0.5 * cell_m);
+  f.nx = std::max(2, static_cast<int>(std::floor((hi.x() - lo.x()) / cell_m + 0.5)) + 1);
+  f.ny = std::max(2, static_cast<int>(std::floor((hi.y() - lo.y()) / cell_m + 0.5)) + 1);
+  return f;
+}
+
+// Empty cells take the mean height of their known 8-neighbours and the class most of those have, ring by ring
+// inward (every pass fills the cells next to known ones), each marked filled.
+void fillHoles(Grid& g) {
+  for (;;) {
+    std::vector<std::pair<std::size_t, std::pair<float, int>>> fills;
+    for (int y = 0; y < g.ny; ++y) {
+      for (int x = 0; x < g.nx; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * g.nx + x;
+        if (!std::isnan(g.z[i])) continue;
+        double sum = 0;
+        int n = 0;
+        std::map<int, int> votes;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int xx = x + dx, yy = y + dy;
+            if ((dx == 0 && dy == 0) || xx < 0 || yy < 0 || xx >= g.nx || yy >= g.ny) continue;
+            const std::size_t j = static_cast<std::size_t>(yy) * g.nx + xx;
+            if (std::isnan(g.z[j])) continue;
+            sum += g.z[j];
+            ++n;
+            ++votes[g.cls[j]];
+          }
+        }
+        if (n == 0) continue;
+        int best = 0, most = -1;
+        for (const auto& [c, v] : votes) {
+          if (v > most) {
+            best = c;
+            most = v;
+          }
+        }
+        fills.push_back({i, {static_cast<float>(sum / n), best}});
+      }
+    }
+    if (fills.empty()) return;
+    for (const auto& [i, f] : fills) {
+      g.z[i] = f.first;
+      g.cls[i] = f.second;
+      g.filled[i] = 1;
+    }
+  }
+}
+
+}  // namespace
+
+Scene surveyScene(const LasCloud& cloud, const SurveyOptions& o, SurveySummary* summary) {
+  if (o.cell_m && !(*o.cell_m >= 0.05 && *o.cell_m <= 100.0)) {
+    throw std::invalid_argument("--cell must be 0.05 to 100 m (without it: chosen from the point density)");
+  }
+  if (o.window) {
+    const auto& w = *o.window;
+    if (!std::isfinite(w[0]) || !std::isfinite(w[1]) || !std::isfinite(w[2]) || w[2] <= 0.0) {
+      throw std::invalid_argument("--window X0,Y0,SIZE needs finite corners and a positive size");
+    }
+  }
+  const AsprsClassMap map = AsprsClassMap::fromJson(o.classes_json);
+  SurveySummary s;
+  s.points_read = cloud.points.size();
+  // The points kept: not noise, not withheld, inside the window; in metres.
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<int> cls;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const LasPoint& p : cloud.points) {
+    if (p.withheld) continue;
+    const int c = map.to_class[p.classification];
+    if (c == -2) {
+      throw IoError("ASPRS class " + std::to_string(p.classification) + " has no class here: name it in --classes ({\"codes\": {\"" +
+                    std::to_string(p.classification) + "\": \"Terrain\"}})");
+    }
+    if (c < 0) continue;
+    if (o.window) {
+      const auto& w = *o.window;
+      if (p.x < w[0] || p.y < w[1] || p.x >= w[0] + w[2] || p.y >= w[1] + w[2]) continue;
+    }
+    pts.emplace_back(p.x * cloud.horizontal_unit_m, p.y * cloud.horizontal_unit_m, p.z * cloud.vertical_unit_m);
+    cls.push_back(c);
+    lo = lo.cwiseMin(pts.back());
+    hi = hi.cwiseMax(pts.back());
+  }
+  s.points_used = pts.size();
+  s.points_dropped = s.points_read - s.points_used;
+  if (pts.size() < 3) {
+    throw IoError(o.window ? "the window holds " + std::to_string(pts.size()) + " of the cloud's points (too few for a surface)"
+                           : "the cloud holds " + std::to_string(pts.size()) + " usable points (too few for a surface)");
+  }
+  const auto gridAt = [&](double cell, GridFrame* frame) {
+    const GridFrame f = frameFor(lo.head<2>(), hi.head<2>(), o.window, cloud.horizontal_unit_m, cell);
+    if (static_cast<double>(f.nx) * f.ny > 2.5e7) throw std::invalid_argument("--cell is too fine for this extent (over 25 million cells)");
+    std::vector<Eigen::Vector3d> rel = pts;
+    for (auto& p : rel) p -= Eigen::Vector3d(f.corner.x(), f.corner.y(), lo.z());
+    if (frame) *frame = f;
+    return gridOf(rel, cls, f.nx, f.ny, cell);
+  };
+  double cell = o.cell_m.value_or(0.0);
+  if (!o.cell_m) {
+    for (const double c : {0.25, 0.5, 1.0, 2.0, 4.0}) {
+      cell = c;
+      const GridFrame f = frameFor(lo.head<2>(), hi.head<2>(), o.window, cloud.horizontal_unit_m, c);
+      if (static_cast<double>(f.nx) * f.ny > 2.5e7) continue;
+      const Grid g = gridAt(c, nullptr);
+      if (static_cast<double>(g.measured) >= 0.9 * static_cast<double>(g.z.size())) break;
+    }
+  }
+  GridFrame frame;
+  Grid g = gridAt(cell, &frame);
+  const Eigen::Vector2d corner = frame.corner;
+  const Eigen::Vector2d extent(frame.nx * cell, frame.ny * cell);
+  fillHoles(g);
+  s.cells_x = g.nx;
+  s.cells_y = g.ny;
+  s.cell_m = cell;
+  s.cells_filled = static_cast<std::size_t>(std::count(g.filled.begin(), g.filled.end(), 1));
+  s.origin_file = Eigen::Vector3d(corner.x() / cloud.horizontal_unit_m, corner.y() / cloud.horizontal_unit_m, lo.z() / cloud.vertical_unit_m);
+  // Two triangles a quad of cell centres, counter-clockwise seen from above; one mesh per (class, filled).
+  std::map<std::pair<int, bool>, TriMesh> meshes;
+  std::map<std::pair<int, bool>, std::map<std::size_t, int>> local;
+  const auto vertex = [&](TriMesh& m, std::map<std::size_t, int>& lv, int x, int y) {
+    const std::size_t i = static_cast<std::size_t>(y) * g.nx + x;
+    auto it = lv.find(i);
+    if (it != lv.end()) return it->second;
+    const int k = static_cast<int>(m.vertices.size());
+    m.vertices.emplace_back((x + 0.5) * cell, (y + 0.5) * cell, g.z[i]);
+    lv.emplace(i, k);
+    return k;
+  };
+  for (int y = 0; y + 1 < g.ny; ++y) {
+    for (int x = 0; x + 1 < g.nx; ++x) {
+      const std::array<std::array<int, 2>, 3> tris[2] = {{{{{x, y}}, {{x + 1, y}}, {{x + 1, y + 1}}}},
+                                                         {{{{x, y}}, {{x + 1, y + 1}}, {{x, y + 1}}}}};
+      for (const auto& t : tris) {
+        std::map<int, int> votes;
+        int filled = 0, top = -1;
+        float top_z = -std::numeric_limits<float>::infinity();
+        for (const auto& c : t) {
+          const std::size_t i = static_cast<std::size_t>(c[1]) * g.nx + c[0];
+          ++votes[g.cls[i]];
+          filled += g.filled[i];
+          if (g.z[i] > top_z) {
+            top_z = g.z[i];
+            top = g.cls[i];
+          }
+        }
+        int best = top, most = votes[top];
+        for (const auto& [c, v] : votes) {
+          if (v > most) {
+            best = c;
+            most = v;
+          }
+        }
+        const std::pair<int, bool> key{best, filled > 0};
+        TriMesh& m = meshes[key];
+        auto& lv = local[key];
+        const int a = vertex(m, lv, t[0][0], t[0][1]), b = vertex(m, lv, t[1][0], t[1][1]), c = vertex(m, lv, t[2][0], t[2][1]);
+        m.triangles.push_back({a, b, c});
+      }
+    }
+  }
+  Scene scene;
+  scene.params.preset = "survey";
+  scene.params.size_m = std::max(extent.x(), extent.y());
+  for (const auto& [key, mesh] : meshes) {
+    scene.add(static_cast<SemanticClass>(key.first), key.second ? "survey_filled" : "survey", mesh, false);
+  }
+  s.format = "LAS " + std::to_string(cloud.version_major) + "." + std::to_string(cloud.version_minor) + ", point format " +
+             std::to_string(cloud.point_format);
+  s.units = cloud.horizontal_unit;
+  if (summary) *summary = s;
+  return scene;
+}
+
+Scene importSurvey(const fs::path& file, const SurveyOptions& options, SurveySummary* summary) {
+  const LasCloud cloud = readLas(file);
+  SurveySummary s;
+  Scene scene = surveyScene(cloud, options, &s);
+  nlohmann::ordered_json src;
+  src["file"] = fs::absolute(file).lexically_normal().string();
+  src["format"] = s.format;
+  src["software"] = cloud.software;
+  src["horizontal_unit"] = cloud.horizontal_unit;
+  src["horizontal_unit_m"] = cloud.horizontal_unit_m;
+  src["vertical_unit"] = cloud.vertical_unit;
+  src["vertical_unit_m"] = cloud.vertical_unit_m;
+  src["origin_file_units"] = {s.origin_file.x(), s.origin_file.y(), s.origin_file.z()};
+  if (options.window) src["window_file_units"] = *options.window;
+  src["cell_m"] = s.cell_m;
+  src["cells"] = {s.cells_x, s.cells_y};
+  src["cells_filled"] = s.cells_filled;
+  src["points_read"] = s.points_read;
+  src["points_used"] = s.points_used;
+  scene.source_json = src.dump();
+  if (summary) *summary = s;
+  return scene;
+}
+
+}  // namespace autoland::scenes
