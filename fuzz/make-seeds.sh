@@ -11,7 +11,7 @@ cd "$(dirname "$0")"
 t=$(mktemp -d)
 trap 'rm -rf "$t"' EXIT
 sep=$'\n--autoland-fuzz-part--\n'  # support.hpp's kSeparator
-for d in dataset_manifest dataset_images json_files mesh_import bag_import; do rm -rf "corpus/$d" && mkdir -p "corpus/$d"; done
+for d in dataset_manifest dataset_images json_files mesh_import survey_import bag_import; do rm -rf "corpus/$d" && mkdir -p "corpus/$d"; done
 
 # Small inputs fuzz fast: a 64 x 48 camera (fuzz_dataset_images.cpp's intrinsics), two frames, a small scene.
 "$bin" scene generate --preset city-block --size 30 --seed 3 --out "$t/scene" >/dev/null
@@ -94,6 +94,39 @@ tail -c +2 corpus/mesh_import/two.obj >"$t/two.obj"
 "$bin" scene import "$t/two.obj" --classes "$t/classes.json" --out "$t/two" >/dev/null
 { printf '\x05'; cat "$t/two/scene.ply"; } >corpus/mesh_import/scene.ply
 { printf '\x01'; cat "$t/two/scene.glb"; } >corpus/mesh_import/scene.glb
+
+# survey_import: LAS files: the real warsaw_small.las (LASzip's writer) cut to its first 40 points, and LAS 1.4
+# point format 6 and 8 files with an OGC WKT record in US survey feet, written by hand from the specification.
+python3 - ../test/data/real/warsaw_small.las <<'PY'
+import struct, sys
+out = 'corpus/survey_import/'
+b = bytearray(open(sys.argv[1], 'rb').read())
+offset, length = struct.unpack_from('<I', b, 96)[0], struct.unpack_from('<H', b, 105)[0]
+struct.pack_into('<I', b, 107, 40)
+open(out + 'warsaw-40.las', 'wb').write(bytes(b[:offset + 40 * length]))
+wkt = b'PROJCS["ft",GEOGCS["g",UNIT["degree",0.0174532925199433]],UNIT["US survey foot",0.304800609601219]]\0'
+for fmt, size in ((6, 30), (8, 38)):
+    h = bytearray(375)
+    h[0:4] = b'LASF'
+    h[24], h[25] = 1, 4
+    vlr = bytearray(54)
+    vlr[2:17] = b'LASF_Projection'
+    struct.pack_into('<HH', vlr, 18, 2112, len(wkt))
+    vlr += wkt
+    struct.pack_into('<HII', h, 94, 375, 375 + len(vlr), 1)
+    struct.pack_into('<BH', h, 104, fmt, size)
+    struct.pack_into('<3d3d', h, 131, 0.01, 0.01, 0.01, 100.0, 200.0, 0.0)
+    pts = bytearray()
+    for i in range(6):
+        for j in range(6):
+            p = bytearray(size)
+            struct.pack_into('<3i', p, 0, 100 * i, 100 * j, 50 + (300 if 2 <= i < 4 and 2 <= j < 4 else 0))
+            p[14] = 0x11
+            p[16] = 6 if 2 <= i < 4 and 2 <= j < 4 else 2
+            pts += p
+    struct.pack_into('<Q', h, 247, 36)
+    open(out + 'format%d.las' % fmt, 'wb').write(bytes(h + vlr + pts))
+PY
 
 # bag_import: three bags of three 32 x 24 frames with TF, written by Python's rosbag: uncompressed, bz2 and lz4.
 /usr/bin/python3 - <<'PY'

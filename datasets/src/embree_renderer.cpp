@@ -441,10 +441,12 @@ double EmbreeRenderer::terrainHeight(double x, double y) const {
   return castDown(impl_->terrain, impl_->top_z, x, y, &z, nullptr) ? z : std::numeric_limits<double>::quiet_NaN();
 }
 
-bool EmbreeRenderer::surfaceBelow(double x, double y, double* z_m, Eigen::Vector3d* normal_W, std::uint8_t* class_id) const {
+bool EmbreeRenderer::surfaceBelow(double x, double y, double* z_m, Eigen::Vector3d* normal_W, std::uint8_t* class_id,
+                                  std::int32_t* instance) const {
   unsigned prim = 0;
   if (!castDown(impl_->scene, impl_->top_z, x, y, z_m, normal_W, &prim)) return false;
   if (class_id) *class_id = impl_->semantic[prim];
+  if (instance) *instance = impl_->instance[prim];
   return true;
 }
 

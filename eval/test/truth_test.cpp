@@ -10,6 +10,9 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace autoland::eval {
 namespace {
@@ -83,6 +86,24 @@ TEST(Truth, AnUnlandableCellSaysWhichPartOfTheRuleFails) {
   EXPECT_EQ(unlandableName(Unlandable::kStep), "step");
   // The rule and its reasons agree everywhere judged.
   for (double x = 1.0; x < 27.0; x += 0.25) EXPECT_EQ(m.landableAt(x, 0.3), unlandableAt(m, x, 0.3) == Unlandable::kNone) << x;
+}
+
+// A survey's cells filled in from their neighbours are not measurements: flat ground half measured, half filled, is
+// landable on the measured half only, and the filled half says why.
+TEST(Truth, AFilledSurveyCellIsNeverLandable) {
+  scenes::Scene s;
+  for (const auto& [x0, kind] : std::vector<std::pair<double, std::string>>{{0.0, "survey"}, {5.0, "survey_filled"}}) {
+    scenes::TriMesh m;
+    m.vertices = {{x0, 0, 0}, {x0 + 5, 0, 0}, {x0 + 5, 10, 0}, {x0, 10, 0}};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    s.add(SemanticClass::kTerrain, kind, m, false);
+  }
+  const LandabilityMap m = computeLandability(s, TruthParams(), cv::Rect2d(0, 0, 10, 10));
+  EXPECT_TRUE(m.landableAt(2.5, 5.0));
+  EXPECT_FALSE(m.landableAt(7.5, 5.0));
+  EXPECT_EQ(unlandableAt(m, 7.5, 5.0), Unlandable::kUnmeasured);
+  EXPECT_EQ(unlandableName(Unlandable::kUnmeasured), "unmeasured");
+  EXPECT_EQ(unlandableAt(m, 2.5, 5.0), Unlandable::kNone);
 }
 
 TEST(Truth, FrameMaskFollowsTheMapAndTheSurface) {

@@ -181,7 +181,7 @@ eval::SiteTruth judgeInTruth(const World& w, const Eigen::Vector3d& p, std::stri
   const eval::TruthParams truth;
   const double half = 3.0;
   const eval::LandabilityMap lm = eval::computeLandability(
-      [&w](double x, double y, double* z, std::uint8_t* cls) { return w.renderer->surfaceBelow(x, y, z, nullptr, cls); },
+      eval::sceneProbe(*w.renderer, w.scene),
       cv::Rect2d(p.x() - half, p.y() - half, 2 * half, 2 * half), truth);
   const eval::SiteTruth t = eval::judgeSite(lm, p);
   if (reason && !t.safe) {

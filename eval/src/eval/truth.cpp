@@ -70,18 +70,20 @@ struct CellJudge {
   // Why the cell (c, r), at least kr from the map's edge, is not landable; kNone when it is. z: scratch of foot's
   // size. debris: the whole footprint is Rocks or Houses.
   Unlandable operator()(const LandabilityMap& m, int c, int r, Eigen::VectorXd& z, bool* debris) const {
-    bool ok = true, bears = true;
+    bool ok = true, bears = true, measured = true;
     *debris = true;
     for (std::size_t i = 0; i < foot.size() && ok; ++i) {
       const float h = m.height.at<float>(r + foot[i].y, c + foot[i].x);
       const unsigned char cls = m.semantic.at<unsigned char>(r + foot[i].y, c + foot[i].x);
       if (!std::isfinite(h)) ok = false;
+      measured &= cls != kUnmeasuredClass;
       z[static_cast<Eigen::Index>(i)] = h;
       bears &= cls != static_cast<unsigned char>(SemanticClass::kTrees) && cls != static_cast<unsigned char>(SemanticClass::kFlora) &&
                cls != static_cast<unsigned char>(SemanticClass::kSky) && cls != 255;
       *debris &= cls == static_cast<unsigned char>(SemanticClass::kRocks) || cls == static_cast<unsigned char>(SemanticClass::kHouses);
     }
     if (!ok) return Unlandable::kNoSurface;
+    if (!measured) return Unlandable::kUnmeasured;
     if (!bears) return Unlandable::kVegetation;
     const Eigen::Vector3d plane = pinv * z;  // z = a x + b y + c around the cell
     Unlandable fails = Unlandable::kNone;
@@ -133,6 +135,7 @@ std::string unlandableName(Unlandable u) {
     case Unlandable::kRoughness: return "roughness";
     case Unlandable::kObstacle: return "obstacle";
     case Unlandable::kNotJudged: return "not judged";
+    case Unlandable::kUnmeasured: return "unmeasured";
   }
   return "?";
 }
@@ -156,8 +159,22 @@ LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams&
     const auto b = scene.bounds();
     area = cv::Rect2d(b.min().x(), b.min().y(), b.sizes().x(), b.sizes().y());
   }
-  return computeLandability([&rt](double x, double y, double* z, std::uint8_t* cls) { return rt.surfaceBelow(x, y, z, nullptr, cls); },
-                            area, p);
+  return computeLandability(sceneProbe(rt, scene), area, p);
+}
+
+SurfaceProbe sceneProbe(const datasets::EmbreeRenderer& rt, const scenes::Scene& scene) {
+  std::vector<bool> unmeasured;
+  for (const auto& o : scene.objects()) {
+    if (o.kind != "survey_filled") continue;
+    if (unmeasured.size() <= static_cast<std::size_t>(o.instance)) unmeasured.resize(static_cast<std::size_t>(o.instance) + 1, false);
+    unmeasured[static_cast<std::size_t>(o.instance)] = true;
+  }
+  return [&rt, unmeasured](double x, double y, double* z, std::uint8_t* cls) {
+    std::int32_t inst = 0;
+    if (!rt.surfaceBelow(x, y, z, nullptr, cls, &inst)) return false;
+    if (inst >= 0 && static_cast<std::size_t>(inst) < unmeasured.size() && unmeasured[static_cast<std::size_t>(inst)]) *cls = kUnmeasuredClass;
+    return true;
+  };
 }
 
 LandabilityMap computeLandability(const SurfaceProbe& probe, const cv::Rect2d& area, const TruthParams& p) {

@@ -59,8 +59,10 @@ class EmbreeRenderer final : public FrameRenderer {
 
   // Height of the bare terrain (class Terrain only) under (x, y); NaN where there is none.
   double terrainHeight(double x, double y) const;
-  // The highest surface under (x, y) (any class): its height and unit normal; false where there is none.
-  bool surfaceBelow(double x, double y, double* z_m, Eigen::Vector3d* normal_W, std::uint8_t* class_id = nullptr) const;
+  // The highest surface under (x, y) (any class): its height and unit normal, its class and instance; false where there
+  // is none.
+  bool surfaceBelow(double x, double y, double* z_m, Eigen::Vector3d* normal_W, std::uint8_t* class_id = nullptr,
+                    std::int32_t* instance = nullptr) const;
   // Stereo occlusion, exactly: CV_8UC1, 255 where the surface point that the view's depth shows is seen
   // from centre_W (the right camera's centre) with nothing in between, 0 where it is hidden or where
   // there is no depth.

@@ -20,6 +20,10 @@
 #include <functional>
 #include <string>
 
+namespace autoland::datasets {
+class EmbreeRenderer;
+}
+
 namespace autoland::eval {
 
 struct TruthParams {
@@ -53,6 +57,12 @@ struct LandabilityMap {
 // The top surface under (x, y): its height and class; false where there is none. Called from several
 // threads at once.
 using SurfaceProbe = std::function<bool(double x_m, double y_m, double* z_m, std::uint8_t* class_id)>;
+// The class a probe reports for a surface that was not measured: a survey's cells filled in from their neighbours
+// (objects of kind "survey_filled", scenes::surveyScene). The rule never finds such a cell landable (kUnmeasured).
+inline constexpr std::uint8_t kUnmeasuredClass = 254;
+// The probe of a scene's exact mesh through its renderer (which must outlive it): kUnmeasuredClass on the objects of
+// kind "survey_filled".
+SurfaceProbe sceneProbe(const datasets::EmbreeRenderer& renderer, const scenes::Scene& scene);
 
 // Over `region` (x-y); cells closer than footprint + ring to the region's edge are not judged (not
 // landable). Parallel over rows (TBB).
@@ -65,8 +75,8 @@ LandabilityMap computeLandability(const scenes::Scene& scene, const TruthParams&
 // hole), vegetation in it (trees, flora), the plane too steep, a step (neighbouring cells parting by more than twice
 // roughness_m) or roughness (the plane's deviation above roughness_m without one), an obstacle in the ring. kNotJudged:
 // outside the judged part of the map.
-enum class Unlandable { kNone, kNoSurface, kVegetation, kSlope, kStep, kRoughness, kObstacle, kNotJudged };
-std::string unlandableName(Unlandable u);  // "landable", "no surface", "vegetation", "slope", "step", ...
+enum class Unlandable { kNone, kNoSurface, kVegetation, kSlope, kStep, kRoughness, kObstacle, kNotJudged, kUnmeasured };
+std::string unlandableName(Unlandable u);  // "landable", "no surface", "vegetation", "slope", "step", ..., "unmeasured"
 // The reason at (x, y), by the rule computeLandability applied to the map's cell there.
 Unlandable unlandableAt(const LandabilityMap& map, double x, double y);
 
