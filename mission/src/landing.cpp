@@ -47,7 +47,6 @@ std::vector<LandingTarget> landingOrder(const io::SitesDocument& doc, const std:
     order.push_back({clusterTarget(c, sites), "cluster ranked " + std::to_string(&c - doc.clusters.data() + 1) + " (" +
                                                   std::to_string(c.members.size()) + " sites)"});
   }
-  if (order.size() > 5) order.resize(5);
   return order;
 }
 
@@ -310,7 +309,12 @@ ojson landFlight(Flight& flight, const World& w, const MissionJob& job, const io
   const plan::PlannerParams pp = landingPlanner(job);
   ojson landing = ojson::object(), tries = ojson::array(), confirmations = ojson::array();
   const double began_s = flight.time();
+  int flown = 0;
+  double try_began_s = -1.0;
   for (const LandingTarget& target : order) {
+    if (try_began_s >= 0.0 && flight.time() > try_began_s) ++flown;  // the try before this one moved the UAV
+    if (flown >= kMaxFlownTries || static_cast<int>(tries.size()) >= kMaxTries) break;
+    try_began_s = flight.time();
     Eigen::Vector3d site = target.site_W;
     ojson tr = {{"site_W", io::vec3ToJson(site)}, {"why", target.why}};
     // Another try only on the charge it is expected to cost (the first is what the exploration kept its reserve for).

@@ -39,9 +39,13 @@ struct LandingTarget {
 // surface; the centroid of a large cluster need not be). sites: the list the members index.
 Eigen::Vector3d clusterTarget(const Cluster& cluster, const std::vector<Site>& sites);
 
-// The tries, at most 5: the situation's choice first (low-battery: the best cluster of the emergency preset;
+// The clusters to try, in order: the situation's choice first (low-battery: the best cluster of the emergency preset;
 // lost-link: the safe cluster closest to the remote station), then the clusters best first; each only when it holds
 // at least min_cluster_sites sites: a cluster of one site is one pixel of one frame, never confirmed by another view.
+// landFlight tries them until kMaxFlownTries have flown (a try the planner refuses before the UAV moves costs no
+// flight and does not count) or kMaxTries in all.
+inline constexpr int kMaxFlownTries = 5;
+inline constexpr int kMaxTries = 20;
 std::vector<LandingTarget> landingOrder(const io::SitesDocument& doc, const std::vector<Site>& sites, const std::string& situation,
                                         int min_cluster_sites);
 

@@ -58,19 +58,19 @@ TEST(MissionClusterTarget, IsTheMemberSiteNearestTheCentroid) {
   EXPECT_EQ(clusterTarget(c, sites), Eigen::Vector3d(1, 0, 0));
 }
 
-// Planned: the clusters best first, those with fewer than min_cluster_sites sites left out, at most 5 tries; the
-// situations' own choices are not tried.
-TEST(MissionLandingOrder, PlannedTriesTheClustersBestFirstWithEnoughSitesAtMostFive) {
+// Planned: the clusters best first, those with fewer than min_cluster_sites sites left out (how many are tried is
+// landFlight's: kMaxFlownTries, kMaxTries); the situations' own choices are not tried.
+TEST(MissionLandingOrder, PlannedTriesTheClustersBestFirstWithEnoughSites) {
   const Clusters c = sevenClusters();
   const std::vector<LandingTarget> order = landingOrder(c.doc, c.sites, "planned", 3);
-  ASSERT_EQ(order.size(), 5u);
-  const int ranks[5] = {1, 3, 4, 5, 6};
-  for (int i = 0; i < 5; ++i) {
+  ASSERT_EQ(order.size(), 6u);
+  const int ranks[6] = {1, 3, 4, 5, 6, 7};
+  for (int i = 0; i < 6; ++i) {
     EXPECT_EQ(order[i].why, "cluster ranked " + std::to_string(ranks[i]) + " (3 sites)");
     EXPECT_EQ(order[i].site_W, clusterTarget(c.doc.clusters[ranks[i] - 1], c.sites));
   }
   const std::vector<LandingTarget> all = landingOrder(c.doc, c.sites, "planned", 2);
-  ASSERT_EQ(all.size(), 5u);
+  ASSERT_EQ(all.size(), 7u);
   EXPECT_EQ(all[1].why, "cluster ranked 2 (2 sites)");
   EXPECT_TRUE(landingOrder(c.doc, c.sites, "planned", 4).empty());
 }
@@ -80,7 +80,7 @@ TEST(MissionLandingOrder, PlannedTriesTheClustersBestFirstWithEnoughSitesAtMostF
 TEST(MissionLandingOrder, TheSituationsChoiceComesFirstThenTheClusters) {
   Clusters c = sevenClusters();
   std::vector<LandingTarget> order = landingOrder(c.doc, c.sites, "low-battery", 3);
-  ASSERT_EQ(order.size(), 5u);
+  ASSERT_EQ(order.size(), 7u);
   EXPECT_EQ(order[0].why, "low-battery choice (best cluster, emergency preset)");
   EXPECT_EQ(order[0].site_W, clusterTarget(c.doc.clusters[3], c.sites));
   EXPECT_EQ(order[1].why, "cluster ranked 1 (3 sites)");

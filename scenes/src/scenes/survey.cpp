@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace autoland::scenes {
 namespace fs = std::filesystem;
@@ -460,45 +461,64 @@ GridFrame frameFor(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const s
 }
 
 // Empty cells take the mean height of their known 8-neighbours and the class most of those have, ring by ring
-// inward (every pass fills the cells next to known ones), each marked filled.
+// inward from the measured cells (a ring's cells use only the cells known before it), each marked filled. Each cell
+// is visited once per ring it borders: linear in the grid.
 void fillHoles(Grid& g) {
-  for (;;) {
-    std::vector<std::pair<std::size_t, std::pair<float, int>>> fills;
-    for (int y = 0; y < g.ny; ++y) {
-      for (int x = 0; x < g.nx; ++x) {
-        const std::size_t i = static_cast<std::size_t>(y) * g.nx + x;
-        if (!std::isnan(g.z[i])) continue;
-        double sum = 0;
-        int n = 0;
-        std::map<int, int> votes;
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int xx = x + dx, yy = y + dy;
-            if ((dx == 0 && dy == 0) || xx < 0 || yy < 0 || xx >= g.nx || yy >= g.ny) continue;
-            const std::size_t j = static_cast<std::size_t>(yy) * g.nx + xx;
-            if (std::isnan(g.z[j])) continue;
-            sum += g.z[j];
-            ++n;
-            ++votes[g.cls[j]];
-          }
+  const auto index = [&](int x, int y) { return static_cast<std::size_t>(y) * g.nx + x; };
+  std::vector<std::size_t> ring;
+  std::vector<unsigned char> queued(g.z.size(), 0);
+  const auto enqueueNeighbours = [&](std::size_t i, std::vector<std::size_t>& next) {
+    const int x = static_cast<int>(i % g.nx), y = static_cast<int>(i / g.nx);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx < 0 || yy < 0 || xx >= g.nx || yy >= g.ny) continue;
+        const std::size_t j = index(xx, yy);
+        if (std::isnan(g.z[j]) && !queued[j]) {
+          queued[j] = 1;
+          next.push_back(j);
         }
-        if (n == 0) continue;
-        int best = 0, most = -1;
-        for (const auto& [c, v] : votes) {
-          if (v > most) {
-            best = c;
-            most = v;
-          }
-        }
-        fills.push_back({i, {static_cast<float>(sum / n), best}});
       }
     }
-    if (fills.empty()) return;
-    for (const auto& [i, f] : fills) {
-      g.z[i] = f.first;
-      g.cls[i] = f.second;
-      g.filled[i] = 1;
+  };
+  for (std::size_t i = 0; i < g.z.size(); ++i) {
+    if (!std::isnan(g.z[i])) enqueueNeighbours(i, ring);
+  }
+  while (!ring.empty()) {
+    std::vector<std::pair<float, int>> fills(ring.size());
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const int x = static_cast<int>(ring[k] % g.nx), y = static_cast<int>(ring[k] / g.nx);
+      double sum = 0;
+      int n = 0;
+      std::map<int, int> votes;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int xx = x + dx, yy = y + dy;
+          if ((dx == 0 && dy == 0) || xx < 0 || yy < 0 || xx >= g.nx || yy >= g.ny) continue;
+          const std::size_t j = index(xx, yy);
+          if (std::isnan(g.z[j])) continue;
+          sum += g.z[j];
+          ++n;
+          ++votes[g.cls[j]];
+        }
+      }
+      int best = 0, most = -1;
+      for (const auto& [c, v] : votes) {
+        if (v > most) {
+          best = c;
+          most = v;
+        }
+      }
+      fills[k] = {static_cast<float>(sum / std::max(1, n)), best};
     }
+    std::vector<std::size_t> next;
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      g.z[ring[k]] = fills[k].first;
+      g.cls[ring[k]] = fills[k].second;
+      g.filled[ring[k]] = 1;
+    }
+    for (const std::size_t i : ring) enqueueNeighbours(i, next);
+    ring.swap(next);
   }
 }
 
@@ -546,7 +566,7 @@ Scene surveyScene(const LasCloud& cloud, const SurveyOptions& o, SurveySummary* 
   }
   const auto gridAt = [&](double cell, GridFrame* frame) {
     const GridFrame f = frameFor(lo.head<2>(), hi.head<2>(), o.window, cloud.horizontal_unit_m, cell);
-    if (static_cast<double>(f.nx) * f.ny > 2.5e7) throw std::invalid_argument("--cell is too fine for this extent (over 25 million cells)");
+    if (static_cast<double>(f.nx) * f.ny > 1e7) throw std::invalid_argument("--cell is too fine for this extent (over 10 million cells; a --window narrows it)");
     std::vector<Eigen::Vector3d> rel = pts;
     for (auto& p : rel) p -= Eigen::Vector3d(f.corner.x(), f.corner.y(), lo.z());
     if (frame) *frame = f;
@@ -557,7 +577,7 @@ Scene surveyScene(const LasCloud& cloud, const SurveyOptions& o, SurveySummary* 
     for (const double c : {0.25, 0.5, 1.0, 2.0, 4.0}) {
       cell = c;
       const GridFrame f = frameFor(lo.head<2>(), hi.head<2>(), o.window, cloud.horizontal_unit_m, c);
-      if (static_cast<double>(f.nx) * f.ny > 2.5e7) continue;
+      if (static_cast<double>(f.nx) * f.ny > 1e7) continue;
       const Grid g = gridAt(c, nullptr);
       if (static_cast<double>(g.measured) >= 0.9 * static_cast<double>(g.z.size())) break;
     }
@@ -574,8 +594,8 @@ Scene surveyScene(const LasCloud& cloud, const SurveyOptions& o, SurveySummary* 
   s.origin_file = Eigen::Vector3d(corner.x() / cloud.horizontal_unit_m, corner.y() / cloud.horizontal_unit_m, lo.z() / cloud.vertical_unit_m);
   // Two triangles a quad of cell centres, counter-clockwise seen from above; one mesh per (class, filled).
   std::map<std::pair<int, bool>, TriMesh> meshes;
-  std::map<std::pair<int, bool>, std::map<std::size_t, int>> local;
-  const auto vertex = [&](TriMesh& m, std::map<std::size_t, int>& lv, int x, int y) {
+  std::map<std::pair<int, bool>, std::unordered_map<std::size_t, int>> local;
+  const auto vertex = [&](TriMesh& m, std::unordered_map<std::size_t, int>& lv, int x, int y) {
     const std::size_t i = static_cast<std::size_t>(y) * g.nx + x;
     auto it = lv.find(i);
     if (it != lv.end()) return it->second;
