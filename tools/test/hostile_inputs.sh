@@ -117,6 +117,18 @@ printf 'ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\npropert
 bounded "PLY claiming 2 billion vertices and faces (binary)" "$bin" scene import "$work/billions_bin.ply" --classes "$work/map.json" --out "$work/s2"
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 99\n' >"$work/badindex.ply"
 bounded "PLY with a face index out of range" "$bin" scene import "$work/badindex.ply" --classes "$work/map.json" --out "$work/s3"
+# Surveys as `autoland scene import-survey` reads them: the real warsaw_small.las (test/data/real) cut short, with a
+# point count of 4 billion, a record length shorter than its format; and a cell of zero, a window without points.
+las="$(dirname "$0")/../../test/data/real/warsaw_small.las"
+head -c 20000 "$las" >"$work/short.las"
+bounded "LAS whose header claims more points than it holds" "$bin" scene import-survey "$work/short.las" --out "$work/v1"
+$py -c "import sys, struct; b = bytearray(open(sys.argv[1], 'rb').read()); struct.pack_into('<I', b, 107, 4000000000); open(sys.argv[2], 'wb').write(b)" "$las" "$work/billions.las"
+bounded "LAS claiming 4 billion points" "$bin" scene import-survey "$work/billions.las" --out "$work/v2"
+$py -c "import sys, struct; b = bytearray(open(sys.argv[1], 'rb').read()); struct.pack_into('<H', b, 105, 20); open(sys.argv[2], 'wb').write(b)" "$las" "$work/short_record.las"
+bounded "LAS record length shorter than its format" "$bin" scene import-survey "$work/short_record.las" --out "$work/v3"
+bounded "survey cell of zero" "$bin" scene import-survey "$las" --cell 0 --out "$work/v4"
+bounded "survey window outside the data" "$bin" scene import-survey "$las" --window 0,0,10 --out "$work/v5"
+bounded "survey file that is not there" "$bin" scene import-survey "$work/none.las" --out "$work/v6"
 head -c 3000 "$work/scene/scene.glb" >"$work/truncated.glb"
 bounded "a truncated glb" "$bin" scene import "$work/truncated.glb" --classes "$work/map.json" --out "$work/s4"
 printf 'v 0 0 0\nv 1 0 0\nf 1 2 3000000000\n' >"$work/badindex.obj"

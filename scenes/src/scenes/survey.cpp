@@ -522,6 +522,57 @@ void fillHoles(Grid& g) {
   }
 }
 
+// The grid's surface into the scene: two triangles a quad of cell centres, counter-clockwise seen from above, each of
+// the class most of its cells have (ties: its highest cell's); one object per class and measured or filled.
+void addSurface(const Grid& g, double cell, Scene& scene) {
+  std::map<std::pair<int, bool>, TriMesh> meshes;
+  std::map<std::pair<int, bool>, std::unordered_map<std::size_t, int>> local;
+  const auto vertex = [&](TriMesh& m, std::unordered_map<std::size_t, int>& lv, int x, int y) {
+    const std::size_t i = static_cast<std::size_t>(y) * g.nx + x;
+    auto it = lv.find(i);
+    if (it != lv.end()) return it->second;
+    const int k = static_cast<int>(m.vertices.size());
+    m.vertices.emplace_back((x + 0.5) * cell, (y + 0.5) * cell, g.z[i]);
+    lv.emplace(i, k);
+    return k;
+  };
+  for (int y = 0; y + 1 < g.ny; ++y) {
+    for (int x = 0; x + 1 < g.nx; ++x) {
+      const std::array<std::array<int, 2>, 3> tris[2] = {{{{{x, y}}, {{x + 1, y}}, {{x + 1, y + 1}}}},
+                                                         {{{{x, y}}, {{x + 1, y + 1}}, {{x, y + 1}}}}};
+      for (const auto& t : tris) {
+        std::map<int, int> votes;
+        int filled = 0, top = -1;
+        float top_z = -std::numeric_limits<float>::infinity();
+        for (const auto& c : t) {
+          const std::size_t i = static_cast<std::size_t>(c[1]) * g.nx + c[0];
+          ++votes[g.cls[i]];
+          filled += g.filled[i];
+          if (g.z[i] > top_z) {
+            top_z = g.z[i];
+            top = g.cls[i];
+          }
+        }
+        int best = top, most = votes[top];
+        for (const auto& [c, v] : votes) {
+          if (v > most) {
+            best = c;
+            most = v;
+          }
+        }
+        const std::pair<int, bool> key{best, filled > 0};
+        TriMesh& m = meshes[key];
+        auto& lv = local[key];
+        const int a = vertex(m, lv, t[0][0], t[0][1]), b = vertex(m, lv, t[1][0], t[1][1]), c = vertex(m, lv, t[2][0], t[2][1]);
+        m.triangles.push_back({a, b, c});
+      }
+    }
+  }
+  for (const auto& [key, mesh] : meshes) {
+    scene.add(static_cast<SemanticClass>(key.first), key.second ? "survey_filled" : "survey", mesh, false);
+  }
+}
+
 }  // namespace
 
 Scene surveyScene(const LasCloud& cloud, const SurveyOptions& o, SurveySummary* summary) {
@@ -592,56 +643,10 @@ Scene surveyScene(const LasCloud& cloud, const SurveyOptions& o, SurveySummary* 
   s.cell_m = cell;
   s.cells_filled = static_cast<std::size_t>(std::count(g.filled.begin(), g.filled.end(), 1));
   s.origin_file = Eigen::Vector3d(corner.x() / cloud.horizontal_unit_m, corner.y() / cloud.horizontal_unit_m, lo.z() / cloud.vertical_unit_m);
-  // Two triangles a quad of cell centres, counter-clockwise seen from above; one mesh per (class, filled).
-  std::map<std::pair<int, bool>, TriMesh> meshes;
-  std::map<std::pair<int, bool>, std::unordered_map<std::size_t, int>> local;
-  const auto vertex = [&](TriMesh& m, std::unordered_map<std::size_t, int>& lv, int x, int y) {
-    const std::size_t i = static_cast<std::size_t>(y) * g.nx + x;
-    auto it = lv.find(i);
-    if (it != lv.end()) return it->second;
-    const int k = static_cast<int>(m.vertices.size());
-    m.vertices.emplace_back((x + 0.5) * cell, (y + 0.5) * cell, g.z[i]);
-    lv.emplace(i, k);
-    return k;
-  };
-  for (int y = 0; y + 1 < g.ny; ++y) {
-    for (int x = 0; x + 1 < g.nx; ++x) {
-      const std::array<std::array<int, 2>, 3> tris[2] = {{{{{x, y}}, {{x + 1, y}}, {{x + 1, y + 1}}}},
-                                                         {{{{x, y}}, {{x + 1, y + 1}}, {{x, y + 1}}}}};
-      for (const auto& t : tris) {
-        std::map<int, int> votes;
-        int filled = 0, top = -1;
-        float top_z = -std::numeric_limits<float>::infinity();
-        for (const auto& c : t) {
-          const std::size_t i = static_cast<std::size_t>(c[1]) * g.nx + c[0];
-          ++votes[g.cls[i]];
-          filled += g.filled[i];
-          if (g.z[i] > top_z) {
-            top_z = g.z[i];
-            top = g.cls[i];
-          }
-        }
-        int best = top, most = votes[top];
-        for (const auto& [c, v] : votes) {
-          if (v > most) {
-            best = c;
-            most = v;
-          }
-        }
-        const std::pair<int, bool> key{best, filled > 0};
-        TriMesh& m = meshes[key];
-        auto& lv = local[key];
-        const int a = vertex(m, lv, t[0][0], t[0][1]), b = vertex(m, lv, t[1][0], t[1][1]), c = vertex(m, lv, t[2][0], t[2][1]);
-        m.triangles.push_back({a, b, c});
-      }
-    }
-  }
   Scene scene;
   scene.params.preset = "survey";
   scene.params.size_m = std::max(extent.x(), extent.y());
-  for (const auto& [key, mesh] : meshes) {
-    scene.add(static_cast<SemanticClass>(key.first), key.second ? "survey_filled" : "survey", mesh, false);
-  }
+  addSurface(g, cell, scene);
   s.format = "LAS " + std::to_string(cloud.version_major) + "." + std::to_string(cloud.version_minor) + ", point format " +
              std::to_string(cloud.point_format);
   s.units = cloud.horizontal_unit;
