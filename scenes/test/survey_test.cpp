@@ -201,6 +201,8 @@ TEST(SurveyLas, HeadersThatLieAreRefusedWithOneLine) {
   b = lasBytes(l);
   put<double>(b, 139, 0.0);
   refused(b, "y scale factor is zero");
+  put<double>(b, 139, 1.797e306);  // finite, but a record's Y times it is not
+  refused(b, "coordinates are not finite in metres");
   refused(lasBytes(l).substr(0, 100), "shorter than a LAS header");
   refused("LASX" + lasBytes(l).substr(4), "no 'LASF' signature");
   l.vlrs = {{"LASF_Projection", 34735, std::string("\x01\x00\x01\x00\x00\x00\x09\x00", 8)}};
@@ -253,6 +255,11 @@ TEST(SurveyScene, ASiteGridsToItsClassesHeightsAndFilledCells) {
   o.cell_m.reset();  // chosen from the density: 0.5 m points fill 0.5 m cells
   surveyScene(c, o, &s);
   EXPECT_EQ(s.cell_m, 0.5);
+  o.max_cells = 100;  // 20 x 20 and 11 x 11 cells do not fit: the density's choice takes the first that does (2 m: 6 x 6)
+  surveyScene(c, o, &s);
+  EXPECT_EQ(s.cell_m, 2.0);
+  o.cell_m = 0.5;  // a given cell that does not fit is refused
+  EXPECT_THROW(surveyScene(c, o), std::invalid_argument);
 }
 
 TEST(SurveyScene, ClassCodesMapAndAnUnmappedCodeIsAnError) {

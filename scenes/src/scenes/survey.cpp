@@ -322,6 +322,9 @@ LasCloud parseLas(std::string_view b, const std::string& name) {
     q.x = at<std::int32_t>(b, p) * c.scale.x() + c.offset.x();
     q.y = at<std::int32_t>(b, p + 4) * c.scale.y() + c.offset.y();
     q.z = at<std::int32_t>(b, p + 8) * c.scale.z() + c.offset.z();
+    if (!std::isfinite(q.x * c.horizontal_unit_m) || !std::isfinite(q.y * c.horizontal_unit_m) || !std::isfinite(q.z * c.vertical_unit_m)) {
+      throw IoError(name + ": point " + std::to_string(i + 1) + "'s coordinates are not finite in metres (its scale, offset or unit is out of range)");
+    }
     const std::uint8_t returns = at<std::uint8_t>(b, p + 14);
     if (c.point_format < 6) {
       q.return_number = returns & 7;
@@ -441,22 +444,29 @@ Grid gridOf(const std::vector<Eigen::Vector3d>& pts, const std::vector<int>& cls
 
 // The grid over the points at cell_m: a window's own square, else the points' extent with a cell centred on the
 // lowest x and y (points on a regular spacing of cell_m then fall one to a cell). corner: the grid's lower corner
-// (metres, the file's frame).
+// (metres, the file's frame). cells: nx x ny, counted in floating point (a cloud or window kilometres wide at a fine
+// cell has more than an int holds; nx and ny are meaningful only when cells is within a grid's limit).
 struct GridFrame {
   Eigen::Vector2d corner;
   int nx = 0, ny = 0;
+  double cells = 0;
 };
 GridFrame frameFor(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const std::optional<std::array<double, 3>>& window,
                    double unit_m, double cell_m) {
   GridFrame f;
+  double nx = 0, ny = 0;
   if (window) {
     f.corner = Eigen::Vector2d((*window)[0], (*window)[1]) * unit_m;
-    f.nx = f.ny = std::max(2, static_cast<int>(std::ceil((*window)[2] * unit_m / cell_m - 1e-9)));
-    return f;
+    nx = ny = std::max(2.0, std::ceil((*window)[2] * unit_m / cell_m - 1e-9));
+  } else {
+    f.corner = lo - Eigen::Vector2d::Constant(0.5 * cell_m);
+    nx = std::max(2.0, std::floor((hi.x() - lo.x()) / cell_m + 0.5) + 1);
+    ny = std::max(2.0, std::floor((hi.y() - lo.y()) / cell_m + 0.5) + 1);
   }
-  f.corner = lo - Eigen::Vector2d::Constant(0.5 * cell_m);
-  f.nx = std::max(2, static_cast<int>(std::floor((hi.x() - lo.x()) / cell_m + 0.5)) + 1);
-  f.ny = std::max(2, static_cast<int>(std::floor((hi.y() - lo.y()) / cell_m + 0.5)) + 1);
+  f.cells = nx * ny;
+  if (!(f.cells <= 1e9)) return f;  // too many (or not finite): nx, ny stay 0
+  f.nx = static_cast<int>(nx);
+  f.ny = static_cast<int>(ny);
   return f;
 }
 
@@ -615,26 +625,31 @@ Scene surveyScene(const LasCloud& cloud, const SurveyOptions& o, SurveySummary* 
     throw IoError(o.window ? "the window holds " + std::to_string(pts.size()) + " of the cloud's points (too few for a surface)"
                            : "the cloud holds " + std::to_string(pts.size()) + " usable points (too few for a surface)");
   }
-  const auto gridAt = [&](double cell, GridFrame* frame) {
+  // The grid at a cell size, when it has at most max_cells cells.
+  const auto gridAt = [&](double cell, GridFrame& frame_out, Grid& g) {
     const GridFrame f = frameFor(lo.head<2>(), hi.head<2>(), o.window, cloud.horizontal_unit_m, cell);
-    if (static_cast<double>(f.nx) * f.ny > 1e7) throw std::invalid_argument("--cell is too fine for this extent (over 10 million cells; a --window narrows it)");
+    if (!(f.cells <= std::min(o.max_cells, 1e9))) return false;
     std::vector<Eigen::Vector3d> rel = pts;
     for (auto& p : rel) p -= Eigen::Vector3d(f.corner.x(), f.corner.y(), lo.z());
-    if (frame) *frame = f;
-    return gridOf(rel, cls, f.nx, f.ny, cell);
+    g = gridOf(rel, cls, f.nx, f.ny, cell);
+    frame_out = f;
+    return true;
   };
-  double cell = o.cell_m.value_or(0.0);
-  if (!o.cell_m) {
-    for (const double c : {0.25, 0.5, 1.0, 2.0, 4.0}) {
-      cell = c;
-      const GridFrame f = frameFor(lo.head<2>(), hi.head<2>(), o.window, cloud.horizontal_unit_m, c);
-      if (static_cast<double>(f.nx) * f.ny > 1e7) continue;
-      const Grid g = gridAt(c, nullptr);
-      if (static_cast<double>(g.measured) >= 0.9 * static_cast<double>(g.z.size())) break;
-    }
-  }
+  const std::vector<double> cells = o.cell_m ? std::vector<double>{*o.cell_m} : std::vector<double>{0.25, 0.5, 1.0, 2.0, 4.0};
+  double cell = 0.0;
   GridFrame frame;
-  Grid g = gridAt(cell, &frame);
+  Grid g;
+  bool gridded = false;
+  for (const double c : cells) {
+    if (!gridAt(c, frame, g)) continue;
+    cell = c;
+    gridded = true;
+    if (o.cell_m || static_cast<double>(g.measured) >= 0.9 * static_cast<double>(g.z.size())) break;
+  }
+  if (!gridded) {
+    throw std::invalid_argument("--cell is too fine for this extent (over " + std::to_string(static_cast<long long>(o.max_cells)) +
+                                " cells; a --window narrows it)");
+  }
   const Eigen::Vector2d corner = frame.corner;
   const Eigen::Vector2d extent(frame.nx * cell, frame.ny * cell);
   fillHoles(g);

@@ -65,6 +65,7 @@ struct SurveyOptions {
   // A square window in the file's own coordinates (its units): x0, y0 (lower corner) and side; none: the whole cloud.
   std::optional<std::array<double, 3>> window;
   std::filesystem::path classes_json;  // AsprsClassMap overrides
+  double max_cells = 1e7;  // a grid of more cells is refused (std::invalid_argument; the density's choice skips it)
 };
 
 // What survey import did, for scene.json's "source" and the command's summary.
