@@ -1,6 +1,7 @@
 # scenes/: procedural collapsed-city scenes (autoland::scenes): CGAL for hulls, booleans and PLY,
 # assimp for glTF export and users' meshes. Below the dataset formats: it needs only the base.
 find_package(CGAL 5 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(assimp 5 REQUIRED)
 
 autoland_add_library(scenes SOURCES
@@ -18,7 +19,7 @@ autoland_add_library(scenes SOURCES
 )
 target_link_libraries(autoland_scenes
   PUBLIC autoland::core opencv_imgproc
-  PRIVATE autoland::json CGAL::CGAL assimp::assimp)
+  PRIVATE autoland::json CGAL::CGAL assimp::assimp opencv_imgcodecs)
 # CGAL's headers are heavy: no -Wpedantic noise from them, and -O1 to keep the build inside CI's limits
 # (half the compile time of -O2 for these two files; generating a city block takes the same 3.9 s and
 # gives the same bytes). Compiled on their own, not in a unity batch.

@@ -1,4 +1,5 @@
 #include <autoland/datasets/renderer.hpp>
+#include "texture_sampler.hpp"
 
 #include <embree3/rtcore.h>
 
@@ -167,6 +168,8 @@ struct EmbreeRenderer::Impl {
   std::vector<std::int32_t> instance;
   std::vector<Material> materials;  // by instance
   std::vector<Eigen::Vector3f> outward;  // per triangle, from its counter-clockwise winding
+  TextureSampler textures;  // imported sites' image textures
+  float texture_gain = 1.0f;  // a texture's colour is what a sunlit horizontal surface shows
   Eigen::Vector3f sun_W;
   bool shadows = true;
   float top_z = 0.0f;
@@ -241,6 +244,8 @@ EmbreeRenderer::EmbreeRenderer(const scenes::Scene& scene, std::vector<Material>
   impl_->sun_W = Eigen::Vector3f(static_cast<float>(std::cos(el) * std::cos(az)),
                                  static_cast<float>(std::cos(el) * std::sin(az)), static_cast<float>(std::sin(el)));
   impl_->shadows = light.shadows;
+  impl_->textures = TextureSampler(scene);
+  impl_->texture_gain = 1.0f / (1.9f * std::max(0.0f, impl_->sun_W.z()) + 0.40f);
   impl_->top_z = scene.bounds().max().z();
   impl_->scene = impl_->build(scene, false);
   impl_->terrain = impl_->build(scene, true);
@@ -390,9 +395,13 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
         const float len = d.norm();
         const float incidence = std::max(0.25f, std::fabs(n.dot(d)) / len);
         const float footprint = t * len / static_cast<float>(cam.fx) / incidence;
-        const float tex = textureAt(noise, lk, offset, x, footprint);
-        Eigen::Vector3f albedo = lk.albedo * tex;
-        if (mat == Material::kPaint || mat == Material::kRock || mat == Material::kRubble) {
+        Eigen::Vector3f albedo;
+        if (im.textures.textureOf(prim) >= 0) {
+          albedo = im.texture_gain * im.textures.linearRgb(prim, p.rh.hit.u[k], p.rh.hit.v[k], footprint);
+        } else {
+          albedo = lk.albedo * textureAt(noise, lk, offset, x, footprint);
+        }
+        if (im.textures.textureOf(prim) < 0 && (mat == Material::kPaint || mat == Material::kRock || mat == Material::kRubble)) {
           // Per-object colour: cars get a paint colour, rocks a tint.
           const std::uint32_t hh = hash3(inst, 0, 0, 99);
           const Eigen::Vector3f tint(0.6f + 0.8f * ((hh & 255) / 255.0f), 0.6f + 0.8f * (((hh >> 8) & 255) / 255.0f),

@@ -302,9 +302,10 @@ RenderSummary runRenderJob(const RenderJob& job, const RenderProgress& progress)
   if (!fs::exists(ply) || !fs::exists(recipe)) {
     throw IoError(job.scene_dir.string() + " is not a scene directory (scene.ply and scene.json are needed)");
   }
-  const scenes::Scene scene = scenes::readScenePly(ply);
+  scenes::Scene scene = scenes::readScenePly(ply);
   const std::string scene_json = readTextFile(recipe);
   const scenes::SceneRecipe recipe_read = scenes::readSceneRecipe(recipe);
+  scenes::loadSceneTextures(scene, recipe_read, job.scene_dir);
   const std::vector<Material> materials = sceneMaterials(scene, recipe_read);
   LightSettings light;
   const EmbreeRenderer embree(scene, materials, light, job.isa);

@@ -108,6 +108,84 @@ TEST(Embree, RampNormalAngleWithinATenthOfADegree) {
   }
 }
 
+// A 40 m square of Terrain textured with a known image of odd size (251 x 199: the mipmaps' halving rounds up).
+scenes::Scene texturedPlane(const cv::Mat& image) {
+  scenes::TriMesh m;
+  for (int i = 0; i < 4; ++i) {
+    const double x = (i & 1) ? 20.0 : -20.0, y = (i & 2) ? 20.0 : -20.0;
+    m.vertices.emplace_back(x, y, 0.0);
+    m.uv.emplace_back((x + 20.0) / 40.0, (y + 20.0) / 40.0);
+  }
+  m.triangles = {{0, 1, 3}, {0, 3, 2}};
+  scenes::Scene s;
+  const int t = s.addTexture(image);
+  s.add(SemanticClass::kTerrain, "ground", m, false, t);
+  return s;
+}
+
+// Normalised cross-correlation of two single-channel float images of one size.
+double ncc(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat r;
+  cv::matchTemplate(a, b, r, cv::TM_CCOEFF_NORMED);
+  return r.at<float>(0, 0);
+}
+
+TEST(Embree, ATexturedPlaneShowsItsImageInBothViewsAtTheExpectedDisparity) {
+  cv::Mat image(199, 251, CV_8UC3);
+  cv::RNG rng(7);
+  rng.fill(image, cv::RNG::UNIFORM, 0, 256);
+  cv::GaussianBlur(image, image, cv::Size(0, 0), 1.2);  // structure over a few texels, the image's own
+  const EmbreeRenderer r(texturedPlane(image), {}, LightSettings());
+  const double h = 10.0, b = 0.5;  // disparity fx b / h
+  const Eigen::Isometry3d T_W_C = cameraPoseFromMount({0.3, -0.2, h}, 0.0, 0.0);
+  const Eigen::Isometry3d T_W_R = T_W_C * Eigen::Translation3d(b, 0.0, 0.0);
+  FrameImages left, right;
+  r.render(kCam, T_W_C, left);
+  r.render(kCam, T_W_R, right);
+  // Where each left pixel's surface point lies in the texture: its texel (OpenGL's v up, texel centres at halves).
+  cv::Mat map_x(kCam.height, kCam.width, CV_32FC1), map_y(kCam.height, kCam.width, CV_32FC1);
+  for (int v = 0; v < kCam.height; ++v) {
+    for (int u = 0; u < kCam.width; ++u) {
+      const float z = left.depth_m.at<float>(v, u);
+      ASSERT_NEAR(z, h, 1e-3);
+      const Eigen::Vector3d X = T_W_C * Eigen::Vector3d((u - kCam.cx) / kCam.fx * z, (v - kCam.cy) / kCam.fy * z, z);
+      map_x.at<float>(v, u) = static_cast<float>((X.x() + 20.0) / 40.0 * image.cols - 0.5);
+      map_y.at<float>(v, u) = static_cast<float>((1.0 - (X.y() + 20.0) / 40.0) * image.rows - 0.5);
+    }
+  }
+  const auto grey = [](const cv::Mat& rgb) {
+    cv::Mat g;
+    cv::cvtColor(rgb, g, cv::COLOR_RGB2GRAY);
+    g.convertTo(g, CV_32F);
+    return g;
+  };
+  cv::Mat expected;
+  cv::remap(image, expected, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REFLECT101);
+  cv::cvtColor(expected, expected, cv::COLOR_BGR2RGB);  // a texture is BGR, a rendered image RGB
+  const cv::Mat g_left = grey(left.rgb), g_expected = grey(expected);
+  EXPECT_GT(ncc(g_left, g_expected), 0.99);
+  // The colour itself: a sunlit horizontal surface shows the image's own values.
+  cv::Mat diff;
+  cv::absdiff(left.rgb, expected, diff);
+  EXPECT_LT(cv::mean(diff)[0] + cv::mean(diff)[1] + cv::mean(diff)[2], 3 * 1.0);  // levels a channel
+  // The same image three texels off is not found: the check can fail.
+  cv::Mat shifted;
+  cv::remap(image, shifted, cv::Mat(map_x + 3.0f), map_y, cv::INTER_LINEAR, cv::BORDER_REFLECT101);
+  cv::cvtColor(shifted, shifted, cv::COLOR_BGR2RGB);
+  EXPECT_LT(ncc(g_left, grey(shifted)), 0.6);
+  // The right view: a block of the left image is found in the same rows, fx b / h to the left.
+  const double d = kCam.fx * b / h;
+  const cv::Rect block(280, 200, 80, 80);
+  cv::Mat scores;
+  const cv::Mat g_right = grey(right.rgb);
+  cv::matchTemplate(g_right.rowRange(block.y, block.y + block.height), g_left(block), scores, cv::TM_CCOEFF_NORMED);
+  double best = 0;
+  cv::Point at;
+  cv::minMaxLoc(scores, nullptr, &best, nullptr, &at);
+  EXPECT_GT(best, 0.97);
+  EXPECT_NEAR(block.x - at.x, d, 0.5) << "disparity";
+}
+
 TEST(Sweep, PaperAndQuickAndShards) {
   EXPECT_EQ(Sweep::paper().viewsPerPosition(), 480u);
   EXPECT_EQ(Sweep::quick().viewsPerPosition(), 8u);

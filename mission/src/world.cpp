@@ -63,6 +63,7 @@ World loadWorld(const MissionJob& job) {
   scenes::Scene scene = scenes::readScenePly(ply);
   std::string scene_json = readTextFile(recipe);
   scenes::SceneRecipe r = scenes::readSceneRecipe(recipe);
+  scenes::loadSceneTextures(scene, r, job.scene_dir);
   std::string scene_id = std::filesystem::absolute(job.scene_dir).lexically_normal().filename().string();
   if (scene_id.empty()) scene_id = "scene";
   return makeWorld(std::move(scene), std::move(r), std::move(scene_json), std::move(scene_id), job);

@@ -61,6 +61,48 @@ TEST(SceneIo, GlbAndPlyRoundTripThroughImport) {
   EXPECT_EQ(j.at("params").at("size_m"), 40.0);
 }
 
+// A textured square and an untextured box: the texture's image, its coordinates and the objects that use it come back
+// from the scene directory; a texture file that is not there is one error naming it.
+TEST(SceneTextures, ComeBackFromTheSceneDirectoryAndAMissingImageIsRefused) {
+  Scene scene;
+  TriMesh square;
+  for (int i = 0; i < 4; ++i) {
+    square.vertices.emplace_back((i & 1) ? 4.0 : 0.0, (i & 2) ? 4.0 : 0.0, 0.0);
+    square.uv.emplace_back((i & 1) ? 1.0 : 0.0, (i & 2) ? 0.5 : 0.0);
+  }
+  square.triangles = {{0, 1, 3}, {0, 3, 2}};
+  cv::Mat image(5, 7, CV_8UC3);
+  cv::randu(image, 0, 256);
+  const int t = scene.addTexture(image);
+  scene.add(SemanticClass::kRocks, "box", makeBoxMinMax({5, 5, 0.5}, {6, 6, 1}), true);
+  scene.add(SemanticClass::kTerrain, "ground", square, false, t);
+  const fs::path dir = scratch("textures");
+  writeScene(scene, dir);
+  Scene back = readScenePly(dir / "scene.ply");
+  const SceneRecipe recipe = readSceneRecipe(dir / "scene.json");
+  ASSERT_EQ(recipe.textures, std::vector<std::string>{"textures/0.png"});
+  loadSceneTextures(back, recipe, dir);
+  ASSERT_EQ(back.textures().size(), 1u);
+  EXPECT_EQ(cv::norm(back.textures()[0].image, image, cv::NORM_INF), 0.0);
+  ASSERT_EQ(back.objects().size(), 2u);
+  EXPECT_EQ(back.objects()[0].texture, -1);
+  EXPECT_EQ(back.objects()[1].texture, 0);
+  ASSERT_EQ(back.uv().size(), back.vertices().size());
+  for (std::size_t v = 0; v < back.vertices().size(); ++v) {
+    if (back.vertices()[v].z() != 0.0f) continue;  // the square's corners
+    EXPECT_FLOAT_EQ(back.uv()[v].x(), back.vertices()[v].x() / 4.0f);
+    EXPECT_FLOAT_EQ(back.uv()[v].y(), back.vertices()[v].y() / 8.0f);
+  }
+  fs::remove(dir / "textures" / "0.png");
+  Scene again = readScenePly(dir / "scene.ply");
+  try {
+    loadSceneTextures(again, recipe, dir);
+    FAIL() << "a missing texture was not refused";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("textures/0.png"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SceneBadInput, UnwritableDirectoryLeavesNothing) {
   const fs::path base = scratch("unwritable");
   fs::create_directories(base);

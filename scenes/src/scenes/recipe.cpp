@@ -2,6 +2,8 @@
 #include <autoland/json/json_file.hpp>
 #include <autoland/scenes/scene.hpp>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <algorithm>
 
 namespace autoland::scenes {
@@ -29,10 +31,47 @@ SceneRecipe readSceneRecipe(const std::filesystem::path& scene_json) {
       if (cls < 0 || cls > 255) throw IoError(where + ": an object's class_id is not a class");
       obj.class_id = static_cast<std::uint8_t>(cls);
       obj.kind = jsonString(o, "kind", where + " objects");
+      if (o.contains("texture")) obj.texture = jsonInt(o, "texture", where + " objects");
       r.objects.push_back(std::move(obj));
     }
   }
+  if (j.contains("textures")) {
+    const nlohmann::json& textures = j.at("textures");
+    if (!textures.is_array()) throw IoError(where + ": textures must be a list");
+    for (const auto& t : textures) {
+      const std::filesystem::path file = jsonString(t, "file", where + " textures");
+      // Inside the scene directory: relative, without a step up.
+      bool inside = !file.empty() && file.is_relative();
+      for (const auto& part : file) inside = inside && part != "..";
+      if (!inside) throw IoError(where + ": a texture's file must be a path inside the scene directory (" + file.string().substr(0, 80) + ")");
+      r.textures.push_back(file.generic_string());
+    }
+  }
+  for (const SceneRecipe::Object& o : r.objects) {
+    if (o.texture < -1 || o.texture >= static_cast<int>(r.textures.size())) {
+      throw IoError(where + ": object " + std::to_string(o.instance) + " names texture " + std::to_string(o.texture) + " (there are " +
+                    std::to_string(r.textures.size()) + ")");
+    }
+  }
   return r;
+}
+
+void loadSceneTextures(Scene& scene, const SceneRecipe& recipe, const std::filesystem::path& scene_dir) {
+  std::vector<int> index;
+  for (const std::string& file : recipe.textures) {
+    const std::filesystem::path path = scene_dir / file;
+    cv::Mat image = cv::imread(path.string(), cv::IMREAD_COLOR);
+    if (image.empty()) throw IoError("cannot read the texture " + path.string() + " (missing, or not an image)");
+    index.push_back(scene.addTexture(std::move(image)));
+  }
+  for (const SceneRecipe::Object& o : recipe.objects) {
+    if (o.texture < 0) continue;
+    if (o.instance < 1 || static_cast<std::size_t>(o.instance) > scene.objects().size()) {
+      throw IoError((scene_dir / "scene.json").string() + ": textured object " + std::to_string(o.instance) + " is not in scene.ply");
+    }
+    if (scene.uv().empty()) throw IoError((scene_dir / "scene.ply").string() + ": textured objects, but no texture_u and texture_v");
+    scene.setObjectTexture(o.instance, index[static_cast<std::size_t>(o.texture)]);
+  }
 }
 
 }  // namespace autoland::scenes

@@ -79,7 +79,33 @@ void SceneParams::validate() const {
 }
 
 int Scene::add(SemanticClass cls, const std::string& kind, const TriMesh& mesh, bool closed) {
+  return add(cls, kind, mesh, closed, -1);
+}
+
+int Scene::addTexture(cv::Mat bgr) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("a scene texture is an 8-bit, 3-channel image");
+  const int k = static_cast<int>(textures_.size());
+  textures_.push_back({"textures/" + std::to_string(k) + ".png", std::move(bgr)});
+  return k;
+}
+
+void Scene::setObjectTexture(int instance, int texture) {
+  if (instance < 1 || static_cast<std::size_t>(instance) > objects_.size()) {
+    throw std::invalid_argument("setObjectTexture: no object has instance " + std::to_string(instance));
+  }
+  if (texture < -1 || texture >= static_cast<int>(textures_.size())) {
+    throw std::invalid_argument("setObjectTexture: no texture " + std::to_string(texture));
+  }
+  objects_[static_cast<std::size_t>(instance) - 1].texture = texture;
+}
+
+int Scene::add(SemanticClass cls, const std::string& kind, const TriMesh& mesh, bool closed, int texture) {
   if (mesh.empty()) return 0;
+  if (texture < -1 || texture >= static_cast<int>(textures_.size())) {
+    throw std::invalid_argument("Scene::add: no texture " + std::to_string(texture));
+  }
+  const bool has_uv = mesh.uv.size() == mesh.vertices.size() && !mesh.uv.empty();
+  if (texture >= 0 && !has_uv) throw std::invalid_argument("Scene::add: a textured mesh needs a texture coordinate per vertex");
   SceneObject o;
   o.instance = static_cast<int>(objects_.size()) + 1;
   o.class_id = static_cast<std::uint8_t>(cls);
@@ -87,6 +113,9 @@ int Scene::add(SemanticClass cls, const std::string& kind, const TriMesh& mesh, 
   o.first_triangle = triangles_.size();
   o.triangle_count = mesh.triangles.size();
   o.closed = closed;
+  o.texture = texture;
+  // Coordinates for every vertex once any object has them (zeros for the vertices of untextured objects).
+  if (has_uv && uv_.size() < vertices_.size()) uv_.resize(vertices_.size(), Eigen::Vector2f::Zero());
   // Only the vertices that triangles use, in the order they are first used: isolated vertices (which
   // CGAL's booleans can leave behind) never reach the files.
   std::vector<std::uint32_t> remap(mesh.vertices.size(), UINT32_MAX);
@@ -97,6 +126,11 @@ int Scene::add(SemanticClass cls, const std::string& kind, const TriMesh& mesh, 
       if (r == UINT32_MAX) {
         r = static_cast<std::uint32_t>(vertices_.size());
         vertices_.push_back(mesh.vertices[static_cast<std::size_t>(t[k])].cast<float>());
+        if (has_uv) {
+          uv_.push_back(mesh.uv[static_cast<std::size_t>(t[k])].cast<float>());
+        } else if (!uv_.empty()) {
+          uv_.emplace_back(0.0f, 0.0f);
+        }
       }
       tri[k] = r;
     }

@@ -11,6 +11,7 @@
 #include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -58,8 +59,16 @@ std::string sceneToJson(const Scene& scene) {
   for (const SceneObject& o : scene.objects()) {
     objects.push_back({{"instance", o.instance}, {"class", className(o.class_id)}, {"class_id", o.class_id},
                        {"kind", o.kind}, {"triangles", o.triangle_count}, {"closed", o.closed}});
+    if (o.texture >= 0) objects.back()["texture"] = o.texture;
   }
   j["objects"] = objects;
+  if (!scene.textures().empty()) {
+    ojson textures = ojson::array();
+    for (const SceneTexture& t : scene.textures()) {
+      textures.push_back({{"file", t.file}, {"width", t.image.cols}, {"height", t.image.rows}});
+    }
+    j["textures"] = textures;
+  }
   if (!scene.source_json.empty()) j["source"] = ojson::parse(scene.source_json);
   return j.dump(1) + "\n";
 }
@@ -135,19 +144,32 @@ std::string scenePly(const Scene& scene) {
   PlyMesh m;
   auto semantic = m.add_property_map<PlyMesh::Face_index, std::uint8_t>("f:semantic", 0).first;
   auto instance = m.add_property_map<PlyMesh::Face_index, std::int32_t>("f:instance", 0).first;
+  // Texture coordinates as MeshLab names them, where the scene has them.
+  const auto& uv = scene.uv();
+  PlyMesh::Property_map<PlyMesh::Vertex_index, float> tex_u, tex_v;
+  if (!uv.empty()) {
+    tex_u = m.add_property_map<PlyMesh::Vertex_index, float>("v:texture_u", 0.0f).first;
+    tex_v = m.add_property_map<PlyMesh::Vertex_index, float>("v:texture_v", 0.0f).first;
+  }
+  const auto addVertex = [&](std::size_t i) {
+    const auto& v = scene.vertices()[i];
+    const PlyMesh::Vertex_index k = m.add_vertex(PlyKernel::Point_3(v.x(), v.y(), v.z()));
+    if (!uv.empty()) {
+      tex_u[k] = uv[i].x();
+      tex_v[k] = uv[i].y();
+    }
+    return k;
+  };
   std::vector<PlyMesh::Vertex_index> vi;
   vi.reserve(scene.vertices().size());
-  for (const auto& v : scene.vertices()) vi.push_back(m.add_vertex(PlyKernel::Point_3(v.x(), v.y(), v.z())));
+  for (std::size_t i = 0; i < scene.vertices().size(); ++i) vi.push_back(addVertex(i));
   const auto& tris = scene.triangles();
   for (std::size_t i = 0; i < tris.size(); ++i) {
     PlyMesh::Face_index f = m.add_face(vi[tris[i][0]], vi[tris[i][1]], vi[tris[i][2]]);
     if (f == PlyMesh::null_face()) {
       // Not representable around a shared vertex (e.g. two fans meeting at a point): give it its own.
       std::array<PlyMesh::Vertex_index, 3> own;
-      for (int c = 0; c < 3; ++c) {
-        const auto& v = scene.vertices()[tris[i][c]];
-        own[c] = m.add_vertex(PlyKernel::Point_3(v.x(), v.y(), v.z()));
-      }
+      for (int c = 0; c < 3; ++c) own[c] = addVertex(tris[i][c]);
       f = m.add_face(own[0], own[1], own[2]);
     }
     if (f == PlyMesh::null_face()) throw IoError("cannot encode scene.ply: triangle " + std::to_string(i) + " is degenerate");
@@ -156,7 +178,9 @@ std::string scenePly(const Scene& scene) {
   }
   std::ostringstream os(std::ios::binary);
   CGAL::IO::set_mode(os, CGAL::IO::BINARY);
-  if (!CGAL::IO::write_PLY(os, m, "autoland scene: per-face semantic (class id) and instance")) {
+  std::string comments = "autoland scene: per-face semantic (class id) and instance";
+  for (const SceneTexture& t : scene.textures()) comments += "\nTextureFile " + t.file;  // MeshLab's comment
+  if (!CGAL::IO::write_PLY(os, m, comments)) {
     throw IoError("cannot encode scene.ply");
   }
   return os.str();
@@ -169,9 +193,19 @@ void writeScene(const Scene& scene, const fs::path& dir) {
   const std::string json = sceneToJson(scene);
   const std::vector<unsigned char> glb = sceneGlb(scene);
   const std::string ply = scenePly(scene);
+  std::vector<std::pair<fs::path, std::vector<unsigned char>>> images;
+  for (const SceneTexture& t : scene.textures()) {
+    images.emplace_back(dir / t.file, std::vector<unsigned char>());
+    if (!cv::imencode(".png", t.image, images.back().second)) throw IoError("cannot encode the texture " + t.file);
+  }
   ensureWritableDirectory(dir);
   std::vector<fs::path> written;
   try {
+    for (const auto& [path, bytes] : images) {
+      ensureWritableDirectory(path.parent_path());
+      writeFileAtomic(path, bytes.data(), bytes.size());
+      written.push_back(path);
+    }
     writeFileAtomic(dir / "scene.ply", ply);
     written.push_back(dir / "scene.ply");
     writeFileAtomic(dir / "scene.glb", glb.data(), glb.size());
@@ -242,6 +276,9 @@ Scene readScenePly(const fs::path& ply, int* instances_split) {
   auto [semantic, has_sem] = m.property_map<PlyMesh::Face_index, std::uint8_t>("f:semantic");
   auto [instance, has_inst] = m.property_map<PlyMesh::Face_index, std::int32_t>("f:instance");
   if (!has_sem) throw IoError(ply.string() + ": no per-face 'semantic' property (uchar)");
+  auto [tex_u, has_u] = m.property_map<PlyMesh::Vertex_index, float>("v:texture_u");
+  auto [tex_v, has_v] = m.property_map<PlyMesh::Vertex_index, float>("v:texture_v");
+  const bool has_uv = has_u && has_v;
   // Group faces by instance and class, in the order they first appear: an object has one class, so an instance
   // whose faces hold several (a mesh another program classified per face) becomes one object per class.
   std::map<std::pair<std::int32_t, std::uint8_t>, std::size_t> order;
@@ -266,6 +303,10 @@ Scene readScenePly(const fs::path& ply, int* instances_split) {
         const auto& p = m.point(v);
         vit = lv.emplace(v, static_cast<int>(t.vertices.size())).first;
         t.vertices.emplace_back(p.x(), p.y(), p.z());
+        if (has_uv) {
+          if (!std::isfinite(tex_u[v]) || !std::isfinite(tex_v[v])) throw IoError(ply.string() + ": a texture coordinate is not finite");
+          t.uv.emplace_back(tex_u[v], tex_v[v]);
+        }
       }
       poly.push_back(vit->second);
     }
@@ -280,7 +321,7 @@ Scene readScenePly(const fs::path& ply, int* instances_split) {
   Scene scene;
   scene.params.preset = "import";
   for (const auto& [cls, mesh] : groups) scene.add(static_cast<SemanticClass>(cls), "mesh", mesh, false);
-  return scene;
+  return scene;  // the objects' textures: loadSceneTextures
 }
 
 }  // namespace autoland::scenes

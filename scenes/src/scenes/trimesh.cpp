@@ -6,6 +6,14 @@ namespace autoland::scenes {
 
 void TriMesh::append(const TriMesh& other) {
   const int base = static_cast<int>(vertices.size());
+  if (!uv.empty() || !other.uv.empty()) {  // a mesh without coordinates adds zeros
+    uv.resize(vertices.size(), Eigen::Vector2d::Zero());
+    if (other.uv.empty()) {
+      uv.resize(vertices.size() + other.vertices.size(), Eigen::Vector2d::Zero());
+    } else {
+      uv.insert(uv.end(), other.uv.begin(), other.uv.end());
+    }
+  }
   vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
   for (const auto& t : other.triangles) triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }

@@ -19,6 +19,9 @@ namespace autoland::datasets {
 // Surface look per instance: the class's albedo and a procedural multi-scale texture, filtered to the
 // pixel's footprint (no aliasing, so that a stereo pair matches as on a real camera). Rubble, rock and
 // soil are strongly textured; asphalt, paint, metal and intact flat or pitched roofs weakly (docs/stereo.md).
+// An object with an image texture (Scene::textures: an imported site's photographs or survey colours) shows its
+// texture instead, filtered to the footprint too (mipmaps, trilinear), its colour scaled so that a sunlit horizontal
+// surface shows the image's own colour (Embree only; the EGL backend shades by class).
 enum class Material : std::uint8_t { kSoil, kGrass, kAsphalt, kConcrete, kRock, kFoliage, kBark, kMetal, kPaint, kRoof, kRubble };
 Material materialFor(std::uint8_t class_id, const std::string& kind);
 // One material per instance id of a scene, from its recipe's object kinds (soil where none is listed).

@@ -60,18 +60,36 @@ struct SceneObject {
   std::size_t first_triangle = 0;
   std::size_t triangle_count = 0;
   bool closed = false;  // every part of the object is a closed surface
+  int texture = -1;     // the index of its image texture in Scene::textures, or -1: the class's procedural look
+};
+
+// An image texture of an imported site (a photogrammetry mesh's texture, a survey's colours): 8-bit BGR, sRGB. file:
+// where it lies in the scene directory ("textures/0.png"). Sampled at the vertices' texture coordinates (uv()).
+struct SceneTexture {
+  std::string file;
+  cv::Mat image;
 };
 
 class Scene {
  public:
   // Appends an object; returns its instance id (1, 2, ...). Empty meshes are skipped (returns 0).
   int add(SemanticClass cls, const std::string& kind, const TriMesh& mesh, bool closed);
+  // The same with an image texture: mesh.uv holds a coordinate per vertex, texture an index of textures()
+  // (std::invalid_argument otherwise).
+  int add(SemanticClass cls, const std::string& kind, const TriMesh& mesh, bool closed, int texture);
+  // Appends a texture (8-bit BGR, 3 channels, at least 1 x 1); returns its index. Its file is "textures/<index>.png".
+  int addTexture(cv::Mat bgr);
+  // Gives an object a texture by instance id (scene.json's "texture", read back by loadSceneTextures).
+  void setObjectTexture(int instance, int texture);
 
   const std::vector<Eigen::Vector3f>& vertices() const { return vertices_; }
   const std::vector<std::array<std::uint32_t, 3>>& triangles() const { return triangles_; }
   const std::vector<std::uint8_t>& semantic() const { return semantic_; }
   const std::vector<std::int32_t>& instance() const { return instance_; }
   const std::vector<SceneObject>& objects() const { return objects_; }
+  // Texture coordinates per vertex (OpenGL's convention, as TriMesh::uv); empty when no object has a texture.
+  const std::vector<Eigen::Vector2f>& uv() const { return uv_; }
+  const std::vector<SceneTexture>& textures() const { return textures_; }
   std::size_t triangleCount() const { return triangles_.size(); }
   Eigen::AlignedBox3f bounds() const;
   // The bounds of the objects of one class (empty when there is none), e.g. the Terrain a UAV flies over.
@@ -90,6 +108,8 @@ class Scene {
   std::vector<std::uint8_t> semantic_;
   std::vector<std::int32_t> instance_;
   std::vector<SceneObject> objects_;
+  std::vector<Eigen::Vector2f> uv_;
+  std::vector<SceneTexture> textures_;
 };
 
 // Builds the scene of a preset. Throws std::invalid_argument on bad parameters.
@@ -108,15 +128,23 @@ struct SceneRecipe {
     int instance = 0;
     std::uint8_t class_id = 0;
     std::string kind;
+    int texture = -1;  // an index of textures, or -1
   };
   int version = 0;
+  std::vector<std::string> textures;  // the texture files, relative to the scene directory
   SceneParams params;  // preset "import" for an imported mesh
   std::vector<Object> objects;
 };
 SceneRecipe readSceneRecipe(const std::filesystem::path& scene_json);
 
+// The textures a recipe names, read from the scene directory into the scene (its objects' "texture", the images).
+// The scene's texture coordinates come from its scene.ply. IoError naming the file when an image is missing or not
+// readable, or an object names a texture the recipe does not list.
+void loadSceneTextures(Scene& scene, const SceneRecipe& recipe, const std::filesystem::path& scene_dir);
+
 // Triangles with classes and instances from a scene.ply written by writeScene, or any PLY with a per-face
-// "semantic" (uchar) and optionally "instance" (int) property (CGAL's PLY reader). An object has one class: the
+// "semantic" (uchar) and optionally "instance" (int) property (CGAL's PLY reader), with texture coordinates where
+// its vertices have "texture_u" and "texture_v" (float, MeshLab's names). An object has one class: the
 // faces of an instance that hold several classes become one object per class, and instances_split (when given)
 // counts the instances split so.
 Scene readScenePly(const std::filesystem::path& ply, int* instances_split = nullptr);

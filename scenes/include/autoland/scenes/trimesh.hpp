@@ -14,6 +14,8 @@ namespace autoland::scenes {
 struct TriMesh {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> triangles;
+  // Texture coordinates per vertex (OpenGL's convention: (0, 0) the image's lower-left corner, v up), or empty.
+  std::vector<Eigen::Vector2d> uv;
 
   void append(const TriMesh& other);
   TriMesh transformed(const Eigen::Isometry3d& T) const;
