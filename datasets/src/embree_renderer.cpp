@@ -122,10 +122,13 @@ const MaterialLook& lookOf(Material m) {
   return table[static_cast<std::size_t>(m)];
 }
 
-float textureAt(const NoiseLattice& noise, const MaterialLook& lk, int offset, const Eigen::Vector3f& x, float footprint_m) {
+// Octaves coarser than max_cell_m are left out (an image texture's texel holds them).
+float textureAt(const NoiseLattice& noise, const MaterialLook& lk, int offset, const Eigen::Vector3f& x, float footprint_m,
+                float max_cell_m = std::numeric_limits<float>::infinity()) {
   float tex = 1.0f;
   float cell = lk.coarse_cell, amp = lk.coarse_amp;
   for (int k = 0; k < lk.octaves; ++k, cell /= 2.0f, amp *= lk.amp_step) {
+    if (cell > max_cell_m) continue;
     const float w = std::min(1.0f, 2.0f * cell / footprint_m - 1.0f);
     if (w <= 0.0f) break;  // the finer octaves alias too
     tex += w * amp * (2.0f * noise(x, cell, offset + k) - 1.0f);
@@ -398,6 +401,7 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
         Eigen::Vector3f albedo;
         if (im.textures.textureOf(prim) >= 0) {
           albedo = im.texture_gain * im.textures.linearRgb(prim, p.rh.hit.u[k], p.rh.hit.v[k], footprint);
+          if (im.textures.detail(prim)) albedo *= textureAt(noise, lk, offset, x, footprint, 0.5f * im.textures.texelM(prim));
         } else {
           albedo = lk.albedo * textureAt(noise, lk, offset, x, footprint);
         }

@@ -22,6 +22,7 @@ TextureSampler::TextureSampler(const scenes::Scene& scene) {
       p.levels.push_back(next);
     }
     textures_.push_back(std::move(p));
+    detail_.push_back(t.detail ? 1 : 0);
   }
   const std::size_t n = scene.triangleCount();
   triangle_texture_.assign(n, -1);

@@ -26,6 +26,10 @@ class TextureSampler {
   // Linear RGB at the hit (barycentric b1, b2 as Embree's u, v) filtered to footprint_m (the pixel's side on the
   // surface). Only for a triangle whose textureOf() >= 0.
   Eigen::Vector3f linearRgb(std::uint32_t triangle, float b1, float b2, float footprint_m) const;
+  // Whether the triangle's texture takes the class's grain below its texel (SceneTexture::detail), and the texel's side
+  // on the surface (metres).
+  bool detail(std::uint32_t triangle) const { return detail_[static_cast<std::size_t>(triangle_texture_[triangle])] != 0; }
+  float texelM(std::uint32_t triangle) const { return texels_per_m_[triangle] > 0.0f ? 1.0f / texels_per_m_[triangle] : 0.0f; }
 
  private:
   struct Pyramid {
@@ -33,6 +37,7 @@ class TextureSampler {
   };
   Eigen::Vector3f bilinear(const cv::Mat& level, float u, float v) const;
   std::vector<Pyramid> textures_;
+  std::vector<unsigned char> detail_;
   std::vector<int> triangle_texture_;
   std::vector<std::array<Eigen::Vector2f, 3>> triangle_uv_;
   std::vector<float> texels_per_m_;  // at level 0: sqrt(texel area / surface area)

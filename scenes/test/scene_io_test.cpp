@@ -80,7 +80,9 @@ TEST(SceneTextures, ComeBackFromTheSceneDirectoryAndAMissingImageIsRefused) {
   writeScene(scene, dir);
   Scene back = readScenePly(dir / "scene.ply");
   const SceneRecipe recipe = readSceneRecipe(dir / "scene.json");
-  ASSERT_EQ(recipe.textures, std::vector<std::string>{"textures/0.png"});
+  ASSERT_EQ(recipe.textures.size(), 1u);
+  EXPECT_EQ(recipe.textures[0].file, "textures/0.png");
+  EXPECT_FALSE(recipe.textures[0].detail);
   loadSceneTextures(back, recipe, dir);
   ASSERT_EQ(back.textures().size(), 1u);
   EXPECT_EQ(cv::norm(back.textures()[0].image, image, cv::NORM_INF), 0.0);

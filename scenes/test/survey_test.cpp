@@ -262,6 +262,41 @@ TEST(SurveyScene, ASiteGridsToItsClassesHeightsAndFilledCells) {
   EXPECT_THROW(surveyScene(c, o), std::invalid_argument);
 }
 
+// The points' colours become the surface's texture: a texel a cell, north up, the highest point's colour (16-bit
+// values scaled to 8; 8-bit values in the 16-bit fields kept), the hole its neighbours' mean.
+TEST(SurveyScene, ThePointsColoursAreTheSurfacesTexture) {
+  HandLas l = siteLas();
+  for (HandPoint& p : l.points) {
+    const bool house = p.cls == 6;
+    p.rgb = house ? std::array<std::uint16_t, 3>{65535, 0, 0} : std::array<std::uint16_t, 3>{0, 0, 32896};  // red roof, blue ground
+  }
+  SurveyOptions o;
+  o.cell_m = 0.5;
+  const Scene scene = surveyScene(parseLas(lasBytes(l), "site.las"), o);
+  ASSERT_EQ(scene.textures().size(), 1u);
+  const cv::Mat& t = scene.textures()[0].image;
+  EXPECT_TRUE(scene.textures()[0].detail);
+  ASSERT_EQ(t.cols, 20);
+  ASSERT_EQ(t.rows, 20);
+  // Cell (i, j) is texel (row 19 - j, column i); BGR.
+  EXPECT_EQ(t.at<cv::Vec3b>(19 - 10, 10), cv::Vec3b(0, 0, 255));  // the house
+  EXPECT_EQ(t.at<cv::Vec3b>(19 - 2, 2), cv::Vec3b(128, 0, 0));    // the ground
+  EXPECT_EQ(t.at<cv::Vec3b>(19 - 15, 3), cv::Vec3b(128, 0, 0));   // the hole, from its ground neighbours
+  for (const SceneObject& obj : scene.objects()) EXPECT_EQ(obj.texture, 0);
+  ASSERT_EQ(scene.uv().size(), scene.vertices().size());
+  for (std::size_t v = 0; v < scene.vertices().size(); ++v) {  // each vertex at its cell's texel centre
+    EXPECT_NEAR(scene.uv()[v].x(), scene.vertices()[v].x() / 10.0f, 1e-6);
+    EXPECT_NEAR(scene.uv()[v].y(), scene.vertices()[v].y() / 10.0f, 1e-6);
+  }
+  // 8-bit values in the 16-bit fields, as many writers store them, are kept as they are.
+  for (HandPoint& p : l.points) p.rgb = {10, 20, 30};
+  const Scene small = surveyScene(parseLas(lasBytes(l), "site.las"), o);
+  EXPECT_EQ(small.textures()[0].image.at<cv::Vec3b>(0, 0), cv::Vec3b(30, 20, 10));
+  // A format without colours has no texture: each class's own look.
+  l.format = 1;
+  EXPECT_TRUE(surveyScene(parseLas(lasBytes(l), "site.las"), o).textures().empty());
+}
+
 TEST(SurveyScene, ClassCodesMapAndAnUnmappedCodeIsAnError) {
   HandLas l = siteLas();
   l.minor = 4;

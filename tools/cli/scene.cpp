@@ -66,7 +66,7 @@ int runImportSurvey(const SceneOptions& o, const CLI::App& cmd) {
   std::cout << "imported " << o.mesh << " (" << s.format << ", " << s.units << "): " << s.points_used << " of " << s.points_read
             << " points on " << s.cells_x << " x " << s.cells_y << " cells of " << s.cell_m << " m (" << s.cells_filled
             << " filled from neighbours), " << scene.objects().size() << " objects, " << scene.triangleCount() << " triangles -> "
-            << o.out << "\n";
+            << o.out << "\n  colours: " << s.colours << "\n";
   return 0;
 }
 

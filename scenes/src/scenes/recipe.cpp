@@ -44,7 +44,13 @@ SceneRecipe readSceneRecipe(const std::filesystem::path& scene_json) {
       bool inside = !file.empty() && file.is_relative();
       for (const auto& part : file) inside = inside && part != "..";
       if (!inside) throw IoError(where + ": a texture's file must be a path inside the scene directory (" + file.string().substr(0, 80) + ")");
-      r.textures.push_back(file.generic_string());
+      SceneRecipe::Texture tex;
+      tex.file = file.generic_string();
+      if (t.contains("detail")) {
+        if (!t.at("detail").is_boolean()) throw IoError(where + ": a texture's detail must be true or false");
+        tex.detail = t.at("detail").get<bool>();
+      }
+      r.textures.push_back(std::move(tex));
     }
   }
   for (const SceneRecipe::Object& o : r.objects) {
@@ -58,11 +64,11 @@ SceneRecipe readSceneRecipe(const std::filesystem::path& scene_json) {
 
 void loadSceneTextures(Scene& scene, const SceneRecipe& recipe, const std::filesystem::path& scene_dir) {
   std::vector<int> index;
-  for (const std::string& file : recipe.textures) {
-    const std::filesystem::path path = scene_dir / file;
+  for (const SceneRecipe::Texture& t : recipe.textures) {
+    const std::filesystem::path path = scene_dir / t.file;
     cv::Mat image = cv::imread(path.string(), cv::IMREAD_COLOR);
     if (image.empty()) throw IoError("cannot read the texture " + path.string() + " (missing, or not an image)");
-    index.push_back(scene.addTexture(std::move(image)));
+    index.push_back(scene.addTexture(std::move(image), t.detail));
   }
   for (const SceneRecipe::Object& o : recipe.objects) {
     if (o.texture < 0) continue;

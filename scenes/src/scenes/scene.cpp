@@ -82,10 +82,10 @@ int Scene::add(SemanticClass cls, const std::string& kind, const TriMesh& mesh, 
   return add(cls, kind, mesh, closed, -1);
 }
 
-int Scene::addTexture(cv::Mat bgr) {
+int Scene::addTexture(cv::Mat bgr, bool detail) {
   if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("a scene texture is an 8-bit, 3-channel image");
   const int k = static_cast<int>(textures_.size());
-  textures_.push_back({"textures/" + std::to_string(k) + ".png", std::move(bgr)});
+  textures_.push_back({"textures/" + std::to_string(k) + ".png", std::move(bgr), detail});
   return k;
 }
 

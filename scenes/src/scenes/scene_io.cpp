@@ -65,7 +65,7 @@ std::string sceneToJson(const Scene& scene) {
   if (!scene.textures().empty()) {
     ojson textures = ojson::array();
     for (const SceneTexture& t : scene.textures()) {
-      textures.push_back({{"file", t.file}, {"width", t.image.cols}, {"height", t.image.rows}});
+      textures.push_back({{"file", t.file}, {"width", t.image.cols}, {"height", t.image.rows}, {"detail", t.detail}});
     }
     j["textures"] = textures;
   }

@@ -5,6 +5,7 @@
 #include <autoland/base/files.hpp>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -417,18 +418,21 @@ struct Grid {
   std::vector<float> z;         // the highest point's height (metres), NaN: no point
   std::vector<int> cls;         // its class
   std::vector<unsigned char> filled;
+  std::vector<Eigen::Vector3f> rgb;  // the highest point's colour (8-bit scale), or empty: the cloud has none
   std::size_t measured = 0;
   float& zAt(int x, int y) { return z[static_cast<std::size_t>(y) * nx + x]; }
 };
 
 // The points (metres, relative to the grid's corner) in nx x ny cells of cell_m: the highest per cell.
-Grid gridOf(const std::vector<Eigen::Vector3d>& pts, const std::vector<int>& cls, int nx, int ny, double cell_m) {
+Grid gridOf(const std::vector<Eigen::Vector3d>& pts, const std::vector<int>& cls, const std::vector<Eigen::Vector3f>& rgb, int nx,
+            int ny, double cell_m) {
   Grid g;
   g.nx = nx;
   g.ny = ny;
   g.z.assign(static_cast<std::size_t>(g.nx) * g.ny, std::numeric_limits<float>::quiet_NaN());
   g.cls.assign(g.z.size(), 0);
   g.filled.assign(g.z.size(), 0);
+  if (!rgb.empty()) g.rgb.assign(g.z.size(), Eigen::Vector3f::Zero());
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const int x = std::clamp(static_cast<int>(std::floor(pts[i].x() / cell_m)), 0, g.nx - 1);
     const int y = std::clamp(static_cast<int>(std::floor(pts[i].y() / cell_m)), 0, g.ny - 1);
@@ -437,6 +441,7 @@ Grid gridOf(const std::vector<Eigen::Vector3d>& pts, const std::vector<int>& cls
     if (std::isnan(z) || pts[i].z() > z) {
       z = static_cast<float>(pts[i].z());
       g.cls[static_cast<std::size_t>(y) * g.nx + x] = cls[i];
+      if (!rgb.empty()) g.rgb[static_cast<std::size_t>(y) * g.nx + x] = rgb[i];
     }
   }
   return g;
@@ -496,6 +501,7 @@ void fillHoles(Grid& g) {
   }
   while (!ring.empty()) {
     std::vector<std::pair<float, int>> fills(ring.size());
+    std::vector<Eigen::Vector3f> colours(g.rgb.empty() ? 0 : ring.size(), Eigen::Vector3f::Zero());
     for (std::size_t k = 0; k < ring.size(); ++k) {
       const int x = static_cast<int>(ring[k] % g.nx), y = static_cast<int>(ring[k] / g.nx);
       double sum = 0;
@@ -510,6 +516,7 @@ void fillHoles(Grid& g) {
           sum += g.z[j];
           ++n;
           ++votes[g.cls[j]];
+          if (!colours.empty()) colours[k] += g.rgb[j];
         }
       }
       int best = 0, most = -1;
@@ -520,12 +527,14 @@ void fillHoles(Grid& g) {
         }
       }
       fills[k] = {static_cast<float>(sum / std::max(1, n)), best};
+      if (!colours.empty()) colours[k] /= static_cast<float>(std::max(1, n));
     }
     std::vector<std::size_t> next;
     for (std::size_t k = 0; k < ring.size(); ++k) {
       g.z[ring[k]] = fills[k].first;
       g.cls[ring[k]] = fills[k].second;
       g.filled[ring[k]] = 1;
+      if (!colours.empty()) g.rgb[ring[k]] = colours[k];
     }
     for (const std::size_t i : ring) enqueueNeighbours(i, next);
     ring.swap(next);
@@ -535,6 +544,19 @@ void fillHoles(Grid& g) {
 // The grid's surface into the scene: two triangles a quad of cell centres, counter-clockwise seen from above, each of
 // the class most of its cells have (ties: its highest cell's); one object per class and measured or filled.
 void addSurface(const Grid& g, double cell, Scene& scene) {
+  // The colours as a texture of a texel a cell, north up (row 0 the grid's last row), each vertex at its texel's centre.
+  int texture = -1;
+  if (!g.rgb.empty()) {
+    cv::Mat image(g.ny, g.nx, CV_8UC3);
+    for (int y = 0; y < g.ny; ++y) {
+      for (int x = 0; x < g.nx; ++x) {
+        const Eigen::Vector3f& c = g.rgb[static_cast<std::size_t>(y) * g.nx + x];
+        image.at<cv::Vec3b>(g.ny - 1 - y, x) = cv::Vec3b(cv::saturate_cast<unsigned char>(c.z()), cv::saturate_cast<unsigned char>(c.y()),
+                                                         cv::saturate_cast<unsigned char>(c.x()));
+      }
+    }
+    texture = scene.addTexture(image, true);  // a cell's colour: the grain below it from the class's look
+  }
   std::map<std::pair<int, bool>, TriMesh> meshes;
   std::map<std::pair<int, bool>, std::unordered_map<std::size_t, int>> local;
   const auto vertex = [&](TriMesh& m, std::unordered_map<std::size_t, int>& lv, int x, int y) {
@@ -543,6 +565,7 @@ void addSurface(const Grid& g, double cell, Scene& scene) {
     if (it != lv.end()) return it->second;
     const int k = static_cast<int>(m.vertices.size());
     m.vertices.emplace_back((x + 0.5) * cell, (y + 0.5) * cell, g.z[i]);
+    if (texture >= 0) m.uv.emplace_back((x + 0.5) / g.nx, (y + 0.5) / g.ny);
     lv.emplace(i, k);
     return k;
   };
@@ -579,7 +602,7 @@ void addSurface(const Grid& g, double cell, Scene& scene) {
     }
   }
   for (const auto& [key, mesh] : meshes) {
-    scene.add(static_cast<SemanticClass>(key.first), key.second ? "survey_filled" : "survey", mesh, false);
+    scene.add(static_cast<SemanticClass>(key.first), key.second ? "survey_filled" : "survey", mesh, false, texture);
   }
 }
 
@@ -601,6 +624,12 @@ Scene surveyScene(const LasCloud& cloud, const SurveyOptions& o, SurveySummary* 
   // The points kept: not noise, not withheld, inside the window; in metres.
   std::vector<Eigen::Vector3d> pts;
   std::vector<int> cls;
+  std::vector<Eigen::Vector3f> rgb;
+  // LAS colours are 16-bit; many writers store 8-bit values in them: read as such when no channel exceeds 255.
+  std::uint16_t brightest = 0;
+  for (const LasPoint& p : cloud.points) brightest = std::max({brightest, p.rgb[0], p.rgb[1], p.rgb[2]});
+  const bool coloured = cloud.has_rgb && brightest > 0;
+  const float to8 = brightest > 255 ? 255.0f / 65535.0f : 1.0f;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const LasPoint& p : cloud.points) {
     if (p.withheld) continue;
@@ -616,6 +645,7 @@ Scene surveyScene(const LasCloud& cloud, const SurveyOptions& o, SurveySummary* 
     }
     pts.emplace_back(p.x * cloud.horizontal_unit_m, p.y * cloud.horizontal_unit_m, p.z * cloud.vertical_unit_m);
     cls.push_back(c);
+    if (coloured) rgb.emplace_back(to8 * p.rgb[0], to8 * p.rgb[1], to8 * p.rgb[2]);
     lo = lo.cwiseMin(pts.back());
     hi = hi.cwiseMax(pts.back());
   }
@@ -631,7 +661,7 @@ Scene surveyScene(const LasCloud& cloud, const SurveyOptions& o, SurveySummary* 
     if (!(f.cells <= std::min(o.max_cells, 1e9))) return false;
     std::vector<Eigen::Vector3d> rel = pts;
     for (auto& p : rel) p -= Eigen::Vector3d(f.corner.x(), f.corner.y(), lo.z());
-    g = gridOf(rel, cls, f.nx, f.ny, cell);
+    g = gridOf(rel, cls, rgb, f.nx, f.ny, cell);
     frame_out = f;
     return true;
   };
@@ -665,6 +695,9 @@ Scene surveyScene(const LasCloud& cloud, const SurveyOptions& o, SurveySummary* 
   s.format = "LAS " + std::to_string(cloud.version_major) + "." + std::to_string(cloud.version_minor) + ", point format " +
              std::to_string(cloud.point_format);
   s.units = cloud.horizontal_unit;
+  s.colours = !coloured ? "none (the procedural look of each class)"
+                        : std::string("the points' RGB (") + (brightest > 255 ? "16-bit" : "8-bit values in 16-bit fields") +
+                              "), a texel a cell: textures/0.png";
   if (summary) *summary = s;
   return scene;
 }
@@ -686,6 +719,7 @@ Scene importSurvey(const fs::path& file, const SurveyOptions& options, SurveySum
   src["cell_m"] = s.cell_m;
   src["cells"] = {s.cells_x, s.cells_y};
   src["cells_filled"] = s.cells_filled;
+  src["colours"] = s.colours;
   src["points_read"] = s.points_read;
   src["points_used"] = s.points_used;
   scene.source_json = src.dump();

@@ -65,9 +65,12 @@ struct SceneObject {
 
 // An image texture of an imported site (a photogrammetry mesh's texture, a survey's colours): 8-bit BGR, sRGB. file:
 // where it lies in the scene directory ("textures/0.png"). Sampled at the vertices' texture coordinates (uv()).
+// detail: the image is a coarse average (a survey's colour a cell), so the renderer adds the class's procedural grain
+// at the scales below a texel; a photograph's texture has none added.
 struct SceneTexture {
   std::string file;
   cv::Mat image;
+  bool detail = false;
 };
 
 class Scene {
@@ -78,7 +81,7 @@ class Scene {
   // (std::invalid_argument otherwise).
   int add(SemanticClass cls, const std::string& kind, const TriMesh& mesh, bool closed, int texture);
   // Appends a texture (8-bit BGR, 3 channels, at least 1 x 1); returns its index. Its file is "textures/<index>.png".
-  int addTexture(cv::Mat bgr);
+  int addTexture(cv::Mat bgr, bool detail = false);
   // Gives an object a texture by instance id (scene.json's "texture", read back by loadSceneTextures).
   void setObjectTexture(int instance, int texture);
 
@@ -130,8 +133,12 @@ struct SceneRecipe {
     std::string kind;
     int texture = -1;  // an index of textures, or -1
   };
+  struct Texture {
+    std::string file;  // relative to the scene directory
+    bool detail = false;
+  };
   int version = 0;
-  std::vector<std::string> textures;  // the texture files, relative to the scene directory
+  std::vector<Texture> textures;
   SceneParams params;  // preset "import" for an imported mesh
   std::vector<Object> objects;
 };

@@ -76,13 +76,15 @@ struct SurveySummary {
   double cell_m = 0;
   Eigen::Vector3d origin_file = Eigen::Vector3d::Zero();  // the local origin in the file's coordinates
   std::string format, units;  // "LAS 1.2, point format 3"; the horizontal unit's name
+  std::string colours;        // where the surface's colours come from
 };
 
 // The cloud gridded to a 2.5D surface at cell_m: a vertex at each cell's centre at its highest point (the surface
 // the UAV sees from above), two triangles per four neighbouring cells, each triangle of the class most of its
 // cells have (ties: its highest cell's). Cells without a point take the mean height of their measured
 // neighbours, grown inward, and the triangles with a filled cell are objects of kind "survey_filled"
-// (unmeasured: the truth counts them as unknown). Coordinates in metres, shifted to a local
+// (unmeasured: the truth counts them as unknown). A cloud with colours (formats 2, 3, 7, 8) gives the surface a texture
+// of one texel a cell, the highest point's colour (filled cells: their neighbours' mean). Coordinates in metres, shifted to a local
 // origin: x, y from the grid's lower corner, z from the lowest point used. Throws std::invalid_argument for a bad
 // cell or window (one line), IoError when the window holds no point.
 Scene surveyScene(const LasCloud& cloud, const SurveyOptions& options, SurveySummary* summary = nullptr);
