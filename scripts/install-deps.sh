@@ -20,6 +20,7 @@ full_packages=(
   nlohmann-json3-dev libcli11-dev libssl-dev
   libbenchmark-dev
   libcgal-dev libgmp-dev libmpfr-dev libassimp-dev   # scenes: hulls, booleans, PLY; glTF and users' meshes
+  libgdal-dev              # scenes: elevation rasters (GeoTIFF) and orthophotos as survey sites
   libembree-dev libtbb-dev                            # the ray tracer
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri # the EGL raster backend (Mesa's llvmpipe headless)
   slurmctld slurmd slurm-client munge                 # the single-node Slurm cluster of the scale-out test
@@ -43,6 +44,7 @@ test_packages=(
   "${ros_packages[@]}"
   chromium fonts-dejavu-core   # the evaluation report opened headless by its test
   jq                           # metrics.json of sharded and one-process evaluations compared by the tests
+  gdal-bin assimp-utils        # other programs' writers: GeoTIFFs by GDAL's tools, a textured OBJ by assimp's exporter
 )
 
 # The asan preset: the whole suite under AddressSanitizer and UBSan, and the libFuzzer targets (clang's).

@@ -67,8 +67,10 @@ Placement planViews(const EmbreeRenderer& renderer, const scenes::Scene& scene, 
     for (int attempt = 0; attempt < 21; ++attempt) {
       ++draws;
       const double x = rng.uniform(x0, x1), y = rng.uniform(y0, y1);
-      const double h0 = renderer.terrainHeight(x, y);
-      if (!std::isfinite(h0)) continue;
+      // Heights above the bare ground; where a survey shows none (canopy, roofs, unclassified returns), above the
+      // surface seen from above.
+      double h0 = renderer.terrainHeight(x, y);
+      if (!std::isfinite(h0) && !renderer.surfaceBelow(x, y, &h0, nullptr)) continue;
       height_ok.clear();
       int ok = 0;
       for (double h : sweep.heights_m) {

@@ -1,6 +1,10 @@
 // Users' meshes through assimp: what is imported, what is refused (hostile PLY and glTF, class maps), before assimp reads it.
 #include "scene_files.hpp"
 
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstdlib>
+
 namespace autoland::scenes {
 namespace {
 
@@ -61,6 +65,55 @@ TEST(SceneImport, APlyInstanceSpanningThreeClassesKeepsEveryFacesClass) {
   int again = -1;
   readScenePly(dir / "survey.ply", &again);
   EXPECT_EQ(again, 1);
+}
+
+// A textured quad in OBJ written by hand from the format (vt, usemtl, an MTL with map_Kd) and a texture of odd size:
+// each vertex's texture coordinate and the image come in; the same file written again by assimp's own exporter (the
+// `assimp` tool, Debian's assimp-utils) as OBJ and as glb imports alike; a map_Kd naming no file is refused with one line naming it.
+TEST(SceneImport, AnObjWithATextureKeepsItsImageAndCoordinates) {
+  const fs::path dir = scratch("textured_obj");
+  fs::create_directories(dir);
+  cv::Mat image(23, 37, CV_8UC3);
+  cv::randu(image, 0, 256);
+  ASSERT_TRUE(cv::imwrite((dir / "ground photo.png").string(), image));
+  writeFileAtomic(dir / "site.mtl", std::string("newmtl ground\nKd 1 1 1\nmap_Kd ground photo.png\n"));
+  // A 4 m square at z = 0 in a z-up file; u along x, v along y over half the image.
+  const std::string obj = "mtllib site.mtl\no ground\nv 0 0 0\nv 4 0 0\nv 4 4 0\nv 0 4 0\n"
+                          "vt 0 0\nvt 1 0\nvt 1 0.5\nvt 0 0.5\nusemtl ground\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
+  writeFileAtomic(dir / "site.obj", obj);
+  writeFileAtomic(dir / "map.json", std::string(R"({"rules": [], "default": "Terrain"})"));
+  const auto check = [&](const fs::path& file) {
+    const Scene s = importMesh(file, dir / "map.json", UpAxis::kZ);
+    ASSERT_EQ(s.textures().size(), 1u) << file;
+    EXPECT_EQ(cv::norm(s.textures()[0].image, image, cv::NORM_INF), 0.0) << file;
+    ASSERT_EQ(s.objects().size(), 1u);
+    EXPECT_EQ(s.objects()[0].texture, 0);
+    ASSERT_EQ(s.uv().size(), s.vertices().size());
+    ASSERT_EQ(s.vertices().size(), 4u);
+    for (std::size_t v = 0; v < 4; ++v) {
+      EXPECT_FLOAT_EQ(s.uv()[v].x(), s.vertices()[v].x() / 4.0f) << file;
+      EXPECT_FLOAT_EQ(s.uv()[v].y(), s.vertices()[v].y() / 8.0f) << file;
+    }
+  };
+  check(dir / "site.obj");
+  const std::string command = "cd '" + dir.string() + "' && assimp export site.obj by-assimp.obj > assimp.log 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << "assimp's exporter (Debian's assimp-utils; scripts/install-deps.sh --tests): "
+                                              << readTextFile(dir / "assimp.log");
+  check(dir / "by-assimp.obj");
+  // glTF (binary), its image a file beside it; z kept up (the check reads x and y), glTF's v down turned by assimp.
+  const std::string glb = "cd '" + dir.string() + "' && assimp export site.obj by-assimp.glb -fglb2 > assimp.log 2>&1";
+  ASSERT_EQ(std::system(glb.c_str()), 0) << readTextFile(dir / "assimp.log");
+  check(dir / "by-assimp.glb");
+  writeFileAtomic(dir / "missing.mtl", std::string("newmtl ground\nmap_Kd no-such-photo.png\n"));
+  std::string broken = obj;
+  broken.replace(broken.find("site.mtl"), 8, "missing.mtl");
+  writeFileAtomic(dir / "missing.obj", broken);
+  try {
+    importMesh(dir / "missing.obj", dir / "map.json", UpAxis::kZ);
+    FAIL() << "a texture that does not exist was accepted";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-photo.png"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SceneBadInput, HostilePlyIsRefusedNotACrash) {

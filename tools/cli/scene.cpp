@@ -46,8 +46,10 @@ int runImport(const SceneOptions& o) {
   int split = 0;
   const scenes::Scene scene = scenes::importMesh(o.mesh, o.classes, up, &split);
   scenes::writeScene(scene, o.out);
-  std::cout << "imported " << o.mesh << ": " << scene.objects().size() << " objects, " << scene.triangleCount()
-            << " triangles -> " << o.out << "\n";
+  std::size_t textured = 0;
+  for (const auto& obj : scene.objects()) textured += obj.texture >= 0 ? 1 : 0;
+  std::cout << "imported " << o.mesh << ": " << scene.objects().size() << " objects (" << textured << " with their own texture, "
+            << scene.textures().size() << " images), " << scene.triangleCount() << " triangles -> " << o.out << "\n";
   if (split > 0) {
     std::cout << "note: " << split << (split == 1 ? " instance holds" : " instances hold")
               << " faces of several classes; each is split into one object per class\n";

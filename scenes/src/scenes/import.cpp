@@ -11,11 +11,14 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -117,8 +120,48 @@ Eigen::Matrix3d upRotation(int axis, int sign) {
   return R;
 }
 
+// The image of a material's base colour (glTF) or diffuse (OBJ's map_Kd) texture as a scene texture, loaded once per
+// path: embedded in the file (glb; compressed or raw texels) or a file beside the mesh. -1 when the material has
+// none. IoError (one line) when the image named is not there or is not an image.
+int materialTexture(const aiScene* ai, unsigned material, const fs::path& file, Scene& scene, std::map<std::string, int>& cache) {
+  if (material >= ai->mNumMaterials || !ai->mMaterials || !ai->mMaterials[material]) return -1;
+  const aiMaterial* m = ai->mMaterials[material];
+  aiString path;
+  if (m->GetTexture(aiTextureType_BASE_COLOR, 0, &path) != AI_SUCCESS && m->GetTexture(aiTextureType_DIFFUSE, 0, &path) != AI_SUCCESS) {
+    return -1;
+  }
+  std::string name = path.C_Str();
+  if (name.empty()) return -1;
+  if (const auto it = cache.find(name); it != cache.end()) return it->second;
+  cv::Mat image;
+  if (const aiTexture* embedded = ai->GetEmbeddedTexture(name.c_str())) {
+    if (embedded->mHeight == 0) {  // a compressed image (PNG, JPEG) of mWidth bytes
+      const cv::Mat bytes(1, static_cast<int>(std::min<unsigned>(embedded->mWidth, 1u << 30)), CV_8UC1, embedded->pcData);
+      image = cv::imdecode(bytes, cv::IMREAD_COLOR);
+    } else if (static_cast<double>(embedded->mWidth) * embedded->mHeight <= double(1 << 28)) {
+      const cv::Mat bgra(static_cast<int>(embedded->mHeight), static_cast<int>(embedded->mWidth), CV_8UC4, embedded->pcData);
+      cv::cvtColor(bgra, image, cv::COLOR_BGRA2BGR);  // aiTexel is b, g, r, a
+    }
+    if (image.empty()) throw IoError(file.string() + ": the embedded texture '" + name.substr(0, 80) + "' is not a readable image");
+  } else {
+    for (char& c : name) {
+      if (c == '\\') c = '/';  // written on Windows
+    }
+    const fs::path image_path = fs::path(name).is_absolute() ? fs::path(name) : file.parent_path() / name;
+    std::error_code ec;
+    if (!fs::is_regular_file(image_path, ec)) {
+      throw IoError(file.string() + ": the texture " + image_path.string().substr(0, 200) + " does not exist");
+    }
+    image = cv::imread(image_path.string(), cv::IMREAD_COLOR);
+    if (image.empty()) throw IoError(file.string() + ": the texture " + image_path.string().substr(0, 200) + " is not a readable image");
+  }
+  const int k = scene.addTexture(image);
+  cache.emplace(path.C_Str(), k);
+  return k;
+}
+
 void collect(const aiScene* ai, const aiNode* node, const aiMatrix4x4& parent, const Eigen::Matrix3d& up,
-             const ClassMap& map, const fs::path& file, Scene& scene, std::size_t& triangles) {
+             const ClassMap& map, const fs::path& file, Scene& scene, std::size_t& triangles, std::map<std::string, int>& textures) {
   const aiMatrix4x4 T = parent * node->mTransformation;
   for (unsigned k = 0; k < node->mNumMeshes; ++k) {
     if (node->mMeshes[k] >= ai->mNumMeshes) throw IoError(file.string() + ": a node refers to a mesh that does not exist");
@@ -146,6 +189,20 @@ void collect(const aiScene* ai, const aiNode* node, const aiMatrix4x4& parent, c
                              static_cast<int>(face.mIndices[2])});
     }
     if (t.triangles.empty()) continue;
+    // Its texture, where it has one and coordinates to sample it at.
+    int texture = -1;
+    if (mesh->mTextureCoords[0] && mesh->mNumUVComponents[0] >= 2) {
+      texture = materialTexture(ai, mesh->mMaterialIndex, file, scene, textures);
+      if (texture >= 0) {
+        for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+          const aiVector3D& c = mesh->mTextureCoords[0][v];
+          if (!std::isfinite(c.x) || !std::isfinite(c.y)) {
+            throw IoError(file.string() + ": texture coordinate " + std::to_string(v) + " of mesh '" + mesh->mName.C_Str() + "' is not finite");
+          }
+          t.uv.emplace_back(c.x, c.y);
+        }
+      }
+    }
     const std::string node_name = node->mName.C_Str();
     aiString mat_name;
     if (mesh->mMaterialIndex < ai->mNumMaterials) ai->mMaterials[mesh->mMaterialIndex]->Get(AI_MATKEY_NAME, mat_name);
@@ -170,10 +227,10 @@ void collect(const aiScene* ai, const aiNode* node, const aiMatrix4x4& parent, c
     for (char& c : kind) {
       if (c == '/' || c == ' ') c = '_';
     }
-    scene.add(static_cast<SemanticClass>(cls), kind, t, false);
+    scene.add(static_cast<SemanticClass>(cls), kind, t, false, texture);
     triangles += t.triangles.size();
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(ai, node->mChildren[c], T, up, map, file, scene, triangles);
+  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(ai, node->mChildren[c], T, up, map, file, scene, triangles, textures);
 }
 
 // What the importer produced, checked before any post-processing step reads it (those index vertex
@@ -311,7 +368,8 @@ Scene importMesh(const fs::path& mesh, const fs::path& classes_json, UpAxis up, 
   Scene scene;
   scene.params.preset = "import";
   std::size_t triangles = 0;
-  collect(ai, ai->mRootNode, aiMatrix4x4(), upRotation(axis.first, axis.second), map, mesh, scene, triangles);
+  std::map<std::string, int> textures;
+  collect(ai, ai->mRootNode, aiMatrix4x4(), upRotation(axis.first, axis.second), map, mesh, scene, triangles, textures);
   if (triangles == 0) throw IoError(mesh.string() + ": holds no triangles (points or lines only?)");
   return scene;
 }

@@ -166,7 +166,9 @@ enum class UpAxis { kAuto, kZ, kY };
 // A user's mesh (OBJ, FBX, glTF, PLY, ... through assimp) as a scene, z up (see UpAxis). Each mesh's
 // class comes from the first rule of classes_json whose regular expression matches its node, mesh or
 // material name: {"rules": [{"pattern": "roof|wall", "class": "Houses"}, ...], "default": "Terrain"};
-// "default" is optional. A PLY with a per-face "semantic" property (readScenePly) keeps every face's class
+// "default" is optional. A mesh with texture coordinates whose material has a base colour or diffuse image (glTF's
+// baseColorTexture, OBJ's map_Kd; embedded in a glb or a file beside the mesh) keeps it as a scene texture, which
+// the renderer samples; a texture that is missing or unreadable is an IoError naming it. A PLY with a per-face "semantic" property (readScenePly) keeps every face's class
 // (instances_split as readScenePly's) and needs no map; it is taken as z up unless up is kY. Throws IoError (one
 // line naming the file) when
 // the file cannot be read, a face refers to a vertex that is not there, a vertex is not finite, it
