@@ -44,7 +44,7 @@ test_packages=(
   "${ros_packages[@]}"
   chromium fonts-dejavu-core   # the evaluation report opened headless by its test
   jq                           # metrics.json of sharded and one-process evaluations compared by the tests
-  gdal-bin assimp-utils        # other programs' writers: GeoTIFFs by GDAL's tools, a textured OBJ by assimp's exporter
+  gdal-bin python3-gdal assimp-utils  # other programs' writers: GeoTIFFs by GDAL's tools, a textured OBJ by assimp's exporter
 )
 
 # The asan preset: the whole suite under AddressSanitizer and UBSan, and the libFuzzer targets (clang's).

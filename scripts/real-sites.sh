@@ -55,8 +55,9 @@ def fmt(row):
     if row is None or row["value"] in ("", "nan"):
         return "-"
     return "%.2f [%.2f, %.2f]" % (float(row["value"]), float(row["lo"]), float(row["hi"]))
-print("| scene | source | landable share | views | method | top-1 safe, exact depth | top-1 safe, stereo | AP exact | AP stereo |")
-print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+print("| scene | source | landable share | views | method | views with a site, exact / stereo | top-1 safe, exact depth | "
+      "top-1 safe, stereo | AP exact | AP stereo |")
+print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
 for s in scenes:
     scene = json.load(open(f"{out}/scenes/{s}/scene.json"))
     truth = json.load(open(f"{out}/eval/{s}/truth/{s}/truth.json"))
@@ -64,14 +65,18 @@ for s in scenes:
     cells = geo.get("columns", 0) * geo.get("rows", 0)
     share = "%.2f" % (truth["landable_cells"] / cells) if cells else "-"
     src = scene.get("source", {})
-    origin = (src.get("format", "") + ", " + "%.2g m cells" % src["cell_m"]) if src else "generated, seed 1"
+    origin = (src.get("format", "") + ", %.2g m cells, " % src["cell_m"] + ("colours" if src.get("colours", "").startswith("the points") else "no colours")) if src else "generated, seed 1"
     rows = {}
     for r in csv.DictReader(open(f"{out}/eval/{s}/metrics.csv")):
         if r["group"] == "all":
             rows[(r["method"], r["metric"])] = r
     views = max(int(r["n"]) for (m, k), r in rows.items() if k == "frames_without_sites") if rows else 0
+    def with_site(label):
+        r = rows.get((label, "frames_without_sites"))
+        return "-" if r is None else str(int(r["n"]) - int(float(r["value"])))
     for m in methods:
-        print(f"| {s} | {origin} | {share} | {views} | {m} | {fmt(rows.get((m, 'frame_top1')))} | "
+        print(f"| {s} | {origin} | {share} | {views} | {m} | {with_site(m)} / {with_site(m + '@stereo')} | "
+              f"{fmt(rows.get((m, 'frame_top1')))} | "
               f"{fmt(rows.get((m + '@stereo', 'frame_top1')))} | {fmt(rows.get((m, 'average_precision')))} | "
               f"{fmt(rows.get((m + '@stereo', 'average_precision')))} |")
 EOF

@@ -22,6 +22,7 @@ struct SceneOptions {
   std::string mesh, classes, up = "auto", scene_dir, picture;
   double cell_m = 0.0;
   std::vector<double> window;  // X0, Y0, SIZE
+  std::string ortho, class_raster;
 };
 
 int runGenerate(const SceneOptions& o, const CLI::App& cmd) {
@@ -62,6 +63,8 @@ int runImportSurvey(const SceneOptions& o, const CLI::App& cmd) {
   if (cmd.count("--cell")) so.cell_m = o.cell_m;
   if (!o.window.empty()) so.window = std::array<double, 3>{o.window[0], o.window[1], o.window[2]};
   so.classes_json = o.classes;
+  so.ortho = o.ortho;
+  so.class_raster = o.class_raster;
   scenes::SurveySummary s;
   const scenes::Scene scene = scenes::importSurvey(o.mesh, so, &s);
   scenes::writeScene(scene, o.out);
@@ -110,8 +113,11 @@ void addScene(CLI::App& app, Commands& out) {
   import->add_option("--out", o->out, "Scene directory")->required();
   out.push_back({import, "scene import", [o] { return runImport(*o); }});
 
-  CLI::App* survey = scene->add_subcommand("import-survey", "Bring an airborne lidar survey (LAS 1.0 to 1.4) in as a 2.5D scene");
-  survey->add_option("file", o->mesh, "LAS file (uncompressed; point formats 0 to 3, 6 to 8)")->required();
+  CLI::App* survey = scene->add_subcommand("import-survey",
+                                           "Bring a survey in as a 2.5D scene: airborne lidar (LAS 1.0 to 1.4) or an elevation raster (GeoTIFF)");
+  survey->add_option("file", o->mesh, "LAS file (uncompressed; point formats 0 to 3, 6 to 8), or a DSM raster GDAL reads")->required();
+  survey->add_option("--ortho", o->ortho, "With a raster: an orthophoto in its coordinate system, for the surface's colours");
+  survey->add_option("--class-raster", o->class_raster, "With a raster: ASPRS class codes on its grid (default: all ground)");
   survey->add_option("--cell", o->cell_m, "Grid cell in metres, 0.05 to 100 (default: from the point density)");
   survey->add_option("--window", o->window, "X0,Y0,SIZE: a square of the file's coordinates (its units) to import")
       ->expected(3)

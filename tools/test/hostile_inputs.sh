@@ -129,6 +129,18 @@ bounded "LAS record length shorter than its format" "$bin" scene import-survey "
 bounded "survey cell of zero" "$bin" scene import-survey "$las" --cell 0 --out "$work/v4"
 bounded "survey window outside the data" "$bin" scene import-survey "$las" --window 0,0,10 --out "$work/v5"
 bounded "survey file that is not there" "$bin" scene import-survey "$work/none.las" --out "$work/v6"
+# Elevation rasters through GDAL: one without georeferencing (a bare PNG), a GeoTIFF cut short, a texture that is not there.
+$py -c "import sys, zlib, struct
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d))
+raw = b''.join(b'\\0' + b'\\x80' * 8 for _ in range(8))
+open(sys.argv[1], 'wb').write(b'\\x89PNG\\r\\n\\x1a\\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 8, 8, 8, 0, 0, 0, 0)) + chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b''))" "$work/plain.png"
+bounded "raster without georeferencing" "$bin" scene import-survey "$work/plain.png" --out "$work/v7"
+printf 'II*\0\x08\0\0\0\xff\xff' >"$work/short.tif"
+bounded "GeoTIFF cut short" "$bin" scene import-survey "$work/short.tif" --out "$work/v8"
+bounded "orthophoto beside a LAS file" "$bin" scene import-survey "$las" --ortho "$work/plain.png" --out "$work/v9"
+printf 'mtllib t.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3\n' >"$work/textured.obj"
+printf 'newmtl m\nmap_Kd no-such-image.png\n' >"$work/t.mtl"
+bounded "mesh whose texture is not there" "$bin" scene import "$work/textured.obj" --classes "$work/map.json" --out "$work/s6"
 head -c 3000 "$work/scene/scene.glb" >"$work/truncated.glb"
 bounded "a truncated glb" "$bin" scene import "$work/truncated.glb" --classes "$work/map.json" --out "$work/s4"
 printf 'v 0 0 0\nv 1 0 0\nf 1 2 3000000000\n' >"$work/badindex.obj"

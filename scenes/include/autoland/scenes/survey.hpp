@@ -37,6 +37,10 @@ struct LasCloud {
   std::string horizontal_unit = "metre (assumed: the file declares no unit)", vertical_unit = horizontal_unit;
   bool has_rgb = false;
   std::vector<LasPoint> points;
+  // A cloud made from a raster (readElevationRaster): what it was ("GTiff elevation raster, ..."), and its cell (the
+  // file's units), the grid's cell when none is given; 0 for a LAS file.
+  std::string description;
+  double cell_size = 0.0;
 };
 
 // A LAS file's bytes (name for the messages). Every header field that the reading depends on is checked against the
@@ -65,8 +69,23 @@ struct SurveyOptions {
   // A square window in the file's own coordinates (its units): x0, y0 (lower corner) and side; none: the whole cloud.
   std::optional<std::array<double, 3>> window;
   std::filesystem::path classes_json;  // AsprsClassMap overrides
+  // An elevation raster's companions (readElevationRaster): an orthophoto for colour, a class raster of ASPRS codes.
+  std::filesystem::path ortho, class_raster;
   double max_cells = 1e7;  // a grid of more cells is refused (std::invalid_argument; the density's choice skips it)
 };
+
+// An elevation raster (a DSM: GeoTIFF, or any raster GDAL reads, band 1 the height) as a cloud of one point at each
+// cell's centre that holds a value (nodata and non-finite cells are holes, filled and marked as a LAS cloud's are).
+// Units from its coordinate system (a geographic one is refused) and its band's unit type (m, ft, US-ft; none: the
+// horizontal unit). ortho: an orthophoto in the same coordinate system (bands 1 to 3 red, green, blue; one band grey),
+// sampled at each cell's centre; class_raster: ASPRS codes on the same grid (without one every cell is ground, and the
+// truth judges the surface's shape alone). window as SurveyOptions'. IoError, one line naming the file: not a raster,
+// no georeferencing, a rotated grid, a window outside it, every cell nodata, a class raster on another grid.
+struct RasterOptions {
+  std::filesystem::path ortho, class_raster;
+  std::optional<std::array<double, 3>> window;
+};
+LasCloud readElevationRaster(const std::filesystem::path& dsm, const RasterOptions& options);
 
 // What survey import did, for scene.json's "source" and the command's summary.
 struct SurveySummary {
@@ -89,7 +108,7 @@ struct SurveySummary {
 // cell or window (one line), IoError when the window holds no point.
 Scene surveyScene(const LasCloud& cloud, const SurveyOptions& options, SurveySummary* summary = nullptr);
 
-// `autoland scene import-survey`: readLas, then surveyScene, with scene.json's "source" (the file, its format, units,
+// `autoland scene import-survey`: readLas (a file that starts "LASF") or readElevationRaster, then surveyScene, with scene.json's "source" (the file, its format, units,
 // the local origin in its coordinates, the window, the grid and how many cells were filled).
 Scene importSurvey(const std::filesystem::path& file, const SurveyOptions& options, SurveySummary* summary = nullptr);
 
