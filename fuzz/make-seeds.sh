@@ -95,15 +95,17 @@ tail -c +2 corpus/mesh_import/two.obj >"$t/two.obj"
 { printf '\x05'; cat "$t/two/scene.ply"; } >corpus/mesh_import/scene.ply
 { printf '\x01'; cat "$t/two/scene.glb"; } >corpus/mesh_import/scene.glb
 
-# survey_import: LAS files: the real warsaw_small.las (LASzip's writer) cut to its first 40 points, and LAS 1.4
-# point format 6 and 8 files with an OGC WKT record in US survey feet, written by hand from the specification.
+# survey_import: a byte choosing the reader (0 LAS, 1 raster), then the file. LAS files: the real warsaw_small.las
+# (LASzip's writer) cut to its first 40 points, and LAS 1.4 point format 6 and 8 files with an OGC WKT record in US
+# survey feet, written by hand from the specification. Rasters: small GeoTIFFs written by gdal_translate (metres with
+# nodata, US survey feet, bytes).
 python3 - ../test/data/real/warsaw_small.las <<'PY'
 import struct, sys
 out = 'corpus/survey_import/'
 b = bytearray(open(sys.argv[1], 'rb').read())
 offset, length = struct.unpack_from('<I', b, 96)[0], struct.unpack_from('<H', b, 105)[0]
 struct.pack_into('<I', b, 107, 40)
-open(out + 'warsaw-40.las', 'wb').write(bytes(b[:offset + 40 * length]))
+open(out + 'warsaw-40.las', 'wb').write(b'\x00' + bytes(b[:offset + 40 * length]))
 wkt = b'PROJCS["ft",GEOGCS["g",UNIT["degree",0.0174532925199433]],UNIT["US survey foot",0.304800609601219]]\0'
 for fmt, size in ((6, 30), (8, 38)):
     h = bytearray(375)
@@ -125,8 +127,14 @@ for fmt, size in ((6, 30), (8, 38)):
             p[16] = 6 if 2 <= i < 4 and 2 <= j < 4 else 2
             pts += p
     struct.pack_into('<Q', h, 247, 36)
-    open(out + 'format%d.las' % fmt, 'wb').write(bytes(h + vlr + pts))
+    open(out + 'format%d.las' % fmt, 'wb').write(b'\x00' + bytes(h + vlr + pts))
 PY
+printf 'ncols 6\nnrows 5\nxllcorner 1000\nyllcorner 2000\ncellsize 0.5\nNODATA_value -9999\n' >"$t/dsm.asc"
+for row in 1 2 3 4 5; do echo "10 10 -9999 13 13 10" >>"$t/dsm.asc"; done
+gdal_translate -q -of GTiff -a_srs EPSG:32633 "$t/dsm.asc" "$t/metres.tif"
+gdal_translate -q -of GTiff -a_srs EPSG:2903 "$t/dsm.asc" "$t/feet.tif"
+gdal_translate -q -of GTiff -ot Byte "$t/dsm.asc" "$t/bytes.tif"
+for f in metres feet bytes; do { printf '\x01'; cat "$t/$f.tif"; } >"corpus/survey_import/$f.tif"; done
 
 # bag_import: three bags of three 32 x 24 frames with TF, written by Python's rosbag: uncompressed, bz2 and lz4.
 /usr/bin/python3 - <<'PY'

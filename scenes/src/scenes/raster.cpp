@@ -162,8 +162,9 @@ LasCloud readElevationRaster(const fs::path& dsm, const RasterOptions& o) {
   int has_nodata = 0;
   const double nodata = GDALGetRasterNoDataValue(band, &has_nodata);
   const CellRange range = cellRange(*r, o.window);
-  if (static_cast<double>(range.w) * range.h > 2e7) {
-    throw IoError(r->name + ": " + std::to_string(range.w) + " x " + std::to_string(range.h) + " cells is over 2 x 10^7 (a --window narrows it)");
+  if (static_cast<double>(range.w) * range.h > o.max_cells) {
+    throw IoError(r->name + ": " + std::to_string(range.w) + " x " + std::to_string(range.h) + " cells is over " +
+                  std::to_string(static_cast<long long>(o.max_cells)) + " (a --window narrows it)");
   }
   const std::vector<double> z = readBand(*r, 1, range.x0, range.y0, range.w, range.h);
   std::vector<double> codes;

@@ -84,6 +84,7 @@ struct SurveyOptions {
 struct RasterOptions {
   std::filesystem::path ortho, class_raster;
   std::optional<std::array<double, 3>> window;
+  double max_cells = 2e7;  // a raster (or window) of more cells is refused (IoError)
 };
 LasCloud readElevationRaster(const std::filesystem::path& dsm, const RasterOptions& options);
 
