@@ -159,6 +159,21 @@ TEST(SurveyLas, UnitsComeFromTheDeclaredCoordinateSystem) {
   EXPECT_EQ(c.horizontal_unit, "US survey foot");
   EXPECT_DOUBLE_EQ(c.horizontal_unit_m, 0.304800609601219);
   EXPECT_EQ(c.vertical_unit, "metre");
+  // The same WKT in an extended record after the points (LAS 1.4), as writers put long ones.
+  const std::string wkt = std::get<2>(l.vlrs[0]);
+  l.vlrs.clear();
+  std::string bytes = lasBytes(l);
+  std::string evlr(60, '\0');
+  std::memcpy(&evlr[2], "LASF_Projection", 15);
+  put<std::uint16_t>(evlr, 18, 2112);
+  put<std::uint64_t>(evlr, 20, wkt.size());
+  put<std::uint64_t>(bytes, 235, bytes.size());
+  put<std::uint32_t>(bytes, 243, 1);
+  const std::string extended = bytes + evlr + wkt;
+  EXPECT_EQ(parseLas(extended, "evlr.las").horizontal_unit, "US survey foot");
+  EXPECT_THROW(parseLas(extended.substr(0, extended.size() - 5), "evlr_short.las"), IoError);  // the record cut short
+  put<std::uint64_t>(bytes, 235, 400);  // inside the points
+  EXPECT_THROW(parseLas(bytes + evlr + wkt, "evlr_inside.las"), IoError);
   l.vlrs = {{"LASF_Projection", 2112, "GEOGCS[\"WGS 84\",DATUM[\"WGS_1984\",SPHEROID[\"WGS 84\",6378137,298.257]],UNIT[\"degree\",0.0174]]"}};
   EXPECT_THROW(parseLas(lasBytes(l), "geographic.las"), IoError);
   l.vlrs = {{"LASF_Projection", 2112, "PROJCS[\"broken\",UNIT[\"metre\""}};
