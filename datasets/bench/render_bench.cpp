@@ -93,6 +93,36 @@ void BM_Views_AllModalities_WithEncoding(benchmark::State& state) {
 }
 BENCHMARK(BM_Views_AllModalities_WithEncoding)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// An image texture against the procedural look: one 40 m plane of Terrain seen from 15 m, once with a 2048 x 2048
+// texture (mipmaps, trilinear), once with the soil's procedural octaves; the same rays, one view on one core.
+scenes::Scene plane(bool textured) {
+  scenes::TriMesh m;
+  for (int i = 0; i < 4; ++i) {
+    const double x = (i & 1) ? 20.0 : -20.0, y = (i & 2) ? 20.0 : -20.0;
+    m.vertices.emplace_back(x, y, 0.0);
+    m.uv.emplace_back((x + 20.0) / 40.0, (y + 20.0) / 40.0);
+  }
+  m.triangles = {{0, 1, 3}, {0, 3, 2}};
+  scenes::Scene s;
+  int t = -1;
+  if (textured) {
+    cv::Mat image(2048, 2048, CV_8UC3);
+    cv::randu(image, 0, 256);
+    t = s.addTexture(image);
+  }
+  s.add(SemanticClass::kTerrain, "ground", m, false, t);
+  return s;
+}
+
+void BM_View_Plane(benchmark::State& state) {
+  const EmbreeRenderer r(plane(state.range(0) != 0), {}, LightSettings());
+  const Eigen::Isometry3d T = cameraPoseFromMount({0.3, -0.2, 15.0}, 0.0, 0.0);
+  FrameImages f;
+  for (auto _ : state) r.render(kCam, T, f);
+  state.SetLabel(state.range(0) ? "image texture" : "procedural soil");
+}
+BENCHMARK(BM_View_Plane)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The stereo camera, one 640 x 480 frame on one core: the right view, SGBM on the pair, the analytic model
 // (with its exact occlusion rays), and encoding a frame with every modality.
 struct StereoFixture {
