@@ -66,7 +66,9 @@ void CampaignSpec::validate() const {
     if (std::find(known.begin(), known.end(), p) == known.end()) throw std::invalid_argument("campaign: unknown scene preset '" + p + "'");
   }
   for (const std::string& s : strategies) {
-    if (s != "nbv" && s != "lawnmower") throw std::invalid_argument("campaign: unknown strategy '" + s + "' (nbv or lawnmower)");
+    if (s != "nbv" && s != "lawnmower" && s != "frontier") {
+      throw std::invalid_argument("campaign: unknown strategy '" + s + "' (nbv, lawnmower or frontier)");
+    }
   }
   if (std::set<std::uint64_t>(seeds.begin(), seeds.end()).size() != seeds.size()) throw std::invalid_argument("campaign: a seed is listed twice");
   if (depth != "truth" && depth != "stereo") throw std::invalid_argument("campaign: --depth must be truth or stereo, got '" + depth + "'");

@@ -153,7 +153,105 @@ bool Flight::nextRowEnd(const plan::LawnmowerPlan& mower, std::size_t& next, Eig
   return true;
 }
 
+void Flight::exploreFrontier() {
+  const plan::FrontierParams& fp = job_.frontier;
+  const PinholeCamera& cam = sensors_.cam.camera;
+  const double narrow = std::min(cam.width * 0.5 / cam.fx, cam.height * 0.5 / cam.fy);
+  const double footprint = 2.0 * (w_.fly_z - w_.ground_z) * narrow;
+  const double side = std::min(w_.box.sizes().x(), w_.box.sizes().y());
+  if (side < footprint) {
+    throw std::invalid_argument("the mission box (" + oneDecimal(side) + " m across) is smaller than the camera's footprint at the flight height (" +
+                                oneDecimal(footprint) + " m): one view sees it all; a lower --altitude-m or a larger scene");
+  }
+  const double tile = fp.tile_m > 0.0 ? fp.tile_m : std::max(1.0, 0.5 * footprint);
+  grid_.trackChanges(true);
+  plan::FrontierMap frontier(grid_, tile, w_.fly_z - fp.blind_m);
+  const double tilt = sensors_.cam.tilt_rad;
+  grid_.takeChanged();
+  note_ = "frontier: tiles of " + oneDecimal(tile) + " m";
+  plan::Follower f;
+  f.p = pos_;
+  f.yaw = yaw_;
+  std::unordered_set<std::int64_t> dropped;  // tiles visited fp.visits times with the cluster still there
+  std::unordered_map<std::int64_t, int> visits;
+  std::unordered_map<std::int64_t, double> resting;  // until when a visited tile waits
+  const double period = 1.0 / job_.rate_hz, dt = std::min(0.05, period);
+  double next_plan = t_;
+  Eigen::Vector3d target = pos_;
+  std::int64_t target_tile = 0;
+  bool last = false;
+  while (t_ < job_.duration_s && !stop_) {
+    if (t_ >= next_plan - 1e-9) {
+      const auto t_plan = Clock::now();
+      frontier.update(grid_, grid_.takeChanged());
+      std::vector<plan::FrontierCluster> clusters = frontier.clusters(grid_, fp.min_cluster_cells, w_.fly_z, 0.0);
+      clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
+                                    [&](const plan::FrontierCluster& c) {
+                                      const auto r = resting.find(c.tile);
+                                      return dropped.count(c.tile) != 0 || (r != resting.end() && r->second > t_);
+                                    }),
+                     clusters.end());
+      std::vector<Eigen::Vector3d> points;
+      for (const auto& c : clusters) points.push_back(c.viewpoint);
+      const std::vector<int> order = plan::planTour(pos_, points, fp.exact_tour_max);
+      timers_.nbv_ms.push_back(1e3 * secondsSince(t_plan));
+      if (order.empty()) {  // no frontier left: the exploration is over (the landing starts from here)
+        exploration_finished_ = true;
+        break;
+      }
+      // The camera looks ahead by its tilt: stop short of the cluster's centroid so that the view's centre meets it.
+      const plan::FrontierCluster& c = clusters[static_cast<std::size_t>(order[0])];
+      target = c.viewpoint;
+      const Eigen::Vector2d along = (c.viewpoint - pos_).head<2>();
+      if (along.norm() > 1e-6) target.head<2>() -= along.normalized() * std::min(along.norm(), (w_.fly_z - c.centroid.z()) * std::tan(tilt));
+      target_tile = c.tile;
+      last = order.size() == 1;
+      next_plan += fp.replan_s;
+    }
+    if ((target - f.p).head<2>().norm() < fp.reached_m) {  // a visit: the tile rests, and is dropped after its last
+      if (++visits[target_tile] >= fp.visits) dropped.insert(target_tile);
+      resting[target_tile] = t_ + fp.rest_s;
+      next_plan = t_;
+      continue;
+    }
+    frontierStep(f, std::max(1e-6, std::min({dt, next_plan - t_, next_frame_t_ - t_})), target, last);
+  }
+  // To rest where the braking ends (the landing starts from rest), the air around the UAV free as at a leg's end.
+  const Eigen::Vector3d rest = f.p + f.v * (f.v.norm() / (2.0 * job_.a_max_mps2));
+  for (int k = 0; k < 400 && f.v.norm() > 1e-3 && t_ < job_.duration_s && !stop_; ++k) {
+    frontierStep(f, std::min(dt, std::max(1e-6, next_frame_t_ - t_)), rest, true);
+  }
+  map_.clearSphere(pos_, job_.clear_radius_m);
+  grid_.update(map_);
+}
+
+void Flight::frontierStep(plan::Follower& f, double step, const Eigen::Vector3d& target, bool stop) {
+  const double period = 1.0 / job_.rate_hz;
+  if (t_ >= next_frame_t_ - 1e-9) {  // a frame due where the UAV is (the first one, at the start)
+    capture(t_, pos_, yaw_);
+    next_frame_t_ += period;
+    checkSituation();
+    return;
+  }
+  const Eigen::Vector3d prev = f.p;
+  f.step(step, target, stop, job_.v_max_mps, job_.a_max_mps2, job_.yaw_rate_max_rps);
+  path_m_ += (f.p - prev).norm();
+  battery_.drain(step, f.v.norm());
+  t_ += step;
+  pos_ = f.p;
+  yaw_ = f.yaw;
+  if (t_ >= next_frame_t_ - 1e-9) {
+    capture(t_, pos_, yaw_);
+    next_frame_t_ += period;
+    checkSituation();
+  }
+}
+
 void Flight::explore() {
+  if (r_.result.strategy == "frontier") {
+    exploreFrontier();
+    return;
+  }
   std::vector<plan::NbvNode> carry;
   plan::LawnmowerPlan mower;
   std::size_t next_wp = 0;

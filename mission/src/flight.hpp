@@ -10,6 +10,7 @@
 #include <autoland/base/rng.hpp>
 #include <autoland/mission/mission.hpp>
 #include <autoland/plan/exploration.hpp>
+#include <autoland/plan/frontier.hpp>
 #include <autoland/plan/min_snap.hpp>
 
 #include <Eigen/Core>
@@ -84,7 +85,7 @@ std::string situationStop(const MissionJob& job, double t_s, const Battery& batt
 // Where the flight's wall time went (mission.json's "timing").
 struct FlightTimers {
   double render_ms = 0, map_ms = 0, detect_ms = 0, tsdf_ms = 0;  // over every exploration frame
-  std::vector<double> nbv_ms;                                     // each next-best-view replan's
+  std::vector<double> nbv_ms;                                     // each next-best-view (or frontier tour) replan's
   double landing_planning_s = 0;                                  // the landing, its descent included
   double descent_views_ms = 0;                                    // the views of the descent, into the map only
 };
@@ -154,6 +155,11 @@ class Flight {
   bool nextBestView(std::vector<plan::NbvNode>& carry, Eigen::Vector3d* to, double* to_yaw);
   bool nextRowEnd(const plan::LawnmowerPlan& mower, std::size_t& next, Eigen::Vector3d* to, double* to_yaw) const;
   void explore();
+  // Frontier exploration (plan/frontier.hpp): the tour replanned every FrontierParams::replan_s, flown without
+  // stopping; frames at the camera rate.
+  void exploreFrontier();
+  // One step of the frontier follower: the path, the battery, the clock; a frame when one is due.
+  void frontierStep(plan::Follower& f, double step_s, const Eigen::Vector3d& target, bool stop);
   // Flies a leg; frames at the camera rate (the next one due after the last).
   void fly(const plan::Leg& leg);
   void checkSituation();

@@ -27,8 +27,8 @@ void validate(const MissionJob& j) {
   const std::string who = "mission";
   checkPositive(who, "--duration-s", j.duration_s);
   checkRange(who, "--duration-s", j.duration_s, 1e-3, 86400);
-  if (j.strategy != "nbv" && j.strategy != "lawnmower" && j.strategy != "both") {
-    throw std::invalid_argument("--strategy must be nbv, lawnmower or both, got '" + j.strategy + "'");
+  if (j.strategy != "nbv" && j.strategy != "lawnmower" && j.strategy != "frontier" && j.strategy != "both") {
+    throw std::invalid_argument("--strategy must be nbv, lawnmower, frontier or both, got '" + j.strategy + "'");
   }
   if (j.depth != "truth" && j.depth != "stereo") throw std::invalid_argument("--depth must be truth or stereo, got '" + j.depth + "'");
   if (j.situation != "planned" && j.situation != "low-battery" && j.situation != "lost-link") {
@@ -52,6 +52,7 @@ void validate(const MissionJob& j) {
   if (j.methods.empty()) throw std::invalid_argument("--methods needs at least one method");
   if (j.start_W && !j.start_W->allFinite()) throw std::invalid_argument("--start must be finite");
   j.nbv.validate();
+  j.frontier.validate();
   j.planner.validate();
 }
 

@@ -33,6 +33,7 @@ ojson settingsToJson(const MissionJob& job) {
              {"max_range_m", job.max_range_m}, {"clear_radius_m", job.clear_radius_m}, {"map_resolution_m", 0.5},
              {"methods", job.methods}, {"min_cluster_sites", job.min_cluster_sites}};
   s["nbv"] = paramsToJson(job.nbv, plan::NbvParams::table());
+  s["frontier"] = paramsToJson(job.frontier, plan::FrontierParams::table());
   return s;
 }
 

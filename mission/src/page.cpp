@@ -22,10 +22,10 @@ namespace autoland::mission {
 
 namespace {
 
-const cv::Scalar kStrategyBgr[2] = {cv::Scalar(60, 60, 230), cv::Scalar(230, 160, 30)};  // nbv red, lawn-mower blue
+const cv::Scalar kStrategyBgr[3] = {cv::Scalar(60, 60, 230), cv::Scalar(230, 160, 30), cv::Scalar(40, 170, 40)};  // nbv red, lawn-mower blue, frontier green
 const char* kStrategyHex[2] = {"#d03c3c", "#1e90e6"};
 
-int strategyIndex(const std::string& s) { return s == "nbv" ? 0 : 1; }
+int strategyIndex(const std::string& s) { return s == "nbv" ? 0 : s == "frontier" ? 2 : 1; }
 
 // A time or a share: a dash where there is none (negative).
 std::string fmt(double v, int digits = 2) { return v < 0 ? "&ndash;" : eval::formatFixed(v, digits); }

@@ -92,6 +92,65 @@ TEST(MissionSituations, PlannedFliesTheBudgetLowBatteryAndLostLinkLandAtHalf) {
   EXPECT_EQ(why.rfind("battery at ", 0), 0u) << why;
 }
 
+// Frontier exploration over the small world, its frames recorded: the same limits as the lawn-mower's legs, and it
+// keeps moving between the viewpoints (no frame at rest after the take-off until the braking at its end); the
+// exploration ends by itself when no frontier is left, or at the budget. A box smaller than the camera's footprint is
+// refused before flying.
+TEST(MissionFrontier, FramesKeepTheLimitsAndTheUavKeepsMoving) {
+  MissionJob job;
+  job.strategy = "frontier";
+  job.duration_s = 20.0;
+  job.rate_hz = 2.0;
+  job.v_max_mps = 2.0;
+  job.a_max_mps2 = 1.0;
+  job.yaw_rate_max_rps = 0.5;
+  job.altitude_m = 8.0;
+  job.mesh = false;
+  job.confirm = false;
+  job.save_frames = true;
+  const World w = smallWorld(job);
+  const std::filesystem::path dir = missionScratch("frontier");
+  Flight flight(w, job, "frontier", dir);
+  const FlownStrategy flown = flight.run();
+  const io::DatasetReader reader(dir / "frames");
+  const std::vector<io::FrameRecord> frames = reader.frames("small");
+  const auto& series = flown.result.series;
+  ASSERT_EQ(frames.size(), series.size());
+  ASSERT_GE(frames.size(), 10u);
+  const double end_t = series.back().t_s;
+  int moving = 0, judged = 0;
+  for (std::size_t k = 1; k < frames.size(); ++k) {
+    const Eigen::Vector3d p = frames[k].T_W_C.translation(), q = frames[k - 1].T_W_C.translation();
+    EXPECT_NEAR(p.z(), w.fly_z, 1e-6) << k;
+    EXPECT_TRUE(w.box.contains(p)) << k;
+    const double dt = series[k].t_s - series[k - 1].t_s;
+    if (dt == 0.0) {  // the first frame, at the start, is the series' first point again
+      EXPECT_EQ(k, 1u);
+      EXPECT_NEAR((p - q).norm(), 0.0, 1e-9);
+      continue;
+    }
+    EXPECT_NEAR(dt, 1.0 / job.rate_hz, 1e-6) << k;
+    EXPECT_LE((p - q).norm() / dt, job.v_max_mps + 1e-6) << k;
+    const double dyaw = std::remainder(degToRad(frames[k].pan_deg - frames[k - 1].pan_deg), 2 * kPi);
+    EXPECT_LE(std::fabs(dyaw) / dt, job.yaw_rate_max_rps + 1e-6) << k;
+    if (k >= 3) {
+      const Eigen::Vector3d a = (p - 2.0 * q + frames[k - 2].T_W_C.translation()) / (dt * dt);
+      EXPECT_LE(a.norm(), job.a_max_mps2 + 1e-6) << k;
+    }
+    if (series[k].t_s > 2.5 && series[k].t_s < end_t - 2.5) {
+      ++judged;
+      moving += (p - q).norm() / dt > 0.3;
+    }
+  }
+  ASSERT_GT(judged, 5);
+  EXPECT_EQ(moving, judged);
+  EXPECT_LT(series.back().u, series.front().u);
+  job.altitude_m = 40.0;  // a footprint of about 60 m over the 20 m box
+  const World high = smallWorld(job);
+  Flight refused(high, job, "frontier", missionScratch("frontier_high"));
+  EXPECT_THROW(refused.run(), std::invalid_argument);
+}
+
 // A lawn-mower exploration over the small world, its frames recorded: between frames the UAV moves no faster than
 // v_max, its velocity changes no faster than a_max and its yaw no faster than the yaw-rate limit; every frame is at
 // the flight altitude inside the box.

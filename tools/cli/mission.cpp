@@ -15,11 +15,16 @@ struct MissionOptions {
   mission::MissionJob job;
   std::vector<double> start;
   std::string methods = "mittal";
+  std::vector<std::string> frontier_params;  // NAME=VALUE
 };
 
 int runMission(MissionOptions& o) {
   if (o.start.size() == 3) o.job.start_W = vec3(o.start);
   o.job.methods = splitList(o.methods);
+  for (const std::string& kv : o.frontier_params) {
+    const auto [name, value] = splitPair(kv, "--frontier-param", "NAME=VALUE");
+    setParamText(o.job.frontier, plan::FrontierParams::table(), name, value, "--frontier-param");
+  }
   o.job.progress = [](const std::string& line) { showProgress("%s", line.c_str()); };
   const mission::MissionSummary s = mission::runMission(o.job);
   endProgress();
@@ -42,7 +47,9 @@ void addMission(CLI::App& app, Commands& out) {
   mission::MissionJob& j = o->job;
   CLI::App* m = app.add_subcommand("mission", "Fly a whole mission over a scene: explore, map, mesh, detect, land (docs/mission.md)");
   m->add_option("--scene", j.scene_dir, "Scene directory (scene.ply and scene.json of autoland scene generate)")->required();
-  m->add_option("--strategy", j.strategy, "nbv (next-best-view), lawnmower, or both (OUT/nbv, OUT/lawnmower, one page)")
+  m->add_option("--strategy", j.strategy,
+                "nbv (next-best-view), lawnmower, frontier (frontier tiles, a tour, flown without stopping), or both (OUT/nbv, "
+                "OUT/lawnmower, one page)")
       ->capture_default_str();
   m->add_option("--out", j.out, "Output directory (mission.json, mission.html, path.png, mesh.ply, mesh.glb, sites.json)")->required();
   m->add_option("--duration-s", j.duration_s, "Exploration budget in simulated seconds")->capture_default_str();
@@ -63,6 +70,8 @@ void addMission(CLI::App& app, Commands& out) {
       ->capture_default_str();
   m->add_option("--mount-tilt-deg", j.mount_tilt_deg, "Camera tilt from nadir toward body forward")->capture_default_str();
   m->add_option("--overlap", j.overlap, "Lawn-mower: overlap of neighbouring footprints")->capture_default_str();
+  m->add_option("--frontier-param", o->frontier_params,
+                "Frontier: NAME=VALUE (tile_m, min_cluster_cells, replan_s, exact_tour_max, reached_m; docs/mission.md)");
   m->add_option("--margin-m", j.margin_m, "The box stays this far inside the scene's terrain")->capture_default_str();
   m->add_option("--max-range", j.max_range_m, "Mapping range (m)")->capture_default_str();
   m->add_option("--battery-s", j.battery_s, "Battery in hover-seconds (0: 1.2 x duration, low-battery 0.5 x, plus the reserve to land from the far corner)")->capture_default_str();

@@ -55,6 +55,7 @@ void ExplorationGrid::set(const Eigen::Vector3d& p, Cell c) {
   if (measured_[static_cast<std::size_t>(i)]) {
     measured_unknown_ += (c == Cell::kUnknown) - (static_cast<Cell>(s) == Cell::kUnknown);
   }
+  if (track_ && s != static_cast<std::uint8_t>(c)) changed_.push_back(i);
   s = static_cast<std::uint8_t>(c);
 }
 

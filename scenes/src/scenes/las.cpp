@@ -233,6 +233,28 @@ void geoKeyUnits(std::string_view d, const std::string& name, LasCloud& c) {
   }
 }
 
+// LAS 1.4's extended variable-length records, after the points (points_end): where writers put a WKT too long for a
+// record. Their start is checked to lie after the points and within the file, and each record within the file.
+void readExtendedRecords(std::string_view b, const std::string& name, std::uint64_t points_end, LasCloud& c) {
+  const std::uint64_t first = at<std::uint64_t>(b, 235), evlrs = at<std::uint32_t>(b, 243);
+  if (evlrs == 0) return;
+  if (first < points_end || first > b.size()) {
+    throw IoError(name + ": its extended variable-length records start at byte " + std::to_string(first) + ", not after the points (" +
+                  std::to_string(points_end) + ") within the file (" + std::to_string(b.size()) + ")");
+  }
+  std::uint64_t e = first;
+  for (std::uint64_t v = 0; v < evlrs; ++v) {
+    if (b.size() - e < 60) throw IoError(name + ": extended variable-length record " + std::to_string(v + 1) + " runs past the file's end");
+    const std::string user = text(b, e + 2, 16);
+    const std::uint16_t record = at<std::uint16_t>(b, e + 18);
+    const std::uint64_t length = at<std::uint64_t>(b, e + 20);
+    if (length > b.size() - e - 60) throw IoError(name + ": extended variable-length record " + std::to_string(v + 1) + " runs past the file's end");
+    if (user == "LASF_Projection" && record == 2112) wktUnits(std::string(b.substr(e + 60, length)), name, c);
+    if (user == "LASF_Projection" && record == 34735) geoKeyUnits(b.substr(e + 60, length), name, c);
+    e += 60 + length;
+  }
+}
+
 }  // namespace
 
 LasCloud parseLas(std::string_view b, const std::string& name) {
@@ -309,26 +331,7 @@ LasCloud parseLas(std::string_view b, const std::string& name) {
     if (user == "LASF_Projection" && record == 2112) wktUnits(std::string(data), name, c);
     o += 54 + length;
   }
-  // LAS 1.4's extended variable-length records, after the points: where writers put a WKT too long for a record.
-  if (c.version_minor >= 4 && at<std::uint32_t>(b, 243) > 0) {
-    const std::uint64_t first = at<std::uint64_t>(b, 235), evlrs = at<std::uint32_t>(b, 243);
-    const std::uint64_t points_end = point_offset + count * static_cast<std::uint64_t>(c.record_length);
-    if (first < points_end || first > b.size()) {
-      throw IoError(name + ": its extended variable-length records start at byte " + std::to_string(first) + ", not after the points (" +
-                    std::to_string(points_end) + ") within the file (" + std::to_string(b.size()) + ")");
-    }
-    std::uint64_t e = first;
-    for (std::uint64_t v = 0; v < evlrs; ++v) {
-      if (b.size() - e < 60) throw IoError(name + ": extended variable-length record " + std::to_string(v + 1) + " runs past the file's end");
-      const std::string user = text(b, e + 2, 16);
-      const std::uint16_t record = at<std::uint16_t>(b, e + 18);
-      const std::uint64_t length = at<std::uint64_t>(b, e + 20);
-      if (length > b.size() - e - 60) throw IoError(name + ": extended variable-length record " + std::to_string(v + 1) + " runs past the file's end");
-      if (user == "LASF_Projection" && record == 2112) wktUnits(std::string(b.substr(e + 60, length)), name, c);
-      if (user == "LASF_Projection" && record == 34735) geoKeyUnits(b.substr(e + 60, length), name, c);
-      e += 60 + length;
-    }
-  }
+  if (c.version_minor >= 4) readExtendedRecords(b, name, point_offset + count * static_cast<std::uint64_t>(c.record_length), c);
   c.has_rgb = c.point_format == 2 || c.point_format == 3 || c.point_format == 7 || c.point_format == 8;
   const int rgb_at = c.point_format == 2 ? 20 : c.point_format == 3 ? 28 : 30;
   c.points.resize(count);

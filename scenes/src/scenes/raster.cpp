@@ -8,6 +8,7 @@
 #include <ogr_srs_api.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -33,6 +34,9 @@ struct Raster {
 std::unique_ptr<Raster> openRaster(const fs::path& file, const char* what) {
   static std::once_flag registered;
   std::call_once(registered, [] {
+    // PROJ, under GDAL, prints its own errors to stderr (a GeoTIFF naming a unit PROJ's database lacks): silenced
+    // unless the user set PROJ_DEBUG; what matters reaches the IoError through GDAL.
+    setenv("PROJ_DEBUG", "0", 0);
     GDALAllRegister();
     CPLSetErrorHandler(CPLQuietErrorHandler);  // GDAL's messages come back in the IoError
   });

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <autoland/plan/exploration.hpp>
+#include <autoland/plan/frontier.hpp>
 #include <autoland/plan/planner.hpp>
 #include <autoland/sensor/stereo.hpp>
 
@@ -24,7 +25,7 @@ namespace autoland::mission {
 struct MissionJob {
   std::filesystem::path scene_dir;
   std::filesystem::path out;
-  std::string strategy = "nbv";        // nbv, lawnmower, or both (OUT/nbv, OUT/lawnmower and a comparison)
+  std::string strategy = "nbv";        // nbv, lawnmower, frontier, or both (OUT/nbv, OUT/lawnmower and a comparison)
   double duration_s = 120.0;           // the exploration budget (simulated seconds)
   std::string depth = "truth";         // truth or stereo (OpenCV's SGBM on the rendered pair)
   std::uint64_t seed = 1;              // the planner's random tree and the stereo noise
@@ -65,6 +66,7 @@ struct MissionJob {
   bool footprint_check = true;
   double battery_s = 0.0;              // capacity in hover-seconds; 0: 1.2 x duration (low-battery: 0.5 x) + the landing reserve
   plan::NbvParams nbv;
+  plan::FrontierParams frontier;
   plan::PlannerParams planner;
   std::function<void(const std::string&)> progress;  // one line now and then
 };

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace autoland::plan {
@@ -26,6 +27,11 @@ class ExplorationGrid {
   // Applies the cells the map changed since the last call (the map must track changes).
   void update(OccupancyMap& map);
   void set(const Eigen::Vector3d& p_W, OccupancyMap::Cell c);  // for hand-made grids in tests
+  // With tracking on, the indices of the cells whose state changed, since the last takeChanged() (frontier exploration
+  // follows them); off by default.
+  void trackChanges(bool on) { track_ = on; }
+  std::vector<long> takeChanged() { return std::exchange(changed_, {}); }
+  bool measured(long i) const { return measured_[static_cast<std::size_t>(i)] != 0; }
 
   // The cells the metric counts (for a mission: the air above the scene's top surface, which a camera can
   // see); default every cell. measured(centre) is called once per cell.
@@ -67,6 +73,8 @@ class ExplorationGrid {
   std::vector<std::uint8_t> state_;     // OccupancyMap::Cell
   std::vector<std::uint8_t> measured_;  // 1 = counted by the metric
   long measured_count_ = 0, measured_unknown_ = 0;
+  bool track_ = false;
+  std::vector<long> changed_;
 };
 
 // Bircher et al. (ICRA 2016) and their nbvplanner: lambda 0.5 per m, N_init 15 nodes, N_cut 200 nodes,
