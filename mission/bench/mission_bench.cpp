@@ -174,6 +174,7 @@ void BM_Mission30s(benchmark::State& state, const char* strategy) {
 }
 BENCHMARK_CAPTURE(BM_Mission30s, nbv, "nbv")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_Mission30s, lawnmower, "lawnmower")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_Mission30s, frontier, "frontier")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace autoland::mission

@@ -12,14 +12,17 @@ namespace autoland::mission {
 using ojson = nlohmann::ordered_json;
 
 ojson timingToJson(const FlightTimers& t, int frames, int descent_views, int collisions) {
-  auto median = [](std::vector<double> v) {
+  auto quantile = [](std::vector<double> v, double q) {
     if (v.empty()) return -1.0;
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-    return v[v.size() / 2];
+    const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())));
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+    return v[k];
   };
+  const auto median = [&](const std::vector<double>& v) { return quantile(v, 0.5); };
   const double n = std::max(1, frames);
   return {{"render_ms_per_frame", t.render_ms / n}, {"map_ms_per_frame", t.map_ms / n}, {"detect_ms_per_frame", t.detect_ms / n},
           {"tsdf_ms_per_frame", t.tsdf_ms / n}, {"nbv_replans", t.nbv_ms.size()}, {"nbv_ms_per_replan_median", median(t.nbv_ms)},
+          {"nbv_ms_per_replan_p95", quantile(t.nbv_ms, 0.95)}, {"nbv_ms_per_replan_max", quantile(t.nbv_ms, 1.0)},
           {"landing_planning_s", t.landing_planning_s}, {"descent_views", descent_views}, {"descent_views_s", 1e-3 * t.descent_views_ms},
           {"collisions", collisions}};
 }
