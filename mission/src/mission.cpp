@@ -27,8 +27,8 @@ void validate(const MissionJob& j) {
   const std::string who = "mission";
   checkPositive(who, "--duration-s", j.duration_s);
   checkRange(who, "--duration-s", j.duration_s, 1e-3, 86400);
-  if (j.strategy != "nbv" && j.strategy != "lawnmower" && j.strategy != "frontier" && j.strategy != "both") {
-    throw std::invalid_argument("--strategy must be nbv, lawnmower, frontier or both, got '" + j.strategy + "'");
+  if (j.strategy != "nbv" && j.strategy != "lawnmower" && j.strategy != "frontier" && j.strategy != "both" && j.strategy != "all") {
+    throw std::invalid_argument("--strategy must be nbv, lawnmower, frontier, both or all, got '" + j.strategy + "'");
   }
   if (j.depth != "truth" && j.depth != "stereo") throw std::invalid_argument("--depth must be truth or stereo, got '" + j.depth + "'");
   if (j.situation != "planned" && j.situation != "low-battery" && j.situation != "lost-link") {
@@ -64,7 +64,10 @@ MissionSummary runMission(const MissionJob& job) {
     throw IoError(job.scene_dir.string() + " is not a scene directory (scene.ply and scene.json are needed)");
   }
   // A re-run into the same directory first removes what claimed a finished mission, before anything else.
-  std::vector<std::string> strategies = job.strategy == "both" ? std::vector<std::string>{"nbv", "lawnmower"} : std::vector<std::string>{job.strategy};
+  const bool several = job.strategy == "both" || job.strategy == "all";
+  std::vector<std::string> strategies = job.strategy == "both"  ? std::vector<std::string>{"nbv", "lawnmower"}
+                                        : job.strategy == "all" ? std::vector<std::string>{"nbv", "lawnmower", "frontier"}
+                                                                : std::vector<std::string>{job.strategy};
   std::error_code ec;
   for (const char* f : {"mission.json", "mission.html", "exploration.png"}) fs::remove(job.out / f, ec);
   for (const std::string& s : strategies) {
@@ -78,19 +81,19 @@ MissionSummary runMission(const MissionJob& job) {
   std::vector<FlownStrategy> flown;
   std::vector<nlohmann::ordered_json> docs;
   for (const std::string& s : strategies) {
-    const fs::path dir = job.strategy == "both" ? job.out / s : job.out;
+    const fs::path dir = several ? job.out / s : job.out;
     ensureWritableDirectory(dir);
     Flight flight(w, job, s, dir);
     FlownStrategy f = flight.run();
     io::writePng(dir / "path.png", pathPicture(view, f));
     docs.push_back(strategyToJson(f, flight, w, job));
-    if (job.strategy == "both") writeFileAtomic(dir / "mission.json", docs.back().dump(1) + "\n");
+    if (several) writeFileAtomic(dir / "mission.json", docs.back().dump(1) + "\n");
     summary.results.push_back(f.result);
     flown.push_back(std::move(f));
   }
   io::writePng(job.out / "exploration.png", explorationPlot(flown));
   // mission.json first (it is complete when written), the page that presents it after it.
-  const nlohmann::ordered_json mission = job.strategy == "both" ? comparisonToJson(strategies) : docs.front();
+  const nlohmann::ordered_json mission = several ? comparisonToJson(strategies) : docs.front();
   writeFileAtomic(job.out / "mission.json", mission.dump(1) + "\n");
   writeMissionPage(flown, view, w.box, job, w.scene_id, job.out / "mission.html");
   return summary;

@@ -23,7 +23,7 @@ namespace autoland::mission {
 namespace {
 
 const cv::Scalar kStrategyBgr[3] = {cv::Scalar(60, 60, 230), cv::Scalar(230, 160, 30), cv::Scalar(40, 170, 40)};  // nbv red, lawn-mower blue, frontier green
-const char* kStrategyHex[2] = {"#d03c3c", "#1e90e6"};
+const char* kStrategyHex[3] = {"#d03c3c", "#1e90e6", "#28aa28"};
 
 int strategyIndex(const std::string& s) { return s == "nbv" ? 0 : s == "frontier" ? 2 : 1; }
 
@@ -115,6 +115,46 @@ cv::Mat explorationPlot(const std::vector<FlownStrategy>& flown) {
   return img;
 }
 
+namespace {
+
+// The unmapped share of each strategy as SVG, against simulated time or against the distance flown (the paper's
+// exploration figure, and per metre).
+std::string unmappedSvg(const std::vector<FlownStrategy>& flown, bool by_distance) {
+  std::ostringstream h;
+  const auto x_of = [&](const SeriesPoint& s) { return by_distance ? s.path_m : s.t_s; };
+  const double Wd = 640, Hd = 320, L = 55, R = 15, T = 25, B = 40;
+  double t_end = 1;
+  for (const auto& f : flown) {
+    if (!f.result.series.empty()) t_end = std::max(t_end, x_of(f.result.series.back()));
+  }
+  auto X = [&](double t) { return L + t / t_end * (Wd - L - R); };
+  auto Y = [&](double u) { return Hd - B - u * (Hd - T - B); };
+  const char* id = by_distance ? "exploration-distance" : "exploration";
+  h << "<figure data-figure=\"" << id << "\"><svg id=\"fig-" << id << "\" width=" << Wd << " height=" << Hd << ">";
+  h << "<text class=t x=" << L << " y=16>unmapped volume / at the start, against " << (by_distance ? "the distance flown" : "simulated time")
+    << "</text>";
+  for (int k = 0; k <= 10; k += 2) {
+    h << "<line class=grid x1=" << L << " x2=" << Wd - R << " y1=" << Y(k / 10.0) << " y2=" << Y(k / 10.0) << " />";
+    h << "<text x=" << L - 30 << " y=" << Y(k / 10.0) + 4 << ">" << fmt(k / 10.0, 1) << "</text>";
+  }
+  for (int k = 0; k <= 5; ++k) h << "<text x=" << X(t_end * k / 5) - 8 << " y=" << Hd - B + 16 << ">" << fmt(t_end * k / 5, 0) << "</text>";
+  h << "<text x=" << Wd / 2 - 50 << " y=" << Hd - 8 << ">" << (by_distance ? "distance flown (m)" : "simulated time (s)") << "</text>";
+  int legend = 0;
+  for (const auto& f : flown) {
+    const int si = strategyIndex(f.result.strategy);
+    h << "<polyline fill=none stroke=\"" << kStrategyHex[si] << "\" stroke-width=2 points=\"";
+    for (const auto& s : f.result.series) h << fmt(X(x_of(s)), 1) << "," << fmt(Y(s.u), 1) << " ";
+    h << "\"><title>" << eval::htmlEscape(f.result.strategy) << "</title></polyline>";
+    h << "<text x=" << Wd - 120 << " y=" << 45 + 16 * legend++ << " fill=\"" << kStrategyHex[si] << "\">" << eval::htmlEscape(f.result.strategy) << "</text>";
+  }
+  h << "</svg><figcaption>" << (by_distance ? "The unmapped share of each strategy against the distance it flew."
+                                            : "The paper's exploration figure: the unmapped share u(t) of each strategy.")
+    << "</figcaption></figure>";
+  return h.str();
+}
+
+}  // namespace
+
 void writeMissionPage(const std::vector<FlownStrategy>& flown, const TopView& view, const Eigen::AlignedBox3d& box,
                       const MissionJob& job, const std::string& scene_id, const std::filesystem::path& path) {
   std::ostringstream h;
@@ -144,31 +184,7 @@ void writeMissionPage(const std::vector<FlownStrategy>& flown, const TopView& vi
       << fmt(r.wall_s > 0 ? r.flight_s / r.wall_s : 0.0, 2) << "</td></tr>";
   }
   h << "</table>";
-  // u(t) as SVG.
-  const double Wd = 640, Hd = 320, L = 55, R = 15, T = 25, B = 40;
-  double t_end = 1;
-  for (const auto& f : flown) {
-    if (!f.result.series.empty()) t_end = std::max(t_end, f.result.series.back().t_s);
-  }
-  auto X = [&](double t) { return L + t / t_end * (Wd - L - R); };
-  auto Y = [&](double u) { return Hd - B - u * (Hd - T - B); };
-  h << "<h2>Exploration</h2><figure data-figure=\"exploration\"><svg id=\"fig-exploration\" width=" << Wd << " height=" << Hd << ">";
-  h << "<text class=t x=" << L << " y=16>unmapped volume / at the start, against simulated time</text>";
-  for (int k = 0; k <= 10; k += 2) {
-    h << "<line class=grid x1=" << L << " x2=" << Wd - R << " y1=" << Y(k / 10.0) << " y2=" << Y(k / 10.0) << " />";
-    h << "<text x=" << L - 30 << " y=" << Y(k / 10.0) + 4 << ">" << fmt(k / 10.0, 1) << "</text>";
-  }
-  for (int k = 0; k <= 5; ++k) h << "<text x=" << X(t_end * k / 5) - 8 << " y=" << Hd - B + 16 << ">" << fmt(t_end * k / 5, 0) << "</text>";
-  h << "<text x=" << Wd / 2 - 50 << " y=" << Hd - 8 << ">simulated time (s)</text>";
-  int legend = 0;
-  for (const auto& f : flown) {
-    const int si = strategyIndex(f.result.strategy);
-    h << "<polyline fill=none stroke=\"" << kStrategyHex[si] << "\" stroke-width=2 points=\"";
-    for (const auto& s : f.result.series) h << fmt(X(s.t_s), 1) << "," << fmt(Y(s.u), 1) << " ";
-    h << "\"><title>" << eval::htmlEscape(f.result.strategy) << "</title></polyline>";
-    h << "<text x=" << Wd - 120 << " y=" << 45 + 16 * legend++ << " fill=\"" << kStrategyHex[si] << "\">" << eval::htmlEscape(f.result.strategy) << "</text>";
-  }
-  h << "</svg><figcaption>The paper's exploration figure: the unmapped share u(t) of each strategy.</figcaption></figure>";
+  h << "<h2>Exploration</h2>" << unmappedSvg(flown, false) << unmappedSvg(flown, true);
   h << "<h2>Paths</h2><div class=ex>";
   for (const auto& f : flown) {
     cv::Mat pic = pathPicture(view, f);

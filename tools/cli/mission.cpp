@@ -48,8 +48,8 @@ void addMission(CLI::App& app, Commands& out) {
   CLI::App* m = app.add_subcommand("mission", "Fly a whole mission over a scene: explore, map, mesh, detect, land (docs/mission.md)");
   m->add_option("--scene", j.scene_dir, "Scene directory (scene.ply and scene.json of autoland scene generate)")->required();
   m->add_option("--strategy", j.strategy,
-                "nbv (next-best-view), lawnmower, frontier (frontier tiles, a tour, flown without stopping), or both (OUT/nbv, "
-                "OUT/lawnmower, one page)")
+                "nbv (next-best-view), lawnmower, frontier (frontier tiles, a tour, flown without stopping), both (OUT/nbv, "
+                "OUT/lawnmower, one page) or all (the three)")
       ->capture_default_str();
   m->add_option("--out", j.out, "Output directory (mission.json, mission.html, path.png, mesh.ply, mesh.glb, sites.json)")->required();
   m->add_option("--duration-s", j.duration_s, "Exploration budget in simulated seconds")->capture_default_str();

@@ -25,7 +25,7 @@ namespace autoland::mission {
 struct MissionJob {
   std::filesystem::path scene_dir;
   std::filesystem::path out;
-  std::string strategy = "nbv";        // nbv, lawnmower, frontier, or both (OUT/nbv, OUT/lawnmower and a comparison)
+  std::string strategy = "nbv";        // nbv, lawnmower, frontier, both (OUT/nbv, OUT/lawnmower and a comparison) or all
   double duration_s = 120.0;           // the exploration budget (simulated seconds)
   std::string depth = "truth";         // truth or stereo (OpenCV's SGBM on the rendered pair)
   std::uint64_t seed = 1;              // the planner's random tree and the stereo noise
