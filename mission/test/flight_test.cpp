@@ -92,14 +92,11 @@ TEST(MissionSituations, PlannedFliesTheBudgetLowBatteryAndLostLinkLandAtHalf) {
   EXPECT_EQ(why.rfind("battery at ", 0), 0u) << why;
 }
 
-// Frontier exploration over the small world, its frames recorded: the same limits as the lawn-mower's legs, and it
-// keeps moving between the viewpoints (no frame at rest after the take-off until the braking at its end); the
-// exploration ends by itself when no frontier is left, or at the budget. A box smaller than the camera's footprint is
-// refused before flying.
-TEST(MissionFrontier, FramesKeepTheLimitsAndTheUavKeepsMoving) {
+// The small world's job with slow limits and the frames recorded (the legs' and the frontier's tests).
+MissionJob recordedJob(const std::string& strategy, double duration_s) {
   MissionJob job;
-  job.strategy = "frontier";
-  job.duration_s = 20.0;
+  job.strategy = strategy;
+  job.duration_s = duration_s;
   job.rate_hz = 2.0;
   job.v_max_mps = 2.0;
   job.a_max_mps2 = 1.0;
@@ -108,6 +105,15 @@ TEST(MissionFrontier, FramesKeepTheLimitsAndTheUavKeepsMoving) {
   job.mesh = false;
   job.confirm = false;
   job.save_frames = true;
+  return job;
+}
+
+// Frontier exploration over the small world, its frames recorded: the same limits as the lawn-mower's legs, and it
+// keeps moving between the viewpoints (no frame at rest after the take-off until the braking at its end); the
+// exploration ends by itself when no frontier is left, or at the budget. A box smaller than the camera's footprint is
+// refused before flying.
+TEST(MissionFrontier, FramesKeepTheLimitsAndTheUavKeepsMoving) {
+  MissionJob job = recordedJob("frontier", 20.0);
   const World w = smallWorld(job);
   const std::filesystem::path dir = missionScratch("frontier");
   Flight flight(w, job, "frontier", dir);
@@ -155,20 +161,10 @@ TEST(MissionFrontier, FramesKeepTheLimitsAndTheUavKeepsMoving) {
 // v_max, its velocity changes no faster than a_max and its yaw no faster than the yaw-rate limit; every frame is at
 // the flight altitude inside the box.
 TEST(MissionLegs, FramesKeepTheJobsSpeedAccelerationAndYawRate) {
-  MissionJob job;
-  job.strategy = "lawnmower";
-  job.duration_s = 8.0;
-  job.rate_hz = 2.0;
-  job.v_max_mps = 2.0;
-  job.a_max_mps2 = 1.0;
-  job.yaw_rate_max_rps = 0.5;
-  job.altitude_m = 8.0;
+  MissionJob job = recordedJob("lawnmower", 8.0);
   // The first row starts at (-10, -4.4): the first leg turns 2.4 rad on 5.4 m (the yaw rate limits it), the row
   // turns back and accelerates along x (the acceleration does).
   job.start_W = Eigen::Vector3d(-6, -8, 8);
-  job.mesh = false;
-  job.confirm = false;
-  job.save_frames = true;
   const World w = smallWorld(job);
   const std::filesystem::path dir = missionScratch("legs");
   Flight flight(w, job, "lawnmower", dir);
