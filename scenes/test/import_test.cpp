@@ -69,7 +69,8 @@ TEST(SceneImport, APlyInstanceSpanningThreeClassesKeepsEveryFacesClass) {
 
 // A textured quad in OBJ written by hand from the format (vt, usemtl, an MTL with map_Kd) and a texture of odd size:
 // each vertex's texture coordinate and the image come in; the same file written again by assimp's own exporter (the
-// `assimp` tool, Debian's assimp-utils) as OBJ and as glb imports alike; a map_Kd naming no file is refused with one line naming it.
+// `assimp` tool, Debian's assimp-utils) as OBJ, as glb beside its image and as glb with the image inside imports alike;
+// a map_Kd naming no file is refused with one line naming it.
 TEST(SceneImport, AnObjWithATextureKeepsItsImageAndCoordinates) {
   const fs::path dir = scratch("textured_obj");
   fs::create_directories(dir);
@@ -104,6 +105,12 @@ TEST(SceneImport, AnObjWithATextureKeepsItsImageAndCoordinates) {
   const std::string glb = "cd '" + dir.string() + "' && assimp export site.obj by-assimp.glb -fglb2 > assimp.log 2>&1";
   ASSERT_EQ(std::system(glb.c_str()), 0) << readTextFile(dir / "assimp.log");
   check(dir / "by-assimp.glb");
+  // The image embedded in the glb (assimp's -embtex), read with no file beside it.
+  const std::string embedded = "cd '" + dir.string() + "' && assimp export site.obj embedded.glb -fglb2 -embtex > assimp.log 2>&1";
+  ASSERT_EQ(std::system(embedded.c_str()), 0) << readTextFile(dir / "assimp.log");
+  fs::create_directories(dir / "alone");
+  fs::rename(dir / "embedded.glb", dir / "alone" / "embedded.glb");
+  check(dir / "alone" / "embedded.glb");
   writeFileAtomic(dir / "missing.mtl", std::string("newmtl ground\nmap_Kd no-such-photo.png\n"));
   std::string broken = obj;
   broken.replace(broken.find("site.mtl"), 8, "missing.mtl");
