@@ -179,7 +179,7 @@ void Flight::exploreFrontier() {
   double next_plan = t_;
   Eigen::Vector3d target = pos_;
   std::int64_t target_tile = 0;
-  bool last = false;
+  bool last = false, have_target = false;
   while (t_ < job_.duration_s && !stop_) {
     if (t_ >= next_plan - 1e-9) {
       const auto t_plan = Clock::now();
@@ -193,7 +193,11 @@ void Flight::exploreFrontier() {
                      clusters.end());
       std::vector<Eigen::Vector3d> points;
       for (const auto& c : clusters) points.push_back(c.viewpoint);
-      const std::vector<int> order = plan::planTour(pos_, points, fp.exact_tour_max);
+      std::vector<int> order = plan::planTour(pos_, points, fp.exact_tour_max);
+      if (fp.commit && have_target) {  // the viewpoint flown to stays first while its cluster is there
+        const auto kept = std::find_if(order.begin(), order.end(), [&](int k) { return clusters[static_cast<std::size_t>(k)].tile == target_tile; });
+        if (kept != order.end()) std::rotate(order.begin(), kept, kept + 1);
+      }
       timers_.nbv_ms.push_back(1e3 * secondsSince(t_plan));
       if (order.empty()) {  // no frontier left: the exploration is over (the landing starts from here)
         exploration_finished_ = true;
@@ -205,11 +209,13 @@ void Flight::exploreFrontier() {
       const Eigen::Vector2d along = (c.viewpoint - pos_).head<2>();
       if (along.norm() > 1e-6) target.head<2>() -= along.normalized() * std::min(along.norm(), (w_.fly_z - c.centroid.z()) * std::tan(tilt));
       target_tile = c.tile;
+      have_target = true;
       last = order.size() == 1;
       next_plan += fp.replan_s;
     }
     if ((target - f.p).head<2>().norm() < fp.reached_m) {  // a visit: the tile rests, and is dropped after its last
       if (++visits[target_tile] >= fp.visits) dropped.insert(target_tile);
+      have_target = false;
       resting[target_tile] = t_ + fp.rest_s;
       next_plan = t_;
       continue;

@@ -20,6 +20,7 @@ const ParamTable<FrontierParams>& FrontierParams::table() {
       {"visits", "", 1, 100, "a cluster still there after this many visits is dropped", [](P& p) -> ParamRef { return &p.visits; }},
       {"rest_s", "s", 0, 600, "after a visit a cluster waits this long before the tour takes it again", [](P& p) -> ParamRef { return &p.rest_s; }},
       {"blind_m", "m", 0, 100, "frontier cells within this of the flight height are left out", [](P& p) -> ParamRef { return &p.blind_m; }},
+      {"commit", "", 0, 1, "1: the tour keeps the viewpoint it flies to while that cluster is there", [](P& p) -> ParamRef { return &p.commit; }},
   };
   return t;
 }

@@ -22,7 +22,7 @@ std::size_t frontierByHand(const ExplorationGrid& g) {
       for (int x = 0; x < d.x(); ++x) {
         if (g.state(g.index(x, y, z)) != Cell::kUnknown) continue;
         bool f = false;
-        for (const Eigen::Vector3i o : {Eigen::Vector3i(1, 0, 0), Eigen::Vector3i(-1, 0, 0), Eigen::Vector3i(0, 1, 0),
+        for (const Eigen::Vector3i& o : {Eigen::Vector3i(1, 0, 0), Eigen::Vector3i(-1, 0, 0), Eigen::Vector3i(0, 1, 0),
                                         Eigen::Vector3i(0, -1, 0), Eigen::Vector3i(0, 0, 1), Eigen::Vector3i(0, 0, -1)}) {
           const Eigen::Vector3i q = Eigen::Vector3i(x, y, z) + o;
           if ((q.array() < 0).any() || (q.array() >= d.array()).any()) continue;

@@ -28,6 +28,7 @@ struct FrontierParams {
   int visits = 1;               // a cluster still there after this many visits is dropped (its cells cannot be seen)
   double rest_s = 3.0;          // after a visit the cluster waits this long before the tour may take it again
   double blind_m = 0.0;         // frontier cells within this of the flight height are left out (the frustum is narrow there)
+  int commit = 0;               // 1: the tour keeps the viewpoint it flies to while that cluster is there (no dithering)
   static const ParamTable<FrontierParams>& table();
   void validate() const;
 };
