@@ -94,6 +94,18 @@ tail -c +2 corpus/mesh_import/two.obj >"$t/two.obj"
 "$bin" scene import "$t/two.obj" --classes "$t/classes.json" --out "$t/two" >/dev/null
 { printf '\x05'; cat "$t/two/scene.ply"; } >corpus/mesh_import/scene.ply
 { printf '\x01'; cat "$t/two/scene.glb"; } >corpus/mesh_import/scene.glb
+# A textured quad as assimp's exporter writes it, its 5 x 3 PNG inside the glb (-embtex): the texture path of a mesh.
+mkdir -p "$t/textured"
+printf 'newmtl ground\nKd 1 1 1\nmap_Kd ground.png\n' >"$t/textured/site.mtl"
+printf 'mtllib site.mtl\no ground\nv 0 0 0\nv 4 0 0\nv 4 4 0\nv 0 4 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl ground\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n' \
+  >"$t/textured/site.obj"
+python3 -c "import sys, zlib, struct
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d))
+raw = b''.join(b'\\0' + bytes((40 * x + 30 * y) % 256 for x in range(15)) for y in range(3))
+open(sys.argv[1], 'wb').write(b'\\x89PNG\\r\\n\\x1a\\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 5, 3, 8, 2, 0, 0, 0)) + chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b''))" \
+  "$t/textured/ground.png"
+(cd "$t/textured" && assimp export site.obj textured.glb -fglb2 -embtex >/dev/null)
+{ printf '\x01'; cat "$t/textured/textured.glb"; } >corpus/mesh_import/textured.glb
 
 # survey_import: a byte choosing the reader (0 LAS, 1 raster), then the file. LAS files: the real warsaw_small.las
 # (LASzip's writer) cut to its first 40 points, and LAS 1.4 point format 6 and 8 files with an OGC WKT record in US
