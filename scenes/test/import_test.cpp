@@ -159,6 +159,14 @@ TEST(SceneBadInput, HostilePlyIsRefusedNotACrash) {
     writeFileAtomic(f, text);
     EXPECT_THROW(readScenePly(f), IoError) << decl;
   }
+  // A property declared twice in one element, of two types (CGAL's reader took the first by name through a null
+  // pointer; fuzz_mesh_import): refused by the header check, for scene.ply and for assimp alike.
+  const std::string twice = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                            "element face 1\nproperty list uchar int vertex_indices\nproperty uchar semantic\nproperty uchar instance\n"
+                            "property int instance\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 4 1 1\n";
+  writeFileAtomic(dir / "twice.ply", twice);
+  EXPECT_THROW(readScenePly(dir / "twice.ply"), IoError);
+  expectRefused(dir / "twice.ply", map, "a property declared twice");
   // Elements other than vertex then face (an edge element made CGAL read an uninitialised flag;
   // fuzz_mesh_import), and a face list of another name.
   const std::string xyz = "property float x\nproperty float y\nproperty float z\n";

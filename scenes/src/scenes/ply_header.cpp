@@ -354,6 +354,15 @@ PlyHeader checkPlyHeader(const std::filesystem::path& ply) {
       if (!element) throw bad("a property before any element");
       std::string type, a, b, extra;
       words >> type >> a;
+      // A name twice in one element: CGAL's reader looks a property up by name and takes the first, of the other type
+      // (a null dereference under UBSan; found by fuzz_mesh_import: fuzz/regressions/mesh_import/duplicate-property).
+      const std::string name = type == "list" ? std::string() : a;
+      const auto declared = [&](const std::string& n) {
+        for (const PlyProperty& p : h.elements.back().properties) {
+          if (p.name == n) throw bad("element " + element_name.substr(0, 40) + " declares the property " + n.substr(0, 40) + " twice");
+        }
+      };
+      if (!name.empty()) declared(name);
       if (type == "list") {
         words >> b;
         if (!integerType(a) || !plyTypes().count(b)) throw bad("expected \"property list COUNT_TYPE ITEM_TYPE NAME\" of the format's types");
@@ -361,6 +370,7 @@ PlyHeader checkPlyHeader(const std::filesystem::path& ply) {
         a = b;
         words >> b;
         if (b.empty() || (words >> extra)) throw bad("expected \"property list COUNT_TYPE ITEM_TYPE NAME\"");
+        declared(b);
         if (b == "semantic") h.semantic = true;
         if (element_name == "face") h.face_lists.push_back(b);
         h.elements.back().properties.push_back({b, a, type_of_count});
