@@ -108,6 +108,21 @@ MissionJob recordedJob(const std::string& strategy, double duration_s) {
   return job;
 }
 
+// Flies one strategy over the small world with the frames recorded: the frames as the dataset reader reads them back,
+// and the flight's result (its series has a point per frame).
+struct Recorded {
+  std::vector<io::FrameRecord> frames;
+  FlownStrategy flown;
+};
+Recorded flyRecorded(const World& w, const MissionJob& job, const std::string& name) {
+  const std::filesystem::path dir = missionScratch(name);
+  Flight flight(w, job, job.strategy, dir);
+  Recorded r;
+  r.flown = flight.run();
+  r.frames = io::DatasetReader(dir / "frames").frames("small");
+  return r;
+}
+
 // Frontier exploration over the small world, its frames recorded: the same limits as the lawn-mower's legs, and it
 // keeps moving between the viewpoints (no frame at rest after the take-off until the braking at its end); the
 // exploration ends by itself when no frontier is left, or at the budget. A box smaller than the camera's footprint is
@@ -115,12 +130,9 @@ MissionJob recordedJob(const std::string& strategy, double duration_s) {
 TEST(MissionFrontier, FramesKeepTheLimitsAndTheUavKeepsMoving) {
   MissionJob job = recordedJob("frontier", 20.0);
   const World w = smallWorld(job);
-  const std::filesystem::path dir = missionScratch("frontier");
-  Flight flight(w, job, "frontier", dir);
-  const FlownStrategy flown = flight.run();
-  const io::DatasetReader reader(dir / "frames");
-  const std::vector<io::FrameRecord> frames = reader.frames("small");
-  const auto& series = flown.result.series;
+  const Recorded r = flyRecorded(w, job, "frontier");
+  const std::vector<io::FrameRecord>& frames = r.frames;
+  const auto& series = r.flown.result.series;
   ASSERT_EQ(frames.size(), series.size());
   ASSERT_GE(frames.size(), 10u);
   const double end_t = series.back().t_s;
@@ -166,12 +178,9 @@ TEST(MissionLegs, FramesKeepTheJobsSpeedAccelerationAndYawRate) {
   // turns back and accelerates along x (the acceleration does).
   job.start_W = Eigen::Vector3d(-6, -8, 8);
   const World w = smallWorld(job);
-  const std::filesystem::path dir = missionScratch("legs");
-  Flight flight(w, job, "lawnmower", dir);
-  const FlownStrategy flown = flight.run();
-  const io::DatasetReader reader(dir / "frames");
-  const std::vector<io::FrameRecord> frames = reader.frames("small");
-  const auto& series = flown.result.series;
+  const Recorded r = flyRecorded(w, job, "legs");
+  const std::vector<io::FrameRecord>& frames = r.frames;
+  const auto& series = r.flown.result.series;
   ASSERT_EQ(frames.size(), series.size());
   ASSERT_GE(frames.size(), 10u);
   for (std::size_t k = 0; k < frames.size(); ++k) {
@@ -195,7 +204,7 @@ TEST(MissionLegs, FramesKeepTheJobsSpeedAccelerationAndYawRate) {
   }
   // The UAV turned on the way (the rows' heading is not the start's) and flew: the limits were exercised.
   EXPECT_GT(std::fabs(frames.back().pan_deg - frames.front().pan_deg), 1.0);
-  EXPECT_GT(flown.result.series.back().path_m, 3.0);
+  EXPECT_GT(r.flown.result.series.back().path_m, 3.0);
 }
 
 }  // namespace
