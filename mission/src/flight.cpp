@@ -183,6 +183,14 @@ void Flight::exploreFrontier() {
   while (t_ < job_.duration_s && !stop_) {
     if (t_ >= next_plan - 1e-9) {
       const auto t_plan = Clock::now();
+      Eigen::Vector3d look, site;
+      if (job_.objective == "landing" && nextSiteLook(&look, &site)) {  // a look from low first, then the tour again
+        timers_.nbv_ms.push_back(1e3 * secondsSince(t_plan));
+        flySiteLook(f, look, site);
+        next_plan = t_;
+        have_target = false;
+        continue;
+      }
       frontier.update(grid_, grid_.takeChanged());
       std::vector<plan::FrontierCluster> clusters = frontier.clusters(grid_, fp.min_cluster_cells, w_.fly_z, 0.0);
       clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
@@ -250,6 +258,76 @@ void Flight::frontierStep(plan::Follower& f, double step, const Eigen::Vector3d&
     capture(t_, pos_, yaw_);
     next_frame_t_ += period;
     checkSituation();
+  }
+}
+
+bool Flight::nextSiteLook(Eigen::Vector3d* look, Eigen::Vector3d* site) {
+  const plan::FrontierParams& fp = job_.frontier;
+  std::vector<plan::SiteProposal> proposals;
+  for (const Site& s : sequences_.front()->sites().sites()) {
+    if (s.state == SiteState::kUnresolved || (s.state == SiteState::kFrame && !s.resolved)) proposals.push_back({s.p_W, s.score});
+  }
+  for (int tries = 0; tries < 20; ++tries) {
+    const int k = plan::pickProposal(pos_, proposals, looked_, fp.site_min_value, job_.v_max_mps, fp.site_seen_m);
+    if (k < 0) return false;
+    *site = proposals[static_cast<std::size_t>(k)].p_W;
+    looked_.push_back(*site);
+    const Eigen::Vector2d to = (*site - pos_).head<2>();
+    const double yaw = to.norm() > 0.1 ? std::atan2(to.y(), to.x()) : yaw_;
+    const double h = std::clamp(w_.fly_z - site->z(), 0.0, sensors_.confirmHeight());
+    *look = lookPoint(*site, h, yaw, sensors_.cam.tilt_rad);
+    const Eigen::AlignedBox2d area(w_.box.min().head<2>(), w_.box.max().head<2>());
+    if (area.contains(look->head<2>()) && map_.segmentValid(pos_, *look, job_.planner.uav_radius_m, true)) return true;
+    ++r_.result.site_looks_refused;
+  }
+  return false;
+}
+
+void Flight::flySiteLook(plan::Follower& f, const Eigen::Vector3d& look, const Eigen::Vector3d& site) {
+  const double dt = std::min(0.05, 1.0 / job_.rate_hz), rate = job_.yaw_rate_max_rps;
+  const Eigen::Vector3d from = f.p;
+  const auto going = [&] { return !stop_ && t_ < job_.duration_s; };
+  const auto step = [&] { return std::min(dt, std::max(1e-6, next_frame_t_ - t_)); };
+  const auto flyTo = [&](const Eigen::Vector3d& to) {
+    for (int k = 0; k < 1000000 && going() && ((f.p - to).norm() > 1e-6 || f.v.norm() > 1e-6); ++k) frontierStep(f, step(), to, true);
+  };
+  flyTo(look);
+  const Eigen::Vector2d to_site = (site - look).head<2>();
+  const double want = to_site.norm() > 0.1 ? std::atan2(to_site.y(), to_site.x()) : f.yaw;
+  while (going() && std::fabs(plan::wrapAngle(want - f.yaw)) > 1e-6) {  // turned toward the site, at the yaw-rate limit
+    const double s = step();
+    f.yaw = plan::wrapAngle(f.yaw + std::clamp(plan::wrapAngle(want - f.yaw), -rate * s, rate * s));
+    frontierStep(f, s, look, true);
+  }
+  for (const int until = frames_ + job_.frontier.site_looks; going() && frames_ < until;) frontierStep(f, step(), look, true);
+  ++r_.result.site_looks;
+  const Eigen::Vector3d up(look.x(), look.y(), std::max(look.z(), w_.fly_z));
+  flyTo(map_.segmentValid(look, up, job_.planner.uav_radius_m, true) ? up : from);
+}
+
+void Flight::checkFirstSafe(double t, const std::vector<Cluster>& clusters) {
+  if (first_safe_) return;
+  const std::vector<Site>& sites = sequences_.front()->sites().sites();
+  const Site* best = nullptr;  // a terrain map's verdict: its best resolved-safe site
+  for (const Site& s : sites) {
+    if (s.state == SiteState::kResolvedSafe && (!best || s.score > best->score)) best = &s;
+  }
+  if (best) {
+    first_safe_ = best->p_W;
+    first_safe_why_ = "resolved safe by the terrain map at t = " + oneDecimal(t) + " s";
+  }
+  for (std::size_t i = 0; !first_safe_ && i < clusters.size(); ++i) {  // a per-frame detector's: a resolved cluster to land on
+    const Cluster& c = clusters[i];
+    if (static_cast<int>(c.members.size()) < job_.min_cluster_sites || !c.resolved || sites[c.members.front()].state != SiteState::kFrame) continue;
+    first_safe_ = clusterTarget(c, sites);
+    first_safe_why_ = "a cluster of " + std::to_string(c.members.size()) + " resolved sites at t = " + oneDecimal(t) + " s";
+  }
+  if (!first_safe_) return;
+  r_.result.t_first_safe_s = t;
+  r_.result.first_safe_W = *first_safe_;
+  if (job_.objective == "landing" && !stop_) {
+    stop_ = true;
+    stop_reason_ = "landing objective: " + first_safe_why_;
   }
 }
 
@@ -379,6 +457,7 @@ void Flight::addSeriesPoint(double t) {
   const std::vector<Cluster> clusters = sequences_.front()->sites().clusters();
   s.clusters = static_cast<int>(clusters.size());
   if (!clusters.empty()) best_cluster_ = clusters.front().p_W;
+  checkFirstSafe(t, clusters);
   r_.result.series.push_back(s);
   if (job_.progress && frames_ % 20 == 0) {
     char line[200];
@@ -465,7 +544,20 @@ const io::SitesDocument& Flight::finishSites() {
 void Flight::land() {
   const auto t_land = Clock::now();
   const io::SitesDocument& doc = finishSites();
-  landing_json_ = landFlight(*this, w_, job_, doc, sequences_.front()->sites().sites(), r_);
+  std::optional<LandingTarget> first;
+  if (job_.objective == "landing" && first_safe_) first = LandingTarget{*first_safe_, "the landing objective's site (" + first_safe_why_ + ")"};
+  landing_json_ = landFlight(*this, w_, job_, doc, sequences_.front()->sites().sites(), r_, first ? &*first : nullptr);
+  StrategyResult& res = r_.result;
+  if (res.t_first_safe_s < 0) {  // none in an exploration frame: the landing's first confirmation
+    for (const auto& c : landing_json_["confirmations"]) {
+      if (c.value("outcome", std::string()) != "confirmed") continue;
+      res.t_first_safe_s = c["at_s"].get<double>();
+      const auto& q = c["confirmed_W"];
+      res.first_safe_W = Eigen::Vector3d(q[0].get<double>(), q[1].get<double>(), q[2].get<double>());
+      break;
+    }
+  }
+  if (res.t_first_safe_s >= 0) res.first_safe_in_truth = safeInTruth(w_, res.first_safe_W);
   timers_.landing_planning_s = secondsSince(t_land);
   r_.path = path_;
 }

@@ -28,6 +28,7 @@
 
 namespace autoland {
 class Detector;
+struct Cluster;
 }
 namespace autoland::io {
 class SequenceSites;
@@ -160,6 +161,18 @@ class Flight {
   void exploreFrontier();
   // One step of the frontier follower: the path, the battery, the clock; a frame when one is due.
   void frontierStep(plan::Follower& f, double step_s, const Eigen::Vector3d& target, bool stop);
+  // The landing objective's next look (frontier): the landing method's most promising unresolved site
+  // (plan::pickProposal) and the point at the confirmation height from which the camera sees it, toward it from
+  // where the UAV is; false when there is none, or the map refuses the straight flight there (that site is then
+  // not proposed again).
+  bool nextSiteLook(Eigen::Vector3d* look, Eigen::Vector3d* site);
+  // Flies the follower to the look point and hovers there FrontierParams::site_looks frames turned toward the site,
+  // then climbs back to the flight height (straight up when the map knows that air free, else to where the descent
+  // began). Frames at the camera rate all the way.
+  void flySiteLook(plan::Follower& f, const Eigen::Vector3d& look, const Eigen::Vector3d& site);
+  // After each exploration frame: the first site the landing method resolves safe (StrategyResult::t_first_safe_s);
+  // with the landing objective it ends the exploration.
+  void checkFirstSafe(double t, const std::vector<Cluster>& clusters);
   // Flies a leg; frames at the camera rate (the next one due after the last).
   void fly(const plan::Leg& leg);
   void checkSituation();
@@ -200,6 +213,9 @@ class Flight {
   std::string stop_reason_, note_;
   int frames_ = 0, collisions_ = 0, confirmations_ = 0, mapped_views_ = 0;
   std::optional<Eigen::Vector3d> best_cluster_;
+  std::optional<Eigen::Vector3d> first_safe_;  // the first site resolved safe in an exploration frame
+  std::string first_safe_why_;
+  std::vector<Eigen::Vector3d> looked_;        // the sites the landing objective looked at (or the map refused)
   FlightTimers timers_;
   nlohmann::ordered_json landing_json_ = nlohmann::ordered_json::object(), mesh_json_ = nlohmann::ordered_json::object();
 };

@@ -33,9 +33,10 @@ Eigen::Vector3d clusterTarget(const Cluster& cluster, const std::vector<Site>& s
 }
 
 std::vector<LandingTarget> landingOrder(const io::SitesDocument& doc, const std::vector<Site>& sites, const std::string& situation,
-                                        int min_cluster_sites) {
+                                        int min_cluster_sites, const LandingTarget* first) {
   const std::size_t min_sites = static_cast<std::size_t>(min_cluster_sites);
   std::vector<LandingTarget> order;
+  if (first) order.push_back(*first);
   if (situation == "low-battery" && doc.low_battery && doc.low_battery->members.size() >= min_sites) {
     order.push_back({clusterTarget(*doc.low_battery, sites), "low-battery choice (best cluster, emergency preset)"});
   }
@@ -298,9 +299,11 @@ ojson touchDown(Flight& flight, const World& w, const MissionJob& job, const pla
 
 }  // namespace
 
+bool safeInTruth(const World& w, const Eigen::Vector3d& p_W) { return judgeInTruth(w, p_W).safe; }
+
 ojson landFlight(Flight& flight, const World& w, const MissionJob& job, const io::SitesDocument& doc, const std::vector<Site>& sites,
-                 FlownStrategy& r) {
-  const std::vector<LandingTarget> order = landingOrder(doc, sites, job.situation, job.min_cluster_sites);
+                 FlownStrategy& r, const LandingTarget* first) {
+  const std::vector<LandingTarget> order = landingOrder(doc, sites, job.situation, job.min_cluster_sites, first);
   // Judged against the truth: every cluster (for the page) and the touchdown.
   for (std::size_t i = 0; i < doc.clusters.size() && i < 20; ++i) {
     r.clusters.push_back(clusterTarget(doc.clusters[i], sites));

@@ -46,8 +46,12 @@ Eigen::Vector3d clusterTarget(const Cluster& cluster, const std::vector<Site>& s
 // flight and does not count) or kMaxTries in all.
 inline constexpr int kMaxFlownTries = 5;
 inline constexpr int kMaxTries = 20;
+// first, when given, goes before everything (the landing objective's site, resolved safe during the exploration).
 std::vector<LandingTarget> landingOrder(const io::SitesDocument& doc, const std::vector<Site>& sites, const std::string& situation,
-                                        int min_cluster_sites);
+                                        int min_cluster_sites, const LandingTarget* first = nullptr);
+
+// Whether a touchdown at p is safe on the scene's exact geometry (eval's truth): for the records, never a decision.
+bool safeInTruth(const World& w, const Eigen::Vector3d& p_W);
 
 // The point h above the site from which a camera tilted tilt_rad from nadir, at yaw, sees the site on its optical
 // axis (the tilted camera looks ahead: the UAV stands back by h tan(tilt)).
@@ -88,7 +92,8 @@ nlohmann::ordered_json footprintCheckToJson(const FootprintCheck& check);
 // Lands the flight from where its exploration ended: the tries in landingOrder, each descending and confirming first
 // (job.confirm), the first that is planned and confirmed touches down. Fills r's landing result, its clusters (the
 // first 20, judged against the truth, for the page) and its landing states; returns mission.json's "landing".
+// first: as landingOrder's.
 nlohmann::ordered_json landFlight(Flight& flight, const World& w, const MissionJob& job, const io::SitesDocument& doc,
-                                  const std::vector<Site>& sites, FlownStrategy& r);
+                                  const std::vector<Site>& sites, FlownStrategy& r, const LandingTarget* first = nullptr);
 
 }  // namespace autoland::mission

@@ -30,6 +30,9 @@ void validate(const MissionJob& j) {
   if (j.strategy != "nbv" && j.strategy != "lawnmower" && j.strategy != "frontier" && j.strategy != "both" && j.strategy != "all") {
     throw std::invalid_argument("--strategy must be nbv, lawnmower, frontier, both or all, got '" + j.strategy + "'");
   }
+  if (j.objective != "volume" && j.objective != "landing") {
+    throw std::invalid_argument("--objective must be volume or landing, got '" + j.objective + "'");
+  }
   if (j.depth != "truth" && j.depth != "stereo") throw std::invalid_argument("--depth must be truth or stereo, got '" + j.depth + "'");
   if (j.situation != "planned" && j.situation != "low-battery" && j.situation != "lost-link") {
     throw std::invalid_argument("--situation must be planned, low-battery or lost-link, got '" + j.situation + "'");
@@ -75,6 +78,14 @@ MissionSummary runMission(const MissionJob& job) {
   }
   plan::restartPlannerRandomness();  // the mission plans as in a fresh process, whatever flew before
   const World w = loadWorld(job);
+  {  // A battery that cannot take off and land again where it started is refused before flying.
+    const Battery battery(job, w.box);
+    const Eigen::Vector3d below(w.start.x(), w.start.y(), w.ground_z);
+    if (battery.charge() <= battery.reserveFor(w.start, below)) {
+      throw std::invalid_argument("--battery-s " + oneDecimal(battery.charge()) + " is no more than the reserve to land from the start (" +
+                                  oneDecimal(battery.reserveFor(w.start, below)) + " hover-seconds): the UAV could not take off");
+    }
+  }
   ensureWritableDirectory(job.out);
   const TopView view = topView(w);
   MissionSummary summary;

@@ -34,7 +34,7 @@ ojson settingsToJson(const MissionJob& job) {
              {"rate_hz", job.rate_hz}, {"detect_hz", job.detect_hz}, {"map_view_scale", job.map_view_scale}, {"v_max_mps", job.v_max_mps}, {"a_max_mps2", job.a_max_mps2},
              {"yaw_rate_max_rps", job.yaw_rate_max_rps}, {"mount_tilt_deg", job.mount_tilt_deg}, {"overlap", job.overlap},
              {"max_range_m", job.max_range_m}, {"clear_radius_m", job.clear_radius_m}, {"map_resolution_m", 0.5},
-             {"methods", job.methods}, {"min_cluster_sites", job.min_cluster_sites}};
+             {"methods", job.methods}, {"min_cluster_sites", job.min_cluster_sites}, {"objective", job.objective}};
   s["nbv"] = paramsToJson(job.nbv, plan::NbvParams::table());
   s["frontier"] = paramsToJson(job.frontier, plan::FrontierParams::table());
   return s;
@@ -69,6 +69,13 @@ ojson strategyToJson(const FlownStrategy& f, const Flight& flight, const World& 
                       {"t50_s", r.t50_s >= 0 ? ojson(r.t50_s) : ojson(nullptr)}, {"t10_s", r.t10_s >= 0 ? ojson(r.t10_s) : ojson(nullptr)},
                       {"u_end", r.series.empty() ? 1.0 : r.series.back().u}};
   j["flight"] = {{"flight_s", r.flight_s}, {"path_m", r.path_m}, {"frames", r.frames}};
+  const bool first = r.t_first_safe_s >= 0;
+  j["objective"] = {{"name", job.objective},
+                    {"t_first_safe_s", first ? ojson(r.t_first_safe_s) : ojson(nullptr)},
+                    {"first_safe_W", first ? io::vec3ToJson(r.first_safe_W) : ojson(nullptr)},
+                    {"first_safe_in_truth", first ? ojson(r.first_safe_in_truth) : ojson(nullptr)},
+                    {"t_safe_touchdown_s", r.landed && r.safe ? ojson(r.flight_s) : ojson(nullptr)},
+                    {"site_looks", r.site_looks}, {"site_looks_refused", r.site_looks_refused}};
   j["landing"] = flight.landingJson();
   j["landing"]["landed"] = r.landed;
   j["landing"]["safe"] = r.safe;

@@ -163,14 +163,16 @@ void writeMissionPage(const std::vector<FlownStrategy>& flown, const TopView& vi
   h << "<h1>autoland mission: exploration, mapping, detection on the way, and the landing</h1>";
   h << "<p>Scene <b>" << eval::htmlEscape(scene_id) << "</b>, box x " << fmt(box.min().x(), 1) << "&ndash;" << fmt(box.max().x(), 1) << " m, y "
     << fmt(box.min().y(), 1) << "&ndash;" << fmt(box.max().y(), 1) << " m, z up to " << fmt(box.max().z(), 1) << " m; budget "
-    << fmt(job.duration_s, 0) << " s simulated, depth " << eval::htmlEscape(job.depth) << ", situation " << eval::htmlEscape(job.situation)
+    << fmt(job.duration_s, 0) << " s simulated, depth " << eval::htmlEscape(job.depth) << ", situation " << eval::htmlEscape(job.situation) << ", objective " << eval::htmlEscape(job.objective)
     << ", seed " << job.seed << ". autoland " << AUTOLAND_VERSION_STRING << " (" << eval::htmlEscape(autoland::gitRevision()) << ").</p>";
   h << "<p>u(t): the unmapped share of the air between the scene's top surface and the flight altitude inside the box (OctoMap cells at 0.5 m that are still "
        "unknown, over those at the start). t<sub>50</sub>, t<sub>10</sub>: the first time u falls to 0.5 and 0.1. The touchdown is "
-       "judged by the evaluation's ground-truth landability on the scene's exact mesh. Mesh: a TSDF at 0.1 m; accuracy is the share of "
+       "judged by the evaluation's ground-truth landability on the scene's exact mesh. First safe site: the first time the landing method "
+       "held a site it resolves safe (a terrain map's resolved-safe site, a per-frame detector's cluster of resolved sites), during the "
+       "exploration or a confirmation of the landing; safe touchdown: the flight's time when it touched down safely. Mesh: a TSDF at 0.1 m; accuracy is the share of "
        "its vertices within d of the exact mesh, completeness the share of the surface the flight saw within d of the mesh.</p>";
   h << "<h2>Results</h2><table><tr><th>strategy</th><th>frames</th><th>flight (s)</th><th>path (m)</th><th>u at the end</th>"
-       "<th>t<sub>50</sub> (s)</th><th>t<sub>10</sub> (s)</th><th>landing</th><th>judged</th><th>accuracy 0.1 / 0.2 m</th>"
+       "<th>t<sub>50</sub> (s)</th><th>t<sub>10</sub> (s)</th><th>first safe site (s)</th><th>safe touchdown (s)</th><th>landing</th><th>judged</th><th>accuracy 0.1 / 0.2 m</th>"
        "<th>completeness 0.1 / 0.2 m</th><th>sim s / wall s</th></tr>";
   for (const auto& f : flown) {
     const StrategyResult& r = f.result;
@@ -178,7 +180,9 @@ void writeMissionPage(const std::vector<FlownStrategy>& flown, const TopView& vi
     h << "<tr><td><span class=sw style=\"background:" << kStrategyHex[si] << "\"></span>" << eval::htmlEscape(r.strategy) << "</td><td>" << r.frames
       << "</td><td>" << fmt(r.flight_s, 1) << "</td><td>" << fmt(r.path_m, 1) << "</td><td>"
       << fmt(r.series.empty() ? 1.0 : r.series.back().u, 3) << "</td><td>" << (r.t50_s >= 0 ? fmt(r.t50_s, 1) : "not reached")
-      << "</td><td>" << (r.t10_s >= 0 ? fmt(r.t10_s, 1) : "not reached") << "</td><td>" << eval::htmlEscape(r.landed ? r.landing_note : "did not land: " + r.landing_note)
+      << "</td><td>" << (r.t10_s >= 0 ? fmt(r.t10_s, 1) : "not reached") << "</td><td>"
+      << (r.t_first_safe_s >= 0 ? fmt(r.t_first_safe_s, 1) + (r.first_safe_in_truth ? "" : " (unsafe in truth)") : "none") << "</td><td>"
+      << (r.landed && r.safe ? fmt(r.flight_s, 1) : "&ndash;") << "</td><td>" << eval::htmlEscape(r.landed ? r.landing_note : "did not land: " + r.landing_note)
       << "</td><td>" << (r.landed ? (r.safe ? "<b>safe</b>" : "<b>unsafe</b>") : "&ndash;") << "</td><td>" << fmt(r.accuracy_10, 3) << " / "
       << fmt(r.accuracy_20, 3) << "</td><td>" << fmt(r.completeness_10, 3) << " / " << fmt(r.completeness_20, 3) << "</td><td>"
       << fmt(r.wall_s > 0 ? r.flight_s / r.wall_s : 0.0, 2) << "</td></tr>";

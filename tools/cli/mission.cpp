@@ -53,6 +53,10 @@ void addMission(CLI::App& app, Commands& out) {
       ->capture_default_str();
   m->add_option("--out", j.out, "Output directory (mission.json, mission.html, path.png, mesh.ply, mesh.glb, sites.json)")->required();
   m->add_option("--duration-s", j.duration_s, "Exploration budget in simulated seconds")->capture_default_str();
+  m->add_option("--objective", j.objective,
+                "volume (explore until the budget ends), or landing (land at the first site resolved safe; frontier also "
+                "flies down to look at the most promising unresolved sites)")
+      ->capture_default_str();
   m->add_option("--depth", j.depth, "truth, or stereo (SGBM on the rendered pair)")->capture_default_str();
   m->add_option("--seed", j.seed, "Seed of the exploration tree and the stereo noise")->capture_default_str();
   m->add_option("--situation", j.situation, "planned, low-battery or lost-link")->capture_default_str();
@@ -71,7 +75,8 @@ void addMission(CLI::App& app, Commands& out) {
   m->add_option("--mount-tilt-deg", j.mount_tilt_deg, "Camera tilt from nadir toward body forward")->capture_default_str();
   m->add_option("--overlap", j.overlap, "Lawn-mower: overlap of neighbouring footprints")->capture_default_str();
   m->add_option("--frontier-param", o->frontier_params,
-                "Frontier: NAME=VALUE (tile_m, min_cluster_cells, replan_s, exact_tour_max, reached_m; docs/mission.md)");
+                "Frontier: NAME=VALUE (tile_m, min_cluster_cells, replan_s, exact_tour_max, reached_m, site_min_value, site_looks, "
+                "site_seen_m; docs/mission.md)");
   m->add_option("--margin-m", j.margin_m, "The box stays this far inside the scene's terrain")->capture_default_str();
   m->add_option("--max-range", j.max_range_m, "Mapping range (m)")->capture_default_str();
   m->add_option("--battery-s", j.battery_s, "Battery in hover-seconds (0: 1.2 x duration, low-battery 0.5 x, plus the reserve to land from the far corner)")->capture_default_str();

@@ -21,6 +21,10 @@ const ParamTable<FrontierParams>& FrontierParams::table() {
       {"rest_s", "s", 0, 600, "after a visit a cluster waits this long before the tour takes it again", [](P& p) -> ParamRef { return &p.rest_s; }},
       {"blind_m", "m", 0, 100, "frontier cells within this of the flight height are left out", [](P& p) -> ParamRef { return &p.blind_m; }},
       {"commit", "", 0, 1, "1: the tour keeps the viewpoint it flies to while that cluster is there", [](P& p) -> ParamRef { return &p.commit; }},
+      {"site_min_value", "", 0, 1, "landing objective: a proposal's least expected value", [](P& p) -> ParamRef { return &p.site_min_value; }},
+      {"site_looks", "", 1, 100, "landing objective: frames hovered at a site's look point", [](P& p) -> ParamRef { return &p.site_looks; }},
+      {"site_seen_m", "m", 0, 100, "landing objective: a proposal this close to a looked-at site is not looked at again",
+       [](P& p) -> ParamRef { return &p.site_seen_m; }},
   };
   return t;
 }
@@ -178,6 +182,24 @@ std::vector<int> planTour(const Eigen::Vector3d& start, const std::vector<Eigen:
     }
   }
   return order;
+}
+
+int pickProposal(const Eigen::Vector3d& from, const std::vector<SiteProposal>& proposals, const std::vector<Eigen::Vector3d>& looked,
+                 double min_value, double v_mps, double seen_m) {
+  int best = -1;
+  double best_rate = 0.0;
+  for (std::size_t i = 0; i < proposals.size(); ++i) {
+    const SiteProposal& s = proposals[i];
+    if (!(s.value >= min_value) || !s.p_W.allFinite()) continue;
+    const bool seen = std::any_of(looked.begin(), looked.end(), [&](const Eigen::Vector3d& q) { return (q - s.p_W).head<2>().norm() <= seen_m; });
+    if (seen) continue;
+    const double rate = s.value / (1.0 + (s.p_W - from).norm() / v_mps);
+    if (best < 0 || rate > best_rate) {
+      best = static_cast<int>(i);
+      best_rate = rate;
+    }
+  }
+  return best;
 }
 
 void Follower::step(double dt, const Eigen::Vector3d& target, bool stop, double v_max, double a_max, double yaw_rate_max) {

@@ -140,6 +140,26 @@ TEST(Frontier, TheFollowerKeepsItsLimitsTurnsWithoutStoppingAndStopsWhereAsked) 
   EXPECT_NEAR(g.v.norm(), 0.0, 1e-3);
 }
 
+// The landing objective's choice: the most value per second of flight, not the most value; a proposal worth less than
+// the least value, or near a site already looked at, is never taken; none left: -1.
+TEST(Frontier, AProposalIsPickedByValuePerSecondAmongThoseNotLookedAt) {
+  const Eigen::Vector3d from(0, 0, 10);
+  const std::vector<SiteProposal> proposals = {
+      {Eigen::Vector3d(60, 0, 0), 0.10},   // the most value, 60 m away: 0.10 / (1 + 20) = 0.005
+      {Eigen::Vector3d(6, 0, 0), 0.06},    // 0.06 / (1 + 3.9) = 0.012
+      {Eigen::Vector3d(3, 0, 0), 0.02},    // below the least value
+      {Eigen::Vector3d(0, 9, 0), 0.07},    // 0.07 / (1 + 4.5) = 0.013, but looked at from (1, 8)
+  };
+  std::vector<Eigen::Vector3d> looked = {Eigen::Vector3d(1, 8, 0)};
+  EXPECT_EQ(pickProposal(from, proposals, looked, 0.05, 3.0, 3.0), 1);
+  EXPECT_EQ(pickProposal(from, proposals, {}, 0.05, 3.0, 3.0), 3);
+  looked.push_back(proposals[1].p_W);
+  EXPECT_EQ(pickProposal(from, proposals, looked, 0.05, 3.0, 3.0), 0);
+  looked.push_back(proposals[0].p_W + Eigen::Vector3d(2.5, 0, 5));  // within 3 m horizontally
+  EXPECT_EQ(pickProposal(from, proposals, looked, 0.05, 3.0, 3.0), -1);
+  EXPECT_EQ(pickProposal(from, {{Eigen::Vector3d(NAN, 0, 0), 1.0}}, {}, 0.0, 3.0, 3.0), -1);
+}
+
 TEST(Frontier, ParametersOutOfRangeAreRefusedWithTheirName) {
   FrontierParams p;
   p.replan_s = 0.0;

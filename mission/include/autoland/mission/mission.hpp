@@ -27,6 +27,10 @@ struct MissionJob {
   std::filesystem::path out;
   std::string strategy = "nbv";        // nbv, lawnmower, frontier, both (OUT/nbv, OUT/lawnmower and a comparison) or all
   double duration_s = 120.0;           // the exploration budget (simulated seconds)
+  // What the exploration is for: volume (map the box until the budget or the battery ends it) or landing (it ends
+  // as soon as the landing method holds a site it resolves safe, and the landing starts there; frontier exploration
+  // also flies down to look at the most promising unresolved sites: FrontierParams::site_*). docs/mission.md.
+  std::string objective = "volume";
   std::string depth = "truth";         // truth or stereo (OpenCV's SGBM on the rendered pair)
   std::uint64_t seed = 1;              // the planner's random tree and the stereo noise
   std::string situation = "planned";   // planned, low-battery or lost-link
@@ -81,6 +85,13 @@ struct StrategyResult {
   std::filesystem::path dir;
   std::vector<SeriesPoint> series;
   double t50_s = -1, t10_s = -1;       // first time u <= 0.5 and <= 0.1; -1 when not reached
+  // The first time the landing method held a site it resolves safe (a terrain map's resolved-safe site; a per-frame
+  // detector's cluster of min_cluster_sites resolved sites), in an exploration frame or a confirmation of the
+  // landing; -1 when never. first_safe_in_truth: that site judged against the scene.
+  double t_first_safe_s = -1;
+  bool first_safe_in_truth = false;
+  Eigen::Vector3d first_safe_W = Eigen::Vector3d::Zero();
+  int site_looks = 0, site_looks_refused = 0;  // the landing objective's looks from low, and those the map refused
   double flight_s = 0, path_m = 0;
   int frames = 0;
   bool landed = false, safe = false;

@@ -29,6 +29,10 @@ struct FrontierParams {
   double rest_s = 3.0;          // after a visit the cluster waits this long before the tour may take it again
   double blind_m = 0.0;         // frontier cells within this of the flight height are left out (the frustum is narrow there)
   int commit = 0;               // 1: the tour keeps the viewpoint it flies to while that cluster is there (no dithering)
+  // The landing objective (MissionJob::objective): a look from low over the most promising unresolved site.
+  double site_min_value = 0.05;  // a proposal's expected value (its score; a terrain map's score x p_safe / 2) at least this
+  int site_looks = 3;            // frames hovered at a site's look point (a terrain map fuses each)
+  double site_seen_m = 3.0;      // a proposal this close (horizontally) to a site already looked at is not looked at again
   static const ParamTable<FrontierParams>& table();
   void validate() const;
 };
@@ -68,6 +72,18 @@ class FrontierMap {
 // The order to visit the points from start (an open path, not returning), shortest in total straight-line length:
 // exact up to exact_max points (Held-Karp), else nearest neighbour improved by 2-opt. Indices into points.
 std::vector<int> planTour(const Eigen::Vector3d& start, const std::vector<Eigen::Vector3d>& points, int exact_max);
+
+// A landing site worth a lower look: where it is and what resolving it is expected to be worth (its expected score).
+struct SiteProposal {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  double value = 0.0;
+};
+
+// The proposal to look at next from `from`: the highest value per second of flight to it, value / (1 + d / v_mps),
+// among those worth at least min_value and farther than seen_m (horizontally) from every point in looked; -1 when
+// none is.
+int pickProposal(const Eigen::Vector3d& from, const std::vector<SiteProposal>& proposals, const std::vector<Eigen::Vector3d>& looked,
+                 double min_value, double v_mps, double seen_m);
 
 // A point mass flown toward a target within the speed and acceleration limits, the yaw turned toward the motion within
 // the yaw-rate limit: each step accelerates (at most a_max) toward the velocity that reaches the target soonest
