@@ -105,6 +105,7 @@ Flight::Flight(const World& w, const MissionJob& job, const std::string& strateg
       rng_(job.seed * 0x2545F4914F6CDD1Dull + (strategy == "nbv" ? 1 : 2)), battery_(job, w.box) {
   r_.result.strategy = strategy;
   r_.result.dir = dir;
+  log_ = std::make_unique<LandingLog>();
   map_.trackChanges(true);
   grid_.setMeasured([&w](const Eigen::Vector3d& c) { return w.measured(c); });
   u0_ = grid_.unknownVolume();
@@ -115,6 +116,7 @@ Flight::Flight(const World& w, const MissionJob& job, const std::string& strateg
                                                 framesDescription(job, strategy), w.scene_id, w.scene_json);
   }
   pos_ = w.start;
+  last_high_ = w.start;
   map_.clearSphere(pos_, job.clear_radius_m);
   grid_.update(map_);
 }
@@ -125,12 +127,43 @@ FlownStrategy Flight::run() {
   const auto t_wall = Clock::now();
   capture(0.0, pos_, yaw_);
   explore();
+  // The landing objective's site: tried at once; when that try fails, the exploration goes on from where it ended.
+  while (first_safe_ && !tryObjectiveSite() && resumeExploration()) explore();
   r_.result.wall_s = secondsSince(t_wall);
   land();
   finishSeries();
   if (job_.mesh) buildMesh();
   r_.result.wall_s = secondsSince(t_wall);
   return std::move(r_);
+}
+
+bool Flight::tryObjectiveSite() {
+  const LandingTarget target{*first_safe_, "the landing objective's site (" + first_safe_why_ + ")"};
+  if (tryLanding(*this, w_, job_, target, *log_, r_)) return true;
+  unplannable_.push_back(*first_safe_);
+  first_safe_.reset();
+  return false;
+}
+
+bool Flight::resumeExploration() {
+  stop_ = false;
+  stop_reason_.clear();
+  if (next_wp_ > 0) --next_wp_;  // the lawn-mower's row end it was flying to when the exploration stopped
+  if (t_ >= job_.duration_s) return false;
+  checkSituation();
+  if (stop_) return false;
+  // Back to the flight height first, on a planned path to the last exploration frame there (air the map knows free).
+  const Eigen::Vector3d up = last_high_;
+  if ((up - pos_).norm() < 0.1) return true;
+  try {
+    const plan::PlanResult pr = plan::planFlight(map_, pos_, up, landingPlanner(job_));
+    const auto states = plan::sample(pr.trajectory, 1.0 / job_.rate_hz);
+    flyStates(states, states.size() - 1, up);
+  } catch (const plan::PlanningError&) {
+    return false;  // the landing goes on to the clusters from here
+  }
+  next_frame_t_ = std::max(next_frame_t_, t_);
+  return t_ < job_.duration_s;
 }
 
 bool Flight::nextBestView(std::vector<plan::NbvNode>& carry, Eigen::Vector3d* to, double* to_yaw) {
@@ -306,28 +339,45 @@ void Flight::flySiteLook(plan::Follower& f, const Eigen::Vector3d& look, const E
 }
 
 void Flight::checkFirstSafe(double t, const std::vector<Cluster>& clusters) {
-  if (first_safe_) return;
+  if (first_safe_ || (job_.objective != "landing" && r_.result.t_first_safe_s >= 0)) return;
   const std::vector<Site>& sites = sequences_.front()->sites().sites();
-  const Site* best = nullptr;  // a terrain map's verdict: its best resolved-safe site
+  // What the landing method resolves safe, best first: a terrain map's resolved-safe sites by score, or a per-frame
+  // detector's clusters of min_cluster_sites resolved sites (best first already).
+  std::vector<std::pair<double, Eigen::Vector3d>> safe;
   for (const Site& s : sites) {
-    if (s.state == SiteState::kResolvedSafe && (!best || s.score > best->score)) best = &s;
+    if (s.state == SiteState::kResolvedSafe) safe.emplace_back(s.score, s.p_W);
   }
-  if (best) {
-    first_safe_ = best->p_W;
-    first_safe_why_ = "resolved safe by the terrain map at t = " + oneDecimal(t) + " s";
-  }
-  for (std::size_t i = 0; !first_safe_ && i < clusters.size(); ++i) {  // a per-frame detector's: a resolved cluster to land on
-    const Cluster& c = clusters[i];
+  std::sort(safe.begin(), safe.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  const bool map = !safe.empty();
+  for (const Cluster& c : clusters) {
+    if (map) break;
     if (static_cast<int>(c.members.size()) < job_.min_cluster_sites || !c.resolved || sites[c.members.front()].state != SiteState::kFrame) continue;
-    first_safe_ = clusterTarget(c, sites);
-    first_safe_why_ = "a cluster of " + std::to_string(c.members.size()) + " resolved sites at t = " + oneDecimal(t) + " s";
+    safe.emplace_back(c.score, clusterTarget(c, sites));
   }
-  if (!first_safe_) return;
-  r_.result.t_first_safe_s = t;
-  r_.result.first_safe_W = *first_safe_;
-  if (job_.objective == "landing" && !stop_) {
+  if (safe.empty()) return;
+  if (r_.result.t_first_safe_s < 0) {
+    r_.result.t_first_safe_s = t;
+    r_.result.first_safe_W = safe.front().second;
+  }
+  if (job_.objective != "landing" || stop_) return;
+  // The landing objective ends the exploration at the first of them the landing planner can reach from here (at most
+  // two new ones asked a frame); one it cannot is not asked again.
+  int asked = 0;
+  for (const auto& [score, p] : safe) {
+    const bool refused = std::any_of(unplannable_.begin(), unplannable_.end(), [&](const Eigen::Vector3d& q) { return (q - p).norm() < 1.5; });
+    if (refused) continue;
+    if (asked++ == 2) break;
+    try {
+      plan::planLanding(map_, pos_, p, landingPlanner(job_));
+    } catch (const plan::PlanningError&) {
+      unplannable_.push_back(p);
+      continue;
+    }
+    first_safe_ = p;
+    first_safe_why_ = (map ? "resolved safe by the terrain map at t = " : "a cluster of resolved sites at t = ") + oneDecimal(t) + " s";
     stop_ = true;
     stop_reason_ = "landing objective: " + first_safe_why_;
+    return;
   }
 }
 
@@ -337,19 +387,17 @@ void Flight::explore() {
     return;
   }
   std::vector<plan::NbvNode> carry;
-  plan::LawnmowerPlan mower;
-  std::size_t next_wp = 0;
   const bool nbv = r_.result.strategy == "nbv";
-  if (!nbv) {
+  if (!nbv && mower_.waypoints.empty()) {  // planned once: a resumed exploration goes on with the next row end
     const Eigen::AlignedBox2d area(w_.box.min().head<2>(), w_.box.max().head<2>());
     const double fov_h = 2.0 * std::atan(sensors_.cam.camera.width * 0.5 / sensors_.cam.camera.fx);
-    mower = plan::planLawnmower(area, w_.fly_z, w_.fly_z - w_.ground_z, fov_h, job_.overlap);
-    note_ = "lawn-mower: " + std::to_string(mower.rows) + " rows " + std::to_string(mower.spacing_m) + " m apart";
+    mower_ = plan::planLawnmower(area, w_.fly_z, w_.fly_z - w_.ground_z, fov_h, job_.overlap);
+    note_ = "lawn-mower: " + std::to_string(mower_.rows) + " rows " + std::to_string(mower_.spacing_m) + " m apart";
   }
   while (t_ < job_.duration_s && !stop_) {
     Eigen::Vector3d to;
     double to_yaw = yaw_;
-    if (!(nbv ? nextBestView(carry, &to, &to_yaw) : nextRowEnd(mower, next_wp, &to, &to_yaw))) {
+    if (!(nbv ? nextBestView(carry, &to, &to_yaw) : nextRowEnd(mower_, next_wp_, &to, &to_yaw))) {
       exploration_finished_ = true;
       break;
     }
@@ -399,6 +447,7 @@ void Flight::checkSituation() {
 }
 
 void Flight::capture(double t, const Eigen::Vector3d& p, double yaw) {
+  if (p.z() >= w_.fly_z - 0.5) last_high_ = p;
   const Eigen::Isometry3d T_W_C = sensors_.cam.pose(p, yaw);
   const int every = job_.detect_hz > 0.0 ? std::max(1, static_cast<int>(std::lround(job_.rate_hz / job_.detect_hz))) : 1;
   if (frames_ % every != 0 && !tsdf_ && !recorder_) {  // a frame for the occupancy map only
@@ -544,9 +593,7 @@ const io::SitesDocument& Flight::finishSites() {
 void Flight::land() {
   const auto t_land = Clock::now();
   const io::SitesDocument& doc = finishSites();
-  std::optional<LandingTarget> first;
-  if (job_.objective == "landing" && first_safe_) first = LandingTarget{*first_safe_, "the landing objective's site (" + first_safe_why_ + ")"};
-  landing_json_ = landFlight(*this, w_, job_, doc, sequences_.front()->sites().sites(), r_, first ? &*first : nullptr);
+  landing_json_ = landFlight(*this, w_, job_, doc, sequences_.front()->sites().sites(), r_, *log_);
   StrategyResult& res = r_.result;
   if (res.t_first_safe_s < 0) {  // none in an exploration frame: the landing's first confirmation
     for (const auto& c : landing_json_["confirmations"]) {

@@ -40,6 +40,7 @@ namespace autoland::mission {
 struct World;
 class FrameRecorder;
 class TsdfMesh;
+struct LandingLog;
 struct SiteView;
 
 // The wall clock of the timings.
@@ -170,8 +171,15 @@ class Flight {
   // then climbs back to the flight height (straight up when the map knows that air free, else to where the descent
   // began). Frames at the camera rate all the way.
   void flySiteLook(plan::Follower& f, const Eigen::Vector3d& look, const Eigen::Vector3d& site);
+  // The landing objective's site tried (tryLanding) once the exploration stopped for it; true when it touched down.
+  // Else the site is not taken again.
+  bool tryObjectiveSite();
+  // After a try that did not land: back to the flight height (a planned path) so that the exploration can go on; false
+  // when the budget, the battery or the link says land now, or no path up is found.
+  bool resumeExploration();
   // After each exploration frame: the first site the landing method resolves safe (StrategyResult::t_first_safe_s);
-  // with the landing objective it ends the exploration.
+  // with the landing objective, the first such site the landing planner can reach from where the UAV is ends the
+  // exploration.
   void checkFirstSafe(double t, const std::vector<Cluster>& clusters);
   // Flies a leg; frames at the camera rate (the next one due after the last).
   void fly(const plan::Leg& leg);
@@ -208,13 +216,18 @@ class Flight {
   FlownStrategy r_;
   std::vector<Eigen::Vector3d> path_;
   Eigen::Vector3d pos_;
+  Eigen::Vector3d last_high_;  // the last exploration frame's position at the flight height
   double yaw_ = 0.0, t_ = 0.0, next_frame_t_ = 0.0, path_m_ = 0.0, u0_ = 0.0;
   bool stop_ = false, exploration_finished_ = false;
   std::string stop_reason_, note_;
   int frames_ = 0, collisions_ = 0, confirmations_ = 0, mapped_views_ = 0;
   std::optional<Eigen::Vector3d> best_cluster_;
-  std::optional<Eigen::Vector3d> first_safe_;  // the first site resolved safe in an exploration frame
+  std::optional<Eigen::Vector3d> first_safe_;  // the landing objective's site: resolved safe, and the planner reaches it
+  std::vector<Eigen::Vector3d> unplannable_;   // sites resolved safe that the landing planner could not reach
   std::string first_safe_why_;
+  std::unique_ptr<LandingLog> log_;            // the landing's tries, the landing objective's among them
+  plan::LawnmowerPlan mower_;                  // the lawn-mower's rows, and the next row end to fly to
+  std::size_t next_wp_ = 0;
   std::vector<Eigen::Vector3d> looked_;        // the sites the landing objective looked at (or the map refused)
   FlightTimers timers_;
   nlohmann::ordered_json landing_json_ = nlohmann::ordered_json::object(), mesh_json_ = nlohmann::ordered_json::object();

@@ -33,10 +33,9 @@ Eigen::Vector3d clusterTarget(const Cluster& cluster, const std::vector<Site>& s
 }
 
 std::vector<LandingTarget> landingOrder(const io::SitesDocument& doc, const std::vector<Site>& sites, const std::string& situation,
-                                        int min_cluster_sites, const LandingTarget* first) {
+                                        int min_cluster_sites) {
   const std::size_t min_sites = static_cast<std::size_t>(min_cluster_sites);
   std::vector<LandingTarget> order;
-  if (first) order.push_back(*first);
   if (situation == "low-battery" && doc.low_battery && doc.low_battery->members.size() >= min_sites) {
     order.push_back({clusterTarget(*doc.low_battery, sites), "low-battery choice (best cluster, emergency preset)"});
   }
@@ -191,15 +190,6 @@ eval::SiteTruth judgeInTruth(const World& w, const Eigen::Vector3d& p, std::stri
   return t;
 }
 
-// The landing planner as the job flies it.
-plan::PlannerParams landingPlanner(const MissionJob& job) {
-  plan::PlannerParams pp = job.planner;
-  pp.v_max_mps = job.v_max_mps;
-  pp.a_max_mps2 = job.a_max_mps2;
-  pp.seed = static_cast<int>(job.seed % 2147483647);
-  return pp;
-}
-
 // Flies to a look point at the site for height h. First heading toward the site from where the UAV is: the look
 // point then lies near the line of sight along which the UAV's tilted camera saw the site, space the map knows to be
 // free; then its own heading, then the first's quarter, three-quarter and half turns. The height halves (not below
@@ -301,65 +291,81 @@ ojson touchDown(Flight& flight, const World& w, const MissionJob& job, const pla
 
 bool safeInTruth(const World& w, const Eigen::Vector3d& p_W) { return judgeInTruth(w, p_W).safe; }
 
+plan::PlannerParams landingPlanner(const MissionJob& job) {
+  plan::PlannerParams pp = job.planner;
+  pp.v_max_mps = job.v_max_mps;
+  pp.a_max_mps2 = job.a_max_mps2;
+  pp.seed = static_cast<int>(job.seed % 2147483647);
+  return pp;
+}
+
+bool tryLanding(Flight& flight, const World& w, const MissionJob& job, const LandingTarget& target, LandingLog& log, FlownStrategy& r) {
+  if (log.began_s < 0.0) log.began_s = flight.time();
+  const plan::PlannerParams pp = landingPlanner(job);
+  Eigen::Vector3d site = target.site_W;
+  ojson tr = {{"site_W", io::vec3ToJson(site)}, {"why", target.why}};
+  try {
+    if (job.confirm) {
+      if (!descendAndConfirm(flight, w, job, pp, site, log.confirmations)) {
+        tr["outcome"] = "not confirmed at " + oneDecimal(flight.position().z() - site.z()) + " m above the site";
+        log.tries.push_back(tr);
+        return false;
+      }
+      tr["confirmed_W"] = io::vec3ToJson(site);
+    }
+    log.touchdown = touchDown(flight, w, job, pp, site, target.why, r);
+    tr["outcome"] = "landed";
+    log.tries.push_back(tr);
+    return true;
+  } catch (const plan::PlanningError& e) {
+    tr["outcome"] = std::string("no plan: ") + e.what();
+    tr["refused"] = plan::planningErrorKindName(e.kind());
+    log.tries.push_back(tr);
+    return false;
+  }
+}
+
 ojson landFlight(Flight& flight, const World& w, const MissionJob& job, const io::SitesDocument& doc, const std::vector<Site>& sites,
-                 FlownStrategy& r, const LandingTarget* first) {
-  const std::vector<LandingTarget> order = landingOrder(doc, sites, job.situation, job.min_cluster_sites, first);
+                 FlownStrategy& r, LandingLog& log) {
+  const std::vector<LandingTarget> order = landingOrder(doc, sites, job.situation, job.min_cluster_sites);
   // Judged against the truth: every cluster (for the page) and the touchdown.
   for (std::size_t i = 0; i < doc.clusters.size() && i < 20; ++i) {
     r.clusters.push_back(clusterTarget(doc.clusters[i], sites));
     r.cluster_safe.push_back(judgeInTruth(w, r.clusters.back()).safe);
   }
-  const plan::PlannerParams pp = landingPlanner(job);
-  ojson landing = ojson::object(), tries = ojson::array(), confirmations = ojson::array();
-  const double began_s = flight.time();
+  const std::size_t tried_before = log.tries.size();  // the landing objective's tries during the exploration
   int flown = 0;
   double try_began_s = -1.0;
   for (const LandingTarget& target : order) {
+    if (r.result.landed) break;
     if (try_began_s >= 0.0 && flight.time() > try_began_s) ++flown;  // the try before this one moved the UAV
-    if (flown >= kMaxFlownTries || static_cast<int>(tries.size()) >= kMaxTries) break;
+    if (flown >= kMaxFlownTries || static_cast<int>(log.tries.size() - tried_before) >= kMaxTries) break;
     try_began_s = flight.time();
-    Eigen::Vector3d site = target.site_W;
-    ojson tr = {{"site_W", io::vec3ToJson(site)}, {"why", target.why}};
     // Another try only on the charge it is expected to cost (the first is what the exploration kept its reserve for).
-    if (!tries.empty() && flight.battery().charge() <= flight.battery().costFor(flight.position(), site)) {
-      tr["outcome"] = "battery: " + oneDecimal(100.0 * flight.battery().left()) + " % left, less than trying this cluster costs";
-      tries.push_back(tr);
+    if (log.tries.size() > tried_before && flight.battery().charge() <= flight.battery().costFor(flight.position(), target.site_W)) {
+      log.tries.push_back({{"site_W", io::vec3ToJson(target.site_W)}, {"why", target.why},
+                           {"outcome", "battery: " + oneDecimal(100.0 * flight.battery().left()) + " % left, less than trying this cluster costs"}});
       break;
     }
-    try {
-      if (job.confirm) {
-        if (!descendAndConfirm(flight, w, job, pp, site, confirmations)) {
-          tr["outcome"] = "not confirmed at " + oneDecimal(flight.position().z() - site.z()) + " m above the site";
-          tries.push_back(tr);
-          continue;
-        }
-        tr["confirmed_W"] = io::vec3ToJson(site);
-      }
-      landing = touchDown(flight, w, job, pp, site, target.why, r);
-      tr["outcome"] = "landed";
-      tries.push_back(tr);
-      break;
-    } catch (const plan::PlanningError& e) {
-      tr["outcome"] = std::string("no plan: ") + e.what();
-      tr["refused"] = plan::planningErrorKindName(e.kind());
-      tries.push_back(tr);
-    }
+    tryLanding(flight, w, job, target, log, r);
   }
   StrategyResult& res = r.result;
   if (!res.landed) {
     res.flight_s = flight.time();
     res.path_m = flight.pathLength();
+    const ojson& tries = log.tries;
     const bool out_of_charge = !tries.empty() && tries.back().value("outcome", std::string()).rfind("battery: ", 0) == 0;
-    res.landing_note = order.empty() ? "no cluster was found to land on"
-                       : out_of_charge ? "the battery was down to its reserve before another cluster could be tried"
-                       : confirmations.empty() ? "no cluster could be reached"
-                                               : "no cluster was confirmed from where the rig resolves its footprint";
+    res.landing_note = order.empty() && tries.empty() ? "no cluster was found to land on"
+                       : out_of_charge                 ? "the battery was down to its reserve before another cluster could be tried"
+                       : log.confirmations.empty()     ? "no cluster could be reached"
+                                                       : "no cluster was confirmed from where the rig resolves its footprint";
   }
-  landing["tries"] = tries;
-  landing["began_s"] = began_s;
+  ojson landing = log.touchdown;
+  landing["tries"] = log.tries;
+  landing["began_s"] = log.began_s >= 0.0 ? log.began_s : flight.time();
   landing["confirm"] = job.confirm;
   landing["footprint_check"] = job.confirm && job.footprint_check;
-  landing["confirmations"] = confirmations;
+  landing["confirmations"] = log.confirmations;
   landing["battery_left"] = flight.battery().left();
   return landing;
 }

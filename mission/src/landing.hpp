@@ -46,9 +46,12 @@ Eigen::Vector3d clusterTarget(const Cluster& cluster, const std::vector<Site>& s
 // flight and does not count) or kMaxTries in all.
 inline constexpr int kMaxFlownTries = 5;
 inline constexpr int kMaxTries = 20;
-// first, when given, goes before everything (the landing objective's site, resolved safe during the exploration).
 std::vector<LandingTarget> landingOrder(const io::SitesDocument& doc, const std::vector<Site>& sites, const std::string& situation,
-                                        int min_cluster_sites, const LandingTarget* first = nullptr);
+                                        int min_cluster_sites);
+
+// The landing planner's parameters as the job flies it: the job's planner at its speed and acceleration limits, seeded
+// by its seed.
+plan::PlannerParams landingPlanner(const MissionJob& job);
 
 // Whether a touchdown at p is safe on the scene's exact geometry (eval's truth): for the records, never a decision.
 bool safeInTruth(const World& w, const Eigen::Vector3d& p_W);
@@ -89,11 +92,25 @@ Look confirmOnView(const SiteView& view, const Eigen::Vector3d& site_W, const Co
 
 nlohmann::ordered_json footprintCheckToJson(const FootprintCheck& check);
 
+// What the landing's tries recorded, for mission.json's landing: the touchdown's record once landed, every try and every
+// confirmation view, and when the first try began. A flight keeps one across the landing objective's tries during
+// the exploration and the landing after it.
+struct LandingLog {
+  nlohmann::ordered_json touchdown = nlohmann::ordered_json::object();
+  nlohmann::ordered_json tries = nlohmann::ordered_json::array(), confirmations = nlohmann::ordered_json::array();
+  double began_s = -1.0;
+};
+
+// One try at target from where the flight is: descend and confirm (job.confirm), then plan and fly the touchdown
+// (r's landing result). Its record goes to log.tries; true when it touched down.
+bool tryLanding(Flight& flight, const World& w, const MissionJob& job, const LandingTarget& target, LandingLog& log, FlownStrategy& r);
+
 // Lands the flight from where its exploration ended: the tries in landingOrder, each descending and confirming first
 // (job.confirm), the first that is planned and confirmed touches down. Fills r's landing result, its clusters (the
 // first 20, judged against the truth, for the page) and its landing states; returns mission.json's "landing".
-// first: as landingOrder's.
+// log holds the tries the flight made before (the landing objective's, during the exploration; a landed one leaves
+// nothing to try) and gets this landing's.
 nlohmann::ordered_json landFlight(Flight& flight, const World& w, const MissionJob& job, const io::SitesDocument& doc,
-                                  const std::vector<Site>& sites, FlownStrategy& r, const LandingTarget* first = nullptr);
+                                  const std::vector<Site>& sites, FlownStrategy& r, LandingLog& log);
 
 }  // namespace autoland::mission

@@ -170,8 +170,8 @@ TEST(MissionFrontier, FramesKeepTheLimitsAndTheUavKeepsMoving) {
 }
 
 // The landing objective on a terrain map of exact depth, which resolves a site of the flat ground safe in the first
-// frames: the volume objective records when and flies on; the landing objective ends the exploration there, on the
-// same flight up to then, and its landing tries that site first.
+// frames: the volume objective records when and flies on; the landing objective, the same flight up to then, ends the
+// exploration at the first such site the landing planner reaches, and its landing tries that site first.
 TEST(MissionObjective, LandingEndsTheExplorationAtTheFirstSiteResolvedSafe) {
   MissionJob job = recordedJob("frontier", 20.0);
   job.methods = {"mittal+map"};
@@ -186,14 +186,15 @@ TEST(MissionObjective, LandingEndsTheExplorationAtTheFirstSiteResolvedSafe) {
   const FlownStrategy l = landing.run();
   EXPECT_EQ(landing.stopReason().rfind("landing objective: resolved safe by the terrain map", 0), 0u) << landing.stopReason();
   EXPECT_DOUBLE_EQ(l.result.t_first_safe_s, v.result.t_first_safe_s);
-  EXPECT_DOUBLE_EQ(l.result.series.back().t_s, l.result.t_first_safe_s);
+  EXPECT_GE(l.result.series.back().t_s, l.result.t_first_safe_s);
   EXPECT_LT(l.result.series.size(), v.result.series.size());
   ASSERT_TRUE(l.result.landed);
   EXPECT_TRUE(l.result.first_safe_in_truth);
   const nlohmann::ordered_json& tries = landing.landingJson()["tries"];
   ASSERT_FALSE(tries.empty());
   EXPECT_EQ(tries[0]["why"].get<std::string>().rfind("the landing objective's site", 0), 0u) << tries[0]["why"];
-  EXPECT_NEAR((tries[0]["site_W"][0].get<double>() - l.result.first_safe_W.x()), 0.0, 1e-9);
+  EXPECT_EQ(tries[0]["outcome"], "landed");  // the planner was asked before the exploration ended
+  EXPECT_TRUE(l.result.safe);
 }
 
 // On stereo depth from 12 m the terrain map resolves no site; the landing objective flies down to look at its most
@@ -210,13 +211,15 @@ TEST(MissionObjective, FrontierFliesDownToLookAtTheMostPromisingSite) {
   EXPECT_GE(res.site_looks, 1);
   ASSERT_GE(res.t_first_safe_s, 0.0);
   EXPECT_TRUE(res.first_safe_in_truth);
-  EXPECT_DOUBLE_EQ(res.series.back().t_s, res.t_first_safe_s);
+  EXPECT_GE(res.series.back().t_s, res.t_first_safe_s);
   double lowest = w.fly_z;
   for (std::size_t k = 1; k < r.frames.size(); ++k) {
     const Eigen::Vector3d p = r.frames[k].T_W_C.translation(), q = r.frames[k - 1].T_W_C.translation();
     lowest = std::min(lowest, p.z());
     const double dt = res.series[k].t_s - res.series[k - 1].t_s;
-    if (dt > 0.0) EXPECT_LE((p - q).norm() / dt, job.v_max_mps + 1e-6) << k;
+    if (dt > 0.0) {
+      EXPECT_LE((p - q).norm() / dt, job.v_max_mps + 1e-6) << k;
+    }
   }
   EXPECT_LT(lowest, w.fly_z - 5.0);
 }
