@@ -41,17 +41,19 @@ for preset in rubble-field city-block; do
     done
   done
 done | xargs -P "$jobs" -I{} sh -c '{} >/dev/null'
-# One row per run, then mean and 95 % t interval per preset, strategy and objective; a time not reached within the
-# flight counts as the budget (a lower bound), and the table says how many.
+# One row per run, then mean and 95 % t interval per preset, strategy and objective; a time not reached counts as a
+# lower bound, and the table says how many: the budget for t50 and t10, the whole flight (its landing included) for
+# the first safe site and the safe touchdown.
 {
-  echo "preset,seed,strategy,objective,t50_s,t10_s,u_end,t_first_safe_s,t_safe_touchdown_s,path_m,landed_safe,first_safe_in_truth"
+  echo "preset,seed,strategy,objective,t50_s,t10_s,u_end,t_first_safe_s,t_safe_touchdown_s,path_m,landed_safe,first_safe_in_truth,flight_s"
   for preset in rubble-field city-block; do
     for seed in $seeds; do
       for s in $strategies; do
         for o in $objectives; do
           jq -r --arg p "$preset" --arg seed "$seed" --arg o "$o" '[$p, $seed, .strategy, $o, (.exploration.t50_s // "none"),
             (.exploration.t10_s // "none"), .exploration.u_end, (.objective.t_first_safe_s // "none"),
-            (.objective.t_safe_touchdown_s // "none"), .flight.path_m, .landing.safe, (.objective.first_safe_in_truth // "none")] | @csv' \
+            (.objective.t_safe_touchdown_s // "none"), .flight.path_m, .landing.safe, (.objective.first_safe_in_truth // "none"),
+            .flight.flight_s] | @csv' \
             "$(run_dir "$preset-$seed" "$s" "$o")/mission.json"
         done
       done
@@ -60,7 +62,7 @@ done | xargs -P "$jobs" -I{} sh -c '{} >/dev/null'
 } | tr -d '"' >"$out/claim.csv"
 awk -F, -v rubble="$rubble_s" -v city="$city_s" 'NR > 1 {
     k = $1 "," $3 "," $4; budget = ($1 == "city-block") ? city : rubble
-    for (c = 5; c <= 9; ++c) { v = $c; if (v == "none") { v = budget; miss[k "," c]++ } s[k "," c] += v; q[k "," c] += v * v }
+    for (c = 5; c <= 9; ++c) { v = $c; if (v == "none") { v = (c >= 8) ? $13 : budget; miss[k "," c]++ } s[k "," c] += v; q[k "," c] += v * v }
     n[k]++
   } END {
     # t(0.975, n - 1) for n = 2 to 31 runs

@@ -217,9 +217,11 @@ void Flight::exploreFrontier() {
     if (t_ >= next_plan - 1e-9) {
       const auto t_plan = Clock::now();
       Eigen::Vector3d look, site;
-      if (job_.objective == "landing" && nextSiteLook(&look, &site)) {  // a look from low first, then the tour again
-        timers_.nbv_ms.push_back(1e3 * secondsSince(t_plan));
-        flySiteLook(f, look, site);
+      std::vector<plan::TrajectoryState> way;
+      const double planned_s = timers_.site_look_planning_s;  // a way down planned is timed apart from the replan
+      if (job_.objective == "landing" && nextSiteLook(&look, &site, &way)) {  // a look from low first, then the tour again
+        timers_.nbv_ms.push_back(1e3 * (secondsSince(t_plan) - (timers_.site_look_planning_s - planned_s)));
+        flySiteLook(f, look, site, way);
         next_plan = t_;
         have_target = false;
         continue;
@@ -239,7 +241,7 @@ void Flight::exploreFrontier() {
         const auto kept = std::find_if(order.begin(), order.end(), [&](int k) { return clusters[static_cast<std::size_t>(k)].tile == target_tile; });
         if (kept != order.end()) std::rotate(order.begin(), kept, kept + 1);
       }
-      timers_.nbv_ms.push_back(1e3 * secondsSince(t_plan));
+      timers_.nbv_ms.push_back(1e3 * (secondsSince(t_plan) - (timers_.site_look_planning_s - planned_s)));
       if (order.empty()) {  // no frontier left: the exploration is over (the landing starts from here)
         exploration_finished_ = true;
         break;
@@ -294,12 +296,14 @@ void Flight::frontierStep(plan::Follower& f, double step, const Eigen::Vector3d&
   }
 }
 
-bool Flight::nextSiteLook(Eigen::Vector3d* look, Eigen::Vector3d* site) {
+bool Flight::nextSiteLook(Eigen::Vector3d* look, Eigen::Vector3d* site, std::vector<plan::TrajectoryState>* path) {
   const plan::FrontierParams& fp = job_.frontier;
   std::vector<plan::SiteProposal> proposals;
   for (const Site& s : sequences_.front()->sites().sites()) {
     if (s.state == SiteState::kUnresolved || (s.state == SiteState::kFrame && !s.resolved)) proposals.push_back({s.p_W, s.score});
   }
+  path->clear();
+  bool planned = false;  // at most one planned way down a call: RRT* costs what twenty straight checks do not
   for (int tries = 0; tries < 20; ++tries) {
     const int k = plan::pickProposal(pos_, proposals, looked_, fp.site_min_value, job_.v_max_mps, fp.site_seen_m);
     if (k < 0) return false;
@@ -310,13 +314,26 @@ bool Flight::nextSiteLook(Eigen::Vector3d* look, Eigen::Vector3d* site) {
     const double h = std::clamp(w_.fly_z - site->z(), 0.0, sensors_.confirmHeight());
     *look = lookPoint(*site, h, yaw, sensors_.cam.tilt_rad);
     const Eigen::AlignedBox2d area(w_.box.min().head<2>(), w_.box.max().head<2>());
-    if (area.contains(look->head<2>()) && map_.segmentValid(pos_, *look, job_.planner.uav_radius_m, true)) return true;
+    if (!area.contains(look->head<2>())) continue;
+    if (map_.segmentValid(pos_, *look, job_.planner.uav_radius_m, true)) return true;
+    if (!planned && map_.pointValid(*look, job_.planner.uav_radius_m, true)) {  // no straight way: the planner's
+      planned = true;
+      const auto t0 = Clock::now();
+      try {
+        *path = plan::sample(plan::planFlight(map_, pos_, *look, landingPlanner(job_)).trajectory, 1.0 / job_.rate_hz);
+      } catch (const plan::PlanningError&) {
+        path->clear();
+      }
+      timers_.site_look_planning_s += secondsSince(t0);
+      if (!path->empty()) return true;
+    }
     ++r_.result.site_looks_refused;
   }
   return false;
 }
 
-void Flight::flySiteLook(plan::Follower& f, const Eigen::Vector3d& look, const Eigen::Vector3d& site) {
+void Flight::flySiteLook(plan::Follower& f, const Eigen::Vector3d& look, const Eigen::Vector3d& site,
+                         const std::vector<plan::TrajectoryState>& path) {
   const double dt = std::min(0.05, 1.0 / job_.rate_hz), rate = job_.yaw_rate_max_rps;
   const Eigen::Vector3d from = f.p;
   const auto going = [&] { return !stop_ && t_ < job_.duration_s; };
@@ -324,7 +341,17 @@ void Flight::flySiteLook(plan::Follower& f, const Eigen::Vector3d& look, const E
   const auto flyTo = [&](const Eigen::Vector3d& to) {
     for (int k = 0; k < 1000000 && going() && ((f.p - to).norm() > 1e-6 || f.v.norm() > 1e-6); ++k) frontierStep(f, step(), to, true);
   };
-  flyTo(look);
+  const auto flyPath = [&](const std::vector<plan::TrajectoryState>& states) {  // a planned path, its views into the map
+    flyStates(states, states.size() - 1, site);
+    f.p = pos_;
+    f.v.setZero();
+    next_frame_t_ = std::max(next_frame_t_, t_);
+  };
+  if (path.empty()) {
+    flyTo(look);
+  } else {
+    flyPath(path);
+  }
   const Eigen::Vector2d to_site = (site - look).head<2>();
   const double want = to_site.norm() > 0.1 ? std::atan2(to_site.y(), to_site.x()) : f.yaw;
   while (going() && std::fabs(plan::wrapAngle(want - f.yaw)) > 1e-6) {  // turned toward the site, at the yaw-rate limit
@@ -334,8 +361,22 @@ void Flight::flySiteLook(plan::Follower& f, const Eigen::Vector3d& look, const E
   }
   for (const int until = frames_ + job_.frontier.site_looks; going() && frames_ < until;) frontierStep(f, step(), look, true);
   ++r_.result.site_looks;
+  if (!going()) return;
   const Eigen::Vector3d up(look.x(), look.y(), std::max(look.z(), w_.fly_z));
-  flyTo(map_.segmentValid(look, up, job_.planner.uav_radius_m, true) ? up : from);
+  if (map_.segmentValid(look, up, job_.planner.uav_radius_m, true) || path.empty()) {  // else the way down was planned
+    flyTo(map_.segmentValid(look, up, job_.planner.uav_radius_m, true) ? up : from);
+    return;
+  }
+  const auto t0 = Clock::now();
+  try {  // back up to the last exploration frame at the flight height on a planned path
+    const auto back = plan::sample(plan::planFlight(map_, pos_, last_high_, landingPlanner(job_)).trajectory, 1.0 / job_.rate_hz);
+    timers_.site_look_planning_s += secondsSince(t0);
+    flyPath(back);
+  } catch (const plan::PlanningError&) {
+    timers_.site_look_planning_s += secondsSince(t0);
+    stop_ = true;
+    stop_reason_ = "no planned way back to the flight height after a look from low: land from here";
+  }
 }
 
 void Flight::checkFirstSafe(double t, const std::vector<Cluster>& clusters) {

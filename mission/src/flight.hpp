@@ -90,6 +90,7 @@ struct FlightTimers {
   std::vector<double> nbv_ms;                                     // each next-best-view (or frontier tour) replan's
   double landing_planning_s = 0;                                  // the landing, its descent included
   double descent_views_ms = 0;                                    // the views of the descent, into the map only
+  double site_look_planning_s = 0;                                // the landing objective's planned ways down and back
 };
 
 // The true surface the frames saw, for the mesh's completeness: points 5 cm apart at most once.
@@ -164,13 +165,15 @@ class Flight {
   void frontierStep(plan::Follower& f, double step_s, const Eigen::Vector3d& target, bool stop);
   // The landing objective's next look (frontier): the landing method's most promising unresolved site
   // (plan::pickProposal) and the point at the confirmation height from which the camera sees it, toward it from
-  // where the UAV is; false when there is none, or the map refuses the straight flight there (that site is then
-  // not proposed again).
-  bool nextSiteLook(Eigen::Vector3d* look, Eigen::Vector3d* site);
-  // Flies the follower to the look point and hovers there FrontierParams::site_looks frames turned toward the site,
-  // then climbs back to the flight height (straight up when the map knows that air free, else to where the descent
-  // began). Frames at the camera rate all the way.
-  void flySiteLook(plan::Follower& f, const Eigen::Vector3d& look, const Eigen::Vector3d& site);
+  // where the UAV is. Flown straight when the map knows that segment free (path empty), else on the flight planner's
+  // path (path; at most one planned a call); false when there is none (a site refused is not proposed again).
+  bool nextSiteLook(Eigen::Vector3d* look, Eigen::Vector3d* site, std::vector<plan::TrajectoryState>* path);
+  // Flies the follower to the look point (or the planned path there, its views into the map only) and hovers there
+  // FrontierParams::site_looks frames turned toward the site, then climbs back to the flight height: straight up
+  // when the map knows that air free, else the way it came down (straight), or a planned path to the last exploration
+  // frame at the flight height (none found: the exploration stops, to land from there). Frames at the camera rate.
+  void flySiteLook(plan::Follower& f, const Eigen::Vector3d& look, const Eigen::Vector3d& site,
+                   const std::vector<plan::TrajectoryState>& path);
   // The landing objective's site tried (tryLanding) once the exploration stopped for it; true when it touched down.
   // Else the site is not taken again.
   bool tryObjectiveSite();

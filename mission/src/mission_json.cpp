@@ -24,6 +24,7 @@ ojson timingToJson(const FlightTimers& t, int frames, int descent_views, int col
           {"tsdf_ms_per_frame", t.tsdf_ms / n}, {"nbv_replans", t.nbv_ms.size()}, {"nbv_ms_per_replan_median", median(t.nbv_ms)},
           {"nbv_ms_per_replan_p95", quantile(t.nbv_ms, 0.95)}, {"nbv_ms_per_replan_max", quantile(t.nbv_ms, 1.0)},
           {"landing_planning_s", t.landing_planning_s}, {"descent_views", descent_views}, {"descent_views_s", 1e-3 * t.descent_views_ms},
+          {"site_look_planning_s", t.site_look_planning_s},
           {"collisions", collisions}};
 }
 

@@ -394,5 +394,48 @@ TEST(SceneBadInput, GlbWithLyingChunkTableIsRefusedBeforeAssimpReadsIt) {
   }
 }
 
+// A glTF's JSON checked before assimp reads it (glb_header.cpp): an image's mimeType that is no media type (assimp's
+// import of an embedded image read at address 1 past a missing '/': fuzz_mesh_import), in a glb and in a .gltf, and
+// JSON that is not UTF-8, are one line each; "image/png" passes the check.
+TEST(SceneBadInput, GltfImageWhoseMimeTypeIsNoMediaTypeIsRefused) {
+  const fs::path dir = scratch("gltf_mimetype");
+  const fs::path map = dir / "hand_classes.json";
+  std::string bytes;
+  {
+    std::ifstream in(writeHandGlb(dir), std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::uint32_t json_length = 0, bin_length = 0;
+  std::memcpy(&json_length, &bytes[12], 4);
+  std::memcpy(&bin_length, &bytes[20 + json_length], 4);
+  const nlohmann::json g = nlohmann::json::parse(bytes.substr(20, json_length));
+  const std::string bin = bytes.substr(28 + json_length, bin_length);
+  const auto withImage = [&](const nlohmann::json& mime) {
+    nlohmann::json h = g;
+    h["images"] = nlohmann::json::array({{{"bufferView", 0}, {"mimeType", mime}}});
+    return h;
+  };
+  const auto refusal = [&](const fs::path& f) {
+    try {
+      importMesh(f, map);
+    } catch (const IoError& e) {
+      return std::string(e.what());
+    }
+    return std::string("imported");
+  };
+  writeFileAtomic(dir / "png.glb", makeGlb(withImage("png"), bin));
+  writeFileAtomic(dir / "number.glb", makeGlb(withImage(7), bin));
+  writeFileAtomic(dir / "png.gltf", withImage("jpeg").dump());
+  for (const char* f : {"png.glb", "number.glb", "png.gltf"}) {
+    const std::string why = refusal(dir / f);
+    EXPECT_NE(why.find("mimeType"), std::string::npos) << f << ": " << why;
+    EXPECT_EQ(why.find('\n'), std::string::npos) << f;
+  }
+  writeFileAtomic(dir / "latin1.gltf", std::string("{\"asset\": {\"version\": \"2.0\", \"generator\": \"caf\xe9\"}}"));
+  EXPECT_NE(refusal(dir / "latin1.gltf").find("does not parse"), std::string::npos) << refusal(dir / "latin1.gltf");
+  writeFileAtomic(dir / "media.glb", makeGlb(withImage("image/png"), bin));
+  EXPECT_EQ(refusal(dir / "media.glb").find("mimeType"), std::string::npos) << refusal(dir / "media.glb");
+}
+
 }  // namespace
 }  // namespace autoland::scenes

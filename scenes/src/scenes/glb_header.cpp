@@ -2,6 +2,8 @@
 
 #include <autoland/base/errors.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <fstream>
 #include <string>
@@ -63,6 +65,34 @@ void checkGlbHeader(const std::filesystem::path& glb) {
                 std::to_string(length - at - 8) + " remain");
     }
     at += 8 + chunk_length;
+  }
+}
+
+void checkGltfJson(const std::filesystem::path& file, bool glb) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw IoError("cannot read " + file.string());
+  std::string text;
+  if (glb) {  // the JSON chunk, whose length checkGlbHeader has checked against the file
+    unsigned char head[8];
+    if (!readAt(in, 12, head, 8)) throw IoError(file.string() + ": binary glTF header cut off");
+    text.resize(le32(head));
+    if (!text.empty() && !readAt(in, 20, reinterpret_cast<unsigned char*>(text.data()), text.size())) {
+      throw IoError(file.string() + ": binary glTF JSON chunk cut off");
+    }
+  } else {
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded()) throw IoError(file.string() + ": glTF whose JSON does not parse (the specification asks for UTF-8 JSON)");
+  if (!j.is_object() || !j.contains("images") || !j["images"].is_array()) return;
+  const nlohmann::json& images = j["images"];
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    if (!images[i].is_object() || !images[i].contains("mimeType")) continue;
+    const nlohmann::json& m = images[i]["mimeType"];
+    if (!m.is_string() || m.get<std::string>().find('/') == std::string::npos) {
+      throw IoError(file.string() + ": glTF image " + std::to_string(i) + "'s mimeType " + m.dump().substr(0, 40) +
+                    " is not a media type such as \"image/png\"");
+    }
   }
 }
 

@@ -17,4 +17,11 @@ bool looksLikeGlb(const std::filesystem::path& file);
 // the file and what is wrong at the first that is not.
 void checkGlbHeader(const std::filesystem::path& glb);
 
+// A glTF's JSON (a .gltf file, or with glb a checked glb's JSON chunk) checked where assimp trusts it: JSON as the
+// specification requires it (UTF-8), and every image's mimeType, when given, a media type "type/subtype" (assimp's
+// import of an embedded image takes what follows the '/' without looking for one: a read at address 1). IoError
+// naming the file and what is wrong. Found by fuzz_mesh_import
+// (fuzz/regressions/mesh_import/glb-image-mimetype-without-slash).
+void checkGltfJson(const std::filesystem::path& file, bool glb);
+
 }  // namespace autoland::scenes

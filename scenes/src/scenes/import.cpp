@@ -340,7 +340,8 @@ Scene importMesh(const fs::path& mesh, const fs::path& classes_json, UpAxis up, 
   const bool is_ply = ext == ".ply" || looksLikePly(mesh);
   const PlyHeader ply = is_ply ? checkPlyFile(mesh) : PlyHeader{};
   // assimp's glTF importers read any file that starts with "glTF" as binary glTF, and trust its chunk lengths.
-  if (looksLikeGlb(mesh)) checkGlbHeader(mesh);
+  const bool glb = looksLikeGlb(mesh);
+  if (glb) checkGlbHeader(mesh);
   if (ext == ".ply" && ply.semantic) {
     Scene s = readScenePly(mesh, instances_split);  // autoland's own axes: z up
     if (s.triangleCount() == 0) throw IoError(mesh.string() + ": holds no triangles");
@@ -351,6 +352,8 @@ Scene importMesh(const fs::path& mesh, const fs::path& classes_json, UpAxis up, 
   const ClassMap map = readClassMap(classes_json);
   Assimp::Importer importer;
   checkAnImporterOfTheExtensionClaims(importer, mesh, ext);
+  // A glTF importer trusts the JSON too (an image's mimeType).
+  if (glb || ext == ".gltf") checkGltfJson(mesh, glb);
   const aiScene* ai = importer.ReadFile(mesh.string(), 0);
   if (!ai || !ai->mRootNode) {
     throw IoError("cannot read mesh " + mesh.string() + ": " + importer.GetErrorString());
