@@ -404,7 +404,8 @@ void Flight::checkFirstSafe(double t, const std::vector<Cluster>& clusters) {
   // The landing objective ends the exploration at the first of them the landing planner can reach from here (at most
   // two new ones asked a frame); one it cannot is not asked again.
   int asked = 0;
-  for (const auto& [score, p] : safe) {
+  for (const auto& scored : safe) {
+    const Eigen::Vector3d& p = scored.second;
     const bool refused = std::any_of(unplannable_.begin(), unplannable_.end(), [&](const Eigen::Vector3d& q) { return (q - p).norm() < 1.5; });
     if (refused) continue;
     if (asked++ == 2) break;
