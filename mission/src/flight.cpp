@@ -145,6 +145,10 @@ bool Flight::tryObjectiveSite() {
   return false;
 }
 
+std::vector<plan::TrajectoryState> Flight::plannedStates(const Eigen::Vector3d& to) const {
+  return plan::sample(plan::planFlight(map_, pos_, to, landingPlanner(job_)).trajectory, 1.0 / job_.rate_hz);
+}
+
 bool Flight::resumeExploration() {
   stop_ = false;
   stop_reason_.clear();
@@ -156,8 +160,7 @@ bool Flight::resumeExploration() {
   const Eigen::Vector3d up = last_high_;
   if ((up - pos_).norm() < 0.1) return true;
   try {
-    const plan::PlanResult pr = plan::planFlight(map_, pos_, up, landingPlanner(job_));
-    const auto states = plan::sample(pr.trajectory, 1.0 / job_.rate_hz);
+    const auto states = plannedStates(up);
     flyStates(states, states.size() - 1, up);
   } catch (const plan::PlanningError&) {
     return false;  // the landing goes on to the clusters from here
@@ -219,8 +222,9 @@ void Flight::exploreFrontier() {
       Eigen::Vector3d look, site;
       std::vector<plan::TrajectoryState> way;
       const double planned_s = timers_.site_look_planning_s;  // a way down planned is timed apart from the replan
+      const auto replan_ms = [&] { return 1e3 * (secondsSince(t_plan) - (timers_.site_look_planning_s - planned_s)); };
       if (job_.objective == "landing" && nextSiteLook(&look, &site, &way)) {  // a look from low first, then the tour again
-        timers_.nbv_ms.push_back(1e3 * (secondsSince(t_plan) - (timers_.site_look_planning_s - planned_s)));
+        timers_.nbv_ms.push_back(replan_ms());
         flySiteLook(f, look, site, way);
         next_plan = t_;
         have_target = false;
@@ -241,7 +245,7 @@ void Flight::exploreFrontier() {
         const auto kept = std::find_if(order.begin(), order.end(), [&](int k) { return clusters[static_cast<std::size_t>(k)].tile == target_tile; });
         if (kept != order.end()) std::rotate(order.begin(), kept, kept + 1);
       }
-      timers_.nbv_ms.push_back(1e3 * (secondsSince(t_plan) - (timers_.site_look_planning_s - planned_s)));
+      timers_.nbv_ms.push_back(replan_ms());
       if (order.empty()) {  // no frontier left: the exploration is over (the landing starts from here)
         exploration_finished_ = true;
         break;
@@ -303,6 +307,7 @@ bool Flight::nextSiteLook(Eigen::Vector3d* look, Eigen::Vector3d* site, std::vec
     if (s.state == SiteState::kUnresolved || (s.state == SiteState::kFrame && !s.resolved)) proposals.push_back({s.p_W, s.score});
   }
   path->clear();
+  const Eigen::AlignedBox2d area(w_.box.min().head<2>(), w_.box.max().head<2>());
   bool planned = false;  // at most one planned way down a call: RRT* costs what twenty straight checks do not
   for (int tries = 0; tries < 20; ++tries) {
     const int k = plan::pickProposal(pos_, proposals, looked_, fp.site_min_value, job_.v_max_mps, fp.site_seen_m);
@@ -313,14 +318,13 @@ bool Flight::nextSiteLook(Eigen::Vector3d* look, Eigen::Vector3d* site, std::vec
     const double yaw = to.norm() > 0.1 ? std::atan2(to.y(), to.x()) : yaw_;
     const double h = std::clamp(w_.fly_z - site->z(), 0.0, sensors_.confirmHeight());
     *look = lookPoint(*site, h, yaw, sensors_.cam.tilt_rad);
-    const Eigen::AlignedBox2d area(w_.box.min().head<2>(), w_.box.max().head<2>());
     if (!area.contains(look->head<2>())) continue;
     if (map_.segmentValid(pos_, *look, job_.planner.uav_radius_m, true)) return true;
     if (!planned && map_.pointValid(*look, job_.planner.uav_radius_m, true)) {  // no straight way: the planner's
       planned = true;
       const auto t0 = Clock::now();
       try {
-        *path = plan::sample(plan::planFlight(map_, pos_, *look, landingPlanner(job_)).trajectory, 1.0 / job_.rate_hz);
+        *path = plannedStates(*look);
       } catch (const plan::PlanningError&) {
         path->clear();
       }
@@ -363,13 +367,17 @@ void Flight::flySiteLook(plan::Follower& f, const Eigen::Vector3d& look, const E
   ++r_.result.site_looks;
   if (!going()) return;
   const Eigen::Vector3d up(look.x(), look.y(), std::max(look.z(), w_.fly_z));
-  if (map_.segmentValid(look, up, job_.planner.uav_radius_m, true) || path.empty()) {  // else the way down was planned
-    flyTo(map_.segmentValid(look, up, job_.planner.uav_radius_m, true) ? up : from);
+  if (map_.segmentValid(look, up, job_.planner.uav_radius_m, true)) {
+    flyTo(up);
+    return;
+  }
+  if (path.empty()) {  // it came down straight: back the same way
+    flyTo(from);
     return;
   }
   const auto t0 = Clock::now();
   try {  // back up to the last exploration frame at the flight height on a planned path
-    const auto back = plan::sample(plan::planFlight(map_, pos_, last_high_, landingPlanner(job_)).trajectory, 1.0 / job_.rate_hz);
+    const auto back = plannedStates(last_high_);
     timers_.site_look_planning_s += secondsSince(t0);
     flyPath(back);
   } catch (const plan::PlanningError&) {

@@ -177,6 +177,9 @@ class Flight {
   // The landing objective's site tried (tryLanding) once the exploration stopped for it; true when it touched down.
   // Else the site is not taken again.
   bool tryObjectiveSite();
+  // The landing planner's flight from where the UAV is to `to`, sampled at the camera rate; plan::PlanningError when
+  // none is found.
+  std::vector<plan::TrajectoryState> plannedStates(const Eigen::Vector3d& to) const;
   // After a try that did not land: back to the flight height (a planned path) so that the exploration can go on; false
   // when the budget, the battery or the link says land now, or no path up is found.
   bool resumeExploration();

@@ -80,10 +80,10 @@ MissionSummary runMission(const MissionJob& job) {
   const World w = loadWorld(job);
   {  // A battery that cannot take off and land again where it started is refused before flying.
     const Battery battery(job, w.box);
-    const Eigen::Vector3d below(w.start.x(), w.start.y(), w.ground_z);
-    if (battery.charge() <= battery.reserveFor(w.start, below)) {
+    const double reserve = battery.reserveFor(w.start, Eigen::Vector3d(w.start.x(), w.start.y(), w.ground_z));
+    if (battery.charge() <= reserve) {
       throw std::invalid_argument("--battery-s " + oneDecimal(battery.charge()) + " is no more than the reserve to land from the start (" +
-                                  oneDecimal(battery.reserveFor(w.start, below)) + " hover-seconds): the UAV could not take off");
+                                  oneDecimal(reserve) + " hover-seconds): the UAV could not take off");
     }
   }
   ensureWritableDirectory(job.out);
