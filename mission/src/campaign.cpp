@@ -71,6 +71,9 @@ void CampaignSpec::validate() const {
     }
   }
   if (std::set<std::uint64_t>(seeds.begin(), seeds.end()).size() != seeds.size()) throw std::invalid_argument("campaign: a seed is listed twice");
+  if (objective != "volume" && objective != "landing") {
+    throw std::invalid_argument("campaign: --objective must be volume or landing, got '" + objective + "'");
+  }
   if (depth != "truth" && depth != "stereo") throw std::invalid_argument("campaign: --depth must be truth or stereo, got '" + depth + "'");
   if (!(duration_s > 0.0) || duration_s > 86400.0) throw std::invalid_argument("campaign: --duration-s must be in (0, 86400] s");
   if (!(altitude_m >= 2.0 && altitude_m <= 200.0)) throw std::invalid_argument("campaign: --altitude-m must be 2 to 200 m");
@@ -82,7 +85,7 @@ void CampaignSpec::validate() const {
 }
 
 json CampaignSpec::toJson() const {
-  return {{"presets", presets}, {"seeds", seeds},          {"strategies", strategies},       {"depth", depth},
+  return {{"presets", presets}, {"seeds", seeds},          {"strategies", strategies},       {"objective", objective}, {"depth", depth},
           {"duration_s", duration_s}, {"altitude_m", altitude_m}, {"methods", methods},   {"preset", preset},
           {"confirm", confirm},   {"confirm_looks", confirm_looks}, {"city_size_m", city_size_m}, {"detect_hz", detect_hz},
           {"map_view_scale", map_view_scale}};
@@ -102,6 +105,7 @@ CampaignSpec CampaignSpec::fromJson(const json& j, const std::string& where) {
     if (j.contains("presets")) s.presets = j.at("presets").get<std::vector<std::string>>();
     if (j.contains("seeds")) s.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
     if (j.contains("strategies")) s.strategies = j.at("strategies").get<std::vector<std::string>>();
+    if (j.contains("objective")) s.objective = j.at("objective").get<std::string>();
     if (j.contains("depth")) s.depth = j.at("depth").get<std::string>();
     if (j.contains("duration_s")) s.duration_s = j.at("duration_s").get<double>();
     if (j.contains("altitude_m")) s.altitude_m = j.at("altitude_m").get<double>();
@@ -260,6 +264,7 @@ MissionJob missionJobFor(const CampaignSpec& spec, const CampaignMission& m, con
   j.scene_dir = scene;
   j.out = out;
   j.strategy = m.strategy;
+  j.objective = spec.objective;
   j.duration_s = spec.duration_s;
   j.depth = spec.depth;
   j.seed = m.seed;

@@ -178,7 +178,8 @@ void writeReport(const CampaignResult& r, const fs::path& out) {
     << "</style><script>" << eval::pageSelfCheckScript() << "</script></head><body data-status=loading><h1>Campaign: " << r.records.size() << " missions</h1><p>"
     << htmlEscape(std::to_string(r.spec.presets.size()) + " scene presets x " + std::to_string(r.spec.seeds.size()) + " seeds x " +
                   std::to_string(r.spec.strategies.size()) + " strategies, depth " + r.spec.depth + ", " +
-                  eval::formatFixed(r.spec.duration_s, 0) + " s of exploration at " + eval::formatFixed(r.spec.altitude_m, 1) +
+                  eval::formatFixed(r.spec.duration_s, 0) + " s of exploration" +
+                  (r.spec.objective == "landing" ? " (until the first reachable site resolved safe)" : "") + " at " + eval::formatFixed(r.spec.altitude_m, 1) +
                   " m, landing by " + r.spec.methods.front() + (r.spec.confirm ? ", descend and confirm" : ""))
     << ". Each touchdown judged against the scene's exact geometry; Wilson 95 % intervals.</p>"
     << "<table data-table=conditions><tr><th>preset</th><th>strategy</th><th>depth</th><th>landed</th><th>safe share of "

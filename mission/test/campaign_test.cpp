@@ -44,10 +44,17 @@ TEST(MissionCampaign, TheGridIsPresetsBySeedsByStrategiesAndItsBadInputIsOneLine
   refused([](CampaignSpec& c) { c.presets = {"moon"}; }, "an unknown preset");
   refused([](CampaignSpec& c) { c.strategies = {"spiral"}; }, "an unknown strategy");
   refused([](CampaignSpec& c) { c.duration_s = 0.0; }, "a duration of zero");
+  refused([](CampaignSpec& c) { c.objective = "speed"; }, "an unknown objective");
   EXPECT_THROW(CampaignSpec::fromJson(json{{"seedz", {1}}}, "c.json"), std::invalid_argument);
   EXPECT_THROW(CampaignSpec::fromJson(json{{"seeds", "1-3"}}, "c.json"), std::invalid_argument);
+  s.objective = "landing";
   const CampaignSpec back = CampaignSpec::fromJson(s.toJson(), "c.json");
   EXPECT_EQ(back.toJson(), s.toJson());
+  EXPECT_EQ(back.objective, "landing");
+  // A shard.json written before the objective was a key is the paper's objective.
+  json before = s.toJson();
+  before.erase("objective");
+  EXPECT_EQ(CampaignSpec::fromJson(before, "shard.json").objective, "volume");
 }
 
 json missionJson(bool landed, bool safe, const std::string& note, double battery_left = 0.3, int collisions = 0) {

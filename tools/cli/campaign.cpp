@@ -12,7 +12,7 @@ namespace {
 
 struct CampaignOptions {
   std::filesystem::path file, out;
-  std::string presets, seeds, strategy, depth, methods, preset, shard;
+  std::string presets, seeds, strategy, objective, depth, methods, preset, shard;
   double duration_s = 0, altitude_m = 0, city_size_m = 0, detect_hz = 0;
   int confirm_looks = 0, map_view_scale = 0;
   bool no_confirm = false;
@@ -34,6 +34,7 @@ int runCampaign(CampaignOptions& o, const CLI::App& cmd) {
   if (cmd.count("--presets")) job.spec.presets = splitList(o.presets);
   if (cmd.count("--seeds")) job.spec.seeds = mission::CampaignSpec::parseSeeds(o.seeds);
   if (cmd.count("--strategy")) job.spec.strategies = splitList(o.strategy);
+  if (cmd.count("--objective")) job.spec.objective = o.objective;
   if (cmd.count("--depth")) job.spec.depth = o.depth;
   if (cmd.count("--duration-s")) job.spec.duration_s = o.duration_s;
   if (cmd.count("--altitude-m")) job.spec.altitude_m = o.altitude_m;
@@ -64,7 +65,8 @@ void addCampaign(CLI::App& app, Commands& out) {
   c->add_option("--file", o->file, "Campaign file (JSON: presets, seeds, strategies, depth, duration_s, altitude_m, methods, ...); flags override it");
   c->add_option("--presets", o->presets, "Scene presets, comma-separated (default rubble-field,city-block,open-area,road-rubble,pancake-street,partial-house)");
   c->add_option("--seeds", o->seeds, "Scene seeds A-B or A,B,C (default 101-150: none the tests use)");
-  c->add_option("--strategy", o->strategy, "nbv, lawnmower, or both comma-separated (default lawnmower)");
+  c->add_option("--strategy", o->strategy, "nbv, lawnmower, frontier, or several comma-separated (default lawnmower)");
+  c->add_option("--objective", o->objective, "volume (explore the box) or landing (stop at the first reachable site resolved safe); default volume");
   c->add_option("--depth", o->depth, "truth or stereo (default stereo)");
   c->add_option("--duration-s", o->duration_s, "Exploration budget of each mission (default 60 s)");
   c->add_option("--altitude-m", o->altitude_m, "Survey altitude above the terrain (default 6 m)");

@@ -30,6 +30,7 @@ struct CampaignSpec {
   // tests, the tuning and docs/results.md use.
   std::vector<std::uint64_t> seeds = seedRange(101, 150);
   std::vector<std::string> strategies = {"lawnmower"};
+  std::string objective = "volume";     // MissionJob::objective: volume, or landing (stop at the first reachable safe site)
   std::string depth = "stereo";         // truth or stereo
   double duration_s = 60.0;             // the exploration budget
   double altitude_m = 6.0;              // the survey above the terrain (raised to clear the box's geometry)
