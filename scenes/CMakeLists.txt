@@ -8,6 +8,7 @@ find_package(GDAL CONFIG REQUIRED)  # elevation rasters and orthophotos (raster.
 autoland_add_library(scenes SOURCES
   src/scenes/cgal_ops.cpp
   src/scenes/generator.cpp
+  src/scenes/shapes.cpp
   src/scenes/import.cpp
   src/scenes/ply_header.cpp
   src/scenes/glb_header.cpp

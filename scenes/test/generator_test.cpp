@@ -1,6 +1,10 @@
 // The scene generator: the same seed gives the same bytes, the presets' classes and geometry, closed outward meshes, checked parameters.
 #include "scene_files.hpp"
 
+#include "../src/scenes/shapes.hpp"
+
+#include <Eigen/Dense>
+
 namespace autoland::scenes {
 namespace {
 
@@ -49,6 +53,48 @@ class TopSurface {
   std::vector<std::vector<std::uint32_t>> cells_;
 };
 
+// The share of footprints (discs of radius_m on a 0.2 m grid within half_m of the origin) on which the top surface
+// is a plane within tol_m: the truth's flatness (a least-squares plane through 25 points of the disc).
+double flatFootprintShare(const Scene& s, double half_m, double radius_m, double tol_m) {
+  const TopSurface top(s);
+  int discs = 0, flat = 0;
+  for (double cy = -half_m; cy <= half_m + 1e-9; cy += 0.2) {
+    for (double cx = -half_m; cx <= half_m + 1e-9; cx += 0.2) {
+      Eigen::MatrixXd a(25, 3);
+      Eigen::VectorXd z(25);
+      int n = 0;
+      for (int ring = 0; ring < 3; ++ring) {
+        const int k = ring == 0 ? 1 : 12;
+        for (int i = 0; i < k; ++i) {
+          const double r = radius_m * ring / 2.0, t = 2 * M_PI * i / k;
+          const double x = cx + r * std::cos(t), y = cy + r * std::sin(t);
+          a.row(n) << x, y, 1.0;
+          z(n++) = top.top(static_cast<float>(x), static_cast<float>(y));
+        }
+      }
+      const Eigen::VectorXd plane = a.colPivHouseholderQr().solve(z);
+      ++discs;
+      if ((a * plane - z).cwiseAbs().maxCoeff() <= tol_m) ++flat;
+    }
+  }
+  return static_cast<double>(flat) / discs;
+}
+
+TEST(SceneGenerate, FoliageLeavesNoFootprintSizedPlaneOnACrown) {
+  // A crown's hull with a 3 m x 3 m top: a footprint (the truth's 0.26 m radius, the UAV's 0.4 m) is flat on all of
+  // it; with the leaf clumps over it, the truth's on few places, the UAV's on none.
+  const TriMesh hull = makeBox({3.0, 3.0, 0.6});
+  Scene bare, leafy;
+  bare.add(SemanticClass::kTrees, "tree_standing", hull, true);
+  TriMesh crown = hull;
+  crown.append(gen::foliage(hull, 7, gen::kLeafSpacingM));
+  leafy.add(SemanticClass::kTrees, "tree_standing", crown, true);
+  EXPECT_EQ(flatFootprintShare(bare, 1.1, 0.26, 0.04), 1.0);
+  EXPECT_EQ(flatFootprintShare(bare, 1.1, 0.4, 0.04), 1.0);
+  EXPECT_LT(flatFootprintShare(leafy, 1.1, 0.26, 0.04), 0.05);
+  EXPECT_EQ(flatFootprintShare(leafy, 1.1, 0.4, 0.04), 0.0);  // the detectors' footprint (the UAV's radius)
+}
+
 TEST(SceneGenerate, SameSeedSameBytesOtherSeedOtherWorld) {
   const SceneParams p = preset("city-block", 60.0);
   const fs::path a = scratch("det_a"), b = scratch("det_b"), c = scratch("det_c");
@@ -66,9 +112,9 @@ TEST(SceneGenerate, SameSeedSameBytesOtherSeedOtherWorld) {
 TEST(SceneGenerate, CityBlockHasEveryClassButSkyInSaneAmounts) {
   const Scene& s = defaultCityBlock();
   const auto per_class = trianglesPerClass(s);
-  // Per class: [least, most] triangles of a default block.
+  // Per class: [least, most] triangles of a default block (the trees' crowns with their leaf clumps).
   const std::map<SemanticClass, std::pair<std::size_t, std::size_t>> sane = {
-      {SemanticClass::kTerrain, {100'000, 1'000'000}}, {SemanticClass::kTrees, {500, 50'000}},
+      {SemanticClass::kTerrain, {100'000, 1'000'000}}, {SemanticClass::kTrees, {500, 150'000}},
       {SemanticClass::kFlora, {1'000, 100'000}},       {SemanticClass::kRoads, {5'000, 100'000}},
       {SemanticClass::kRocks, {50'000, 2'000'000}},    {SemanticClass::kHouses, {500, 100'000}},
       {SemanticClass::kCars, {100, 20'000}},           {SemanticClass::kOther, {100, 10'000}}};

@@ -4,6 +4,8 @@
 #include <autoland/core/pose.hpp>
 #include <autoland/scenes/scene.hpp>
 
+#include "shapes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -15,16 +17,16 @@ namespace {
 using Eigen::Isometry3d;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
-using Rng = SplitMix64;
-
-Isometry3d pose(const Vector3d& t, double yaw = 0.0, double roll = 0.0, double pitch = 0.0) {
-  Isometry3d T = Isometry3d::Identity();
-  T.linear() = (Eigen::AngleAxisd(yaw, Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Vector3d::UnitY()) *
-                Eigen::AngleAxisd(roll, Vector3d::UnitX()))
-                   .toRotationMatrix();
-  T.translation() = t;
-  return T;
-}
+using gen::DrawOrder;
+using gen::Range;
+using gen::Rng;
+using gen::draw2;
+using gen::draw3;
+using gen::foliage;
+using gen::pose;
+using gen::rockChunk;
+using gen::rockSize;
+using gen::seedFrom;
 
 // Gentle relief: two long sine waves with random phases; 0 when relief is 0.
 struct Terrain {
@@ -40,50 +42,6 @@ struct Terrain {
     return std::sin(2 * M_PI * x / 37.0 + p2) + std::sin(2 * M_PI * y / 29.0 + p3) > 0.6;
   }
 };
-
-// The order of draws is part of what a seed means. C++ leaves the order in which a call's arguments (and an
-// overloaded operator's operands) are evaluated unspecified, and the first builds drew inside argument lists:
-// gcc evaluated them last to first, clang first to last, so a clang build drew other scenes from the same seed.
-// Every draw is now sequenced, in the order gcc drew it, so that the seeds keep giving the scenes and datasets
-// they gave: draw3 and draw2 draw the last coordinate first unless told kInOrder (a braced list, which C++
-// evaluates in order).
-enum class DrawOrder { kLastFirst, kInOrder };
-struct Range {
-  double lo, hi;
-};
-Vector3d draw3(Rng& rng, Range x, Range y, Range z) {
-  const double vz = rng.uniform(z.lo, z.hi), vy = rng.uniform(y.lo, y.hi), vx = rng.uniform(x.lo, x.hi);
-  return {vx, vy, vz};
-}
-Vector2d draw2(Rng& rng, Range x, Range y, DrawOrder order = DrawOrder::kLastFirst) {
-  if (order == DrawOrder::kInOrder) {
-    const double vx = rng.uniform(x.lo, x.hi), vy = rng.uniform(y.lo, y.hi);
-    return {vx, vy};
-  }
-  const double vy = rng.uniform(y.lo, y.hi), vx = rng.uniform(x.lo, x.hi);
-  return {vx, vy};
-}
-
-// Power-law sizes between lo and hi: p(s) ~ s^-2.5, many small stones and few blocks.
-double rockSize(Rng& rng, double lo, double hi) {
-  const double a = 1.0 - 2.5;
-  const double u = rng.uniform(0.0, 1.0);
-  return std::pow(std::pow(lo, a) + u * (std::pow(hi, a) - std::pow(lo, a)), 1.0 / a);
-}
-
-// An irregular convex chunk of about `size` across: the hull of points in a squashed ellipsoid.
-TriMesh rockChunk(Rng& rng, double size, int points = 18) {
-  const double az = rng.uniform(0.3, 0.8), ay = rng.uniform(0.5, 1.0), ax = rng.uniform(0.7, 1.0);  // as draw3
-  const Vector3d axes(0.5 * size * ax, 0.5 * size * ay, 0.5 * size * az);
-  std::vector<Vector3d> pts;
-  for (int i = 0; i < points; ++i) {
-    Vector3d d = draw3(rng, {-1, 1}, {-1, 1}, {-1, 1});
-    if (d.norm() < 1e-3) d = Vector3d::UnitX();
-    d.normalize();
-    pts.push_back(d.cwiseProduct(axes) * rng.uniform(0.75, 1.0));
-  }
-  return convexHull(pts);
-}
 
 class CityBuilder {
  public:
@@ -331,7 +289,9 @@ class CityBuilder {
       if (d.norm() < 1e-3) d = Vector3d::UnitZ();
       pts.push_back(Vector3d(0, 0, trunk_h + 0.8 * crown) + crown * rng_.uniform(0.8, 1.0) * d.normalized());
     }
-    tree.append(convexHull(pts));
+    const TriMesh hull = convexHull(pts);
+    tree.append(hull);
+    tree.append(foliage(hull, seedFrom({c.x(), c.y(), trunk_h, crown}), gen::kLeafSpacingM));
     const double z = ground(c.x(), c.y());
     if (!fallen) {
       scene_.add(SemanticClass::kTrees, "tree_standing", tree.transformed(pose({c.x(), c.y(), z - 0.3})), true);
@@ -346,6 +306,7 @@ class CityBuilder {
     const double z = ground(c.x(), c.y());
     if (bush) {
       TriMesh b = rockChunk(rng_, rng_.uniform(0.6, 1.8), 16);
+      b.append(foliage(b, seedFrom({c.x(), c.y(), 1.0}), gen::kLeafSpacingM));
       scene_.add(SemanticClass::kFlora, "bush", b.transformed(pose({c.x(), c.y(), z + 0.2})), true);
     } else {
       TriMesh g;
