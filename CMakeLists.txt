@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(autoland VERSION 0.1.0 LANGUAGES CXX
+project(autoland VERSION 0.1.1 LANGUAGES CXX
         DESCRIPTION "Vision-based landing-site detection for UAVs on collapsed buildings")
 
 set(CMAKE_CXX_STANDARD 17)

@@ -3,7 +3,7 @@
      lib/autoland (docs/onboard.md). -->
 <package format="2">
   <name>autoland</name>
-  <version>0.1.0</version>
+  <version>0.1.1</version>
   <description>Landing-site detection for UAVs on collapsed buildings: the autoland_detector node.</description>
   <maintainer email="autoland@localhost">autoland</maintainer>
   <license>BSD-3-Clause</license>

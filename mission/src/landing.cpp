@@ -305,6 +305,7 @@ bool tryLanding(Flight& flight, const World& w, const MissionJob& job, const Lan
   Eigen::Vector3d site = target.site_W;
   ojson tr = {{"site_W", io::vec3ToJson(site)}, {"why", target.why}};
   try {
+    plan::requireOpenSky(flight.map(), site, pp);  // before flying to look at a site under a crown or eaves
     if (job.confirm) {
       if (!descendAndConfirm(flight, w, job, pp, site, log.confirmations)) {
         tr["outcome"] = "not confirmed at " + oneDecimal(flight.position().z() - site.z()) + " m above the site";

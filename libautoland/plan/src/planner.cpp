@@ -35,6 +35,8 @@ const ParamTable<PlannerParams>& PlannerParams::table() {
       {"box_margin_m", "m", 0, 1e3, "the planning box around start and approach point", [](P& p) -> ParamRef { return &p.box_margin_m; }},
       {"k_T", "", 0, 1e9, "time penalty of the time optimisation", [](P& p) -> ParamRef { return &p.k_T; }},
       {"max_repairs", "", 0, 1000, "waypoints inserted before the stop-and-go fallback", [](P& p) -> ParamRef { return &p.max_repairs; }},
+      {"open_sky_m", "m", 0, 1e3, "the column over a landing site free of occupied voxels up to this height (0: unchecked)",
+       [](P& p) -> ParamRef { return &p.open_sky_m; }},
   };
   return t;
 }
@@ -269,12 +271,27 @@ const char* planningErrorKindName(PlanningError::Kind kind) {
     case PlanningError::Kind::kSiteUnknown: return "site in unknown space";
     case PlanningError::Kind::kStartBlocked: return "start blocked";
     case PlanningError::Kind::kApproachBlocked: return "approach point blocked";
+    case PlanningError::Kind::kSiteCovered: return "site covered";
     case PlanningError::Kind::kGoalNearObstacle: return "goal near an obstacle";
     case PlanningError::Kind::kGoalUnknown: return "goal in unknown space";
     case PlanningError::Kind::kNoPath: return "RRT* budget";
     case PlanningError::Kind::kLimits: return "limits";
   }
   return "invalid request";
+}
+
+void requireOpenSky(const OccupancyMap& map, const Eigen::Vector3d& site, const PlannerParams& p) {
+  if (!(p.open_sky_m > p.approach_height_m) || map.empty()) return;
+  const double top = std::min(site.z() + p.open_sky_m, map.bounds().max().z());
+  for (double z = site.z() + p.approach_height_m; z <= top + 1e-9; z += 0.5 * map.resolution()) {
+    const Eigen::Vector3d q(site.x(), site.y(), z);
+    if (map.representable(q) && map.cell(q) == OccupancyMap::Cell::kOccupied) {
+      char b[160];
+      std::snprintf(b, sizeof b, "the site is covered: occupied space %.1f m above it (a landing needs open sky up to %.1f m)",
+                    z - site.z(), p.open_sky_m);
+      throw PlanningError(PlanningError::Kind::kSiteCovered, b);
+    }
+  }
 }
 
 PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& site, const PlannerParams& p) {
@@ -294,6 +311,7 @@ PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start, co
   if (!map.pointValid(start, rho, p.unknown_blocked)) throw PlanningError(PlanningError::Kind::kStartBlocked, "the start is inside or too close to an obstacle (or in unknown space)");
   const Eigen::Vector3d approach = site + Eigen::Vector3d(0, 0, p.approach_height_m);
   if (!map.pointValid(approach, rho, p.unknown_blocked)) throw PlanningError(PlanningError::Kind::kApproachBlocked, "the approach point above the site is blocked");
+  requireOpenSky(map, site, p);
   PlanResult r = flightTo(map, start, approach, p);
   // The vertical, rest-to-rest descent from the approach point to the site.
   const Trajectory descent = smooth({approach, site}, p, true, false);

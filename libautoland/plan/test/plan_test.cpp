@@ -352,6 +352,36 @@ TEST(Planner, ALookPointOverARoofSeenFromAbovePlans) {
   EXPECT_GE(land.waypoints.size(), 2u);
 }
 
+// A site under an overhang (a slab 5 m up, as a tree's crown or eaves) has no open sky: refused before any flight,
+// with its kind; beside the overhang, and with the check off, the same ground plans.
+TEST(Planner, ALandingUnderAnOverhangIsRefused) {
+  OccupancyMap m(0.5);
+  for (double x = -6.25; x <= 8; x += 0.5) {
+    for (double y = -4.25; y <= 4; y += 0.5) {
+      m.setOccupied({x, y, 0.25});  // the ground
+      for (double z = 0.75; z <= 8; z += 0.5) m.setFree({x, y, z});
+      if (x > 2 && x < 6 && y > -2 && y < 2) m.setOccupied({x, y, 5.25});  // the overhang
+    }
+  }
+  PlannerParams p;
+  p.time_limit_s = 0.5;
+  const Eigen::Vector3d start(-4, 0, 3), under(4, 0, 0.5), beside(-2, 0, 0.5);
+  try {
+    planLanding(m, start, under, p);
+    ADD_FAILURE() << "a site under the overhang was planned";
+  } catch (const PlanningError& e) {
+    EXPECT_EQ(e.kind(), PlanningError::Kind::kSiteCovered);
+    EXPECT_STREQ(planningErrorKindName(e.kind()), "site covered");
+    EXPECT_EQ(std::string(e.what()).rfind("the site is covered: occupied space 4.", 0), 0u) << e.what();
+  }
+  EXPECT_THROW(requireOpenSky(m, {1.8, 0, 0.5}, p), PlanningError);  // 0.2 m beside the overhang: within the UAV's radius
+  EXPECT_NO_THROW(requireOpenSky(m, beside, p));
+  EXPECT_GE(planLanding(m, start, beside, p).waypoints.size(), 2u);
+  p.open_sky_m = 0.0;
+  EXPECT_NO_THROW(requireOpenSky(m, under, p));
+  EXPECT_GE(planLanding(m, start, under, p).waypoints.size(), 2u);
+}
+
 TEST(Planner, LandingOnARoofKeepsClearOfEveryVoxel) {
   sim::AnalyticWorld world = sim::AnalyticWorld::named("ground", 1);
   world.addBox({-3, -3, -0.5}, {3, 3, 6}, SemanticClass::kHouses);       // the roof to land on

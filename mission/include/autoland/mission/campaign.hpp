@@ -77,7 +77,7 @@ struct MissionRecord {
   double touchdown_s = -1.0;               // from the start of the landing to touchdown; -1 without one
   double flight_s = 0.0, path_m = 0.0, battery_left = 0.0, wall_s = 0.0;
   // The landing's tries that found no plan, by the kind of the planner's refusal (each try's `refused`, the name of
-  // plan::PlanningError's kind: "goal near an obstacle", "goal in unknown space", "approach point blocked", "RRT*
+  // plan::PlanningError's kind: "goal near an obstacle", "goal in unknown space", "approach point blocked", "site covered", "RRT*
   // budget", ...; "other" for a try without one).
   std::vector<std::pair<std::string, int>> plan_failures;
   bool safeTouchdown() const { return cause == "safe touchdown"; }

@@ -30,6 +30,9 @@ struct PlannerParams {
   double box_margin_m = 5.0;        // the planning box around start and approach point
   double k_T = 500.0;               // time penalty of the time optimisation
   int max_repairs = 10;
+  // The open sky a landing site needs: from the approach point up to this far above the site, no occupied voxel within
+  // uav_radius_m of the column over it (a crown or eaves overhead: docs/planning.md, "Open sky"); 0: not checked.
+  double open_sky_m = 15.0;
   Eigen::Vector3d start_velocity = Eigen::Vector3d::Zero();      // measured in flight (rest: zero)
   Eigen::Vector3d start_acceleration = Eigen::Vector3d::Zero();  // measured in flight (rest: zero)
   // The scalar members (the start state is a measurement, not a parameter).
@@ -47,6 +50,7 @@ class PlanningError : public std::runtime_error {
     kSiteUnknown,       // the site is in unknown space
     kStartBlocked,      // the start is in or too close to an obstacle (or in unknown space)
     kApproachBlocked,   // the approach point above the site is blocked
+    kSiteCovered,       // something occupied overhead: the site has no open sky (PlannerParams::open_sky_m)
     kGoalNearObstacle,  // a flight's goal within the UAV's inflation of an occupied cell
     kGoalUnknown,       // a flight's goal in or within the inflation of unknown space
     kNoPath,            // RRT* found no collision-free path within its budget
@@ -60,7 +64,7 @@ class PlanningError : public std::runtime_error {
 };
 
 // The kind's name, as records and reports write it: "invalid request", "site blocked", "site in unknown space",
-// "start blocked", "approach point blocked", "goal near an obstacle", "goal in unknown space", "RRT* budget",
+// "start blocked", "approach point blocked", "site covered", "goal near an obstacle", "goal in unknown space", "RRT* budget",
 // "limits".
 const char* planningErrorKindName(PlanningError::Kind kind);
 
@@ -76,6 +80,11 @@ struct PlanResult {
 
 PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start_W, const Eigen::Vector3d& site_W,
                        const PlannerParams& params);
+
+// Throws PlanningError (kSiteCovered) when an occupied voxel lies over the site: at the column's axis or uav_radius_m
+// from it, from the approach height to open_sky_m above the site. planLanding checks it; a landing checks it before
+// it flies to look at a site.
+void requireOpenSky(const OccupancyMap& map, const Eigen::Vector3d& site_W, const PlannerParams& params);
 
 // A flight from start to goal (RRT*, pruning, minimum snap, repairs) that ends at rest at the goal, without the
 // landing's descent: the confirmation's flight to its look point (docs/mission.md). Throws PlanningError.
