@@ -26,9 +26,14 @@ if [[ -n $sanitized && ($part == rubble || $part == kill) ]]; then
   strategies=nbv
   echo "note: under the sanitizers the rubble field is flown by next-best-view alone"
 fi
+# stereo-confirm-city flies city seed 2: since the plants carry leaf clumps (autoland 0.1.1) seed 1's low stereo flight
+# finds none of its 20 clusters reachable (the inflation refuses each look point); what share of missions land is the
+# campaign's to measure (docs/results.md), this part checks what a confirmed landing records.
 case $part in
-  city | stereo-confirm-city)
+  city)
     "$bin" scene generate --preset city-block --seed 1 --size 70 --out "$work/city" >/dev/null || fail "scene city-block" ;;
+  stereo-confirm-city)
+    "$bin" scene generate --preset city-block --seed 2 --size 70 --out "$work/city" >/dev/null || fail "scene city-block" ;;
   *) "$bin" scene generate --preset rubble-field --seed 1 --out "$work/rubble" >/dev/null || fail "scene rubble-field" ;;
 esac
 

@@ -107,6 +107,13 @@ OccupancyMap::Cell OccupancyMap::cell(const Eigen::Vector3d& p) const {
   return impl_->tree.isNodeOccupied(n) ? Cell::kOccupied : Cell::kFree;
 }
 
+double OccupancyMap::occupancy(const Eigen::Vector3d& p) const {
+  if (!representable(p)) return std::numeric_limits<double>::quiet_NaN();
+  const octomap::OcTreeNode* n =
+      impl_->tree.search(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+  return n ? n->getOccupancy() : std::numeric_limits<double>::quiet_NaN();
+}
+
 bool OccupancyMap::pointValid(const Eigen::Vector3d& p, double rho, bool unknown_blocked) const {
   const double res = resolution();
   const double reach = rho + res * std::sqrt(3.0) / 2.0;

@@ -282,10 +282,14 @@ const char* planningErrorKindName(PlanningError::Kind kind) {
 
 void requireOpenSky(const OccupancyMap& map, const Eigen::Vector3d& site, const PlannerParams& p) {
   if (!(p.open_sky_m > p.approach_height_m) || map.empty()) return;
+  // A surface seen again and again (a crown, eaves) is at OctoMap's upper clamp; a stereo mismatch hit once is at the
+  // sensor's hit probability (0.7) and falls when later rays pass through it: only cells at 0.8 or more (two hits more
+  // than misses) cover a site.
+  constexpr double kSurfaceOccupancy = 0.8;
   const double top = std::min(site.z() + p.open_sky_m, map.bounds().max().z());
   for (double z = site.z() + p.approach_height_m; z <= top + 1e-9; z += 0.5 * map.resolution()) {
-    const Eigen::Vector3d q(site.x(), site.y(), z);
-    if (map.representable(q) && map.cell(q) == OccupancyMap::Cell::kOccupied) {
+    const double occupancy = map.occupancy({site.x(), site.y(), z});
+    if (occupancy >= kSurfaceOccupancy) {
       char b[160];
       std::snprintf(b, sizeof b, "the site is covered: occupied space %.1f m above it (a landing needs open sky up to %.1f m)",
                     z - site.z(), p.open_sky_m);

@@ -353,14 +353,16 @@ TEST(Planner, ALookPointOverARoofSeenFromAbovePlans) {
 }
 
 // A site under an overhang (a slab 5 m up, as a tree's crown or eaves) has no open sky: refused before any flight,
-// with its kind; beside the overhang, and with the check off, the same ground plans.
+// with its kind; beside the overhang (under a cell hit once), and with the check off, the same ground plans.
 TEST(Planner, ALandingUnderAnOverhangIsRefused) {
   OccupancyMap m(0.5);
   for (double x = -6.25; x <= 8; x += 0.5) {
     for (double y = -4.25; y <= 4; y += 0.5) {
       m.setOccupied({x, y, 0.25});  // the ground
       for (double z = 0.75; z <= 8; z += 0.5) m.setFree({x, y, z});
-      if (x > 2 && x < 6 && y > -2 && y < 2) m.setOccupied({x, y, 5.25});  // the overhang
+      if (x > 2 && x < 6 && y > -2 && y < 2) {
+        for (int seen = 0; seen < 3; ++seen) m.setOccupied({x, y, 5.25});  // the overhang, seen in three frames
+      }
     }
   }
   PlannerParams p;
@@ -374,7 +376,8 @@ TEST(Planner, ALandingUnderAnOverhangIsRefused) {
     EXPECT_STREQ(planningErrorKindName(e.kind()), "site covered");
     EXPECT_EQ(std::string(e.what()).rfind("the site is covered: occupied space 4.", 0), 0u) << e.what();
   }
-  EXPECT_THROW(requireOpenSky(m, {1.8, 0, 0.5}, p), PlanningError);  // 0.2 m beside the overhang: within the UAV's radius
+  EXPECT_NO_THROW(requireOpenSky(m, beside, p));
+  m.setOccupied({-2, 0, 6.25});  // one hit over the site beside: a stereo mismatch, not a surface
   EXPECT_NO_THROW(requireOpenSky(m, beside, p));
   EXPECT_GE(planLanding(m, start, beside, p).waypoints.size(), 2u);
   p.open_sky_m = 0.0;

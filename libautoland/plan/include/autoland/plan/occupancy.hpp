@@ -44,6 +44,9 @@ class OccupancyMap {
   Eigen::AlignedBox3d bounds() const;  // metric extent of the known cells
 
   Cell cell(const Eigen::Vector3d& p_W) const;
+  // The cell's occupancy probability (OctoMap's log-odds, clamped to [0.12, 0.97]); NaN where unknown. A surface seen
+  // in many frames sits at the upper clamp; a stereo mismatch hit once at the sensor's hit probability (0.7).
+  double occupancy(const Eigen::Vector3d& p_W) const;
 
   // Invalid when an occupied voxel centre (or, with unknown_blocked, an unknown one) lies within
   // rho + res sqrt(3) / 2 of p.

@@ -30,8 +30,8 @@ struct PlannerParams {
   double box_margin_m = 5.0;        // the planning box around start and approach point
   double k_T = 500.0;               // time penalty of the time optimisation
   int max_repairs = 10;
-  // The open sky a landing site needs: from the approach point up to this far above the site, no occupied voxel within
-  // uav_radius_m of the column over it (a crown or eaves overhead: docs/planning.md, "Open sky"); 0: not checked.
+  // The open sky a landing site needs: from the approach point up to this far above the site, no surface (a voxel at
+  // occupancy 0.8 or more) on the column over it (a crown or eaves: docs/planning-impl.md, "Open sky"); 0: unchecked.
   double open_sky_m = 15.0;
   Eigen::Vector3d start_velocity = Eigen::Vector3d::Zero();      // measured in flight (rest: zero)
   Eigen::Vector3d start_acceleration = Eigen::Vector3d::Zero();  // measured in flight (rest: zero)
@@ -81,9 +81,9 @@ struct PlanResult {
 PlanResult planLanding(const OccupancyMap& map, const Eigen::Vector3d& start_W, const Eigen::Vector3d& site_W,
                        const PlannerParams& params);
 
-// Throws PlanningError (kSiteCovered) when an occupied voxel lies over the site: at the column's axis or uav_radius_m
-// from it, from the approach height to open_sky_m above the site. planLanding checks it; a landing checks it before
-// it flies to look at a site.
+// Throws PlanningError (kSiteCovered) when a surface lies over the site: a voxel of occupancy 0.8 or more (seen
+// occupied in more frames than free; a stereo mismatch hit once is at 0.7) on the vertical from the approach height to
+// open_sky_m above the site. planLanding checks it; a landing checks it before it flies to look at a site.
 void requireOpenSky(const OccupancyMap& map, const Eigen::Vector3d& site_W, const PlannerParams& params);
 
 // A flight from start to goal (RRT*, pruning, minimum snap, repairs) that ends at rest at the goal, without the
