@@ -99,18 +99,24 @@ Eigen::AlignedBox3d OccupancyMap::bounds() const {
   return b;
 }
 
+namespace {
+
+// The node at p; null where unknown or not representable (OctoMap's own search would print an error line there).
+const octomap::OcTreeNode* nodeAt(const OccupancyMap& map, const octomap::OcTree& tree, const Eigen::Vector3d& p) {
+  if (!map.representable(p)) return nullptr;
+  return tree.search(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+}
+
+}  // namespace
+
 OccupancyMap::Cell OccupancyMap::cell(const Eigen::Vector3d& p) const {
-  if (!representable(p)) return Cell::kUnknown;  // OctoMap's own search would print an error line
-  const octomap::OcTreeNode* n =
-      impl_->tree.search(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+  const octomap::OcTreeNode* n = nodeAt(*this, impl_->tree, p);
   if (!n) return Cell::kUnknown;
   return impl_->tree.isNodeOccupied(n) ? Cell::kOccupied : Cell::kFree;
 }
 
 double OccupancyMap::occupancy(const Eigen::Vector3d& p) const {
-  if (!representable(p)) return std::numeric_limits<double>::quiet_NaN();
-  const octomap::OcTreeNode* n =
-      impl_->tree.search(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+  const octomap::OcTreeNode* n = nodeAt(*this, impl_->tree, p);
   return n ? n->getOccupancy() : std::numeric_limits<double>::quiet_NaN();
 }
 

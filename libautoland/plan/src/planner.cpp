@@ -35,7 +35,7 @@ const ParamTable<PlannerParams>& PlannerParams::table() {
       {"box_margin_m", "m", 0, 1e3, "the planning box around start and approach point", [](P& p) -> ParamRef { return &p.box_margin_m; }},
       {"k_T", "", 0, 1e9, "time penalty of the time optimisation", [](P& p) -> ParamRef { return &p.k_T; }},
       {"max_repairs", "", 0, 1000, "waypoints inserted before the stop-and-go fallback", [](P& p) -> ParamRef { return &p.max_repairs; }},
-      {"open_sky_m", "m", 0, 1e3, "the column over a landing site free of occupied voxels up to this height (0: unchecked)",
+      {"open_sky_m", "m", 0, 1e3, "the vertical over a landing site free of surfaces (occupancy 0.8 or more) up to this height (0: unchecked)",
        [](P& p) -> ParamRef { return &p.open_sky_m; }},
   };
   return t;
