@@ -117,7 +117,9 @@ TEST(TerrainSites, UnresolvedSitesRankByTheirChanceOfBeingSafe) {
   finder.find(map, {0.0, 0.0, 6.0}, out);
   ASSERT_GT(out.size(), 2u);
   for (std::size_t i = 1; i < out.size(); ++i) {
-    if (out[i - 1].state == SiteState::kUnresolved) EXPECT_GE(out[i - 1].score * out[i - 1].p_safe, out[i].score * out[i].p_safe);
+    if (out[i - 1].state == SiteState::kUnresolved) {
+      EXPECT_GE(out[i - 1].score * out[i - 1].p_safe, out[i].score * out[i].p_safe);
+    }
   }
   // What the map resolves is certain.
   const TerrainSite exact = sitesJudged(sitesMapOf(w, 0.0, 0.0, 5.0), -1.5, 0.5);
