@@ -1,4 +1,5 @@
 #include <autoland/datasets/renderer.hpp>
+#include "procedural_texture.hpp"
 #include "texture_sampler.hpp"
 
 #include <embree3/rtcore.h>
@@ -7,6 +8,10 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace autoland::datasets {
 
@@ -68,6 +73,7 @@ class NoiseLattice {
     const float c0 = c00 + ty * (c10 - c00), c1 = c01 + ty * (c11 - c01);
     return c0 + tz * (c1 - c0);
   }
+  const float* values() const { return values_.data(); }
 
  private:
   std::vector<float> values_ = std::vector<float>(kN * kN * kN);
@@ -85,6 +91,10 @@ struct MaterialLook {
   float fine_cell, fine_amp, coarse_cell, coarse_amp;
   int octaves = 1;         // derived once (lookTable): a log and a pow a pixel cost a third of the shading
   float amp_step = 1.0f;
+  // Each octave's cell and amplitude as textureAt's loop steps to them (halving, times amp_step), for the
+  // vector path, which evaluates up to kLanes octaves at once.
+  static constexpr int kLanes = 8;
+  float cells[kLanes] = {}, amps[kLanes] = {};
 };
 
 MaterialLook look(Material m) {
@@ -115,6 +125,11 @@ const MaterialLook& lookOf(Material m) {
       MaterialLook lk = look(static_cast<Material>(i));
       lk.octaves = std::max(1, static_cast<int>(std::floor(std::log(lk.coarse_cell / lk.fine_cell) / std::log(2.0f))) + 1);
       lk.amp_step = lk.octaves > 1 ? std::pow(lk.fine_amp / lk.coarse_amp, 1.0f / (lk.octaves - 1)) : 1.0f;
+      float cell = lk.coarse_cell, amp = lk.coarse_amp;
+      for (int k = 0; k < MaterialLook::kLanes; ++k, cell /= 2.0f, amp *= lk.amp_step) {
+        lk.cells[k] = k < lk.octaves ? cell : 1.0f;  // lanes past the octaves: any finite cell (their terms are masked)
+        lk.amps[k] = k < lk.octaves ? amp : 0.0f;
+      }
       t.push_back(lk);
     }
     return t;
@@ -123,8 +138,8 @@ const MaterialLook& lookOf(Material m) {
 }
 
 // Octaves coarser than max_cell_m are left out (an image texture's texel holds them).
-float textureAt(const NoiseLattice& noise, const MaterialLook& lk, int offset, const Eigen::Vector3f& x, float footprint_m,
-                float max_cell_m = std::numeric_limits<float>::infinity()) {
+float textureAtScalar(const NoiseLattice& noise, const MaterialLook& lk, int offset, const Eigen::Vector3f& x, float footprint_m,
+                float max_cell_m) {
   float tex = 1.0f;
   float cell = lk.coarse_cell, amp = lk.coarse_amp;
   for (int k = 0; k < lk.octaves; ++k, cell /= 2.0f, amp *= lk.amp_step) {
@@ -134,6 +149,80 @@ float textureAt(const NoiseLattice& noise, const MaterialLook& lk, int offset, c
     tex += w * amp * (2.0f * noise(x, cell, offset + k) - 1.0f);
   }
   return tex;
+}
+
+#if defined(__x86_64__)
+#define AUTOLAND_AVX2 __attribute__((target("avx2")))
+AUTOLAND_AVX2 inline __m256 smoothAvx2(__m256 t) {
+  return _mm256_mul_ps(_mm256_mul_ps(t, t), _mm256_sub_ps(_mm256_set1_ps(3.0f), _mm256_mul_ps(_mm256_set1_ps(2.0f), t)));
+}
+AUTOLAND_AVX2 inline __m256 lerpAvx2(__m256 a, __m256 b, __m256 t) { return _mm256_add_ps(a, _mm256_mul_ps(t, _mm256_sub_ps(b, a))); }
+AUTOLAND_AVX2 inline __m256 gatherAvx2(const float* v, __m256i x, __m256i y, __m256i z) {
+  return _mm256_i32gather_ps(v, _mm256_add_epi32(_mm256_add_epi32(z, y), x), 4);
+}
+
+// textureAtScalar's octaves side by side in AVX2's eight lanes, lane k octave k: the same operations per lane in
+// the same order and no fused multiply-add (the function's target has none), then the terms summed in the loop's
+// order, so that a pixel is bit-identical to the scalar one's.
+AUTOLAND_AVX2 float textureAtAvx2(const NoiseLattice& noise, const MaterialLook& lk, int offset,
+                                                    const Eigen::Vector3f& x, float footprint_m, float max_cell_m) {
+  const __m256 cell = _mm256_loadu_ps(lk.cells), amp = _mm256_loadu_ps(lk.amps);
+  const __m256 one = _mm256_set1_ps(1.0f), two = _mm256_set1_ps(2.0f);
+  // Octave k's cell is the first's over 2^k exactly, so a quotient by it is the first's quotient times 2^k, exactly
+  // (a power of two commutes with rounding): one division each instead of eight.
+  const __m256 pow2 = _mm256_setr_ps(1.0f, 2.0f, 4.0f, 8.0f, 16.0f, 32.0f, 64.0f, 128.0f);
+  const __m256 halves = _mm256_setr_ps(1.0f, 0.5f, 0.25f, 0.125f, 0.0625f, 0.03125f, 0.015625f, 0.0078125f);
+  const __m256 w = _mm256_min_ps(_mm256_sub_ps(_mm256_mul_ps(_mm256_set1_ps(2.0f * lk.cells[0] / footprint_m), halves), one), one);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256 active = _mm256_and_ps(_mm256_cmp_ps(cell, _mm256_set1_ps(max_cell_m), _CMP_LE_OQ),
+                                      _mm256_cmp_ps(w, _mm256_setzero_ps(), _CMP_GT_OQ));
+  const int mask = _mm256_movemask_ps(active) & ((1 << lk.octaves) - 1);
+  if (!mask) return 1.0f;
+  const __m256i off = _mm256_add_epi32(_mm256_set1_epi32(offset), lane);
+  const __m256 qx = _mm256_mul_ps(_mm256_set1_ps(x.x() / lk.cells[0]), pow2), qy = _mm256_mul_ps(_mm256_set1_ps(x.y() / lk.cells[0]), pow2),
+               qz = _mm256_mul_ps(_mm256_set1_ps(x.z() / lk.cells[0]), pow2);
+  const __m256 fx = _mm256_floor_ps(qx), fy = _mm256_floor_ps(qy), fz = _mm256_floor_ps(qz);
+  const __m256i ix = _mm256_add_epi32(_mm256_cvttps_epi32(fx), off);
+  const __m256i iy = _mm256_add_epi32(_mm256_cvttps_epi32(fy), _mm256_mullo_epi32(_mm256_set1_epi32(3), off));
+  const __m256i iz = _mm256_cvttps_epi32(fz);
+  const __m256 tx = smoothAvx2(_mm256_sub_ps(qx, fx)), ty = smoothAvx2(_mm256_sub_ps(qy, fy)), tz = smoothAvx2(_mm256_sub_ps(qz, fz));
+  const __m256i m = _mm256_set1_epi32(NoiseLattice::kN - 1), inc = _mm256_set1_epi32(1);
+  const __m256i x0 = _mm256_and_si256(ix, m), x1 = _mm256_and_si256(_mm256_add_epi32(ix, inc), m);
+  const __m256i y0 = _mm256_slli_epi32(_mm256_and_si256(iy, m), 6), y1 = _mm256_slli_epi32(_mm256_and_si256(_mm256_add_epi32(iy, inc), m), 6);
+  const __m256i z0 = _mm256_slli_epi32(_mm256_and_si256(iz, m), 12), z1 = _mm256_slli_epi32(_mm256_and_si256(_mm256_add_epi32(iz, inc), m), 12);
+  static_assert(NoiseLattice::kN == 64, "the shifts are the lattice's side");
+  const float* v = noise.values();
+  const __m256 c00 = lerpAvx2(gatherAvx2(v, x0, y0, z0), gatherAvx2(v, x1, y0, z0), tx);
+  const __m256 c10 = lerpAvx2(gatherAvx2(v, x0, y1, z0), gatherAvx2(v, x1, y1, z0), tx);
+  const __m256 c01 = lerpAvx2(gatherAvx2(v, x0, y0, z1), gatherAvx2(v, x1, y0, z1), tx);
+  const __m256 c11 = lerpAvx2(gatherAvx2(v, x0, y1, z1), gatherAvx2(v, x1, y1, z1), tx);
+  const __m256 n = lerpAvx2(lerpAvx2(c00, c10, ty), lerpAvx2(c01, c11, ty), tz);
+  alignas(32) float term[MaterialLook::kLanes];
+  _mm256_store_ps(term, _mm256_mul_ps(_mm256_mul_ps(w, amp), _mm256_sub_ps(_mm256_mul_ps(two, n), one)));
+  float tex = 1.0f;
+  for (int k = 0; k < lk.octaves; ++k) {
+    if (mask & (1 << k)) tex += term[k];
+  }
+  return tex;
+}
+#undef AUTOLAND_AVX2
+#endif
+
+bool hasAvx2() {
+#if defined(__x86_64__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2;
+#else
+  return false;
+#endif
+}
+
+float textureAt(const NoiseLattice& noise, const MaterialLook& lk, int offset, const Eigen::Vector3f& x, float footprint_m,
+                float max_cell_m = std::numeric_limits<float>::infinity()) {
+#if defined(__x86_64__)
+  if (hasAvx2() && lk.octaves <= MaterialLook::kLanes) return textureAtAvx2(noise, lk, offset, x, footprint_m, max_cell_m);
+#endif
+  return textureAtScalar(noise, lk, offset, x, footprint_m, max_cell_m);
 }
 
 // Linear [0, 1] to an 8-bit sRGB value, through a table (the transfer curve costs a pow per channel).
@@ -162,6 +251,15 @@ const SrgbTable& srgb() {
 }
 
 }  // namespace
+
+float proceduralTexture(Material m, const Eigen::Vector3f& x, float footprint_m, float max_cell_m, TexturePath path) {
+  const MaterialLook& lk = lookOf(m);
+  const int offset = static_cast<int>(m) * 7;
+  if (path == TexturePath::kScalar) return textureAtScalar(lattice(), lk, offset, x, footprint_m, max_cell_m);
+  return textureAt(lattice(), lk, offset, x, footprint_m, max_cell_m);
+}
+
+bool vectorTextureAvailable() { return hasAvx2(); }
 
 struct EmbreeRenderer::Impl {
   RTCDevice device = nullptr;

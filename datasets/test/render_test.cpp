@@ -5,11 +5,14 @@
 #include <autoland/base/files.hpp>
 #include <autoland/scenes/scene.hpp>
 #include <autoland/testing/scratch.hpp>
+#include "../src/procedural_texture.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 #include <filesystem>
 #include <fstream>
 
@@ -63,6 +66,29 @@ TEST(Embree, BoxOfAKnownClassGivesExactClassesAndDepth) {
 
 // The mission maps its descent views from renderDepth at the map's rays: each depth is render()'s at the same
 // pixel of the full image, to the bit (a tilted view over the ramps: several surfaces, sky at the top).
+TEST(ProceduralTexture, TheVectorPathIsTheScalarPathBitForBit) {
+  // Every material, footprints from a millimetre (every octave) to metres (none), octaves cut by a texel or not,
+  // points near the origin and far out (large lattice coordinates, negative ones).
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> coord(-400.0f, 400.0f), log_fp(-7.0f, 1.5f);
+  const float cut[] = {std::numeric_limits<float>::infinity(), 0.5f, 0.05f};
+  int compared = 0, differing = 0;
+  for (int m = 0; m <= static_cast<int>(Material::kRubble); ++m) {
+    for (int i = 0; i < 3000; ++i) {
+      const Eigen::Vector3f x(coord(rng), coord(rng), 0.05f * coord(rng));
+      const float fp = std::exp(log_fp(rng));
+      const float max_cell = cut[i % 3];
+      const float a = proceduralTexture(static_cast<Material>(m), x, fp, max_cell, TexturePath::kAuto);
+      const float b = proceduralTexture(static_cast<Material>(m), x, fp, max_cell, TexturePath::kScalar);
+      differing += std::memcmp(&a, &b, sizeof a) != 0;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(differing, 0) << "of " << compared << " (vector path on this CPU: " << vectorTextureAvailable() << ")";
+  // The factor is not constant: the comparison saw texture.
+  EXPECT_NE(proceduralTexture(Material::kSoil, {1.3f, 2.1f, 0.0f}, 0.01f), proceduralTexture(Material::kSoil, {1.9f, 2.4f, 0.0f}, 0.01f));
+}
+
 TEST(Embree, DepthAloneAtASubsampledCameraIsTheFullRendersDepthAtThosePixels) {
   const scenes::Scene s = analytic("test-ramps");
   const EmbreeRenderer r(s, {}, LightSettings());
