@@ -7,6 +7,7 @@ if(AUTOLAND_BUILD_SCENES)
   autoland_add_library(datasets SOURCES
     src/egl_renderer.cpp
     src/embree_renderer.cpp
+    src/sun_shadow_map.cpp
     src/texture_sampler.cpp
     src/render_job.cpp
     src/sensor_description.cpp

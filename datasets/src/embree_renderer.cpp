@@ -1,5 +1,6 @@
 #include <autoland/datasets/renderer.hpp>
 #include "procedural_texture.hpp"
+#include "sun_shadow_map.hpp"
 #include "texture_sampler.hpp"
 
 #include <embree3/rtcore.h>
@@ -273,6 +274,7 @@ struct EmbreeRenderer::Impl {
   float texture_gain = 1.0f;  // a texture's colour is what a sunlit horizontal surface shows
   Eigen::Vector3f sun_W;
   bool shadows = true;
+  std::unique_ptr<SunShadowMap> shadow_map;  // shadows looked up instead of traced (LightSettings::shadow_map_cell_m)
   float top_z = 0.0f;
 
   RTCScene build(const scenes::Scene& s, bool terrain_only) {
@@ -350,6 +352,7 @@ EmbreeRenderer::EmbreeRenderer(const scenes::Scene& scene, std::vector<Material>
   impl_->top_z = scene.bounds().max().z();
   impl_->scene = impl_->build(scene, false);
   impl_->terrain = impl_->build(scene, true);
+  impl_->shadow_map = sunShadowMapFor(light, impl_->scene, scene.bounds(), impl_->sun_W);
   if (rtcGetDeviceError(impl_->device) != RTC_ERROR_NONE) throw std::runtime_error("EmbreeRenderer: Embree failed to build the scene");
 }
 
@@ -366,7 +369,6 @@ std::string EmbreeRenderer::embreeVersion() const {
 }
 
 namespace {
-
 struct RayPacket {
   alignas(32) int valid[8];
   RTCRayHit8 rh;
@@ -446,6 +448,7 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
       alignas(32) int svalid[8];
       RTCRay8 shadow;
       Eigen::Vector3f n_face[8];
+      bool map_lit[8] = {};
       for (int k = 0; k < 8; ++k) {
         svalid[k] = 0;
         inertLane(shadow, k);
@@ -457,6 +460,10 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
         n_face[k] = n;
         if (!im.shadows || n.dot(sun) <= 0.0f) continue;
         const float t = p.rh.ray.tfar[k];
+        if (im.shadow_map) {  // looked up, not traced
+          map_lit[k] = im.shadow_map->lit(o + t * d, n.dot(sun));
+          continue;
+        }
         const Eigen::Vector3f x = o + t * d + n * (1e-3f + 1e-4f * t);
         svalid[k] = -1;
         aimLane(shadow, k, x, sun, std::numeric_limits<float>::infinity());
@@ -511,7 +518,7 @@ void EmbreeRenderer::render(const PinholeCamera& cam, const Eigen::Isometry3d& T
           albedo = albedo.cwiseProduct(mat == Material::kPaint ? tint : Eigen::Vector3f::Constant(0.85f) + 0.15f * (tint - Eigen::Vector3f::Constant(1.0f)));
         }
         const float cos_sun = std::max(0.0f, n.dot(sun));
-        const bool lit = cos_sun > 0.0f && (!im.shadows || (svalid[k] && shadow.tfar[k] >= 0.0f));
+        const bool lit = cos_sun > 0.0f && (!im.shadows || map_lit[k] || (svalid[k] && shadow.tfar[k] >= 0.0f));
         const float irradiance = (lit ? 1.9f * cos_sun : 0.0f) + 0.40f * (0.6f + 0.4f * n.z());
         const Eigen::Vector3f c = albedo * irradiance;
         out.rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(to8(c.x()), to8(c.y()), to8(c.z()));

@@ -115,6 +115,59 @@ TEST(Embree, DepthAloneAtASubsampledCameraIsTheFullRendersDepthAtThosePixels) {
   }
 }
 
+// Shadows looked up in a map along the sun (LightSettings::shadow_map_cell_m) are the traced shadows but within a cell
+// of their edges: over a box on the ground (nadir) and over the ramps (tilted, sloped faces), the pixels that differ
+// from the traced render are few, while the shadows themselves darken many.
+TEST(Embree, ShadowsFromTheSunsMapAreTheTracedShadowsButAtTheirEdges) {
+  LightSettings traced, none, mapped;
+  none.shadows = false;
+  mapped.shadow_map_cell_m = 0.02;
+  for (const std::string preset : {"test-flat", "test-ramps"}) {
+    const scenes::Scene s = analytic(preset);
+    const EmbreeRenderer rt(s, {}, traced), rn(s, {}, none), rm(s, {}, mapped);
+    const Eigen::Isometry3d T = preset == "test-flat" ? cameraPoseFromMount({0.0, 0.0, 30.0}, 0.0, 0.0)
+                                                      : cameraPoseFromMount({-12.0, 3.0, 9.0}, degToRad(60.0), degToRad(20.0));
+    FrameImages ft, fn, fm;
+    rt.render(kCam, T, ft);
+    rn.render(kCam, T, fn);
+    rm.render(kCam, T, fm);
+    auto differing = [](const cv::Mat& a, const cv::Mat& b) {
+      cv::Mat d, grey;
+      cv::absdiff(a, b, d);
+      cv::cvtColor(d, grey, cv::COLOR_BGR2GRAY);
+      return cv::Mat(grey > 2);
+    };
+    const cv::Mat shadow = differing(ft.rgb, fn.rgb), off = differing(ft.rgb, fm.rgb);
+    // The shadows' edges, two pixels either side.
+    cv::Mat wide, narrow;
+    const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5));
+    cv::dilate(shadow, wide, k);
+    cv::erode(shadow, narrow, k);
+    // And the surfaces' own edges (a face's point within a cell of its edge may take its neighbour's first hit): where
+    // the normal turns by more than 10 degrees to a neighbouring pixel, two pixels either side.
+    cv::Mat crease(shadow.size(), CV_8U, cv::Scalar(0));
+    for (int v = 1; v < kCam.height; ++v) {
+      for (int u = 1; u < kCam.width; ++u) {
+        const cv::Vec3f n = ft.normals_C.at<cv::Vec3f>(v, u);
+        if (n.dot(ft.normals_C.at<cv::Vec3f>(v - 1, u)) < 0.985f || n.dot(ft.normals_C.at<cv::Vec3f>(v, u - 1)) < 0.985f) {
+          crease.at<unsigned char>(v, u) = 255;
+        }
+      }
+    }
+    cv::dilate(crease, crease, k);
+    const cv::Mat away = off & ~(wide & ~narrow) & ~crease;
+    EXPECT_GT(cv::countNonZero(shadow), kCam.width * kCam.height / 200) << preset << ": the view should hold shadows";
+    EXPECT_LT(cv::countNonZero(off), cv::countNonZero(shadow) / 20) << preset;
+    EXPECT_EQ(cv::countNonZero(away), 0) << preset << ": pixels away from a shadow's edge differ";
+    std::printf("%s: %d pixels shadowed, %d differ with the map, %d of them away from an edge\n", preset.c_str(),
+                cv::countNonZero(shadow), cv::countNonZero(off), cv::countNonZero(away));
+    EXPECT_EQ(cv::countNonZero(ft.depth_m != fm.depth_m), 0) << preset << ": only the shading may differ";
+  }
+  LightSettings bad;
+  bad.shadow_map_cell_m = -0.1;
+  EXPECT_THROW(EmbreeRenderer(analytic("test-flat"), {}, bad), std::invalid_argument);
+}
+
 TEST(Embree, RampNormalAngleWithinATenthOfADegree) {
   const scenes::SceneParams p = scenes::SceneParams::forPreset("test-ramps");
   const scenes::Scene s = scenes::generateScene(p);

@@ -81,6 +81,12 @@ void CampaignSpec::validate() const {
   if (confirm_looks < 1 || confirm_looks > 100) throw std::invalid_argument("campaign: --confirm-looks must be 1 to 100");
   if (!(detect_hz >= 0.0 && detect_hz <= 2.0)) throw std::invalid_argument("campaign: --detect-hz must be 0 (every frame) to 2 Hz");
   if (map_view_scale != 1 && map_view_scale != 2) throw std::invalid_argument("campaign: --map-view-scale must be 1 or 2");
+  if (!(descent_view_hz >= 0.0 && descent_view_hz <= 2.0)) {
+    throw std::invalid_argument("campaign: --descent-view-hz must be 0 (every state) to 2 Hz");
+  }
+  if (!(shadow_map_cell_m == 0.0 || (shadow_map_cell_m >= 0.005 && shadow_map_cell_m <= 0.5))) {
+    throw std::invalid_argument("campaign: --shadow-map-cell-m must be 0 (shadows traced) or 0.005 to 0.5 m");
+  }
   if (!(city_size_m >= 20.0 && city_size_m <= 1000.0)) throw std::invalid_argument("campaign: --city-size-m must be 20 to 1000 m");
 }
 
@@ -88,7 +94,8 @@ json CampaignSpec::toJson() const {
   return {{"presets", presets}, {"seeds", seeds},          {"strategies", strategies},       {"objective", objective}, {"depth", depth},
           {"duration_s", duration_s}, {"altitude_m", altitude_m}, {"methods", methods},   {"preset", preset},
           {"confirm", confirm},   {"confirm_looks", confirm_looks}, {"city_size_m", city_size_m}, {"detect_hz", detect_hz},
-          {"map_view_scale", map_view_scale}};
+          {"map_view_scale", map_view_scale}, {"descent_view_hz", descent_view_hz},
+          {"shadow_map_cell_m", shadow_map_cell_m}};
 }
 
 CampaignSpec CampaignSpec::fromJson(const json& j, const std::string& where) {
@@ -116,6 +123,8 @@ CampaignSpec CampaignSpec::fromJson(const json& j, const std::string& where) {
     if (j.contains("city_size_m")) s.city_size_m = j.at("city_size_m").get<double>();
     if (j.contains("detect_hz")) s.detect_hz = j.at("detect_hz").get<double>();
     if (j.contains("map_view_scale")) s.map_view_scale = j.at("map_view_scale").get<int>();
+    if (j.contains("descent_view_hz")) s.descent_view_hz = j.at("descent_view_hz").get<double>();
+    if (j.contains("shadow_map_cell_m")) s.shadow_map_cell_m = j.at("shadow_map_cell_m").get<double>();
   } catch (const json::exception& e) {
     throw std::invalid_argument(where + ": " + e.what());
   }
@@ -275,6 +284,8 @@ MissionJob missionJobFor(const CampaignSpec& spec, const CampaignMission& m, con
   j.confirm_looks = spec.confirm_looks;
   j.detect_hz = spec.detect_hz;
   j.map_view_scale = spec.map_view_scale;
+  j.descent_view_hz = spec.descent_view_hz;
+  j.shadow_map_cell_m = spec.shadow_map_cell_m;
   j.mesh = false;  // mesh quality is measured on its own (docs/mission.md)
   return j;
 }

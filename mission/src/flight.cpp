@@ -582,6 +582,8 @@ void Flight::mapView(const Eigen::Vector3d& p) {
 }
 
 void Flight::flyStates(const std::vector<plan::TrajectoryState>& states, std::size_t last, const Eigen::Vector3d& site_W) {
+  const double period = job_.descent_view_hz > 0.0 ? 1.0 / job_.descent_view_hz : 0.0;
+  double viewed_t = states.empty() ? 0.0 : states.front().t;
   for (std::size_t i = 1; i <= last && i < states.size(); ++i) {
     const double d = (states[i].p - states[i - 1].p).norm();
     path_m_ += d;
@@ -590,7 +592,11 @@ void Flight::flyStates(const std::vector<plan::TrajectoryState>& states, std::si
     const double dt = states[i].t - states[i - 1].t;
     battery_.drain(dt, d / std::max(dt, 1e-9));
     t_ += dt;
-    mapView(states[i].p);
+    // A view every period (the states are 1 / rate_hz apart; a microsecond's slack for their sums), and the last.
+    if (states[i].t - viewed_t >= period - 1e-6 || i == last || i + 1 == states.size()) {
+      mapView(states[i].p);
+      viewed_t = states[i].t;
+    }
   }
   if (last < states.size()) pos_ = states[last].p;
 }

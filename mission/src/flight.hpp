@@ -136,7 +136,8 @@ class Flight {
   const plan::OccupancyMap& map() const { return map_; }
   const Sensors& sensors() const { return sensors_; }
   // Flies the sampled states (at the camera rate) up to index last: the path, the battery and the clock, ending
-  // there. The camera keeps running: each state's view goes into the map (not to the detectors), so that the air
+  // there. The camera keeps running: each state's view (or, with the job's descent_view_hz, one every 1 / that many
+  // seconds and the last state's) goes into the map (not to the detectors), so that the air
   // the UAV descends into is known by the time it plans the next, lower look point. (With stereo depth each view is
   // a stereo render and SGBM: in cli.mission.city_stereo's low stereo mission 156 views, 52 s of its 103 s wall. A
   // view every 1.5 m instead, 38 views, landed 1 of the 3 rubble-field missions of scripts/stereo-missions.sh that

@@ -39,6 +39,8 @@ void validate(const MissionJob& j) {
   }
   checkRange(who, "--rate-hz", j.rate_hz, 0.1, 30);
   if (j.detect_hz != 0.0) checkRange(who, "--detect-hz", j.detect_hz, 0.01, j.rate_hz);
+  if (j.descent_view_hz != 0.0) checkRange(who, "--descent-view-hz", j.descent_view_hz, 0.01, j.rate_hz);
+  if (j.shadow_map_cell_m != 0.0) checkRange(who, "--shadow-map-cell-m", j.shadow_map_cell_m, 0.005, 0.5);
   checkRange(who, "--v-max", j.v_max_mps, 0.1, 30);
   checkRange(who, "--a-max", j.a_max_mps2, 0.1, 30);
   checkRange(who, "--yaw-rate", j.yaw_rate_max_rps, 0.01, 10);

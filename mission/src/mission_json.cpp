@@ -32,7 +32,7 @@ namespace {
 
 ojson settingsToJson(const MissionJob& job) {
   ojson s = {{"duration_s", job.duration_s}, {"depth", job.depth}, {"seed", job.seed}, {"situation", job.situation},
-             {"rate_hz", job.rate_hz}, {"detect_hz", job.detect_hz}, {"map_view_scale", job.map_view_scale}, {"v_max_mps", job.v_max_mps}, {"a_max_mps2", job.a_max_mps2},
+             {"rate_hz", job.rate_hz}, {"detect_hz", job.detect_hz}, {"map_view_scale", job.map_view_scale}, {"descent_view_hz", job.descent_view_hz}, {"shadow_map_cell_m", job.shadow_map_cell_m}, {"v_max_mps", job.v_max_mps}, {"a_max_mps2", job.a_max_mps2},
              {"yaw_rate_max_rps", job.yaw_rate_max_rps}, {"mount_tilt_deg", job.mount_tilt_deg}, {"overlap", job.overlap},
              {"max_range_m", job.max_range_m}, {"clear_radius_m", job.clear_radius_m}, {"map_resolution_m", 0.5},
              {"methods", job.methods}, {"min_cluster_sites", job.min_cluster_sites}, {"objective", job.objective}};

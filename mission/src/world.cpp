@@ -76,7 +76,9 @@ World makeWorld(scenes::Scene scene, scenes::SceneRecipe recipe, std::string sce
   w.recipe = std::move(recipe);
   w.scene_json = std::move(scene_json);
   w.scene_id = std::move(scene_id);
-  w.renderer = std::make_unique<datasets::EmbreeRenderer>(w.scene, datasets::sceneMaterials(w.scene, w.recipe), datasets::LightSettings());
+  datasets::LightSettings light;
+  light.shadow_map_cell_m = job.shadow_map_cell_m;
+  w.renderer = std::make_unique<datasets::EmbreeRenderer>(w.scene, datasets::sceneMaterials(w.scene, w.recipe), light);
   const Eigen::AlignedBox3f ground = w.scene.bounds(SemanticClass::kTerrain);
   if (ground.isEmpty()) throw std::invalid_argument("the scene has no Terrain to fly over");
   const double x0 = ground.min().x() + job.margin_m, x1 = ground.max().x() - job.margin_m;

@@ -45,12 +45,19 @@ TEST(MissionCampaign, TheGridIsPresetsBySeedsByStrategiesAndItsBadInputIsOneLine
   refused([](CampaignSpec& c) { c.strategies = {"spiral"}; }, "an unknown strategy");
   refused([](CampaignSpec& c) { c.duration_s = 0.0; }, "a duration of zero");
   refused([](CampaignSpec& c) { c.objective = "speed"; }, "an unknown objective");
+  refused([](CampaignSpec& c) { c.descent_view_hz = 3.0; }, "a descent view rate above the camera's");
+  refused([](CampaignSpec& c) { c.descent_view_hz = -1.0; }, "a negative descent view rate");
+  refused([](CampaignSpec& c) { c.shadow_map_cell_m = 0.001; }, "a shadow map's cell below 5 mm");
   EXPECT_THROW(CampaignSpec::fromJson(json{{"seedz", {1}}}, "c.json"), std::invalid_argument);
   EXPECT_THROW(CampaignSpec::fromJson(json{{"seeds", "1-3"}}, "c.json"), std::invalid_argument);
   s.objective = "landing";
+  s.descent_view_hz = 1.0;
+  s.shadow_map_cell_m = 0.02;
   const CampaignSpec back = CampaignSpec::fromJson(s.toJson(), "c.json");
   EXPECT_EQ(back.toJson(), s.toJson());
   EXPECT_EQ(back.objective, "landing");
+  EXPECT_EQ(back.descent_view_hz, 1.0);
+  EXPECT_EQ(back.shadow_map_cell_m, 0.02);
   // A shard.json written before the objective was a key is the paper's objective.
   json before = s.toJson();
   before.erase("objective");

@@ -227,6 +227,30 @@ TEST(MissionObjective, FrontierFliesDownToLookAtTheMostPromisingSite) {
 // A lawn-mower exploration over the small world, its frames recorded: between frames the UAV moves no faster than
 // v_max, its velocity changes no faster than a_max and its yaw no faster than the yaw-rate limit; every frame is at
 // the flight altitude inside the box.
+// The landing's flights view the world into the map at every state (the camera's 2 Hz), or with descent_view_hz at
+// that rate and at the flight's last state.
+TEST(MissionDescent, ViewsEveryStateOrAtTheDescentViewRateAndTheLastState) {
+  std::vector<plan::TrajectoryState> states(11);  // 5 s at 2 Hz, along x at 8 m
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    states[i].t = 0.5 * static_cast<double>(i);
+    states[i].p = Eigen::Vector3d(-5.0 + 0.5 * static_cast<double>(i), -6.0, 8.0);
+  }
+  const auto viewsAt = [&](double hz) {
+    MissionJob job = batteryJob("planned");
+    job.descent_view_hz = hz;
+    const World w = smallWorld(job);
+    Flight f(w, job, "lawnmower", missionScratch("descent_views_" + std::to_string(hz)));
+    f.flyStates(states, states.size() - 1, Eigen::Vector3d(0, -6, 0));
+    EXPECT_NEAR(f.time(), 5.0, 1e-9);
+    EXPECT_TRUE(f.position().isApprox(states.back().p));
+    return f.descentViews();
+  };
+  EXPECT_EQ(viewsAt(0.0), 10);  // every state after the first
+  EXPECT_EQ(viewsAt(1.0), 5);   // t = 1, 2, 3, 4, 5 s
+  EXPECT_EQ(viewsAt(0.4), 2);   // t = 2.5 s and the last, 5 s
+  EXPECT_EQ(viewsAt(0.3), 2);   // t = 3.5 s (3.33 s is not a state) and the last
+}
+
 TEST(MissionLegs, FramesKeepTheJobsSpeedAccelerationAndYawRate) {
   MissionJob job = recordedJob("lawnmower", 8.0);
   // The first row starts at (-10, -4.4): the first leg turns 2.4 rad on 5.4 m (the yaw rate limits it), the row

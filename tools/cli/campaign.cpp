@@ -13,7 +13,7 @@ namespace {
 struct CampaignOptions {
   std::filesystem::path file, out;
   std::string presets, seeds, strategy, objective, depth, methods, preset, shard;
-  double duration_s = 0, altitude_m = 0, city_size_m = 0, detect_hz = 0;
+  double duration_s = 0, altitude_m = 0, city_size_m = 0, detect_hz = 0, descent_view_hz = 0, shadow_map_cell_m = 0;
   int confirm_looks = 0, map_view_scale = 0;
   bool no_confirm = false;
 };
@@ -44,6 +44,8 @@ int runCampaign(CampaignOptions& o, const CLI::App& cmd) {
   if (cmd.count("--city-size-m")) job.spec.city_size_m = o.city_size_m;
   if (cmd.count("--detect-hz")) job.spec.detect_hz = o.detect_hz;
   if (cmd.count("--map-view-scale")) job.spec.map_view_scale = o.map_view_scale;
+  if (cmd.count("--descent-view-hz")) job.spec.descent_view_hz = o.descent_view_hz;
+  if (cmd.count("--shadow-map-cell-m")) job.spec.shadow_map_cell_m = o.shadow_map_cell_m;
   if (o.no_confirm) job.spec.confirm = false;
   job.spec.validate();
   job.out = o.out;
@@ -73,6 +75,8 @@ void addCampaign(CLI::App& app, Commands& out) {
   c->add_option("--methods", o->methods, "Detectors, comma-separated; the first lands (default mittal+map)");
   c->add_option("--preset", o->preset, "Preset of the landing method");
   c->add_option("--detect-hz", o->detect_hz, "Frames per second the detectors see, of the camera's 2 (default 0: every frame)");
+  c->add_option("--descent-view-hz", o->descent_view_hz, "Views per second on the landing's flights, into the map only (default 0: every state, at the camera's 2)");
+  c->add_option("--shadow-map-cell-m", o->shadow_map_cell_m, "The camera's shadows from a map along the sun with cells of this size (m), not traced (default 0: traced)");
   c->add_option("--map-view-scale", o->map_view_scale, "Stereo: the map-only views at 1/SCALE resolution (1 or 2; default 1)");
   c->add_option("--confirm-looks", o->confirm_looks, "Looks at the confirmation height (default 8)");
   c->add_flag("--no-confirm", o->no_confirm, "Land without descending to confirm");

@@ -65,6 +65,10 @@ void addMission(CLI::App& app, Commands& out) {
   m->add_option("--rate-hz", j.rate_hz, "Camera frames per simulated second")->capture_default_str();
   m->add_option("--detect-hz", j.detect_hz, "Frames per simulated second the detectors see (0: every frame; the others map only)")
       ->capture_default_str();
+  m->add_option("--descent-view-hz", j.descent_view_hz, "Views per simulated second on the landing's flights, into the map only (0: every state, at the camera's 2)")
+      ->capture_default_str();
+  m->add_option("--shadow-map-cell-m", j.shadow_map_cell_m, "The camera's shadows from a map along the sun with cells of this size, not traced (0: traced)")
+      ->capture_default_str();
   m->add_option("--map-view-scale", j.map_view_scale, "Stereo: render and match the map-only views at 1/SCALE resolution (1 or 2)")
       ->capture_default_str();
   m->add_option("--v-max", j.v_max_mps, "Velocity limit (m/s)")->capture_default_str();

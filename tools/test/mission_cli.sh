@@ -137,7 +137,9 @@ if [[ $part == bad-input ]]; then
   one_line_error "an unknown method" "$bin" mission --scene "$work/rubble" --methods nope --duration-s 5 --out "$work/x7"
   one_line_error "an unknown objective" "$bin" mission --scene "$work/rubble" --objective speed --out "$work/x8"
   one_line_error "a battery too small to take off" "$bin" mission --scene "$work/rubble" --battery-s 20 --out "$work/x9"
-  for o in x1 x2 x3 x4 x5 x6 x7 x8 x9; do [[ -e "$work/$o/mission.json" ]] && fail "$o: a mission.json was written"; done
+  one_line_error "a descent view rate above the camera's" "$bin" mission --scene "$work/rubble" --descent-view-hz 5 --out "$work/x10"
+  one_line_error "a shadow map of 1 mm cells" "$bin" mission --scene "$work/rubble" --shadow-map-cell-m 0.001 --out "$work/x11"
+  for o in x1 x2 x3 x4 x5 x6 x7 x8 x9 x10 x11; do [[ -e "$work/$o/mission.json" ]] && fail "$o: a mission.json was written"; done
 fi
 
 if [[ $part == kill ]]; then

@@ -31,6 +31,9 @@ struct LightSettings {
   double sun_azimuth_deg = 135.0;   // from +x toward +y
   double sun_elevation_deg = 55.0;  // above the horizon
   bool shadows = true;              // hard shadows by shadow rays (Embree)
+  // > 0: the shadows looked up in a map along the sun with cells of this size (m) instead of traced: the same away from
+  // shadow edges, within a cell of them either side (Embree; docs/performance.md has what it saves). 0: traced.
+  double shadow_map_cell_m = 0.0;
 };
 
 class FrameRenderer {

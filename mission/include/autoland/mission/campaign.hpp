@@ -36,6 +36,8 @@ struct CampaignSpec {
   double altitude_m = 6.0;              // the survey above the terrain (raised to clear the box's geometry)
   double detect_hz = 0.0;               // the detectors' rate (MissionJob::detect_hz; 0: every frame of the camera's 2 Hz)
   int map_view_scale = 1;               // MissionJob::map_view_scale
+  double descent_view_hz = 0.0;         // MissionJob::descent_view_hz (0: every state of the landing's flights)
+  double shadow_map_cell_m = 0.0;       // MissionJob::shadow_map_cell_m (0: shadows traced)
   std::vector<std::string> methods = {"mittal+map"};  // the first lands
   std::string preset;                   // the landing method's preset ("": its own)
   bool confirm = true;                  // descend and confirm

@@ -52,6 +52,12 @@ struct MissionJob {
   // With stereo depth, the views only the occupancy map sees are rendered and matched at 1 / map_view_scale of the
   // camera's resolution per axis (1 or 2; docs/performance.md, "Mission campaigns", has what 2 saves and changes).
   int map_view_scale = 1;
+  // The views of the landing's flights (to the look points, up and away), which only the occupancy map sees: one
+  // every 1 / descent_view_hz simulated seconds and the flight's last state. 0: every state, at rate_hz.
+  double descent_view_hz = 0.0;
+  // > 0: the camera's shadows looked up in a map along the sun with cells of this size (m) instead of traced
+  // (datasets::LightSettings::shadow_map_cell_m: the same images but within a cell of the shadows' edges). 0: traced.
+  double shadow_map_cell_m = 0.0;
   bool mesh = true;                    // the TSDF mesh and its accuracy and completeness
   bool save_frames = false;            // the frames as a dataset in OUT/frames
   std::vector<std::string> methods = {"mittal"};  // the first lands; the others' sites are kept beside it
