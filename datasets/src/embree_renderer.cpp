@@ -16,26 +16,6 @@
 
 namespace autoland::datasets {
 
-Material materialFor(std::uint8_t class_id, const std::string& kind) {
-  switch (static_cast<SemanticClass>(class_id)) {
-    case SemanticClass::kTerrain: return kind == "grass" ? Material::kGrass : Material::kSoil;
-    case SemanticClass::kTrees: return kind.find("tree") != std::string::npos ? Material::kFoliage : Material::kBark;
-    case SemanticClass::kFlora: return Material::kGrass;
-    case SemanticClass::kRoads: return kind == "sidewalk" ? Material::kConcrete : Material::kAsphalt;
-    case SemanticClass::kRocks: return kind.find("rubble") != std::string::npos || kind.find("debris") != std::string::npos ? Material::kRubble : Material::kRock;
-    case SemanticClass::kHouses:
-      // Intact buildings have smooth roofs; collapsed ones, slabs and piles are rubble.
-      if (kind == "house_flat" || kind == "house_pitched" || kind.rfind("roof", 0) == 0) return Material::kRoof;
-      return kind.find("collapse") != std::string::npos || kind.find("rubble") != std::string::npos || kind == "slab" ||
-                     kind.find("debris") != std::string::npos
-                 ? Material::kRubble
-                 : Material::kConcrete;
-    case SemanticClass::kCars: return Material::kPaint;
-    case SemanticClass::kOther: return Material::kMetal;
-    default: return Material::kSoil;
-  }
-}
-
 namespace {
 
 std::uint32_t hash3(std::int32_t x, std::int32_t y, std::int32_t z, std::uint32_t seed) {
@@ -277,6 +257,13 @@ struct EmbreeRenderer::Impl {
   std::unique_ptr<SunShadowMap> shadow_map;  // shadows looked up instead of traced (LightSettings::shadow_map_cell_m)
   float top_z = 0.0f;
 
+  // Here, not in ~EmbreeRenderer, so that a constructor that throws after Embree's first allocation releases it too.
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (terrain) rtcReleaseScene(terrain);
+    if (device) rtcReleaseDevice(device);
+  }
+
   RTCScene build(const scenes::Scene& s, bool terrain_only) {
     RTCScene sc = rtcNewScene(device);
     rtcSetSceneBuildQuality(sc, RTC_BUILD_QUALITY_HIGH);
@@ -356,11 +343,7 @@ EmbreeRenderer::EmbreeRenderer(const scenes::Scene& scene, std::vector<Material>
   if (rtcGetDeviceError(impl_->device) != RTC_ERROR_NONE) throw std::runtime_error("EmbreeRenderer: Embree failed to build the scene");
 }
 
-EmbreeRenderer::~EmbreeRenderer() {
-  if (impl_->scene) rtcReleaseScene(impl_->scene);
-  if (impl_->terrain) rtcReleaseScene(impl_->terrain);
-  if (impl_->device) rtcReleaseDevice(impl_->device);
-}
+EmbreeRenderer::~EmbreeRenderer() = default;
 
 std::string EmbreeRenderer::embreeVersion() const {
   return std::to_string(rtcGetDeviceProperty(impl_->device, RTC_DEVICE_PROPERTY_VERSION_MAJOR)) + "." +

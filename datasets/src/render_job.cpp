@@ -122,6 +122,26 @@ Placement planViews(const EmbreeRenderer& renderer, const scenes::Scene& scene, 
   return out;
 }
 
+Material materialFor(std::uint8_t class_id, const std::string& kind) {
+  switch (static_cast<SemanticClass>(class_id)) {
+    case SemanticClass::kTerrain: return kind == "grass" ? Material::kGrass : Material::kSoil;
+    case SemanticClass::kTrees: return kind.find("tree") != std::string::npos ? Material::kFoliage : Material::kBark;
+    case SemanticClass::kFlora: return Material::kGrass;
+    case SemanticClass::kRoads: return kind == "sidewalk" ? Material::kConcrete : Material::kAsphalt;
+    case SemanticClass::kRocks: return kind.find("rubble") != std::string::npos || kind.find("debris") != std::string::npos ? Material::kRubble : Material::kRock;
+    case SemanticClass::kHouses:
+      // Intact buildings have smooth roofs; collapsed ones, slabs and piles are rubble.
+      if (kind == "house_flat" || kind == "house_pitched" || kind.rfind("roof", 0) == 0) return Material::kRoof;
+      return kind.find("collapse") != std::string::npos || kind.find("rubble") != std::string::npos || kind == "slab" ||
+                     kind.find("debris") != std::string::npos
+                 ? Material::kRubble
+                 : Material::kConcrete;
+    case SemanticClass::kCars: return Material::kPaint;
+    case SemanticClass::kOther: return Material::kMetal;
+    default: return Material::kSoil;
+  }
+}
+
 std::vector<Material> sceneMaterials(const scenes::Scene& scene, const scenes::SceneRecipe& recipe) {
   std::vector<Material> materials(scene.objects().size() + 1, Material::kSoil);
   for (const auto& o : recipe.objects) {
