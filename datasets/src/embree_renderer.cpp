@@ -1,4 +1,5 @@
 #include <autoland/datasets/renderer.hpp>
+#include "embree_packets.hpp"
 #include "procedural_texture.hpp"
 #include "sun_shadow_map.hpp"
 #include "texture_sampler.hpp"
@@ -120,7 +121,7 @@ const MaterialLook& lookOf(Material m) {
 
 // Octaves coarser than max_cell_m are left out (an image texture's texel holds them).
 float textureAtScalar(const NoiseLattice& noise, const MaterialLook& lk, int offset, const Eigen::Vector3f& x, float footprint_m,
-                float max_cell_m) {
+                      float max_cell_m) {
   float tex = 1.0f;
   float cell = lk.coarse_cell, amp = lk.coarse_amp;
   for (int k = 0; k < lk.octaves; ++k, cell /= 2.0f, amp *= lk.amp_step) {
@@ -145,8 +146,8 @@ AUTOLAND_AVX2 inline __m256 gatherAvx2(const float* v, __m256i x, __m256i y, __m
 // textureAtScalar's octaves side by side in AVX2's eight lanes, lane k octave k: the same operations per lane in
 // the same order and no fused multiply-add (the function's target has none), then the terms summed in the loop's
 // order, so that a pixel is bit-identical to the scalar one's.
-AUTOLAND_AVX2 float textureAtAvx2(const NoiseLattice& noise, const MaterialLook& lk, int offset,
-                                                    const Eigen::Vector3f& x, float footprint_m, float max_cell_m) {
+AUTOLAND_AVX2 float textureAtAvx2(const NoiseLattice& noise, const MaterialLook& lk, int offset, const Eigen::Vector3f& x,
+                                  float footprint_m, float max_cell_m) {
   const __m256 cell = _mm256_loadu_ps(lk.cells), amp = _mm256_loadu_ps(lk.amps);
   const __m256 one = _mm256_set1_ps(1.0f), two = _mm256_set1_ps(2.0f);
   // Octave k's cell is the first's over 2^k exactly, so a quotient by it is the first's quotient times 2^k, exactly
@@ -364,20 +365,7 @@ void setupPrimary(RayPacket& p, const PinholeCamera& cam, const Eigen::Matrix3f&
     p.valid[k] = u < cam.width ? -1 : 0;
     const Eigen::Vector3f d = R * Eigen::Vector3f(static_cast<float>((u - cam.cx) / cam.fx),
                                                   static_cast<float>((v - cam.cy) / cam.fy), 1.0f);
-    p.rh.ray.org_x[k] = o.x();
-    p.rh.ray.org_y[k] = o.y();
-    p.rh.ray.org_z[k] = o.z();
-    p.rh.ray.dir_x[k] = d.x();
-    p.rh.ray.dir_y[k] = d.y();
-    p.rh.ray.dir_z[k] = d.z();
-    p.rh.ray.tnear[k] = 0.0f;
-    p.rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
-    p.rh.ray.time[k] = 0.0f;
-    p.rh.ray.mask[k] = 0xFFFFFFFFu;
-    p.rh.ray.id[k] = static_cast<unsigned>(k);
-    p.rh.ray.flags[k] = 0;
-    p.rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-    p.rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    aimHitLane(p.rh, k, o, d);
   }
 }
 

@@ -1,4 +1,5 @@
 #include "sun_shadow_map.hpp"
+#include "embree_packets.hpp"
 
 #include <limits>
 #include <stdexcept>
@@ -47,17 +48,7 @@ const float* SunShadowMap::buildTile(std::size_t i, int ta, int tb) const {
         valid[k] = -1;
         const float a = a0_ + (static_cast<float>(ta * kTile + i0 + k) + 0.5f) * cell_;
         const float b = b0_ + (static_cast<float>(tb * kTile + j) + 0.5f) * cell_;
-        const Eigen::Vector3f o = a * e1_ + b * e2_ + top_ * s_;
-        rh.ray.org_x[k] = o.x(), rh.ray.org_y[k] = o.y(), rh.ray.org_z[k] = o.z();
-        rh.ray.dir_x[k] = -s_.x(), rh.ray.dir_y[k] = -s_.y(), rh.ray.dir_z[k] = -s_.z();
-        rh.ray.tnear[k] = 0.0f;
-        rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
-        rh.ray.time[k] = 0.0f;
-        rh.ray.mask[k] = 0xFFFFFFFFu;
-        rh.ray.id[k] = static_cast<unsigned>(k);
-        rh.ray.flags[k] = 0;
-        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        aimHitLane(rh, k, a * e1_ + b * e2_ + top_ * s_, -s_);
       }
       rtcIntersect8(valid, scene_, &ctx, &rh);
       for (int k = 0; k < 8; ++k) {

@@ -64,8 +64,7 @@ TEST(Embree, BoxOfAKnownClassGivesExactClassesAndDepth) {
   }
 }
 
-// The mission maps its descent views from renderDepth at the map's rays: each depth is render()'s at the same
-// pixel of the full image, to the bit (a tilted view over the ramps: several surfaces, sky at the top).
+// The texture's vector path (AVX2 where the CPU has it) gives the scalar path's value bit for bit.
 TEST(ProceduralTexture, TheVectorPathIsTheScalarPathBitForBit) {
   // Every material, footprints from a millimetre (every octave) to metres (none), octaves cut by a texel or not,
   // points near the origin and far out (large lattice coordinates, negative ones).
@@ -89,6 +88,8 @@ TEST(ProceduralTexture, TheVectorPathIsTheScalarPathBitForBit) {
   EXPECT_NE(proceduralTexture(Material::kSoil, {1.3f, 2.1f, 0.0f}, 0.01f), proceduralTexture(Material::kSoil, {1.9f, 2.4f, 0.0f}, 0.01f));
 }
 
+// The mission maps its descent views from renderDepth at the map's rays: each depth is render()'s at the same
+// pixel of the full image, to the bit (a tilted view over the ramps: several surfaces, sky at the top).
 TEST(Embree, DepthAloneAtASubsampledCameraIsTheFullRendersDepthAtThosePixels) {
   const scenes::Scene s = analytic("test-ramps");
   const EmbreeRenderer r(s, {}, LightSettings());

@@ -147,34 +147,38 @@ BENCHMARK(BM_RenderNoShadows_640x480)->Unit(benchmark::kMillisecond)->UseRealTim
 
 // The shadows looked up in a 2 cm map along the sun (LightSettings::shadow_map_cell_m) instead of traced: the map's
 // tiles that the 8 views need are built before the timing (their cost is the counter build_ms).
-const datasets::EmbreeRenderer& shadowMapRenderer(double* build_ms = nullptr) {
-  static double ms = 0.0;
-  static const datasets::EmbreeRenderer& r = [] () -> const datasets::EmbreeRenderer& {
-    datasets::LightSettings light;
-    light.shadow_map_cell_m = 0.02;
-    static const datasets::EmbreeRenderer built(scene(), {}, light);
+struct ShadowMapRenderer {
+  static datasets::LightSettings light() {
+    datasets::LightSettings l;
+    l.shadow_map_cell_m = 0.02;
+    return l;
+  }
+  datasets::EmbreeRenderer r{scene(), {}, light()};
+  double build_ms = 0.0;  // the first pass over the 8 views less the second: the tiles' construction
+
+  ShadowMapRenderer() {
     FrameImages img;
     const auto t0 = std::chrono::steady_clock::now();
-    for (const auto& T : frames().poses) built.render(kCam, T, img);
+    for (const auto& T : frames().poses) r.render(kCam, T, img);
     const auto t1 = std::chrono::steady_clock::now();
-    for (const auto& T : frames().poses) built.render(kCam, T, img);
+    for (const auto& T : frames().poses) r.render(kCam, T, img);
     const auto t2 = std::chrono::steady_clock::now();
-    ms = std::chrono::duration<double, std::milli>((t1 - t0) - (t2 - t1)).count();
-    return built;
-  }();
-  if (build_ms) *build_ms = ms;
-  return r;
+    build_ms = std::chrono::duration<double, std::milli>((t1 - t0) - (t2 - t1)).count();
+  }
+};
+const ShadowMapRenderer& shadowMapRenderer() {
+  static const ShadowMapRenderer s;
+  return s;
 }
 
 void BM_RenderShadowMap_640x480(benchmark::State& state) {
-  double build_ms = 0.0;
-  const datasets::EmbreeRenderer& r = shadowMapRenderer(&build_ms);
+  const ShadowMapRenderer& s = shadowMapRenderer();
   int i = 0;
   for (auto _ : state) {
     FrameImages img;
-    r.render(kCam, frames().poses[i++ % 8], img);
+    s.r.render(kCam, frames().poses[i++ % 8], img);
   }
-  state.counters["build_ms"] = build_ms;
+  state.counters["build_ms"] = s.build_ms;
 }
 BENCHMARK(BM_RenderShadowMap_640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -182,7 +186,7 @@ void BM_StereoSenseShadowMap(benchmark::State& state) {
   MissionJob job;
   job.depth = "stereo";
   const Sensors sensors(job);
-  const datasets::EmbreeRenderer& r = shadowMapRenderer();
+  const datasets::EmbreeRenderer& r = shadowMapRenderer().r;
   int i = 0;
   for (auto _ : state) {
     FrameImages img;

@@ -224,9 +224,6 @@ TEST(MissionObjective, FrontierFliesDownToLookAtTheMostPromisingSite) {
   EXPECT_LT(lowest, w.fly_z - 5.0);
 }
 
-// A lawn-mower exploration over the small world, its frames recorded: between frames the UAV moves no faster than
-// v_max, its velocity changes no faster than a_max and its yaw no faster than the yaw-rate limit; every frame is at
-// the flight altitude inside the box.
 // The landing's flights view the world into the map at every state (the camera's 2 Hz), or with descent_view_hz at
 // that rate and at the flight's last state.
 TEST(MissionDescent, ViewsEveryStateOrAtTheDescentViewRateAndTheLastState) {
@@ -251,6 +248,9 @@ TEST(MissionDescent, ViewsEveryStateOrAtTheDescentViewRateAndTheLastState) {
   EXPECT_EQ(viewsAt(0.3), 2);   // t = 3.5 s (3.33 s is not a state) and the last
 }
 
+// A lawn-mower exploration over the small world, its frames recorded: between frames the UAV moves no faster than
+// v_max, its velocity changes no faster than a_max and its yaw no faster than the yaw-rate limit; every frame is at
+// the flight altitude inside the box.
 TEST(MissionLegs, FramesKeepTheJobsSpeedAccelerationAndYawRate) {
   MissionJob job = recordedJob("lawnmower", 8.0);
   // The first row starts at (-10, -4.4): the first leg turns 2.4 rad on 5.4 m (the yaw rate limits it), the row
